@@ -1,0 +1,325 @@
+//! The command line: clap definitions, each subcommand turned into one library call. Human text
+//! goes to stderr; `--json` prints one JSON document on stdout.
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand};
+
+use crate::map::Map;
+use crate::osm::{BBox, OsmData};
+use crate::runtime::Runtime;
+use crate::scenario::{self, Scenario, Split};
+
+#[derive(Debug, Parser)]
+#[command(name = "flowsim", version, about = "SUMO co-simulation for learned flow-matching driving planners")]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Report the versions of SUMO (libsumo, netconvert), libtorch (and CUDA) and rerun that this
+    /// binary finds. Exits 2 with the fix when a part is missing.
+    Doctor {
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// OpenStreetMap data: generate the shipped Parma extract, or import a real PBF.
+    #[command(subcommand)]
+    Osm(OsmCommand),
+    /// SUMO networks: build them from the extract with netconvert, or describe one.
+    #[command(subcommand)]
+    Map(MapCommand),
+    /// The scenario catalog.
+    #[command(subcommand)]
+    Scenarios(ScenariosCommand),
+}
+
+#[derive(Debug, Subcommand)]
+pub enum OsmCommand {
+    /// Regenerate the Parma extract (deterministic: the same bytes every time).
+    Synth {
+        /// Where to write the OSM XML.
+        #[arg(long, default_value = "osm/parma.osm")]
+        out: PathBuf,
+    },
+    /// Keep what lies in a bbox of a real OSM PBF (complete ways with all their nodes) and write
+    /// it as OSM XML that `map build` accepts.
+    Import {
+        /// The OSM PBF file to read, e.g. a regional extract.
+        #[arg(long)]
+        pbf: PathBuf,
+        /// West,South,East,North in degrees.
+        #[arg(long, allow_hyphen_values = true)]
+        bbox: BBox,
+        /// Where to write the OSM XML.
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+#[derive(Debug, Args)]
+#[group(required = true, multiple = false)]
+pub struct Which {
+    /// One scenario by name, e.g. parma_roundabout_03.
+    #[arg(long)]
+    scenario: Option<String>,
+    /// Every scenario under scenarios/.
+    #[arg(long)]
+    all: bool,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum MapCommand {
+    /// Crop the OSM extract to each scenario's bbox and run netconvert, writing
+    /// sumo_nets/NAME.net.xml (reproducible byte for byte).
+    Build {
+        #[command(flatten)]
+        which: Which,
+        /// The OSM extract to crop.
+        #[arg(long, default_value = "osm/parma.osm")]
+        osm: PathBuf,
+    },
+    /// Lane, junction, traffic-light and route counts, the area and the total lane length of a
+    /// scenario's net.
+    Info {
+        /// The scenario, e.g. parma_roundabout_03.
+        #[arg(long)]
+        scenario: String,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+#[derive(Debug, Subcommand)]
+pub enum ScenariosCommand {
+    /// List the scenarios with their split, category and counts.
+    List {
+        /// Only this split: id (in-distribution) or ood (out-of-distribution).
+        #[arg(long, value_parser = parse_split)]
+        split: Option<Split>,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Author the catalog: build every layout's net from the extract, compute all feasible
+    /// routes, and (re)write scenarios/NAME.toml with traffic and 10 initial conditions each.
+    Generate {
+        /// The OSM extract.
+        #[arg(long, default_value = "osm/parma.osm")]
+        osm: PathBuf,
+    },
+}
+
+fn parse_split(s: &str) -> Result<Split, String> {
+    match s {
+        "id" => Ok(Split::Id),
+        "ood" => Ok(Split::Ood),
+        _ => Err(format!("{s:?} is not a split: use id or ood")),
+    }
+}
+
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Doctor { json } => return doctor(json),
+        Command::Osm(cmd) => osm(cmd),
+        Command::Map(cmd) => map(cmd),
+        Command::Scenarios(cmd) => scenarios(cmd),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => fail(&format!("{e:#}"), 1),
+    }
+}
+
+fn doctor(json: bool) -> ExitCode {
+    match crate::doctor::run() {
+        Ok(report) => {
+            if json {
+                match serde_json::to_string_pretty(&report) {
+                    Ok(text) => println!("{text}"),
+                    Err(e) => return fail(&e.to_string(), 1),
+                }
+            } else {
+                eprint!("{}", report.to_text());
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(&e.to_string(), 2),
+    }
+}
+
+fn fail(message: &str, code: u8) -> ExitCode {
+    eprintln!("flowsim: {message}");
+    ExitCode::from(code)
+}
+
+fn root_path(p: &Path) -> PathBuf {
+    if p.is_absolute() { p.to_owned() } else { scenario::project_root().join(p) }
+}
+
+fn osm(cmd: OsmCommand) -> Result<()> {
+    match cmd {
+        OsmCommand::Synth { out } => {
+            let (data, catalog) = crate::osm::synth::generate();
+            let xml = data.to_xml();
+            crate::fsutil::write_atomic(&out, xml.as_bytes()).with_context(|| format!("writing {}", out.display()))?;
+            eprintln!("wrote {} ({} nodes, {} ways, {} bytes) for {} scenario layouts", out.display(), data.nodes.len(), data.ways.len(), xml.len(), catalog.len());
+        }
+        OsmCommand::Import { pbf, bbox, out } => {
+            let data = crate::osm::pbf::read(&pbf, Some(&bbox))?;
+            if data.road_count() == 0 {
+                bail!("{}: no road (way tagged highway=*) in bbox {bbox}", pbf.display());
+            }
+            crate::fsutil::write_atomic(&out, data.to_xml().as_bytes()).with_context(|| format!("writing {}", out.display()))?;
+            eprintln!("wrote {} ({} nodes, {} ways, {} roads)", out.display(), data.nodes.len(), data.ways.len(), data.road_count());
+        }
+    }
+    Ok(())
+}
+
+fn selected(which: &Which) -> Result<Vec<Scenario>> {
+    Ok(match (&which.scenario, which.all) {
+        (Some(name), _) => vec![Scenario::resolve(name)?.0],
+        (None, _) => scenario::list(&scenario::project_root())?,
+    })
+}
+
+fn progress(len: usize, what: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len as u64);
+    bar.set_style(indicatif::ProgressStyle::with_template("{msg:>12} [{bar:30}] {pos}/{len} {elapsed} {wide_msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()).progress_chars("=> "));
+    bar.set_message(what.to_owned());
+    bar
+}
+
+fn map(cmd: MapCommand) -> Result<()> {
+    match cmd {
+        MapCommand::Build { which, osm } => {
+            let rt = Runtime::discover()?;
+            let root = scenario::project_root();
+            let osm_path = root_path(&osm);
+            let data = OsmData::read_roads(&osm_path)?;
+            let list = selected(&which)?;
+            let started = std::time::Instant::now();
+            let bar = progress(list.len(), "netconvert");
+            let mut bytes = 0;
+            for s in &list {
+                bar.set_message(s.name.clone());
+                let bbox = s.bbox().with_context(|| format!("scenario {}", s.name))?;
+                let out = crate::map::build::build_net(&rt, &s.name, &data, &osm_path, &bbox, &s.net_path(&root))?;
+                Map::load(&out.net_path)?;
+                bytes += out.bytes;
+                bar.inc(1);
+            }
+            bar.finish_and_clear();
+            eprintln!("built {} net(s), {bytes} bytes, in {:.1} s", list.len(), started.elapsed().as_secs_f64());
+        }
+        MapCommand::Info { scenario, json } => {
+            let (s, _) = Scenario::resolve(&scenario)?;
+            let root = scenario::project_root();
+            let map = Map::load(&s.net_path(&root))?;
+            let info = MapInfo::of(&s, &map);
+            if json {
+                println!("{}", serde_json::to_string_pretty(&info)?);
+            } else {
+                eprintln!(
+                    "{}: {} vehicle lanes ({} internal), {} junctions, {} traffic lights, {} roundabouts, {} routes\narea: {:.0} m x {:.0} m net bounds, {:.0} m2 drivable; lane length {:.0} m",
+                    info.scenario, info.vehicle_lanes, info.internal_lanes, info.junctions, info.traffic_lights, info.roundabouts, info.routes, info.width_m, info.height_m, info.drivable_area_m2, info.total_lane_length_m
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+#[derive(Debug, serde::Serialize)]
+struct MapInfo {
+    scenario: String,
+    net: PathBuf,
+    vehicle_lanes: usize,
+    internal_lanes: usize,
+    junctions: usize,
+    traffic_lights: usize,
+    roundabouts: usize,
+    routes: usize,
+    width_m: f64,
+    height_m: f64,
+    drivable_area_m2: f64,
+    total_lane_length_m: f64,
+}
+
+impl MapInfo {
+    fn of(s: &Scenario, map: &Map) -> MapInfo {
+        use crate::map::EdgeFunction;
+        let normal = |l: &&crate::map::Lane| l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Normal;
+        let b = map.location.conv_boundary;
+        MapInfo {
+            scenario: s.name.clone(),
+            net: map.path.clone(),
+            vehicle_lanes: map.lanes.iter().filter(normal).count(),
+            internal_lanes: map.lanes.iter().filter(|l| l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Internal).count(),
+            junctions: map.junctions.iter().filter(|j| j.kind != "internal").count(),
+            traffic_lights: map.tl_logics.len(),
+            roundabouts: map.roundabouts.len(),
+            routes: s.routes.len(),
+            width_m: b[2] - b[0],
+            height_m: b[3] - b[1],
+            drivable_area_m2: (map.drivable_area_m2() * 10.0).round() / 10.0,
+            total_lane_length_m: (map.lanes.iter().filter(normal).map(|l| l.length_m).sum::<f64>() * 10.0).round() / 10.0,
+        }
+    }
+}
+
+#[derive(Debug, serde::Serialize)]
+struct ListedScenario<'a> {
+    name: &'a str,
+    split: Split,
+    category: crate::osm::synth::Category,
+    description: &'a str,
+    routes: usize,
+    initial_conditions: usize,
+}
+
+fn scenarios(cmd: ScenariosCommand) -> Result<()> {
+    match cmd {
+        ScenariosCommand::List { split, json } => {
+            let all = scenario::list(&scenario::project_root())?;
+            let rows: Vec<ListedScenario<'_>> = all
+                .iter()
+                .filter(|s| split.is_none_or(|sp| s.split == sp))
+                .map(|s| ListedScenario { name: &s.name, split: s.split, category: s.category, description: &s.description, routes: s.routes.len(), initial_conditions: s.initial_conditions.len() })
+                .collect();
+            if json {
+                println!("{}", serde_json::to_string_pretty(&rows)?);
+            } else {
+                for r in &rows {
+                    eprintln!("{:<22} {:<4} {:<11} {:>3} routes  {}", r.name, if r.split == Split::Id { "id" } else { "ood" }, r.category.as_str(), r.routes, r.description);
+                }
+                eprintln!("{} scenario(s)", rows.len());
+            }
+        }
+        ScenariosCommand::Generate { osm } => {
+            let rt = Runtime::discover()?;
+            let root = scenario::project_root();
+            let osm_path = root_path(&osm);
+            let data = OsmData::read_roads(&osm_path)?;
+            let (_, catalog) = crate::osm::synth::generate();
+            let bar = progress(catalog.len(), "generate");
+            for entry in &catalog {
+                bar.set_message(entry.name.clone());
+                let s = scenario::generate::scenario_for(&rt, &root, &data, &osm_path, entry)?;
+                let path = root.join("scenarios").join(format!("{}.toml", s.name));
+                crate::fsutil::write_atomic(&path, s.to_toml().as_bytes()).with_context(|| format!("writing {}", path.display()))?;
+                bar.inc(1);
+            }
+            bar.finish_and_clear();
+            eprintln!("wrote {} scenarios under {}", catalog.len(), root.join("scenarios").display());
+        }
+    }
+    Ok(())
+}

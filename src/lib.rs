@@ -1,0 +1,28 @@
+//! flowsim couples Eclipse SUMO (background traffic, in-process through libsumo) with a learned
+//! ego planner: a conditional flow-matching model that reads a bird's-eye-view raster and
+//! outputs 64 future controls (acceleration, curvature) at 20 Hz.
+//!
+//! # Pipeline
+//! `osm/parma.osm` -> per-scenario crop -> netconvert -> `sumo_nets/NAME.net.xml` -> map;
+//! each 50 ms step: traffic (libsumo) -> observation -> BEV raster -> planner -> vehicle
+//! dynamics -> ego pose back into SUMO -> observers (metrics, recorder, rerun).
+//!
+//! # Conventions
+//! - Units and frames are in names: `speed_mps`, `dt_secs`, `heading_rad`, `world_from_ego`.
+//! - SUMO's network frame (x east, y north, metres, UTM-projected by netconvert) is the world
+//!   frame. Headings are mathematical: radians, counter-clockwise from +x (east). SUMO's
+//!   navigational angles (degrees clockwise from north) are converted at the traffic boundary.
+//! - Anything whose order could vary is sorted (agent ids, lanes), so that runs are
+//!   reproducible bit for bit.
+//!
+//! See ARCHITECTURE.md for the modules and what each may depend on.
+pub mod cli;
+pub mod doctor;
+pub mod fsutil;
+pub mod geom;
+pub mod map;
+pub mod osm;
+pub mod rng;
+pub mod runtime;
+pub mod scenario;
+pub mod traffic;

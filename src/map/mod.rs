@@ -1,0 +1,783 @@
+//! The HD map: SUMO's `.net.xml` parsed into typed lanes, edges, junctions, connections, traffic
+//! lights and roundabouts, with the queries the rest of flowsim needs: invariant checks,
+//! lane-level routing, a spatial index, drivable-area polygons and stop/yield lines.
+//!
+//! Stages (each saved or checkable on its own): OSM crop -> netconvert (`build`) -> `.net.xml`
+//! -> [`net::RawNet`] (a mirror of the XML) -> [`Map`] -> [`Map::check_invariants`].
+use std::collections::{BTreeMap, BinaryHeap, HashMap};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::geom::{Frenet, Polygon, Polyline, Vec2, parse_shape, v2};
+
+pub mod build;
+pub mod net;
+
+use net::RawNet;
+
+#[derive(Debug, thiserror::Error)]
+pub enum MapError {
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+    #[error("{path}: not a SUMO network: {cause}")]
+    NotSumoNet { path: PathBuf, cause: String },
+    #[error("{path}: {cause}")]
+    Invalid { path: PathBuf, cause: String },
+    #[error("{path}: {count} invariant violation(s), first: {first}")]
+    Invariants { path: PathBuf, count: usize, first: String },
+    #[error("scenario {scenario}: netconvert failed ({status}):\n{stderr}")]
+    Netconvert { scenario: String, status: String, stderr: String },
+    #[error(transparent)]
+    Osm(#[from] crate::osm::OsmError),
+}
+
+macro_rules! typed_id {
+    ($name:ident) => {
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize)]
+        pub struct $name(pub u32);
+        impl $name {
+            pub fn idx(self) -> usize {
+                self.0 as usize
+            }
+        }
+    };
+}
+typed_id!(LaneId);
+typed_id!(EdgeId);
+typed_id!(JunctionId);
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum EdgeFunction {
+    Normal,
+    Internal,
+    Crossing,
+    WalkingArea,
+    Other,
+}
+
+#[derive(Debug, Clone)]
+pub struct Edge {
+    pub sumo_id: String,
+    pub function: EdgeFunction,
+    pub from: Option<JunctionId>,
+    pub to: Option<JunctionId>,
+    pub priority: i32,
+    pub name: String,
+    pub lanes: Vec<LaneId>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Lane {
+    pub sumo_id: String,
+    pub edge: EdgeId,
+    pub index: u32,
+    pub speed_mps: f64,
+    pub length_m: f64,
+    pub width_m: f64,
+    pub allow: Vec<String>,
+    pub disallow: Vec<String>,
+    pub shape: Polyline,
+    /// Passenger cars may use it (SUMO's allow/disallow lists).
+    pub for_vehicles: bool,
+}
+
+#[derive(Debug, Clone)]
+pub struct Junction {
+    pub sumo_id: String,
+    pub kind: String,
+    pub center: Vec2,
+    pub shape: Option<Polygon>,
+    pub inc_lanes: Vec<LaneId>,
+    pub int_lanes: Vec<LaneId>,
+}
+
+/// SUMO's link state: who goes first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+pub enum LinkState {
+    /// 'M': priority.
+    Major,
+    /// 'm': yield.
+    Minor,
+    /// '=': equal (right before left).
+    Equal,
+    /// 's': stop, then go.
+    Stop,
+    /// 'w': all-way stop.
+    AllWayStop,
+    /// 'o'/'O' and the traffic-light letters r y g G u.
+    Signal(char),
+    /// 'Z', '^', 'v', '<', '>' and others.
+    Other(char),
+}
+
+impl LinkState {
+    fn parse(s: &str) -> LinkState {
+        match s.chars().next().unwrap_or('?') {
+            'M' => LinkState::Major,
+            'm' => LinkState::Minor,
+            '=' => LinkState::Equal,
+            's' => LinkState::Stop,
+            'w' => LinkState::AllWayStop,
+            c @ ('r' | 'y' | 'g' | 'G' | 'u' | 'o' | 'O') => LinkState::Signal(c),
+            c => LinkState::Other(c),
+        }
+    }
+    pub fn letter(self) -> char {
+        match self {
+            LinkState::Major => 'M',
+            LinkState::Minor => 'm',
+            LinkState::Equal => '=',
+            LinkState::Stop => 's',
+            LinkState::AllWayStop => 'w',
+            LinkState::Signal(c) | LinkState::Other(c) => c,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Connection {
+    pub from_lane: LaneId,
+    pub to_lane: LaneId,
+    pub via: Option<LaneId>,
+    pub dir: String,
+    pub state: LinkState,
+    pub tl: Option<String>,
+    pub link_index: Option<u32>,
+}
+
+#[derive(Debug, Clone)]
+pub struct TlPhase {
+    pub duration_secs: f64,
+    pub state: String,
+}
+
+#[derive(Debug, Clone)]
+pub struct TlLogic {
+    pub sumo_id: String,
+    pub program_id: String,
+    pub kind: String,
+    pub offset_secs: f64,
+    pub phases: Vec<TlPhase>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Roundabout {
+    pub edges: Vec<EdgeId>,
+    pub junctions: Vec<JunctionId>,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct Location {
+    /// Added to projected coordinates to get network coordinates.
+    pub net_offset: Vec2,
+    /// Network-frame bounds: xmin, ymin, xmax, ymax.
+    pub conv_boundary: [f64; 4],
+    /// Source bounds (lon/lat degrees): W, S, E, N.
+    pub orig_boundary: [f64; 4],
+    pub proj_parameter: String,
+}
+
+/// What a vehicle must do at the end of a lane that enters a junction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+pub enum LineKind {
+    Yield,
+    Stop,
+    AllWayStop,
+    TrafficLight,
+}
+
+#[derive(Debug, Clone)]
+pub struct StopLine {
+    pub lane: LaneId,
+    pub kind: LineKind,
+    pub center: Vec2,
+    /// Heading of travel on the lane at the line.
+    pub heading_rad: f64,
+    pub width_m: f64,
+    /// For traffic lights: the tlLogic and the controlled link indices.
+    pub tl: Option<String>,
+    pub link_indices: Vec<u32>,
+}
+
+/// A lane-level route: the lanes in driving order, internal lanes included.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LaneRoute {
+    pub lanes: Vec<LaneId>,
+    pub length_m: f64,
+}
+
+pub struct Map {
+    pub path: PathBuf,
+    pub lanes: Vec<Lane>,
+    pub edges: Vec<Edge>,
+    pub junctions: Vec<Junction>,
+    pub connections: Vec<Connection>,
+    pub tl_logics: Vec<TlLogic>,
+    pub roundabouts: Vec<Roundabout>,
+    pub location: Location,
+    lane_by_name: HashMap<String, LaneId>,
+    edge_by_name: HashMap<String, EdgeId>,
+    /// Connections leaving each lane, by index into `connections`.
+    out_connections: Vec<Vec<usize>>,
+    index: LaneIndex,
+}
+
+impl std::fmt::Debug for Map {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Map({}: {} lanes, {} junctions)", self.path.display(), self.lanes.len(), self.junctions.len())
+    }
+}
+
+/// Default lane width SUMO uses when a lane has none.
+const DEFAULT_LANE_WIDTH_M: f64 = 3.2;
+
+fn bounds4(text: &str) -> [f64; 4] {
+    let v: Vec<f64> = text.split(',').filter_map(|p| p.trim().parse().ok()).collect();
+    v.try_into().unwrap_or([0.0; 4])
+}
+
+impl Map {
+    /// Parses and checks a `.net.xml`.
+    pub fn load(path: &Path) -> Result<Map, MapError> {
+        let raw = RawNet::read(path)?;
+        let map = Map::from_raw(raw, path)?;
+        map.check_invariants()?;
+        Ok(map)
+    }
+
+    pub fn from_raw(raw: RawNet, path: &Path) -> Result<Map, MapError> {
+        let invalid = |cause: String| MapError::Invalid { path: path.to_owned(), cause };
+        if raw.edges.is_empty() {
+            return Err(invalid("no edges".to_owned()));
+        }
+        let mut junction_by_name = HashMap::new();
+        for (i, j) in raw.junctions.iter().enumerate() {
+            junction_by_name.insert(j.id.clone(), JunctionId(i as u32));
+        }
+        let mut lanes = Vec::new();
+        let mut edges = Vec::new();
+        let mut lane_by_name = HashMap::new();
+        let mut edge_by_name = HashMap::new();
+        for (ei, e) in raw.edges.iter().enumerate() {
+            let edge_id = EdgeId(ei as u32);
+            let function = match e.function.as_str() {
+                "" | "normal" => EdgeFunction::Normal,
+                "internal" => EdgeFunction::Internal,
+                "crossing" => EdgeFunction::Crossing,
+                "walkingarea" => EdgeFunction::WalkingArea,
+                _ => EdgeFunction::Other,
+            };
+            let mut lane_ids = Vec::new();
+            for l in &e.lanes {
+                let shape = parse_shape(&l.shape).map_err(|c| invalid(format!("lane {}: {c}", l.id)))?;
+                let allow: Vec<String> = l.allow.split_whitespace().map(str::to_owned).collect();
+                let disallow: Vec<String> = l.disallow.split_whitespace().map(str::to_owned).collect();
+                let allows = |class: &str| (allow.is_empty() || allow.iter().any(|a| a == class || a == "all")) && !disallow.iter().any(|d| d == class || d == "all");
+                let for_vehicles = matches!(function, EdgeFunction::Normal | EdgeFunction::Internal) && allows("passenger");
+                let id = LaneId(lanes.len() as u32);
+                lane_by_name.insert(l.id.clone(), id);
+                lane_ids.push(id);
+                lanes.push(Lane {
+                    sumo_id: l.id.clone(),
+                    edge: edge_id,
+                    index: l.index,
+                    speed_mps: l.speed_mps,
+                    length_m: l.length_m,
+                    width_m: l.width_m.unwrap_or(DEFAULT_LANE_WIDTH_M),
+                    allow,
+                    disallow,
+                    shape: Polyline::new(shape),
+                    for_vehicles,
+                });
+            }
+            edge_by_name.insert(e.id.clone(), edge_id);
+            edges.push(Edge {
+                sumo_id: e.id.clone(),
+                function,
+                from: junction_by_name.get(&e.from).copied(),
+                to: junction_by_name.get(&e.to).copied(),
+                priority: e.priority,
+                name: e.name.clone(),
+                lanes: lane_ids,
+            });
+        }
+        let lane_list = |text: &str| -> Vec<LaneId> { text.split_whitespace().filter_map(|n| lane_by_name.get(n).copied()).collect() };
+        let junctions = raw
+            .junctions
+            .iter()
+            .map(|j| {
+                let shape = parse_shape(&j.shape).ok().filter(|p| p.len() >= 3).map(Polygon::new);
+                Junction { sumo_id: j.id.clone(), kind: j.junction_type.clone(), center: v2(j.x, j.y), shape, inc_lanes: lane_list(&j.inc_lanes), int_lanes: lane_list(&j.int_lanes) }
+            })
+            .collect();
+        let lane_of = |edge: &str, index: u32| -> Result<LaneId, MapError> {
+            lane_by_name.get(&format!("{edge}_{index}")).copied().ok_or_else(|| invalid(format!("connection names missing lane {edge}_{index}")))
+        };
+        let mut connections = Vec::with_capacity(raw.connections.len());
+        for c in &raw.connections {
+            let via = if c.via.is_empty() {
+                None
+            } else {
+                Some(lane_by_name.get(&c.via).copied().ok_or_else(|| invalid(format!("connection via missing lane {}", c.via)))?)
+            };
+            connections.push(Connection {
+                from_lane: lane_of(&c.from, c.from_lane)?,
+                to_lane: lane_of(&c.to, c.to_lane)?,
+                via,
+                dir: c.dir.clone(),
+                state: LinkState::parse(&c.state),
+                tl: (!c.tl.is_empty()).then(|| c.tl.clone()),
+                link_index: c.link_index,
+            });
+        }
+        let mut out_connections = vec![Vec::new(); lanes.len()];
+        for (i, c) in connections.iter().enumerate() {
+            out_connections[c.from_lane.idx()].push(i);
+        }
+        let tl_logics = raw
+            .tl_logics
+            .iter()
+            .map(|t| TlLogic {
+                sumo_id: t.id.clone(),
+                program_id: t.program_id.clone(),
+                kind: t.logic_type.clone(),
+                offset_secs: t.offset_secs,
+                phases: t.phases.iter().map(|p| TlPhase { duration_secs: p.duration_secs, state: p.state.clone() }).collect(),
+            })
+            .collect();
+        let roundabouts = raw
+            .roundabouts
+            .iter()
+            .map(|r| Roundabout {
+                edges: r.edges.split_whitespace().filter_map(|e| edge_by_name.get(e).copied()).collect(),
+                junctions: r.nodes.split_whitespace().filter_map(|n| junction_by_name.get(n).copied()).collect(),
+            })
+            .collect();
+        let loc = &raw.location;
+        let off: Vec<f64> = loc.net_offset.split(',').filter_map(|p| p.trim().parse().ok()).collect();
+        let location = Location {
+            net_offset: v2(off.first().copied().unwrap_or(0.0), off.get(1).copied().unwrap_or(0.0)),
+            conv_boundary: bounds4(&loc.conv_boundary),
+            orig_boundary: bounds4(&loc.orig_boundary),
+            proj_parameter: loc.proj_parameter.clone(),
+        };
+        let index = LaneIndex::build(&lanes);
+        Ok(Map { path: path.to_owned(), lanes, edges, junctions, connections, tl_logics, roundabouts, location, lane_by_name, edge_by_name, out_connections, index })
+    }
+
+    pub fn lane(&self, id: LaneId) -> &Lane {
+        &self.lanes[id.idx()]
+    }
+    pub fn edge(&self, id: EdgeId) -> &Edge {
+        &self.edges[id.idx()]
+    }
+    pub fn lane_by_name(&self, name: &str) -> Option<LaneId> {
+        self.lane_by_name.get(name).copied()
+    }
+    pub fn edge_by_name(&self, name: &str) -> Option<EdgeId> {
+        self.edge_by_name.get(name).copied()
+    }
+    pub fn outgoing(&self, lane: LaneId) -> impl Iterator<Item = &Connection> {
+        self.out_connections[lane.idx()].iter().map(|i| &self.connections[*i])
+    }
+
+    /// Every violation, in a stable order; `Err` holds the count and the first.
+    pub fn violations(&self) -> Vec<String> {
+        let mut v = Vec::new();
+        for l in &self.lanes {
+            let n = l.shape.points.len();
+            if n < 2 {
+                v.push(format!("lane {} has {n} shape point(s)", l.sumo_id));
+            }
+            if l.shape.points.iter().any(|p| !p.x.is_finite() || !p.y.is_finite()) {
+                v.push(format!("lane {} has a non-finite shape point", l.sumo_id));
+            }
+            if !(l.width_m > 0.0 && l.speed_mps > 0.0 && l.length_m > 0.0) {
+                v.push(format!("lane {} has width {} speed {} length {}", l.sumo_id, l.width_m, l.speed_mps, l.length_m));
+            }
+            let edge = self.edge(l.edge);
+            if edge.function == EdgeFunction::Normal && l.for_vehicles && (l.shape.length_m() - l.length_m).abs() > 0.5 * l.length_m + 2.0 {
+                // SUMO's lane length is the edge's, so outer lanes of a bend are drawn longer than
+                // it; only a gross gap means a broken geometry.
+                v.push(format!("lane {} length {:.1} differs from its shape {:.1}", l.sumo_id, l.length_m, l.shape.length_m()));
+            }
+        }
+        for e in &self.edges {
+            if e.function == EdgeFunction::Normal && (e.from.is_none() || e.to.is_none()) {
+                v.push(format!("edge {} lacks a from/to junction", e.sumo_id));
+            }
+            if e.lanes.is_empty() {
+                v.push(format!("edge {} has no lanes", e.sumo_id));
+            }
+        }
+        // Vehicles can leave every vehicle lane unless it ends the network.
+        for (i, l) in self.lanes.iter().enumerate() {
+            let edge = self.edge(l.edge);
+            if !l.for_vehicles || edge.function != EdgeFunction::Normal {
+                continue;
+            }
+            let dead_end = edge.to.is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
+            let leaves = self.out_connections[i].iter().any(|c| self.lane(self.connections[*c].to_lane).for_vehicles);
+            let changes = edge.lanes.iter().any(|o| o.idx() != i && self.lane(*o).for_vehicles);
+            if !dead_end && !leaves && !changes {
+                v.push(format!("vehicle lane {} is a trap: no connection and no lane change", l.sumo_id));
+            }
+        }
+        let tl_size: HashMap<&str, usize> = self.tl_logics.iter().map(|t| (t.sumo_id.as_str(), t.phases.first().map_or(0, |p| p.state.len()))).collect();
+        for t in &self.tl_logics {
+            if t.phases.is_empty() || t.phases.iter().any(|p| p.state.len() != t.phases[0].state.len() || p.duration_secs <= 0.0) {
+                v.push(format!("tlLogic {} has empty or inconsistent phases", t.sumo_id));
+            }
+        }
+        for c in &self.connections {
+            if let Some(tl) = &c.tl {
+                match (tl_size.get(tl.as_str()), c.link_index) {
+                    (Some(n), Some(k)) if (k as usize) < *n => {}
+                    (None, _) => v.push(format!("connection {}->{} names unknown tl {tl}", self.lane(c.from_lane).sumo_id, self.lane(c.to_lane).sumo_id)),
+                    _ => v.push(format!("connection {}->{} has linkIndex {:?} outside tl {tl}", self.lane(c.from_lane).sumo_id, self.lane(c.to_lane).sumo_id, c.link_index)),
+                }
+            }
+            if let Some(via) = c.via
+                && self.edge(self.lane(via).edge).function != EdgeFunction::Internal
+            {
+                v.push(format!("connection via {} is not an internal lane", self.lane(via).sumo_id));
+            }
+        }
+        for j in &self.junctions {
+            if j.kind != "dead_end" && j.kind != "internal" && j.shape.as_ref().is_none_or(|s| s.area_m2() <= 0.0) {
+                v.push(format!("junction {} ({}) has no shape", j.sumo_id, j.kind));
+            }
+        }
+        for r in &self.roundabouts {
+            if r.edges.len() < 2 {
+                v.push(format!("roundabout with {} edge(s)", r.edges.len()));
+            }
+        }
+        v
+    }
+
+    pub fn check_invariants(&self) -> Result<(), MapError> {
+        let v = self.violations();
+        match v.first() {
+            None => Ok(()),
+            Some(first) => Err(MapError::Invariants { path: self.path.clone(), count: v.len(), first: first.clone() }),
+        }
+    }
+
+    /// Lanes reachable from `lane` in one move: through a connection (into its via lane, or into
+    /// its target) or by a lane change to a neighbour on the same normal edge.
+    fn successors(&self, lane: LaneId, out: &mut Vec<(LaneId, f64)>) {
+        out.clear();
+        for c in self.outgoing(lane) {
+            let next = c.via.unwrap_or(c.to_lane);
+            if self.lane(next).for_vehicles {
+                out.push((next, self.lane(next).length_m));
+            }
+        }
+        let l = self.lane(lane);
+        if self.edge(l.edge).function == EdgeFunction::Normal {
+            for other in &self.edge(l.edge).lanes {
+                let o = self.lane(*other);
+                if o.for_vehicles && o.index.abs_diff(l.index) == 1 {
+                    // A lane change costs more than staying, so routes change lanes only to turn.
+                    out.push((*other, LANE_CHANGE_COST_M));
+                }
+            }
+        }
+    }
+
+    /// The shortest lane-level route from any vehicle lane of `from` to any of `to` (Dijkstra on
+    /// lane lengths; ties broken by lane id, so the answer is deterministic).
+    pub fn route(&self, from: EdgeId, to: EdgeId) -> Option<LaneRoute> {
+        #[derive(PartialEq)]
+        struct Item(f64, LaneId);
+        impl Eq for Item {}
+        impl PartialOrd for Item {
+            fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+                Some(self.cmp(other))
+            }
+        }
+        impl Ord for Item {
+            fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+                other.0.total_cmp(&self.0).then_with(|| other.1.cmp(&self.1))
+            }
+        }
+        let mut dist = vec![f64::INFINITY; self.lanes.len()];
+        let mut prev: Vec<Option<LaneId>> = vec![None; self.lanes.len()];
+        let mut heap = BinaryHeap::new();
+        for l in &self.edge(from).lanes {
+            if self.lane(*l).for_vehicles {
+                dist[l.idx()] = self.lane(*l).length_m;
+                heap.push(Item(dist[l.idx()], *l));
+            }
+        }
+        let mut succ = Vec::new();
+        while let Some(Item(d, lane)) = heap.pop() {
+            if d > dist[lane.idx()] {
+                continue;
+            }
+            if self.lane(lane).edge == to {
+                let mut lanes = vec![lane];
+                let mut cur = lane;
+                while let Some(p) = prev[cur.idx()] {
+                    lanes.push(p);
+                    cur = p;
+                }
+                lanes.reverse();
+                return Some(LaneRoute { lanes, length_m: d });
+            }
+            self.successors(lane, &mut succ);
+            for (next, cost) in succ.iter().copied() {
+                let nd = d + cost;
+                if nd < dist[next.idx()] {
+                    dist[next.idx()] = nd;
+                    prev[next.idx()] = Some(lane);
+                    heap.push(Item(nd, next));
+                }
+            }
+        }
+        None
+    }
+
+    /// The normal edges a lane route drives, in order (what SUMO's `route` wants).
+    pub fn route_edges(&self, route: &LaneRoute) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        for l in &route.lanes {
+            let e = self.edge(self.lane(*l).edge);
+            if e.function == EdgeFunction::Normal && out.last() != Some(&e.sumo_id) {
+                out.push(e.sumo_id.clone());
+            }
+        }
+        out
+    }
+
+    /// Edges where traffic can enter (start at a dead end) and leave (end at one), sorted by id.
+    pub fn fringe_edges(&self) -> (Vec<EdgeId>, Vec<EdgeId>) {
+        let is_dead = |j: Option<JunctionId>| j.is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
+        let vehicle = |e: &Edge| e.function == EdgeFunction::Normal && e.lanes.iter().any(|l| self.lane(*l).for_vehicles);
+        let mut entries: Vec<EdgeId> = (0..self.edges.len()).map(|i| EdgeId(i as u32)).filter(|e| vehicle(self.edge(*e)) && is_dead(self.edge(*e).from)).collect();
+        let mut exits: Vec<EdgeId> = (0..self.edges.len()).map(|i| EdgeId(i as u32)).filter(|e| vehicle(self.edge(*e)) && is_dead(self.edge(*e).to)).collect();
+        entries.sort_by(|a, b| self.edge(*a).sumo_id.cmp(&self.edge(*b).sumo_id));
+        exits.sort_by(|a, b| self.edge(*a).sumo_id.cmp(&self.edge(*b).sumo_id));
+        (entries, exits)
+    }
+
+    /// Every feasible entry-to-exit route, except U-turns back out of the arm one came in by.
+    pub fn all_routes(&self) -> Vec<(EdgeId, EdgeId, LaneRoute)> {
+        let (entries, exits) = self.fringe_edges();
+        let mut out = Vec::new();
+        for e in &entries {
+            for x in &exits {
+                if self.edge(*e).from == self.edge(*x).to {
+                    continue;
+                }
+                if let Some(r) = self.route(*e, *x) {
+                    out.push((*e, *x, r));
+                }
+            }
+        }
+        out
+    }
+
+    /// The nearest vehicle lane to `p` and where `p` falls along it.
+    pub fn nearest_lane(&self, p: Vec2) -> Option<(LaneId, Frenet)> {
+        self.index.nearest(self, p)
+    }
+
+    /// Drivable area: vehicle lanes (normal and internal) as buffered polygons, plus the shapes of
+    /// junctions without walking areas. Where a junction has walking areas (sidewalk corners), its
+    /// internal lanes stand for it, so sidewalks are never drivable.
+    pub fn drivable_polygons(&self) -> Vec<Polygon> {
+        let mut polys: Vec<Polygon> = self.lanes.iter().filter(|l| l.for_vehicles).map(|l| l.shape.buffer(l.width_m)).collect();
+        let mut walking = vec![false; self.junctions.len()];
+        for e in &self.edges {
+            if e.function == EdgeFunction::WalkingArea
+                && let Some(j) = e.from.or(e.to)
+            {
+                walking[j.idx()] = true;
+            }
+        }
+        for (i, j) in self.junctions.iter().enumerate() {
+            let has_vehicle_links = j.int_lanes.iter().any(|l| self.lane(*l).for_vehicles);
+            if has_vehicle_links && !walking[i]
+                && let Some(s) = &j.shape
+            {
+                polys.push(s.clone());
+            }
+        }
+        polys
+    }
+
+    /// The union of the drivable polygons, square metres.
+    pub fn drivable_area_m2(&self) -> f64 {
+        use geo::Area;
+        let to_geo = |p: &Polygon| geo::Polygon::new(geo::LineString::from(p.points.iter().map(|q| (q.x, q.y)).collect::<Vec<_>>()), vec![]);
+        let polys: Vec<geo::Polygon<f64>> = self.drivable_polygons().iter().map(to_geo).collect();
+        let union = geo::unary_union(&polys);
+        union.unsigned_area()
+    }
+
+    /// The lanes' buffered polygons for a route (what the route channel and metrics use).
+    pub fn route_polygons(&self, route: &LaneRoute) -> Vec<Polygon> {
+        route.lanes.iter().map(|l| self.lane(*l).shape.buffer(self.lane(*l).width_m)).collect()
+    }
+
+    /// Stop, yield and traffic-light lines at the ends of lanes that enter junctions, sorted by lane.
+    pub fn stop_lines(&self) -> Vec<StopLine> {
+        let mut out = Vec::new();
+        for (i, l) in self.lanes.iter().enumerate() {
+            if !l.for_vehicles || self.edge(l.edge).function != EdgeFunction::Normal {
+                continue;
+            }
+            let mut kind: Option<LineKind> = None;
+            let mut tl = None;
+            let mut link_indices = Vec::new();
+            for c in self.outgoing(LaneId(i as u32)) {
+                let k = if let Some(t) = &c.tl {
+                    tl = Some(t.clone());
+                    link_indices.extend(c.link_index);
+                    Some(LineKind::TrafficLight)
+                } else {
+                    match c.state {
+                        LinkState::Stop => Some(LineKind::Stop),
+                        LinkState::AllWayStop => Some(LineKind::AllWayStop),
+                        LinkState::Minor => Some(LineKind::Yield),
+                        _ => None,
+                    }
+                };
+                kind = kind.max(k);
+            }
+            if let Some(kind) = kind {
+                link_indices.sort_unstable();
+                link_indices.dedup();
+                let len = l.shape.length_m();
+                out.push(StopLine { lane: LaneId(i as u32), kind, center: l.shape.point_at(len), heading_rad: l.shape.heading_at(len), width_m: l.width_m, tl, link_indices });
+            }
+        }
+        out
+    }
+
+    /// A text summary for golden tests: counts, junction types, connection states and routes.
+    pub fn summary(&self) -> String {
+        let mut s = String::new();
+        let count = |f: EdgeFunction| self.edges.iter().filter(|e| e.function == f).count();
+        let vehicle_lanes = self.lanes.iter().filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Normal).count();
+        let internal_lanes = self.lanes.iter().filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Internal).count();
+        let _ = writeln!(s, "edges: {} normal, {} internal, {} crossing, {} walkingarea", count(EdgeFunction::Normal), count(EdgeFunction::Internal), count(EdgeFunction::Crossing), count(EdgeFunction::WalkingArea));
+        let _ = writeln!(s, "lanes: {} total, {vehicle_lanes} vehicle, {internal_lanes} internal vehicle", self.lanes.len());
+        let mut jt: BTreeMap<&str, usize> = BTreeMap::new();
+        for j in &self.junctions {
+            *jt.entry(j.kind.as_str()).or_default() += 1;
+        }
+        let _ = writeln!(s, "junctions: {}", jt.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" "));
+        let mut cs: BTreeMap<char, usize> = BTreeMap::new();
+        for c in &self.connections {
+            if self.lane(c.from_lane).for_vehicles {
+                *cs.entry(c.state.letter()).or_default() += 1;
+            }
+        }
+        let _ = writeln!(s, "vehicle connection states: {}", cs.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" "));
+        let _ = writeln!(s, "traffic lights: {}, roundabouts: {}", self.tl_logics.len(), self.roundabouts.len());
+        let mut lk: BTreeMap<LineKind, usize> = BTreeMap::new();
+        for l in self.stop_lines() {
+            *lk.entry(l.kind).or_default() += 1;
+        }
+        let _ = writeln!(s, "stop lines: {}", lk.iter().map(|(k, v)| format!("{k:?}={v}")).collect::<Vec<_>>().join(" "));
+        for (e, x, r) in self.all_routes() {
+            let _ = writeln!(s, "route {} -> {}: {:.1} m via {}", self.edge(e).sumo_id, self.edge(x).sumo_id, r.length_m, self.route_edges(&r).join(" "));
+        }
+        s
+    }
+}
+
+const LANE_CHANGE_COST_M: f64 = 10.0;
+
+/// A uniform grid over lane segments for nearest-lane queries.
+struct LaneIndex {
+    origin: Vec2,
+    cell_m: f64,
+    cols: usize,
+    rows: usize,
+    cells: Vec<Vec<LaneId>>,
+}
+
+impl LaneIndex {
+    const CELL_M: f64 = 20.0;
+
+    fn build(lanes: &[Lane]) -> LaneIndex {
+        let mut min = v2(f64::INFINITY, f64::INFINITY);
+        let mut max = v2(f64::NEG_INFINITY, f64::NEG_INFINITY);
+        for l in lanes.iter().filter(|l| l.for_vehicles) {
+            for p in &l.shape.points {
+                min = min.inf(p);
+                max = max.sup(p);
+            }
+        }
+        if !min.x.is_finite() {
+            return LaneIndex { origin: v2(0.0, 0.0), cell_m: Self::CELL_M, cols: 0, rows: 0, cells: Vec::new() };
+        }
+        let cols = ((max.x - min.x) / Self::CELL_M).floor() as usize + 1;
+        let rows = ((max.y - min.y) / Self::CELL_M).floor() as usize + 1;
+        let mut idx = LaneIndex { origin: min, cell_m: Self::CELL_M, cols, rows, cells: vec![Vec::new(); cols * rows] };
+        for (i, l) in lanes.iter().enumerate().filter(|(_, l)| l.for_vehicles) {
+            for seg in l.shape.points.windows(2) {
+                let (a, b) = (seg[0].inf(&seg[1]), seg[0].sup(&seg[1]));
+                let (c0, r0) = idx.cell(a);
+                let (c1, r1) = idx.cell(b);
+                for r in r0..=r1 {
+                    for c in c0..=c1 {
+                        let cell = &mut idx.cells[r * cols + c];
+                        if cell.last() != Some(&LaneId(i as u32)) {
+                            cell.push(LaneId(i as u32));
+                        }
+                    }
+                }
+            }
+        }
+        for c in &mut idx.cells {
+            c.sort_unstable();
+            c.dedup();
+        }
+        idx
+    }
+
+    fn cell(&self, p: Vec2) -> (usize, usize) {
+        let c = ((p.x - self.origin.x) / self.cell_m).floor().clamp(0.0, (self.cols.max(1) - 1) as f64) as usize;
+        let r = ((p.y - self.origin.y) / self.cell_m).floor().clamp(0.0, (self.rows.max(1) - 1) as f64) as usize;
+        (c, r)
+    }
+
+    fn nearest(&self, map: &Map, p: Vec2) -> Option<(LaneId, Frenet)> {
+        if self.cells.is_empty() {
+            return None;
+        }
+        let (c, r) = self.cell(p);
+        let mut best: Option<(f64, LaneId, Frenet)> = None;
+        let max_ring = self.cols.max(self.rows);
+        for ring in 0..=max_ring {
+            // Anything in a farther ring is at least (ring - 1) cells away.
+            if let Some((d, _, _)) = best
+                && d < (ring as f64 - 1.0) * self.cell_m
+            {
+                break;
+            }
+            let (r0, r1) = (r.saturating_sub(ring), (r + ring).min(self.rows - 1));
+            let (c0, c1) = (c.saturating_sub(ring), (c + ring).min(self.cols - 1));
+            for rr in r0..=r1 {
+                for cc in c0..=c1 {
+                    if rr.abs_diff(r) != ring && cc.abs_diff(c) != ring {
+                        continue;
+                    }
+                    for lane in &self.cells[rr * self.cols + cc] {
+                        let f = map.lane(*lane).shape.project(p);
+                        let better = best.as_ref().is_none_or(|(d, l, _)| f.d_m.abs() < *d || (f.d_m.abs() == *d && lane < l));
+                        if better {
+                            best = Some((f.d_m.abs(), *lane, f));
+                        }
+                    }
+                }
+            }
+        }
+        best.map(|(_, l, f)| (l, f))
+    }
+}

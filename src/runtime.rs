@@ -1,0 +1,90 @@
+//! Where the native parts live at run time: the project venv, its site-packages, SUMO_HOME and
+//! the SUMO command-line tools. Nothing here needs an exported variable: the venv is found from
+//! `FLOWSIM_VENV`, else the repository that holds the running binary, else the checkout the
+//! binary was built from.
+use std::path::{Path, PathBuf};
+
+/// The fix every "missing part" message names.
+pub const SETUP_FIX: &str = "run tools/setup";
+
+#[derive(Debug, thiserror::Error)]
+pub enum RuntimeError {
+    #[error("no Python venv at {0}: {SETUP_FIX}")]
+    NoVenv(PathBuf),
+    #[error("venv {venv} lacks {what} ({path}): {SETUP_FIX}")]
+    Incomplete { venv: PathBuf, what: &'static str, path: PathBuf },
+}
+
+/// Resolved locations of the venv and of SUMO inside it.
+#[derive(Debug, Clone)]
+pub struct Runtime {
+    /// The venv as the user sees it (usually `<repo>/.venv`, a link into the pin-keyed cache).
+    pub venv: PathBuf,
+    pub site_packages: PathBuf,
+    pub sumo_home: PathBuf,
+}
+
+impl Runtime {
+    /// Locates the venv and checks that SUMO is in it.
+    pub fn discover() -> Result<Self, RuntimeError> {
+        let venv = venv_candidate();
+        if !venv.join("bin").join("python").exists() {
+            return Err(RuntimeError::NoVenv(venv));
+        }
+        let site_packages = venv.join("lib").join("python3.11").join("site-packages");
+        let sumo_home = site_packages.join("sumo");
+        let rt = Self { venv, site_packages, sumo_home };
+        for (what, path) in [
+            ("site-packages", rt.site_packages.clone()),
+            ("eclipse-sumo", rt.sumo_tool("netconvert")),
+            ("libsumo", rt.site_packages.join("libsumo")),
+        ] {
+            if !path.exists() {
+                return Err(RuntimeError::Incomplete { venv: rt.venv.clone(), what, path });
+            }
+        }
+        Ok(rt)
+    }
+
+    /// A SUMO program shipped in the eclipse-sumo wheel: `netconvert`, `netgenerate`, `sumo`.
+    pub fn sumo_tool(&self, name: &str) -> PathBuf {
+        self.sumo_home.join("bin").join(name)
+    }
+
+    /// A console script installed in the venv, such as `rerun`.
+    pub fn venv_bin(&self, name: &str) -> PathBuf {
+        self.venv.join("bin").join(name)
+    }
+
+    /// A command for a SUMO tool with SUMO_HOME set, as the tools expect.
+    pub fn sumo_command(&self, name: &str) -> std::process::Command {
+        let mut cmd = std::process::Command::new(self.sumo_tool(name));
+        cmd.env("SUMO_HOME", &self.sumo_home);
+        // The wheel ships PROJ's database beside SUMO's data; without it projections warn.
+        cmd.env("PROJ_DATA", self.sumo_home.join("data").join("proj"));
+        cmd
+    }
+}
+
+fn venv_candidate() -> PathBuf {
+    if let Some(v) = std::env::var_os("FLOWSIM_VENV") {
+        return PathBuf::from(v);
+    }
+    if let Some(root) = std::env::current_exe().ok().as_deref().and_then(repo_root_above) {
+        return root.join(".venv");
+    }
+    repo_root().join(".venv")
+}
+
+/// The checkout this binary was built from.
+pub fn repo_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The nearest folder above `path` that holds flowsim's Cargo.toml and a `tools/setup`.
+fn repo_root_above(path: &Path) -> Option<PathBuf> {
+    path.ancestors()
+        .skip(1)
+        .find(|dir| dir.join("Cargo.toml").is_file() && dir.join("tools").join("setup").is_file())
+        .map(Path::to_path_buf)
+}

@@ -1,0 +1,283 @@
+//! Scenarios: `scenarios/NAME.toml` -> [`Scenario`] (bbox, category, entries and exits with all
+//! feasible routes, traffic spec, and exactly 10 fixed initial conditions), and the catalog of 50.
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::map::Map;
+use crate::osm::BBox;
+pub use crate::osm::synth::{Category, Split};
+
+pub mod generate;
+
+/// Every scenario has this many fixed initial conditions (the paper's protocol).
+pub const INITIAL_CONDITIONS: usize = 10;
+
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    #[error("scenario name {0:?} is not an identifier ([a-z0-9_]+)")]
+    BadName(String),
+    #[error("no scenario {name}: {path} does not exist (see `flowsim scenarios list`)")]
+    Unknown { name: String, path: PathBuf },
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+    #[error("{path}: {cause}")]
+    Parse { path: PathBuf, cause: String },
+    #[error("{path}: field {field}: {cause}")]
+    Invalid { path: PathBuf, field: String, cause: String },
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    pub name: String,
+    pub split: Split,
+    pub category: Category,
+    pub description: String,
+    /// W, S, E, N in degrees: the crop of `osm/parma.osm`.
+    pub bbox: [f64; 4],
+    /// Beyond this the episode ends as a timeout.
+    pub max_duration_secs: f64,
+    pub entries: Vec<Endpoint>,
+    pub exits: Vec<Endpoint>,
+    pub routes: Vec<RouteSpec>,
+    pub traffic: TrafficSpec,
+    pub initial_conditions: Vec<InitialCondition>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Endpoint {
+    pub id: String,
+    /// The SUMO edge where traffic enters or leaves.
+    pub edge: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RouteSpec {
+    pub id: String,
+    pub entry: String,
+    pub exit: String,
+    pub length_m: f64,
+    /// Normal SUMO edges in driving order.
+    pub edges: Vec<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrafficSpec {
+    /// Shares of vehicle classes; they sum to 1.
+    pub vehicle_mix: VehicleMix,
+    pub density: Vec<EntryDensity>,
+    pub pedestrians_per_hour: f64,
+    pub cyclists_per_hour: f64,
+    /// Per-agent parameter spread: 0 gives identical drivers, 1 the full range.
+    pub driver_spread: f64,
+    pub queues: Vec<QueueSpec>,
+    pub static_obstacles: Vec<StaticObstacleSpec>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleMix {
+    pub car: f64,
+    pub truck: f64,
+    pub bus: f64,
+    pub motorcycle: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EntryDensity {
+    pub entry: String,
+    pub vehicles_per_hour: f64,
+    /// (time_secs, factor) pairs; the rate is `vehicles_per_hour * factor`, linear in between.
+    pub profile: Vec<[f64; 2]>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct QueueSpec {
+    pub route: String,
+    pub vehicles: u32,
+    pub speed_mps: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StaticObstacleSpec {
+    pub lane: String,
+    pub pos_m: f64,
+    /// "roadside" (half on the kerb) or "lane" (blocking the lane).
+    pub placement: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialCondition {
+    pub index: u32,
+    pub seed: u64,
+    pub route: String,
+    pub spawn_time_secs: f64,
+    pub initial_speed_mps: f64,
+}
+
+/// Scenario names are identifiers, so a name can never escape the scenarios folder.
+pub fn check_name(name: &str) -> Result<(), ScenarioError> {
+    if name.is_empty() || !name.bytes().all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_') {
+        return Err(ScenarioError::BadName(name.to_owned()));
+    }
+    Ok(())
+}
+
+/// The folder that holds `scenarios/`, `sumo_nets/` and `osm/`: the current directory when it is
+/// a flowsim checkout, else the checkout this binary was built from.
+pub fn project_root() -> PathBuf {
+    if let Ok(cwd) = std::env::current_dir()
+        && cwd.join("scenarios").is_dir()
+        && cwd.join("Cargo.toml").is_file()
+    {
+        return cwd;
+    }
+    crate::runtime::repo_root()
+}
+
+impl Scenario {
+    /// A catalog name (`parma_roundabout_03`) or a path to a `.toml`.
+    pub fn resolve(name_or_path: &str) -> Result<(Scenario, PathBuf), ScenarioError> {
+        let path = if name_or_path.ends_with(".toml") {
+            PathBuf::from(name_or_path)
+        } else {
+            check_name(name_or_path)?;
+            let path = project_root().join("scenarios").join(format!("{name_or_path}.toml"));
+            if !path.is_file() {
+                return Err(ScenarioError::Unknown { name: name_or_path.to_owned(), path });
+            }
+            path
+        };
+        Ok((Scenario::load(&path)?, path))
+    }
+
+    pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io { path: path.to_owned(), source })?;
+        let s: Scenario = toml::from_str(&text).map_err(|e| ScenarioError::Parse { path: path.to_owned(), cause: one_line(&e.to_string()) })?;
+        s.validate(path)?;
+        Ok(s)
+    }
+
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    pub fn bbox(&self) -> Result<BBox, crate::osm::OsmError> {
+        BBox::from_array(self.bbox)
+    }
+
+    /// Where the scenario's net lives under the project root.
+    pub fn net_path(&self, root: &Path) -> PathBuf {
+        root.join("sumo_nets").join(format!("{}.net.xml", self.name))
+    }
+
+    pub fn route(&self, id: &str) -> Option<&RouteSpec> {
+        self.routes.iter().find(|r| r.id == id)
+    }
+
+    fn validate(&self, path: &Path) -> Result<(), ScenarioError> {
+        let bad = |field: &str, cause: String| ScenarioError::Invalid { path: path.to_owned(), field: field.to_owned(), cause };
+        check_name(&self.name).map_err(|e| bad("name", e.to_string()))?;
+        if let Some(stem) = path.file_stem().and_then(|s| s.to_str())
+            && stem != self.name
+        {
+            return Err(bad("name", format!("{:?} differs from the file name {stem:?}", self.name)));
+        }
+        self.bbox().map_err(|e| bad("bbox", e.to_string()))?;
+        if self.max_duration_secs.is_nan() || self.max_duration_secs <= 0.0 {
+            return Err(bad("max_duration_secs", format!("{} is not positive", self.max_duration_secs)));
+        }
+        let entries: BTreeSet<&str> = self.entries.iter().map(|e| e.id.as_str()).collect();
+        let exits: BTreeSet<&str> = self.exits.iter().map(|e| e.id.as_str()).collect();
+        if self.routes.is_empty() {
+            return Err(bad("routes", "no routes".to_owned()));
+        }
+        let mut route_ids = BTreeSet::new();
+        for r in &self.routes {
+            if !route_ids.insert(r.id.as_str()) {
+                return Err(bad("routes", format!("duplicate id {}", r.id)));
+            }
+            if !entries.contains(r.entry.as_str()) || !exits.contains(r.exit.as_str()) {
+                return Err(bad("routes", format!("{} names unknown entry {} or exit {}", r.id, r.entry, r.exit)));
+            }
+            if r.edges.is_empty() {
+                return Err(bad("routes", format!("{} has no edges", r.id)));
+            }
+        }
+        let m = &self.traffic.vehicle_mix;
+        let sum = m.car + m.truck + m.bus + m.motorcycle;
+        if (sum - 1.0).abs() > 1e-6 || [m.car, m.truck, m.bus, m.motorcycle].iter().any(|v| *v < 0.0) {
+            return Err(bad("traffic.vehicle_mix", format!("shares sum to {sum}, expected 1")));
+        }
+        for d in &self.traffic.density {
+            if !entries.contains(d.entry.as_str()) {
+                return Err(bad("traffic.density", format!("unknown entry {}", d.entry)));
+            }
+            if d.profile.is_empty() || d.profile.windows(2).any(|w| w[1][0] <= w[0][0]) || d.profile.iter().any(|p| p[1] < 0.0) {
+                return Err(bad("traffic.density", format!("entry {}: profile times must increase and factors be >= 0", d.entry)));
+            }
+        }
+        for q in &self.traffic.queues {
+            if !route_ids.contains(q.route.as_str()) {
+                return Err(bad("traffic.queues", format!("unknown route {}", q.route)));
+            }
+        }
+        if self.initial_conditions.len() != INITIAL_CONDITIONS {
+            return Err(bad("initial_conditions", format!("{} given, exactly {INITIAL_CONDITIONS} required", self.initial_conditions.len())));
+        }
+        for (k, ic) in self.initial_conditions.iter().enumerate() {
+            if ic.index as usize != k {
+                return Err(bad("initial_conditions", format!("entry {k} has index {}", ic.index)));
+            }
+            if !route_ids.contains(ic.route.as_str()) {
+                return Err(bad("initial_conditions", format!("{k}: unknown route {}", ic.route)));
+            }
+            if !(ic.initial_speed_mps >= 0.0 && ic.spawn_time_secs >= 0.0) {
+                return Err(bad("initial_conditions", format!("{k}: negative speed or spawn time")));
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks the routes against the map: every edge exists and each leads into the next.
+    pub fn check_routes(&self, map: &Map) -> Result<(), String> {
+        for r in &self.routes {
+            for w in r.edges.windows(2) {
+                let (a, b) = (map.edge_by_name(&w[0]), map.edge_by_name(&w[1]));
+                let (Some(a), Some(b)) = (a, b) else {
+                    return Err(format!("route {}: unknown edge {} or {}", r.id, w[0], w[1]));
+                };
+                let linked = map.edge(a).lanes.iter().any(|l| map.outgoing(*l).any(|c| map.lane(c.to_lane).edge == b));
+                if !linked {
+                    return Err(format!("route {}: no connection from {} to {}", r.id, w[0], w[1]));
+                }
+            }
+            if let Some(e) = r.edges.iter().find(|e| map.edge_by_name(e).is_none()) {
+                return Err(format!("route {}: unknown edge {e}", r.id));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// Every scenario under `root/scenarios`, sorted by name.
+pub fn list(root: &Path) -> Result<Vec<Scenario>, ScenarioError> {
+    let dir = root.join("scenarios");
+    let rd = std::fs::read_dir(&dir).map_err(|source| ScenarioError::Io { path: dir.clone(), source })?;
+    let mut paths: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|e| e == "toml")).collect();
+    paths.sort();
+    paths.iter().map(|p| Scenario::load(p)).collect()
+}

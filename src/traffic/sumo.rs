@@ -1,0 +1,212 @@
+//! SUMO in-process through libsumo, driven from Rust with pyo3. This is the only file in flowsim
+//! that touches pyo3: everything above it sees plain Rust types.
+//!
+//! libsumo allows one simulation per process and never releases the GIL, so parallel episodes
+//! run in worker processes; [`Sumo::start`] refuses a second live simulation.
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use pyo3::prelude::*;
+use pyo3::types::PyList;
+
+use crate::runtime::Runtime;
+
+#[derive(Debug, thiserror::Error)]
+pub enum SumoError {
+    #[error("SUMO: {0}")]
+    Sumo(String),
+    #[error("a SUMO simulation is already running in this process (libsumo allows one)")]
+    AlreadyRunning,
+    #[error("the SUMO simulation is closed")]
+    Closed,
+}
+
+impl From<PyErr> for SumoError {
+    fn from(err: PyErr) -> Self {
+        // One line: libsumo's exceptions carry the cause in their message.
+        let msg = Python::attach(|py| err.value(py).to_string());
+        SumoError::Sumo(msg.lines().next().unwrap_or("unknown libsumo error").trim().to_owned())
+    }
+}
+
+/// How to start SUMO on a net.
+#[derive(Debug, Clone)]
+pub struct SumoConfig {
+    pub net_file: PathBuf,
+    pub route_files: Vec<PathBuf>,
+    pub step_length_secs: f64,
+    pub seed: u64,
+    /// Further SUMO options, each already split into its own argument.
+    pub extra_args: Vec<String>,
+}
+
+impl SumoConfig {
+    pub fn new(net_file: impl Into<PathBuf>, seed: u64) -> Self {
+        Self {
+            net_file: net_file.into(),
+            route_files: Vec::new(),
+            step_length_secs: 0.05,
+            seed,
+            extra_args: Vec::new(),
+        }
+    }
+
+    fn args(&self) -> Vec<String> {
+        let mut args = vec![
+            "sumo".to_owned(),
+            "--net-file".to_owned(),
+            self.net_file.display().to_string(),
+            "--step-length".to_owned(),
+            format!("{}", self.step_length_secs),
+            "--seed".to_owned(),
+            self.seed.to_string(),
+            // Our own oriented-box check is the truth; SUMO's records are kept for reference.
+            "--collision.action".to_owned(),
+            "warn".to_owned(),
+            "--collision.check-junctions".to_owned(),
+            "true".to_owned(),
+            "--collision.mingap-factor".to_owned(),
+            "0".to_owned(),
+            "--no-step-log".to_owned(),
+            "true".to_owned(),
+            "--duration-log.disable".to_owned(),
+            "true".to_owned(),
+        ];
+        if !self.route_files.is_empty() {
+            let files: Vec<String> = self.route_files.iter().map(|p| p.display().to_string()).collect();
+            args.push("--route-files".to_owned());
+            args.push(files.join(","));
+        }
+        args.extend(self.extra_args.iter().cloned());
+        args
+    }
+}
+
+static PYTHON_READY: Once = Once::new();
+static RUNNING: AtomicBool = AtomicBool::new(false);
+
+/// Makes the venv importable in the embedded interpreter and points SUMO at its data.
+fn prepare_python(rt: &Runtime) -> PyResult<()> {
+    let mut result = Ok(());
+    PYTHON_READY.call_once(|| {
+        result = Python::attach(|py| {
+            let sys = py.import("sys")?;
+            let path = sys.getattr("path")?.cast_into::<PyList>()?;
+            path.insert(0, rt.site_packages.display().to_string())?;
+            let environ = py.import("os")?.getattr("environ")?;
+            environ.set_item("SUMO_HOME", rt.sumo_home.display().to_string())?;
+            Ok(())
+        });
+    });
+    result
+}
+
+fn libsumo(py: Python<'_>) -> PyResult<Bound<'_, PyModule>> {
+    py.import("libsumo")
+}
+
+/// The SUMO version as libsumo reports it ("SUMO 1.28.0" -> "1.28.0"). Needs no simulation.
+pub fn libsumo_version(rt: &Runtime) -> Result<String, SumoError> {
+    prepare_python(rt)?;
+    Python::attach(|py| {
+        let (_api, text): (i64, String) = libsumo(py)?.call_method0("getVersion")?.extract()?;
+        Ok(text.trim_start_matches("SUMO ").to_owned())
+    })
+}
+
+/// One running SUMO simulation. Closed on drop.
+#[derive(Debug)]
+pub struct Sumo {
+    open: bool,
+    net_file: PathBuf,
+}
+
+impl Sumo {
+    pub fn start(rt: &Runtime, config: &SumoConfig) -> Result<Self, SumoError> {
+        prepare_python(rt)?;
+        if RUNNING.swap(true, Ordering::SeqCst) {
+            return Err(SumoError::AlreadyRunning);
+        }
+        let started = Python::attach(|py| -> PyResult<()> {
+            libsumo(py)?.call_method1("start", (config.args(),))?;
+            Ok(())
+        });
+        if let Err(err) = started {
+            RUNNING.store(false, Ordering::SeqCst);
+            return Err(err.into());
+        }
+        Ok(Self { open: true, net_file: config.net_file.clone() })
+    }
+
+    pub fn net_file(&self) -> &Path {
+        &self.net_file
+    }
+
+    fn call<T>(&self, f: impl for<'py> FnOnce(&Bound<'py, PyModule>) -> PyResult<T>) -> Result<T, SumoError> {
+        if !self.open {
+            return Err(SumoError::Closed);
+        }
+        Python::attach(|py| f(&libsumo(py)?)).map_err(SumoError::from)
+    }
+
+    /// Advances the simulation by one step.
+    pub fn step(&mut self) -> Result<(), SumoError> {
+        self.call(|m| m.getattr("simulation")?.call_method0("step").map(drop))
+    }
+
+    pub fn time_secs(&self) -> Result<f64, SumoError> {
+        self.call(|m| m.getattr("simulation")?.call_method0("getTime")?.extract())
+    }
+
+    /// Adds a route made of `edges` under `route_id`.
+    pub fn add_route(&mut self, route_id: &str, edges: &[String]) -> Result<(), SumoError> {
+        self.call(|m| m.getattr("route")?.call_method1("add", (route_id, edges.to_vec())).map(drop))
+    }
+
+    /// Adds a vehicle that departs now on `route_id` (SUMO inserts it when there is room).
+    pub fn add_vehicle(&mut self, vehicle_id: &str, route_id: &str, type_id: &str) -> Result<(), SumoError> {
+        self.call(|m| {
+            m.getattr("vehicle")?
+                .call_method1("add", (vehicle_id, route_id, type_id, "now"))
+                .map(drop)
+        })
+    }
+
+    /// The vehicles in the network, sorted by id (SUMO's order is insertion order).
+    pub fn vehicle_ids(&self) -> Result<Vec<String>, SumoError> {
+        let mut ids: Vec<String> = self.call(|m| m.getattr("vehicle")?.call_method0("getIDList")?.extract())?;
+        ids.sort();
+        Ok(ids)
+    }
+
+    /// Front-bumper centre of a vehicle in SUMO's network frame, metres.
+    pub fn vehicle_position_m(&self, vehicle_id: &str) -> Result<(f64, f64), SumoError> {
+        self.call(|m| m.getattr("vehicle")?.call_method1("getPosition", (vehicle_id,))?.extract())
+    }
+
+    pub fn vehicle_speed_mps(&self, vehicle_id: &str) -> Result<f64, SumoError> {
+        self.call(|m| m.getattr("vehicle")?.call_method1("getSpeed", (vehicle_id,))?.extract())
+    }
+
+    /// Closes the simulation; the process may start another one afterwards.
+    pub fn close(&mut self) -> Result<(), SumoError> {
+        if !self.open {
+            return Ok(());
+        }
+        self.open = false;
+        let closed = Python::attach(|py| -> PyResult<()> {
+            libsumo(py)?.call_method0("close")?;
+            Ok(())
+        });
+        RUNNING.store(false, Ordering::SeqCst);
+        closed.map_err(SumoError::from)
+    }
+}
+
+impl Drop for Sumo {
+    fn drop(&mut self) {
+        // A failed close leaves nothing to recover; the next start reports any real problem.
+        let _ = self.close();
+    }
+}
