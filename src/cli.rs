@@ -36,6 +36,29 @@ pub enum Command {
     /// The scenario catalog.
     #[command(subcommand)]
     Scenarios(ScenariosCommand),
+    /// Run one closed-loop episode: SUMO traffic around an ego driven by --driver, until
+    /// success, out-of-route, timeout or collision. Prints the outcome, duration, route progress
+    /// and collisions.
+    Run(RunArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// A catalog name (e.g. parma_roundabout_03) or a path to a scenario .toml.
+    #[arg(long)]
+    scenario: String,
+    /// Who drives the ego: `lane` (pure pursuit + IDM along the route, no lights or yielding).
+    #[arg(long, default_value = "lane", value_parser = ["lane"])]
+    driver: String,
+    /// Which of the scenario's 10 fixed initial conditions, 0-9.
+    #[arg(long, default_value_t = 0)]
+    init: usize,
+    /// Traffic seed; default: the initial condition's own seed.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Print one JSON document on stdout instead of text.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -130,6 +153,7 @@ pub fn main() -> ExitCode {
         Command::Osm(cmd) => osm(cmd),
         Command::Map(cmd) => map(cmd),
         Command::Scenarios(cmd) => scenarios(cmd),
+        Command::Run(args) => run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -212,7 +236,11 @@ fn map(cmd: MapCommand) -> Result<()> {
                 bar.set_message(s.name.clone());
                 let bbox = s.bbox().with_context(|| format!("scenario {}", s.name))?;
                 let out = crate::map::build::build_net(&rt, &s.name, &data, &osm_path, &bbox, &s.net_path(&root))?;
-                Map::load(&out.net_path)?;
+                let map = Map::load(&out.net_path)?;
+                let warnings = map.warnings();
+                if let Some(first) = warnings.first() {
+                    bar.suspend(|| eprintln!("{}: {} warning(s), first: {first}", s.name, warnings.len()));
+                }
                 bytes += out.bytes;
                 bar.inc(1);
             }
@@ -320,6 +348,35 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
             bar.finish_and_clear();
             eprintln!("wrote {} scenarios under {}", catalog.len(), root.join("scenarios").display());
         }
+    }
+    Ok(())
+}
+
+fn run(args: RunArgs) -> Result<()> {
+    let rt = Runtime::discover()?;
+    let root = scenario::project_root();
+    let (s, _) = Scenario::resolve(&args.scenario)?;
+    let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
+    let mut driver = crate::planner::LaneFollower::default();
+    let started = std::time::Instant::now();
+    let summary = loaded.run(&rt, &root, args.init, args.seed, &mut driver, &mut [])?;
+    let wall = started.elapsed().as_secs_f64();
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+    } else {
+        let with = match &summary.outcome {
+            crate::sim::Outcome::Collision { with } => format!(" with {with}"),
+            crate::sim::Outcome::Error { cause } => format!(": {cause}"),
+            _ => String::new(),
+        };
+        eprintln!(
+            "{} init {} seed {} driver {}: {}{with}\n  {:.1} s simulated in {:.1} s wall ({} steps), route progress {:.1}% of {:.0} m, DAC {}, off-drivable steps {}, J_exec {:.2} m/s3, up to {} agents, SUMO ego collisions {}",
+            summary.scenario, summary.init, summary.seed, summary.driver, summary.outcome.label(), summary.duration_secs, wall, summary.steps,
+            100.0 * summary.route_progress, summary.route_length_m, if summary.dac_ok { "ok" } else { "violated" }, summary.off_drivable_steps, summary.j_exec, summary.max_agents, summary.sumo_ego_collisions
+        );
+    }
+    if let crate::sim::Outcome::Error { cause } = &summary.outcome {
+        bail!("{} init {}: episode error: {cause}", summary.scenario, summary.init);
     }
     Ok(())
 }

@@ -237,3 +237,90 @@ mod tests {
         assert!((c[0] - v2(0.0, 4.0)).norm() < 1e-12, "{c:?}");
     }
 }
+
+impl OrientedBox {
+    /// Separating-axis test: do the two boxes overlap (touching counts)?
+    pub fn intersects(&self, other: &OrientedBox) -> bool {
+        let a = self.corners();
+        let b = other.corners();
+        let axes = [
+            v2(self.heading_rad.cos(), self.heading_rad.sin()),
+            v2(-self.heading_rad.sin(), self.heading_rad.cos()),
+            v2(other.heading_rad.cos(), other.heading_rad.sin()),
+            v2(-other.heading_rad.sin(), other.heading_rad.cos()),
+        ];
+        axes.iter().all(|axis| {
+            let (amin, amax) = project(&a, axis);
+            let (bmin, bmax) = project(&b, axis);
+            amax >= bmin && bmax >= amin
+        })
+    }
+}
+
+fn project(points: &[Vec2; 4], axis: &Vec2) -> (f64, f64) {
+    points.iter().map(|p| p.dot(axis)).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
+}
+
+/// Wraps an angle to (-pi, pi].
+pub fn wrap_angle(a: f64) -> f64 {
+    a.sin().atan2(a.cos())
+}
+
+#[cfg(test)]
+mod box_tests {
+    use super::*;
+
+    #[test]
+    fn oriented_boxes_overlap_only_when_they_touch() {
+        let a = OrientedBox { center: v2(0.0, 0.0), heading_rad: 0.0, length_m: 4.0, width_m: 2.0 };
+        let mut b = OrientedBox { center: v2(4.1, 0.0), heading_rad: 0.0, length_m: 4.0, width_m: 2.0 };
+        assert!(!a.intersects(&b));
+        b.center.x = 3.9;
+        assert!(a.intersects(&b));
+        // Rotated 45 degrees, the corner reaches 2 + sqrt(2) ahead.
+        b = OrientedBox { center: v2(3.6, 0.0), heading_rad: std::f64::consts::FRAC_PI_4, length_m: 2.0, width_m: 2.0 };
+        assert!(!a.intersects(&b));
+        b.center.x = 3.3;
+        assert!(a.intersects(&b));
+    }
+}
+
+impl Polyline {
+    /// Like [`project`](Self::project), restricted to arc lengths in `[s_lo, s_hi]`: tracking
+    /// progress along a route that passes near itself (a roundabout) must not jump.
+    pub fn project_window(&self, p: Vec2, s_lo: f64, s_hi: f64) -> Frenet {
+        let mut best = (f64::INFINITY, s_lo.max(0.0), 0.0);
+        for i in 0..self.points.len().saturating_sub(1) {
+            if self.cum_m[i + 1] < s_lo || self.cum_m[i] > s_hi {
+                continue;
+            }
+            let (a, b) = (self.points[i], self.points[i + 1]);
+            let ab = b - a;
+            let len2 = ab.norm_squared();
+            let seg = len2.sqrt();
+            let t_lo = if seg > 0.0 { ((s_lo - self.cum_m[i]) / seg).clamp(0.0, 1.0) } else { 0.0 };
+            let t_hi = if seg > 0.0 { ((s_hi - self.cum_m[i]) / seg).clamp(0.0, 1.0) } else { 0.0 };
+            let t = if len2 > 0.0 { ((p - a).dot(&ab) / len2).clamp(t_lo, t_hi) } else { 0.0 };
+            let q = a + ab * t;
+            let dist = (p - q).norm();
+            if dist < best.0 {
+                let side = ab.x * (p - a).y - ab.y * (p - a).x;
+                best = (dist, self.cum_m[i] + t * seg, if side >= 0.0 { dist } else { -dist });
+            }
+        }
+        Frenet { s_m: best.1, d_m: best.2 }
+    }
+
+    /// Joins lines end to start, dropping a join point that repeats the previous end.
+    pub fn concat(parts: &[&Polyline]) -> Polyline {
+        let mut pts: Vec<Vec2> = Vec::new();
+        for part in parts {
+            for p in &part.points {
+                if pts.last().is_none_or(|q| (q - p).norm() > 0.05) {
+                    pts.push(*p);
+                }
+            }
+        }
+        Polyline::new(pts)
+    }
+}

@@ -53,6 +53,7 @@ fn invariants_hold_and_every_route_resolves_on_all_50_nets() {
     for s in catalog() {
         let map = Map::load(&s.net_path(&root())).unwrap_or_else(|e| panic!("{}: {e}", s.name));
         assert!(map.violations().is_empty(), "{}: {:?}", s.name, map.violations());
+        assert!(map.warnings().is_empty(), "{}: {:?}", s.name, map.warnings());
         s.check_routes(&map).unwrap_or_else(|e| panic!("{}: {e}", s.name));
         for ic in &s.initial_conditions {
             let route = s.route(&ic.route).expect("route id");

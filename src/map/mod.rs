@@ -381,7 +381,7 @@ impl Map {
         self.out_connections[lane.idx()].iter().map(|i| &self.connections[*i])
     }
 
-    /// Every violation, in a stable order; `Err` holds the count and the first.
+    /// Every structural violation (broken references, shapes, signal indices), in a stable order.
     pub fn violations(&self) -> Vec<String> {
         let mut v = Vec::new();
         for l in &self.lanes {
@@ -408,19 +408,6 @@ impl Map {
             }
             if e.lanes.is_empty() {
                 v.push(format!("edge {} has no lanes", e.sumo_id));
-            }
-        }
-        // Vehicles can leave every vehicle lane unless it ends the network.
-        for (i, l) in self.lanes.iter().enumerate() {
-            let edge = self.edge(l.edge);
-            if !l.for_vehicles || edge.function != EdgeFunction::Normal {
-                continue;
-            }
-            let dead_end = edge.to.is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
-            let leaves = self.out_connections[i].iter().any(|c| self.lane(self.connections[*c].to_lane).for_vehicles);
-            let changes = edge.lanes.iter().any(|o| o.idx() != i && self.lane(*o).for_vehicles);
-            if !dead_end && !leaves && !changes {
-                v.push(format!("vehicle lane {} is a trap: no connection and no lane change", l.sumo_id));
             }
         }
         let tl_size: HashMap<&str, usize> = self.tl_logics.iter().map(|t| (t.sumo_id.as_str(), t.phases.first().map_or(0, |p| p.state.len()))).collect();
@@ -456,6 +443,28 @@ impl Map {
         v
     }
 
+    /// Defects that real OSM data produces and SUMO tolerates (a lane with no way out, where
+    /// turn restrictions or a bbox cut leave none). flowsim's own nets have none.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w = Vec::new();
+        // Vehicles can leave every vehicle lane unless it ends the network.
+        for (i, l) in self.lanes.iter().enumerate() {
+            let edge = self.edge(l.edge);
+            if !l.for_vehicles || edge.function != EdgeFunction::Normal {
+                continue;
+            }
+            let dead_end = edge.to.is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
+            let leaves = self.out_connections[i].iter().any(|c| self.lane(self.connections[*c].to_lane).for_vehicles);
+            let changes = edge.lanes.iter().any(|o| o.idx() != i && self.lane(*o).for_vehicles);
+            if !dead_end && !leaves && !changes {
+                w.push(format!("vehicle lane {} is a trap: no connection and no lane change", l.sumo_id));
+            }
+        }
+        w
+    }
+
+    /// Fails on the first structural violation ([`violations`](Self::violations)); warnings
+    /// do not fail.
     pub fn check_invariants(&self) -> Result<(), MapError> {
         let v = self.violations();
         match v.first() {

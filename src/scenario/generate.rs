@@ -105,7 +105,7 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
             let first_lane_speed = map.edge_by_name(&route.edges[0]).and_then(|e| map.edge(e).lanes.first().map(|l| map.lane(*l).speed_mps)).unwrap_or(10.0);
             InitialCondition {
                 index: k as u32,
-                seed: rng.next_u64() >> 16,
+                seed: rng.next_u64() >> 33,
                 route: route.id.clone(),
                 spawn_time_secs: round(rng.range(5.0, 40.0), 1),
                 initial_speed_mps: round(first_lane_speed * rng.range(0.0, 0.6), 2),

@@ -1,4 +1,199 @@
-//! Background traffic. `sumo` wraps libsumo; it is the only place that touches pyo3.
+//! Background traffic: what the ego sees of the other participants, and the backend that moves
+//! them. `sumo` wraps libsumo and is the only place that touches pyo3; `demand` turns a
+//! scenario's traffic spec into SUMO demand.
+pub mod demand;
 pub mod sumo;
 
+use std::path::PathBuf;
+
+use crate::geom::{OrientedBox, Vec2, v2};
+use crate::map::Map;
+use crate::runtime::Runtime;
+use crate::scenario::Scenario;
 pub use sumo::{Sumo, SumoConfig, SumoError, libsumo_version};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AgentClass {
+    Car,
+    Truck,
+    Bus,
+    Motorcycle,
+    Bicycle,
+    Pedestrian,
+    Static,
+}
+
+impl AgentClass {
+    fn from_sumo(vclass: &str, type_id: &str) -> AgentClass {
+        if type_id.starts_with(demand::STATIC_PREFIX) {
+            return AgentClass::Static;
+        }
+        match vclass {
+            "truck" | "trailer" | "delivery" => AgentClass::Truck,
+            "bus" | "coach" => AgentClass::Bus,
+            "motorcycle" | "moped" => AgentClass::Motorcycle,
+            "bicycle" => AgentClass::Bicycle,
+            "pedestrian" => AgentClass::Pedestrian,
+            _ => AgentClass::Car,
+        }
+    }
+}
+
+/// One traffic participant, in the world frame, with its centre (not SUMO's front bumper).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Agent {
+    pub id: String,
+    pub class: AgentClass,
+    pub center: Vec2,
+    pub heading_rad: f64,
+    pub speed_mps: f64,
+    pub length_m: f64,
+    pub width_m: f64,
+}
+
+impl Agent {
+    pub fn footprint(&self) -> OrientedBox {
+        OrientedBox { center: self.center, heading_rad: self.heading_rad, length_m: self.length_m, width_m: self.width_m }
+    }
+}
+
+/// SUMO's navigational angle (degrees, clockwise from north) as a heading (radians,
+/// counter-clockwise from east).
+pub fn heading_from_nav_deg(angle_deg: f64) -> f64 {
+    let h = (90.0 - angle_deg).to_radians();
+    h.sin().atan2(h.cos())
+}
+
+pub fn nav_deg_from_heading(heading_rad: f64) -> f64 {
+    (90.0 - heading_rad.to_degrees()).rem_euclid(360.0)
+}
+
+/// A light's state for each controlled link (SUMO letters r y g G s u o O by linkIndex).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LightState {
+    pub tl_id: String,
+    pub state: String,
+}
+
+/// What the traffic looks like after a step.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TrafficFrame {
+    pub time_secs: f64,
+    /// Everyone but the ego, sorted by id.
+    pub agents: Vec<Agent>,
+    /// The ego as SUMO placed it, once inserted.
+    pub ego: Option<Agent>,
+    pub lights: Vec<LightState>,
+    /// SUMO's own collision records (collider, victim), kept for reference.
+    pub sumo_collisions: Vec<(String, String)>,
+}
+
+/// Where flowsim puts the ego before the next step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EgoPlacement {
+    pub center: Vec2,
+    pub heading_rad: f64,
+    pub speed_mps: f64,
+    pub length_m: f64,
+}
+
+/// A traffic simulation the episode loop drives one 50 ms step at a time.
+pub trait TrafficBackend {
+    /// Adds the ego on its full route (SUMO edge ids) at `placement`.
+    fn spawn_ego(&mut self, edges: &[String], placement: &EgoPlacement) -> Result<(), SumoError>;
+    /// Moves the ego (if spawned) to `placement`, advances one step and observes.
+    fn step(&mut self, ego: Option<&EgoPlacement>) -> Result<&TrafficFrame, SumoError>;
+    fn frame(&self) -> &TrafficFrame;
+}
+
+pub const EGO_ID: &str = "ego";
+
+/// SUMO through libsumo with a scenario's demand.
+#[derive(Debug)]
+pub struct SumoTraffic {
+    sumo: Sumo,
+    frame: TrafficFrame,
+    ego_spawned: bool,
+    _demand_dir: tempfile::TempDir,
+    pub demand_file: PathBuf,
+}
+
+impl SumoTraffic {
+    /// Starts SUMO on the scenario's net with the episode's demand (seeded) for `horizon_secs`.
+    pub fn start(rt: &Runtime, root: &std::path::Path, scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) -> Result<Self, SumoError> {
+        let dir = tempfile::Builder::new().prefix("flowsim-demand-").tempdir().map_err(|e| SumoError::Sumo(format!("temp dir: {e}")))?;
+        let demand_file = dir.path().join(format!("{}.rou.xml", scenario.name));
+        std::fs::write(&demand_file, demand::demand_xml(scenario, map, seed, horizon_secs)).map_err(|e| SumoError::Sumo(format!("{}: {e}", demand_file.display())))?;
+        let mut config = SumoConfig::new(scenario.net_path(root), seed);
+        config.route_files.push(demand_file.clone());
+        config.extra_args.extend(["--ignore-route-errors", "true", "--no-warnings", "true"].map(str::to_owned));
+        let sumo = Sumo::start(rt, &config)?;
+        Ok(Self { sumo, frame: TrafficFrame::default(), ego_spawned: false, _demand_dir: dir, demand_file })
+    }
+
+    pub fn sumo(&mut self) -> &mut Sumo {
+        &mut self.sumo
+    }
+
+    fn place(&mut self, p: &EgoPlacement) -> Result<(), SumoError> {
+        let front = p.center + v2(p.heading_rad.cos(), p.heading_rad.sin()) * (p.length_m / 2.0);
+        self.sumo.move_ego(EGO_ID, front.x, front.y, nav_deg_from_heading(p.heading_rad), p.speed_mps)
+    }
+
+    fn observe(&mut self) -> Result<(), SumoError> {
+        let raw = self.sumo.observe()?;
+        let to_agent = |(id, vclass, type_id, x, y, angle, speed, length, width): sumo::RawAgent| {
+            let heading_rad = heading_from_nav_deg(angle);
+            let center = v2(x, y) - v2(heading_rad.cos(), heading_rad.sin()) * (length / 2.0);
+            Agent { class: AgentClass::from_sumo(&vclass, &type_id), id, center, heading_rad, speed_mps: speed, length_m: length, width_m: width }
+        };
+        let mut agents: Vec<Agent> = raw.vehicles.into_iter().chain(raw.persons).map(to_agent).collect();
+        let ego = agents.iter().position(|a| a.id == EGO_ID).map(|i| agents.remove(i));
+        agents.sort_by(|a, b| a.id.cmp(&b.id));
+        self.frame = TrafficFrame {
+            time_secs: raw.time_secs,
+            agents,
+            ego,
+            lights: raw.tls.into_iter().map(|(tl_id, state)| LightState { tl_id, state }).collect(),
+            sumo_collisions: raw.collisions,
+        };
+        Ok(())
+    }
+}
+
+impl TrafficBackend for SumoTraffic {
+    fn spawn_ego(&mut self, edges: &[String], placement: &EgoPlacement) -> Result<(), SumoError> {
+        self.sumo.add_ego(EGO_ID, "ego_route", edges, demand::EGO_TYPE, placement.speed_mps)?;
+        self.ego_spawned = true;
+        self.place(placement)
+    }
+
+    fn step(&mut self, ego: Option<&EgoPlacement>) -> Result<&TrafficFrame, SumoError> {
+        if let (true, Some(p)) = (self.ego_spawned, ego) {
+            self.place(p)?;
+        }
+        self.sumo.step()?;
+        self.observe()?;
+        Ok(&self.frame)
+    }
+
+    fn frame(&self) -> &TrafficFrame {
+        &self.frame
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn navigational_angles_convert_both_ways() {
+        assert!((heading_from_nav_deg(0.0) - std::f64::consts::FRAC_PI_2).abs() < 1e-12, "north");
+        assert!(heading_from_nav_deg(90.0).abs() < 1e-12, "east");
+        assert!((nav_deg_from_heading(std::f64::consts::PI) - 270.0).abs() < 1e-9, "west");
+        for a in [0.0, 45.0, 170.0, 265.0, 359.0] {
+            assert!((nav_deg_from_heading(heading_from_nav_deg(a)) - a).abs() < 1e-9);
+        }
+    }
+}

@@ -60,7 +60,8 @@ impl SumoConfig {
             "--step-length".to_owned(),
             format!("{}", self.step_length_secs),
             "--seed".to_owned(),
-            self.seed.to_string(),
+            // SUMO's seed is a 32-bit int.
+            (self.seed % i32::MAX as u64).to_string(),
             // Our own oriented-box check is the truth; SUMO's records are kept for reference.
             "--collision.action".to_owned(),
             "warn".to_owned(),
@@ -106,6 +107,37 @@ fn libsumo(py: Python<'_>) -> PyResult<Bound<'_, PyModule>> {
     py.import("libsumo")
 }
 
+static HELPER: std::sync::OnceLock<Py<PyModule>> = std::sync::OnceLock::new();
+
+/// The per-step helper (`sumo_helper.py`), compiled once per process.
+fn helper(py: Python<'_>) -> PyResult<Bound<'_, PyModule>> {
+    if let Some(m) = HELPER.get() {
+        return Ok(m.bind(py).clone());
+    }
+    let code = std::ffi::CString::new(include_str!("sumo_helper.py")).map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+    let module = PyModule::from_code(py, &code, c"flowsim_sumo_helper.py", c"flowsim_sumo_helper")?;
+    let _ = HELPER.set(module.clone().unbind());
+    Ok(module)
+}
+
+/// One agent as libsumo reports it: id, vClass, vType, front-bumper x and y (network frame, m),
+/// navigational angle (degrees clockwise from north), speed (m/s), length and width (m).
+pub type RawAgent = (String, String, String, f64, f64, f64, f64, f64, f64);
+
+/// Everything one step's observation needs, in one call.
+#[derive(Debug, Clone, Default)]
+pub struct RawFrame {
+    pub time_secs: f64,
+    /// Sorted by id.
+    pub vehicles: Vec<RawAgent>,
+    /// Sorted by id.
+    pub persons: Vec<RawAgent>,
+    /// (tlLogic id, state letters by linkIndex), sorted by id.
+    pub tls: Vec<(String, String)>,
+    /// SUMO's own collision records this step: (collider, victim).
+    pub collisions: Vec<(String, String)>,
+}
+
 /// The SUMO version as libsumo reports it ("SUMO 1.28.0" -> "1.28.0"). Needs no simulation.
 pub fn libsumo_version(rt: &Runtime) -> Result<String, SumoError> {
     prepare_python(rt)?;
@@ -129,6 +161,7 @@ impl Sumo {
             return Err(SumoError::AlreadyRunning);
         }
         let started = Python::attach(|py| -> PyResult<()> {
+            helper(py)?.call_method0("reset")?;
             libsumo(py)?.call_method1("start", (config.args(),))?;
             Ok(())
         });
@@ -187,6 +220,36 @@ impl Sumo {
 
     pub fn vehicle_speed_mps(&self, vehicle_id: &str) -> Result<f64, SumoError> {
         self.call(|m| m.getattr("vehicle")?.call_method1("getSpeed", (vehicle_id,))?.extract())
+    }
+
+    /// Positions, speeds and sizes of every vehicle and person, light states and collisions.
+    pub fn observe(&self) -> Result<RawFrame, SumoError> {
+        if !self.open {
+            return Err(SumoError::Closed);
+        }
+        Python::attach(|py| -> PyResult<RawFrame> {
+            let (time_secs, vehicles, persons, tls, collisions) = helper(py)?.call_method0("observe")?.extract()?;
+            Ok(RawFrame { time_secs, vehicles, persons, tls, collisions })
+        })
+        .map_err(SumoError::from)
+    }
+
+    /// Adds the ego on its full route, with SUMO's own speed and lane-change control off.
+    pub fn add_ego(&mut self, ego_id: &str, route_id: &str, edges: &[String], type_id: &str, depart_speed_mps: f64) -> Result<(), SumoError> {
+        self.helper_call("add_ego", (ego_id, route_id, edges.to_vec(), type_id, depart_speed_mps))
+    }
+
+    /// Places the ego: `front_x_m, front_y_m` is the front-bumper centre, `angle_deg` SUMO's
+    /// navigational angle.
+    pub fn move_ego(&mut self, ego_id: &str, front_x_m: f64, front_y_m: f64, angle_deg: f64, speed_mps: f64) -> Result<(), SumoError> {
+        self.helper_call("move_ego", (ego_id, front_x_m, front_y_m, angle_deg, speed_mps))
+    }
+
+    fn helper_call<A: for<'py> pyo3::call::PyCallArgs<'py>>(&mut self, name: &str, args: A) -> Result<(), SumoError> {
+        if !self.open {
+            return Err(SumoError::Closed);
+        }
+        Python::attach(|py| helper(py)?.call_method1(name, args).map(drop)).map_err(SumoError::from)
     }
 
     /// Closes the simulation; the process may start another one afterwards.

@@ -1,0 +1,304 @@
+//! The closed loop. One 50 ms step: the driver plans 64 controls from the observation, the ego
+//! executes the first one through the vehicle model, the traffic backend moves the ego there and
+//! advances everyone else, and the outcome checks run. State is passed in explicitly; observers
+//! (metrics, recorders, the rerun logger) are told about each step and never called back into.
+pub mod route;
+pub mod runner;
+
+use sha2::{Digest, Sha256};
+
+use crate::geom::{OrientedBox, Polygon, v2};
+use crate::map::Map;
+use crate::scenario::{InitialCondition, Scenario};
+use crate::traffic::{EgoPlacement, TrafficBackend, TrafficFrame};
+use crate::vehicle::{self, Control, DT_SECS, EgoState, VehicleParams};
+pub use route::EgoRoute;
+
+/// The planner's horizon: 64 controls, 3.2 s.
+pub const HORIZON: usize = 64;
+/// The episode succeeds when the ego's centre is this close to the end of its route.
+pub const SUCCESS_MARGIN_M: f64 = 3.0;
+/// Longest extra wait for free space at the spawn point after the spawn time.
+pub const SPAWN_WAIT_SECS: f64 = 20.0;
+
+/// What a driver sees each step.
+#[derive(Debug)]
+pub struct Observation<'a> {
+    pub step: u64,
+    pub time_secs: f64,
+    pub ego: &'a EgoState,
+    pub params: &'a VehicleParams,
+    pub traffic: &'a TrafficFrame,
+    pub route: &'a EgoRoute,
+    pub progress_m: f64,
+    pub map: &'a Map,
+}
+
+/// 64 future controls; the first is executed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    pub controls: Vec<Control>,
+}
+
+#[derive(Debug, thiserror::Error)]
+#[error("driver {driver}: {cause}")]
+pub struct DriverError {
+    pub driver: String,
+    pub cause: String,
+}
+
+/// Anything that turns an observation into a plan of 64 x (a, kappa).
+pub trait Driver {
+    fn name(&self) -> &str;
+    fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError>;
+}
+
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Outcome {
+    Success,
+    OutOfRoute,
+    Timeout,
+    Collision { with: String },
+    Error { cause: String },
+}
+
+impl Outcome {
+    pub fn label(&self) -> &'static str {
+        match self {
+            Outcome::Success => "success",
+            Outcome::OutOfRoute => "out_of_route",
+            Outcome::Timeout => "timeout",
+            Outcome::Collision { .. } => "collision",
+            Outcome::Error { .. } => "error",
+        }
+    }
+}
+
+/// One step as observers see it.
+#[derive(Debug)]
+pub struct StepRecord<'a> {
+    pub step: u64,
+    pub time_secs: f64,
+    pub ego: &'a EgoState,
+    pub control: Control,
+    pub plan: &'a Plan,
+    pub traffic: &'a TrafficFrame,
+    pub progress_m: f64,
+    /// Some ego corner lies outside the drivable area.
+    pub off_drivable: bool,
+}
+
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct EpisodeSummary {
+    pub scenario: String,
+    pub init: u32,
+    pub seed: u64,
+    pub driver: String,
+    pub outcome: Outcome,
+    /// From the ego's spawn to the end.
+    pub duration_secs: f64,
+    pub steps: u64,
+    pub route_length_m: f64,
+    /// Fraction of the route completed, in [0, 1].
+    pub route_progress: f64,
+    pub off_drivable_steps: u64,
+    /// Every ego corner stayed inside the drivable area.
+    pub dac_ok: bool,
+    /// Collisions SUMO recorded involving the ego (for reference; ours decide the outcome).
+    pub sumo_ego_collisions: u64,
+    /// Mean |jerk| of the executed first controls, m/s^3.
+    pub j_exec: f64,
+    /// SHA-256 over every step's ego state and agents: equal for equal runs.
+    pub trace_sha256: String,
+    pub max_agents: usize,
+}
+
+/// Told about every step and the end; never called back into by the loop.
+pub trait Observer {
+    fn on_step(&mut self, _rec: &StepRecord<'_>) {}
+    fn on_end(&mut self, _summary: &EpisodeSummary) {}
+}
+
+/// The per-episode state the step function advances.
+#[derive(Debug, Clone)]
+pub struct SimState {
+    pub step: u64,
+    pub ego: EgoState,
+    pub progress_m: f64,
+    pub spawn_time_secs: f64,
+    pub last_control: Option<Control>,
+    pub jerk_sum: f64,
+    pub jerk_count: u64,
+    pub off_drivable_steps: u64,
+    pub sumo_ego_collisions: u64,
+    pub max_agents: usize,
+    hasher: Sha256,
+}
+
+/// What stays fixed during an episode.
+#[derive(Debug)]
+pub struct EpisodeContext<'a> {
+    pub scenario: &'a Scenario,
+    pub map: &'a Map,
+    pub route: &'a EgoRoute,
+    pub params: VehicleParams,
+    pub drivable: &'a [Polygon],
+}
+
+fn hash_frame(h: &mut Sha256, step: u64, ego: &EgoState, frame: &TrafficFrame) {
+    h.update(step.to_le_bytes());
+    for v in [ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps] {
+        h.update(v.to_bits().to_le_bytes());
+    }
+    for a in &frame.agents {
+        h.update(a.id.as_bytes());
+        for v in [a.center.x, a.center.y, a.heading_rad, a.speed_mps] {
+            h.update(v.to_bits().to_le_bytes());
+        }
+    }
+    for l in &frame.lights {
+        h.update(l.state.as_bytes());
+    }
+}
+
+fn footprint(ego: &EgoState, p: &VehicleParams) -> OrientedBox {
+    OrientedBox { center: v2(ego.x_m, ego.y_m), heading_rad: ego.heading_rad, length_m: p.length_m, width_m: p.width_m }
+}
+
+fn placement(ego: &EgoState, p: &VehicleParams) -> EgoPlacement {
+    EgoPlacement { center: v2(ego.x_m, ego.y_m), heading_rad: ego.heading_rad, speed_mps: ego.speed_mps, length_m: p.length_m }
+}
+
+/// The first agent whose footprint overlaps the ego's, by id order.
+pub fn first_collision(ego: &OrientedBox, frame: &TrafficFrame) -> Option<String> {
+    let reach = ego.length_m.hypot(ego.width_m);
+    frame
+        .agents
+        .iter()
+        .filter(|a| (a.center - ego.center).norm() <= reach / 2.0 + a.length_m.hypot(a.width_m) / 2.0)
+        .find(|a| a.footprint().intersects(ego))
+        .map(|a| a.id.clone())
+}
+
+/// One closed-loop step. Returns the outcome when the episode ends.
+pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, observers: &mut [&mut dyn Observer]) -> Option<Outcome> {
+    let frame = traffic.frame();
+    let obs = Observation { step: state.step, time_secs: frame.time_secs, ego: &state.ego, params: &ctx.params, traffic: frame, route: ctx.route, progress_m: state.progress_m, map: ctx.map };
+    let plan = match driver.plan(&obs) {
+        Ok(p) if !p.controls.is_empty() => p,
+        Ok(_) => return Some(Outcome::Error { cause: format!("driver {} returned an empty plan", driver.name()) }),
+        Err(e) => return Some(Outcome::Error { cause: e.to_string() }),
+    };
+    let control = plan.controls[0].clamped();
+    if let Some(prev) = state.last_control {
+        state.jerk_sum += ((control.accel_mps2 - prev.accel_mps2) / DT_SECS).abs();
+        state.jerk_count += 1;
+    }
+    state.last_control = Some(control);
+    state.ego = vehicle::bicycle_step(&state.ego, control, DT_SECS, ctx.params.max_speed_mps);
+    let frame = match traffic.step(Some(&placement(&state.ego, &ctx.params))) {
+        Ok(f) => f,
+        Err(e) => return Some(Outcome::Error { cause: e.to_string() }),
+    };
+    state.step += 1;
+    let center = v2(state.ego.x_m, state.ego.y_m);
+    let lookahead = (state.ego.speed_mps * DT_SECS * 4.0).max(5.0);
+    state.progress_m = ctx.route.centerline.project_window(center, state.progress_m - 2.0, state.progress_m + lookahead).s_m.max(state.progress_m);
+    let ego_box = footprint(&state.ego, &ctx.params);
+    let off_drivable = ego_box.corners().iter().any(|c| !ctx.drivable.iter().any(|p| p.contains(*c)));
+    state.off_drivable_steps += u64::from(off_drivable);
+    state.sumo_ego_collisions += frame.sumo_collisions.iter().filter(|(a, b)| a == crate::traffic::EGO_ID || b == crate::traffic::EGO_ID).count() as u64;
+    state.max_agents = state.max_agents.max(frame.agents.len());
+    hash_frame(&mut state.hasher, state.step, &state.ego, frame);
+    let rec = StepRecord { step: state.step, time_secs: frame.time_secs, ego: &state.ego, control, plan: &plan, traffic: frame, progress_m: state.progress_m, off_drivable };
+    for o in observers.iter_mut() {
+        o.on_step(&rec);
+    }
+    if let Some(with) = first_collision(&ego_box, frame) {
+        return Some(Outcome::Collision { with });
+    }
+    if state.progress_m >= ctx.route.length_m() - SUCCESS_MARGIN_M {
+        return Some(Outcome::Success);
+    }
+    if !ctx.route.contains(center) {
+        return Some(Outcome::OutOfRoute);
+    }
+    if frame.time_secs - state.spawn_time_secs > ctx.scenario.max_duration_secs {
+        return Some(Outcome::Timeout);
+    }
+    None
+}
+
+/// Where the ego starts: on its route's centreline, its rear 1 m past the route's start.
+pub fn spawn_state(route: &EgoRoute, params: &VehicleParams, ic: &InitialCondition) -> EgoState {
+    let s = params.length_m / 2.0 + 1.0;
+    let p = route.centerline.point_at(s);
+    EgoState { x_m: p.x, y_m: p.y, heading_rad: route.centerline.heading_at(s), speed_mps: ic.initial_speed_mps }
+}
+
+/// Runs one episode to its end: traffic warm-up until the spawn time, a wait for free space at
+/// the spawn point, then closed-loop steps until an outcome.
+pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, observers: &mut [&mut dyn Observer]) -> EpisodeSummary {
+    let ego = spawn_state(ctx.route, &ctx.params, ic);
+    let mut state = SimState {
+        step: 0,
+        ego,
+        progress_m: ctx.params.length_m / 2.0 + 1.0,
+        spawn_time_secs: 0.0,
+        last_control: None,
+        jerk_sum: 0.0,
+        jerk_count: 0,
+        off_drivable_steps: 0,
+        sumo_ego_collisions: 0,
+        max_agents: 0,
+        hasher: Sha256::new(),
+    };
+    let outcome = (|| -> Outcome {
+        let mut spawn_box = footprint(&ego, &ctx.params);
+        spawn_box.length_m += 4.0;
+        spawn_box.width_m += 1.0;
+        loop {
+            let frame = match traffic.step(None) {
+                Ok(f) => f,
+                Err(e) => return Outcome::Error { cause: e.to_string() },
+            };
+            if frame.time_secs + 1e-9 >= ic.spawn_time_secs && first_collision(&spawn_box, frame).is_none() {
+                break;
+            }
+            if frame.time_secs > ic.spawn_time_secs + SPAWN_WAIT_SECS {
+                return Outcome::Error { cause: format!("spawn point blocked for {SPAWN_WAIT_SECS} s after t={} s", ic.spawn_time_secs) };
+            }
+        }
+        state.spawn_time_secs = traffic.frame().time_secs;
+        if let Err(e) = traffic.spawn_ego(&ctx.route.edges, &placement(&state.ego, &ctx.params)) {
+            return Outcome::Error { cause: e.to_string() };
+        }
+        loop {
+            if let Some(o) = step(&mut state, ctx, traffic, driver, observers) {
+                return o;
+            }
+        }
+    })();
+    let summary = EpisodeSummary {
+        scenario: ctx.scenario.name.clone(),
+        init: ic.index,
+        seed,
+        driver: driver.name().to_owned(),
+        outcome,
+        duration_secs: state.step as f64 * DT_SECS,
+        steps: state.step,
+        route_length_m: ctx.route.length_m(),
+        route_progress: (state.progress_m / ctx.route.length_m()).clamp(0.0, 1.0),
+        off_drivable_steps: state.off_drivable_steps,
+        dac_ok: state.off_drivable_steps == 0,
+        sumo_ego_collisions: state.sumo_ego_collisions,
+        j_exec: if state.jerk_count > 0 { state.jerk_sum / state.jerk_count as f64 } else { 0.0 },
+        trace_sha256: format!("{:x}", state.hasher.clone().finalize()),
+        max_agents: state.max_agents,
+    };
+    for o in observers.iter_mut() {
+        o.on_end(&summary);
+    }
+    summary
+}

@@ -1,0 +1,73 @@
+//! The ego's route as the episode uses it: lanes, a centreline for progress and steering, speed
+//! limits along it, and the corridor that decides out-of-route.
+use crate::geom::{Polygon, Polyline, Vec2};
+use crate::map::{EdgeFunction, LaneRoute, Map};
+
+/// How far outside its route lanes (beyond their edges) the ego's centre may stray before the
+/// episode ends as out-of-route.
+pub const OUT_OF_ROUTE_MARGIN_M: f64 = 1.0;
+
+#[derive(Debug, Clone)]
+pub struct EgoRoute {
+    pub edges: Vec<String>,
+    pub lanes: LaneRoute,
+    pub centerline: Polyline,
+    /// (start arc length, speed limit) for each lane on the centreline, in order.
+    pub speed_limits: Vec<(f64, f64)>,
+    /// Every vehicle lane of the route's normal edges and the route's internal lanes, widened
+    /// by the margin on each side.
+    corridor: Vec<Polygon>,
+}
+
+impl EgoRoute {
+    pub fn new(map: &Map, edges: &[String]) -> Result<EgoRoute, String> {
+        let (Some(first), Some(last)) = (edges.first().and_then(|e| map.edge_by_name(e)), edges.last().and_then(|e| map.edge_by_name(e))) else {
+            return Err(format!("route {edges:?}: unknown first or last edge"));
+        };
+        let lanes = map.route(first, last).ok_or_else(|| format!("no lane route from {} to {}", edges[0], edges[edges.len() - 1]))?;
+        if map.route_edges(&lanes) != edges {
+            return Err(format!("route {edges:?} is not the shortest lane route on this map"));
+        }
+        // Before a lane change the car is still on the earlier lane; the centreline follows the
+        // lane it ends up on.
+        let driven: Vec<_> = lanes
+            .lanes
+            .iter()
+            .enumerate()
+            .filter(|(i, l)| lanes.lanes.get(i + 1).is_none_or(|n| map.lane(*n).edge != map.lane(**l).edge))
+            .map(|(_, l)| *l)
+            .collect();
+        let mut speed_limits = Vec::new();
+        let mut s = 0.0;
+        for l in &driven {
+            speed_limits.push((s, map.lane(*l).speed_mps));
+            s += map.lane(*l).shape.length_m();
+        }
+        let shapes: Vec<&Polyline> = driven.iter().map(|l| &map.lane(*l).shape).collect();
+        let centerline = Polyline::concat(&shapes);
+        let mut corridor = Vec::new();
+        for l in &lanes.lanes {
+            let lane = map.lane(*l);
+            let edge = map.edge(lane.edge);
+            let members: Vec<_> = if edge.function == EdgeFunction::Normal { edge.lanes.iter().copied().filter(|x| map.lane(*x).for_vehicles).collect() } else { vec![*l] };
+            for m in members {
+                let ml = map.lane(m);
+                corridor.push(ml.shape.buffer(ml.width_m + 2.0 * OUT_OF_ROUTE_MARGIN_M));
+            }
+        }
+        Ok(EgoRoute { edges: edges.to_vec(), lanes, centerline, speed_limits, corridor })
+    }
+
+    pub fn length_m(&self) -> f64 {
+        self.centerline.length_m()
+    }
+
+    pub fn speed_limit_at(&self, s_m: f64) -> f64 {
+        let i = self.speed_limits.partition_point(|(s0, _)| *s0 <= s_m).saturating_sub(1);
+        self.speed_limits.get(i).map_or(13.9, |(_, v)| *v)
+    }
+
+    pub fn contains(&self, p: Vec2) -> bool {
+        self.corridor.iter().any(|poly| poly.contains(p))
+    }
+}

@@ -1,0 +1,50 @@
+//! Wires a scenario into an episode: its map and route, SUMO with its demand, the driver.
+use std::path::Path;
+
+use super::{Driver, EgoRoute, EpisodeContext, EpisodeSummary, Observer, run_episode};
+use crate::map::Map;
+use crate::runtime::Runtime;
+use crate::scenario::Scenario;
+use crate::traffic::SumoTraffic;
+use crate::vehicle::VehicleParams;
+
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error("{scenario}: no initial condition {init} (it has {count}: 0..{count})")]
+    NoInit { scenario: String, init: usize, count: usize },
+    #[error("{scenario}: {cause}")]
+    Route { scenario: String, cause: String },
+    #[error(transparent)]
+    Map(#[from] crate::map::MapError),
+    #[error("{scenario}: SUMO failed to start: {cause}")]
+    Start { scenario: String, cause: String },
+}
+
+/// A scenario loaded for episodes: its map and drivable area, ready to run any initial condition.
+#[derive(Debug)]
+pub struct LoadedScenario {
+    pub scenario: Scenario,
+    pub map: Map,
+    pub drivable: Vec<crate::geom::Polygon>,
+}
+
+impl LoadedScenario {
+    pub fn load(root: &Path, scenario: Scenario) -> Result<Self, RunError> {
+        let map = Map::load(&scenario.net_path(root))?;
+        let drivable = map.drivable_polygons();
+        Ok(Self { scenario, map, drivable })
+    }
+
+    /// Runs initial condition `init` with `seed` (the condition's own seed when `None`).
+    pub fn run(&self, rt: &Runtime, root: &Path, init: usize, seed: Option<u64>, driver: &mut dyn Driver, observers: &mut [&mut dyn Observer]) -> Result<EpisodeSummary, RunError> {
+        let s = &self.scenario;
+        let ic = s.initial_conditions.get(init).ok_or(RunError::NoInit { scenario: s.name.clone(), init, count: s.initial_conditions.len() })?;
+        let route_spec = s.route(&ic.route).ok_or_else(|| RunError::Route { scenario: s.name.clone(), cause: format!("unknown route {}", ic.route) })?;
+        let route = EgoRoute::new(&self.map, &route_spec.edges).map_err(|cause| RunError::Route { scenario: s.name.clone(), cause })?;
+        let seed = seed.unwrap_or(ic.seed);
+        let horizon = ic.spawn_time_secs + super::SPAWN_WAIT_SECS + s.max_duration_secs + 5.0;
+        let mut traffic = SumoTraffic::start(rt, root, s, &self.map, seed, horizon).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;
+        let ctx = EpisodeContext { scenario: s, map: &self.map, route: &route, params: VehicleParams::mid_size_suv(), drivable: &self.drivable };
+        Ok(run_episode(&ctx, ic, seed, &mut traffic, driver, observers))
+    }
+}

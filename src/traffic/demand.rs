@@ -1,0 +1,265 @@
+//! SUMO demand from a scenario's traffic spec: vTypes with per-agent parameters, vehicles spawned
+//! at the entries as a time-varying Poisson process on routes sampled uniformly from the
+//! precomputed set, cyclists and pedestrians, queues and static obstacles. Written as one sorted
+//! `.rou.xml`; every draw comes from a generator seeded by the episode seed.
+use std::fmt::Write as _;
+
+use crate::map::{EdgeFunction, Map};
+use crate::rng::SplitMix64;
+use crate::scenario::{EntryDensity, Scenario};
+
+/// The ego's vType: a mid-size SUV like the paper's Lexus RX 350h. speedFactor 2 keeps SUMO from
+/// clamping the speed implied by our moves.
+pub const EGO_TYPE: &str = "ego";
+pub const EGO_LENGTH_M: f64 = 4.89;
+pub const EGO_WIDTH_M: f64 = 1.90;
+/// Prefix of the vTypes of static obstacles (parked or broken-down vehicles).
+pub const STATIC_PREFIX: &str = "static";
+
+struct Item {
+    depart_secs: f64,
+    xml: String,
+}
+
+#[derive(Clone, Copy)]
+struct ClassSpec {
+    vclass: &'static str,
+    shape: &'static str,
+    length_m: (f64, f64),
+    width_m: (f64, f64),
+    accel_mps2: f64,
+    decel_mps2: f64,
+    max_speed_mps: f64,
+}
+
+const CAR: ClassSpec = ClassSpec { vclass: "passenger", shape: "passenger", length_m: (4.0, 4.9), width_m: (1.7, 1.9), accel_mps2: 2.6, decel_mps2: 4.5, max_speed_mps: 50.0 };
+const TRUCK: ClassSpec = ClassSpec { vclass: "truck", shape: "truck", length_m: (7.5, 12.0), width_m: (2.4, 2.55), accel_mps2: 1.3, decel_mps2: 4.0, max_speed_mps: 25.0 };
+const BUS: ClassSpec = ClassSpec { vclass: "bus", shape: "bus", length_m: (11.5, 12.5), width_m: (2.5, 2.55), accel_mps2: 1.2, decel_mps2: 4.0, max_speed_mps: 22.0 };
+const MOTORCYCLE: ClassSpec = ClassSpec { vclass: "motorcycle", shape: "motorcycle", length_m: (1.9, 2.3), width_m: (0.7, 0.9), accel_mps2: 4.0, decel_mps2: 6.0, max_speed_mps: 50.0 };
+const BICYCLE: ClassSpec = ClassSpec { vclass: "bicycle", shape: "bicycle", length_m: (1.6, 1.9), width_m: (0.6, 0.7), accel_mps2: 1.2, decel_mps2: 3.0, max_speed_mps: 7.0 };
+
+/// The factor of a density profile at `t_secs`: linear between points, held beyond the ends.
+pub fn profile_factor(profile: &[[f64; 2]], t_secs: f64) -> f64 {
+    match profile {
+        [] => 1.0,
+        [only] => only[1],
+        _ => {
+            if t_secs <= profile[0][0] {
+                return profile[0][1];
+            }
+            for w in profile.windows(2) {
+                let ([t0, f0], [t1, f1]) = (w[0], w[1]);
+                if t_secs <= t1 {
+                    return f0 + (f1 - f0) * (t_secs - t0) / (t1 - t0);
+                }
+            }
+            profile[profile.len() - 1][1]
+        }
+    }
+}
+
+/// Departure times on `[0, horizon)` of a Poisson process with the entry's varying rate
+/// (thinning: draw at the peak rate, keep with probability rate/peak).
+fn arrivals(d: &EntryDensity, horizon_secs: f64, rng: &mut SplitMix64) -> Vec<f64> {
+    let peak = d.profile.iter().map(|p| p[1]).fold(0.0, f64::max) * d.vehicles_per_hour / 3600.0;
+    let mut out = Vec::new();
+    if peak <= 0.0 {
+        return out;
+    }
+    let mut t = 0.0;
+    loop {
+        t += -(1.0 - rng.unit()).ln() / peak;
+        if t >= horizon_secs {
+            return out;
+        }
+        let rate = profile_factor(&d.profile, t) * d.vehicles_per_hour / 3600.0;
+        if rng.unit() * peak < rate {
+            out.push(t);
+        }
+    }
+}
+
+/// The per-agent driver: desired speed, gaps, accelerations, junction impatience and merging
+/// assertiveness, spread around the middle by `spread`.
+fn vtype_xml(id: &str, c: &ClassSpec, spread: f64, rng: &mut SplitMix64) -> String {
+    let mut draw = || 0.5 + (rng.unit() - 0.5) * spread;
+    let aggressive = draw();
+    let assertive = draw();
+    let desired = draw();
+    let length = c.length_m.0 + (c.length_m.1 - c.length_m.0) * rng.unit();
+    let width = c.width_m.0 + (c.width_m.1 - c.width_m.0) * rng.unit();
+    format!(
+        r#"    <vType id="{id}" vClass="{vc}" guiShape="{shape}" length="{length:.2}" width="{width:.2}" maxSpeed="{max:.1}" accel="{accel:.2}" decel="{decel:.2}" emergencyDecel="9" carFollowModel="IDM" tau="{tau:.2}" minGap="{gap:.2}" speedFactor="{sf:.3}" speedDev="0" lcAssertive="{lca:.2}" lcSpeedGain="{lcs:.2}" jmTimegapMinor="{tg:.2}" impatience="{imp:.2}"/>
+"#,
+        vc = c.vclass,
+        shape = c.shape,
+        max = c.max_speed_mps,
+        accel = c.accel_mps2 * (0.8 + 0.4 * aggressive),
+        decel = c.decel_mps2,
+        tau = 1.6 - 0.8 * aggressive,
+        gap = 3.0 - 1.5 * aggressive,
+        sf = 0.85 + 0.3 * desired,
+        lca = 0.7 + 1.3 * assertive,
+        lcs = 0.5 + 1.0 * assertive,
+        tg = 1.6 - 1.0 * aggressive,
+        imp = aggressive * 0.5,
+    )
+}
+
+/// The whole `.rou.xml` for an episode that lasts `horizon_secs`.
+pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) -> String {
+    let mut rng = SplitMix64::new(seed ^ 0x05ee_d0ff_10e5);
+    let t = &scenario.traffic;
+    let mut types = String::new();
+    let _ = writeln!(
+        types,
+        r#"    <vType id="{EGO_TYPE}" vClass="passenger" length="{EGO_LENGTH_M}" width="{EGO_WIDTH_M}" minGap="0.5" accel="2" decel="3" emergencyDecel="9" maxSpeed="50" speedFactor="2" speedDev="0" carFollowModel="IDM" color="0,200,255"/>"#
+    );
+    let _ = writeln!(types, r#"    <vType id="{STATIC_PREFIX}_obstacle" vClass="passenger" length="4.5" width="1.8" maxSpeed="0.1" color="128,128,128"/>"#);
+    let mut items: Vec<Item> = Vec::new();
+    let mix = &t.vehicle_mix;
+    let classes = [(mix.car, CAR), (mix.truck, TRUCK), (mix.bus, BUS), (mix.motorcycle, MOTORCYCLE)];
+    let mut n = 0usize;
+    for d in &t.density {
+        let routes: Vec<&crate::scenario::RouteSpec> = scenario.routes.iter().filter(|r| r.entry == d.entry).collect();
+        if routes.is_empty() {
+            continue;
+        }
+        for depart in arrivals(d, horizon_secs, &mut rng) {
+            let route = routes[rng.below(routes.len())];
+            let mut u = rng.unit();
+            let class = classes.iter().find(|(share, _)| {
+                u -= share;
+                u < 0.0
+            });
+            let class = class.map_or(CAR, |(_, c)| *c);
+            let id = format!("v{n:05}");
+            n += 1;
+            let type_id = format!("t_{id}");
+            types.push_str(&vtype_xml(&type_id, &class, t.driver_spread, &mut rng));
+            let depart_speed = 0.3 + 0.6 * rng.unit();
+            items.push(Item {
+                depart_secs: depart,
+                xml: format!(
+                    "    <vehicle id=\"{id}\" type=\"{type_id}\" depart=\"{depart:.2}\" departLane=\"best\" departSpeed=\"{:.2}\"><route edges=\"{}\"/></vehicle>\n",
+                    depart_speed * first_lane_speed(map, &route.edges[0]),
+                    route.edges.join(" ")
+                ),
+            });
+        }
+    }
+    // Cyclists ride the same routes; pedestrians walk between sidewalks, crossing where the
+    // network has crossings.
+    let cyclist_rate = t.cyclists_per_hour / 3600.0;
+    let walk_edges: Vec<&str> = {
+        let mut v: Vec<&str> = map
+            .edges
+            .iter()
+            .filter(|e| e.function == EdgeFunction::Normal && e.lanes.iter().any(|l| map.lane(*l).allow.iter().any(|a| a == "pedestrian")))
+            .map(|e| e.sumo_id.as_str())
+            .collect();
+        v.sort_unstable();
+        v
+    };
+    if cyclist_rate > 0.0 {
+        let mut time = 0.0;
+        let mut k = 0;
+        loop {
+            time += -(1.0 - rng.unit()).ln() / cyclist_rate;
+            if time >= horizon_secs {
+                break;
+            }
+            let route = &scenario.routes[rng.below(scenario.routes.len())];
+            let id = format!("c{k:04}");
+            k += 1;
+            let type_id = format!("t_{id}");
+            types.push_str(&vtype_xml(&type_id, &BICYCLE, t.driver_spread, &mut rng));
+            items.push(Item {
+                depart_secs: time,
+                xml: format!("    <trip id=\"{id}\" type=\"{type_id}\" depart=\"{time:.2}\" departLane=\"best\" from=\"{}\" to=\"{}\"/>\n", route.edges[0], route.edges[route.edges.len() - 1]),
+            });
+        }
+    }
+    let ped_rate = t.pedestrians_per_hour / 3600.0;
+    if ped_rate > 0.0 && walk_edges.len() >= 2 {
+        let mut time = 0.0;
+        let mut k = 0;
+        loop {
+            time += -(1.0 - rng.unit()).ln() / ped_rate;
+            if time >= horizon_secs {
+                break;
+            }
+            let from = walk_edges[rng.below(walk_edges.len())];
+            let mut to = walk_edges[rng.below(walk_edges.len())];
+            if to == from {
+                to = walk_edges[(walk_edges.iter().position(|e| *e == from).unwrap_or(0) + 1) % walk_edges.len()];
+            }
+            let id = format!("p{k:04}");
+            k += 1;
+            items.push(Item {
+                depart_secs: time,
+                xml: format!("    <person id=\"{id}\" depart=\"{time:.2}\" departPos=\"random\" speed=\"{:.2}\"><personTrip from=\"{from}\" to=\"{to}\"/></person>\n", 1.0 + 0.5 * rng.unit()),
+            });
+        }
+    }
+    // Queues: vehicles that wait (or crawl) at the end of the approach to the route's junction.
+    for (qi, q) in t.queues.iter().enumerate() {
+        let Some(route) = scenario.route(&q.route) else { continue };
+        let approach_idx = (route.edges.len() / 2).saturating_sub(1).min(route.edges.len() - 1);
+        let approach = &route.edges[approach_idx];
+        let Some(edge) = map.edge_by_name(approach) else { continue };
+        let lane = map.edge(edge).lanes.iter().copied().find(|l| map.lane(*l).for_vehicles);
+        let Some(lane) = lane else { continue };
+        let lane = map.lane(lane);
+        let type_id = format!("t_q{qi}");
+        let mut qtype = vtype_xml(&type_id, &CAR, t.driver_spread, &mut rng);
+        if q.speed_mps > 0.0 {
+            qtype = qtype.replace("maxSpeed=\"50.0\"", &format!("maxSpeed=\"{:.2}\"", q.speed_mps));
+        }
+        types.push_str(&qtype);
+        for k in 0..q.vehicles {
+            let stop = if q.speed_mps > 0.0 {
+                String::new()
+            } else {
+                format!("<stop lane=\"{}\" endPos=\"{:.1}\" duration=\"{:.0}\"/>", lane.sumo_id, (lane.length_m - 1.0).max(1.0), 15.0 + 30.0 * rng.unit())
+            };
+            items.push(Item {
+                depart_secs: 0.5 * f64::from(k),
+                xml: format!(
+                    "    <vehicle id=\"q{qi}_{k}\" type=\"{type_id}\" depart=\"{:.2}\" departLane=\"best\"><route edges=\"{}\"/>{stop}</vehicle>\n",
+                    0.5 * f64::from(k),
+                    route.edges[approach_idx..].join(" ")
+                ),
+            });
+        }
+    }
+    for (si, o) in t.static_obstacles.iter().enumerate() {
+        let Some(lane) = map.lane_by_name(&o.lane) else { continue };
+        let lane = map.lane(lane);
+        let edge = &map.edge(lane.edge).sumo_id;
+        let pos = o.pos_m.clamp(5.0, (lane.length_m - 1.0).max(5.0));
+        items.push(Item {
+            depart_secs: 0.0,
+            xml: format!(
+                "    <vehicle id=\"{STATIC_PREFIX}{si}\" type=\"{STATIC_PREFIX}_obstacle\" depart=\"0.00\" departLane=\"{}\" departPos=\"{:.1}\" departSpeed=\"0\"><route edges=\"{edge}\"/><stop lane=\"{}\" endPos=\"{:.1}\" duration=\"1000000\" parking=\"{}\"/></vehicle>\n",
+                lane.index,
+                pos - 0.5,
+                lane.sumo_id,
+                pos,
+                o.placement == "roadside"
+            ),
+        });
+    }
+    items.sort_by(|a, b| a.depart_secs.total_cmp(&b.depart_secs).then_with(|| a.xml.cmp(&b.xml)));
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
+    out.push_str(&types);
+    for i in items {
+        out.push_str(&i.xml);
+    }
+    out.push_str("</routes>\n");
+    out
+}
+
+fn first_lane_speed(map: &Map, edge: &str) -> f64 {
+    map.edge_by_name(edge).and_then(|e| map.edge(e).lanes.iter().find(|l| map.lane(**l).for_vehicles).map(|l| map.lane(*l).speed_mps)).unwrap_or(10.0)
+}
