@@ -136,6 +136,25 @@ pub struct SimState {
     hasher: Sha256,
 }
 
+impl SimState {
+    /// A fresh state for an ego at `ego`, `progress_m` along its route, spawned at `spawn_time_secs`.
+    pub fn new(ego: EgoState, progress_m: f64, spawn_time_secs: f64) -> Self {
+        SimState {
+            step: 0,
+            ego,
+            progress_m,
+            spawn_time_secs,
+            last_control: None,
+            jerk_sum: 0.0,
+            jerk_count: 0,
+            off_drivable_steps: 0,
+            sumo_ego_collisions: 0,
+            max_agents: 0,
+            hasher: Sha256::new(),
+        }
+    }
+}
+
 /// What stays fixed during an episode.
 #[derive(Debug)]
 pub struct EpisodeContext<'a> {
@@ -241,19 +260,7 @@ pub fn spawn_state(route: &EgoRoute, params: &VehicleParams, ic: &InitialConditi
 /// the spawn point, then closed-loop steps until an outcome.
 pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, observers: &mut [&mut dyn Observer]) -> EpisodeSummary {
     let ego = spawn_state(ctx.route, &ctx.params, ic);
-    let mut state = SimState {
-        step: 0,
-        ego,
-        progress_m: ctx.params.length_m / 2.0 + 1.0,
-        spawn_time_secs: 0.0,
-        last_control: None,
-        jerk_sum: 0.0,
-        jerk_count: 0,
-        off_drivable_steps: 0,
-        sumo_ego_collisions: 0,
-        max_agents: 0,
-        hasher: Sha256::new(),
-    };
+    let mut state = SimState::new(ego, ctx.params.length_m / 2.0 + 1.0, 0.0);
     let outcome = (|| -> Outcome {
         let mut spawn_box = footprint(&ego, &ctx.params);
         spawn_box.length_m += 4.0;

@@ -245,6 +245,12 @@ impl Sumo {
         self.helper_call("move_ego", (ego_id, front_x_m, front_y_m, angle_deg, speed_mps))
     }
 
+    /// Adds a vehicle that stands still on `edge`'s lane `lane_index` with its front at `pos_m`
+    /// (a broken-down car, a test obstacle) on route `route_id`.
+    pub fn add_stopped_vehicle(&mut self, vehicle_id: &str, route_id: &str, edge: &str, lane_index: u32, pos_m: f64) -> Result<(), SumoError> {
+        self.helper_call("add_stopped", (vehicle_id, route_id, edge, lane_index, pos_m))
+    }
+
     fn helper_call<A: for<'py> pyo3::call::PyCallArgs<'py>>(&mut self, name: &str, args: A) -> Result<(), SumoError> {
         if !self.open {
             return Err(SumoError::Closed);

@@ -42,3 +42,8 @@ def move_ego(ego_id, x, y, angle_deg, speed):
     ls.vehicle.moveToXY(ego_id, "", -1, x, y, angle_deg, 3)
     ls.vehicle.setSpeed(ego_id, speed)
     ls.vehicle.setPreviousSpeed(ego_id, speed)
+
+
+def add_stopped(vid, route_id, edge, lane_index, pos):
+    ls.vehicle.add(vid, route_id, depart="now", departLane=str(lane_index), departPos=str(pos), departSpeed="0")
+    ls.vehicle.setStop(vid, edge, pos=pos, laneIndex=lane_index, duration=1e6)
