@@ -40,6 +40,32 @@ pub enum Command {
     /// success, out-of-route, timeout or collision. Prints the outcome, duration, route progress
     /// and collisions.
     Run(RunArgs),
+    /// Speed measured side by side in one run, printed as ratios.
+    #[command(subcommand)]
+    Bench(BenchCommand),
+}
+
+#[derive(Debug, Subcommand)]
+pub enum BenchCommand {
+    /// Bare SUMO stepping against the full flowsim step without a model (traffic, observation,
+    /// lane-following driver, ego update, outcome checks), same scenario, demand and seed.
+    Sim {
+        /// The scenario to time.
+        #[arg(long, default_value = "parma_roundabout_09")]
+        scenario: String,
+        /// Its initial condition.
+        #[arg(long, default_value_t = 0)]
+        init: usize,
+        /// At most this many closed-loop steps per round.
+        #[arg(long, default_value_t = 2000)]
+        steps: u64,
+        /// Alternating rounds of each; medians are reported.
+        #[arg(long, default_value_t = 3)]
+        rounds: usize,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 #[derive(Debug, Args)]
@@ -154,6 +180,7 @@ pub fn main() -> ExitCode {
         Command::Map(cmd) => map(cmd),
         Command::Scenarios(cmd) => scenarios(cmd),
         Command::Run(args) => run(args),
+        Command::Bench(cmd) => bench(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -377,6 +404,27 @@ fn run(args: RunArgs) -> Result<()> {
     }
     if let crate::sim::Outcome::Error { cause } = &summary.outcome {
         bail!("{} init {}: episode error: {cause}", summary.scenario, summary.init);
+    }
+    Ok(())
+}
+
+fn bench(cmd: BenchCommand) -> Result<()> {
+    match cmd {
+        BenchCommand::Sim { scenario, init, steps, rounds, json } => {
+            let rt = Runtime::discover()?;
+            let root = scenario::project_root();
+            let (s, _) = Scenario::resolve(&scenario)?;
+            let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
+            let b = crate::bench::sim(&rt, &root, &loaded, init, steps, rounds.max(1))?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&b)?);
+            } else {
+                eprintln!(
+                    "bench sim {} init {}: {} steps x {} rounds, {:.1} agents on average\n  bare SUMO  {:8.1} us/step  {:7.0} steps/s\n  flowsim    {:8.1} us/step  {:7.0} steps/s\n  (SUMO + observation alone {:.1} us/step)\n  ratio      {:.2}x (goal <= 1.5x), peak RSS {:.0} MiB",
+                    b.scenario, b.init, b.steps, b.rounds, b.mean_agents, b.bare_sumo_step_us, b.bare_sumo_steps_per_sec, b.flowsim_step_us, b.flowsim_steps_per_sec, b.observe_step_us, b.ratio, b.peak_rss_mib
+                );
+            }
+        }
     }
     Ok(())
 }

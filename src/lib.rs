@@ -16,6 +16,7 @@
 //!   reproducible bit for bit.
 //!
 //! See ARCHITECTURE.md for the modules and what each may depend on.
+pub mod bench;
 pub mod cli;
 pub mod doctor;
 pub mod fsutil;

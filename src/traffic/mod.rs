@@ -143,13 +143,19 @@ impl SumoTraffic {
 
     fn observe(&mut self) -> Result<(), SumoError> {
         let raw = self.sumo.observe()?;
-        let to_agent = |(id, vclass, type_id, x, y, angle, speed, length, width): sumo::RawAgent| {
-            let heading_rad = heading_from_nav_deg(angle);
-            let center = v2(x, y) - v2(heading_rad.cos(), heading_rad.sin()) * (length / 2.0);
-            Agent { class: AgentClass::from_sumo(&vclass, &type_id), id, center, heading_rad, speed_mps: speed, length_m: length, width_m: width }
-        };
-        let mut agents: Vec<Agent> = raw.vehicles.into_iter().chain(raw.persons).map(to_agent).collect();
-        let ego = agents.iter().position(|a| a.id == EGO_ID).map(|i| agents.remove(i));
+        let mut agents = Vec::with_capacity(raw.agents.len());
+        let mut ego = None;
+        for (id, m) in raw.agents {
+            let Some(info) = self.sumo.agent_info(&id) else { continue };
+            let heading_rad = heading_from_nav_deg(m.angle_deg);
+            let center = v2(m.front_x_m, m.front_y_m) - v2(heading_rad.cos(), heading_rad.sin()) * (info.length_m / 2.0);
+            let agent = Agent { class: AgentClass::from_sumo(&info.vclass, &info.type_id), id, center, heading_rad, speed_mps: m.speed_mps, length_m: info.length_m, width_m: info.width_m };
+            if agent.id == EGO_ID {
+                ego = Some(agent);
+            } else {
+                agents.push(agent);
+            }
+        }
         agents.sort_by(|a, b| a.id.cmp(&b.id));
         self.frame = TrafficFrame {
             time_secs: raw.time_secs,

@@ -120,22 +120,44 @@ fn helper(py: Python<'_>) -> PyResult<Bound<'_, PyModule>> {
     Ok(module)
 }
 
-/// One agent as libsumo reports it: id, vClass, vType, front-bumper x and y (network frame, m),
-/// navigational angle (degrees clockwise from north), speed (m/s), length and width (m).
-pub type RawAgent = (String, String, String, f64, f64, f64, f64, f64, f64);
+/// Facts about an agent that do not change: vClass, vType, length and width (m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AgentInfo {
+    pub vclass: String,
+    pub type_id: String,
+    pub length_m: f64,
+    pub width_m: f64,
+}
 
-/// Everything one step's observation needs, in one call.
+/// One agent this step: front-bumper x and y (network frame, m), navigational angle (degrees
+/// clockwise from north) and speed (m/s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RawMotion {
+    pub front_x_m: f64,
+    pub front_y_m: f64,
+    pub angle_deg: f64,
+    pub speed_mps: f64,
+}
+
+/// Everything one step's observation needs, from one call.
 #[derive(Debug, Clone, Default)]
 pub struct RawFrame {
     pub time_secs: f64,
-    /// Sorted by id.
-    pub vehicles: Vec<RawAgent>,
-    /// Sorted by id.
-    pub persons: Vec<RawAgent>,
+    /// Vehicles then persons, in SUMO's order.
+    pub agents: Vec<(String, RawMotion)>,
     /// (tlLogic id, state letters by linkIndex), sorted by id.
     pub tls: Vec<(String, String)>,
     /// SUMO's own collision records this step: (collider, victim).
     pub collisions: Vec<(String, String)>,
+}
+
+type NewInfo = Vec<(String, String, String, f64, f64)>;
+type ObserveTuple = (f64, Vec<String>, Vec<f64>, NewInfo, Vec<String>, Vec<f64>, NewInfo, Vec<String>, Vec<String>, Vec<(String, String)>);
+
+fn motions(ids: Vec<String>, vals: &[f64], out: &mut Vec<(String, RawMotion)>) {
+    for (id, v) in ids.into_iter().zip(vals.chunks_exact(4)) {
+        out.push((id, RawMotion { front_x_m: v[0], front_y_m: v[1], angle_deg: v[2], speed_mps: v[3] }));
+    }
 }
 
 /// The SUMO version as libsumo reports it ("SUMO 1.28.0" -> "1.28.0"). Needs no simulation.
@@ -152,6 +174,8 @@ pub fn libsumo_version(rt: &Runtime) -> Result<String, SumoError> {
 pub struct Sumo {
     open: bool,
     net_file: PathBuf,
+    /// Static facts of every agent seen, sent once by the helper.
+    info: std::collections::HashMap<String, AgentInfo>,
 }
 
 impl Sumo {
@@ -169,7 +193,7 @@ impl Sumo {
             RUNNING.store(false, Ordering::SeqCst);
             return Err(err.into());
         }
-        Ok(Self { open: true, net_file: config.net_file.clone() })
+        Ok(Self { open: true, net_file: config.net_file.clone(), info: std::collections::HashMap::new() })
     }
 
     pub fn net_file(&self) -> &Path {
@@ -222,16 +246,25 @@ impl Sumo {
         self.call(|m| m.getattr("vehicle")?.call_method1("getSpeed", (vehicle_id,))?.extract())
     }
 
-    /// Positions, speeds and sizes of every vehicle and person, light states and collisions.
-    pub fn observe(&self) -> Result<RawFrame, SumoError> {
+    /// Positions and speeds of every vehicle and person, light states and collisions.
+    pub fn observe(&mut self) -> Result<RawFrame, SumoError> {
         if !self.open {
             return Err(SumoError::Closed);
         }
-        Python::attach(|py| -> PyResult<RawFrame> {
-            let (time_secs, vehicles, persons, tls, collisions) = helper(py)?.call_method0("observe")?.extract()?;
-            Ok(RawFrame { time_secs, vehicles, persons, tls, collisions })
-        })
-        .map_err(SumoError::from)
+        let t: ObserveTuple = Python::attach(|py| -> PyResult<ObserveTuple> { helper(py)?.call_method0("observe")?.extract() }).map_err(SumoError::from)?;
+        let (time_secs, ids, vals, new, pids, pvals, pnew, tl_ids, tl_states, collisions) = t;
+        for (id, vclass, type_id, length_m, width_m) in new.into_iter().chain(pnew) {
+            self.info.insert(id, AgentInfo { vclass, type_id, length_m, width_m });
+        }
+        let mut agents = Vec::with_capacity(ids.len() + pids.len());
+        motions(ids, &vals, &mut agents);
+        motions(pids, &pvals, &mut agents);
+        Ok(RawFrame { time_secs, agents, tls: tl_ids.into_iter().zip(tl_states).collect(), collisions })
+    }
+
+    /// The static facts of an agent seen by [`observe`](Self::observe).
+    pub fn agent_info(&self, id: &str) -> Option<&AgentInfo> {
+        self.info.get(id)
     }
 
     /// Adds the ego on its full route, with SUMO's own speed and lane-change control off.

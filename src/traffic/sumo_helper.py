@@ -2,31 +2,51 @@
 # observation needs, which is far cheaper than one pyo3 round trip per getter.
 import libsumo as ls
 
-_static = {}
+_known = set()
+_tls = None
 
 
 def observe():
-    vehicles = []
-    for vid in sorted(ls.vehicle.getIDList()):
-        s = _static.get(vid)
-        if s is None:
-            s = (ls.vehicle.getVehicleClass(vid), ls.vehicle.getTypeID(vid), ls.vehicle.getLength(vid), ls.vehicle.getWidth(vid))
-            _static[vid] = s
-        x, y = ls.vehicle.getPosition(vid)
-        vehicles.append((vid, s[0], s[1], x, y, ls.vehicle.getAngle(vid), ls.vehicle.getSpeed(vid), s[2], s[3]))
-    persons = []
-    for pid in sorted(ls.person.getIDList()):
-        x, y = ls.person.getPosition(pid)
-        persons.append((pid, "pedestrian", "pedestrian", x, y, ls.person.getAngle(pid), ls.person.getSpeed(pid), ls.person.getLength(pid), ls.person.getWidth(pid)))
-    tls = [(t, ls.trafficlight.getRedYellowGreenState(t)) for t in sorted(ls.trafficlight.getIDList())]
-    collisions = sorted((c.collider, c.victim) for c in ls.simulation.getCollisions())
-    for vid in ls.simulation.getArrivedIDList():
-        _static.pop(vid, None)
-    return ls.simulation.getTime(), vehicles, persons, tls, collisions
+    """(time, vehicle ids, [x, y, angle, speed] * n, new vehicles' (id, vClass, vType, length,
+    width), the same three for persons, light states, collisions). Static facts travel once."""
+    global _tls
+    v = ls.vehicle
+    ids = v.getIDList()
+    new = []
+    for vid in ids:
+        if vid not in _known:
+            _known.add(vid)
+            new.append((vid, v.getVehicleClass(vid), v.getTypeID(vid), v.getLength(vid), v.getWidth(vid)))
+    pos, ang, spd = v.getPosition, v.getAngle, v.getSpeed
+    vals = []
+    for vid in ids:
+        vals.extend(pos(vid))
+        vals.append(ang(vid))
+        vals.append(spd(vid))
+    p = ls.person
+    pids = p.getIDList()
+    pnew = []
+    pvals = []
+    for pid in pids:
+        if pid not in _known:
+            _known.add(pid)
+            pnew.append((pid, "pedestrian", "pedestrian", p.getLength(pid), p.getWidth(pid)))
+        pvals.extend(p.getPosition(pid))
+        pvals.append(p.getAngle(pid))
+        pvals.append(p.getSpeed(pid))
+    if _tls is None:
+        _tls = sorted(ls.trafficlight.getIDList())
+    tls = [ls.trafficlight.getRedYellowGreenState(t) for t in _tls]
+    collisions = []
+    if ls.simulation.getCollidingVehiclesNumber() > 0:
+        collisions = sorted((c.collider, c.victim) for c in ls.simulation.getCollisions())
+    return ls.simulation.getTime(), ids, vals, new, pids, pvals, pnew, _tls, tls, collisions
 
 
 def reset():
-    _static.clear()
+    global _tls
+    _known.clear()
+    _tls = None
 
 
 def add_ego(ego_id, route_id, edges, type_id, depart_speed):

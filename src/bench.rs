@@ -1,0 +1,123 @@
+//! `flowsim bench ...`: speed measured side by side in one run, as ratios.
+use std::path::Path;
+use std::time::Instant;
+
+use crate::planner::LaneFollower;
+use crate::runtime::Runtime;
+use crate::sim::runner::{LoadedScenario, RunError};
+use crate::sim::{EgoRoute, EpisodeContext, SimState, spawn_state};
+use crate::traffic::{SumoTraffic, TrafficBackend};
+use crate::vehicle::VehicleParams;
+
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SimBench {
+    pub scenario: String,
+    pub init: usize,
+    pub rounds: usize,
+    /// Closed-loop steps timed per round (after the ego's spawn).
+    pub steps: u64,
+    pub mean_agents: f64,
+    /// Median over rounds of the mean step time, microseconds.
+    pub bare_sumo_step_us: f64,
+    pub flowsim_step_us: f64,
+    /// SUMO step plus the observation alone (where the rest of the flowsim step goes).
+    pub observe_step_us: f64,
+    /// flowsim step time over bare SUMO step time (goal: at most 1.5).
+    pub ratio: f64,
+    pub bare_sumo_steps_per_sec: f64,
+    pub flowsim_steps_per_sec: f64,
+    /// Peak resident set size of this process, MiB.
+    pub peak_rss_mib: f64,
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Peak resident set size (VmHWM) of this process, MiB.
+pub fn peak_rss_mib() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| l.split_whitespace().nth(1)).and_then(|kb| kb.parse::<f64>().ok()))
+        .map_or(0.0, |kb| kb / 1024.0)
+}
+
+/// Bare SUMO stepping against the full flowsim step (traffic, observation, driver, ego update,
+/// outcome checks) on the same scenario, demand and seed, alternating `rounds` times.
+pub fn sim(rt: &Runtime, root: &Path, loaded: &LoadedScenario, init: usize, max_steps: u64, rounds: usize) -> Result<SimBench, RunError> {
+    let s = &loaded.scenario;
+    let ic = s.initial_conditions.get(init).ok_or(RunError::NoInit { scenario: s.name.clone(), init, count: s.initial_conditions.len() })?;
+    let spec = s.route(&ic.route).ok_or_else(|| RunError::Route { scenario: s.name.clone(), cause: format!("unknown route {}", ic.route) })?;
+    let route = EgoRoute::new(&loaded.map, &spec.edges).map_err(|cause| RunError::Route { scenario: s.name.clone(), cause })?;
+    let params = VehicleParams::mid_size_suv();
+    let horizon = ic.spawn_time_secs + s.max_duration_secs + 30.0;
+    let start = |what: &str| SumoTraffic::start(rt, root, s, &loaded.map, ic.seed, horizon).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: format!("{what}: {e}") });
+    let warm_steps = (ic.spawn_time_secs / crate::vehicle::DT_SECS).ceil() as u64;
+    let (mut bare, mut full, mut observed) = (Vec::new(), Vec::new(), Vec::new());
+    let mut steps = 0;
+    let mut agents_sum = 0usize;
+    for _ in 0..rounds {
+        // flowsim: warm-up, spawn, then closed-loop steps until an outcome or max_steps.
+        let mut traffic = start("flowsim run")?;
+        for _ in 0..warm_steps {
+            traffic.step(None).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;
+        }
+        let ego = spawn_state(&route, &params, ic);
+        let mut state = SimState::new(ego, params.length_m / 2.0 + 1.0, traffic.frame().time_secs);
+        traffic.spawn_ego(&route.edges, &crate::traffic::EgoPlacement { center: crate::geom::v2(ego.x_m, ego.y_m), heading_rad: ego.heading_rad, speed_mps: ego.speed_mps, length_m: params.length_m }).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;
+        let ctx = EpisodeContext { scenario: s, map: &loaded.map, route: &route, params, drivable: &loaded.drivable };
+        let mut driver = LaneFollower::default();
+        let t0 = Instant::now();
+        let mut n = 0;
+        agents_sum = 0;
+        while n < max_steps {
+            let done = crate::sim::step(&mut state, &ctx, &mut traffic, &mut driver, &mut []);
+            n += 1;
+            agents_sum += traffic.frame().agents.len();
+            if done.is_some() {
+                break;
+            }
+        }
+        full.push(t0.elapsed().as_secs_f64() / n as f64);
+        steps = n;
+        drop(traffic);
+        // Bare SUMO: the same warm-up, then the same number of plain simulation steps.
+        let mut traffic = start("bare SUMO")?;
+        let sumo = traffic.sumo();
+        let err = |e: crate::traffic::SumoError| RunError::Start { scenario: s.name.clone(), cause: e.to_string() };
+        for _ in 0..warm_steps {
+            sumo.step().map_err(err)?;
+        }
+        let t0 = Instant::now();
+        for _ in 0..n {
+            sumo.step().map_err(err)?;
+        }
+        bare.push(t0.elapsed().as_secs_f64() / n as f64);
+        drop(traffic);
+        let mut traffic = start("observation")?;
+        for _ in 0..warm_steps {
+            traffic.step(None).map_err(err)?;
+        }
+        let t0 = Instant::now();
+        for _ in 0..n {
+            traffic.step(None).map_err(err)?;
+        }
+        observed.push(t0.elapsed().as_secs_f64() / n as f64);
+    }
+    let (b, f, o) = (median(bare), median(full), median(observed));
+    Ok(SimBench {
+        scenario: s.name.clone(),
+        init,
+        rounds,
+        steps,
+        mean_agents: agents_sum as f64 / steps.max(1) as f64,
+        bare_sumo_step_us: b * 1e6,
+        flowsim_step_us: f * 1e6,
+        observe_step_us: o * 1e6,
+        ratio: f / b,
+        bare_sumo_steps_per_sec: 1.0 / b,
+        flowsim_steps_per_sec: 1.0 / f,
+        peak_rss_mib: peak_rss_mib(),
+    })
+}
