@@ -5,7 +5,7 @@ use std::time::Instant;
 use crate::planner::LaneFollower;
 use crate::runtime::Runtime;
 use crate::sim::runner::{LoadedScenario, RunError};
-use crate::sim::{EgoRoute, EpisodeContext, SimState, spawn_state};
+use crate::sim::{EpisodeContext, SimState, spawn_state};
 use crate::traffic::{SumoTraffic, TrafficBackend};
 use crate::vehicle::VehicleParams;
 
@@ -47,9 +47,7 @@ pub fn peak_rss_mib() -> f64 {
 /// outcome checks) on the same scenario, demand and seed, alternating `rounds` times.
 pub fn sim(rt: &Runtime, root: &Path, loaded: &LoadedScenario, init: usize, max_steps: u64, rounds: usize) -> Result<SimBench, RunError> {
     let s = &loaded.scenario;
-    let ic = s.initial_conditions.get(init).ok_or(RunError::NoInit { scenario: s.name.clone(), init, count: s.initial_conditions.len() })?;
-    let spec = s.route(&ic.route).ok_or_else(|| RunError::Route { scenario: s.name.clone(), cause: format!("unknown route {}", ic.route) })?;
-    let route = EgoRoute::new(&loaded.map, &spec.edges).map_err(|cause| RunError::Route { scenario: s.name.clone(), cause })?;
+    let (ic, route) = loaded.initial(init)?;
     let params = VehicleParams::mid_size_suv();
     let horizon = ic.spawn_time_secs + s.max_duration_secs + 30.0;
     let start = |what: &str| SumoTraffic::start(rt, root, s, &loaded.map, ic.seed, horizon).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: format!("{what}: {e}") });
@@ -120,4 +118,62 @@ pub fn sim(rt: &Runtime, root: &Path, loaded: &LoadedScenario, init: usize, max_
         flowsim_steps_per_sec: 1.0 / f,
         peak_rss_mib: peak_rss_mib(),
     })
+}
+
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct RasterBenchRow {
+    pub size_px: usize,
+    pub m_per_px: f64,
+    pub agents: usize,
+    pub frames: usize,
+    /// Median over rounds of the mean per-frame time, milliseconds.
+    pub render_ms: f64,
+    /// A memset of an output buffer of the same size, milliseconds.
+    pub memset_ms: f64,
+    pub ratio_to_memset: f64,
+}
+
+/// Per-frame render time of the raster at each spec, beside a memset of the same buffer, on
+/// one core. The frames sweep the ego along its route with `agents` agents around it.
+pub fn raster(loaded: &LoadedScenario, init: usize, specs: &[crate::bev::RasterSpec], agents: usize, frames: usize) -> Result<Vec<RasterBenchRow>, RunError> {
+    use crate::bev::{Bev, FrameInput, StaticLayers, render};
+    use crate::traffic::{Agent, AgentClass, LightState};
+    let (_, route) = loaded.initial(init)?;
+    let params = VehicleParams::mid_size_suv();
+    let len = route.length_m();
+    let mut rng = crate::rng::SplitMix64::new(7);
+    let agent_list: Vec<Agent> = (0..agents)
+        .map(|i| {
+            let s = rng.range(0.0, len);
+            let p = route.centerline.point_at(s) + crate::geom::v2(rng.range(-20.0, 20.0), rng.range(-20.0, 20.0));
+            Agent { id: format!("a{i}"), class: AgentClass::Car, center: p, heading_rad: rng.range(-3.1, 3.1), speed_mps: rng.range(0.0, 15.0), length_m: 4.5, width_m: 1.8 }
+        })
+        .collect();
+    let lights: Vec<LightState> = loaded.map.tl_logics.iter().map(|t| LightState { tl_id: t.sumo_id.clone(), state: t.phases[0].state.clone() }).collect();
+    let mut rows = Vec::new();
+    for spec in specs {
+        let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, *spec);
+        let mut bev = Bev::new(*spec);
+        let (mut render_times, mut memset_times) = (Vec::new(), Vec::new());
+        for _round in 0..5 {
+            let t0 = Instant::now();
+            for k in 0..frames {
+                let s = len * k as f64 / frames as f64;
+                let p = route.centerline.point_at(s);
+                let frame = FrameInput { ego: crate::geom::Pose2 { x_m: p.x, y_m: p.y, heading_rad: route.centerline.heading_at(s) }, ego_speed_mps: 8.0, ego_length_m: params.length_m, ego_width_m: params.width_m, agents: &agent_list, lights: &lights };
+                render(&layers, &frame, &mut bev);
+                std::hint::black_box(&bev.data);
+            }
+            render_times.push(t0.elapsed().as_secs_f64() / frames as f64);
+            let t0 = Instant::now();
+            for k in 0..frames {
+                bev.data.fill((k & 0xff) as u8);
+                std::hint::black_box(&bev.data);
+            }
+            memset_times.push(t0.elapsed().as_secs_f64() / frames as f64);
+        }
+        let (r, m) = (median(render_times), median(memset_times));
+        rows.push(RasterBenchRow { size_px: spec.size_px, m_per_px: spec.m_per_px, agents, frames, render_ms: r * 1e3, memset_ms: m * 1e3, ratio_to_memset: r / m });
+    }
+    Ok(rows)
 }

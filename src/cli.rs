@@ -43,10 +43,60 @@ pub enum Command {
     /// Speed measured side by side in one run, printed as ratios.
     #[command(subcommand)]
     Bench(BenchCommand),
+    /// The bird's-eye-view raster.
+    #[command(subcommand)]
+    Bev(BevCommand),
+}
+
+#[derive(Debug, Subcommand)]
+pub enum BevCommand {
+    /// Run an episode (lane-following driver) to --time-secs after the ego's spawn and write
+    /// the raster there: FILE is the colour composite, FILE_<channel>.png each channel.
+    Render {
+        /// The scenario, e.g. parma_roundabout_03.
+        #[arg(long)]
+        scenario: String,
+        /// Its initial condition, 0-9.
+        #[arg(long, default_value_t = 0)]
+        init: usize,
+        /// Seconds after the ego's spawn (the episode's last step if it ends first).
+        #[arg(long, default_value_t = 5.0)]
+        time_secs: f64,
+        /// Raster preset: paper (768 px at 0.25 m/px), small (192 at 1.0) or tiny (64 at 2.0).
+        #[arg(long, default_value = "paper", value_parser = ["paper", "small", "tiny"])]
+        preset: String,
+        /// Where to write the composite PNG.
+        #[arg(long)]
+        png: PathBuf,
+    },
+}
+
+fn raster_spec(preset: &str) -> crate::bev::RasterSpec {
+    match preset {
+        "small" => crate::bev::RasterSpec::SMALL,
+        "tiny" => crate::bev::RasterSpec::TINY,
+        _ => crate::bev::RasterSpec::PAPER,
+    }
 }
 
 #[derive(Debug, Subcommand)]
 pub enum BenchCommand {
+    /// Per-frame raster time at 768 px (paper) and at the small preset, beside a memset of an
+    /// output buffer of the same size, on one core.
+    Raster {
+        /// The scenario whose map is drawn.
+        #[arg(long, default_value = "parma_crossroad_07")]
+        scenario: String,
+        /// Other agents in each frame.
+        #[arg(long, default_value_t = 40)]
+        agents: usize,
+        /// Frames per round (5 rounds; medians are reported).
+        #[arg(long, default_value_t = 200)]
+        frames: usize,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Bare SUMO stepping against the full flowsim step without a model (traffic, observation,
     /// lane-following driver, ego update, outcome checks), same scenario, demand and seed.
     Sim {
@@ -181,6 +231,7 @@ pub fn main() -> ExitCode {
         Command::Scenarios(cmd) => scenarios(cmd),
         Command::Run(args) => run(args),
         Command::Bench(cmd) => bench(cmd),
+        Command::Bev(cmd) => bev(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -410,6 +461,20 @@ fn run(args: RunArgs) -> Result<()> {
 
 fn bench(cmd: BenchCommand) -> Result<()> {
     match cmd {
+        BenchCommand::Raster { scenario, agents, frames, json } => {
+            let root = scenario::project_root();
+            let (s, _) = Scenario::resolve(&scenario)?;
+            let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
+            let rows = crate::bench::raster(&loaded, 0, &[crate::bev::RasterSpec::PAPER, crate::bev::RasterSpec::SMALL], agents, frames.max(1))?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&rows)?);
+            } else {
+                eprintln!("bench raster {scenario}: {agents} agents, {frames} frames x 5 rounds, one core");
+                for r in &rows {
+                    eprintln!("  {:>4} px at {:.2} m/px: render {:7.3} ms/frame, memset {:6.3} ms, ratio {:5.1}x", r.size_px, r.m_per_px, r.render_ms, r.memset_ms, r.ratio_to_memset);
+                }
+            }
+        }
         BenchCommand::Sim { scenario, init, steps, rounds, json } => {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
@@ -423,6 +488,33 @@ fn bench(cmd: BenchCommand) -> Result<()> {
                     "bench sim {} init {}: {} steps x {} rounds, {:.1} agents on average\n  bare SUMO  {:8.1} us/step  {:7.0} steps/s\n  flowsim    {:8.1} us/step  {:7.0} steps/s\n  (SUMO + observation alone {:.1} us/step)\n  ratio      {:.2}x (goal <= 1.5x), peak RSS {:.0} MiB",
                     b.scenario, b.init, b.steps, b.rounds, b.mean_agents, b.bare_sumo_step_us, b.bare_sumo_steps_per_sec, b.flowsim_step_us, b.flowsim_steps_per_sec, b.observe_step_us, b.ratio, b.peak_rss_mib
                 );
+            }
+        }
+    }
+    Ok(())
+}
+
+fn bev(cmd: BevCommand) -> Result<()> {
+    match cmd {
+        BevCommand::Render { scenario, init, time_secs, preset, png } => {
+            let rt = Runtime::discover()?;
+            let root = scenario::project_root();
+            let (s, _) = Scenario::resolve(&scenario)?;
+            let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
+            let (_, route) = loaded.initial(init)?;
+            let spec = raster_spec(&preset);
+            let layers = crate::bev::StaticLayers::build(&loaded.map, &route.lanes.lanes, spec);
+            let at_step = (time_secs / crate::vehicle::DT_SECS).round().max(1.0) as u64;
+            let mut capture = crate::bev::capture::BevCapture::new(layers, crate::vehicle::VehicleParams::mid_size_suv(), at_step);
+            let mut driver = crate::planner::LaneFollower::default();
+            let summary = loaded.run(&rt, &root, init, None, &mut driver, &mut [&mut capture])?;
+            let Some(step) = capture.captured_step else {
+                bail!("{} init {init}: the episode ended before the ego drove ({})", loaded.scenario.name, summary.outcome.label());
+            };
+            let written = crate::bev::png::write_all(&capture.bev, &png).with_context(|| format!("writing {}", png.display()))?;
+            eprintln!("{} init {init}: raster at step {step} (t = {:.2} s), {} px at {} m/px", loaded.scenario.name, capture.captured_time_secs, spec.size_px, spec.m_per_px);
+            for p in written {
+                eprintln!("  wrote {}", p.display());
             }
         }
     }

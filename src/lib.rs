@@ -17,6 +17,7 @@
 //!
 //! See ARCHITECTURE.md for the modules and what each may depend on.
 pub mod bench;
+pub mod bev;
 pub mod cli;
 pub mod doctor;
 pub mod fsutil;

@@ -593,11 +593,18 @@ impl Map {
         self.index.nearest(self, p)
     }
 
-    /// Drivable area: vehicle lanes (normal and internal) as buffered polygons, plus the shapes of
-    /// junctions without walking areas. Where a junction has walking areas (sidewalk corners), its
-    /// internal lanes stand for it, so sidewalks are never drivable.
+    /// Drivable area: vehicle lanes (normal and internal) as buffered polygons, plus
+    /// [`drivable_junction_shapes`](Self::drivable_junction_shapes).
     pub fn drivable_polygons(&self) -> Vec<Polygon> {
         let mut polys: Vec<Polygon> = self.lanes.iter().filter(|l| l.for_vehicles).map(|l| l.shape.buffer(l.width_m)).collect();
+        polys.extend(self.drivable_junction_shapes());
+        polys
+    }
+
+    /// The shapes of junctions with vehicle links and no walking areas. Where a junction has
+    /// walking areas (sidewalk corners), its internal lanes stand for it, so sidewalks are never
+    /// drivable.
+    pub fn drivable_junction_shapes(&self) -> Vec<Polygon> {
         let mut walking = vec![false; self.junctions.len()];
         for e in &self.edges {
             if e.function == EdgeFunction::WalkingArea
@@ -606,6 +613,7 @@ impl Map {
                 walking[j.idx()] = true;
             }
         }
+        let mut polys = Vec::new();
         for (i, j) in self.junctions.iter().enumerate() {
             let has_vehicle_links = j.int_lanes.iter().any(|l| self.lane(*l).for_vehicles);
             if has_vehicle_links && !walking[i]

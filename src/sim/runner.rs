@@ -35,12 +35,19 @@ impl LoadedScenario {
         Ok(Self { scenario, map, drivable })
     }
 
-    /// Runs initial condition `init` with `seed` (the condition's own seed when `None`).
-    pub fn run(&self, rt: &Runtime, root: &Path, init: usize, seed: Option<u64>, driver: &mut dyn Driver, observers: &mut [&mut dyn Observer]) -> Result<EpisodeSummary, RunError> {
+    /// Initial condition `init` and its ego route.
+    pub fn initial(&self, init: usize) -> Result<(&crate::scenario::InitialCondition, EgoRoute), RunError> {
         let s = &self.scenario;
         let ic = s.initial_conditions.get(init).ok_or(RunError::NoInit { scenario: s.name.clone(), init, count: s.initial_conditions.len() })?;
         let route_spec = s.route(&ic.route).ok_or_else(|| RunError::Route { scenario: s.name.clone(), cause: format!("unknown route {}", ic.route) })?;
         let route = EgoRoute::new(&self.map, &route_spec.edges).map_err(|cause| RunError::Route { scenario: s.name.clone(), cause })?;
+        Ok((ic, route))
+    }
+
+    /// Runs initial condition `init` with `seed` (the condition's own seed when `None`).
+    pub fn run(&self, rt: &Runtime, root: &Path, init: usize, seed: Option<u64>, driver: &mut dyn Driver, observers: &mut [&mut dyn Observer]) -> Result<EpisodeSummary, RunError> {
+        let s = &self.scenario;
+        let (ic, route) = self.initial(init)?;
         let seed = seed.unwrap_or(ic.seed);
         let horizon = ic.spawn_time_secs + super::SPAWN_WAIT_SECS + s.max_duration_secs + 5.0;
         let mut traffic = SumoTraffic::start(rt, root, s, &self.map, seed, horizon).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;

@@ -1,0 +1,341 @@
+//! The bird's-eye-view raster the planner sees: 4 channels, ego-centred and ego-rotated.
+//!
+//! # Frame and pixel convention
+//! The raster is `size_px` x `size_px` at `m_per_px`, centred on the ego's centre, rotated so that
+//! the ego's heading points up. Row 0 is the farthest ahead, column 0 the farthest to the left.
+//! Pixel (row, col) has its centre at ego-frame forward `(size/2 - row - 0.5) * m_per_px` and left
+//! `(size/2 - col - 0.5) * m_per_px`; a pixel belongs to a shape when its centre lies inside it.
+//! The same convention holds for the world-frame static cache (row index grows northwards).
+//!
+//! # Channels (u8, channel-major `[4][size][size]`; value / 255 is the normalized value)
+//! 0. Obstacles: the ego's box at 255; every other agent's box (vehicles, cyclists,
+//!    pedestrians, static obstacles) at [`speed_value`]: 26 at standstill up to 230 at 30 m/s.
+//! 1. Drivable area: [`limit_value`] of the speed limit, 255 at 40 m/s.
+//! 2. Ego route: the union of the route's lanes (internal junction lanes included) at
+//!    [`speed_value`] of the ego's speed.
+//! 3. Regulations: yield lines 64, stop signs 102, all-way stops 128, traffic lights by state:
+//!    off 140, green 166, yellow 204, red 255.
+//!
+//! Static layers (drivable area, route, non-signal lines) are drawn once per episode into a
+//! world-aligned raster and sampled per frame through the ego transform; agents and light
+//! states are drawn per frame. The output buffer is reused: rendering allocates nothing.
+pub mod augment;
+pub mod capture;
+pub mod png;
+
+use crate::geom::{Pose2, Vec2, v2};
+use crate::map::{LaneId, LineKind, Map};
+use crate::traffic::{Agent, LightState};
+
+/// Size and resolution of a raster.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RasterSpec {
+    pub size_px: usize,
+    pub m_per_px: f64,
+}
+
+impl RasterSpec {
+    /// The paper's raster: 768 px at 0.25 m/px, 192 m square.
+    pub const PAPER: RasterSpec = RasterSpec { size_px: 768, m_per_px: 0.25 };
+    /// CPU preset: 192 px at 1 m/px, the same 192 m square.
+    pub const SMALL: RasterSpec = RasterSpec { size_px: 192, m_per_px: 1.0 };
+    /// Test preset: 64 px at 2 m/px, 128 m square.
+    pub const TINY: RasterSpec = RasterSpec { size_px: 64, m_per_px: 2.0 };
+
+    pub fn extent_m(&self) -> f64 {
+        self.size_px as f64 * self.m_per_px
+    }
+}
+
+pub const CHANNELS: usize = 4;
+pub const CH_OBSTACLES: usize = 0;
+pub const CH_DRIVABLE: usize = 1;
+pub const CH_ROUTE: usize = 2;
+pub const CH_REGULATIONS: usize = 3;
+
+pub const EGO_VALUE: u8 = 255;
+pub const YIELD_VALUE: u8 = 64;
+pub const STOP_SIGN_VALUE: u8 = 102;
+pub const ALLWAY_STOP_VALUE: u8 = 128;
+pub const LIGHT_OFF_VALUE: u8 = 140;
+pub const LIGHT_GREEN_VALUE: u8 = 166;
+pub const LIGHT_YELLOW_VALUE: u8 = 204;
+pub const LIGHT_RED_VALUE: u8 = 255;
+/// Speeds at and above this saturate the obstacle and route values.
+pub const SPEED_SCALE_MPS: f64 = 30.0;
+/// Speed limits at and above this give 255 in the drivable channel.
+pub const LIMIT_SCALE_MPS: f64 = 40.0;
+
+/// Obstacle and route value of a speed: 26 + 204 * min(v / 30 m/s, 1), never 0, so a standing
+/// car is still visible.
+pub fn speed_value(speed_mps: f64) -> u8 {
+    (26.0 + 204.0 * (speed_mps.max(0.0) / SPEED_SCALE_MPS).min(1.0)).round() as u8
+}
+
+/// Drivable-area value of a speed limit: 255 * min(limit / 40 m/s, 1), at least 1.
+pub fn limit_value(limit_mps: f64) -> u8 {
+    (255.0 * (limit_mps / LIMIT_SCALE_MPS).min(1.0)).round().max(1.0) as u8
+}
+
+/// Channel-4 value of a traffic light's state letter.
+pub fn light_value(letter: char) -> u8 {
+    match letter {
+        'g' | 'G' => LIGHT_GREEN_VALUE,
+        'y' | 'Y' => LIGHT_YELLOW_VALUE,
+        'r' | 'R' | 's' | 'u' => LIGHT_RED_VALUE,
+        _ => LIGHT_OFF_VALUE,
+    }
+}
+
+/// A 4-channel raster, channel-major, with the scratch space rendering reuses.
+#[derive(Debug, Clone)]
+pub struct Bev {
+    pub spec: RasterSpec,
+    pub data: Vec<u8>,
+    scratch: Vec<f64>,
+}
+
+impl Bev {
+    pub fn new(spec: RasterSpec) -> Self {
+        Self { spec, data: vec![0; CHANNELS * spec.size_px * spec.size_px], scratch: Vec::with_capacity(64) }
+    }
+    pub fn channel(&self, c: usize) -> &[u8] {
+        let n = self.spec.size_px * self.spec.size_px;
+        &self.data[c * n..(c + 1) * n]
+    }
+    pub fn at(&self, c: usize, row: usize, col: usize) -> u8 {
+        self.channel(c)[row * self.spec.size_px + col]
+    }
+}
+
+/// A traffic-light stop line, drawn per frame in its light's state.
+#[derive(Debug, Clone)]
+struct LightLine {
+    corners: [Vec2; 4],
+    tl_id: String,
+    link_index: usize,
+}
+
+/// The static layers of one episode, in a world-aligned raster: per cell drivable value, route
+/// mask (255 on the route) and static regulation value.
+#[derive(Debug, Clone)]
+pub struct StaticLayers {
+    spec: RasterSpec,
+    origin: Vec2,
+    cols: usize,
+    rows: usize,
+    cells: Vec<[u8; 4]>,
+    light_lines: Vec<LightLine>,
+}
+
+/// Fills a simple polygon given in pixel coordinates (x right, y down, pixel (i, j) centred at
+/// (j + 0.5, i + 0.5)) with the even-odd rule, calling `put(row, col_start, col_end)` per span.
+fn fill_polygon(points: &[(f64, f64)], rows: usize, cols: usize, xs: &mut Vec<f64>, mut put: impl FnMut(usize, usize, usize)) {
+    if points.len() < 3 || rows == 0 || cols == 0 {
+        return;
+    }
+    let (mut ymin, mut ymax) = (f64::INFINITY, f64::NEG_INFINITY);
+    for p in points {
+        ymin = ymin.min(p.1);
+        ymax = ymax.max(p.1);
+    }
+    let r0 = ((ymin - 0.5).ceil().max(0.0)) as usize;
+    let r1 = ((ymax - 0.5).floor().min(rows as f64 - 1.0)) as i64;
+    let mut r = r0 as i64;
+    while r <= r1 {
+        let y = r as f64 + 0.5;
+        xs.clear();
+        let n = points.len();
+        for i in 0..n {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            if (a.1 <= y) != (b.1 <= y) {
+                xs.push(a.0 + (y - a.1) * (b.0 - a.0) / (b.1 - a.1));
+            }
+        }
+        xs.sort_by(f64::total_cmp);
+        for pair in xs.chunks_exact(2) {
+            // Columns whose centres lie in [x0, x1).
+            let c0 = (pair[0] - 0.5).ceil().max(0.0);
+            let c1 = (pair[1] - 0.5).ceil().min(cols as f64);
+            if c1 > c0 {
+                put(r as usize, c0 as usize, c1 as usize);
+            }
+        }
+        r += 1;
+    }
+}
+
+fn line_corners(center: Vec2, heading_rad: f64, width_m: f64, depth_m: f64) -> [Vec2; 4] {
+    let f = v2(heading_rad.cos(), heading_rad.sin()) * (depth_m / 2.0);
+    let l = v2(-heading_rad.sin(), heading_rad.cos()) * (width_m / 2.0);
+    // Centred half a depth behind the lane end, so the line sits on the lane.
+    let c = center - f;
+    [c + f + l, c - f + l, c - f - l, c + f - l]
+}
+
+impl StaticLayers {
+    /// Draws the map's drivable area and regulation lines, and the route's lanes, around the
+    /// map's extent plus the raster's half-size, so frames near the edge sample empty cells.
+    pub fn build(map: &Map, route_lanes: &[LaneId], spec: RasterSpec) -> StaticLayers {
+        let b = map.location.conv_boundary;
+        let margin = spec.extent_m() / 2.0 + 10.0;
+        let origin = v2(b[0] - margin, b[1] - margin);
+        let res = spec.m_per_px;
+        let cols = ((b[2] - b[0] + 2.0 * margin) / res).ceil() as usize;
+        let rows = ((b[3] - b[1] + 2.0 * margin) / res).ceil() as usize;
+        let mut layers = StaticLayers { spec, origin, cols, rows, cells: vec![[0; 4]; cols * rows], light_lines: Vec::new() };
+        // Drivable area: the faster limit wins where areas overlap.
+        let mut polys: Vec<(crate::geom::Polygon, u8)> = Vec::new();
+        for l in map.lanes.iter().filter(|l| l.for_vehicles) {
+            polys.push((l.shape.buffer(l.width_m), limit_value(l.speed_mps)));
+        }
+        // Junction areas carry no limit of their own: an urban 50 km/h.
+        for p in map.drivable_junction_shapes() {
+            polys.push((p, limit_value(50.0 / 3.6)));
+        }
+        for (poly, value) in &polys {
+            layers.fill_world(&poly.points, |cell| cell[0] = cell[0].max(*value));
+        }
+        for l in route_lanes {
+            let lane = map.lane(*l);
+            layers.fill_world(&lane.shape.buffer(lane.width_m).points, |cell| cell[1] = 255);
+        }
+        let depth = (1.5 * res).max(0.5);
+        for line in map.stop_lines() {
+            let corners = line_corners(line.center, line.heading_rad, line.width_m, depth);
+            let value = match line.kind {
+                LineKind::Yield => YIELD_VALUE,
+                LineKind::Stop => STOP_SIGN_VALUE,
+                LineKind::AllWayStop => ALLWAY_STOP_VALUE,
+                LineKind::TrafficLight => {
+                    if let (Some(tl), Some(k)) = (&line.tl, line.link_indices.first()) {
+                        layers.light_lines.push(LightLine { corners, tl_id: tl.clone(), link_index: *k as usize });
+                    }
+                    continue;
+                }
+            };
+            layers.fill_world(&corners, |cell| cell[2] = cell[2].max(value));
+        }
+        layers
+    }
+
+    fn fill_world(&mut self, points: &[Vec2], mut f: impl FnMut(&mut [u8; 4])) {
+        let res = self.spec.m_per_px;
+        let pts: Vec<(f64, f64)> = points.iter().map(|p| ((p.x - self.origin.x) / res, (p.y - self.origin.y) / res)).collect();
+        let cols = self.cols;
+        let cells = &mut self.cells;
+        let mut xs = Vec::new();
+        fill_polygon(&pts, self.rows, cols, &mut xs, |r, c0, c1| {
+            for cell in &mut cells[r * cols + c0..r * cols + c1] {
+                f(cell);
+            }
+        });
+    }
+
+    pub fn spec(&self) -> RasterSpec {
+        self.spec
+    }
+}
+
+/// What one frame draws besides the static layers.
+#[derive(Debug, Clone, Copy)]
+pub struct FrameInput<'a> {
+    /// The ego's centre and heading in the world frame.
+    pub ego: Pose2,
+    pub ego_speed_mps: f64,
+    pub ego_length_m: f64,
+    pub ego_width_m: f64,
+    pub agents: &'a [Agent],
+    pub lights: &'a [LightState],
+}
+
+/// Pixel coordinates (x = column, y = row, continuous) of a world point for this frame.
+#[derive(Debug, Clone, Copy)]
+pub struct PixelFromWorld {
+    ego: Vec2,
+    cos: f64,
+    sin: f64,
+    half: f64,
+    inv_res: f64,
+}
+
+impl PixelFromWorld {
+    pub fn new(ego: Pose2, spec: RasterSpec) -> Self {
+        Self { ego: v2(ego.x_m, ego.y_m), cos: ego.heading_rad.cos(), sin: ego.heading_rad.sin(), half: spec.size_px as f64 / 2.0, inv_res: 1.0 / spec.m_per_px }
+    }
+    pub fn apply(&self, p: Vec2) -> (f64, f64) {
+        let d = p - self.ego;
+        let forward = self.cos * d.x + self.sin * d.y;
+        let left = -self.sin * d.x + self.cos * d.y;
+        (self.half - left * self.inv_res, self.half - forward * self.inv_res)
+    }
+}
+
+fn fill_box(plane: &mut [u8], size: usize, to_px: &PixelFromWorld, corners: &[Vec2; 4], xs: &mut Vec<f64>, value: u8) {
+    let pts = corners.map(|c| to_px.apply(c));
+    fill_polygon(&pts, size, size, xs, |r, c0, c1| plane[r * size + c0..r * size + c1].fill(value));
+}
+
+/// Renders one frame into `out` (same spec as the layers).
+pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
+    let spec = layers.spec;
+    debug_assert_eq!(out.spec, spec);
+    let size = spec.size_px;
+    let n = size * size;
+    let xs = &mut out.scratch;
+    let (obstacles, rest) = out.data.split_at_mut(n);
+    let (drivable, rest) = rest.split_at_mut(n);
+    let (route, regulations) = rest.split_at_mut(n);
+    // Static layers: step through the world raster in 16.16 fixed point along each output row.
+    let (c, s) = (frame.ego.heading_rad.cos(), frame.ego.heading_rad.sin());
+    let half = size as f64 / 2.0;
+    let to_grid = |forward_px: f64, left_px: f64| -> (f64, f64) {
+        let wx = frame.ego.x_m + (c * forward_px - s * left_px) * spec.m_per_px;
+        let wy = frame.ego.y_m + (s * forward_px + c * left_px) * spec.m_per_px;
+        ((wx - layers.origin.x) / spec.m_per_px, (wy - layers.origin.y) / spec.m_per_px)
+    };
+    const ONE: f64 = 65536.0;
+    // The cache has the output's resolution; one column right is one pixel less "left".
+    let (du, dv) = ((s * ONE) as i64, (-c * ONE) as i64);
+    let route_value = speed_value(frame.ego_speed_mps);
+    let (cols, rows) = (layers.cols as u64, layers.rows as u64);
+    for r in 0..size {
+        let (gx, gy) = to_grid(half - r as f64 - 0.5, half - 0.5);
+        let mut u = (gx * ONE) as i64;
+        let mut v = (gy * ONE) as i64;
+        let row = r * size..(r + 1) * size;
+        let (drow, rrow, grow) = (&mut drivable[row.clone()], &mut route[row.clone()], &mut regulations[row]);
+        for col in 0..size {
+            let (ix, iy) = ((u >> 16) as u64, (v >> 16) as u64);
+            let cell = if ix < cols && iy < rows { layers.cells[(iy * cols + ix) as usize] } else { [0; 4] };
+            drow[col] = cell[0];
+            rrow[col] = cell[1] & route_value;
+            grow[col] = cell[2];
+            u += du;
+            v += dv;
+        }
+    }
+    // Dynamic layers.
+    obstacles.fill(0);
+    let to_px = PixelFromWorld::new(frame.ego, spec);
+    let reach = spec.extent_m() * std::f64::consts::FRAC_1_SQRT_2 + 20.0;
+    let ego_center = v2(frame.ego.x_m, frame.ego.y_m);
+    for a in frame.agents {
+        if (a.center - ego_center).norm() > reach {
+            continue;
+        }
+        fill_box(obstacles, size, &to_px, &a.footprint().corners(), xs, speed_value(a.speed_mps));
+    }
+    let ego_box = crate::geom::OrientedBox { center: ego_center, heading_rad: frame.ego.heading_rad, length_m: frame.ego_length_m, width_m: frame.ego_width_m };
+    fill_box(obstacles, size, &to_px, &ego_box.corners(), xs, EGO_VALUE);
+    for line in &layers.light_lines {
+        let letter = frame.lights.iter().find(|l| l.tl_id == line.tl_id).and_then(|l| l.state.chars().nth(line.link_index)).unwrap_or('O');
+        let value = light_value(letter);
+        let pts = line.corners.map(|p| to_px.apply(p));
+        fill_polygon(&pts, size, size, xs, |r, c0, c1| {
+            for px in &mut regulations[r * size + c0..r * size + c1] {
+                *px = (*px).max(value);
+            }
+        });
+    }
+}
