@@ -135,6 +135,24 @@ pub struct RunArgs {
     /// Print one JSON document on stdout instead of text.
     #[arg(long)]
     json: bool,
+    /// Save the rerun recording here (default: runs/<scenario>-init<K>.rrd).
+    #[arg(long, conflicts_with_all = ["rerun_spawn", "rerun_connect", "no_rerun"])]
+    rerun_save: Option<PathBuf>,
+    /// Stream to a newly spawned rerun viewer (the venv's) instead of a file.
+    #[arg(long, conflicts_with_all = ["rerun_connect", "no_rerun"])]
+    rerun_spawn: bool,
+    /// Stream to a running rerun viewer at this gRPC address, e.g. rerun+http://127.0.0.1:9876/proxy.
+    #[arg(long, conflicts_with = "no_rerun")]
+    rerun_connect: Option<String>,
+    /// Log nothing to rerun.
+    #[arg(long)]
+    no_rerun: bool,
+    /// Log the BEV images every N steps (1 = every 50 ms step).
+    #[arg(long, default_value_t = 10)]
+    rerun_bev_every: u64,
+    /// Raster preset of the logged BEV: paper, small or tiny.
+    #[arg(long, default_value = "small", value_parser = ["paper", "small", "tiny"])]
+    rerun_bev_preset: String,
 }
 
 #[derive(Debug, Subcommand)]
@@ -436,9 +454,35 @@ fn run(args: RunArgs) -> Result<()> {
     let (s, _) = Scenario::resolve(&args.scenario)?;
     let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
     let mut driver = crate::planner::LaneFollower::default();
+    let sink = if args.no_rerun {
+        None
+    } else if args.rerun_spawn {
+        Some(crate::viz::Sink::Spawn)
+    } else if let Some(addr) = &args.rerun_connect {
+        Some(crate::viz::Sink::Connect(addr.clone()))
+    } else {
+        Some(crate::viz::Sink::Save(args.rerun_save.clone().unwrap_or_else(|| root.join("runs").join(format!("{}-init{}.rrd", loaded.scenario.name, args.init)))))
+    };
+    let mut logger = match &sink {
+        Some(sink) => {
+            let (_, route) = loaded.initial(args.init)?;
+            let layers = crate::bev::StaticLayers::build(&loaded.map, &route.lanes.lanes, raster_spec(&args.rerun_bev_preset));
+            Some(crate::viz::RerunLogger::new(&rt, sink, &loaded.map, &route, layers, args.rerun_bev_every, crate::vehicle::VehicleParams::mid_size_suv())?)
+        }
+        None => None,
+    };
     let started = std::time::Instant::now();
-    let summary = loaded.run(&rt, &root, args.init, args.seed, &mut driver, &mut [])?;
+    let summary = match logger.as_mut() {
+        Some(l) => loaded.run(&rt, &root, args.init, args.seed, &mut driver, &mut [l])?,
+        None => loaded.run(&rt, &root, args.init, args.seed, &mut driver, &mut [])?,
+    };
     let wall = started.elapsed().as_secs_f64();
+    if let Some(l) = &logger {
+        l.flush()?;
+        if let Some(e) = l.error() {
+            eprintln!("flowsim: rerun logging failed part-way: {e}");
+        }
+    }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
     } else {
@@ -452,6 +496,10 @@ fn run(args: RunArgs) -> Result<()> {
             summary.scenario, summary.init, summary.seed, summary.driver, summary.outcome.label(), summary.duration_secs, wall, summary.steps,
             100.0 * summary.route_progress, summary.route_length_m, if summary.dac_ok { "ok" } else { "violated" }, summary.off_drivable_steps, summary.j_exec, summary.max_agents, summary.sumo_ego_collisions
         );
+    }
+    if let Some(crate::viz::Sink::Save(path)) = &sink {
+        let size = std::fs::metadata(path).map_or(0, |m| m.len());
+        eprintln!("  rerun recording {} ({:.1} MB); open it with: {} {}", path.display(), size as f64 / 1e6, rt.venv_bin("rerun").display(), path.display());
     }
     if let crate::sim::Outcome::Error { cause } = &summary.outcome {
         bail!("{} init {}: episode error: {cause}", summary.scenario, summary.init);

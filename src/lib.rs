@@ -31,3 +31,4 @@ pub mod scenario;
 pub mod sim;
 pub mod traffic;
 pub mod vehicle;
+pub mod viz;

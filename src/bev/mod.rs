@@ -235,6 +235,11 @@ impl StaticLayers {
     pub fn spec(&self) -> RasterSpec {
         self.spec
     }
+
+    /// Centre, tlLogic and link index of every traffic-light stop line.
+    pub fn light_points(&self) -> Vec<(Vec2, String, usize)> {
+        self.light_lines.iter().map(|l| ((l.corners[0] + l.corners[2]) / 2.0, l.tl_id.clone(), l.link_index)).collect()
+    }
 }
 
 /// What one frame draws besides the static layers.

@@ -1,0 +1,68 @@
+//! rerun debugging: an episode saved to .rrd and read back with the venv's `rerun rrd print`
+//! holds the expected entity paths and one ego row per step.
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use flowsim::bev::{RasterSpec, StaticLayers};
+use flowsim::runtime::Runtime;
+use flowsim::scenario::Scenario;
+use flowsim::sim::runner::LoadedScenario;
+use flowsim::vehicle::VehicleParams;
+use flowsim::viz::{RerunLogger, Sink};
+
+#[test]
+fn an_episode_saved_to_rrd_reads_back_with_its_entities_and_steps() {
+    let rt = Runtime::discover().expect("venv");
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let (s, _) = Scenario::resolve("parma_crossroad_05").expect("scenario");
+    let loaded = LoadedScenario::load(&root, s).expect("load");
+    let (_, route) = loaded.initial(0).expect("route");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("episode.rrd");
+    let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, RasterSpec::TINY);
+    let bev_every = 20;
+    let mut logger = RerunLogger::new(&rt, &Sink::Save(path.clone()), &loaded.map, &route, layers, bev_every, VehicleParams::mid_size_suv()).expect("logger");
+    let summary = loaded.run(&rt, &root, 0, None, &mut flowsim::planner::LaneFollower::default(), &mut [&mut logger]).expect("episode");
+    logger.flush().expect("flush");
+    assert!(logger.error().is_none(), "{:?}", logger.error());
+    drop(logger);
+    let out = std::process::Command::new(rt.venv_bin("rerun")).args(["rrd", "print"]).arg(&path).env("RERUN_ANALYTICS", "0").output().expect("rerun rrd print");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    // "Chunk(...) with N rows (...) - /entity - data columns: [...]"
+    let mut rows: BTreeMap<String, u64> = BTreeMap::new();
+    for line in text.lines().filter(|l| l.starts_with("Chunk(")) {
+        let n: u64 = line.split(" with ").nth(1).and_then(|r| r.split(' ').next()).and_then(|v| v.parse().ok()).expect("row count");
+        let entity = line.split(" - ").nth(1).expect("entity").to_owned();
+        *rows.entry(entity).or_default() += n;
+    }
+    for entity in [
+        "/world/map/lanes",
+        "/world/map/drivable",
+        "/world/map/stop_lines",
+        "/world/map/crossings",
+        "/world/route",
+        "/world/ego",
+        "/world/agents",
+        "/world/lights",
+        "/world/plan",
+        "/world/path",
+        "/bev/composite",
+        "/bev/obstacles",
+        "/bev/drivable",
+        "/bev/route",
+        "/bev/regulations",
+        "/scalars/speed_mps",
+        "/scalars/accel_mps2",
+        "/scalars/kappa_per_m",
+        "/scalars/jerk_mps3",
+        "/scalars/route_progress_m",
+        "/events",
+    ] {
+        assert!(rows.contains_key(entity), "{entity} missing; have {:?}", rows.keys().collect::<Vec<_>>());
+    }
+    assert!(summary.steps > 100, "{summary:?}");
+    assert_eq!(rows["/world/ego"], summary.steps, "one ego row per step");
+    assert_eq!(rows["/scalars/speed_mps"], summary.steps);
+    assert_eq!(rows["/bev/composite"], summary.steps.div_ceil(bev_every), "BEV decimated to every {bev_every} steps");
+}
