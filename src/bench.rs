@@ -66,11 +66,13 @@ pub fn sim(rt: &Runtime, root: &Path, loaded: &LoadedScenario, init: usize, max_
         traffic.spawn_ego(&route.edges, &crate::traffic::EgoPlacement { center: crate::geom::v2(ego.x_m, ego.y_m), heading_rad: ego.heading_rad, speed_mps: ego.speed_mps, length_m: params.length_m }).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;
         let ctx = EpisodeContext { scenario: s, map: &loaded.map, route: &route, params, drivable: &loaded.drivable };
         let mut driver = LaneFollower::default();
+        let mut vehicle = crate::vehicle::Kinematic::new(&params);
+        crate::vehicle::VehicleModel::reset(&mut vehicle, &ego);
         let t0 = Instant::now();
         let mut n = 0;
         agents_sum = 0;
         while n < max_steps {
-            let done = crate::sim::step(&mut state, &ctx, &mut traffic, &mut driver, &mut []);
+            let done = crate::sim::step(&mut state, &ctx, &mut traffic, &mut driver, &mut vehicle, &mut []);
             n += 1;
             agents_sum += traffic.frame().agents.len();
             if done.is_some() {

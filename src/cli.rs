@@ -46,6 +46,65 @@ pub enum Command {
     /// The bird's-eye-view raster.
     #[command(subcommand)]
     Bev(BevCommand),
+    /// The ego's learned deep dynamics model.
+    #[command(subcommand)]
+    Dynamics(DynamicsCommand),
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct VehicleArgs {
+    /// What moves the ego: the learned deep dynamics model (default, as in the paper), the
+    /// reference plant it was trained on, or the kinematic bicycle.
+    #[arg(long, default_value = "learned", value_parser = ["learned", "plant", "kinematic"])]
+    vehicle: String,
+    /// The learned model's folder (config.json + model.safetensors).
+    #[arg(long, default_value = "models/dynamics")]
+    dynamics: PathBuf,
+}
+
+fn vehicle_model(args: &VehicleArgs) -> Result<Box<dyn crate::vehicle::VehicleModel>> {
+    let params = crate::vehicle::VehicleParams::mid_size_suv();
+    Ok(match args.vehicle.as_str() {
+        "kinematic" => Box::new(crate::vehicle::Kinematic::new(&params)),
+        "plant" => Box::new(crate::vehicle::plant::Plant::new(crate::vehicle::plant::PlantParams::suv(), &crate::vehicle::EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 0.0 }, crate::vehicle::DT_SECS)),
+        _ => Box::new(crate::vehicle::learned::LearnedDynamics::load(&root_path(&args.dynamics))?),
+    })
+}
+
+#[derive(Debug, Subcommand)]
+pub enum DynamicsCommand {
+    /// Train the deep dynamics model on fresh plant rollouts with rich excitation and write
+    /// DIR/config.json and DIR/model.safetensors.
+    Train {
+        /// Output folder.
+        #[arg(long, default_value = "models/dynamics")]
+        out: PathBuf,
+        /// Optimizer steps.
+        #[arg(long, default_value_t = 12_000)]
+        steps: usize,
+        /// Plant rollouts of 30 s each.
+        #[arg(long, default_value_t = 400)]
+        sequences: usize,
+        /// Seed of the rollouts, the initialization and the batches.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+    },
+    /// One-step and 64-step open-loop errors (position, heading, speed) against the plant on
+    /// held-out rollouts: the learned model and the kinematic bicycle.
+    Eval {
+        /// The model's folder.
+        #[arg(long, default_value = "models/dynamics")]
+        model: PathBuf,
+        /// Held-out rollout windows.
+        #[arg(long, default_value_t = 500)]
+        windows: usize,
+        /// Seed of the held-out rollouts (the training used another).
+        #[arg(long, default_value_t = 1_000_003)]
+        seed: u64,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 #[derive(Debug, Subcommand)]
@@ -68,6 +127,8 @@ pub enum BevCommand {
         /// Where to write the composite PNG.
         #[arg(long)]
         png: PathBuf,
+        #[command(flatten)]
+        vehicle: VehicleArgs,
     },
 }
 
@@ -135,6 +196,8 @@ pub struct RunArgs {
     /// Print one JSON document on stdout instead of text.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
     /// Save the rerun recording here (default: runs/<scenario>-init<K>.rrd).
     #[arg(long, conflicts_with_all = ["rerun_spawn", "rerun_connect", "no_rerun"])]
     rerun_save: Option<PathBuf>,
@@ -250,6 +313,7 @@ pub fn main() -> ExitCode {
         Command::Run(args) => run(args),
         Command::Bench(cmd) => bench(cmd),
         Command::Bev(cmd) => bev(cmd),
+        Command::Dynamics(cmd) => dynamics(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -454,6 +518,7 @@ fn run(args: RunArgs) -> Result<()> {
     let (s, _) = Scenario::resolve(&args.scenario)?;
     let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
     let mut driver = crate::planner::LaneFollower::default();
+    let mut vehicle = vehicle_model(&args.vehicle)?;
     let sink = if args.no_rerun {
         None
     } else if args.rerun_spawn {
@@ -473,8 +538,8 @@ fn run(args: RunArgs) -> Result<()> {
     };
     let started = std::time::Instant::now();
     let summary = match logger.as_mut() {
-        Some(l) => loaded.run(&rt, &root, args.init, args.seed, &mut driver, &mut [l])?,
-        None => loaded.run(&rt, &root, args.init, args.seed, &mut driver, &mut [])?,
+        Some(l) => loaded.run(&rt, args.init, args.seed, &mut driver, vehicle.as_mut(), &mut [l])?,
+        None => loaded.run(&rt, args.init, args.seed, &mut driver, vehicle.as_mut(), &mut [])?,
     };
     let wall = started.elapsed().as_secs_f64();
     if let Some(l) = &logger {
@@ -492,8 +557,8 @@ fn run(args: RunArgs) -> Result<()> {
             _ => String::new(),
         };
         eprintln!(
-            "{} init {} seed {} driver {}: {}{with}\n  {:.1} s simulated in {:.1} s wall ({} steps), route progress {:.1}% of {:.0} m, DAC {}, off-drivable steps {}, J_exec {:.2} m/s3, up to {} agents, SUMO ego collisions {}",
-            summary.scenario, summary.init, summary.seed, summary.driver, summary.outcome.label(), summary.duration_secs, wall, summary.steps,
+            "{} init {} seed {} driver {} vehicle {}: {}{with}\n  {:.1} s simulated in {:.1} s wall ({} steps), route progress {:.1}% of {:.0} m, DAC {}, off-drivable steps {}, J_exec {:.2} m/s3, up to {} agents, SUMO ego collisions {}",
+            summary.scenario, summary.init, summary.seed, summary.driver, summary.vehicle, summary.outcome.label(), summary.duration_secs, wall, summary.steps,
             100.0 * summary.route_progress, summary.route_length_m, if summary.dac_ok { "ok" } else { "violated" }, summary.off_drivable_steps, summary.j_exec, summary.max_agents, summary.sumo_ego_collisions
         );
     }
@@ -544,7 +609,7 @@ fn bench(cmd: BenchCommand) -> Result<()> {
 
 fn bev(cmd: BevCommand) -> Result<()> {
     match cmd {
-        BevCommand::Render { scenario, init, time_secs, preset, png } => {
+        BevCommand::Render { scenario, init, time_secs, preset, png, vehicle } => {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
             let (s, _) = Scenario::resolve(&scenario)?;
@@ -555,7 +620,8 @@ fn bev(cmd: BevCommand) -> Result<()> {
             let at_step = (time_secs / crate::vehicle::DT_SECS).round().max(1.0) as u64;
             let mut capture = crate::bev::capture::BevCapture::new(layers, crate::vehicle::VehicleParams::mid_size_suv(), at_step);
             let mut driver = crate::planner::LaneFollower::default();
-            let summary = loaded.run(&rt, &root, init, None, &mut driver, &mut [&mut capture])?;
+            let mut vehicle = vehicle_model(&vehicle)?;
+            let summary = loaded.run(&rt, init, None, &mut driver, vehicle.as_mut(), &mut [&mut capture])?;
             let Some(step) = capture.captured_step else {
                 bail!("{} init {init}: the episode ended before the ego drove ({})", loaded.scenario.name, summary.outcome.label());
             };
@@ -563,6 +629,42 @@ fn bev(cmd: BevCommand) -> Result<()> {
             eprintln!("{} init {init}: raster at step {step} (t = {:.2} s), {} px at {} m/px", loaded.scenario.name, capture.captured_time_secs, spec.size_px, spec.m_per_px);
             for p in written {
                 eprintln!("  wrote {}", p.display());
+            }
+        }
+    }
+    Ok(())
+}
+
+fn dynamics(cmd: DynamicsCommand) -> Result<()> {
+    use crate::vehicle::learned;
+    match cmd {
+        DynamicsCommand::Train { out, steps, sequences, seed } => {
+            let opts = learned::TrainOptions { seed, sequences, optimizer_steps: steps, ..Default::default() };
+            let bar = progress(steps, "train");
+            let started = std::time::Instant::now();
+            let cfg = learned::train(&opts, &root_path(&out), |step, loss| {
+                if step % 100 == 0 {
+                    bar.set_position(step as u64);
+                    bar.set_message(format!("loss {loss:.5}"));
+                }
+            })?;
+            bar.finish_and_clear();
+            eprintln!("trained {} steps on {} rollouts in {:.0} s, final loss {:.5} (normalized MSE); wrote {}", steps, sequences, started.elapsed().as_secs_f64(), cfg.train.final_loss, out.display());
+        }
+        DynamicsCommand::Eval { model, windows, seed, json } => {
+            let mut m = learned::LearnedDynamics::load(&root_path(&model))?;
+            let e = learned::evaluate(&mut m, seed, windows);
+            if json {
+                println!("{}", serde_json::to_string_pretty(&e)?);
+            } else {
+                eprintln!("dynamics eval: {} held-out windows against the plant (median / p90)", e.windows);
+                for (name, m) in [("learned", &e.learned), ("kinematic", &e.kinematic)] {
+                    eprintln!(
+                        "  {name:<9} 1-step pos {:.4}/{:.4} m  head {:.5}/{:.5} rad  speed {:.4}/{:.4} m/s | 64-step pos {:.3}/{:.3} m  head {:.4}/{:.4} rad  speed {:.3}/{:.3} m/s",
+                        m.one_step_position_m.median, m.one_step_position_m.p90, m.one_step_heading_rad.median, m.one_step_heading_rad.p90, m.one_step_speed_mps.median, m.one_step_speed_mps.p90,
+                        m.rollout64_position_m.median, m.rollout64_position_m.p90, m.rollout64_heading_rad.median, m.rollout64_heading_rad.p90, m.rollout64_speed_mps.median, m.rollout64_speed_mps.p90
+                    );
+                }
             }
         }
     }

@@ -311,6 +311,20 @@ impl Polyline {
         Frenet { s_m: best.1, d_m: best.2 }
     }
 
+    /// The line lengthened by `m` straight ahead at both ends.
+    pub fn extended(&self, m: f64) -> Polyline {
+        let n = self.points.len();
+        if n < 2 {
+            return self.clone();
+        }
+        let mut pts = self.points.clone();
+        let d0 = (pts[0] - pts[1]).try_normalize(1e-12).unwrap_or_else(Vec2::zeros);
+        let d1 = (pts[n - 1] - pts[n - 2]).try_normalize(1e-12).unwrap_or_else(Vec2::zeros);
+        pts[0] += d0 * m;
+        pts[n - 1] += d1 * m;
+        Polyline::new(pts)
+    }
+
     /// Joins lines end to start, dropping a join point that repeats the previous end.
     pub fn concat(parts: &[&Polyline]) -> Polyline {
         let mut pts: Vec<Vec2> = Vec::new();

@@ -94,9 +94,12 @@ fn drive(setup: &mut Setup, s_m: f64, speed_mps: f64, driver: &mut dyn Driver, t
     setup.traffic.spawn_ego(&setup.route.edges, &EgoPlacement { center: p, heading_rad: ego.heading_rad, speed_mps, length_m: params.length_m }).expect("spawn ego");
     let mut state = SimState::new(ego, s_m, setup.traffic.frame().time_secs);
     let ctx = EpisodeContext { scenario: &setup.loaded.scenario, map: &setup.loaded.map, route: &setup.route, params, drivable: &setup.loaded.drivable };
+    // The exact kinematic bicycle, so expectations can be computed by hand.
+    let mut vehicle = flowsim::vehicle::Kinematic::new(&params);
+    flowsim::vehicle::VehicleModel::reset(&mut vehicle, &ego);
     for k in 0..max_steps {
         before(&mut setup.traffic, k);
-        if let Some(o) = flowsim::sim::step(&mut state, &ctx, &mut setup.traffic, driver, &mut [trace]) {
+        if let Some(o) = flowsim::sim::step(&mut state, &ctx, &mut setup.traffic, driver, &mut vehicle, &mut [trace]) {
             return Some(o);
         }
     }
@@ -201,7 +204,7 @@ fn same_seed_same_trace_and_sumo_errors_end_only_the_episode() {
     let rt = Runtime::discover().expect("venv");
     let (s, _) = Scenario::resolve("parma_roundabout_03").expect("scenario");
     let loaded = LoadedScenario::load(&root(), s).expect("load");
-    let run = |seed: Option<u64>| loaded.run(&rt, &root(), 0, seed, &mut flowsim::planner::LaneFollower::default(), &mut []).expect("episode");
+    let run = |seed: Option<u64>| loaded.run(&rt, 0, seed, &mut flowsim::planner::LaneFollower::default(), &mut flowsim::vehicle::Kinematic::new(&VehicleParams::mid_size_suv()), &mut []).expect("episode");
     let a = run(None);
     let b = run(None);
     assert!(a.steps > 100, "{a:?}");

@@ -68,7 +68,7 @@ fn invariants_hold_and_every_route_resolves_on_all_50_nets() {
         let mid = l.shape.point_at(l.shape.length_m() / 2.0);
         let (_, frenet) = map.nearest_lane(mid).expect("nearest");
         assert!(frenet.d_m.abs() < 1e-6, "{}: {frenet:?}", s.name);
-        assert!(map.drivable_polygons().iter().any(|p| p.contains(mid)), "{}: lane midpoint is drivable", s.name);
+        assert!(map.drivable_area().contains(mid), "{}: lane midpoint is drivable", s.name);
     }
 }
 

@@ -22,7 +22,7 @@ fn an_episode_saved_to_rrd_reads_back_with_its_entities_and_steps() {
     let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, RasterSpec::TINY);
     let bev_every = 20;
     let mut logger = RerunLogger::new(&rt, &Sink::Save(path.clone()), &loaded.map, &route, layers, bev_every, VehicleParams::mid_size_suv()).expect("logger");
-    let summary = loaded.run(&rt, &root, 0, None, &mut flowsim::planner::LaneFollower::default(), &mut [&mut logger]).expect("episode");
+    let summary = loaded.run(&rt, 0, None, &mut flowsim::planner::LaneFollower::default(), &mut flowsim::vehicle::Kinematic::new(&VehicleParams::mid_size_suv()), &mut [&mut logger]).expect("episode");
     logger.flush().expect("flush");
     assert!(logger.error().is_none(), "{:?}", logger.error());
     drop(logger);

@@ -187,11 +187,19 @@ impl StaticLayers {
         // Drivable area: the faster limit wins where areas overlap.
         let mut polys: Vec<(crate::geom::Polygon, u8)> = Vec::new();
         for l in map.lanes.iter().filter(|l| l.for_vehicles) {
-            polys.push((l.shape.buffer(l.width_m), limit_value(l.speed_mps)));
+            polys.push((l.drivable_polygon(), limit_value(l.speed_mps)));
         }
-        // Junction areas carry no limit of their own: an urban 50 km/h.
-        for p in map.drivable_junction_shapes() {
-            polys.push((p, limit_value(50.0 / 3.6)));
+        // Junction areas carry no limit of their own: an urban 50 km/h, minus walking areas.
+        let junction_value = limit_value(50.0 / 3.6);
+        let walking = map.walking_areas();
+        for j in map.drivable_junction_shapes() {
+            let (origin, res) = (layers.origin, res);
+            layers.fill_world_at(&j.points, |cell, row, col| {
+                let p = origin + v2((col as f64 + 0.5) * res, (row as f64 + 0.5) * res);
+                if !walking.iter().any(|w| w.contains(p)) {
+                    cell[0] = cell[0].max(junction_value);
+                }
+            });
         }
         for (poly, value) in &polys {
             layers.fill_world(&poly.points, |cell| cell[0] = cell[0].max(*value));
@@ -220,14 +228,19 @@ impl StaticLayers {
     }
 
     fn fill_world(&mut self, points: &[Vec2], mut f: impl FnMut(&mut [u8; 4])) {
+        self.fill_world_at(points, |cell, _, _| f(cell));
+    }
+
+    /// Calls `f(cell, row, col)` for every cell whose centre lies inside the world polygon.
+    fn fill_world_at(&mut self, points: &[Vec2], mut f: impl FnMut(&mut [u8; 4], usize, usize)) {
         let res = self.spec.m_per_px;
         let pts: Vec<(f64, f64)> = points.iter().map(|p| ((p.x - self.origin.x) / res, (p.y - self.origin.y) / res)).collect();
         let cols = self.cols;
         let cells = &mut self.cells;
         let mut xs = Vec::new();
         fill_polygon(&pts, self.rows, cols, &mut xs, |r, c0, c1| {
-            for cell in &mut cells[r * cols + c0..r * cols + c1] {
-                f(cell);
+            for (k, cell) in cells[r * cols + c0..r * cols + c1].iter_mut().enumerate() {
+                f(cell, r, c0 + k);
             }
         });
     }

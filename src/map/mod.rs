@@ -199,6 +199,20 @@ pub struct StopLine {
     pub link_indices: Vec<u32>,
 }
 
+/// Where vehicles may be: any vehicle lane, or a junction's area outside its walking areas.
+#[derive(Debug, Clone)]
+pub struct DrivableArea {
+    pub lanes: Vec<Polygon>,
+    pub junctions: Vec<Polygon>,
+    pub walking: Vec<Polygon>,
+}
+
+impl DrivableArea {
+    pub fn contains(&self, p: Vec2) -> bool {
+        self.lanes.iter().any(|l| l.contains(p)) || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p)))
+    }
+}
+
 /// A lane-level route: the lanes in driving order, internal lanes included.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LaneRoute {
@@ -225,6 +239,14 @@ pub struct Map {
 impl std::fmt::Debug for Map {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "Map({}: {} lanes, {} junctions)", self.path.display(), self.lanes.len(), self.junctions.len())
+    }
+}
+
+impl Lane {
+    /// The lane's drivable polygon: its shape buffered to its width, lengthened by 1 m at both
+    /// ends so consecutive lanes leave no wedge-shaped gap at a bend.
+    pub fn drivable_polygon(&self) -> Polygon {
+        self.shape.extended(1.0).buffer(self.width_m)
     }
 }
 
@@ -593,45 +615,48 @@ impl Map {
         self.index.nearest(self, p)
     }
 
-    /// Drivable area: vehicle lanes (normal and internal) as buffered polygons, plus
-    /// [`drivable_junction_shapes`](Self::drivable_junction_shapes).
+    /// Drivable area as polygons: vehicle lanes (normal and internal) buffered to their width,
+    /// and the shapes of junctions with vehicle links. Where a junction has walking areas
+    /// (sidewalk corners inside its shape), [`DrivableArea`] subtracts them.
     pub fn drivable_polygons(&self) -> Vec<Polygon> {
-        let mut polys: Vec<Polygon> = self.lanes.iter().filter(|l| l.for_vehicles).map(|l| l.shape.buffer(l.width_m)).collect();
+        let mut polys: Vec<Polygon> = self.lanes.iter().filter(|l| l.for_vehicles).map(Lane::drivable_polygon).collect();
         polys.extend(self.drivable_junction_shapes());
         polys
     }
 
-    /// The shapes of junctions with vehicle links and no walking areas. Where a junction has
-    /// walking areas (sidewalk corners), its internal lanes stand for it, so sidewalks are never
-    /// drivable.
+    /// The shapes of junctions with vehicle links.
     pub fn drivable_junction_shapes(&self) -> Vec<Polygon> {
-        let mut walking = vec![false; self.junctions.len()];
-        for e in &self.edges {
-            if e.function == EdgeFunction::WalkingArea
-                && let Some(j) = e.from.or(e.to)
-            {
-                walking[j.idx()] = true;
-            }
+        self.junctions.iter().filter(|j| j.int_lanes.iter().any(|l| self.lane(*l).for_vehicles)).filter_map(|j| j.shape.clone()).collect()
+    }
+
+    /// Walking areas: the sidewalk corners of junctions, never drivable.
+    pub fn walking_areas(&self) -> Vec<Polygon> {
+        self.edges
+            .iter()
+            .filter(|e| e.function == EdgeFunction::WalkingArea)
+            .flat_map(|e| e.lanes.iter().map(|l| Polygon::new(self.lane(*l).shape.points.clone())))
+            .filter(|p| p.points.len() >= 3)
+            .collect()
+    }
+
+    pub fn drivable_area(&self) -> DrivableArea {
+        DrivableArea {
+            lanes: self.lanes.iter().filter(|l| l.for_vehicles).map(Lane::drivable_polygon).collect(),
+            junctions: self.drivable_junction_shapes(),
+            walking: self.walking_areas(),
         }
-        let mut polys = Vec::new();
-        for (i, j) in self.junctions.iter().enumerate() {
-            let has_vehicle_links = j.int_lanes.iter().any(|l| self.lane(*l).for_vehicles);
-            if has_vehicle_links && !walking[i]
-                && let Some(s) = &j.shape
-            {
-                polys.push(s.clone());
-            }
-        }
-        polys
     }
 
     /// The union of the drivable polygons, square metres.
     pub fn drivable_area_m2(&self) -> f64 {
-        use geo::Area;
+        use geo::{Area, BooleanOps};
         let to_geo = |p: &Polygon| geo::Polygon::new(geo::LineString::from(p.points.iter().map(|q| (q.x, q.y)).collect::<Vec<_>>()), vec![]);
-        let polys: Vec<geo::Polygon<f64>> = self.drivable_polygons().iter().map(to_geo).collect();
-        let union = geo::unary_union(&polys);
-        union.unsigned_area()
+        let area = self.drivable_area();
+        let lanes: Vec<geo::Polygon<f64>> = area.lanes.iter().map(to_geo).collect();
+        let junctions: Vec<geo::Polygon<f64>> = area.junctions.iter().map(to_geo).collect();
+        let walking: Vec<geo::Polygon<f64>> = area.walking.iter().map(to_geo).collect();
+        let open_junctions = geo::unary_union(&junctions).difference(&geo::unary_union(&walking));
+        geo::unary_union(&lanes).union(&open_junctions).unsigned_area()
     }
 
     /// The lanes' buffered polygons for a route (what the route channel and metrics use).

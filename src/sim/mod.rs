@@ -7,11 +7,11 @@ pub mod runner;
 
 use sha2::{Digest, Sha256};
 
-use crate::geom::{OrientedBox, Polygon, v2};
-use crate::map::Map;
+use crate::geom::{OrientedBox, v2};
+use crate::map::{DrivableArea, Map};
 use crate::scenario::{InitialCondition, Scenario};
 use crate::traffic::{EgoPlacement, TrafficBackend, TrafficFrame};
-use crate::vehicle::{self, Control, DT_SECS, EgoState, VehicleParams};
+use crate::vehicle::{Control, DT_SECS, EgoState, VehicleModel, VehicleParams};
 pub use route::EgoRoute;
 
 /// The planner's horizon: 64 controls, 3.2 s.
@@ -95,6 +95,7 @@ pub struct EpisodeSummary {
     pub init: u32,
     pub seed: u64,
     pub driver: String,
+    pub vehicle: String,
     pub outcome: Outcome,
     /// From the ego's spawn to the end.
     pub duration_secs: f64,
@@ -162,7 +163,7 @@ pub struct EpisodeContext<'a> {
     pub map: &'a Map,
     pub route: &'a EgoRoute,
     pub params: VehicleParams,
-    pub drivable: &'a [Polygon],
+    pub drivable: &'a DrivableArea,
 }
 
 fn hash_frame(h: &mut Sha256, step: u64, ego: &EgoState, frame: &TrafficFrame) {
@@ -201,7 +202,7 @@ pub fn first_collision(ego: &OrientedBox, frame: &TrafficFrame) -> Option<String
 }
 
 /// One closed-loop step. Returns the outcome when the episode ends.
-pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, observers: &mut [&mut dyn Observer]) -> Option<Outcome> {
+pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> Option<Outcome> {
     let frame = traffic.frame();
     let obs = Observation { step: state.step, time_secs: frame.time_secs, ego: &state.ego, params: &ctx.params, traffic: frame, route: ctx.route, progress_m: state.progress_m, map: ctx.map };
     let plan = match driver.plan(&obs) {
@@ -215,7 +216,10 @@ pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn Tr
         state.jerk_count += 1;
     }
     state.last_control = Some(control);
-    state.ego = vehicle::bicycle_step(&state.ego, control, DT_SECS, ctx.params.max_speed_mps);
+    state.ego = match vehicle.step(control, DT_SECS) {
+        Ok(s) => s,
+        Err(e) => return Some(Outcome::Error { cause: e.to_string() }),
+    };
     let frame = match traffic.step(Some(&placement(&state.ego, &ctx.params))) {
         Ok(f) => f,
         Err(e) => return Some(Outcome::Error { cause: e.to_string() }),
@@ -225,7 +229,7 @@ pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn Tr
     let lookahead = (state.ego.speed_mps * DT_SECS * 4.0).max(5.0);
     state.progress_m = ctx.route.centerline.project_window(center, state.progress_m - 2.0, state.progress_m + lookahead).s_m.max(state.progress_m);
     let ego_box = footprint(&state.ego, &ctx.params);
-    let off_drivable = ego_box.corners().iter().any(|c| !ctx.drivable.iter().any(|p| p.contains(*c)));
+    let off_drivable = ego_box.corners().iter().any(|c| !ctx.drivable.contains(*c));
     state.off_drivable_steps += u64::from(off_drivable);
     state.sumo_ego_collisions += frame.sumo_collisions.iter().filter(|(a, b)| a == crate::traffic::EGO_ID || b == crate::traffic::EGO_ID).count() as u64;
     state.max_agents = state.max_agents.max(frame.agents.len());
@@ -258,8 +262,9 @@ pub fn spawn_state(route: &EgoRoute, params: &VehicleParams, ic: &InitialConditi
 
 /// Runs one episode to its end: traffic warm-up until the spawn time, a wait for free space at
 /// the spawn point, then closed-loop steps until an outcome.
-pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, observers: &mut [&mut dyn Observer]) -> EpisodeSummary {
+pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> EpisodeSummary {
     let ego = spawn_state(ctx.route, &ctx.params, ic);
+    vehicle.reset(&ego);
     let mut state = SimState::new(ego, ctx.params.length_m / 2.0 + 1.0, 0.0);
     let outcome = (|| -> Outcome {
         let mut spawn_box = footprint(&ego, &ctx.params);
@@ -282,7 +287,7 @@ pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, t
             return Outcome::Error { cause: e.to_string() };
         }
         loop {
-            if let Some(o) = step(&mut state, ctx, traffic, driver, observers) {
+            if let Some(o) = step(&mut state, ctx, traffic, driver, vehicle, observers) {
                 return o;
             }
         }
@@ -292,6 +297,7 @@ pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, t
         init: ic.index,
         seed,
         driver: driver.name().to_owned(),
+        vehicle: vehicle.name().to_owned(),
         outcome,
         duration_secs: state.step as f64 * DT_SECS,
         steps: state.step,

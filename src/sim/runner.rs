@@ -6,7 +6,7 @@ use crate::map::Map;
 use crate::runtime::Runtime;
 use crate::scenario::Scenario;
 use crate::traffic::SumoTraffic;
-use crate::vehicle::VehicleParams;
+use crate::vehicle::{VehicleModel, VehicleParams};
 
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
@@ -23,16 +23,18 @@ pub enum RunError {
 /// A scenario loaded for episodes: its map and drivable area, ready to run any initial condition.
 #[derive(Debug)]
 pub struct LoadedScenario {
+    /// The project root it was loaded from (its net; SUMO is started there).
+    pub root: std::path::PathBuf,
     pub scenario: Scenario,
     pub map: Map,
-    pub drivable: Vec<crate::geom::Polygon>,
+    pub drivable: crate::map::DrivableArea,
 }
 
 impl LoadedScenario {
     pub fn load(root: &Path, scenario: Scenario) -> Result<Self, RunError> {
         let map = Map::load(&scenario.net_path(root))?;
-        let drivable = map.drivable_polygons();
-        Ok(Self { scenario, map, drivable })
+        let drivable = map.drivable_area();
+        Ok(Self { root: root.to_owned(), scenario, map, drivable })
     }
 
     /// Initial condition `init` and its ego route.
@@ -45,13 +47,14 @@ impl LoadedScenario {
     }
 
     /// Runs initial condition `init` with `seed` (the condition's own seed when `None`).
-    pub fn run(&self, rt: &Runtime, root: &Path, init: usize, seed: Option<u64>, driver: &mut dyn Driver, observers: &mut [&mut dyn Observer]) -> Result<EpisodeSummary, RunError> {
+    pub fn run(&self, rt: &Runtime, init: usize, seed: Option<u64>, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> Result<EpisodeSummary, RunError> {
+        let root = self.root.as_path();
         let s = &self.scenario;
         let (ic, route) = self.initial(init)?;
         let seed = seed.unwrap_or(ic.seed);
         let horizon = ic.spawn_time_secs + super::SPAWN_WAIT_SECS + s.max_duration_secs + 5.0;
         let mut traffic = SumoTraffic::start(rt, root, s, &self.map, seed, horizon).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;
         let ctx = EpisodeContext { scenario: s, map: &self.map, route: &route, params: VehicleParams::mid_size_suv(), drivable: &self.drivable };
-        Ok(run_episode(&ctx, ic, seed, &mut traffic, driver, observers))
+        Ok(run_episode(&ctx, ic, seed, &mut traffic, driver, vehicle, observers))
     }
 }

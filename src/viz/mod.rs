@@ -116,6 +116,7 @@ impl RerunLogger {
         let drivable: Vec<Vec<[f32; 2]>> = map
             .drivable_polygons()
             .iter()
+            .chain(map.walking_areas().iter())
             .map(|p| {
                 let mut v: Vec<[f32; 2]> = p.points.iter().map(|q| xy(*q)).collect();
                 v.extend(v.first().copied());

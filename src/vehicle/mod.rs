@@ -110,3 +110,60 @@ mod tests {
         assert_eq!((c.accel_mps2, c.kappa_per_m), (ACCEL_MIN_MPS2, 0.0));
     }
 }
+
+pub mod learned;
+pub mod plant;
+
+/// What moves the ego in closed loop: the kinematic bicycle, the plant, or the learned model.
+pub trait VehicleModel {
+    fn name(&self) -> &str;
+    /// Starts from `s` at rest in its dynamic states (no yaw rate, no slip, no pending command).
+    fn reset(&mut self, s: &EgoState);
+    /// Applies `c` for `dt_secs` and returns the new state.
+    fn step(&mut self, c: Control, dt_secs: f64) -> Result<EgoState, VehicleError>;
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum VehicleError {
+    #[error("{model}: {cause}")]
+    Model { model: String, cause: String },
+}
+
+/// The kinematic bicycle as a [`VehicleModel`].
+#[derive(Debug, Clone)]
+pub struct Kinematic {
+    pub state: EgoState,
+    pub max_speed_mps: f64,
+}
+
+impl Kinematic {
+    pub fn new(params: &VehicleParams) -> Self {
+        Self { state: EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 0.0 }, max_speed_mps: params.max_speed_mps }
+    }
+}
+
+impl VehicleModel for Kinematic {
+    fn name(&self) -> &str {
+        "kinematic"
+    }
+    fn reset(&mut self, s: &EgoState) {
+        self.state = *s;
+    }
+    fn step(&mut self, c: Control, dt_secs: f64) -> Result<EgoState, VehicleError> {
+        self.state = bicycle_step(&self.state, c, dt_secs, self.max_speed_mps);
+        Ok(self.state)
+    }
+}
+
+impl VehicleModel for plant::Plant {
+    fn name(&self) -> &str {
+        "plant"
+    }
+    fn reset(&mut self, s: &EgoState) {
+        *self = plant::Plant::new(self.params, s, DT_SECS);
+    }
+    fn step(&mut self, c: Control, dt_secs: f64) -> Result<EgoState, VehicleError> {
+        plant::Plant::step(self, c, dt_secs);
+        Ok(self.state())
+    }
+}
