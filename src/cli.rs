@@ -184,8 +184,9 @@ pub struct RunArgs {
     /// A catalog name (e.g. parma_roundabout_03) or a path to a scenario .toml.
     #[arg(long)]
     scenario: String,
-    /// Who drives the ego: `lane` (pure pursuit + IDM along the route, no lights or yielding).
-    #[arg(long, default_value = "lane", value_parser = ["lane"])]
+    /// Who drives the ego: `expert` (privileged rules: IDM, lights, stop signs, yielding by
+    /// predicted conflicts) or `lane` (pure pursuit + IDM along the route, no lights or yielding).
+    #[arg(long, default_value = "expert", value_parser = ["expert", "lane"])]
     driver: String,
     /// Which of the scenario's 10 fixed initial conditions, 0-9.
     #[arg(long, default_value_t = 0)]
@@ -517,7 +518,10 @@ fn run(args: RunArgs) -> Result<()> {
     let root = scenario::project_root();
     let (s, _) = Scenario::resolve(&args.scenario)?;
     let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
-    let mut driver = crate::planner::LaneFollower::default();
+    let mut driver: Box<dyn crate::sim::Driver> = match args.driver.as_str() {
+        "lane" => Box::new(crate::planner::LaneFollower::default()),
+        _ => Box::new(crate::expert::Expert::default()),
+    };
     let mut vehicle = vehicle_model(&args.vehicle)?;
     let sink = if args.no_rerun {
         None
@@ -538,8 +542,8 @@ fn run(args: RunArgs) -> Result<()> {
     };
     let started = std::time::Instant::now();
     let summary = match logger.as_mut() {
-        Some(l) => loaded.run(&rt, args.init, args.seed, &mut driver, vehicle.as_mut(), &mut [l])?,
-        None => loaded.run(&rt, args.init, args.seed, &mut driver, vehicle.as_mut(), &mut [])?,
+        Some(l) => loaded.run(&rt, args.init, args.seed, driver.as_mut(), vehicle.as_mut(), &mut [l])?,
+        None => loaded.run(&rt, args.init, args.seed, driver.as_mut(), vehicle.as_mut(), &mut [])?,
     };
     let wall = started.elapsed().as_secs_f64();
     if let Some(l) = &logger {

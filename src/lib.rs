@@ -20,6 +20,7 @@ pub mod bench;
 pub mod bev;
 pub mod cli;
 pub mod doctor;
+pub mod expert;
 pub mod fsutil;
 pub mod geom;
 pub mod map;

@@ -199,17 +199,27 @@ pub struct StopLine {
     pub link_indices: Vec<u32>,
 }
 
-/// Where vehicles may be: any vehicle lane, or a junction's area outside its walking areas.
+/// How far past a lane's edge a point still counts as on the lane. SUMO's junction outlines and
+/// internal lane edges disagree by centimetres; this keeps that from reading as leaving the road.
+pub const LANE_EDGE_TOLERANCE_M: f64 = 0.15;
+
+/// Where vehicles may be: within half its width (plus [`LANE_EDGE_TOLERANCE_M`]) of a vehicle
+/// lane's centreline (round caps, so consecutive lanes leave no gap at a bend), or in a
+/// junction's area outside its walking areas.
 #[derive(Debug, Clone)]
 pub struct DrivableArea {
-    pub lanes: Vec<Polygon>,
+    /// Each vehicle lane's centreline, half width and bounding box (min, max) widened by it.
+    pub lanes: Vec<(Polyline, f64, Vec2, Vec2)>,
     pub junctions: Vec<Polygon>,
     pub walking: Vec<Polygon>,
 }
 
 impl DrivableArea {
     pub fn contains(&self, p: Vec2) -> bool {
-        self.lanes.iter().any(|l| l.contains(p)) || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p)))
+        let on_lane = self.lanes.iter().any(|(line, half, lo, hi)| {
+            p.x >= lo.x && p.y >= lo.y && p.x <= hi.x && p.y <= hi.y && line.project(p).d_m.abs() <= *half
+        });
+        on_lane || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p)))
     }
 }
 
@@ -641,7 +651,16 @@ impl Map {
 
     pub fn drivable_area(&self) -> DrivableArea {
         DrivableArea {
-            lanes: self.lanes.iter().filter(|l| l.for_vehicles).map(Lane::drivable_polygon).collect(),
+            lanes: self
+                .lanes
+                .iter()
+                .filter(|l| l.for_vehicles)
+                .map(|l| {
+                    let half = l.width_m / 2.0 + LANE_EDGE_TOLERANCE_M;
+                    let b = Polygon::new(l.shape.points.clone());
+                    (l.shape.clone(), half, b.min - v2(half, half), b.max + v2(half, half))
+                })
+                .collect(),
             junctions: self.drivable_junction_shapes(),
             walking: self.walking_areas(),
         }
@@ -652,7 +671,7 @@ impl Map {
         use geo::{Area, BooleanOps};
         let to_geo = |p: &Polygon| geo::Polygon::new(geo::LineString::from(p.points.iter().map(|q| (q.x, q.y)).collect::<Vec<_>>()), vec![]);
         let area = self.drivable_area();
-        let lanes: Vec<geo::Polygon<f64>> = area.lanes.iter().map(to_geo).collect();
+        let lanes: Vec<geo::Polygon<f64>> = self.lanes.iter().filter(|l| l.for_vehicles).map(|l| to_geo(&l.drivable_polygon())).collect();
         let junctions: Vec<geo::Polygon<f64>> = area.junctions.iter().map(to_geo).collect();
         let walking: Vec<geo::Polygon<f64>> = area.walking.iter().map(to_geo).collect();
         let open_junctions = geo::unary_union(&junctions).difference(&geo::unary_union(&walking));

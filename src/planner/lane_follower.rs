@@ -21,7 +21,7 @@ pub struct LaneFollower {
 
 impl Default for LaneFollower {
     fn default() -> Self {
-        Self { max_speed_mps: 14.0, headway_secs: 1.5, min_gap_m: 2.5, lateral_accel_mps2: 2.0, corridor_half_width_m: 1.8 }
+        Self { max_speed_mps: 14.0, headway_secs: 1.5, min_gap_m: 2.5, lateral_accel_mps2: 2.0, corridor_half_width_m: 1.25 }
     }
 }
 
@@ -35,7 +35,8 @@ pub fn leader_gap(obs: &Observation<'_>, look_m: f64, half_width_m: f64) -> Opti
             continue;
         }
         let f = line.project_window(a.center, obs.progress_m, obs.progress_m + look_m);
-        if f.s_m <= obs.progress_m || f.d_m.abs() > half_width_m + a.width_m / 2.0 {
+        // In the way when its near edge is within `half_width_m` of the route's centreline.
+        if f.s_m <= obs.progress_m || f.d_m.abs() - a.width_m / 2.0 > half_width_m {
             continue;
         }
         let gap = f.s_m - obs.progress_m - obs.params.length_m / 2.0 - a.length_m / 2.0;

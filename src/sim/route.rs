@@ -14,6 +14,8 @@ pub struct EgoRoute {
     pub centerline: Polyline,
     /// (start arc length, speed limit) for each lane on the centreline, in order.
     pub speed_limits: Vec<(f64, f64)>,
+    /// The lanes the centreline follows, each with its start arc length.
+    pub driven: Vec<(crate::map::LaneId, f64)>,
     /// Every vehicle lane of the route's normal edges and the route's internal lanes, widened
     /// by the margin on each side.
     corridor: Vec<Polygon>,
@@ -38,9 +40,11 @@ impl EgoRoute {
             .map(|(_, l)| *l)
             .collect();
         let mut speed_limits = Vec::new();
+        let mut driven_at = Vec::new();
         let mut s = 0.0;
         for l in &driven {
             speed_limits.push((s, map.lane(*l).speed_mps));
+            driven_at.push((*l, s));
             s += map.lane(*l).shape.length_m();
         }
         let shapes: Vec<&Polyline> = driven.iter().map(|l| &map.lane(*l).shape).collect();
@@ -55,7 +59,7 @@ impl EgoRoute {
                 corridor.push(ml.shape.buffer(ml.width_m + 2.0 * OUT_OF_ROUTE_MARGIN_M));
             }
         }
-        Ok(EgoRoute { edges: edges.to_vec(), lanes, centerline, speed_limits, corridor })
+        Ok(EgoRoute { edges: edges.to_vec(), lanes, centerline, speed_limits, driven: driven_at, corridor })
     }
 
     pub fn length_m(&self) -> f64 {

@@ -106,6 +106,27 @@ fn vtype_xml(id: &str, c: &ClassSpec, spread: f64, rng: &mut SplitMix64) -> Stri
     )
 }
 
+/// Roadside obstacles (parked cars, skips, road works) are flowsim's own static boxes, half on
+/// the kerb: their centre sits 0.6 m outside the lane's right edge, so a car on
+/// the lane centre passes with about 0.35 m to spare. SUMO does not see them; the ego's collision
+/// check and the raster do.
+pub const ROADSIDE_OFFSET_M: f64 = 0.6;
+
+pub fn roadside_obstacles(scenario: &Scenario, map: &Map) -> Vec<crate::traffic::Agent> {
+    let mut out = Vec::new();
+    for (si, o) in scenario.traffic.static_obstacles.iter().enumerate().filter(|(_, o)| o.placement == "roadside") {
+        let Some(lane) = map.lane_by_name(&o.lane) else { continue };
+        let lane = map.lane(lane);
+        let (length_m, width_m) = (4.5, 1.8);
+        let s = o.pos_m.clamp(length_m, (lane.shape.length_m() - length_m).max(length_m));
+        let h = lane.shape.heading_at(s);
+        let right = crate::geom::v2(h.sin(), -h.cos());
+        let center = lane.shape.point_at(s) + right * (lane.width_m / 2.0 + ROADSIDE_OFFSET_M);
+        out.push(crate::traffic::Agent { id: format!("{STATIC_PREFIX}{si}"), class: crate::traffic::AgentClass::Static, center, heading_rad: h, speed_mps: 0.0, length_m, width_m });
+    }
+    out
+}
+
 /// The whole `.rou.xml` for an episode that lasts `horizon_secs`.
 pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) -> String {
     let mut rng = SplitMix64::new(seed ^ 0x05ee_d0ff_10e5);
@@ -233,7 +254,7 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
             });
         }
     }
-    for (si, o) in t.static_obstacles.iter().enumerate() {
+    for (si, o) in t.static_obstacles.iter().enumerate().filter(|(_, o)| o.placement == "lane") {
         let Some(lane) = map.lane_by_name(&o.lane) else { continue };
         let lane = map.lane(lane);
         let edge = &map.edge(lane.edge).sumo_id;
@@ -246,7 +267,7 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
                 pos - 0.5,
                 lane.sumo_id,
                 pos,
-                o.placement == "roadside"
+                false
             ),
         });
     }

@@ -113,6 +113,8 @@ pub const EGO_ID: &str = "ego";
 #[derive(Debug)]
 pub struct SumoTraffic {
     sumo: Sumo,
+    /// flowsim's own roadside obstacles, added to every frame.
+    statics: Vec<Agent>,
     frame: TrafficFrame,
     ego_spawned: bool,
     _demand_dir: tempfile::TempDir,
@@ -129,7 +131,8 @@ impl SumoTraffic {
         config.route_files.push(demand_file.clone());
         config.extra_args.extend(["--ignore-route-errors", "true", "--no-warnings", "true"].map(str::to_owned));
         let sumo = Sumo::start(rt, &config)?;
-        Ok(Self { sumo, frame: TrafficFrame::default(), ego_spawned: false, _demand_dir: dir, demand_file })
+        let statics = demand::roadside_obstacles(scenario, map);
+        Ok(Self { sumo, statics, frame: TrafficFrame::default(), ego_spawned: false, _demand_dir: dir, demand_file })
     }
 
     pub fn sumo(&mut self) -> &mut Sumo {
@@ -156,6 +159,7 @@ impl SumoTraffic {
                 agents.push(agent);
             }
         }
+        agents.extend(self.statics.iter().cloned());
         agents.sort_by(|a, b| a.id.cmp(&b.id));
         self.frame = TrafficFrame {
             time_secs: raw.time_secs,

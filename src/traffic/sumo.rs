@@ -284,6 +284,22 @@ impl Sumo {
         self.helper_call("add_stopped", (vehicle_id, route_id, edge, lane_index, pos_m))
     }
 
+    /// Adds a vehicle on lane `lane_index` of its route's first edge with its front at `pos_m`,
+    /// moving at `speed_mps` and never faster than `max_speed_mps`.
+    pub fn add_vehicle_at(&mut self, vehicle_id: &str, route_id: &str, lane_index: u32, pos_m: f64, speed_mps: f64, max_speed_mps: f64) -> Result<(), SumoError> {
+        self.helper_call("add_at", (vehicle_id, route_id, lane_index, pos_m, speed_mps, max_speed_mps))
+    }
+
+    /// Overrides a traffic light's state letters (by linkIndex) until its program resumes.
+    pub fn set_light_state(&mut self, tl_id: &str, state: &str) -> Result<(), SumoError> {
+        self.helper_call("set_light_state", (tl_id, state))
+    }
+
+    /// Caps a vehicle's speed (a slow leader, a crawling queue).
+    pub fn set_max_speed(&mut self, vehicle_id: &str, speed_mps: f64) -> Result<(), SumoError> {
+        self.helper_call("set_max_speed", (vehicle_id, speed_mps))
+    }
+
     fn helper_call<A: for<'py> pyo3::call::PyCallArgs<'py>>(&mut self, name: &str, args: A) -> Result<(), SumoError> {
         if !self.open {
             return Err(SumoError::Closed);

@@ -67,3 +67,16 @@ def move_ego(ego_id, x, y, angle_deg, speed):
 def add_stopped(vid, route_id, edge, lane_index, pos):
     ls.vehicle.add(vid, route_id, depart="now", departLane=str(lane_index), departPos=str(pos), departSpeed="0")
     ls.vehicle.setStop(vid, edge, pos=pos, laneIndex=lane_index, duration=1e6)
+
+
+def set_light_state(tl_id, state):
+    ls.trafficlight.setRedYellowGreenState(tl_id, state)
+
+
+def set_max_speed(vid, speed):
+    ls.vehicle.setMaxSpeed(vid, speed)
+
+
+def add_at(vid, route_id, lane_index, pos, speed, max_speed):
+    ls.vehicle.add(vid, route_id, depart="now", departLane=str(lane_index), departPos=str(pos), departSpeed=str(speed))
+    ls.vehicle.setMaxSpeed(vid, max_speed)

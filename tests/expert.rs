@@ -1,0 +1,186 @@
+//! The expert's behaviours in real SUMO: it stops at a red light, yields at a roundabout entry to
+//! a circulating car, and follows a slower leader without hitting it.
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+use flowsim::expert::Expert;
+use flowsim::geom::v2;
+use flowsim::map::LineKind;
+use flowsim::scenario::Scenario;
+use flowsim::sim::runner::LoadedScenario;
+use flowsim::sim::{EgoRoute, EpisodeContext, Observer, Outcome, SimState, StepRecord};
+use flowsim::traffic::{EgoPlacement, SumoTraffic, TrafficBackend};
+use flowsim::vehicle::{EgoState, Kinematic, VehicleModel, VehicleParams};
+
+static SUMO: Mutex<()> = Mutex::new(());
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn quiet(name: &str) -> LoadedScenario {
+    let (mut s, _) = Scenario::resolve(name).expect("scenario");
+    for d in &mut s.traffic.density {
+        d.vehicles_per_hour = 0.0;
+    }
+    s.traffic.pedestrians_per_hour = 0.0;
+    s.traffic.cyclists_per_hour = 0.0;
+    s.traffic.queues.clear();
+    s.traffic.static_obstacles.clear();
+    LoadedScenario::load(&root(), s).expect("load")
+}
+
+/// (id, x, y, speed) of an agent.
+type AgentRow = (String, f64, f64, f64);
+/// (step, ego progress, ego speed, agents).
+type StepRow = (u64, f64, f64, Vec<AgentRow>);
+
+#[derive(Default)]
+struct Log {
+    steps: Vec<StepRow>,
+}
+
+impl Observer for Log {
+    fn on_step(&mut self, r: &StepRecord<'_>) {
+        self.steps.push((r.step, r.progress_m, r.ego.speed_mps, r.traffic.agents.iter().map(|a| (a.id.clone(), a.center.x, a.center.y, a.speed_mps)).collect()));
+    }
+}
+
+/// Runs the expert from `s_m` along `route_id` at `speed_mps`; `each` runs before every step.
+fn run(loaded: &LoadedScenario, route_id: &str, s_m: f64, speed_mps: f64, steps: u64, each: &mut dyn FnMut(&mut SumoTraffic, u64)) -> (Option<Outcome>, Log, EgoRoute) {
+    run_after(loaded, route_id, s_m, speed_mps, 0, steps, each)
+}
+
+/// Like [`run`], with `pre_steps` of traffic (and `each`) before the ego spawns.
+fn run_after(loaded: &LoadedScenario, route_id: &str, s_m: f64, speed_mps: f64, pre_steps: u64, steps: u64, each: &mut dyn FnMut(&mut SumoTraffic, u64)) -> (Option<Outcome>, Log, EgoRoute) {
+    let rt = flowsim::runtime::Runtime::discover().expect("venv");
+    let spec = loaded.scenario.route(route_id).expect("route").clone();
+    let route = EgoRoute::new(&loaded.map, &spec.edges).expect("ego route");
+    let mut traffic = SumoTraffic::start(&rt, &root(), &loaded.scenario, &loaded.map, 3, 300.0).expect("SUMO");
+    let params = VehicleParams::mid_size_suv();
+    let p = route.centerline.point_at(s_m);
+    let ego = EgoState { x_m: p.x, y_m: p.y, heading_rad: route.centerline.heading_at(s_m), speed_mps };
+    for k in 0..pre_steps {
+        each(&mut traffic, k);
+        traffic.step(None).expect("step");
+    }
+    traffic.step(None).expect("step");
+    traffic.spawn_ego(&route.edges, &EgoPlacement { center: p, heading_rad: ego.heading_rad, speed_mps, length_m: params.length_m }).expect("ego");
+    let mut vehicle = Kinematic::new(&params);
+    vehicle.reset(&ego);
+    let mut state = SimState::new(ego, s_m, traffic.frame().time_secs);
+    let ctx = EpisodeContext { scenario: &loaded.scenario, map: &loaded.map, route: &route, params, drivable: &loaded.drivable };
+    let mut expert = Expert::default();
+    let mut log = Log::default();
+    for k in pre_steps..pre_steps + steps {
+        each(&mut traffic, k);
+        if let Some(o) = flowsim::sim::step(&mut state, &ctx, &mut traffic, &mut expert, &mut vehicle, &mut [&mut log]) {
+            return (Some(o), log, route);
+        }
+    }
+    (None, log, route)
+}
+
+#[test]
+fn the_expert_stops_at_a_red_light() {
+    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
+    let loaded = quiet("parma_crossroad_05");
+    let map = &loaded.map;
+    let tl = map.tl_logics[0].sumo_id.clone();
+    let n = map.tl_logics[0].phases[0].state.len();
+    let red: String = "r".repeat(n);
+    let route_id = loaded.scenario.routes[0].id.clone();
+    let (outcome, log, route) = run(&loaded, &route_id, 20.0, 8.0, 600, &mut |t, _| t.sumo().set_light_state(&tl, &red).expect("red"));
+    assert!(outcome.is_none(), "{outcome:?}");
+    let line = map.stop_lines().into_iter().find(|l| l.kind == LineKind::TrafficLight && route.lanes.lanes.contains(&l.lane)).expect("a light on the route");
+    let s_line = route.centerline.project(line.center).s_m;
+    let (_, progress, speed, _) = log.steps.last().expect("steps").clone();
+    assert!(speed < 0.1, "stopped: {speed}");
+    let front = progress + VehicleParams::mid_size_suv().length_m / 2.0;
+    assert!(front < s_line && front > s_line - 6.0, "front {front:.1} m, line at {s_line:.1} m");
+}
+
+#[test]
+fn the_expert_yields_at_a_roundabout_entry_to_a_circulating_car() {
+    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
+    let loaded = quiet("parma_roundabout_03");
+    let s = &loaded.scenario;
+    let ego_route = s.routes.iter().find(|r| r.entry == "e0").expect("route from e0").clone();
+    let ego_r = EgoRoute::new(&loaded.map, &ego_route.edges).expect("ego route");
+    // Where the ego joins the ring: the start of its first lane on a roundabout edge.
+    let ring: Vec<_> = loaded.map.roundabouts.iter().flat_map(|r| r.edges.iter().copied()).collect();
+    let ring_lane = ego_r.lanes.lanes.iter().copied().find(|l| ring.contains(&loaded.map.lane(*l).edge)).expect("a ring lane on the route");
+    let merge = loaded.map.lane(ring_lane).shape.points[0];
+    // A car from another arm whose route passes that point on the ring.
+    let car_route = s
+        .routes
+        .iter()
+        .filter(|r| r.entry != "e0" && r.exit != ego_route.exit)
+        .find(|r| {
+            let er = EgoRoute::new(&loaded.map, &r.edges).expect("route");
+            (0..(er.length_m() as usize)).any(|k| (er.centerline.point_at(k as f64) - merge).norm() < 2.0)
+        })
+        .expect("a route through the ego's merge point")
+        .edges
+        .clone();
+    let mut yielded = false;
+    let mut closest = f64::INFINITY;
+    let mut notes = String::new();
+    // The car starts first; the ego follows after `delay` steps, so they meet at the merge.
+    for delay in [40u64, 80, 120, 160, 200] {
+        let (outcome, log, route) = run_after(&loaded, &ego_route.id, 20.0, 5.0, delay, 900, &mut |t, k| {
+            if k == 0 {
+                t.sumo().add_route("ring_car", &car_route).expect("route");
+                t.sumo().add_vehicle("ring_car", "ring_car", "DEFAULT_VEHTYPE").expect("car");
+            }
+        });
+        assert!(!matches!(outcome, Some(Outcome::Collision { .. })), "delay {delay}: {outcome:?}");
+        let s_merge = route.centerline.project(merge).s_m;
+        let mut best = (f64::INFINITY, 0.0, 0.0, 0u64);
+        for (step, progress, speed, agents) in &log.steps {
+            if let Some(c) = agents.iter().find(|a| a.0 == "ring_car") {
+                let d = (v2(c.1, c.2) - merge).norm();
+                if d < best.0 {
+                    best = (d, s_merge - (progress + 2.45), *speed, *step);
+                }
+            }
+        }
+        notes.push_str(&format!("delay {delay}: car closest {:.1} m at step {}, ego front {:.1} m before the merge at {:.1} m/s; ", best.0, best.3, best.1, best.2));
+        for (_, progress, speed, agents) in &log.steps {
+            if let Some(c) = agents.iter().find(|a| a.0 == "ring_car") {
+                let d = (v2(c.1, c.2) - merge).norm();
+                closest = closest.min(d);
+                // The car is at our merge point while we wait short of it.
+                if d < 6.0 && *progress + 2.5 < s_merge - 3.0 && *speed < 2.0 {
+                    yielded = true;
+                }
+            }
+        }
+        if yielded {
+            break;
+        }
+    }
+    assert!(yielded, "the ego never waited for the circulating car (closest approach {closest:.1} m): {notes}");
+}
+
+#[test]
+fn the_expert_follows_a_slower_leader() {
+    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
+    let loaded = quiet("parma_street_01");
+    let edges = loaded.scenario.routes[0].edges.clone();
+    let route_id = loaded.scenario.routes[0].id.clone();
+    let map = &loaded.map;
+    let lane_index = map.edge(map.edge_by_name(&edges[0]).expect("edge")).lanes.iter().map(|l| map.lane(*l)).find(|l| l.for_vehicles).expect("lane").index;
+    // A 3 m/s crawler 45 m ahead of the ego, which starts at 8 m/s.
+    let (outcome, log, _) = run(&loaded, &route_id, 15.0, 8.0, 500, &mut |t, k| {
+        if k == 0 {
+            t.sumo().add_route("lead", &edges).expect("route");
+            t.sumo().add_vehicle_at("leader", "lead", lane_index, 60.0, 3.0, 3.0).expect("leader");
+        }
+    });
+    assert!(!matches!(outcome, Some(Outcome::Collision { .. })), "{outcome:?}");
+    let seen: Vec<&StepRow> = log.steps.iter().filter(|s| s.3.iter().any(|a| a.0 == "leader")).collect();
+    assert!(seen.len() > 200, "leader present for {} steps", seen.len());
+    let (_, _, ego_speed, _) = seen[seen.len() - 1];
+    assert!(*ego_speed < 3.5, "the ego slowed to the leader's pace: {ego_speed:.2} m/s");
+}
