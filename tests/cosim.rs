@@ -1,7 +1,9 @@
 //! The co-simulation through real SUMO: followers brake for the ego, minor-road cars yield to it,
 //! our collision check fires at the right step, steering off the road shows in the drivable-area
 //! record, same seeds give the same trace, and SUMO refusing something ends only that episode.
-use std::path::PathBuf;
+mod common;
+
+use common::{quiet, root};
 use std::sync::Mutex;
 
 use flowsim::geom::v2;
@@ -16,22 +18,6 @@ use flowsim::vehicle::{Control, VehicleParams};
 /// libsumo runs one simulation per process: tests here take turns.
 static SUMO: Mutex<()> = Mutex::new(());
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// A scenario with no background traffic, so a test places exactly the agents it needs.
-fn quiet(name: &str) -> LoadedScenario {
-    let (mut s, _) = Scenario::resolve(name).expect("scenario");
-    for d in &mut s.traffic.density {
-        d.vehicles_per_hour = 0.0;
-    }
-    s.traffic.pedestrians_per_hour = 0.0;
-    s.traffic.cyclists_per_hour = 0.0;
-    s.traffic.queues.clear();
-    s.traffic.static_obstacles.clear();
-    LoadedScenario::load(&root(), s).expect("load")
-}
 
 /// Holds a speed along the route (pure pursuit), or with `kappa_bias` set, a fixed curvature.
 struct Cruise {

@@ -1,12 +1,13 @@
 //! The expert's behaviours in real SUMO: it stops at a red light, yields at a roundabout entry to
 //! a circulating car, and follows a slower leader without hitting it.
-use std::path::PathBuf;
+mod common;
+
+use common::{quiet, root};
 use std::sync::Mutex;
 
 use flowsim::expert::Expert;
 use flowsim::geom::v2;
 use flowsim::map::LineKind;
-use flowsim::scenario::Scenario;
 use flowsim::sim::runner::LoadedScenario;
 use flowsim::sim::{EgoRoute, EpisodeContext, Observer, Outcome, SimState, StepRecord};
 use flowsim::traffic::{EgoPlacement, SumoTraffic, TrafficBackend};
@@ -14,21 +15,6 @@ use flowsim::vehicle::{EgoState, Kinematic, VehicleModel, VehicleParams};
 
 static SUMO: Mutex<()> = Mutex::new(());
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn quiet(name: &str) -> LoadedScenario {
-    let (mut s, _) = Scenario::resolve(name).expect("scenario");
-    for d in &mut s.traffic.density {
-        d.vehicles_per_hour = 0.0;
-    }
-    s.traffic.pedestrians_per_hour = 0.0;
-    s.traffic.cyclists_per_hour = 0.0;
-    s.traffic.queues.clear();
-    s.traffic.static_obstacles.clear();
-    LoadedScenario::load(&root(), s).expect("load")
-}
 
 /// (id, x, y, speed) of an agent.
 type AgentRow = (String, f64, f64, f64);

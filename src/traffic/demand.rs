@@ -79,6 +79,19 @@ fn arrivals(d: &EntryDensity, horizon_secs: f64, rng: &mut SplitMix64) -> Vec<f6
     }
 }
 
+/// Arrival times on `[0, horizon)` of a Poisson process with constant `rate_per_sec`.
+fn poisson_times(rate_per_sec: f64, horizon_secs: f64, rng: &mut SplitMix64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut t = 0.0;
+    loop {
+        t += -(1.0 - rng.unit()).ln() / rate_per_sec;
+        if t >= horizon_secs {
+            return out;
+        }
+        out.push(t);
+    }
+}
+
 /// The per-agent driver: desired speed, gaps, accelerations, junction impatience and merging
 /// assertiveness, spread around the middle by `spread`.
 fn vtype_xml(id: &str, c: &ClassSpec, spread: f64, rng: &mut SplitMix64) -> String {
@@ -183,16 +196,9 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         v
     };
     if cyclist_rate > 0.0 {
-        let mut time = 0.0;
-        let mut k = 0;
-        loop {
-            time += -(1.0 - rng.unit()).ln() / cyclist_rate;
-            if time >= horizon_secs {
-                break;
-            }
+        for (k, time) in poisson_times(cyclist_rate, horizon_secs, &mut rng).into_iter().enumerate() {
             let route = &scenario.routes[rng.below(scenario.routes.len())];
             let id = format!("c{k:04}");
-            k += 1;
             let type_id = format!("t_{id}");
             types.push_str(&vtype_xml(&type_id, &BICYCLE, t.driver_spread, &mut rng));
             items.push(Item {
@@ -203,20 +209,13 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
     }
     let ped_rate = t.pedestrians_per_hour / 3600.0;
     if ped_rate > 0.0 && walk_edges.len() >= 2 {
-        let mut time = 0.0;
-        let mut k = 0;
-        loop {
-            time += -(1.0 - rng.unit()).ln() / ped_rate;
-            if time >= horizon_secs {
-                break;
-            }
+        for (k, time) in poisson_times(ped_rate, horizon_secs, &mut rng).into_iter().enumerate() {
             let from = walk_edges[rng.below(walk_edges.len())];
             let mut to = walk_edges[rng.below(walk_edges.len())];
             if to == from {
                 to = walk_edges[(walk_edges.iter().position(|e| *e == from).unwrap_or(0) + 1) % walk_edges.len()];
             }
             let id = format!("p{k:04}");
-            k += 1;
             items.push(Item {
                 depart_secs: time,
                 xml: format!("    <person id=\"{id}\" depart=\"{time:.2}\" departPos=\"random\" speed=\"{:.2}\"><personTrip from=\"{from}\" to=\"{to}\"/></person>\n", 1.0 + 0.5 * rng.unit()),
