@@ -232,17 +232,12 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         let Some(lane) = lane else { continue };
         let lane = map.lane(lane);
         let type_id = format!("t_q{qi}");
-        let mut qtype = vtype_xml(&type_id, &CAR, t.driver_spread, &mut rng);
-        if q.speed_mps > 0.0 {
-            qtype = qtype.replace("maxSpeed=\"50.0\"", &format!("maxSpeed=\"{:.2}\"", q.speed_mps));
-        }
-        types.push_str(&qtype);
+        types.push_str(&vtype_xml(&type_id, &CAR, t.driver_spread, &mut rng));
         for k in 0..q.vehicles {
-            let stop = if q.speed_mps > 0.0 {
-                String::new()
-            } else {
-                format!("<stop lane=\"{}\" endPos=\"{:.1}\" duration=\"{:.0}\"/>", lane.sumo_id, (lane.length_m - 1.0).max(1.0), 15.0 + 30.0 * rng.unit())
-            };
+            // A standing queue waits 15-45 s at the line; a slow one (speed_mps > 0) only
+            // 3-8 s, then both drive on normally, so no queue blocks a route for good.
+            let wait = if q.speed_mps > 0.0 { 3.0 + 5.0 * rng.unit() } else { 15.0 + 30.0 * rng.unit() };
+            let stop = format!("<stop lane=\"{}\" endPos=\"{:.1}\" duration=\"{wait:.0}\"/>", lane.sumo_id, (lane.length_m - 1.0).max(1.0));
             items.push(Item {
                 depart_secs: 0.5 * f64::from(k),
                 xml: format!(
