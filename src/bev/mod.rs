@@ -116,6 +116,14 @@ struct LightLine {
     link_index: usize,
 }
 
+/// Side of the square tiles the world cache is stored in. A rotated raster walks the cache
+/// diagonally; tiles keep neighbouring cells in the same cache lines.
+const TILE: usize = 8;
+
+fn tiled_index(row: usize, col: usize, cols: usize) -> usize {
+    ((row / TILE) * (cols / TILE) + col / TILE) * TILE * TILE + (row % TILE) * TILE + col % TILE
+}
+
 /// The static layers of one episode, in a world-aligned raster: per cell drivable value, route
 /// mask (255 on the route) and static regulation value.
 #[derive(Debug, Clone)]
@@ -183,6 +191,8 @@ impl StaticLayers {
         let res = spec.m_per_px;
         let cols = ((b[2] - b[0] + 2.0 * margin) / res).ceil() as usize;
         let rows = ((b[3] - b[1] + 2.0 * margin) / res).ceil() as usize;
+        // Whole tiles only: round the grid up to a multiple of the tile size.
+        let (cols, rows) = (cols.div_ceil(TILE) * TILE, rows.div_ceil(TILE) * TILE);
         let mut layers = StaticLayers { spec, origin, cols, rows, cells: vec![[0; 4]; cols * rows], light_lines: Vec::new() };
         // Drivable area: the faster limit wins where areas overlap.
         let mut polys: Vec<(crate::geom::Polygon, u8)> = Vec::new();
@@ -239,8 +249,8 @@ impl StaticLayers {
         let cells = &mut self.cells;
         let mut xs = Vec::new();
         fill_polygon(&pts, self.rows, cols, &mut xs, |r, c0, c1| {
-            for (k, cell) in cells[r * cols + c0..r * cols + c1].iter_mut().enumerate() {
-                f(cell, r, c0 + k);
+            for c in c0..c1 {
+                f(&mut cells[tiled_index(r, c, cols)], r, c);
             }
         });
     }
@@ -325,7 +335,7 @@ pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
         let (drow, rrow, grow) = (&mut drivable[row.clone()], &mut route[row.clone()], &mut regulations[row]);
         for col in 0..size {
             let (ix, iy) = ((u >> 16) as u64, (v >> 16) as u64);
-            let cell = if ix < cols && iy < rows { layers.cells[(iy * cols + ix) as usize] } else { [0; 4] };
+            let cell = if ix < cols && iy < rows { layers.cells[tiled_index(iy as usize, ix as usize, layers.cols)] } else { [0; 4] };
             drow[col] = cell[0];
             rrow[col] = cell[1] & route_value;
             grow[col] = cell[2];
