@@ -290,8 +290,14 @@ impl Polyline {
     /// progress along a route that passes near itself (a roundabout) must not jump.
     pub fn project_window(&self, p: Vec2, s_lo: f64, s_hi: f64) -> Frenet {
         let mut best = (f64::INFINITY, s_lo.max(0.0), 0.0);
-        for i in 0..self.points.len().saturating_sub(1) {
-            if self.cum_m[i + 1] < s_lo || self.cum_m[i] > s_hi {
+        let n = self.points.len().saturating_sub(1);
+        // Only the segments that overlap the window: from the one holding s_lo on.
+        let first = self.cum_m.partition_point(|c| *c < s_lo).saturating_sub(1);
+        for i in first..n {
+            if self.cum_m[i] > s_hi {
+                break;
+            }
+            if self.cum_m[i + 1] < s_lo {
                 continue;
             }
             let (a, b) = (self.points[i], self.points[i + 1]);
