@@ -70,6 +70,8 @@ fn class_color(c: AgentClass) -> rerun::Color {
 pub struct RerunLogger {
     rec: RecordingStream,
     layers: StaticLayers,
+    /// Centre, tlLogic and link index of each signal stop line, from the layers.
+    light_points: Vec<(Vec2, String, usize)>,
     bev: Bev,
     bev_every: u64,
     params: VehicleParams,
@@ -103,7 +105,8 @@ impl RerunLogger {
             Sink::Connect(addr) => builder.connect_grpc_opts(addr.clone()).map_err(err)?,
         };
         let bev = Bev::new(layers.spec());
-        let logger = Self { rec, layers, bev, bev_every: bev_every.max(1), params, path: Vec::new(), prev_accel: None, steps_logged: 0, first_error: None };
+        let light_points = layers.light_points();
+        let logger = Self { rec, layers, light_points, bev, bev_every: bev_every.max(1), params, path: Vec::new(), prev_accel: None, steps_logged: 0, first_error: None };
         logger.log_map(map, route)?;
         Ok(logger)
     }
@@ -162,7 +165,7 @@ impl RerunLogger {
         )
         .map_err(err)?;
         let (mut pts, mut cols, mut labels) = (Vec::new(), Vec::new(), Vec::new());
-        for l in &self.layers.light_points() {
+        for l in &self.light_points {
             let letter = r.traffic.lights.iter().find(|s| s.tl_id == l.1).and_then(|s| s.state.chars().nth(l.2)).unwrap_or('O');
             pts.push(xy(l.0));
             cols.push(match letter {
