@@ -49,6 +49,66 @@ pub enum Command {
     /// The ego's learned deep dynamics model.
     #[command(subcommand)]
     Dynamics(DynamicsCommand),
+    /// Collect expert demonstrations: the expert on randomized initial conditions (not the fixed
+    /// evaluation ones) in worker processes; successful episodes go to Parquet shards under
+    /// OUT/shards, then curation and OUT/manifest.json. Interrupted (even by kill -9), the same
+    /// command resumes where it stopped.
+    Collect(CollectArgs),
+    /// Datasets made by `collect`.
+    #[command(subcommand)]
+    Dataset(DatasetCommand),
+}
+
+#[derive(Debug, Args)]
+pub struct CollectArgs {
+    /// Which scenarios: id (training) or ood.
+    #[arg(long, default_value = "id", value_parser = parse_split)]
+    split: Split,
+    /// Successful episodes to collect: the first N successful attempts, whatever --jobs.
+    #[arg(long)]
+    episodes: usize,
+    /// The dataset folder.
+    #[arg(long)]
+    out: PathBuf,
+    /// Worker processes (libsumo runs one simulation per process).
+    #[arg(long, default_value_t = 2)]
+    jobs: usize,
+    /// Seed of the initial-condition draws (scenario, route, spawn time, speed, traffic seed).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Only these scenario categories (comma-separated: street, tjunction, crossroad,
+    /// roundabout, ...); default: all of the split.
+    #[arg(long, value_delimiter = ',', value_parser = parse_category)]
+    category: Vec<crate::scenario::Category>,
+    /// Successful episodes per shard: what an interruption can cost at most, per worker.
+    #[arg(long, default_value_t = 8)]
+    shard_episodes: usize,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Internal: run as worker I of --jobs (started by the coordinator).
+    #[arg(long, hide = true)]
+    worker: Option<usize>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum DatasetCommand {
+    /// The paper's Table 2 for a dataset (curated and as collected): frames (urban and
+    /// roundabout), ego speed, acceleration and |curvature| as mean +/- std, the share of
+    /// frames stopped, and the (a, kappa) bins before and after curation.
+    Stats {
+        /// The dataset folder (holds manifest.json).
+        dir: PathBuf,
+        /// Also write PNG histograms of acceleration, curvature and speed into this folder.
+        #[arg(long)]
+        plots: Option<PathBuf>,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn parse_category(s: &str) -> Result<crate::scenario::Category, String> {
+    serde_json::from_value(serde_json::Value::String(s.to_owned())).map_err(|_| format!("{s:?} is not a category: street, tjunction, crossroad, roundabout, highway or heldout"))
 }
 
 #[derive(Debug, Args, Clone)]
@@ -63,12 +123,7 @@ pub struct VehicleArgs {
 }
 
 fn vehicle_model(args: &VehicleArgs) -> Result<Box<dyn crate::vehicle::VehicleModel>> {
-    let params = crate::vehicle::VehicleParams::mid_size_suv();
-    Ok(match args.vehicle.as_str() {
-        "kinematic" => Box::new(crate::vehicle::Kinematic::new(&params)),
-        "plant" => Box::new(crate::vehicle::plant::Plant::new(crate::vehicle::plant::PlantParams::suv(), &crate::vehicle::EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 0.0 }, crate::vehicle::DT_SECS)),
-        _ => Box::new(crate::vehicle::learned::LearnedDynamics::load(&root_path(&args.dynamics))?),
-    })
+    Ok(crate::vehicle::by_name(&args.vehicle, &root_path(&args.dynamics))?)
 }
 
 #[derive(Debug, Subcommand)]
@@ -109,7 +164,7 @@ pub enum DynamicsCommand {
 
 #[derive(Debug, Subcommand)]
 pub enum BevCommand {
-    /// Run an episode (lane-following driver) to --time-secs after the ego's spawn and write
+    /// Run an episode to --time-secs after the ego's spawn and write
     /// the raster there: FILE is the colour composite, FILE_<channel>.png each channel.
     Render {
         /// The scenario, e.g. parma_roundabout_03.
@@ -127,6 +182,8 @@ pub enum BevCommand {
         /// Where to write the composite PNG.
         #[arg(long)]
         png: PathBuf,
+        #[command(flatten)]
+        driver: DriverArgs,
         #[command(flatten)]
         vehicle: VehicleArgs,
     },
@@ -179,15 +236,28 @@ pub enum BenchCommand {
     },
 }
 
+#[derive(Debug, Args, Clone)]
+pub struct DriverArgs {
+    /// Who drives the ego: `expert` (privileged rules: IDM, lights, stop signs, yielding by
+    /// predicted conflicts) or `lane` (pure pursuit + IDM along the route, no lights or yielding).
+    #[arg(long, default_value = "expert", value_parser = ["expert", "lane"])]
+    driver: String,
+}
+
+fn driver(args: &DriverArgs) -> Box<dyn crate::sim::Driver> {
+    match args.driver.as_str() {
+        "lane" => Box::new(crate::planner::LaneFollower::default()),
+        _ => Box::new(crate::expert::Expert::default()),
+    }
+}
+
 #[derive(Debug, Args)]
 pub struct RunArgs {
     /// A catalog name (e.g. parma_roundabout_03) or a path to a scenario .toml.
     #[arg(long)]
     scenario: String,
-    /// Who drives the ego: `expert` (privileged rules: IDM, lights, stop signs, yielding by
-    /// predicted conflicts) or `lane` (pure pursuit + IDM along the route, no lights or yielding).
-    #[arg(long, default_value = "expert", value_parser = ["expert", "lane"])]
-    driver: String,
+    #[command(flatten)]
+    driver: DriverArgs,
     /// Which of the scenario's 10 fixed initial conditions, 0-9.
     #[arg(long, default_value_t = 0)]
     init: usize,
@@ -315,6 +385,8 @@ pub fn main() -> ExitCode {
         Command::Bench(cmd) => bench(cmd),
         Command::Bev(cmd) => bev(cmd),
         Command::Dynamics(cmd) => dynamics(cmd),
+        Command::Collect(args) => collect(args),
+        Command::Dataset(cmd) => dataset(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -518,10 +590,7 @@ fn run(args: RunArgs) -> Result<()> {
     let root = scenario::project_root();
     let (s, _) = Scenario::resolve(&args.scenario)?;
     let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
-    let mut driver: Box<dyn crate::sim::Driver> = match args.driver.as_str() {
-        "lane" => Box::new(crate::planner::LaneFollower::default()),
-        _ => Box::new(crate::expert::Expert::default()),
-    };
+    let mut driver = driver(&args.driver);
     let mut vehicle = vehicle_model(&args.vehicle)?;
     let sink = if args.no_rerun {
         None
@@ -613,7 +682,7 @@ fn bench(cmd: BenchCommand) -> Result<()> {
 
 fn bev(cmd: BevCommand) -> Result<()> {
     match cmd {
-        BevCommand::Render { scenario, init, time_secs, preset, png, vehicle } => {
+        BevCommand::Render { scenario, init, time_secs, preset, png, driver: driver_args, vehicle } => {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
             let (s, _) = Scenario::resolve(&scenario)?;
@@ -623,9 +692,9 @@ fn bev(cmd: BevCommand) -> Result<()> {
             let layers = crate::bev::StaticLayers::build(&loaded.map, &route.lanes.lanes, spec);
             let at_step = (time_secs / crate::vehicle::DT_SECS).round().max(1.0) as u64;
             let mut capture = crate::bev::capture::BevCapture::new(layers, crate::vehicle::VehicleParams::mid_size_suv(), at_step);
-            let mut driver = crate::planner::LaneFollower::default();
+            let mut driver = driver(&driver_args);
             let mut vehicle = vehicle_model(&vehicle)?;
-            let summary = loaded.run(&rt, init, None, &mut driver, vehicle.as_mut(), &mut [&mut capture])?;
+            let summary = loaded.run(&rt, init, None, driver.as_mut(), vehicle.as_mut(), &mut [&mut capture])?;
             let Some(step) = capture.captured_step else {
                 bail!("{} init {init}: the episode ended before the ego drove ({})", loaded.scenario.name, summary.outcome.label());
             };
@@ -673,4 +742,102 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
         }
     }
     Ok(())
+}
+
+fn collect(args: CollectArgs) -> Result<()> {
+    use crate::dataset::collect as c;
+    let rt = Runtime::discover()?;
+    let root = scenario::project_root();
+    let out = if args.out.is_absolute() { args.out.clone() } else { std::env::current_dir()?.join(&args.out) };
+    if args.jobs == 0 {
+        bail!("--jobs must be at least 1");
+    }
+    if let Some(w) = args.worker {
+        return Ok(c::worker_main(&rt, &root, &out, c::WorkerRole { index: w, jobs: args.jobs, episodes: args.episodes })?);
+    }
+    if args.shard_episodes == 0 {
+        bail!("--shard-episodes must be at least 1");
+    }
+    let mut categories = args.category.clone();
+    categories.sort();
+    categories.dedup();
+    let settings = c::Settings { split: args.split, categories, seed: args.seed, vehicle: args.vehicle.vehicle.clone(), dynamics: root_path(&args.vehicle.dynamics), shard_episodes: args.shard_episodes };
+    let exe = std::env::current_exe()?;
+    let bar = progress(args.episodes, "collect");
+    let started = std::time::Instant::now();
+    let (m, p) = c::collect(&root, &out, &settings, args.episodes, args.jobs, &exe, &mut |p| {
+        bar.set_position(p.episodes as u64);
+        bar.set_message(format!("{} attempts, {:.0} frames/s/worker, RSS {:.0} MiB", p.attempts, p.frames_per_sec_per_worker, p.peak_rss_mib));
+    })?;
+    bar.finish();
+    let wall = started.elapsed().as_secs_f64();
+    eprintln!(
+        "collected {} episodes ({} frames) from {} attempts in {:.1} s with {} workers; outcomes {:?}",
+        m.episodes.len(),
+        m.frames,
+        m.attempts,
+        wall,
+        args.jobs,
+        m.outcomes
+    );
+    if p.frames > 0 {
+        eprintln!(
+            "  this run: {} frames recorded, {:.0} frames/s per worker ({:.0} simulated steps/s per worker, failures included), {:.0}x real time per worker; peak worker RSS {:.0} MiB",
+            p.frames,
+            p.frames_per_sec_per_worker,
+            p.steps_per_sec_per_worker,
+            p.frames_per_sec_per_worker * crate::vehicle::DT_SECS,
+            p.peak_rss_mib
+        );
+    }
+    eprintln!("  curation keeps {} of {} episodes ({} of {} frames; bin cap {} frames); see `flowsim dataset stats {}`", m.curation.kept.len(), m.episodes.len(), m.curation.kept_frames, m.frames, m.curation.cap_frames, out.display());
+    Ok(())
+}
+
+fn dataset(cmd: DatasetCommand) -> Result<()> {
+    match cmd {
+        DatasetCommand::Stats { dir, plots, json } => {
+            let (s, written) = crate::dataset::stats::stats(&dir, plots.as_deref())?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&s)?);
+            } else {
+                eprint!("{}", stats_text(&s));
+            }
+            for p in written {
+                eprintln!("wrote {}", p.display());
+            }
+        }
+    }
+    Ok(())
+}
+
+fn stats_text(s: &crate::dataset::stats::Stats) -> String {
+    use crate::dataset::curate::{ACCEL_EDGES, Histogram, KAPPA_EDGES};
+    use std::fmt::Write as _;
+    let mut o = String::new();
+    let _ = writeln!(o, "dataset {} (schema {}): {} attempts, outcomes {:?}", s.dir.display(), s.schema_version, s.attempts, s.outcomes);
+    let _ = writeln!(o, "{:<26} {:>22} {:>22} {:>22}", "", "curated (training set)", "collected", "paper Table 2");
+    let row = |name: &str, a: String, b: String, p: &str| format!("{name:<26} {a:>22} {b:>22} {p:>22}\n");
+    let (c, a) = (&s.curated, &s.collected);
+    o += &row("episodes", c.episodes.to_string(), a.episodes.to_string(), "~19k");
+    o += &row("total frames", c.frames.to_string(), a.frames.to_string(), "2,524,298");
+    o += &row("urban frames", format!("{} ({:.1}%)", c.urban_frames, c.urban_pct), format!("{} ({:.1}%)", a.urban_frames, a.urban_pct), "62.3%");
+    o += &row("roundabout frames", format!("{} ({:.1}%)", c.roundabout_frames, c.roundabout_pct), format!("{} ({:.1}%)", a.roundabout_frames, a.roundabout_pct), "37.7%");
+    o += &row("hours at 20 Hz", format!("{:.2}", c.hours), format!("{:.2}", a.hours), "~35");
+    let ms = |m: &crate::dataset::stats::MeanStd, d: usize| format!("{:.*} +/- {:.*}", d, m.mean, d, m.std);
+    o += &row("ego speed [m/s]", ms(&c.speed_mps, 2), ms(&a.speed_mps, 2), "6.36 +/- 3.71");
+    o += &row("acceleration [m/s^2]", ms(&c.accel_mps2, 3), ms(&a.accel_mps2, 3), "-0.177 +/- 1.012");
+    o += &row("|curvature| [1/m]", ms(&c.abs_kappa_per_m, 4), ms(&a.abs_kappa_per_m, 4), "0.0026 +/- 0.0269");
+    o += &row("frames stopped", format!("{:.1}%", c.stopped_pct), format!("{:.1}%", a.stopped_pct), "4.5%");
+    let (before, after) = (Histogram { counts: s.bins_before.clone() }, Histogram { counts: s.bins_after.clone() });
+    let _ = writeln!(o, "curation: {}", s.curation_rule);
+    let _ = writeln!(o, "  acceleration bins [m/s^2]       before    after");
+    for (i, (b, a)) in before.accel_marginal().iter().zip(after.accel_marginal()).enumerate() {
+        let _ = writeln!(o, "  [{:>5.1}, {:>5.1})              {:>8} {:>8}", ACCEL_EDGES[i], ACCEL_EDGES[i + 1], b, a);
+    }
+    let _ = writeln!(o, "  curvature bins [1/m]            before    after");
+    for (i, (b, a)) in before.kappa_marginal().iter().zip(after.kappa_marginal()).enumerate() {
+        let _ = writeln!(o, "  [{:>6.3}, {:>6.3})            {:>8} {:>8}", KAPPA_EDGES[i], KAPPA_EDGES[i + 1], b, a);
+    }
+    o
 }

@@ -19,6 +19,7 @@
 pub mod bench;
 pub mod bev;
 pub mod cli;
+pub mod dataset;
 pub mod doctor;
 pub mod expert;
 pub mod fsutil;
@@ -26,6 +27,7 @@ pub mod geom;
 pub mod map;
 pub mod osm;
 pub mod planner;
+pub mod plot;
 pub mod rng;
 pub mod runtime;
 pub mod scenario;

@@ -221,6 +221,11 @@ impl DrivableArea {
         });
         on_lane || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p)))
     }
+
+    /// Distance from `p` to the nearest vehicle lane's tolerated edge (negative inside a lane).
+    pub fn beyond_lane_m(&self, p: Vec2) -> f64 {
+        self.lanes.iter().map(|(line, half, _, _)| line.project(p).d_m.abs() - half).fold(f64::INFINITY, f64::min)
+    }
 }
 
 /// A lane-level route: the lanes in driving order, internal lanes included.

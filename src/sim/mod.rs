@@ -106,6 +106,8 @@ pub struct EpisodeSummary {
     pub off_drivable_steps: u64,
     /// Every ego corner stayed inside the drivable area.
     pub dac_ok: bool,
+    /// Where the drivable area was first left, if it was.
+    pub first_off_drivable: Option<OffDrivable>,
     /// Collisions SUMO recorded involving the ego (for reference; ours decide the outcome).
     pub sumo_ego_collisions: u64,
     /// Mean |jerk| of the executed first controls, m/s^3.
@@ -115,8 +117,21 @@ pub struct EpisodeSummary {
     pub max_agents: usize,
 }
 
+/// The first step an ego corner left the drivable area.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct OffDrivable {
+    pub step: u64,
+    /// The corner outside, world frame.
+    pub x_m: f64,
+    pub y_m: f64,
+    /// How far beyond the nearest vehicle lane's edge (tolerance included) it was.
+    pub beyond_lane_m: f64,
+}
+
 /// Told about every step and the end; never called back into by the loop.
 pub trait Observer {
+    /// The ego is in the traffic: what the driver sees before its first step.
+    fn on_start(&mut self, _ego: &EgoState, _frame: &TrafficFrame) {}
     fn on_step(&mut self, _rec: &StepRecord<'_>) {}
     fn on_end(&mut self, _summary: &EpisodeSummary) {}
 }
@@ -132,6 +147,7 @@ pub struct SimState {
     pub jerk_sum: f64,
     pub jerk_count: u64,
     pub off_drivable_steps: u64,
+    pub first_off_drivable: Option<OffDrivable>,
     pub sumo_ego_collisions: u64,
     pub max_agents: usize,
     hasher: Sha256,
@@ -149,6 +165,7 @@ impl SimState {
             jerk_sum: 0.0,
             jerk_count: 0,
             off_drivable_steps: 0,
+            first_off_drivable: None,
             sumo_ego_collisions: 0,
             max_agents: 0,
             hasher: Sha256::new(),
@@ -229,8 +246,12 @@ pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn Tr
     let lookahead = (state.ego.speed_mps * DT_SECS * 4.0).max(5.0);
     state.progress_m = ctx.route.centerline.project_window(center, state.progress_m - 2.0, state.progress_m + lookahead).s_m.max(state.progress_m);
     let ego_box = footprint(&state.ego, &ctx.params);
-    let off_drivable = ego_box.corners().iter().any(|c| !ctx.drivable.contains(*c));
+    let outside = ego_box.corners().into_iter().find(|c| !ctx.drivable.contains(*c));
+    let off_drivable = outside.is_some();
     state.off_drivable_steps += u64::from(off_drivable);
+    if let (Some(c), None) = (outside, state.first_off_drivable) {
+        state.first_off_drivable = Some(OffDrivable { step: state.step, x_m: c.x, y_m: c.y, beyond_lane_m: ctx.drivable.beyond_lane_m(c) });
+    }
     state.sumo_ego_collisions += frame.sumo_collisions.iter().filter(|(a, b)| a == crate::traffic::EGO_ID || b == crate::traffic::EGO_ID).count() as u64;
     state.max_agents = state.max_agents.max(frame.agents.len());
     hash_frame(&mut state.hasher, state.step, &state.ego, frame);
@@ -286,6 +307,9 @@ pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, t
         if let Err(e) = traffic.spawn_ego(&ctx.route.edges, &placement(&state.ego, &ctx.params)) {
             return Outcome::Error { cause: e.to_string() };
         }
+        for o in observers.iter_mut() {
+            o.on_start(&state.ego, traffic.frame());
+        }
         loop {
             if let Some(o) = step(&mut state, ctx, traffic, driver, vehicle, observers) {
                 return o;
@@ -305,6 +329,7 @@ pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, t
         route_progress: (state.progress_m / ctx.route.length_m()).clamp(0.0, 1.0),
         off_drivable_steps: state.off_drivable_steps,
         dac_ok: state.off_drivable_steps == 0,
+        first_off_drivable: state.first_off_drivable,
         sumo_ego_collisions: state.sumo_ego_collisions,
         j_exec: if state.jerk_count > 0 { state.jerk_sum / state.jerk_count as f64 } else { 0.0 },
         trace_sha256: format!("{:x}", state.hasher.clone().finalize()),

@@ -41,20 +41,31 @@ impl LoadedScenario {
     pub fn initial(&self, init: usize) -> Result<(&crate::scenario::InitialCondition, EgoRoute), RunError> {
         let s = &self.scenario;
         let ic = s.initial_conditions.get(init).ok_or(RunError::NoInit { scenario: s.name.clone(), init, count: s.initial_conditions.len() })?;
-        let route_spec = s.route(&ic.route).ok_or_else(|| RunError::Route { scenario: s.name.clone(), cause: format!("unknown route {}", ic.route) })?;
-        let route = EgoRoute::new(&self.map, &route_spec.edges).map_err(|cause| RunError::Route { scenario: s.name.clone(), cause })?;
-        Ok((ic, route))
+        Ok((ic, self.route(&ic.route)?))
     }
 
     /// Runs initial condition `init` with `seed` (the condition's own seed when `None`).
     pub fn run(&self, rt: &Runtime, init: usize, seed: Option<u64>, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> Result<EpisodeSummary, RunError> {
+        let (ic, route) = self.initial(init)?;
+        let ic = crate::scenario::InitialCondition { seed: seed.unwrap_or(ic.seed), ..ic.clone() };
+        self.run_ic(rt, &ic, &route, driver, vehicle, observers)
+    }
+
+    /// The ego route of one of this scenario's routes.
+    pub fn route(&self, name: &str) -> Result<EgoRoute, RunError> {
+        let s = &self.scenario;
+        let spec = s.route(name).ok_or_else(|| RunError::Route { scenario: s.name.clone(), cause: format!("unknown route {name}") })?;
+        EgoRoute::new(&self.map, &spec.edges).map_err(|cause| RunError::Route { scenario: s.name.clone(), cause })
+    }
+
+    /// Runs any initial condition (a fixed one, or one drawn for data collection) on `route`.
+    pub fn run_ic(&self, rt: &Runtime, ic: &crate::scenario::InitialCondition, route: &EgoRoute, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> Result<EpisodeSummary, RunError> {
         let root = self.root.as_path();
         let s = &self.scenario;
-        let (ic, route) = self.initial(init)?;
-        let seed = seed.unwrap_or(ic.seed);
+        let seed = ic.seed;
         let horizon = ic.spawn_time_secs + super::SPAWN_WAIT_SECS + s.max_duration_secs + 5.0;
         let mut traffic = SumoTraffic::start(rt, root, s, &self.map, seed, horizon).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;
-        let ctx = EpisodeContext { scenario: s, map: &self.map, route: &route, params: VehicleParams::mid_size_suv(), drivable: &self.drivable };
+        let ctx = EpisodeContext { scenario: s, map: &self.map, route, params: VehicleParams::mid_size_suv(), drivable: &self.drivable };
         Ok(run_episode(&ctx, ic, seed, &mut traffic, driver, vehicle, observers))
     }
 }

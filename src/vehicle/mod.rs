@@ -167,3 +167,15 @@ impl VehicleModel for plant::Plant {
         Ok(self.state())
     }
 }
+
+/// The ego's vehicle models by name: `learned` (the deep dynamics model in `dynamics_dir`),
+/// `plant` (the reference plant it was trained on) or `kinematic`.
+pub fn by_name(kind: &str, dynamics_dir: &std::path::Path) -> Result<Box<dyn VehicleModel>, learned::DynamicsError> {
+    let params = VehicleParams::mid_size_suv();
+    Ok(match kind {
+        "kinematic" => Box::new(Kinematic::new(&params)),
+        "plant" => Box::new(plant::Plant::new(plant::PlantParams::suv(), &EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 0.0 }, DT_SECS)),
+        "learned" => Box::new(learned::LearnedDynamics::load(dynamics_dir)?),
+        other => return Err(learned::DynamicsError::Load { path: dynamics_dir.display().to_string(), cause: format!("unknown vehicle model {other:?} (learned, plant or kinematic)") }),
+    })
+}

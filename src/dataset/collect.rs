@@ -1,0 +1,496 @@
+//! `flowsim collect`: the expert on randomized initial conditions, in worker processes (libsumo
+//! runs one simulation per process), successful episodes written to Parquet shards.
+//!
+//! Attempt k draws its scenario, route, spawn time, initial speed and traffic seed from
+//! (seed, k) alone, and worker w of J runs attempts w, w + J, w + 2J, ... So the dataset, the
+//! first N successful attempts in attempt order, does not depend on J or on interruptions.
+//! Workers flush a shard every `shard_episodes` successes; a shard's footer records every attempt
+//! it covers, failures included, so a restarted collection skips exactly the attempts on disk.
+//! Workers stop (after flushing) when their stdin closes: when the coordinator asks, and when it
+//! dies.
+use std::collections::{BTreeMap, HashMap};
+use std::io::{BufRead, Write};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use serde::{Deserialize, Serialize};
+
+use super::shard::{self, Attempt, EpisodeMeta};
+use super::{Episode, Recorder, SCHEMA_VERSION};
+use crate::rng::SplitMix64;
+use crate::runtime::Runtime;
+use crate::scenario::{Category, InitialCondition, Scenario, Split};
+use crate::sim::Outcome;
+use crate::sim::runner::LoadedScenario;
+
+#[derive(Debug, thiserror::Error)]
+pub enum CollectError {
+    #[error("{0}")]
+    Settings(String),
+    #[error(transparent)]
+    Shard(#[from] shard::ShardError),
+    #[error("{path}: {cause}")]
+    Io { path: String, cause: String },
+    #[error("worker {worker}: {cause}")]
+    Worker { worker: usize, cause: String },
+    #[error("only {found} of {wanted} episodes succeeded in {attempts} attempts (the limit): see the outcomes in the shards' footers")]
+    Exhausted { found: usize, wanted: usize, attempts: u64 },
+}
+
+fn io_err(path: &Path) -> impl Fn(std::io::Error) -> CollectError + '_ {
+    move |e| CollectError::Io { path: path.display().to_string(), cause: e.to_string() }
+}
+
+/// What a collection is: fixed at its first start, checked on every restart.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Settings {
+    pub split: Split,
+    /// Scenario categories to draw from; empty: all of the split.
+    pub categories: Vec<Category>,
+    pub seed: u64,
+    pub vehicle: String,
+    pub dynamics: PathBuf,
+    /// Successful episodes per shard.
+    pub shard_episodes: usize,
+}
+
+impl Settings {
+    fn path(out: &Path) -> PathBuf {
+        out.join("collect.json")
+    }
+
+    /// The scenarios attempts draw from, by name.
+    pub fn scenarios(&self, root: &Path) -> Result<Vec<Scenario>, CollectError> {
+        let mut all: Vec<Scenario> = crate::scenario::list(root)
+            .map_err(|e| CollectError::Settings(e.to_string()))?
+            .into_iter()
+            .filter(|s| s.split == self.split && (self.categories.is_empty() || self.categories.contains(&s.category)))
+            .collect();
+        all.sort_by(|a, b| a.name.cmp(&b.name));
+        if all.is_empty() {
+            return Err(CollectError::Settings(format!("no {:?} scenarios in the categories {:?}", self.split, self.categories)));
+        }
+        Ok(all)
+    }
+}
+
+/// One attempt's draw.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Draw {
+    pub scenario: usize,
+    pub ic: InitialCondition,
+    /// The initial speed as a share of the route's first speed limit.
+    pub speed_share: f64,
+}
+
+/// Attempt `attempt`'s scenario and initial condition. Its traffic seed never equals one of the
+/// scenario's fixed evaluation seeds.
+pub fn draw(seed: u64, attempt: u64, scenarios: &[Scenario]) -> Draw {
+    let mut rng = SplitMix64::new(seed ^ attempt.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    let si = rng.below(scenarios.len());
+    let s = &scenarios[si];
+    let route = s.routes[rng.below(s.routes.len())].id.clone();
+    let spawn_time_secs = (rng.range(5.0, 40.0) * 10.0).round() / 10.0;
+    let speed_share = rng.range(0.0, 0.6);
+    let mut traffic_seed = rng.next_u64() >> 33;
+    while s.initial_conditions.iter().any(|ic| ic.seed == traffic_seed) {
+        traffic_seed = rng.next_u64() >> 33;
+    }
+    Draw { scenario: si, ic: InitialCondition { index: 0, seed: traffic_seed, route, spawn_time_secs, initial_speed_mps: 0.0 }, speed_share }
+}
+
+/// What a worker reports after each shard it writes (one JSON line on its stdout).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct WorkerReport {
+    pub worker: usize,
+    pub shard: PathBuf,
+    pub attempts: u64,
+    pub episodes: u64,
+    /// Frames recorded (successful episodes only).
+    pub frames: u64,
+    /// Steps simulated, failed attempts included.
+    pub steps: u64,
+    /// Worker wall time spent on this shard's attempts.
+    pub wall_secs: f64,
+    pub peak_rss_mib: f64,
+}
+
+/// Every attempt on disk, by attempt index: its record and its shard.
+pub fn scan(out: &Path) -> Result<BTreeMap<u64, (Attempt, PathBuf)>, CollectError> {
+    let dir = out.join("shards");
+    let mut map = BTreeMap::new();
+    let Ok(rd) = std::fs::read_dir(&dir) else { return Ok(map) };
+    let mut paths: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|x| x == "parquet")).collect();
+    paths.sort();
+    for p in paths {
+        for a in shard::footer(&p)?.attempts {
+            if let Some((_, other)) = map.insert(a.attempt, (a, p.clone())) {
+                return Err(CollectError::Settings(format!("attempt recorded twice: in {} and {}", other.display(), p.display())));
+            }
+        }
+    }
+    Ok(map)
+}
+
+/// Removes temporary files a killed writer left behind.
+fn clean_temporaries(out: &Path) {
+    if let Ok(rd) = std::fs::read_dir(out.join("shards")) {
+        for e in rd.flatten() {
+            let p = e.path();
+            if p.extension().is_none_or(|x| x != "parquet") {
+                let _ = std::fs::remove_file(p);
+            }
+        }
+    }
+}
+
+/// The first `n` successful attempts, if every attempt before the n-th success is on disk.
+pub fn selection(done: &BTreeMap<u64, (Attempt, PathBuf)>, n: usize) -> Option<Vec<u64>> {
+    let mut out = Vec::new();
+    for (expect, (k, (a, _))) in done.iter().enumerate() {
+        if *k != expect as u64 {
+            return None;
+        }
+        if a.outcome == "success" {
+            out.push(*k);
+            if out.len() == n {
+                return Some(out);
+            }
+        }
+    }
+    if n == 0 { Some(out) } else { None }
+}
+
+fn outcome_name(o: &Outcome) -> String {
+    serde_json::to_value(o).ok().and_then(|v| v.get("kind").and_then(|k| k.as_str()).map(str::to_owned)).unwrap_or_else(|| "error".to_owned())
+}
+
+/// The most attempts a collection of `n` episodes makes before it gives up.
+pub fn max_attempts(n: usize) -> u64 {
+    (n as u64) * 5 + 20
+}
+
+/// One worker: runs its share of the attempts not yet on disk until told to stop or out of
+/// attempts, writing a shard every `shard_episodes` successes. Reports go to `report`.
+/// Which worker a process is, of how many, collecting how many episodes in all.
+#[derive(Debug, Clone, Copy)]
+pub struct WorkerRole {
+    pub index: usize,
+    pub jobs: usize,
+    pub episodes: usize,
+}
+
+pub fn worker(rt: &Runtime, root: &Path, out: &Path, role: WorkerRole, stop: &AtomicBool, report: &mut dyn Write) -> Result<(), CollectError> {
+    let WorkerRole { index: worker, jobs, episodes } = role;
+    let settings: Settings = serde_json::from_str(&std::fs::read_to_string(Settings::path(out)).map_err(io_err(&Settings::path(out)))?).map_err(|e| CollectError::Settings(format!("{}: {e}", Settings::path(out).display())))?;
+    let scenarios = settings.scenarios(root)?;
+    let done = scan(out)?;
+    let mut vehicle = crate::vehicle::by_name(&settings.vehicle, &settings.dynamics).map_err(|e| CollectError::Settings(e.to_string()))?;
+    let mut loaded: HashMap<usize, LoadedScenario> = HashMap::new();
+    let (mut eps, mut atts): (Vec<Episode>, Vec<Attempt>) = (Vec::new(), Vec::new());
+    let (mut steps, mut started) = (0u64, std::time::Instant::now());
+    let mut flush = |eps: &mut Vec<Episode>, atts: &mut Vec<Attempt>, steps: &mut u64, started: &mut std::time::Instant| -> Result<bool, CollectError> {
+        let Some(first) = atts.first() else { return Ok(true) };
+        let path = out.join("shards").join(format!("shard-{:08}.parquet", first.attempt));
+        shard::write(&path, eps, atts)?;
+        let r = WorkerReport {
+            worker,
+            shard: path,
+            attempts: atts.len() as u64,
+            episodes: eps.len() as u64,
+            frames: eps.iter().map(|e| e.frames.len() as u64).sum(),
+            steps: *steps,
+            wall_secs: started.elapsed().as_secs_f64(),
+            peak_rss_mib: crate::bench::peak_rss_mib(),
+        };
+        eps.clear();
+        atts.clear();
+        *steps = 0;
+        *started = std::time::Instant::now();
+        // A closed pipe means the coordinator is gone: stop.
+        Ok(writeln!(report, "{}", serde_json::to_string(&r).expect("report serializes")).and_then(|_| report.flush()).is_ok())
+    };
+    let mut k = worker as u64;
+    while k < max_attempts(episodes) && !stop.load(Ordering::SeqCst) {
+        if !done.contains_key(&k) {
+            let d = draw(settings.seed, k, &scenarios);
+            if let std::collections::hash_map::Entry::Vacant(v) = loaded.entry(d.scenario) {
+                v.insert(LoadedScenario::load(root, scenarios[d.scenario].clone()).map_err(|e| CollectError::Settings(e.to_string()))?);
+            }
+            let ls = &loaded[&d.scenario];
+            let mut recorder = Recorder::default();
+            let (outcome, route_edges, route_lanes, ic) = match ls.route(&d.ic.route) {
+                Ok(route) => {
+                    let ic = InitialCondition { initial_speed_mps: ((d.speed_share * route.speed_limit_at(0.0)) * 100.0).round() / 100.0, ..d.ic.clone() };
+                    let mut expert = crate::expert::Expert::default();
+                    let summary = ls.run_ic(rt, &ic, &route, &mut expert, vehicle.as_mut(), &mut [&mut recorder]);
+                    steps += summary.as_ref().map_or(0, |s| s.steps);
+                    let outcome = summary.map_or_else(|_| "error".to_owned(), |s| outcome_name(&s.outcome));
+                    (outcome, route.edges.clone(), route.lanes.lanes.iter().map(|l| ls.map.lane(*l).sumo_id.clone()).collect(), ic)
+                }
+                Err(_) => ("error".to_owned(), Vec::new(), Vec::new(), d.ic.clone()),
+            };
+            let frames = if outcome == "success" { recorder.frames.len() as u64 } else { 0 };
+            atts.push(Attempt { attempt: k, scenario: ls.scenario.name.clone(), outcome: outcome.clone(), frames });
+            if outcome == "success" {
+                eps.push(Episode {
+                    attempt: k,
+                    scenario: ls.scenario.name.clone(),
+                    route: ic.route.clone(),
+                    route_edges,
+                    route_lanes,
+                    traffic_seed: ic.seed,
+                    spawn_time_secs: ic.spawn_time_secs,
+                    initial_speed_mps: ic.initial_speed_mps,
+                    frames: std::mem::take(&mut recorder.frames),
+                });
+            }
+            if (eps.len() >= settings.shard_episodes || atts.len() >= 4 * settings.shard_episodes) && !flush(&mut eps, &mut atts, &mut steps, &mut started)? {
+                return Ok(());
+            }
+        }
+        k += jobs as u64;
+    }
+    flush(&mut eps, &mut atts, &mut steps, &mut started)?;
+    Ok(())
+}
+
+/// The dataset's manifest.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Manifest {
+    pub schema_version: u32,
+    pub settings: Settings,
+    pub attempts: u64,
+    /// Attempts by outcome, up to the last selected episode.
+    pub outcomes: BTreeMap<String, u64>,
+    pub frames: u64,
+    /// The episodes, in attempt order, each with its shard (relative to the dataset folder).
+    pub episodes: Vec<(EpisodeMeta, String)>,
+    pub curation: CurationSummary,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CurationSummary {
+    pub rule: String,
+    pub cap_frames: u64,
+    /// Attempt ids of the episodes curation keeps: the training set.
+    pub kept: Vec<u64>,
+    pub kept_frames: u64,
+    pub before: Vec<u64>,
+    pub after: Vec<u64>,
+}
+
+impl Manifest {
+    pub fn path(dir: &Path) -> PathBuf {
+        dir.join("manifest.json")
+    }
+    pub fn load(dir: &Path) -> Result<Manifest, CollectError> {
+        let p = Self::path(dir);
+        let text = std::fs::read_to_string(&p).map_err(|e| CollectError::Io { path: p.display().to_string(), cause: format!("{e} (is this a dataset made by `flowsim collect`?)") })?;
+        let m: Manifest = serde_json::from_str(&text).map_err(|e| CollectError::Settings(format!("{}: {e}", p.display())))?;
+        if m.schema_version != SCHEMA_VERSION {
+            return Err(CollectError::Settings(format!("{}: schema version {} (this flowsim reads {SCHEMA_VERSION})", p.display(), m.schema_version)));
+        }
+        Ok(m)
+    }
+}
+
+/// Progress as the coordinator sees it.
+#[derive(Debug, Clone, Default)]
+pub struct Progress {
+    pub episodes: usize,
+    pub attempts: u64,
+    pub frames: u64,
+    /// Recorded frames per second of worker wall time, over the reports of this run.
+    pub frames_per_sec_per_worker: f64,
+    pub steps_per_sec_per_worker: f64,
+    pub peak_rss_mib: f64,
+}
+
+/// The whole collection: starts (or resumes) `jobs` workers until the first `episodes`
+/// successful attempts are on disk, then curates and writes the manifest.
+pub fn collect(root: &Path, out: &Path, settings: &Settings, episodes: usize, jobs: usize, exe: &Path, on_progress: &mut dyn FnMut(&Progress)) -> Result<(Manifest, Progress), CollectError> {
+    let shards = out.join("shards");
+    std::fs::create_dir_all(&shards).map_err(io_err(&shards))?;
+    let sp = Settings::path(out);
+    match std::fs::read_to_string(&sp) {
+        Ok(text) => {
+            let old: Settings = serde_json::from_str(&text).map_err(|e| CollectError::Settings(format!("{}: {e}", sp.display())))?;
+            if &old != settings {
+                return Err(CollectError::Settings(format!("{} was collected with other settings ({}); use the same options or a new --out", out.display(), text.trim())));
+            }
+        }
+        Err(_) => crate::fsutil::write_atomic(&sp, serde_json::to_string_pretty(settings).expect("settings serialize").as_bytes()).map_err(io_err(&sp))?,
+    }
+    settings.scenarios(root)?;
+    clean_temporaries(out);
+    let mut done = scan(out)?;
+    let mut progress = Progress::default();
+    let count = |done: &BTreeMap<u64, (Attempt, PathBuf)>| done.values().filter(|(a, _)| a.outcome == "success").count().min(episodes);
+    progress.episodes = count(&done);
+    progress.attempts = done.len() as u64;
+    on_progress(&progress);
+    if selection(&done, episodes).is_none() {
+        let mut children = Vec::new();
+        let (tx, rx) = std::sync::mpsc::channel::<Result<WorkerReport, (usize, String)>>();
+        for w in 0..jobs {
+            let mut child = std::process::Command::new(exe)
+                .args(["collect", "--worker", &w.to_string(), "--jobs", &jobs.to_string(), "--episodes", &episodes.to_string(), "--out"])
+                .arg(out)
+                .stdin(std::process::Stdio::piped())
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .map_err(|e| CollectError::Worker { worker: w, cause: format!("cannot start {}: {e}", exe.display()) })?;
+            let stdout = child.stdout.take().expect("piped");
+            let stderr = child.stderr.take().expect("piped");
+            let tx = tx.clone();
+            std::thread::spawn(move || {
+                for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
+                    let _ = tx.send(serde_json::from_str(&line).map_err(|e| (w, format!("bad report {line:?}: {e}"))));
+                }
+                let mut err = String::new();
+                let _ = std::io::Read::read_to_string(&mut std::io::BufReader::new(stderr), &mut err);
+                let _ = tx.send(Err((w, err)));
+            });
+            children.push(child);
+        }
+        drop(tx);
+        let (mut frames, mut steps, mut wall) = (0u64, 0u64, 0f64);
+        let mut failure: Option<CollectError> = None;
+        let mut exited = 0;
+        while exited < jobs {
+            let Ok(msg) = rx.recv() else { break };
+            match msg {
+                Ok(r) => {
+                    for a in shard::footer(&r.shard)?.attempts {
+                        done.insert(a.attempt, (a, r.shard.clone()));
+                    }
+                    frames += r.frames;
+                    steps += r.steps;
+                    wall += r.wall_secs;
+                    progress.episodes = count(&done);
+                    progress.attempts = done.len() as u64;
+                    progress.frames += r.frames;
+                    progress.frames_per_sec_per_worker = frames as f64 / wall.max(1e-9);
+                    progress.steps_per_sec_per_worker = steps as f64 / wall.max(1e-9);
+                    progress.peak_rss_mib = progress.peak_rss_mib.max(r.peak_rss_mib);
+                    on_progress(&progress);
+                    if selection(&done, episodes).is_some() {
+                        // Closing stdin asks the workers to flush and stop.
+                        for c in children.iter_mut() {
+                            drop(c.stdin.take());
+                        }
+                    }
+                }
+                Err((w, stderr)) => {
+                    exited += 1;
+                    let status = children[w].wait().map_err(|e| CollectError::Worker { worker: w, cause: e.to_string() })?;
+                    if !status.success() && failure.is_none() {
+                        let last = stderr.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("no message").to_owned();
+                        failure = Some(CollectError::Worker { worker: w, cause: format!("{status}: {last}") });
+                        for c in children.iter_mut() {
+                            drop(c.stdin.take());
+                        }
+                    }
+                }
+            }
+        }
+        for c in children.iter_mut() {
+            let _ = c.wait();
+        }
+        if let Some(f) = failure {
+            return Err(f);
+        }
+        done = scan(out)?;
+    }
+    let Some(selected) = selection(&done, episodes) else {
+        return Err(CollectError::Exhausted { found: count(&done), wanted: episodes, attempts: done.len() as u64 });
+    };
+    let manifest = finalize(out, settings, &done, &selected)?;
+    Ok((manifest, progress))
+}
+
+/// Rewrites the shards that hold attempts past `last` (workers run ahead of the selection)
+/// without them, so the shards hold exactly the dataset. Each rewrite is atomic; dropped attempts
+/// are simply run again if a later collection asks for more episodes.
+fn trim(done: &BTreeMap<u64, (Attempt, PathBuf)>, last: u64) -> Result<(), CollectError> {
+    let shards: std::collections::BTreeSet<&PathBuf> = done.range(last + 1..).map(|(_, (_, p))| p).collect();
+    for p in shards {
+        let attempts: Vec<Attempt> = shard::footer(p)?.attempts.into_iter().filter(|a| a.attempt <= last).collect();
+        if attempts.is_empty() {
+            std::fs::remove_file(p).map_err(io_err(p))?;
+            continue;
+        }
+        let episodes: Vec<Episode> = shard::read_episodes(p)?.into_iter().filter(|e| e.attempt <= last).collect();
+        shard::write(p, &episodes, &attempts)?;
+    }
+    Ok(())
+}
+
+fn finalize(out: &Path, settings: &Settings, done: &BTreeMap<u64, (Attempt, PathBuf)>, selected: &[u64]) -> Result<Manifest, CollectError> {
+    let last = selected.last().copied().unwrap_or(0);
+    trim(done, last)?;
+    let mut outcomes = BTreeMap::new();
+    for (k, (a, _)) in done.range(..=last) {
+        let _ = k;
+        *outcomes.entry(a.outcome.clone()).or_insert(0) += 1;
+    }
+    // Episode records and controls from the shards that hold the selection.
+    let mut by_shard: BTreeMap<PathBuf, Vec<u64>> = BTreeMap::new();
+    for k in selected {
+        by_shard.entry(done[k].1.clone()).or_default().push(*k);
+    }
+    let mut metas: BTreeMap<u64, (EpisodeMeta, String)> = BTreeMap::new();
+    let mut controls: BTreeMap<u64, Vec<(f64, f64)>> = BTreeMap::new();
+    for (path, ks) in &by_shard {
+        let rel = path.strip_prefix(out).unwrap_or(path).display().to_string();
+        for m in shard::footer(path)?.episodes.into_iter().filter(|m| ks.contains(&m.attempt)) {
+            metas.insert(m.attempt, (m, rel.clone()));
+        }
+        for (ep, _, a, k) in shard::read_controls(path)? {
+            if ks.contains(&ep) {
+                controls.entry(ep).or_default().push((a, k));
+            }
+        }
+    }
+    let candidates: Vec<(u64, Vec<(f64, f64)>)> = selected.iter().map(|k| (*k, controls.remove(k).unwrap_or_default())).collect();
+    let c = super::curate::curate(&candidates);
+    let manifest = Manifest {
+        schema_version: SCHEMA_VERSION,
+        settings: settings.clone(),
+        attempts: done.range(..=last).count() as u64,
+        outcomes,
+        frames: c.before.total(),
+        episodes: selected.iter().filter_map(|k| metas.remove(k)).collect(),
+        curation: CurationSummary {
+            rule: format!(
+                "visit episodes in attempt order; keep one when >= {:.0}% of its frames fall in (a, kappa) bins holding fewer than cap = ceil({} * frames / occupied bins) kept frames",
+                100.0 * super::curate::MIN_NOVEL_SHARE,
+                super::curate::CAP_FACTOR
+            ),
+            cap_frames: c.cap_frames,
+            kept_frames: c.after.total(),
+            kept: c.kept,
+            before: c.before.counts,
+            after: c.after.counts,
+        },
+    };
+    let p = Manifest::path(out);
+    crate::fsutil::write_atomic(&p, serde_json::to_string_pretty(&manifest).expect("manifest serializes").as_bytes()).map_err(io_err(&p))?;
+    Ok(manifest)
+}
+
+/// The worker process's entry: stops when stdin closes.
+pub fn worker_main(rt: &Runtime, root: &Path, out: &Path, role: WorkerRole) -> Result<(), CollectError> {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    std::thread::spawn(move || {
+        let mut sink = String::new();
+        let _ = std::io::stdin().read_line(&mut sink);
+        flag.store(true, Ordering::SeqCst);
+    });
+    let mut stdout = std::io::stdout();
+    worker(rt, root, out, role, &stop, &mut stdout)
+}
