@@ -231,6 +231,29 @@ mod tests {
     }
 
     #[test]
+    fn smoothing_a_right_angle_bounds_curvature_and_offset() {
+        let line = Polyline::new(vec![v2(0.0, 0.0), v2(30.0, 0.0), v2(30.0, 30.0)]);
+        let path = line.smoothed_within(1.0, |_| 0.8, 3000);
+        let max_curvature = |l: &Polyline| {
+            let (mut k, mut s) = (0.0f64, 2.0);
+            while s < l.length_m() - 2.0 {
+                k = k.max(wrap_angle(l.heading_at(s + 1.0) - l.heading_at(s - 1.0)).abs() / 2.0);
+                s += 0.5;
+            }
+            k
+        };
+        for p in &path.points {
+            assert!(line.project(*p).d_m.abs() <= 0.8 + 1e-9, "{p:?} strays");
+        }
+        assert!(max_curvature(&line) > 0.7, "the corner is a kink");
+        // An arc that cuts the corner by at most 0.8 m has a radius of at most 0.8 / (sqrt 2 - 1)
+        // = 1.9 m (curvature 0.52); swinging wide before and after the corner does a bit better.
+        assert!(max_curvature(&path) < 0.52, "{}", max_curvature(&path));
+        assert_eq!(path.points[0], line.points[0]);
+        assert!((path.points[path.points.len() - 1] - v2(30.0, 30.0)).norm() < 1e-9);
+    }
+
+    #[test]
     fn box_corners() {
         let b = OrientedBox { center: v2(1.0, 2.0), heading_rad: std::f64::consts::FRAC_PI_2, length_m: 4.0, width_m: 2.0 };
         let c = b.corners();
@@ -328,6 +351,37 @@ impl Polyline {
         let d1 = (pts[n - 1] - pts[n - 2]).try_normalize(1e-12).unwrap_or_else(Vec2::zeros);
         pts[0] += d0 * m;
         pts[n - 1] += d1 * m;
+        Polyline::new(pts)
+    }
+
+    /// A path of bounded curvature that stays within `max_offset_m(s)` of this line (s: arc
+    /// length along it): the line resampled every `spacing_m`, each sample moved along its normal
+    /// to lower the path's bending energy (squared second differences) by `iterations`
+    /// Gauss-Seidel sweeps. The ends stay put. A route's centreline kinks where SUMO's lanes meet
+    /// (a roundabout entry turns more sharply than a car can); a car can follow this path.
+    pub fn smoothed_within(&self, spacing_m: f64, max_offset_m: impl Fn(f64) -> f64, iterations: usize) -> Polyline {
+        let len = self.length_m();
+        let n = (len / spacing_m).ceil() as usize + 1;
+        if n < 5 {
+            return self.clone();
+        }
+        let step = len / (n - 1) as f64;
+        let base: Vec<Vec2> = (0..n).map(|i| self.point_at(i as f64 * step)).collect();
+        let normals: Vec<Vec2> = (0..n)
+            .map(|i| {
+                let d = base[(i + 1).min(n - 1)] - base[i.saturating_sub(1)];
+                v2(-d.y, d.x).try_normalize(1e-12).unwrap_or_else(Vec2::zeros)
+            })
+            .collect();
+        let bounds: Vec<f64> = (0..n).map(|i| max_offset_m(i as f64 * step).max(0.0)).collect();
+        let mut pts = base.clone();
+        for _ in 0..iterations {
+            for i in 2..n - 2 {
+                let q = (4.0 * (pts[i - 1] + pts[i + 1]) - (pts[i - 2] + pts[i + 2])) / 6.0;
+                let o = (q - base[i]).dot(&normals[i]).clamp(-bounds[i], bounds[i]);
+                pts[i] = base[i] + normals[i] * o;
+            }
+        }
         Polyline::new(pts)
     }
 

@@ -108,6 +108,8 @@ pub struct EpisodeSummary {
     pub dac_ok: bool,
     /// Where the drivable area was first left, if it was.
     pub first_off_drivable: Option<OffDrivable>,
+    /// How the collision happened, if the episode ended in one.
+    pub collision: Option<CollisionInfo>,
     /// Collisions SUMO recorded involving the ego (for reference; ours decide the outcome).
     pub sumo_ego_collisions: u64,
     /// Mean |jerk| of the executed first controls, m/s^3.
@@ -126,6 +128,18 @@ pub struct OffDrivable {
     pub y_m: f64,
     /// How far beyond the nearest vehicle lane's edge (tolerance included) it was.
     pub beyond_lane_m: f64,
+}
+
+/// The geometry of a collision, for sorting failures.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CollisionInfo {
+    pub with: String,
+    pub class: crate::traffic::AgentClass,
+    /// Where the other agent's centre was in the ego's frame: `front` (ahead of the ego's front
+    /// bumper), `rear` (behind its rear bumper) or `side`.
+    pub side: &'static str,
+    pub ego_speed_mps: f64,
+    pub other_speed_mps: f64,
 }
 
 /// Told about every step and the end; never called back into by the loop.
@@ -148,6 +162,7 @@ pub struct SimState {
     pub jerk_count: u64,
     pub off_drivable_steps: u64,
     pub first_off_drivable: Option<OffDrivable>,
+    pub collision: Option<CollisionInfo>,
     pub sumo_ego_collisions: u64,
     pub max_agents: usize,
     hasher: Sha256,
@@ -166,6 +181,7 @@ impl SimState {
             jerk_count: 0,
             off_drivable_steps: 0,
             first_off_drivable: None,
+            collision: None,
             sumo_ego_collisions: 0,
             max_agents: 0,
             hasher: Sha256::new(),
@@ -260,6 +276,11 @@ pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn Tr
         o.on_step(&rec);
     }
     if let Some(with) = first_collision(&ego_box, frame) {
+        if let Some(a) = frame.agents.iter().find(|a| a.id == with) {
+            let ahead = (a.center - ego_box.center).dot(&v2(state.ego.heading_rad.cos(), state.ego.heading_rad.sin()));
+            let side = if ahead > ego_box.length_m / 2.0 { "front" } else if ahead < -ego_box.length_m / 2.0 { "rear" } else { "side" };
+            state.collision = Some(CollisionInfo { with: with.clone(), class: a.class, side, ego_speed_mps: state.ego.speed_mps, other_speed_mps: a.speed_mps });
+        }
         return Some(Outcome::Collision { with });
     }
     if state.progress_m >= ctx.route.length_m() - SUCCESS_MARGIN_M {
@@ -330,6 +351,7 @@ pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, t
         off_drivable_steps: state.off_drivable_steps,
         dac_ok: state.off_drivable_steps == 0,
         first_off_drivable: state.first_off_drivable,
+        collision: state.collision.clone(),
         sumo_ego_collisions: state.sumo_ego_collisions,
         j_exec: if state.jerk_count > 0 { state.jerk_sum / state.jerk_count as f64 } else { 0.0 },
         trace_sha256: format!("{:x}", state.hasher.clone().finalize()),

@@ -120,7 +120,7 @@ fn vtype_xml(id: &str, c: &ClassSpec, spread: f64, rng: &mut SplitMix64) -> Stri
 }
 
 /// Roadside obstacles (parked cars, skips, road works) are flowsim's own static boxes, half on
-/// the kerb: their centre sits 0.6 m outside the lane's right edge, so a car on
+/// the kerb: their centre sits 0.6 m outside the right edge of the edge's rightmost vehicle lane, so a car on
 /// the lane centre passes with about 0.35 m to spare. SUMO does not see them; the ego's collision
 /// check and the raster do.
 pub const ROADSIDE_OFFSET_M: f64 = 0.6;
@@ -128,8 +128,11 @@ pub const ROADSIDE_OFFSET_M: f64 = 0.6;
 pub fn roadside_obstacles(scenario: &Scenario, map: &Map) -> Vec<crate::traffic::Agent> {
     let mut out = Vec::new();
     for (si, o) in scenario.traffic.static_obstacles.iter().enumerate().filter(|(_, o)| o.placement == "roadside") {
-        let Some(lane) = map.lane_by_name(&o.lane) else { continue };
-        let lane = map.lane(lane);
+        let Some(named) = map.lane_by_name(&o.lane) else { continue };
+        // Parked at the kerb: beside the edge's rightmost vehicle lane, whichever lane the
+        // scenario names (a "roadside" car between two lanes would block the one it names).
+        let edge = map.edge(map.lane(named).edge);
+        let lane = edge.lanes.iter().map(|l| map.lane(*l)).filter(|l| l.for_vehicles).min_by_key(|l| l.index).unwrap_or(map.lane(named));
         let (length_m, width_m) = (4.5, 1.8);
         let s = o.pos_m.clamp(length_m, (lane.shape.length_m() - length_m).max(length_m));
         let h = lane.shape.heading_at(s);
@@ -249,8 +252,11 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         }
     }
     for (si, o) in t.static_obstacles.iter().enumerate().filter(|(_, o)| o.placement == "lane") {
-        let Some(lane) = map.lane_by_name(&o.lane) else { continue };
-        let lane = map.lane(lane);
+        let Some(named) = map.lane_by_name(&o.lane) else { continue };
+        // Parked at the kerb: beside the edge's rightmost vehicle lane, whichever lane the
+        // scenario names (a "roadside" car between two lanes would block the one it names).
+        let edge = map.edge(map.lane(named).edge);
+        let lane = edge.lanes.iter().map(|l| map.lane(*l)).filter(|l| l.for_vehicles).min_by_key(|l| l.index).unwrap_or(map.lane(named));
         let edge = &map.edge(lane.edge).sumo_id;
         let pos = o.pos_m.clamp(5.0, (lane.length_m - 1.0).max(5.0));
         items.push(Item {
