@@ -127,11 +127,21 @@ impl Expert {
         let to_clear = (link.s_clear_m - obs.progress_m).max(0.0);
         // From a stop, at 1.5 m/s^2: t = sqrt(2 d / a); moving, at the current speed.
         let t_clear = if v < 2.0 { (2.0 * to_clear / 1.5).sqrt() } else { to_clear / v } + self.params.conflict_margin_secs;
-        let zone: Vec<Vec2> = {
+        // Each zone point with the window of time the ego's body covers it (plus the margin):
+        // an agent conflicts only if it is near a point while the ego is there, not whenever it
+        // crosses some part of the junction before the ego is through all of it.
+        let time_to = |x: f64| {
+            let x = x.max(0.0);
+            if v < 2.0 { (-v + (v * v + 2.0 * 1.5 * x).sqrt()) / 1.5 } else { x / v }
+        };
+        let half_body = obs.params.length_m / 2.0 + self.params.conflict_radius_m;
+        let margin = self.params.conflict_margin_secs;
+        let zone: Vec<(Vec2, f64, f64)> = {
             let mut pts = Vec::new();
             let mut s = link.s_line_m;
             while s <= link.s_clear_m {
-                pts.push(obs.route.centerline.point_at(s));
+                let d = s - obs.progress_m;
+                pts.push((obs.route.centerline.point_at(s), time_to(d - half_body) - margin, time_to(d + half_body) + margin));
                 s += 1.5;
             }
             pts
@@ -152,17 +162,22 @@ impl Expert {
             }
             // A standing agent conflicts only if it already stands in our path.
             if a.speed_mps < 0.5 {
-                if zone.iter().any(|z| (z - a.center).norm() < a.width_m / 2.0 + obs.params.width_m / 2.0 + 0.3) {
+                if zone.iter().any(|(z, _, _)| (z - a.center).norm() < a.width_m / 2.0 + obs.params.width_m / 2.0 + 0.3) {
                     return true;
                 }
                 continue;
             }
             let w = yaw_rates.get(&a.id).copied().unwrap_or(0.0);
             let (mut p, mut h) = (a.center, a.heading_rad);
+            // Pedestrians and cyclists cross our path only on the roadway (a crossing, a lane);
+            // walking the pavement beside our exit they are no conflict, however near.
+            let vulnerable = matches!(a.class, crate::traffic::AgentClass::Pedestrian | crate::traffic::AgentClass::Bicycle);
+            let reach = if vulnerable { obs.params.width_m / 2.0 + a.width_m / 2.0 + 0.5 } else { r + a.length_m / 2.0 };
+            let on_roadway = |q: Vec2| obs.map.nearest_lane(q).is_some_and(|(l, f)| f.d_m.abs() <= obs.map.lane(l).width_m / 2.0);
             let dt = 0.25;
             let mut t = 0.0;
             while t <= t_clear {
-                if zone.iter().any(|z| (z - p).norm() < r + a.length_m / 2.0) {
+                if zone.iter().any(|(z, t_in, t_out)| (*t_in..=*t_out).contains(&t) && (z - p).norm() < reach) && (!vulnerable || on_roadway(p)) {
                     return true;
                 }
                 p += v2(h.cos(), h.sin()) * (a.speed_mps * dt);
