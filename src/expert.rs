@@ -34,9 +34,13 @@ pub struct ExpertParams {
 
 impl Default for ExpertParams {
     fn default() -> Self {
-        Self { max_speed_mps: 36.0, headway_secs: 1.4, min_gap_m: 2.5, comfortable_decel_mps2: 2.5, lateral_accel_mps2: 2.0, conflict_margin_secs: 1.5, conflict_radius_m: 2.5 }
+        Self { max_speed_mps: 36.0, headway_secs: 1.4, min_gap_m: 2.5, comfortable_decel_mps2: 2.5, lateral_accel_mps2: 2.0, conflict_margin_secs: 1.2, conflict_radius_m: 2.5 }
     }
 }
+
+/// How fast the ego gets going from a stop when it judges a gap, m/s^2 (IDM's 2.0 through the
+/// car's acceleration lag).
+const FROM_STOP_ACCEL_MPS2: f64 = 1.8;
 
 /// A regulated point on the route: where the ego's lane meets a junction.
 #[derive(Debug, Clone)]
@@ -132,7 +136,7 @@ impl Expert {
         // crosses some part of the junction before the ego is through all of it.
         let time_to = |x: f64| {
             let x = x.max(0.0);
-            if v < 2.0 { (-v + (v * v + 2.0 * 1.5 * x).sqrt()) / 1.5 } else { x / v }
+            if v < 2.0 { (-v + (v * v + 2.0 * FROM_STOP_ACCEL_MPS2 * x).sqrt()) / FROM_STOP_ACCEL_MPS2 } else { x / v }
         };
         let half_body = obs.params.length_m / 2.0 + self.params.conflict_radius_m;
         let margin = self.params.conflict_margin_secs;
