@@ -308,6 +308,34 @@ mod box_tests {
     }
 }
 
+/// The points within `half_m` of a polyline (round caps), with its bounding box for a quick
+/// reject. A distance test rather than a buffered polygon: the buffer of a sharply bent line
+/// folds over itself, and an even-odd point test reads the fold as outside.
+#[derive(Debug, Clone)]
+pub struct Band {
+    pub line: Polyline,
+    pub half_m: f64,
+    lo: Vec2,
+    hi: Vec2,
+}
+
+impl Band {
+    pub fn new(line: Polyline, half_m: f64) -> Self {
+        let b = Polygon::new(line.points.clone());
+        let pad = v2(half_m, half_m);
+        Band { lo: b.min - pad, hi: b.max + pad, line, half_m }
+    }
+
+    pub fn contains(&self, p: Vec2) -> bool {
+        p.x >= self.lo.x && p.y >= self.lo.y && p.x <= self.hi.x && p.y <= self.hi.y && self.line.project(p).d_m.abs() <= self.half_m
+    }
+
+    /// How far `p` lies beyond the band's edge (negative inside).
+    pub fn beyond_m(&self, p: Vec2) -> f64 {
+        self.line.project(p).d_m.abs() - self.half_m
+    }
+}
+
 impl Polyline {
     /// Like [`project`](Self::project), restricted to arc lengths in `[s_lo, s_hi]`: tracking
     /// progress along a route that passes near itself (a roundabout) must not jump.

@@ -23,7 +23,7 @@ fn collect_cmd(out: &Path) -> Command {
 }
 
 fn episodes_of(m: &Manifest) -> Vec<(u64, u64, String)> {
-    m.episodes.iter().map(|(e, _)| (e.attempt, e.frames, e.scenario.clone())).collect()
+    m.episodes.iter().map(|(e, _)| (e.info.attempt, e.frames, e.info.scenario.clone())).collect()
 }
 
 #[test]
@@ -66,12 +66,12 @@ fn collection_killed_with_sigkill_resumes_to_the_same_dataset() {
         let p = e.expect("ok").path();
         assert_eq!(p.extension().and_then(|x| x.to_str()), Some("parquet"), "no temporary left: {}", p.display());
         for ep in shard::read_episodes(&p).expect("ok") {
-            assert!(seen.insert(ep.attempt), "episode {} twice", ep.attempt);
+            assert!(seen.insert(ep.info.attempt), "episode {} twice", ep.info.attempt);
             assert!(ep.frames.iter().enumerate().all(|(i, f)| f.step as usize == i), "frames in step order");
             frames += ep.frames.len() as u64;
         }
     }
-    assert_eq!(seen, mb.episodes.iter().map(|(e, _)| e.attempt).collect());
+    assert_eq!(seen, mb.episodes.iter().map(|(e, _)| e.info.attempt).collect());
     assert_eq!(frames, mb.frames);
 
     // pyarrow reads the shards.
@@ -108,7 +108,7 @@ fn stats_on_a_folder_without_a_manifest_is_a_clear_error() {
 
 #[test]
 fn shard_round_trip_keeps_every_field() {
-    use flowsim::dataset::{Episode, Frame};
+    use flowsim::dataset::{Episode, EpisodeInfo, Frame};
     use flowsim::traffic::{Agent, AgentClass, LightState};
     use flowsim::vehicle::{Control, EgoState};
     let frame = |i: u32| Frame {
@@ -120,7 +120,10 @@ fn shard_round_trip_keeps_every_field() {
         lights: vec![LightState { tl_id: "tl1".into(), state: "GgrR".into() }],
         action: Control { accel_mps2: 0.5, kappa_per_m: -0.015625 },
     };
-    let ep = |attempt: u64| Episode { attempt, scenario: "s".into(), route: "r01".into(), route_edges: vec!["e1".into()], route_lanes: vec!["e1_0".into()], traffic_seed: 9, spawn_time_secs: 5.5, initial_speed_mps: 1.5, frames: (0..3).map(frame).collect() };
+    let ep = |attempt: u64| Episode {
+        info: EpisodeInfo { attempt, scenario: "s".into(), category: flowsim::scenario::Category::Street, route: "r01".into(), route_edges: vec!["e1".into()], route_lanes: vec!["e1_0".into()], traffic_seed: 9, spawn_time_secs: 5.5, initial_speed_mps: 1.5 },
+        frames: (0..3).map(frame).collect(),
+    };
     let tmp = tempfile::tempdir().expect("ok");
     let p = tmp.path().join("x.parquet");
     let attempts = vec![shard::Attempt { attempt: 3, scenario: "s".into(), outcome: "success".into(), frames: 3 }, shard::Attempt { attempt: 5, scenario: "s".into(), outcome: "timeout".into(), frames: 0 }];

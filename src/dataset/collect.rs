@@ -17,7 +17,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use serde::{Deserialize, Serialize};
 
 use super::shard::{self, Attempt, EpisodeMeta};
-use super::{Episode, Recorder, SCHEMA_VERSION};
+use super::{Episode, EpisodeInfo, Recorder, SCHEMA_VERSION};
 use crate::rng::SplitMix64;
 use crate::runtime::Runtime;
 use crate::scenario::{Category, InitialCondition, Scenario, Split};
@@ -234,17 +234,18 @@ pub fn worker(rt: &Runtime, root: &Path, out: &Path, role: WorkerRole, stop: &At
             let frames = if outcome == "success" { recorder.frames.len() as u64 } else { 0 };
             atts.push(Attempt { attempt: k, scenario: ls.scenario.name.clone(), outcome: outcome.clone(), frames });
             if outcome == "success" {
-                eps.push(Episode {
+                let info = EpisodeInfo {
                     attempt: k,
                     scenario: ls.scenario.name.clone(),
+                    category: ls.scenario.category,
                     route: ic.route.clone(),
                     route_edges,
                     route_lanes,
                     traffic_seed: ic.seed,
                     spawn_time_secs: ic.spawn_time_secs,
                     initial_speed_mps: ic.initial_speed_mps,
-                    frames: std::mem::take(&mut recorder.frames),
-                });
+                };
+                eps.push(Episode { info, frames: std::mem::take(&mut recorder.frames) });
             }
             if (eps.len() >= settings.shard_episodes || atts.len() >= 4 * settings.shard_episodes) && !flush(&mut eps, &mut atts, &mut steps, &mut started)? {
                 return Ok(());
@@ -423,7 +424,7 @@ fn trim(done: &BTreeMap<u64, (Attempt, PathBuf)>, last: u64) -> Result<(), Colle
             std::fs::remove_file(p).map_err(io_err(p))?;
             continue;
         }
-        let episodes: Vec<Episode> = shard::read_episodes(p)?.into_iter().filter(|e| e.attempt <= last).collect();
+        let episodes: Vec<Episode> = shard::read_episodes(p)?.into_iter().filter(|e| e.info.attempt <= last).collect();
         shard::write(p, &episodes, &attempts)?;
     }
     Ok(())
@@ -433,8 +434,7 @@ fn finalize(out: &Path, settings: &Settings, done: &BTreeMap<u64, (Attempt, Path
     let last = selected.last().copied().unwrap_or(0);
     trim(done, last)?;
     let mut outcomes = BTreeMap::new();
-    for (k, (a, _)) in done.range(..=last) {
-        let _ = k;
+    for (a, _) in done.range(..=last).map(|(_, v)| v) {
         *outcomes.entry(a.outcome.clone()).or_insert(0) += 1;
     }
     // Episode records and controls from the shards that hold the selection.
@@ -446,8 +446,8 @@ fn finalize(out: &Path, settings: &Settings, done: &BTreeMap<u64, (Attempt, Path
     let mut controls: BTreeMap<u64, Vec<(f64, f64)>> = BTreeMap::new();
     for (path, ks) in &by_shard {
         let rel = path.strip_prefix(out).unwrap_or(path).display().to_string();
-        for m in shard::footer(path)?.episodes.into_iter().filter(|m| ks.contains(&m.attempt)) {
-            metas.insert(m.attempt, (m, rel.clone()));
+        for m in shard::footer(path)?.episodes.into_iter().filter(|m| ks.contains(&m.info.attempt)) {
+            metas.insert(m.info.attempt, (m, rel.clone()));
         }
         for (ep, _, a, k) in shard::read_controls(path)? {
             if ks.contains(&ep) {

@@ -16,13 +16,13 @@ pub mod curate;
 pub mod shard;
 pub mod stats;
 
-use crate::sim::{EpisodeSummary, Observer, Outcome, StepRecord};
+use crate::sim::{EpisodeSummary, Observer, StepRecord};
 use crate::traffic::{Agent, LightState, TrafficFrame};
 
 use crate::vehicle::{Control, EgoState};
 
 /// Bumped whenever a column is added, removed or changes meaning.
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// One recorded frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,12 +38,13 @@ pub struct Frame {
     pub action: Control,
 }
 
-/// One episode's frames and what identifies it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Episode {
+/// What identifies an episode and where it drove: the footer and the manifest carry it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EpisodeInfo {
     /// The collection attempt it came from: unique within a dataset.
     pub attempt: u64,
     pub scenario: String,
+    pub category: crate::scenario::Category,
     pub route: String,
     /// SUMO edge ids of the ego's route, in order.
     pub route_edges: Vec<String>,
@@ -52,6 +53,12 @@ pub struct Episode {
     pub traffic_seed: u64,
     pub spawn_time_secs: f64,
     pub initial_speed_mps: f64,
+}
+
+/// One episode's frames and what identifies it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Episode {
+    pub info: EpisodeInfo,
     pub frames: Vec<Frame>,
 }
 
@@ -62,7 +69,6 @@ pub struct Recorder {
     /// The state the driver decides from next; its action arrives with the next step.
     pending: Option<Frame>,
     pub frames: Vec<Frame>,
-    pub outcome: Option<Outcome>,
 }
 
 impl Recorder {
@@ -74,7 +80,6 @@ impl Recorder {
 impl Observer for Recorder {
     fn on_start(&mut self, ego: &EgoState, frame: &TrafficFrame) {
         self.frames.clear();
-        self.outcome = None;
         self.hold(0, ego, 0.0, frame);
     }
 
@@ -85,9 +90,8 @@ impl Observer for Recorder {
         self.hold(rec.step, rec.ego, rec.progress_m, rec.traffic);
     }
 
-    fn on_end(&mut self, summary: &EpisodeSummary) {
+    fn on_end(&mut self, _summary: &EpisodeSummary) {
         self.pending = None;
-        self.outcome = Some(summary.outcome.clone());
     }
 }
 

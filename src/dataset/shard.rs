@@ -16,7 +16,7 @@ use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
 use serde::{Deserialize, Serialize};
 
-use super::{Episode, Frame, SCHEMA_VERSION};
+use super::{Episode, EpisodeInfo, Frame, SCHEMA_VERSION};
 use crate::geom::v2;
 use crate::traffic::{Agent, AgentClass, LightState};
 use crate::vehicle::{Control, EgoState};
@@ -51,30 +51,14 @@ pub struct Attempt {
 /// An episode without its frames: what the footer and the manifest carry.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EpisodeMeta {
-    pub attempt: u64,
-    pub scenario: String,
-    pub route: String,
-    pub route_edges: Vec<String>,
-    pub route_lanes: Vec<String>,
-    pub traffic_seed: u64,
-    pub spawn_time_secs: f64,
-    pub initial_speed_mps: f64,
+    #[serde(flatten)]
+    pub info: EpisodeInfo,
     pub frames: u64,
 }
 
 impl EpisodeMeta {
     pub fn of(e: &Episode) -> Self {
-        EpisodeMeta {
-            attempt: e.attempt,
-            scenario: e.scenario.clone(),
-            route: e.route.clone(),
-            route_edges: e.route_edges.clone(),
-            route_lanes: e.route_lanes.clone(),
-            traffic_seed: e.traffic_seed,
-            spawn_time_secs: e.spawn_time_secs,
-            initial_speed_mps: e.initial_speed_mps,
-            frames: e.frames.len() as u64,
-        }
+        EpisodeMeta { info: e.info.clone(), frames: e.frames.len() as u64 }
     }
 }
 
@@ -105,6 +89,10 @@ fn light_fields() -> Fields {
     Fields::from(vec![Field::new("tl_id", DataType::Utf8, false), Field::new("state", DataType::Utf8, false)])
 }
 
+fn list_type(fields: Fields) -> DataType {
+    DataType::List(Arc::new(Field::new("item", DataType::Struct(fields), false)))
+}
+
 /// The frame table's columns. Positions and headings are in the scenario net's frame (metres,
 /// radians counter-clockwise from +x); the ego's position is its box centre.
 pub fn schema() -> SchemaRef {
@@ -121,8 +109,8 @@ pub fn schema() -> SchemaRef {
         f("progress_m", DataType::Float64),
         f("accel_mps2", DataType::Float32),
         f("kappa_per_m", DataType::Float32),
-        f("agents", DataType::List(Arc::new(Field::new("item", DataType::Struct(agent_fields()), false)))),
-        f("lights", DataType::List(Arc::new(Field::new("item", DataType::Struct(light_fields()), false)))),
+        f("agents", list_type(agent_fields())),
+        f("lights", list_type(light_fields())),
     ]))
 }
 
@@ -142,8 +130,13 @@ fn class_from(name: &str) -> Option<AgentClass> {
     serde_json::from_value(serde_json::Value::String(name.to_owned())).ok()
 }
 
+/// One list of structs per frame, `lengths` items each.
+fn list_of(fields: Fields, lengths: impl Iterator<Item = usize>, items: StructArray) -> Result<ListArray, arrow_schema::ArrowError> {
+    ListArray::try_new(Arc::new(Field::new("item", DataType::Struct(fields), false)), OffsetBuffer::from_lengths(lengths), Arc::new(items), None)
+}
+
 fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> {
-    let frames: Vec<(&Episode, &Frame)> = episodes.iter().flat_map(|e| e.frames.iter().map(move |f| (e, f))).collect();
+    let frames: Vec<(&EpisodeInfo, &Frame)> = episodes.iter().flat_map(|e| e.frames.iter().map(move |f| (&e.info, f))).collect();
     let col_f64 = |g: &dyn Fn(&Frame) -> f64| Arc::new(Float64Array::from(frames.iter().map(|(_, f)| g(f)).collect::<Vec<_>>())) as ArrayRef;
     let col_f32 = |g: &dyn Fn(&Frame) -> f64| Arc::new(Float32Array::from(frames.iter().map(|(_, f)| g(f) as f32).collect::<Vec<_>>())) as ArrayRef;
     let agents: Vec<&Agent> = frames.iter().flat_map(|(_, f)| f.agents.iter()).collect();
@@ -162,24 +155,14 @@ fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> 
         ],
         None,
     )?;
-    let agents_list = ListArray::try_new(
-        Arc::new(Field::new("item", DataType::Struct(agent_fields()), false)),
-        OffsetBuffer::from_lengths(frames.iter().map(|(_, f)| f.agents.len())),
-        Arc::new(agent_struct),
-        None,
-    )?;
+    let agents_list = list_of(agent_fields(), frames.iter().map(|(_, f)| f.agents.len()), agent_struct)?;
     let lights: Vec<&LightState> = frames.iter().flat_map(|(_, f)| f.lights.iter()).collect();
     let light_struct = StructArray::try_new(
         light_fields(),
         vec![Arc::new(StringArray::from_iter_values(lights.iter().map(|l| l.tl_id.as_str()))), Arc::new(StringArray::from_iter_values(lights.iter().map(|l| l.state.as_str())))],
         None,
     )?;
-    let lights_list = ListArray::try_new(
-        Arc::new(Field::new("item", DataType::Struct(light_fields()), false)),
-        OffsetBuffer::from_lengths(frames.iter().map(|(_, f)| f.lights.len())),
-        Arc::new(light_struct),
-        None,
-    )?;
+    let lights_list = list_of(light_fields(), frames.iter().map(|(_, f)| f.lights.len()), light_struct)?;
     RecordBatch::try_new(
         schema(),
         vec![
@@ -257,7 +240,7 @@ pub fn read_controls(path: &Path) -> Result<Vec<(u64, f64, f64, f64)>, ShardErro
 pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
     let meta = footer(path)?;
     let reader = open(path)?.build().map_err(|e| format_err(path, e))?;
-    let mut frames: Vec<(u64, Frame)> = Vec::new();
+    let mut frames: std::collections::BTreeMap<u64, Vec<Frame>> = std::collections::BTreeMap::new();
     for batch in reader {
         let batch = batch.map_err(|e| format_err(path, e))?;
         let c = |n: &str| batch.column_by_name(n).ok_or_else(|| format_err(path, format!("no column {n}")));
@@ -282,37 +265,24 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
             let li = li.as_struct();
             let (tl, st) = (li.column(0).as_string::<i32>(), li.column(1).as_string::<i32>());
             let light_rows = (0..li.len()).map(|j| LightState { tl_id: tl.value(j).to_owned(), state: st.value(j).to_owned() }).collect();
-            frames.push((
-                ep.value(i),
-                Frame {
+            frames.entry(ep.value(i)).or_default().push(Frame {
                     step: step.value(i),
                     time_secs: t.value(i),
                     ego: EgoState { x_m: x.value(i), y_m: y.value(i), heading_rad: h.value(i), speed_mps: v.value(i) },
                     progress_m: s.value(i),
                     agents: agent_rows,
                     lights: light_rows,
-                    action: Control { accel_mps2: acc.value(i) as f64, kappa_per_m: kap.value(i) as f64 },
-                },
-            ));
+                action: Control { accel_mps2: acc.value(i) as f64, kappa_per_m: kap.value(i) as f64 },
+            });
         }
     }
     let mut out = Vec::new();
     for m in meta.episodes {
-        let frames: Vec<Frame> = frames.iter().filter(|(e, _)| *e == m.attempt).map(|(_, f)| f.clone()).collect();
+        let frames = frames.remove(&m.info.attempt).unwrap_or_default();
         if frames.len() as u64 != m.frames {
-            return Err(format_err(path, format!("episode {} has {} frames, its footer says {}", m.attempt, frames.len(), m.frames)));
+            return Err(format_err(path, format!("episode {} has {} frames, its footer says {}", m.info.attempt, frames.len(), m.frames)));
         }
-        out.push(Episode {
-            attempt: m.attempt,
-            scenario: m.scenario,
-            route: m.route,
-            route_edges: m.route_edges,
-            route_lanes: m.route_lanes,
-            traffic_seed: m.traffic_seed,
-            spawn_time_secs: m.spawn_time_secs,
-            initial_speed_mps: m.initial_speed_mps,
-            frames,
-        });
+        out.push(Episode { info: m.info, frames });
     }
     Ok(out)
 }

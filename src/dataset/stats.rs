@@ -98,8 +98,8 @@ fn read_rows(dir: &Path, m: &Manifest) -> Result<Rows, CollectError> {
     let mut by_shard: BTreeMap<&str, BTreeSet<u64>> = BTreeMap::new();
     let mut round: BTreeMap<u64, bool> = BTreeMap::new();
     for (e, shard) in &m.episodes {
-        by_shard.entry(shard.as_str()).or_default().insert(e.attempt);
-        round.insert(e.attempt, e.scenario.contains("roundabout"));
+        by_shard.entry(shard.as_str()).or_default().insert(e.info.attempt);
+        round.insert(e.info.attempt, e.info.category == crate::scenario::Category::Roundabout);
     }
     let mut rows = Vec::new();
     for (s, ks) in by_shard {

@@ -8,7 +8,7 @@ use std::collections::{BTreeMap, BinaryHeap, HashMap};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::geom::{Frenet, Polygon, Polyline, Vec2, parse_shape, v2};
+use crate::geom::{Band, Frenet, Polygon, Polyline, Vec2, parse_shape, v2};
 
 pub mod build;
 pub mod net;
@@ -208,23 +208,20 @@ pub const LANE_EDGE_TOLERANCE_M: f64 = 0.15;
 /// junction's area outside its walking areas.
 #[derive(Debug, Clone)]
 pub struct DrivableArea {
-    /// Each vehicle lane's centreline, half width and bounding box (min, max) widened by it.
-    pub lanes: Vec<(Polyline, f64, Vec2, Vec2)>,
+    /// Each vehicle lane's centreline and half width (tolerance included).
+    pub lanes: Vec<Band>,
     pub junctions: Vec<Polygon>,
     pub walking: Vec<Polygon>,
 }
 
 impl DrivableArea {
     pub fn contains(&self, p: Vec2) -> bool {
-        let on_lane = self.lanes.iter().any(|(line, half, lo, hi)| {
-            p.x >= lo.x && p.y >= lo.y && p.x <= hi.x && p.y <= hi.y && line.project(p).d_m.abs() <= *half
-        });
-        on_lane || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p)))
+        self.lanes.iter().any(|b| b.contains(p)) || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p)))
     }
 
     /// Distance from `p` to the nearest vehicle lane's tolerated edge (negative inside a lane).
     pub fn beyond_lane_m(&self, p: Vec2) -> f64 {
-        self.lanes.iter().map(|(line, half, _, _)| line.project(p).d_m.abs() - half).fold(f64::INFINITY, f64::min)
+        self.lanes.iter().map(|b| b.beyond_m(p)).fold(f64::INFINITY, f64::min)
     }
 }
 
@@ -660,11 +657,7 @@ impl Map {
                 .lanes
                 .iter()
                 .filter(|l| l.for_vehicles)
-                .map(|l| {
-                    let half = l.width_m / 2.0 + LANE_EDGE_TOLERANCE_M;
-                    let b = Polygon::new(l.shape.points.clone());
-                    (l.shape.clone(), half, b.min - v2(half, half), b.max + v2(half, half))
-                })
+                .map(|l| Band::new(l.shape.clone(), l.width_m / 2.0 + LANE_EDGE_TOLERANCE_M))
                 .collect(),
             junctions: self.drivable_junction_shapes(),
             walking: self.walking_areas(),

@@ -1,6 +1,6 @@
 //! The ego's route as the episode uses it: lanes, a centreline for progress and steering, speed
 //! limits along it, and the corridor that decides out-of-route.
-use crate::geom::{Polygon, Polyline, Vec2};
+use crate::geom::{Band, Polyline, Vec2};
 use crate::map::{EdgeFunction, LaneRoute, Map};
 
 /// How far outside its route lanes (beyond their edges) the ego's centre may stray before the
@@ -16,11 +16,9 @@ pub struct EgoRoute {
     pub speed_limits: Vec<(f64, f64)>,
     /// The lanes the centreline follows, each with its start arc length.
     pub driven: Vec<(crate::map::LaneId, f64)>,
-    /// Every vehicle lane of the route's normal edges and the route's internal lanes: centreline,
-    /// half width plus the margin, and that band's bounding box. A distance test, not a buffered
-    /// polygon: the buffer of a sharply bent internal lane folds over itself, and an even-odd
-    /// point test reads the fold as outside.
-    corridor: Vec<(Polyline, f64, Vec2, Vec2)>,
+    /// Every vehicle lane of the route's normal edges and the route's internal lanes, widened
+    /// by the margin on each side.
+    corridor: Vec<Band>,
 }
 
 impl EgoRoute {
@@ -58,9 +56,7 @@ impl EgoRoute {
             let members: Vec<_> = if edge.function == EdgeFunction::Normal { edge.lanes.iter().copied().filter(|x| map.lane(*x).for_vehicles).collect() } else { vec![*l] };
             for m in members {
                 let ml = map.lane(m);
-                let half = ml.width_m / 2.0 + OUT_OF_ROUTE_MARGIN_M;
-                let b = Polygon::new(ml.shape.points.clone());
-                corridor.push((ml.shape.clone(), half, b.min - Vec2::new(half, half), b.max + Vec2::new(half, half)));
+                corridor.push(Band::new(ml.shape.clone(), ml.width_m / 2.0 + OUT_OF_ROUTE_MARGIN_M));
             }
         }
         Ok(EgoRoute { edges: edges.to_vec(), lanes, centerline, speed_limits, driven: driven_at, corridor })
@@ -76,6 +72,6 @@ impl EgoRoute {
     }
 
     pub fn contains(&self, p: Vec2) -> bool {
-        self.corridor.iter().any(|(line, half, lo, hi)| p.x >= lo.x && p.y >= lo.y && p.x <= hi.x && p.y <= hi.y && line.project(p).d_m.abs() <= *half)
+        self.corridor.iter().any(|b| b.contains(p))
     }
 }
