@@ -14,10 +14,11 @@
 use std::collections::HashMap;
 
 use crate::geom::{Vec2, v2, wrap_angle};
-use crate::map::{EdgeFunction, LinkState, Map};
+use crate::map::{EdgeFunction, LinkState, Map, NearDrivable};
 use crate::planner::lane_follower::leader_gap;
 use crate::sim::{Driver, DriverError, EgoRoute, HORIZON, Observation, Plan};
-use crate::vehicle::{ACCEL_MAX_MPS2, Control, DT_SECS};
+use crate::vehicle::plant::PlantParams;
+use crate::vehicle::{ACCEL_MAX_MPS2, Control, DT_SECS, KAPPA_MAX_PER_M};
 
 #[derive(Debug, Clone)]
 pub struct ExpertParams {
@@ -60,6 +61,79 @@ pub struct Expert {
     links_for: Option<(usize, f64)>,
     last_headings: HashMap<String, (f64, f64)>,
     stopped_at: Vec<usize>,
+    steer: SteerModel,
+    /// The ego's pose at the previous step, to measure its path curvature.
+    last_pose: Option<(Vec2, f64)>,
+    /// The lateral offset from the centreline the car is steering to.
+    offset: Offset,
+}
+
+/// A lateral offset from the centreline (positive left) that moves from `near_m` here to
+/// `far_m` over [`OFFSET_RAMP_M`] of travel: entering a tight turn wide or tight and leaving it
+/// on the other side are both of this shape.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct Offset {
+    near_m: f64,
+    far_m: f64,
+}
+
+const OFFSET_RAMP_M: f64 = 8.0;
+
+impl Offset {
+    fn at(&self, travelled_m: f64) -> f64 {
+        self.near_m + (self.far_m - self.near_m) * (travelled_m / OFFSET_RAMP_M).min(1.0)
+    }
+}
+
+/// Lateral offsets the expert may steer to (near and far, see [`Offset`]) when the centreline
+/// itself would take a corner of the car off the road (tight entries that the car's curvature
+/// and steering rate cannot follow).
+const OFFSETS_M: [f64; 5] = [0.0, -0.3, 0.3, -0.6, 0.6];
+
+/// The footprint check looks at least this far ahead, m: a car waiting at a yield line must
+/// already be placed for the tight turn behind it.
+const LATERAL_CHECK_M: f64 = 15.0;
+/// How far inside the tolerated lane edge the predicted corners are kept, m: room for what the
+/// steering model gets wrong about the car.
+const FOOTPRINT_MARGIN_M: f64 = 0.1;
+
+/// The expert's model of how the car answers curvature commands, from the car's data sheet (the
+/// reference plant's parameters): dead time, then a lagged, rate-limited road-wheel angle; a
+/// kinematic single track referenced at the centre, so the body yaws by `v tan(steer) / L` and
+/// slips by `atan(lr tan(steer) / L)`. Run open loop on the commands the expert sends.
+#[derive(Debug, Clone)]
+struct SteerModel {
+    car: PlantParams,
+    queue: std::collections::VecDeque<f64>,
+    steer_rad: f64,
+}
+
+impl Default for SteerModel {
+    fn default() -> Self {
+        let car = PlantParams::suv();
+        let delay = (car.dead_time_secs / DT_SECS).round() as usize;
+        Self { car, queue: std::iter::repeat_n(0.0, delay).collect(), steer_rad: 0.0 }
+    }
+}
+
+impl SteerModel {
+    /// Sends `kappa` and moves a car at `p`, `heading` by one step at speed `v`.
+    fn advance(&mut self, kappa: f64, mut p: Vec2, mut heading: f64, v: f64) -> (Vec2, f64) {
+        const SUB: usize = 5;
+        let c = &self.car;
+        self.queue.push_back(kappa);
+        let k = self.queue.pop_front().unwrap_or(0.0);
+        let cmd = (c.wheelbase_m() * k).atan().clamp(-c.steer_max_rad, c.steer_max_rad);
+        let h = DT_SECS / SUB as f64;
+        for _ in 0..SUB {
+            self.steer_rad += ((cmd - self.steer_rad) / c.steer_lag_secs).clamp(-c.steer_rate_max_rad_per_s, c.steer_rate_max_rad_per_s) * h;
+            let t = self.steer_rad.tan() / c.wheelbase_m();
+            let slip = (c.lr_m * t).atan();
+            p += v2((heading + slip).cos(), (heading + slip).sin()) * (v * h);
+            heading += v * t * h;
+        }
+        (p, heading)
+    }
 }
 
 impl Expert {
@@ -89,18 +163,49 @@ impl Expert {
         out
     }
 
-    fn kappa(&self, obs: &Observation<'_>) -> f64 {
-        let line = &obs.route.centerline;
-        let v = obs.ego.speed_mps;
+    /// The lateral law: curvature feedforward from the route centreline plus feedback on heading
+    /// and on the lateral error to `offset_m` (positive left) over a speed-dependent preview.
+    /// Returns the curvature and where the car is along the centreline.
+    fn kappa_law(line: &crate::geom::Polyline, p: Vec2, heading_rad: f64, v: f64, s_hint_m: f64, offset_m: f64) -> (f64, f64) {
         let preview = (3.0 + 0.6 * v).clamp(4.0, 15.0);
-        let p = v2(obs.ego.x_m, obs.ego.y_m);
-        let f = line.project_window(p, obs.progress_m - 2.0, obs.progress_m + 5.0);
+        let f = line.project_window(p, s_hint_m - 2.0, s_hint_m + 5.0);
         // Feedforward from where the car will be once the command acts (dead time and steering
         // lag of the real car: about 0.4 s).
         let s_ff = f.s_m + v * 0.4;
         let k_ref = wrap_angle(line.heading_at(s_ff + 2.5) - line.heading_at(s_ff - 2.5)) / 5.0;
-        let e_head = wrap_angle(line.heading_at(f.s_m + v * DT_SECS) - obs.ego.heading_rad);
-        k_ref + 2.0 * e_head / preview - 2.0 * f.d_m / (preview * preview)
+        let e_head = wrap_angle(line.heading_at(f.s_m + v * DT_SECS) - heading_rad);
+        (k_ref + 2.0 * e_head / preview - 2.0 * (f.d_m - offset_m) / (preview * preview), f.s_m)
+    }
+
+    /// Rolls the lateral law with `offset_m` forward over the speeds `speeds` through the car's
+    /// steering (dead time, lag, rate limit, sideslip) and returns the curvature commands and the
+    /// farthest any footprint corner gets outside the drivable area.
+    fn predict(&self, obs: &Observation<'_>, area: &NearDrivable<'_>, speeds: &[f64], offset: Offset) -> (Vec<f64>, f64) {
+        let line = &obs.route.centerline;
+        let mut car = self.steer.clone();
+        let (mut p, mut heading, mut s) = (v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad, obs.progress_m);
+        let mut kappas = Vec::with_capacity(speeds.len());
+        let mut worst = 0.0f64;
+        // Past the end of the route the episode is over and the road may be cut off by the map.
+        let s_end = line.length_m() - crate::sim::SUCCESS_MARGIN_M;
+        let mut travelled = 0.0;
+        for &v in speeds {
+            let (k, s_now) = Self::kappa_law(line, p, heading, v, s, offset.at(travelled));
+            travelled += v * DT_SECS;
+            s = s_now;
+            if s >= s_end && !kappas.is_empty() {
+                kappas.resize(speeds.len(), k.clamp(-KAPPA_MAX_PER_M, KAPPA_MAX_PER_M));
+                break;
+            }
+            let k = k.clamp(-KAPPA_MAX_PER_M, KAPPA_MAX_PER_M);
+            kappas.push(k);
+            (p, heading) = car.advance(k, p, heading, v);
+            let body = crate::geom::OrientedBox { center: p, heading_rad: heading, length_m: obs.params.length_m, width_m: obs.params.width_m };
+            for c in body.corners() {
+                worst = worst.max(area.excess_m(c, FOOTPRINT_MARGIN_M));
+            }
+        }
+        (kappas, worst)
     }
 
     fn desired_speed(&self, obs: &Observation<'_>, s_from: f64) -> f64 {
@@ -205,6 +310,9 @@ impl Driver for Expert {
             self.links_for = Some(key);
             self.stopped_at.clear();
             self.last_headings.clear();
+            self.steer = SteerModel::default();
+            self.offset = Offset::default();
+            self.last_pose = None;
         }
         // Yaw rates from the previous frame's headings.
         let mut yaw_rates = HashMap::new();
@@ -218,6 +326,15 @@ impl Driver for Expert {
         self.last_headings = obs.traffic.agents.iter().map(|a| (a.id.clone(), (a.heading_rad, obs.time_secs))).collect();
 
         let v = obs.ego.speed_mps;
+        // The car's steering as its path shows it (the model's estimate drifts from the real car).
+        let pose = (v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad);
+        if let Some((p0, h0)) = self.last_pose {
+            let ds = (pose.0 - p0).norm();
+            if ds > 0.05 {
+                self.steer.steer_rad = (self.steer.car.wheelbase_m() * wrap_angle(pose.1 - h0) / ds).atan();
+            }
+        }
+        self.last_pose = Some(pose);
         let v0 = self.desired_speed(obs, obs.progress_m);
         // Approach yield lines slowly enough to stop if a crossing shows up: at most 4 m/s at the
         // line (a speed cap: distance to the line, speed there).
@@ -293,23 +410,58 @@ impl Driver for Expert {
             }
             a
         };
-        let a0 = accel_at(v, 0.0);
-        let k0 = self.kappa(obs);
-        let first = Control { accel_mps2: a0, kappa_per_m: k0 }.clamped();
-        // The plan: the same policy rolled forward against the frozen constraints.
-        let mut controls = Vec::with_capacity(HORIZON);
-        controls.push(first);
+        // The speeds of the plan: the same policy rolled forward against the frozen constraints.
+        let mut accels = Vec::with_capacity(HORIZON);
+        let mut speeds = Vec::with_capacity(HORIZON);
         let (mut vk, mut sk) = (v, 0.0);
-        let line = &obs.route.centerline;
-        for _ in 1..HORIZON {
-            let prev = controls[controls.len() - 1];
-            let v1 = (vk + prev.accel_mps2 * DT_SECS).max(0.0);
+        for _ in 0..HORIZON {
+            let a = Control { accel_mps2: accel_at(vk, sk), kappa_per_m: 0.0 }.clamped().accel_mps2;
+            accels.push(a);
+            speeds.push(vk);
+            let v1 = (vk + a * DT_SECS).max(0.0);
             sk += 0.5 * (vk + v1) * DT_SECS;
             vk = v1;
-            let s = obs.progress_m + sk;
-            let k_ref = wrap_angle(line.heading_at(s + 2.0) - line.heading_at(s - 2.0)) / 4.0;
-            controls.push(Control { accel_mps2: accel_at(vk, sk), kappa_per_m: k_ref }.clamped());
         }
+        // Steering: track the centreline, or the nearest offset from it (the current one first)
+        // whose predicted footprint stays on the road, or else the one that strays least.
+        // The speeds the footprint check assumes: the plan's, or, where the plan waits (at a
+        // yield line), a start at 1.5 m/s^2 towards the desired speed, far enough to see the turn.
+        let mut lateral_speeds: Vec<f64> = speeds.iter().enumerate().map(|(k, vk)| vk.max((v + 1.5 * k as f64 * DT_SECS).min(v0))).collect();
+        let mut reach: f64 = lateral_speeds.iter().sum::<f64>() * DT_SECS;
+        while reach < LATERAL_CHECK_M {
+            let v_end = lateral_speeds.last().copied().unwrap_or(v0).max(1.0);
+            lateral_speeds.push(v_end);
+            reach += v_end * DT_SECS;
+        }
+        let area = obs.drivable.near(v2(obs.ego.x_m, obs.ego.y_m), reach + obs.params.length_m + 10.0);
+        let mut best: Option<(f64, Offset, Vec<f64>)> = None;
+        let mut tried = Vec::new();
+        // The offset held so far, its far end easing back to the centreline (at 0.2 m/s).
+        let far = self.offset.far_m;
+        let held = Offset { near_m: self.offset.at(v * DT_SECS), far_m: far - far.signum() * far.abs().min(0.01) };
+        let grid = OFFSETS_M.iter().flat_map(|n| OFFSETS_M.iter().map(|f| Offset { near_m: *n, far_m: *f }));
+        for o in [held, Offset::default()].into_iter().chain(grid) {
+            if tried.contains(&o) {
+                continue;
+            }
+            tried.push(o);
+            let (kappas, worst) = self.predict(obs, &area, &lateral_speeds, o);
+            // In centimetres, plus one for each 0.2 m of change: smaller differences are no
+            // reason to leave the centreline or to switch offsets.
+            let cost = (worst * 100.0).ceil() / 100.0 + 0.05 * ((o.near_m - held.near_m).abs() + (o.far_m - held.far_m).abs());
+            if worst == 0.0 && tried.len() <= 2 {
+                best = Some((0.0, o, kappas));
+                break;
+            }
+            if best.as_ref().is_none_or(|(c, _, _)| cost < *c) {
+                best = Some((cost, o, kappas));
+            }
+        }
+        let (_, offset, mut kappas) = best.unwrap_or((0.0, Offset::default(), vec![0.0; HORIZON]));
+        kappas.resize(HORIZON, kappas.last().copied().unwrap_or(0.0));
+        self.offset = offset;
+        let controls: Vec<Control> = accels.iter().zip(&kappas).map(|(a, k)| Control { accel_mps2: *a, kappa_per_m: *k }.clamped()).collect();
+        self.steer.advance(controls[0].kappa_per_m, v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad, v);
         Ok(Plan { controls })
     }
 }

@@ -334,6 +334,11 @@ impl Band {
     pub fn beyond_m(&self, p: Vec2) -> f64 {
         self.line.project(p).d_m.abs() - self.half_m
     }
+
+    /// Whether the band's bounding box meets the box `[lo, hi]`.
+    pub fn meets(&self, lo: Vec2, hi: Vec2) -> bool {
+        self.lo.x <= hi.x && self.lo.y <= hi.y && self.hi.x >= lo.x && self.hi.y >= lo.y
+    }
 }
 
 impl Polyline {

@@ -170,3 +170,19 @@ fn the_expert_follows_a_slower_leader() {
     let (_, _, ego_speed, _) = seen[seen.len() - 1];
     assert!(*ego_speed < 3.5, "the ego slowed to the leader's pace: {ego_speed:.2} m/s");
 }
+
+#[test]
+fn the_expert_keeps_every_corner_on_the_road_through_tight_roundabout_entries() {
+    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
+    let rt = flowsim::runtime::Runtime::discover().expect("venv");
+    // Entries whose internal lanes bend tighter than the car's 0.2 1/m; the expert used to
+    // swing its front corner over the central island in both.
+    for (name, init) in [("parma_roundabout_02", 1), ("parma_roundabout_04", 0)] {
+        let (scenario, _) = flowsim::scenario::Scenario::resolve(name).expect("scenario");
+        let loaded = LoadedScenario::load(&root(), scenario).expect("load");
+        let mut vehicle = flowsim::vehicle::by_name("learned", &root().join("models/dynamics")).expect("dynamics model");
+        let summary = loaded.run(&rt, init, None, &mut Expert::default(), vehicle.as_mut(), &mut []).expect("episode");
+        assert_eq!(summary.outcome, Outcome::Success, "{name} init {init}");
+        assert!(summary.dac_ok, "{name} init {init}: off the road at {:?}", summary.first_off_drivable);
+    }
+}

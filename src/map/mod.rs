@@ -223,6 +223,35 @@ impl DrivableArea {
     pub fn beyond_lane_m(&self, p: Vec2) -> f64 {
         self.lanes.iter().map(|b| b.beyond_m(p)).fold(f64::INFINITY, f64::min)
     }
+
+    /// The parts within `radius_m` of `center`: for many queries in one neighbourhood (a
+    /// driver checking predicted footprints).
+    pub fn near(&self, center: Vec2, radius_m: f64) -> NearDrivable<'_> {
+        let (lo, hi) = (center - Vec2::new(radius_m, radius_m), center + Vec2::new(radius_m, radius_m));
+        let meets = |p: &&Polygon| p.min.x <= hi.x && p.min.y <= hi.y && p.max.x >= lo.x && p.max.y >= lo.y;
+        NearDrivable {
+            lanes: self.lanes.iter().filter(|b| b.meets(lo, hi)).collect(),
+            junctions: self.junctions.iter().filter(meets).collect(),
+            walking: self.walking.iter().filter(meets).collect(),
+        }
+    }
+}
+
+/// A neighbourhood of a [`DrivableArea`] (see [`DrivableArea::near`]).
+#[derive(Debug)]
+pub struct NearDrivable<'a> {
+    lanes: Vec<&'a Band>,
+    junctions: Vec<&'a Polygon>,
+    walking: Vec<&'a Polygon>,
+}
+
+impl NearDrivable<'_> {
+    /// How far `p` lies outside the drivable area, m, with lanes narrowed by `margin_m` on each
+    /// side: 0 inside, else the distance beyond the nearest lane's narrowed edge.
+    pub fn excess_m(&self, p: Vec2, margin_m: f64) -> f64 {
+        let beyond = self.lanes.iter().map(|b| b.beyond_m(p)).fold(f64::INFINITY, f64::min) + margin_m;
+        if beyond <= 0.0 || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p))) { 0.0 } else { beyond }
+    }
 }
 
 /// A lane-level route: the lanes in driving order, internal lanes included.

@@ -32,6 +32,8 @@ pub struct Observation<'a> {
     pub route: &'a EgoRoute,
     pub progress_m: f64,
     pub map: &'a Map,
+    /// What counts as on the road for DAC (drivers may keep their predicted footprint in it).
+    pub drivable: &'a DrivableArea,
 }
 
 /// 64 future controls; the first is executed.
@@ -128,6 +130,13 @@ pub struct OffDrivable {
     pub y_m: f64,
     /// How far beyond the nearest vehicle lane's edge (tolerance included) it was.
     pub beyond_lane_m: f64,
+    /// Which corner: `front_left`, `rear_left`, `rear_right` or `front_right`.
+    pub corner: &'static str,
+    pub ego_speed_mps: f64,
+    /// The executed curvature, and the route centreline's over the 5 m around the ego, 1/m
+    /// (positive left): a corner outside a turn sign-matching them swung wide.
+    pub ego_kappa_per_m: f64,
+    pub route_kappa_per_m: f64,
 }
 
 /// The geometry of a collision, for sorting failures.
@@ -215,6 +224,9 @@ fn hash_frame(h: &mut Sha256, step: u64, ego: &EgoState, frame: &TrafficFrame) {
     }
 }
 
+/// In the order of [`OrientedBox::corners`].
+const CORNER_NAMES: [&str; 4] = ["front_left", "rear_left", "rear_right", "front_right"];
+
 fn footprint(ego: &EgoState, p: &VehicleParams) -> OrientedBox {
     OrientedBox { center: v2(ego.x_m, ego.y_m), heading_rad: ego.heading_rad, length_m: p.length_m, width_m: p.width_m }
 }
@@ -237,7 +249,7 @@ pub fn first_collision(ego: &OrientedBox, frame: &TrafficFrame) -> Option<String
 /// One closed-loop step. Returns the outcome when the episode ends.
 pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> Option<Outcome> {
     let frame = traffic.frame();
-    let obs = Observation { step: state.step, time_secs: frame.time_secs, ego: &state.ego, params: &ctx.params, traffic: frame, route: ctx.route, progress_m: state.progress_m, map: ctx.map };
+    let obs = Observation { step: state.step, time_secs: frame.time_secs, ego: &state.ego, params: &ctx.params, traffic: frame, route: ctx.route, progress_m: state.progress_m, map: ctx.map, drivable: ctx.drivable };
     let plan = match driver.plan(&obs) {
         Ok(p) if !p.controls.is_empty() => p,
         Ok(_) => return Some(Outcome::Error { cause: format!("driver {} returned an empty plan", driver.name()) }),
@@ -262,11 +274,22 @@ pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn Tr
     let lookahead = (state.ego.speed_mps * DT_SECS * 4.0).max(5.0);
     state.progress_m = ctx.route.centerline.project_window(center, state.progress_m - 2.0, state.progress_m + lookahead).s_m.max(state.progress_m);
     let ego_box = footprint(&state.ego, &ctx.params);
-    let outside = ego_box.corners().into_iter().find(|c| !ctx.drivable.contains(*c));
+    let outside = ego_box.corners().into_iter().zip(CORNER_NAMES).find(|(c, _)| !ctx.drivable.contains(*c));
     let off_drivable = outside.is_some();
     state.off_drivable_steps += u64::from(off_drivable);
-    if let (Some(c), None) = (outside, state.first_off_drivable) {
-        state.first_off_drivable = Some(OffDrivable { step: state.step, x_m: c.x, y_m: c.y, beyond_lane_m: ctx.drivable.beyond_lane_m(c) });
+    if let (Some((c, corner)), None) = (outside, state.first_off_drivable) {
+        let line = &ctx.route.centerline;
+        let route_kappa_per_m = crate::geom::wrap_angle(line.heading_at(state.progress_m + 2.5) - line.heading_at(state.progress_m - 2.5)) / 5.0;
+        state.first_off_drivable = Some(OffDrivable {
+            step: state.step,
+            x_m: c.x,
+            y_m: c.y,
+            beyond_lane_m: ctx.drivable.beyond_lane_m(c),
+            corner,
+            ego_speed_mps: state.ego.speed_mps,
+            ego_kappa_per_m: control.kappa_per_m,
+            route_kappa_per_m,
+        });
     }
     state.sumo_ego_collisions += frame.sumo_collisions.iter().filter(|(a, b)| a == crate::traffic::EGO_ID || b == crate::traffic::EGO_ID).count() as u64;
     state.max_agents = state.max_agents.max(frame.agents.len());
