@@ -1,19 +1,27 @@
 //! The privileged rule-based expert that drives data collection. It sees everything: every
-//! agent's pose, speed and (from the previous frame) yaw rate, the light states, and the link
-//! state of each of its own connections.
+//! agent's pose, speed and (from the previous frame) yaw rate, the light states, the link
+//! state of each of its own connections, and the drivable area.
 //!
 //! - Lateral: curvature feedforward from the route centreline plus feedback on heading and
 //!   lateral error over a speed-dependent preview (a linearized pure pursuit that does not cut
-//!   corners).
+//!   corners). Each step it rolls this law forward at least 15 m through a model of the car's
+//!   steering (dead time, lag, rate limit, sideslip: the plant's data sheet) and checks the
+//!   predicted footprint. Where a corner would leave the drivable area (the internal lanes of
+//!   small roundabout entries bend tighter than the car can) or the body would meet something
+//!   standing, it steers to the lateral offset from the centreline (near and far) that keeps
+//!   clear, and stops short of a standing agent it cannot pass.
 //! - Longitudinal: IDM towards the speed limit (and a curve speed), behind the tightest of: the
 //!   leader in its route corridor; a red light, or a yellow one it can stop for; a stop sign until
-//!   it has stopped; and, on minor links (yield, stop, roundabout entries), the line while any
-//!   agent's predicted path crosses its own path through the junction before it would clear it.
+//!   it has stopped; and, on minor links (yield, stop, roundabout entries) and permissive greens,
+//!   the line while any agent's predicted path crosses its own path through the junction before
+//!   it would clear it (just after a green comes on, oncoming cars standing at their line count
+//!   as moving off).
 //! - Output: (a, kappa) clamped to a in [-3, 2] m/s^2 and kappa in [-0.2, 0.2] 1/m, and a
-//!   64-step plan from rolling the same policy forward against the frozen constraints.
+//!   64-step plan: the accelerations of the same policy rolled forward against the frozen
+//!   constraints and the curvatures of the footprint check.
 use std::collections::HashMap;
 
-use crate::geom::{Vec2, v2, wrap_angle};
+use crate::geom::{OrientedBox, Vec2, v2, wrap_angle};
 use crate::map::{EdgeFunction, LinkState, Map, NearDrivable};
 use crate::planner::lane_follower::leader_gap;
 use crate::sim::{Driver, DriverError, EgoRoute, HORIZON, Observation, Plan};
@@ -43,6 +51,12 @@ impl Default for ExpertParams {
 /// car's acceleration lag).
 const FROM_STOP_ACCEL_MPS2: f64 = 1.8;
 
+/// How fast an oncoming car standing at a shared green is taken to move off, m/s^2, and for how
+/// long after the switch (later, one still standing waits for something else: a gap, a
+/// pedestrian, or the ego itself).
+const ONCOMING_START_ACCEL_MPS2: f64 = 2.0;
+const FRESH_GREEN_SECS: f64 = 4.0;
+
 /// A regulated point on the route: where the ego's lane meets a junction.
 #[derive(Debug, Clone)]
 struct RouteLink {
@@ -61,12 +75,25 @@ pub struct Expert {
     links_for: Option<(usize, f64)>,
     last_headings: HashMap<String, (f64, f64)>,
     stopped_at: Vec<usize>,
+    /// Per route link with a light: its last state and when it took it, s.
+    light_since: HashMap<usize, (char, f64)>,
     steer: SteerModel,
     /// The ego's pose at the previous step, to measure its path curvature.
     last_pose: Option<(Vec2, f64)>,
     /// The lateral offset from the centreline the car is steering to.
     offset: Offset,
 }
+
+/// A predicted footprint: see [`Expert::predict`].
+struct Prediction {
+    kappas: Vec<f64>,
+    worst_m: f64,
+    hit_at_m: Option<f64>,
+}
+
+/// Clearance kept to standing vehicles (and pedestrians) beside the predicted path, m.
+const STANDING_CLEARANCE_M: f64 = 0.2;
+const STANDING_PEDESTRIAN_CLEARANCE_M: f64 = 0.4;
 
 /// A lateral offset from the centreline (positive left) that moves from `near_m` here to
 /// `far_m` over [`OFFSET_RAMP_M`] of travel: entering a tight turn wide or tight and leaving it
@@ -177,35 +204,38 @@ impl Expert {
         (k_ref + 2.0 * e_head / preview - 2.0 * (f.d_m - offset_m) / (preview * preview), f.s_m)
     }
 
-    /// Rolls the lateral law with `offset_m` forward over the speeds `speeds` through the car's
-    /// steering (dead time, lag, rate limit, sideslip) and returns the curvature commands and the
-    /// farthest any footprint corner gets outside the drivable area.
-    fn predict(&self, obs: &Observation<'_>, area: &NearDrivable<'_>, speeds: &[f64], offset: Offset) -> (Vec<f64>, f64) {
+    /// Rolls the lateral law with `offset` forward over the speeds `speeds` through the car's
+    /// steering (dead time, lag, rate limit, sideslip): the curvature commands, the farthest any
+    /// footprint corner gets outside the drivable area, and how far the car gets before its
+    /// footprint first meets one of the `standing` boxes.
+    fn predict(&self, obs: &Observation<'_>, area: &NearDrivable<'_>, standing: &[OrientedBox], speeds: &[f64], offset: Offset) -> Prediction {
         let line = &obs.route.centerline;
         let mut car = self.steer.clone();
         let (mut p, mut heading, mut s) = (v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad, obs.progress_m);
-        let mut kappas = Vec::with_capacity(speeds.len());
-        let mut worst = 0.0f64;
+        let mut out = Prediction { kappas: Vec::with_capacity(speeds.len()), worst_m: 0.0, hit_at_m: None };
         // Past the end of the route the episode is over and the road may be cut off by the map.
         let s_end = line.length_m() - crate::sim::SUCCESS_MARGIN_M;
         let mut travelled = 0.0;
         for &v in speeds {
             let (k, s_now) = Self::kappa_law(line, p, heading, v, s, offset.at(travelled));
-            travelled += v * DT_SECS;
             s = s_now;
-            if s >= s_end && !kappas.is_empty() {
-                kappas.resize(speeds.len(), k.clamp(-KAPPA_MAX_PER_M, KAPPA_MAX_PER_M));
+            let k = k.clamp(-KAPPA_MAX_PER_M, KAPPA_MAX_PER_M);
+            if s >= s_end && !out.kappas.is_empty() {
+                out.kappas.resize(speeds.len(), k);
                 break;
             }
-            let k = k.clamp(-KAPPA_MAX_PER_M, KAPPA_MAX_PER_M);
-            kappas.push(k);
+            out.kappas.push(k);
             (p, heading) = car.advance(k, p, heading, v);
-            let body = crate::geom::OrientedBox { center: p, heading_rad: heading, length_m: obs.params.length_m, width_m: obs.params.width_m };
+            let body = OrientedBox { center: p, heading_rad: heading, length_m: obs.params.length_m, width_m: obs.params.width_m };
             for c in body.corners() {
-                worst = worst.max(area.excess_m(c, FOOTPRINT_MARGIN_M));
+                out.worst_m = out.worst_m.max(area.excess_m(c, FOOTPRINT_MARGIN_M));
             }
+            if out.hit_at_m.is_none() && standing.iter().any(|b| b.intersects(&body)) {
+                out.hit_at_m = Some(travelled);
+            }
+            travelled += v * DT_SECS;
         }
-        (kappas, worst)
+        out
     }
 
     fn desired_speed(&self, obs: &Observation<'_>, s_from: f64) -> f64 {
@@ -231,7 +261,9 @@ impl Expert {
 
     /// Does any agent's predicted path come within reach of the ego's path through a link
     /// before the ego would be through it?
-    fn conflict(&self, obs: &Observation<'_>, link: &RouteLink, yaw_rates: &HashMap<String, f64>) -> bool {
+    /// Just after a permissive green comes on (`permissive`), oncoming cars standing at their
+    /// line have the same green and are taken to move off at [`ONCOMING_START_ACCEL_MPS2`].
+    fn conflict(&self, obs: &Observation<'_>, link: &RouteLink, yaw_rates: &HashMap<String, f64>, permissive: bool) -> bool {
         let v = obs.ego.speed_mps;
         let to_clear = (link.s_clear_m - obs.progress_m).max(0.0);
         // From a stop, at 1.5 m/s^2: t = sqrt(2 d / a); moving, at the current speed.
@@ -269,8 +301,12 @@ impl Expert {
             if f.d_m.abs() < 1.5 && along && outside_zone {
                 continue;
             }
+            let heading_at_line = obs.route.centerline.heading_at(link.s_line_m);
+            let oncoming = wrap_angle(a.heading_rad - heading_at_line).abs() > 2.6;
+            let vehicle = !matches!(a.class, crate::traffic::AgentClass::Pedestrian | crate::traffic::AgentClass::Bicycle);
+            let moves_off = permissive && a.speed_mps < 0.5 && oncoming && vehicle && (a.center - ego).norm() < 60.0;
             // A standing agent conflicts only if it already stands in our path.
-            if a.speed_mps < 0.5 {
+            if a.speed_mps < 0.5 && !moves_off {
                 if zone.iter().any(|(z, _, _)| (z - a.center).norm() < a.width_m / 2.0 + obs.params.width_m / 2.0 + 0.3) {
                     return true;
                 }
@@ -285,13 +321,17 @@ impl Expert {
             let on_roadway = |q: Vec2| obs.map.nearest_lane(q).is_some_and(|(l, f)| f.d_m.abs() <= obs.map.lane(l).width_m / 2.0);
             let dt = 0.25;
             let mut t = 0.0;
+            let mut speed = a.speed_mps;
             while t <= t_clear {
                 if zone.iter().any(|(z, t_in, t_out)| (*t_in..=*t_out).contains(&t) && (z - p).norm() < reach) && (!vulnerable || on_roadway(p)) {
                     return true;
                 }
-                p += v2(h.cos(), h.sin()) * (a.speed_mps * dt);
+                p += v2(h.cos(), h.sin()) * (speed * dt);
                 h += w * dt;
                 t += dt;
+                if moves_off {
+                    speed += ONCOMING_START_ACCEL_MPS2 * dt;
+                }
             }
         }
         false
@@ -309,6 +349,7 @@ impl Driver for Expert {
             self.links = Self::route_links(obs.map, obs.route);
             self.links_for = Some(key);
             self.stopped_at.clear();
+            self.light_since.clear();
             self.last_headings.clear();
             self.steer = SteerModel::default();
             self.offset = Offset::default();
@@ -360,6 +401,13 @@ impl Driver for Expert {
             // brings the front to rest just before it.
             let stop_here = (dist + self.params.min_gap_m - 0.5, 0.0);
             let light = link.tl.as_ref().map(|(tl, k)| obs.traffic.lights.iter().find(|l| &l.tl_id == tl).and_then(|l| l.state.chars().nth(*k)).unwrap_or('O'));
+            if let Some(c) = light
+                && self.light_since.get(&i).is_none_or(|(c0, _)| *c0 != c)
+            {
+                self.light_since.insert(i, (c, obs.time_secs));
+            }
+            // Just after the switch, oncoming cars standing at their line move off with us.
+            let fresh_green = self.light_since.get(&i).is_some_and(|(_, t0)| obs.time_secs - t0 < FRESH_GREEN_SECS);
             match light {
                 Some('r' | 'R' | 's' | 'u') => {
                     if dist > -0.5 {
@@ -375,7 +423,7 @@ impl Driver for Expert {
                     continue;
                 }
                 Some('g' | 'G') | None if link.tl.is_some() => {
-                    if matches!(light, Some('g')) && dist < 30.0 && dist > 0.0 && self.conflict(obs, link, &yaw_rates) {
+                    if matches!(light, Some('g')) && dist < 30.0 && dist > 0.0 && self.conflict(obs, link, &yaw_rates, fresh_green) {
                         constraints.push(stop_here);
                     }
                     continue;
@@ -393,35 +441,39 @@ impl Driver for Expert {
             }
             let minor = matches!(link.state, LinkState::Minor | LinkState::Stop | LinkState::AllWayStop | LinkState::Equal);
             let look = (v * v / (2.0 * self.params.comfortable_decel_mps2) + 15.0).max(35.0);
-            if minor && dist > -0.5 && dist < look && self.conflict(obs, link, &yaw_rates) {
+            if minor && dist > -0.5 && dist < look && self.conflict(obs, link, &yaw_rates, false) {
                 constraints.push(stop_here);
             }
         }
-        let accel_at = |v: f64, travelled: f64| -> f64 {
-            let mut a = ACCEL_MAX_MPS2 * (1.0 - (v / v0).powi(4));
-            for (gap, lead_v) in &constraints {
-                a = a.min(self.idm(v, v0, gap - travelled, *lead_v));
-            }
-            for (dist, v_line) in &caps {
-                let d = dist - travelled;
-                if d > 0.5 && v > *v_line {
-                    a = a.min((v_line * v_line - v * v) / (2.0 * d));
+        let plan_speeds = |constraints: &[(f64, f64)]| {
+            let accel_at = |v: f64, travelled: f64| -> f64 {
+                let mut a = ACCEL_MAX_MPS2 * (1.0 - (v / v0).powi(4));
+                for (gap, lead_v) in constraints {
+                    a = a.min(self.idm(v, v0, gap - travelled, *lead_v));
                 }
+                for (dist, v_line) in &caps {
+                    let d = dist - travelled;
+                    if d > 0.5 && v > *v_line {
+                        a = a.min((v_line * v_line - v * v) / (2.0 * d));
+                    }
+                }
+                a
+            };
+            // The same policy rolled forward against the frozen constraints.
+            let mut accels = Vec::with_capacity(HORIZON);
+            let mut speeds = Vec::with_capacity(HORIZON);
+            let (mut vk, mut sk) = (v, 0.0);
+            for _ in 0..HORIZON {
+                let a = Control { accel_mps2: accel_at(vk, sk), kappa_per_m: 0.0 }.clamped().accel_mps2;
+                accels.push(a);
+                speeds.push(vk);
+                let v1 = (vk + a * DT_SECS).max(0.0);
+                sk += 0.5 * (vk + v1) * DT_SECS;
+                vk = v1;
             }
-            a
+            (accels, speeds)
         };
-        // The speeds of the plan: the same policy rolled forward against the frozen constraints.
-        let mut accels = Vec::with_capacity(HORIZON);
-        let mut speeds = Vec::with_capacity(HORIZON);
-        let (mut vk, mut sk) = (v, 0.0);
-        for _ in 0..HORIZON {
-            let a = Control { accel_mps2: accel_at(vk, sk), kappa_per_m: 0.0 }.clamped().accel_mps2;
-            accels.push(a);
-            speeds.push(vk);
-            let v1 = (vk + a * DT_SECS).max(0.0);
-            sk += 0.5 * (vk + v1) * DT_SECS;
-            vk = v1;
-        }
+        let (mut accels, speeds) = plan_speeds(&constraints);
         // Steering: track the centreline, or the nearest offset from it (the current one first)
         // whose predicted footprint stays on the road, or else the one that strays least.
         // The speeds the footprint check assumes: the plan's, or, where the plan waits (at a
@@ -433,8 +485,27 @@ impl Driver for Expert {
             lateral_speeds.push(v_end);
             reach += v_end * DT_SECS;
         }
-        let area = obs.drivable.near(v2(obs.ego.x_m, obs.ego.y_m), reach + obs.params.length_m + 10.0);
-        let mut best: Option<(f64, Offset, Vec<f64>)> = None;
+        let ego_at = v2(obs.ego.x_m, obs.ego.y_m);
+        let area = obs.drivable.near(ego_at, reach + obs.params.length_m + 10.0);
+        // What stands still near the path: parked cars, a queue's tail, waiting pedestrians. The
+        // leader check sees only what is in the lane; a turn that swings wide sees more.
+        let standing: Vec<OrientedBox> = obs
+            .traffic
+            .agents
+            .iter()
+            .filter(|a| a.speed_mps < 0.5 && (a.center - ego_at).norm() < reach + obs.params.length_m + a.length_m)
+            .filter(|a| {
+                // One standing in our lane the way we go is a leader: the leader check stops
+                // behind it, and no offset gets past it.
+                let f = obs.route.centerline.project_window(a.center, obs.progress_m, obs.progress_m + reach + a.length_m);
+                !(f.d_m.abs() < 1.0 && wrap_angle(a.heading_rad - obs.route.centerline.heading_at(f.s_m)).abs() < 0.5)
+            })
+            .map(|a| {
+                let pad = if matches!(a.class, crate::traffic::AgentClass::Pedestrian) { STANDING_PEDESTRIAN_CLEARANCE_M } else { STANDING_CLEARANCE_M };
+                OrientedBox { length_m: a.length_m + 2.0 * pad, width_m: a.width_m + 2.0 * pad, ..a.footprint() }
+            })
+            .collect();
+        let mut best: Option<(f64, Offset, Prediction)> = None;
         let mut tried = Vec::new();
         // The offset held so far, its far end easing back to the centreline (at 0.2 m/s).
         let far = self.offset.far_m;
@@ -445,20 +516,27 @@ impl Driver for Expert {
                 continue;
             }
             tried.push(o);
-            let (kappas, worst) = self.predict(obs, &area, &lateral_speeds, o);
+            let pred = self.predict(obs, &area, &standing, &lateral_speeds, o);
             // In centimetres, plus one for each 0.2 m of change: smaller differences are no
-            // reason to leave the centreline or to switch offsets.
-            let cost = (worst * 100.0).ceil() / 100.0 + 0.05 * ((o.near_m - held.near_m).abs() + (o.far_m - held.far_m).abs());
-            if worst == 0.0 && tried.len() <= 2 {
-                best = Some((0.0, o, kappas));
+            // reason to leave the centreline or to switch offsets. Meeting a standing agent costs
+            // more than any stray.
+            let cost = (pred.worst_m * 100.0).ceil() / 100.0 + 0.05 * ((o.near_m - held.near_m).abs() + (o.far_m - held.far_m).abs()) + if pred.hit_at_m.is_some() { 10.0 } else { 0.0 };
+            if pred.worst_m == 0.0 && pred.hit_at_m.is_none() && tried.len() <= 2 {
+                best = Some((0.0, o, pred));
                 break;
             }
             if best.as_ref().is_none_or(|(c, _, _)| cost < *c) {
-                best = Some((cost, o, kappas));
+                best = Some((cost, o, pred));
             }
         }
-        let (_, offset, mut kappas) = best.unwrap_or((0.0, Offset::default(), vec![0.0; HORIZON]));
+        let (offset, pred) = best.map_or_else(|| (held, self.predict(obs, &area, &standing, &lateral_speeds, held)), |(_, o, p)| (o, p));
+        let mut kappas = pred.kappas;
         kappas.resize(HORIZON, kappas.last().copied().unwrap_or(0.0));
+        // No way past something standing: stop short of it, as behind a leader.
+        if let Some(d) = pred.hit_at_m {
+            constraints.push((d + self.params.min_gap_m - 0.5, 0.0));
+            accels = plan_speeds(&constraints).0;
+        }
         self.offset = offset;
         let controls: Vec<Control> = accels.iter().zip(&kappas).map(|(a, k)| Control { accel_mps2: *a, kappa_per_m: *k }.clamped()).collect();
         self.steer.advance(controls[0].kappa_per_m, v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad, v);

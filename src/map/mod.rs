@@ -869,3 +869,25 @@ impl LaneIndex {
         best.map(|(_, l, f)| (l, f))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn near_drivable_measures_how_far_a_point_strays_and_counts_open_junction_area_as_road() {
+        // A straight lane along x (half width 1.75 m) running into a 10 m square junction with a
+        // walking area in its far corner.
+        let square = |x0: f64, y0: f64, a: f64| Polygon::new(vec![v2(x0, y0), v2(x0 + a, y0), v2(x0 + a, y0 + a), v2(x0, y0 + a)]);
+        let area = DrivableArea { lanes: vec![Band::new(Polyline::new(vec![v2(0.0, 0.0), v2(50.0, 0.0)]), 1.75)], junctions: vec![square(50.0, -5.0, 10.0)], walking: vec![square(57.0, 2.0, 3.0)] };
+        let near = area.near(v2(40.0, 0.0), 30.0);
+        assert_eq!(near.excess_m(v2(20.0, 1.0), 0.0), 0.0);
+        assert!((near.excess_m(v2(20.0, 2.0), 0.0) - 0.25).abs() < 1e-12);
+        // The margin narrows the lane on both sides.
+        assert!((near.excess_m(v2(20.0, -1.5), 0.5) - 0.25).abs() < 1e-12);
+        assert_eq!(near.excess_m(v2(55.0, 4.0), 0.3), 0.0, "inside the junction, away from the lane");
+        assert!(near.excess_m(v2(58.0, 4.0), 0.0) > 2.0, "in the walking area");
+        // Far from the query centre nothing is kept, so everything strays.
+        assert_eq!(area.near(v2(500.0, 500.0), 10.0).excess_m(v2(20.0, 0.0), 0.0), f64::INFINITY);
+    }
+}
