@@ -249,6 +249,11 @@ impl NearDrivable<'_> {
     /// How far `p` lies outside the drivable area, m, with lanes narrowed by `margin_m` on each
     /// side: 0 inside, else the distance beyond the nearest lane's narrowed edge.
     pub fn excess_m(&self, p: Vec2, margin_m: f64) -> f64 {
+        // Most points lie well inside some lane: find one through the bounding boxes first.
+        let pad = Vec2::new(margin_m.min(0.0), margin_m.min(0.0));
+        if self.lanes.iter().any(|b| b.meets(p + pad, p - pad) && b.beyond_m(p) + margin_m <= 0.0) {
+            return 0.0;
+        }
         let beyond = self.lanes.iter().map(|b| b.beyond_m(p)).fold(f64::INFINITY, f64::min) + margin_m;
         if beyond <= 0.0 || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p))) { 0.0 } else { beyond }
     }
