@@ -22,7 +22,7 @@
 use std::collections::HashMap;
 
 use crate::geom::{OrientedBox, Vec2, v2, wrap_angle};
-use crate::map::{EdgeFunction, LinkState, Map, NearDrivable};
+use crate::map::{EdgeFunction, LaneId, LinkState, Map, NearDrivable};
 use crate::planner::lane_follower::leader_gap;
 use crate::sim::{Driver, DriverError, EgoRoute, HORIZON, Observation, Plan};
 use crate::vehicle::plant::PlantParams;
@@ -82,6 +82,11 @@ pub struct Expert {
     last_pose: Option<(Vec2, f64)>,
     /// The lateral offset from the centreline the car is steering to.
     offset: Offset,
+    /// The route's lane changes within an edge: (from lane, to lane, centreline arc length where
+    /// the edge ends).
+    lane_changes: Vec<(LaneId, LaneId, f64)>,
+    /// The lane the car stays on while the target lane of a lane change has no safe gap.
+    hold_lane: Option<LaneId>,
 }
 
 /// A predicted footprint: see [`Expert::predict`].
@@ -168,6 +173,39 @@ impl Expert {
         Self { params, ..Default::default() }
     }
 
+    fn lane_changes(map: &Map, route: &EgoRoute) -> Vec<(LaneId, LaneId, f64)> {
+        let lanes = &route.lanes.lanes;
+        let mut out = Vec::new();
+        for (to, s0) in &route.driven {
+            let edge = map.lane(*to).edge;
+            if let Some(from) = lanes.iter().find(|l| map.lane(**l).edge == edge)
+                && from != to
+            {
+                out.push((*from, *to, s0 + map.lane(*to).shape.length_m()));
+            }
+        }
+        out
+    }
+
+    /// Whether the target lane `to` has room for the car beside it now: no vehicle on it within
+    /// a time gap ahead or behind (1 s to one ahead that is slower, 1.5 s to one behind that is
+    /// faster, plus a few metres either way).
+    fn gap_on(obs: &Observation<'_>, to: LaneId) -> bool {
+        let shape = &obs.map.lane(to).shape;
+        let ego = v2(obs.ego.x_m, obs.ego.y_m);
+        let s_ego = shape.project(ego).s_m;
+        let (v, half) = (obs.ego.speed_mps, obs.params.length_m / 2.0);
+        obs.traffic.agents.iter().filter(|a| !matches!(a.class, crate::traffic::AgentClass::Pedestrian)).all(|a| {
+            let f = shape.project(a.center);
+            if f.d_m.abs() > obs.map.lane(to).width_m / 2.0 + 0.5 || (a.center - ego).norm() > 150.0 {
+                return true;
+            }
+            let ahead = f.s_m - s_ego;
+            let gap = ahead.abs() - half - a.length_m / 2.0;
+            if ahead >= 0.0 { gap > 3.0 + (v - a.speed_mps).max(0.0) * 1.0 + v * 0.3 } else { gap > 4.0 + (a.speed_mps - v).max(0.0) * 1.5 + a.speed_mps * 0.5 }
+        })
+    }
+
     fn route_links(map: &Map, route: &EgoRoute) -> Vec<RouteLink> {
         let mut out = Vec::new();
         let lanes = &route.lanes.lanes;
@@ -209,12 +247,14 @@ impl Expert {
     /// footprint corner gets outside the drivable area, and how far the car gets before its
     /// footprint first meets one of the `standing` boxes.
     fn predict(&self, obs: &Observation<'_>, area: &NearDrivable<'_>, standing: &[OrientedBox], speeds: &[f64], offset: Offset) -> Prediction {
-        let line = &obs.route.centerline;
+        let held = self.hold_lane.map(|l| &obs.map.lane(l).shape);
+        let line = held.unwrap_or(&obs.route.centerline);
         let mut car = self.steer.clone();
-        let (mut p, mut heading, mut s) = (v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad, obs.progress_m);
+        let (mut p, mut heading) = (v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad);
+        let mut s = if held.is_some() { line.project(p).s_m } else { obs.progress_m };
         let mut out = Prediction { kappas: Vec::with_capacity(speeds.len()), worst_m: 0.0, hit_at_m: None };
         // Past the end of the route the episode is over and the road may be cut off by the map.
-        let s_end = line.length_m() - crate::sim::SUCCESS_MARGIN_M;
+        let s_end = if held.is_some() { f64::INFINITY } else { line.length_m() - crate::sim::SUCCESS_MARGIN_M };
         let mut travelled = 0.0;
         for &v in speeds {
             let (k, s_now) = Self::kappa_law(line, p, heading, v, s, offset.at(travelled));
@@ -354,6 +394,8 @@ impl Driver for Expert {
             self.steer = SteerModel::default();
             self.offset = Offset::default();
             self.last_pose = None;
+            self.hold_lane = None;
+            self.lane_changes = Self::lane_changes(obs.map, obs.route);
         }
         // Yaw rates from the previous frame's headings.
         let mut yaw_rates = HashMap::new();
@@ -443,6 +485,16 @@ impl Driver for Expert {
             let look = (v * v / (2.0 * self.params.comfortable_decel_mps2) + 15.0).max(35.0);
             if minor && dist > -0.5 && dist < look && self.conflict(obs, link, &yaw_rates, false) {
                 constraints.push(stop_here);
+            }
+        }
+        // A lane change within an edge: wait on the current lane, stopping before it ends if
+        // need be, until the target lane has a gap.
+        self.hold_lane = None;
+        let here = obs.map.nearest_lane(v2(obs.ego.x_m, obs.ego.y_m)).map(|(l, _)| l);
+        for (from, to, s_end) in &self.lane_changes {
+            if here.is_some_and(|l| l != *to && obs.map.lane(l).edge == obs.map.lane(*to).edge) && !Self::gap_on(obs, *to) {
+                self.hold_lane = Some(here.unwrap_or(*from));
+                constraints.push((s_end - front - 1.0 + self.params.min_gap_m - 0.5, 0.0));
             }
         }
         let plan_speeds = |constraints: &[(f64, f64)]| {

@@ -47,8 +47,17 @@ impl EgoRoute {
             driven_at.push((*l, s));
             s += map.lane(*l).shape.length_m();
         }
-        let shapes: Vec<&Polyline> = driven.iter().map(|l| &map.lane(*l).shape).collect();
-        let centerline = Polyline::concat(&shapes);
+        // Where the route changes lanes within an edge, the centreline moves across over most of
+        // the edge (not in a step at its start, which no car can follow).
+        let shapes: Vec<Polyline> = driven
+            .iter()
+            .map(|l| {
+                let lane = map.lane(*l);
+                let first = lanes.lanes.iter().find(|x| map.lane(**x).edge == lane.edge).copied().unwrap_or(*l);
+                if first == *l { lane.shape.clone() } else { lane_change_path(&map.lane(first).shape, &lane.shape) }
+            })
+            .collect();
+        let centerline = Polyline::concat(&shapes.iter().collect::<Vec<_>>());
         let mut corridor = Vec::new();
         for l in &lanes.lanes {
             let lane = map.lane(*l);
@@ -66,6 +75,7 @@ impl EgoRoute {
         self.centerline.length_m()
     }
 
+
     pub fn speed_limit_at(&self, s_m: f64) -> f64 {
         let i = self.speed_limits.partition_point(|(s0, _)| *s0 <= s_m).saturating_sub(1);
         self.speed_limits.get(i).map_or(13.9, |(_, v)| *v)
@@ -73,5 +83,42 @@ impl EgoRoute {
 
     pub fn contains(&self, p: Vec2) -> bool {
         self.corridor.iter().any(|b| b.contains(p))
+    }
+}
+
+/// A path from lane `from` to the parallel lane `to` of the same edge: on `from` for the first
+/// 15% of the edge, across over the next 60% (at most 60 m) with a smoothstep, then on `to`.
+pub fn lane_change_path(from: &Polyline, to: &Polyline) -> Polyline {
+    let (len_from, len_to) = (from.length_m(), to.length_m());
+    let start = 0.15 * len_from;
+    let across = (0.6 * len_from).clamp(1e-6, 60.0);
+    let n = (len_from.ceil() as usize).max(2);
+    let pts = (0..=n)
+        .map(|i| {
+            let s = len_from * i as f64 / n as f64;
+            let t = ((s - start) / across).clamp(0.0, 1.0);
+            let w = t * t * (3.0 - 2.0 * t);
+            from.point_at(s) * (1.0 - w) + to.point_at(s / len_from * len_to) * w
+        })
+        .collect();
+    Polyline::new(pts)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::v2;
+
+    #[test]
+    fn a_lane_change_path_moves_across_gently_and_ends_on_the_target_lane() {
+        let from = Polyline::new(vec![v2(0.0, 0.0), v2(100.0, 0.0)]);
+        let to = Polyline::new(vec![v2(0.0, 3.2), v2(100.0, 3.2)]);
+        let path = lane_change_path(&from, &to);
+        assert_eq!(path.points.first().copied(), Some(v2(0.0, 0.0)));
+        assert!((path.points.last().expect("end") - v2(100.0, 3.2)).norm() < 1e-9);
+        // Across 3.2 m over 60 m: the steepest heading of a smoothstep is 1.5 x 3.2 / 60.
+        let steepest = path.points.windows(2).map(|w| ((w[1].y - w[0].y) / (w[1].x - w[0].x)).atan()).fold(0.0, f64::max);
+        assert!((steepest - (1.5f64 * 3.2 / 60.0).atan()).abs() < 0.005, "{steepest}");
+        assert_eq!(path.point_at(10.0).y, 0.0, "still on the first lane");
     }
 }
