@@ -254,8 +254,10 @@ impl NearDrivable<'_> {
         if self.lanes.iter().any(|b| b.meets(p + pad, p - pad) && b.beyond_m(p) + margin_m <= 0.0) {
             return 0.0;
         }
-        let beyond = self.lanes.iter().map(|b| b.beyond_m(p)).fold(f64::INFINITY, f64::min) + margin_m;
-        if beyond <= 0.0 || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p))) { 0.0 } else { beyond }
+        if self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p)) {
+            return 0.0;
+        }
+        (self.lanes.iter().map(|b| b.beyond_m(p)).fold(f64::INFINITY, f64::min) + margin_m).max(0.0)
     }
 }
 
