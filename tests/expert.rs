@@ -1,5 +1,6 @@
 //! The expert's behaviours in real SUMO: it stops at a red light, yields at a roundabout entry to
-//! a circulating car, and follows a slower leader without hitting it.
+//! a circulating car, follows a slower leader without hitting it, keeps every corner on the road
+//! through tight roundabout entries, and waits for a gap before changing lanes off an on-ramp.
 mod common;
 
 use common::{quiet, root};
@@ -185,4 +186,83 @@ fn the_expert_keeps_every_corner_on_the_road_through_tight_roundabout_entries() 
         assert_eq!(summary.outcome, Outcome::Success, "{name} init {init}");
         assert!(summary.dac_ok, "{name} init {init}: off the road at {:?}", summary.first_off_drivable);
     }
+}
+
+/// (ego x, ego y, the fast car's (x, y) if present).
+#[derive(Default)]
+struct Poses(Vec<(f64, f64, Option<(f64, f64)>)>);
+
+impl Observer for Poses {
+    fn on_step(&mut self, r: &StepRecord<'_>) {
+        self.0.push((r.ego.x_m, r.ego.y_m, r.traffic.agents.iter().find(|a| a.id == "fast").map(|a| (a.center.x, a.center.y))));
+    }
+}
+
+#[test]
+fn the_expert_waits_for_a_gap_before_changing_lanes_off_an_on_ramp() {
+    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
+    let loaded = quiet("parma_highway_03");
+    let map = &loaded.map;
+    // The route from the on-ramp: its acceleration lane and the lane it must move to, on one edge.
+    let (spec, from, to) = loaded
+        .scenario
+        .routes
+        .iter()
+        .find_map(|r| {
+            let er = EgoRoute::new(map, &r.edges).expect("route");
+            er.lanes.lanes.windows(2).find(|w| map.lane(w[0]).edge == map.lane(w[1]).edge).map(|w| (r.clone(), w[0], w[1]))
+        })
+        .expect("a route with a lane change inside an edge");
+    let route = EgoRoute::new(map, &spec.edges).expect("route");
+    let edge = map.edge(map.lane(to).edge).sumo_id.clone();
+    let s_edge = route.driven.iter().find(|(l, _)| *l == to).expect("target lane on the centreline").1;
+    let car_edges: Vec<String> = spec.edges.iter().skip_while(|e| **e != edge).cloned().collect();
+    let to_index = map.lane(to).index;
+    // The ego 8 m into the edge at 8 m/s on the acceleration lane; a car at 13 m/s comes up the
+    // target lane from 7 m behind.
+    let rt = flowsim::runtime::Runtime::discover().expect("venv");
+    let mut traffic = SumoTraffic::start(&rt, &root(), &loaded.scenario, map, 3, 300.0).expect("SUMO");
+    let params = VehicleParams::mid_size_suv();
+    let s0 = s_edge + 8.0;
+    let p = route.centerline.point_at(s0);
+    let ego = EgoState { x_m: p.x, y_m: p.y, heading_rad: route.centerline.heading_at(s0), speed_mps: 8.0 };
+    traffic.step(None).expect("step");
+    traffic.spawn_ego(&route.edges, &EgoPlacement { center: p, heading_rad: ego.heading_rad, speed_mps: 8.0, length_m: params.length_m }).expect("ego");
+    traffic.sumo().add_route("fast", &car_edges).expect("route");
+    traffic.sumo().add_vehicle_at("fast", "fast", to_index, 1.0, 13.0, 13.0).expect("car");
+    let mut vehicle = Kinematic::new(&params);
+    vehicle.reset(&ego);
+    let mut state = SimState::new(ego, s0, traffic.frame().time_secs);
+    let ctx = EpisodeContext { scenario: &loaded.scenario, map, route: &route, params, drivable: &loaded.drivable };
+    let mut expert = Expert::default();
+    let mut poses = Poses::default();
+    let mut outcome = None;
+    for _ in 0..200 {
+        if let Some(o) = flowsim::sim::step(&mut state, &ctx, &mut traffic, &mut expert, &mut vehicle, &mut [&mut poses]) {
+            outcome = Some(o);
+            break;
+        }
+    }
+    assert!(!matches!(outcome, Some(Outcome::Collision { .. })), "{outcome:?}");
+    let target = &map.lane(to).shape;
+    let half_lane = map.lane(to).width_m / 2.0;
+    let mut passed = false;
+    let mut seen = 0;
+    for (x, y, car) in &poses.0 {
+        let e = target.project(v2(*x, *y));
+        if let Some((cx, cy)) = car {
+            seen += 1;
+            let c = target.project(v2(*cx, *cy));
+            // Until the car is clear ahead, the ego's centre stays off the target lane.
+            if c.s_m < e.s_m + params.length_m {
+                assert!(e.d_m.abs() > half_lane, "ego moved into {} beside the car: lateral {:.2} m, car {:.1} m along vs ego {:.1} m", map.lane(to).sumo_id, e.d_m, c.s_m, e.s_m);
+            } else {
+                passed = true;
+            }
+        }
+        if passed && e.d_m.abs() < 0.5 {
+            return;
+        }
+    }
+    panic!("the ego never changed from {} to {} after the car passed (car seen {seen} steps, passed: {passed})", map.lane(from).sumo_id, map.lane(to).sumo_id);
 }
