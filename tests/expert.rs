@@ -188,9 +188,11 @@ fn the_expert_keeps_every_corner_on_the_road_through_tight_roundabout_entries() 
     }
 }
 
-/// (ego x, ego y, the fast car's (x, y) if present).
+/// Ego x, ego y, and the fast car's (x, y) while it is there.
+type PoseRow = (f64, f64, Option<(f64, f64)>);
+
 #[derive(Default)]
-struct Poses(Vec<(f64, f64, Option<(f64, f64)>)>);
+struct Poses(Vec<PoseRow>);
 
 impl Observer for Poses {
     fn on_step(&mut self, r: &StepRecord<'_>) {
