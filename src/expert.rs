@@ -82,11 +82,6 @@ pub struct Expert {
     last_pose: Option<(Vec2, f64)>,
     /// The lateral offset from the centreline the car is steering to.
     offset: Offset,
-    /// The route's lane changes within an edge: (from lane, to lane, centreline arc length where
-    /// the edge ends).
-    lane_changes: Vec<(LaneId, LaneId, f64)>,
-    /// The lane the car stays on while the target lane of a lane change has no safe gap.
-    hold_lane: Option<LaneId>,
 }
 
 /// A predicted footprint: see [`Expert::predict`].
@@ -173,20 +168,6 @@ impl Expert {
         Self { params, ..Default::default() }
     }
 
-    fn lane_changes(map: &Map, route: &EgoRoute) -> Vec<(LaneId, LaneId, f64)> {
-        let lanes = &route.lanes.lanes;
-        let mut out = Vec::new();
-        for (to, s0) in &route.driven {
-            let edge = map.lane(*to).edge;
-            if let Some(from) = lanes.iter().find(|l| map.lane(**l).edge == edge)
-                && from != to
-            {
-                out.push((*from, *to, s0 + map.lane(*to).shape.length_m()));
-            }
-        }
-        out
-    }
-
     /// Whether the target lane `to` has room for the car beside it now: no vehicle on it within
     /// a time gap ahead or behind (1 s to one ahead that is slower, 1.5 s to one behind that is
     /// faster, plus a few metres either way).
@@ -237,7 +218,7 @@ impl Expert {
         // Feedforward from where the car will be once the command acts (dead time and steering
         // lag of the real car: about 0.4 s).
         let s_ff = f.s_m + v * 0.4;
-        let k_ref = wrap_angle(line.heading_at(s_ff + 2.5) - line.heading_at(s_ff - 2.5)) / 5.0;
+        let k_ref = line.curvature_at(s_ff, 2.5);
         let e_head = wrap_angle(line.heading_at(f.s_m + v * DT_SECS) - heading_rad);
         (k_ref + 2.0 * e_head / preview - 2.0 * (f.d_m - offset_m) / (preview * preview), f.s_m)
     }
@@ -245,9 +226,10 @@ impl Expert {
     /// Rolls the lateral law with `offset` forward over the speeds `speeds` through the car's
     /// steering (dead time, lag, rate limit, sideslip): the curvature commands, the farthest any
     /// footprint corner gets outside the drivable area, and how far the car gets before its
-    /// footprint first meets one of the `standing` boxes.
-    fn predict(&self, obs: &Observation<'_>, area: &NearDrivable<'_>, standing: &[OrientedBox], speeds: &[f64], offset: Offset) -> Prediction {
-        let held = self.hold_lane.map(|l| &obs.map.lane(l).shape);
+    /// footprint first meets one of the `standing` boxes. With `hold_lane` it follows that lane
+    /// instead of the centreline.
+    fn predict(&self, obs: &Observation<'_>, area: &NearDrivable<'_>, standing: &[OrientedBox], speeds: &[f64], offset: Offset, hold_lane: Option<LaneId>) -> Prediction {
+        let held = hold_lane.map(|l| &obs.map.lane(l).shape);
         let line = held.unwrap_or(&obs.route.centerline);
         let mut car = self.steer.clone();
         let (mut p, mut heading) = (v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad);
@@ -283,7 +265,7 @@ impl Expert {
         let mut v = self.params.max_speed_mps.min(obs.route.speed_limit_at(s_from));
         let mut s = s_from;
         while s < s_from + 40.0 {
-            let k = wrap_angle(line.heading_at(s + 3.0) - line.heading_at(s - 3.0)).abs() / 6.0;
+            let k = line.curvature_at(s, 3.0).abs();
             let v_curve = if k > 1e-3 { (self.params.lateral_accel_mps2 / k).sqrt() } else { f64::INFINITY };
             // Slow in time for what lies ahead: v^2 = v_c^2 + 2 b d.
             let reach = (v_curve * v_curve + 2.0 * self.params.comfortable_decel_mps2 * (s - s_from)).sqrt();
@@ -329,6 +311,7 @@ impl Expert {
         };
         let ego = v2(obs.ego.x_m, obs.ego.y_m);
         let r = self.params.conflict_radius_m;
+        let heading_at_line = obs.route.centerline.heading_at(link.s_line_m);
         for a in &obs.traffic.agents {
             if (a.center - ego).norm() > 120.0 {
                 continue;
@@ -341,7 +324,6 @@ impl Expert {
             if f.d_m.abs() < 1.5 && along && outside_zone {
                 continue;
             }
-            let heading_at_line = obs.route.centerline.heading_at(link.s_line_m);
             let oncoming = wrap_angle(a.heading_rad - heading_at_line).abs() > 2.6;
             let vehicle = !matches!(a.class, crate::traffic::AgentClass::Pedestrian | crate::traffic::AgentClass::Bicycle);
             let moves_off = permissive && a.speed_mps < 0.5 && oncoming && vehicle && (a.center - ego).norm() < 60.0;
@@ -394,8 +376,6 @@ impl Driver for Expert {
             self.steer = SteerModel::default();
             self.offset = Offset::default();
             self.last_pose = None;
-            self.hold_lane = None;
-            self.lane_changes = Self::lane_changes(obs.map, obs.route);
         }
         // Yaw rates from the previous frame's headings.
         let mut yaw_rates = HashMap::new();
@@ -489,12 +469,13 @@ impl Driver for Expert {
         }
         // A lane change within an edge: wait on the current lane, stopping before it ends if
         // need be, until the target lane has a gap.
-        self.hold_lane = None;
-        let here = obs.map.nearest_lane(v2(obs.ego.x_m, obs.ego.y_m)).map(|(l, _)| l);
-        for (from, to, s_end) in &self.lane_changes {
-            if here.is_some_and(|l| l != *to && obs.map.lane(l).edge == obs.map.lane(*to).edge) && !Self::gap_on(obs, *to) {
-                self.hold_lane = Some(here.unwrap_or(*from));
-                constraints.push((s_end - front - 1.0 + self.params.min_gap_m - 0.5, 0.0));
+        let mut hold_lane = None;
+        if let Some((here, _)) = obs.map.nearest_lane(v2(obs.ego.x_m, obs.ego.y_m)) {
+            for (to, s_end) in &obs.route.lane_changes {
+                if here != *to && obs.map.lane(here).edge == obs.map.lane(*to).edge && !Self::gap_on(obs, *to) {
+                    hold_lane = Some(here);
+                    constraints.push((s_end - front - 1.0 + self.params.min_gap_m - 0.5, 0.0));
+                }
             }
         }
         let plan_speeds = |constraints: &[(f64, f64)]| {
@@ -568,7 +549,7 @@ impl Driver for Expert {
                 continue;
             }
             tried.push(o);
-            let pred = self.predict(obs, &area, &standing, &lateral_speeds, o);
+            let pred = self.predict(obs, &area, &standing, &lateral_speeds, o, hold_lane);
             // In centimetres, plus one for each 0.2 m of change: smaller differences are no
             // reason to leave the centreline or to switch offsets. Meeting a standing agent costs
             // more than any stray.
@@ -581,7 +562,7 @@ impl Driver for Expert {
                 best = Some((cost, o, pred));
             }
         }
-        let (offset, pred) = best.map_or_else(|| (held, self.predict(obs, &area, &standing, &lateral_speeds, held)), |(_, o, p)| (o, p));
+        let (offset, pred) = best.map_or_else(|| (held, self.predict(obs, &area, &standing, &lateral_speeds, held, hold_lane)), |(_, o, p)| (o, p));
         let mut kappas = pred.kappas;
         kappas.resize(HORIZON, kappas.last().copied().unwrap_or(0.0));
         // No way past something standing: stop short of it, as behind a leader.

@@ -69,6 +69,12 @@ impl Polyline {
         d.y.atan2(d.x)
     }
 
+    /// Signed curvature at `s_m` (positive left), from the heading change over `half_m` either
+    /// side, 1/m.
+    pub fn curvature_at(&self, s_m: f64, half_m: f64) -> f64 {
+        wrap_angle(self.heading_at(s_m + half_m) - self.heading_at(s_m - half_m)) / (2.0 * half_m)
+    }
+
     fn segment_at(&self, s_m: f64) -> (usize, f64) {
         let n = self.points.len();
         if n < 2 {
@@ -237,7 +243,7 @@ mod tests {
         let max_curvature = |l: &Polyline| {
             let (mut k, mut s) = (0.0f64, 2.0);
             while s < l.length_m() - 2.0 {
-                k = k.max(wrap_angle(l.heading_at(s + 1.0) - l.heading_at(s - 1.0)).abs() / 2.0);
+                k = k.max(l.curvature_at(s, 1.0).abs());
                 s += 0.5;
             }
             k

@@ -216,7 +216,7 @@ pub struct DrivableArea {
 
 impl DrivableArea {
     pub fn contains(&self, p: Vec2) -> bool {
-        self.lanes.iter().any(|b| b.contains(p)) || (self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p)))
+        self.lanes.iter().any(|b| b.contains(p)) || in_open_junction(&self.junctions, &self.walking, p)
     }
 
     /// Distance from `p` to the nearest vehicle lane's tolerated edge (negative inside a lane).
@@ -237,6 +237,11 @@ impl DrivableArea {
     }
 }
 
+/// In some junction's area and outside its walking areas.
+fn in_open_junction<'a>(junctions: impl IntoIterator<Item = &'a Polygon>, walking: impl IntoIterator<Item = &'a Polygon>, p: Vec2) -> bool {
+    junctions.into_iter().any(|j| j.contains(p)) && !walking.into_iter().any(|w| w.contains(p))
+}
+
 /// A neighbourhood of a [`DrivableArea`] (see [`DrivableArea::near`]).
 #[derive(Debug)]
 pub struct NearDrivable<'a> {
@@ -254,7 +259,7 @@ impl NearDrivable<'_> {
         if self.lanes.iter().any(|b| b.meets(p + pad, p - pad) && b.beyond_m(p) + margin_m <= 0.0) {
             return 0.0;
         }
-        if self.junctions.iter().any(|j| j.contains(p)) && !self.walking.iter().any(|w| w.contains(p)) {
+        if in_open_junction(self.junctions.iter().copied(), self.walking.iter().copied(), p) {
             return 0.0;
         }
         (self.lanes.iter().map(|b| b.beyond_m(p)).fold(f64::INFINITY, f64::min) + margin_m).max(0.0)

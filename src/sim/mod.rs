@@ -278,8 +278,7 @@ pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn Tr
     let off_drivable = outside.is_some();
     state.off_drivable_steps += u64::from(off_drivable);
     if let (Some((c, corner)), None) = (outside, state.first_off_drivable) {
-        let line = &ctx.route.centerline;
-        let route_kappa_per_m = crate::geom::wrap_angle(line.heading_at(state.progress_m + 2.5) - line.heading_at(state.progress_m - 2.5)) / 5.0;
+        let route_kappa_per_m = ctx.route.centerline.curvature_at(state.progress_m, 2.5);
         state.first_off_drivable = Some(OffDrivable {
             step: state.step,
             x_m: c.x,

@@ -16,6 +16,8 @@ pub struct EgoRoute {
     pub speed_limits: Vec<(f64, f64)>,
     /// The lanes the centreline follows, each with its start arc length.
     pub driven: Vec<(crate::map::LaneId, f64)>,
+    /// Lane changes within an edge: the lane moved to, and the arc length where its edge ends.
+    pub lane_changes: Vec<(crate::map::LaneId, f64)>,
     /// Every vehicle lane of the route's normal edges and the route's internal lanes, widened
     /// by the margin on each side.
     corridor: Vec<Band>,
@@ -39,24 +41,25 @@ impl EgoRoute {
             .filter(|(i, l)| lanes.lanes.get(i + 1).is_none_or(|n| map.lane(*n).edge != map.lane(**l).edge))
             .map(|(_, l)| *l)
             .collect();
-        let mut speed_limits = Vec::new();
-        let mut driven_at = Vec::new();
-        let mut s = 0.0;
-        for l in &driven {
-            speed_limits.push((s, map.lane(*l).speed_mps));
-            driven_at.push((*l, s));
-            s += map.lane(*l).shape.length_m();
-        }
         // Where the route changes lanes within an edge, the centreline moves across over most of
         // the edge (not in a step at its start, which no car can follow).
-        let shapes: Vec<Polyline> = driven
-            .iter()
-            .map(|l| {
-                let lane = map.lane(*l);
-                let first = lanes.lanes.iter().find(|x| map.lane(**x).edge == lane.edge).copied().unwrap_or(*l);
-                if first == *l { lane.shape.clone() } else { lane_change_path(&map.lane(first).shape, &lane.shape) }
-            })
-            .collect();
+        let mut shapes: Vec<Polyline> = Vec::new();
+        let mut speed_limits = Vec::new();
+        let mut driven_at = Vec::new();
+        let mut lane_changes = Vec::new();
+        let mut s = 0.0;
+        for l in &driven {
+            let lane = map.lane(*l);
+            let first = lanes.lanes.iter().copied().find(|x| map.lane(*x).edge == lane.edge).unwrap_or(*l);
+            let shape = if first == *l { lane.shape.clone() } else { lane_change_path(&map.lane(first).shape, &lane.shape) };
+            speed_limits.push((s, lane.speed_mps));
+            driven_at.push((*l, s));
+            s += shape.length_m();
+            if first != *l {
+                lane_changes.push((*l, s));
+            }
+            shapes.push(shape);
+        }
         let centerline = Polyline::concat(&shapes.iter().collect::<Vec<_>>());
         let mut corridor = Vec::new();
         for l in &lanes.lanes {
@@ -68,7 +71,7 @@ impl EgoRoute {
                 corridor.push(Band::new(ml.shape.clone(), ml.width_m / 2.0 + OUT_OF_ROUTE_MARGIN_M));
             }
         }
-        Ok(EgoRoute { edges: edges.to_vec(), lanes, centerline, speed_limits, driven: driven_at, corridor })
+        Ok(EgoRoute { edges: edges.to_vec(), lanes, centerline, speed_limits, driven: driven_at, lane_changes, corridor })
     }
 
     pub fn length_m(&self) -> f64 {
