@@ -19,9 +19,8 @@ fn main() {
     let libtorch = PathBuf::from(libtorch);
     // Resolve the .venv link: the rpath then names the pin-keyed cache, which stays valid
     // for every clone that shares it.
-    let libtorch = std::fs::canonicalize(&libtorch).unwrap_or_else(|_| {
-        panic!("no torch at {}: run tools/setup", libtorch.display())
-    });
+    let libtorch = std::fs::canonicalize(&libtorch)
+        .unwrap_or_else(|_| panic!("no torch at {}: run tools/setup", libtorch.display()));
     let torch_lib = libtorch.join("lib");
     println!("cargo:rustc-link-arg=-Wl,-rpath,{}", torch_lib.display());
     if torch_lib.join("libtorch_cuda.so").exists() {
@@ -32,7 +31,10 @@ fn main() {
     }
 
     let python = std::env::var("PYO3_PYTHON").expect("PYO3_PYTHON is not set: run tools/setup");
-    let libdir = python_query(Path::new(&python), "import sysconfig; print(sysconfig.get_config_var('LIBDIR'))");
+    let libdir = python_query(
+        Path::new(&python),
+        "import sysconfig; print(sysconfig.get_config_var('LIBDIR'))",
+    );
     println!("cargo:rustc-link-arg=-Wl,-rpath,{libdir}");
 
     // site-packages/torch -> the venv root.
@@ -49,6 +51,11 @@ fn python_query(python: &Path, code: &str) -> String {
         .args(["-c", code])
         .output()
         .unwrap_or_else(|e| panic!("cannot run {}: {e}; run tools/setup", python.display()));
-    assert!(out.status.success(), "{} failed: {}", python.display(), String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{} failed: {}",
+        python.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
     String::from_utf8_lossy(&out.stdout).trim().to_owned()
 }

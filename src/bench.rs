@@ -39,18 +39,37 @@ fn median(mut v: Vec<f64>) -> f64 {
 pub fn peak_rss_mib() -> f64 {
     std::fs::read_to_string("/proc/self/status")
         .ok()
-        .and_then(|s| s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| l.split_whitespace().nth(1)).and_then(|kb| kb.parse::<f64>().ok()))
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|kb| kb.parse::<f64>().ok())
+        })
         .map_or(0.0, |kb| kb / 1024.0)
 }
 
 /// Bare SUMO stepping against the full flowsim step (traffic, observation, driver, ego update,
 /// outcome checks) on the same scenario, demand and seed, alternating `rounds` times.
-pub fn sim(rt: &Runtime, root: &Path, loaded: &LoadedScenario, init: usize, max_steps: u64, rounds: usize) -> Result<SimBench, RunError> {
+pub fn sim(
+    rt: &Runtime,
+    root: &Path,
+    loaded: &LoadedScenario,
+    init: usize,
+    max_steps: u64,
+    rounds: usize,
+) -> Result<SimBench, RunError> {
     let s = &loaded.scenario;
     let (ic, route) = loaded.initial(init)?;
     let params = VehicleParams::mid_size_suv();
     let horizon = ic.spawn_time_secs + s.max_duration_secs + 30.0;
-    let start = |what: &str| SumoTraffic::start(rt, root, s, &loaded.map, ic.seed, horizon).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: format!("{what}: {e}") });
+    let start = |what: &str| {
+        SumoTraffic::start(rt, root, s, &loaded.map, ic.seed, horizon).map_err(|e| {
+            RunError::Start {
+                scenario: s.name.clone(),
+                cause: format!("{what}: {e}"),
+            }
+        })
+    };
     let warm_steps = (ic.spawn_time_secs / crate::vehicle::DT_SECS).ceil() as u64;
     let (mut bare, mut full, mut observed) = (Vec::new(), Vec::new(), Vec::new());
     let mut steps = 0;
@@ -59,12 +78,34 @@ pub fn sim(rt: &Runtime, root: &Path, loaded: &LoadedScenario, init: usize, max_
         // flowsim: warm-up, spawn, then closed-loop steps until an outcome or max_steps.
         let mut traffic = start("flowsim run")?;
         for _ in 0..warm_steps {
-            traffic.step(None).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;
+            traffic.step(None).map_err(|e| RunError::Start {
+                scenario: s.name.clone(),
+                cause: e.to_string(),
+            })?;
         }
         let ego = spawn_state(&route, &params, ic);
         let mut state = SimState::new(ego, params.length_m / 2.0 + 1.0, traffic.frame().time_secs);
-        traffic.spawn_ego(&route.edges, &crate::traffic::EgoPlacement { center: crate::geom::v2(ego.x_m, ego.y_m), heading_rad: ego.heading_rad, speed_mps: ego.speed_mps, length_m: params.length_m }).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;
-        let ctx = EpisodeContext { scenario: s, map: &loaded.map, route: &route, params, drivable: &loaded.drivable };
+        traffic
+            .spawn_ego(
+                &route.edges,
+                &crate::traffic::EgoPlacement {
+                    center: crate::geom::v2(ego.x_m, ego.y_m),
+                    heading_rad: ego.heading_rad,
+                    speed_mps: ego.speed_mps,
+                    length_m: params.length_m,
+                },
+            )
+            .map_err(|e| RunError::Start {
+                scenario: s.name.clone(),
+                cause: e.to_string(),
+            })?;
+        let ctx = EpisodeContext {
+            scenario: s,
+            map: &loaded.map,
+            route: &route,
+            params,
+            drivable: &loaded.drivable,
+        };
         let mut driver = LaneFollower::default();
         let mut vehicle = crate::vehicle::Kinematic::new(&params);
         crate::vehicle::VehicleModel::reset(&mut vehicle, &ego);
@@ -72,7 +113,14 @@ pub fn sim(rt: &Runtime, root: &Path, loaded: &LoadedScenario, init: usize, max_
         let mut n = 0;
         agents_sum = 0;
         while n < max_steps {
-            let done = crate::sim::step(&mut state, &ctx, &mut traffic, &mut driver, &mut vehicle, &mut []);
+            let done = crate::sim::step(
+                &mut state,
+                &ctx,
+                &mut traffic,
+                &mut driver,
+                &mut vehicle,
+                &mut [],
+            );
             n += 1;
             agents_sum += traffic.frame().agents.len();
             if done.is_some() {
@@ -85,7 +133,10 @@ pub fn sim(rt: &Runtime, root: &Path, loaded: &LoadedScenario, init: usize, max_
         // Bare SUMO: the same warm-up, then the same number of plain simulation steps.
         let mut traffic = start("bare SUMO")?;
         let sumo = traffic.sumo();
-        let err = |e: crate::traffic::SumoError| RunError::Start { scenario: s.name.clone(), cause: e.to_string() };
+        let err = |e: crate::traffic::SumoError| RunError::Start {
+            scenario: s.name.clone(),
+            cause: e.to_string(),
+        };
         for _ in 0..warm_steps {
             sumo.step().map_err(err)?;
         }
@@ -137,7 +188,13 @@ pub struct RasterBenchRow {
 
 /// Per-frame render time of the raster at each spec, beside a memset of the same buffer, on
 /// one core. The frames sweep the ego along its route with `agents` agents around it.
-pub fn raster(loaded: &LoadedScenario, init: usize, specs: &[crate::bev::RasterSpec], agents: usize, frames: usize) -> Result<Vec<RasterBenchRow>, RunError> {
+pub fn raster(
+    loaded: &LoadedScenario,
+    init: usize,
+    specs: &[crate::bev::RasterSpec],
+    agents: usize,
+    frames: usize,
+) -> Result<Vec<RasterBenchRow>, RunError> {
     use crate::bev::{Bev, FrameInput, StaticLayers, render};
     use crate::traffic::{Agent, AgentClass, LightState};
     let (_, route) = loaded.initial(init)?;
@@ -147,11 +204,28 @@ pub fn raster(loaded: &LoadedScenario, init: usize, specs: &[crate::bev::RasterS
     let agent_list: Vec<Agent> = (0..agents)
         .map(|i| {
             let s = rng.range(0.0, len);
-            let p = route.centerline.point_at(s) + crate::geom::v2(rng.range(-20.0, 20.0), rng.range(-20.0, 20.0));
-            Agent { id: format!("a{i}"), class: AgentClass::Car, center: p, heading_rad: rng.range(-3.1, 3.1), speed_mps: rng.range(0.0, 15.0), length_m: 4.5, width_m: 1.8 }
+            let p = route.centerline.point_at(s)
+                + crate::geom::v2(rng.range(-20.0, 20.0), rng.range(-20.0, 20.0));
+            Agent {
+                id: format!("a{i}"),
+                class: AgentClass::Car,
+                center: p,
+                heading_rad: rng.range(-3.1, 3.1),
+                speed_mps: rng.range(0.0, 15.0),
+                length_m: 4.5,
+                width_m: 1.8,
+            }
         })
         .collect();
-    let lights: Vec<LightState> = loaded.map.tl_logics.iter().map(|t| LightState { tl_id: t.sumo_id.clone(), state: t.phases[0].state.clone() }).collect();
+    let lights: Vec<LightState> = loaded
+        .map
+        .tl_logics
+        .iter()
+        .map(|t| LightState {
+            tl_id: t.sumo_id.clone(),
+            state: t.phases[0].state.clone(),
+        })
+        .collect();
     let mut rows = Vec::new();
     for spec in specs {
         let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, *spec);
@@ -162,7 +236,18 @@ pub fn raster(loaded: &LoadedScenario, init: usize, specs: &[crate::bev::RasterS
             for k in 0..frames {
                 let s = len * k as f64 / frames as f64;
                 let p = route.centerline.point_at(s);
-                let frame = FrameInput { ego: crate::geom::Pose2 { x_m: p.x, y_m: p.y, heading_rad: route.centerline.heading_at(s) }, ego_speed_mps: 8.0, ego_length_m: params.length_m, ego_width_m: params.width_m, agents: &agent_list, lights: &lights };
+                let frame = FrameInput {
+                    ego: crate::geom::Pose2 {
+                        x_m: p.x,
+                        y_m: p.y,
+                        heading_rad: route.centerline.heading_at(s),
+                    },
+                    ego_speed_mps: 8.0,
+                    ego_length_m: params.length_m,
+                    ego_width_m: params.width_m,
+                    agents: &agent_list,
+                    lights: &lights,
+                };
                 render(&layers, &frame, &mut bev);
                 std::hint::black_box(&bev.data);
             }
@@ -175,7 +260,15 @@ pub fn raster(loaded: &LoadedScenario, init: usize, specs: &[crate::bev::RasterS
             memset_times.push(t0.elapsed().as_secs_f64() / frames as f64);
         }
         let (r, m) = (median(render_times), median(memset_times));
-        rows.push(RasterBenchRow { size_px: spec.size_px, m_per_px: spec.m_per_px, agents, frames, render_ms: r * 1e3, memset_ms: m * 1e3, ratio_to_memset: r / m });
+        rows.push(RasterBenchRow {
+            size_px: spec.size_px,
+            m_per_px: spec.m_per_px,
+            agents,
+            frames,
+            render_ms: r * 1e3,
+            memset_ms: m * 1e3,
+            ratio_to_memset: r / m,
+        });
     }
     Ok(rows)
 }

@@ -12,7 +12,11 @@ use crate::runtime::Runtime;
 use crate::scenario::{self, Scenario, Split};
 
 #[derive(Debug, Parser)]
-#[command(name = "flowsim", version, about = "SUMO co-simulation for learned flow-matching driving planners")]
+#[command(
+    name = "flowsim",
+    version,
+    about = "SUMO co-simulation for learned flow-matching driving planners"
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
@@ -108,7 +112,11 @@ pub enum DatasetCommand {
 }
 
 fn parse_category(s: &str) -> Result<crate::scenario::Category, String> {
-    serde_json::from_value(serde_json::Value::String(s.to_owned())).map_err(|_| format!("{s:?} is not a category: street, tjunction, crossroad, roundabout, highway or heldout"))
+    serde_json::from_value(serde_json::Value::String(s.to_owned())).map_err(|_| {
+        format!(
+            "{s:?} is not a category: street, tjunction, crossroad, roundabout, highway or heldout"
+        )
+    })
 }
 
 #[derive(Debug, Args, Clone)]
@@ -123,7 +131,10 @@ pub struct VehicleArgs {
 }
 
 fn vehicle_model(args: &VehicleArgs) -> Result<Box<dyn crate::vehicle::VehicleModel>> {
-    Ok(crate::vehicle::by_name(&args.vehicle, &root_path(&args.dynamics))?)
+    Ok(crate::vehicle::by_name(
+        &args.vehicle,
+        &root_path(&args.dynamics),
+    )?)
 }
 
 #[derive(Debug, Subcommand)]
@@ -417,7 +428,11 @@ fn fail(message: &str, code: u8) -> ExitCode {
 }
 
 fn root_path(p: &Path) -> PathBuf {
-    if p.is_absolute() { p.to_owned() } else { scenario::project_root().join(p) }
+    if p.is_absolute() {
+        p.to_owned()
+    } else {
+        scenario::project_root().join(p)
+    }
 }
 
 fn osm(cmd: OsmCommand) -> Result<()> {
@@ -425,16 +440,34 @@ fn osm(cmd: OsmCommand) -> Result<()> {
         OsmCommand::Synth { out } => {
             let (data, catalog) = crate::osm::synth::generate();
             let xml = data.to_xml();
-            crate::fsutil::write_atomic(&out, xml.as_bytes()).with_context(|| format!("writing {}", out.display()))?;
-            eprintln!("wrote {} ({} nodes, {} ways, {} bytes) for {} scenario layouts", out.display(), data.nodes.len(), data.ways.len(), xml.len(), catalog.len());
+            crate::fsutil::write_atomic(&out, xml.as_bytes())
+                .with_context(|| format!("writing {}", out.display()))?;
+            eprintln!(
+                "wrote {} ({} nodes, {} ways, {} bytes) for {} scenario layouts",
+                out.display(),
+                data.nodes.len(),
+                data.ways.len(),
+                xml.len(),
+                catalog.len()
+            );
         }
         OsmCommand::Import { pbf, bbox, out } => {
             let data = crate::osm::pbf::read(&pbf, Some(&bbox))?;
             if data.road_count() == 0 {
-                bail!("{}: no road (way tagged highway=*) in bbox {bbox}", pbf.display());
+                bail!(
+                    "{}: no road (way tagged highway=*) in bbox {bbox}",
+                    pbf.display()
+                );
             }
-            crate::fsutil::write_atomic(&out, data.to_xml().as_bytes()).with_context(|| format!("writing {}", out.display()))?;
-            eprintln!("wrote {} ({} nodes, {} ways, {} roads)", out.display(), data.nodes.len(), data.ways.len(), data.road_count());
+            crate::fsutil::write_atomic(&out, data.to_xml().as_bytes())
+                .with_context(|| format!("writing {}", out.display()))?;
+            eprintln!(
+                "wrote {} ({} nodes, {} ways, {} roads)",
+                out.display(),
+                data.nodes.len(),
+                data.ways.len(),
+                data.road_count()
+            );
         }
     }
     Ok(())
@@ -449,7 +482,13 @@ fn selected(which: &Which) -> Result<Vec<Scenario>> {
 
 fn progress(len: usize, what: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(len as u64);
-    bar.set_style(indicatif::ProgressStyle::with_template("{prefix:>12} [{bar:30}] {pos}/{len} {elapsed} {wide_msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()).progress_chars("=> "));
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{prefix:>12} [{bar:30}] {pos}/{len} {elapsed} {wide_msg}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
     bar.set_prefix(what.to_owned());
     bar
 }
@@ -468,17 +507,30 @@ fn map(cmd: MapCommand) -> Result<()> {
             for s in &list {
                 bar.set_message(s.name.clone());
                 let bbox = s.bbox().with_context(|| format!("scenario {}", s.name))?;
-                let out = crate::map::build::build_net(&rt, &s.name, &data, &osm_path, &bbox, &s.net_path(&root))?;
+                let out = crate::map::build::build_net(
+                    &rt,
+                    &s.name,
+                    &data,
+                    &osm_path,
+                    &bbox,
+                    &s.net_path(&root),
+                )?;
                 let map = Map::load(&out.net_path)?;
                 let warnings = map.warnings();
                 if let Some(first) = warnings.first() {
-                    bar.suspend(|| eprintln!("{}: {} warning(s), first: {first}", s.name, warnings.len()));
+                    bar.suspend(|| {
+                        eprintln!("{}: {} warning(s), first: {first}", s.name, warnings.len())
+                    });
                 }
                 bytes += out.bytes;
                 bar.inc(1);
             }
             bar.finish_and_clear();
-            eprintln!("built {} net(s), {bytes} bytes, in {:.1} s", list.len(), started.elapsed().as_secs_f64());
+            eprintln!(
+                "built {} net(s), {bytes} bytes, in {:.1} s",
+                list.len(),
+                started.elapsed().as_secs_f64()
+            );
         }
         MapCommand::Info { scenario, json } => {
             let (s, _) = Scenario::resolve(&scenario)?;
@@ -490,7 +542,17 @@ fn map(cmd: MapCommand) -> Result<()> {
             } else {
                 eprintln!(
                     "{}: {} vehicle lanes ({} internal), {} junctions, {} traffic lights, {} roundabouts, {} routes\narea: {:.0} m x {:.0} m net bounds, {:.0} m2 drivable; lane length {:.0} m",
-                    info.scenario, info.vehicle_lanes, info.internal_lanes, info.junctions, info.traffic_lights, info.roundabouts, info.routes, info.width_m, info.height_m, info.drivable_area_m2, info.total_lane_length_m
+                    info.scenario,
+                    info.vehicle_lanes,
+                    info.internal_lanes,
+                    info.junctions,
+                    info.traffic_lights,
+                    info.roundabouts,
+                    info.routes,
+                    info.width_m,
+                    info.height_m,
+                    info.drivable_area_m2,
+                    info.total_lane_length_m
                 );
             }
         }
@@ -517,21 +579,39 @@ struct MapInfo {
 impl MapInfo {
     fn of(s: &Scenario, map: &Map) -> MapInfo {
         use crate::map::EdgeFunction;
-        let normal = |l: &&crate::map::Lane| l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Normal;
+        let normal = |l: &&crate::map::Lane| {
+            l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Normal
+        };
         let b = map.location.conv_boundary;
         MapInfo {
             scenario: s.name.clone(),
             net: map.path.clone(),
             vehicle_lanes: map.lanes.iter().filter(normal).count(),
-            internal_lanes: map.lanes.iter().filter(|l| l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Internal).count(),
-            junctions: map.junctions.iter().filter(|j| j.kind != "internal").count(),
+            internal_lanes: map
+                .lanes
+                .iter()
+                .filter(|l| l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Internal)
+                .count(),
+            junctions: map
+                .junctions
+                .iter()
+                .filter(|j| j.kind != "internal")
+                .count(),
             traffic_lights: map.tl_logics.len(),
             roundabouts: map.roundabouts.len(),
             routes: s.routes.len(),
             width_m: b[2] - b[0],
             height_m: b[3] - b[1],
             drivable_area_m2: (map.drivable_area_m2() * 10.0).round() / 10.0,
-            total_lane_length_m: (map.lanes.iter().filter(normal).map(|l| l.length_m).sum::<f64>() * 10.0).round() / 10.0,
+            total_lane_length_m: (map
+                .lanes
+                .iter()
+                .filter(normal)
+                .map(|l| l.length_m)
+                .sum::<f64>()
+                * 10.0)
+                .round()
+                / 10.0,
         }
     }
 }
@@ -553,13 +633,27 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
             let rows: Vec<ListedScenario<'_>> = all
                 .iter()
                 .filter(|s| split.is_none_or(|sp| s.split == sp))
-                .map(|s| ListedScenario { name: &s.name, split: s.split, category: s.category, description: &s.description, routes: s.routes.len(), initial_conditions: s.initial_conditions.len() })
+                .map(|s| ListedScenario {
+                    name: &s.name,
+                    split: s.split,
+                    category: s.category,
+                    description: &s.description,
+                    routes: s.routes.len(),
+                    initial_conditions: s.initial_conditions.len(),
+                })
                 .collect();
             if json {
                 println!("{}", serde_json::to_string_pretty(&rows)?);
             } else {
                 for r in &rows {
-                    eprintln!("{:<22} {:<4} {:<11} {:>3} routes  {}", r.name, if r.split == Split::Id { "id" } else { "ood" }, r.category.as_str(), r.routes, r.description);
+                    eprintln!(
+                        "{:<22} {:<4} {:<11} {:>3} routes  {}",
+                        r.name,
+                        if r.split == Split::Id { "id" } else { "ood" },
+                        r.category.as_str(),
+                        r.routes,
+                        r.description
+                    );
                 }
                 eprintln!("{} scenario(s)", rows.len());
             }
@@ -575,11 +669,16 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                 bar.set_message(entry.name.clone());
                 let s = scenario::generate::scenario_for(&rt, &root, &data, &osm_path, entry)?;
                 let path = root.join("scenarios").join(format!("{}.toml", s.name));
-                crate::fsutil::write_atomic(&path, s.to_toml().as_bytes()).with_context(|| format!("writing {}", path.display()))?;
+                crate::fsutil::write_atomic(&path, s.to_toml().as_bytes())
+                    .with_context(|| format!("writing {}", path.display()))?;
                 bar.inc(1);
             }
             bar.finish_and_clear();
-            eprintln!("wrote {} scenarios under {}", catalog.len(), root.join("scenarios").display());
+            eprintln!(
+                "wrote {} scenarios under {}",
+                catalog.len(),
+                root.join("scenarios").display()
+            );
         }
     }
     Ok(())
@@ -599,20 +698,51 @@ fn run(args: RunArgs) -> Result<()> {
     } else if let Some(addr) = &args.rerun_connect {
         Some(crate::viz::Sink::Connect(addr.clone()))
     } else {
-        Some(crate::viz::Sink::Save(args.rerun_save.clone().unwrap_or_else(|| root.join("runs").join(format!("{}-init{}.rrd", loaded.scenario.name, args.init)))))
+        Some(crate::viz::Sink::Save(
+            args.rerun_save.clone().unwrap_or_else(|| {
+                root.join("runs")
+                    .join(format!("{}-init{}.rrd", loaded.scenario.name, args.init))
+            }),
+        ))
     };
     let mut logger = match &sink {
         Some(sink) => {
             let (_, route) = loaded.initial(args.init)?;
-            let layers = crate::bev::StaticLayers::build(&loaded.map, &route.lanes.lanes, raster_spec(&args.rerun_bev_preset));
-            Some(crate::viz::RerunLogger::new(&rt, sink, &loaded.map, &route, layers, args.rerun_bev_every, crate::vehicle::VehicleParams::mid_size_suv())?)
+            let layers = crate::bev::StaticLayers::build(
+                &loaded.map,
+                &route.lanes.lanes,
+                raster_spec(&args.rerun_bev_preset),
+            );
+            Some(crate::viz::RerunLogger::new(
+                &rt,
+                sink,
+                &loaded.map,
+                &route,
+                layers,
+                args.rerun_bev_every,
+                crate::vehicle::VehicleParams::mid_size_suv(),
+            )?)
         }
         None => None,
     };
     let started = std::time::Instant::now();
     let summary = match logger.as_mut() {
-        Some(l) => loaded.run(&rt, args.init, args.seed, driver.as_mut(), vehicle.as_mut(), &mut [l])?,
-        None => loaded.run(&rt, args.init, args.seed, driver.as_mut(), vehicle.as_mut(), &mut [])?,
+        Some(l) => loaded.run(
+            &rt,
+            args.init,
+            args.seed,
+            driver.as_mut(),
+            vehicle.as_mut(),
+            &mut [l],
+        )?,
+        None => loaded.run(
+            &rt,
+            args.init,
+            args.seed,
+            driver.as_mut(),
+            vehicle.as_mut(),
+            &mut [],
+        )?,
     };
     let wall = started.elapsed().as_secs_f64();
     if let Some(l) = &logger {
@@ -631,37 +761,83 @@ fn run(args: RunArgs) -> Result<()> {
         };
         eprintln!(
             "{} init {} seed {} driver {} vehicle {}: {}{with}\n  {:.1} s simulated in {:.1} s wall ({} steps), route progress {:.1}% of {:.0} m, DAC {}, off-drivable steps {}, J_exec {:.2} m/s3, up to {} agents, SUMO ego collisions {}",
-            summary.scenario, summary.init, summary.seed, summary.driver, summary.vehicle, summary.outcome.label(), summary.duration_secs, wall, summary.steps,
-            100.0 * summary.route_progress, summary.route_length_m, if summary.dac_ok { "ok" } else { "violated" }, summary.off_drivable_steps, summary.j_exec, summary.max_agents, summary.sumo_ego_collisions
+            summary.scenario,
+            summary.init,
+            summary.seed,
+            summary.driver,
+            summary.vehicle,
+            summary.outcome.label(),
+            summary.duration_secs,
+            wall,
+            summary.steps,
+            100.0 * summary.route_progress,
+            summary.route_length_m,
+            if summary.dac_ok { "ok" } else { "violated" },
+            summary.off_drivable_steps,
+            summary.j_exec,
+            summary.max_agents,
+            summary.sumo_ego_collisions
         );
     }
     if let Some(crate::viz::Sink::Save(path)) = &sink {
         let size = std::fs::metadata(path).map_or(0, |m| m.len());
-        eprintln!("  rerun recording {} ({:.1} MB); open it with: {} {}", path.display(), size as f64 / 1e6, rt.venv_bin("rerun").display(), path.display());
+        eprintln!(
+            "  rerun recording {} ({:.1} MB); open it with: {} {}",
+            path.display(),
+            size as f64 / 1e6,
+            rt.venv_bin("rerun").display(),
+            path.display()
+        );
     }
     if let crate::sim::Outcome::Error { cause } = &summary.outcome {
-        bail!("{} init {}: episode error: {cause}", summary.scenario, summary.init);
+        bail!(
+            "{} init {}: episode error: {cause}",
+            summary.scenario,
+            summary.init
+        );
     }
     Ok(())
 }
 
 fn bench(cmd: BenchCommand) -> Result<()> {
     match cmd {
-        BenchCommand::Raster { scenario, agents, frames, json } => {
+        BenchCommand::Raster {
+            scenario,
+            agents,
+            frames,
+            json,
+        } => {
             let root = scenario::project_root();
             let (s, _) = Scenario::resolve(&scenario)?;
             let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
-            let rows = crate::bench::raster(&loaded, 0, &[crate::bev::RasterSpec::PAPER, crate::bev::RasterSpec::SMALL], agents, frames.max(1))?;
+            let rows = crate::bench::raster(
+                &loaded,
+                0,
+                &[crate::bev::RasterSpec::PAPER, crate::bev::RasterSpec::SMALL],
+                agents,
+                frames.max(1),
+            )?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&rows)?);
             } else {
-                eprintln!("bench raster {scenario}: {agents} agents, {frames} frames x 5 rounds, one core");
+                eprintln!(
+                    "bench raster {scenario}: {agents} agents, {frames} frames x 5 rounds, one core"
+                );
                 for r in &rows {
-                    eprintln!("  {:>4} px at {:.2} m/px: render {:7.3} ms/frame, memset {:6.3} ms, ratio {:5.1}x", r.size_px, r.m_per_px, r.render_ms, r.memset_ms, r.ratio_to_memset);
+                    eprintln!(
+                        "  {:>4} px at {:.2} m/px: render {:7.3} ms/frame, memset {:6.3} ms, ratio {:5.1}x",
+                        r.size_px, r.m_per_px, r.render_ms, r.memset_ms, r.ratio_to_memset
+                    );
                 }
             }
         }
-        BenchCommand::Sim { scenario, init, steps, rounds, json } => {
+        BenchCommand::Sim {
+            scenario,
+            init,
+            steps,
+            rounds,
+            json,
+        } => {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
             let (s, _) = Scenario::resolve(&scenario)?;
@@ -672,7 +848,18 @@ fn bench(cmd: BenchCommand) -> Result<()> {
             } else {
                 eprintln!(
                     "bench sim {} init {}: {} steps x {} rounds, {:.1} agents on average\n  bare SUMO  {:8.1} us/step  {:7.0} steps/s\n  flowsim    {:8.1} us/step  {:7.0} steps/s\n  (SUMO + observation alone {:.1} us/step)\n  ratio      {:.2}x (goal <= 1.5x), peak RSS {:.0} MiB",
-                    b.scenario, b.init, b.steps, b.rounds, b.mean_agents, b.bare_sumo_step_us, b.bare_sumo_steps_per_sec, b.flowsim_step_us, b.flowsim_steps_per_sec, b.observe_step_us, b.ratio, b.peak_rss_mib
+                    b.scenario,
+                    b.init,
+                    b.steps,
+                    b.rounds,
+                    b.mean_agents,
+                    b.bare_sumo_step_us,
+                    b.bare_sumo_steps_per_sec,
+                    b.flowsim_step_us,
+                    b.flowsim_steps_per_sec,
+                    b.observe_step_us,
+                    b.ratio,
+                    b.peak_rss_mib
                 );
             }
         }
@@ -682,7 +869,15 @@ fn bench(cmd: BenchCommand) -> Result<()> {
 
 fn bev(cmd: BevCommand) -> Result<()> {
     match cmd {
-        BevCommand::Render { scenario, init, time_secs, preset, png, driver: driver_args, vehicle } => {
+        BevCommand::Render {
+            scenario,
+            init,
+            time_secs,
+            preset,
+            png,
+            driver: driver_args,
+            vehicle,
+        } => {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
             let (s, _) = Scenario::resolve(&scenario)?;
@@ -691,15 +886,34 @@ fn bev(cmd: BevCommand) -> Result<()> {
             let spec = raster_spec(&preset);
             let layers = crate::bev::StaticLayers::build(&loaded.map, &route.lanes.lanes, spec);
             let at_step = (time_secs / crate::vehicle::DT_SECS).round().max(1.0) as u64;
-            let mut capture = crate::bev::capture::BevCapture::new(layers, crate::vehicle::VehicleParams::mid_size_suv(), at_step);
+            let mut capture = crate::bev::capture::BevCapture::new(
+                layers,
+                crate::vehicle::VehicleParams::mid_size_suv(),
+                at_step,
+            );
             let mut driver = driver(&driver_args);
             let mut vehicle = vehicle_model(&vehicle)?;
-            let summary = loaded.run(&rt, init, None, driver.as_mut(), vehicle.as_mut(), &mut [&mut capture])?;
+            let summary = loaded.run(
+                &rt,
+                init,
+                None,
+                driver.as_mut(),
+                vehicle.as_mut(),
+                &mut [&mut capture],
+            )?;
             let Some(step) = capture.captured_step else {
-                bail!("{} init {init}: the episode ended before the ego drove ({})", loaded.scenario.name, summary.outcome.label());
+                bail!(
+                    "{} init {init}: the episode ended before the ego drove ({})",
+                    loaded.scenario.name,
+                    summary.outcome.label()
+                );
             };
-            let written = crate::bev::png::write_all(&capture.bev, &png).with_context(|| format!("writing {}", png.display()))?;
-            eprintln!("{} init {init}: raster at step {step} (t = {:.2} s), {} px at {} m/px", loaded.scenario.name, capture.captured_time_secs, spec.size_px, spec.m_per_px);
+            let written = crate::bev::png::write_all(&capture.bev, &png)
+                .with_context(|| format!("writing {}", png.display()))?;
+            eprintln!(
+                "{} init {init}: raster at step {step} (t = {:.2} s), {} px at {} m/px",
+                loaded.scenario.name, capture.captured_time_secs, spec.size_px, spec.m_per_px
+            );
             for p in written {
                 eprintln!("  wrote {}", p.display());
             }
@@ -711,8 +925,18 @@ fn bev(cmd: BevCommand) -> Result<()> {
 fn dynamics(cmd: DynamicsCommand) -> Result<()> {
     use crate::vehicle::learned;
     match cmd {
-        DynamicsCommand::Train { out, steps, sequences, seed } => {
-            let opts = learned::TrainOptions { seed, sequences, optimizer_steps: steps, ..Default::default() };
+        DynamicsCommand::Train {
+            out,
+            steps,
+            sequences,
+            seed,
+        } => {
+            let opts = learned::TrainOptions {
+                seed,
+                sequences,
+                optimizer_steps: steps,
+                ..Default::default()
+            };
             let bar = progress(steps, "train");
             let started = std::time::Instant::now();
             let cfg = learned::train(&opts, &root_path(&out), |step, loss| {
@@ -722,20 +946,45 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
                 }
             })?;
             bar.finish_and_clear();
-            eprintln!("trained {} steps on {} rollouts in {:.0} s, final loss {:.5} (normalized MSE); wrote {}", steps, sequences, started.elapsed().as_secs_f64(), cfg.train.final_loss, out.display());
+            eprintln!(
+                "trained {} steps on {} rollouts in {:.0} s, final loss {:.5} (normalized MSE); wrote {}",
+                steps,
+                sequences,
+                started.elapsed().as_secs_f64(),
+                cfg.train.final_loss,
+                out.display()
+            );
         }
-        DynamicsCommand::Eval { model, windows, seed, json } => {
+        DynamicsCommand::Eval {
+            model,
+            windows,
+            seed,
+            json,
+        } => {
             let mut m = learned::LearnedDynamics::load(&root_path(&model))?;
             let e = learned::evaluate(&mut m, seed, windows);
             if json {
                 println!("{}", serde_json::to_string_pretty(&e)?);
             } else {
-                eprintln!("dynamics eval: {} held-out windows against the plant (median / p90)", e.windows);
+                eprintln!(
+                    "dynamics eval: {} held-out windows against the plant (median / p90)",
+                    e.windows
+                );
                 for (name, m) in [("learned", &e.learned), ("kinematic", &e.kinematic)] {
                     eprintln!(
                         "  {name:<9} 1-step pos {:.4}/{:.4} m  head {:.5}/{:.5} rad  speed {:.4}/{:.4} m/s | 64-step pos {:.3}/{:.3} m  head {:.4}/{:.4} rad  speed {:.3}/{:.3} m/s",
-                        m.one_step_position_m.median, m.one_step_position_m.p90, m.one_step_heading_rad.median, m.one_step_heading_rad.p90, m.one_step_speed_mps.median, m.one_step_speed_mps.p90,
-                        m.rollout64_position_m.median, m.rollout64_position_m.p90, m.rollout64_heading_rad.median, m.rollout64_heading_rad.p90, m.rollout64_speed_mps.median, m.rollout64_speed_mps.p90
+                        m.one_step_position_m.median,
+                        m.one_step_position_m.p90,
+                        m.one_step_heading_rad.median,
+                        m.one_step_heading_rad.p90,
+                        m.one_step_speed_mps.median,
+                        m.one_step_speed_mps.p90,
+                        m.rollout64_position_m.median,
+                        m.rollout64_position_m.p90,
+                        m.rollout64_heading_rad.median,
+                        m.rollout64_heading_rad.p90,
+                        m.rollout64_speed_mps.median,
+                        m.rollout64_speed_mps.p90
                     );
                 }
             }
@@ -748,12 +997,25 @@ fn collect(args: CollectArgs) -> Result<()> {
     use crate::dataset::collect as c;
     let rt = Runtime::discover()?;
     let root = scenario::project_root();
-    let out = if args.out.is_absolute() { args.out.clone() } else { std::env::current_dir()?.join(&args.out) };
+    let out = if args.out.is_absolute() {
+        args.out.clone()
+    } else {
+        std::env::current_dir()?.join(&args.out)
+    };
     if args.jobs == 0 {
         bail!("--jobs must be at least 1");
     }
     if let Some(w) = args.worker {
-        return Ok(c::worker_main(&rt, &root, &out, c::WorkerRole { index: w, jobs: args.jobs, episodes: args.episodes })?);
+        return Ok(c::worker_main(
+            &rt,
+            &root,
+            &out,
+            c::WorkerRole {
+                index: w,
+                jobs: args.jobs,
+                episodes: args.episodes,
+            },
+        )?);
     }
     if args.shard_episodes == 0 {
         bail!("--shard-episodes must be at least 1");
@@ -761,14 +1023,32 @@ fn collect(args: CollectArgs) -> Result<()> {
     let mut categories = args.category.clone();
     categories.sort();
     categories.dedup();
-    let settings = c::Settings { split: args.split, categories, seed: args.seed, vehicle: args.vehicle.vehicle.clone(), dynamics: root_path(&args.vehicle.dynamics), shard_episodes: args.shard_episodes };
+    let settings = c::Settings {
+        split: args.split,
+        categories,
+        seed: args.seed,
+        vehicle: args.vehicle.vehicle.clone(),
+        dynamics: root_path(&args.vehicle.dynamics),
+        shard_episodes: args.shard_episodes,
+    };
     let exe = std::env::current_exe()?;
     let bar = progress(args.episodes, "collect");
     let started = std::time::Instant::now();
-    let (m, p) = c::collect(&root, &out, &settings, args.episodes, args.jobs, &exe, &mut |p| {
-        bar.set_position(p.episodes as u64);
-        bar.set_message(format!("{} attempts, {:.0} frames/s/worker, RSS {:.0} MiB", p.attempts, p.frames_per_sec_per_worker, p.peak_rss_mib));
-    })?;
+    let (m, p) = c::collect(
+        &root,
+        &out,
+        &settings,
+        args.episodes,
+        args.jobs,
+        &exe,
+        &mut |p| {
+            bar.set_position(p.episodes as u64);
+            bar.set_message(format!(
+                "{} attempts, {:.0} frames/s/worker, RSS {:.0} MiB",
+                p.attempts, p.frames_per_sec_per_worker, p.peak_rss_mib
+            ));
+        },
+    )?;
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     eprintln!(
@@ -790,7 +1070,15 @@ fn collect(args: CollectArgs) -> Result<()> {
             p.peak_rss_mib
         );
     }
-    eprintln!("  curation keeps {} of {} episodes ({} of {} frames; bin cap {} frames); see `flowsim dataset stats {}`", m.curation.kept.len(), m.episodes.len(), m.curation.kept_frames, m.frames, m.curation.cap_frames, out.display());
+    eprintln!(
+        "  curation keeps {} of {} episodes ({} of {} frames; bin cap {} frames); see `flowsim dataset stats {}`",
+        m.curation.kept.len(),
+        m.episodes.len(),
+        m.curation.kept_frames,
+        m.frames,
+        m.curation.cap_frames,
+        out.display()
+    );
     Ok(())
 }
 
@@ -815,29 +1103,119 @@ fn stats_text(s: &crate::dataset::stats::Stats) -> String {
     use crate::dataset::curate::{ACCEL_EDGES, Histogram, KAPPA_EDGES};
     use std::fmt::Write as _;
     let mut o = String::new();
-    let _ = writeln!(o, "dataset {} (schema {}): {} attempts, outcomes {:?}", s.dir.display(), s.schema_version, s.attempts, s.outcomes);
-    let _ = writeln!(o, "{:<26} {:>22} {:>22} {:>22}", "", "curated (training set)", "collected", "paper Table 2");
-    let row = |name: &str, a: String, b: String, p: &str| format!("{name:<26} {a:>22} {b:>22} {p:>22}\n");
+    let _ = writeln!(
+        o,
+        "dataset {} (schema {}): {} attempts, outcomes {:?}",
+        s.dir.display(),
+        s.schema_version,
+        s.attempts,
+        s.outcomes
+    );
+    let _ = writeln!(
+        o,
+        "{:<26} {:>22} {:>22} {:>22}",
+        "", "curated (training set)", "collected", "paper Table 2"
+    );
+    let row =
+        |name: &str, a: String, b: String, p: &str| format!("{name:<26} {a:>22} {b:>22} {p:>22}\n");
     let (c, a) = (&s.curated, &s.collected);
-    o += &row("episodes", c.episodes.to_string(), a.episodes.to_string(), "~19k");
-    o += &row("total frames", c.frames.to_string(), a.frames.to_string(), "2,524,298");
-    o += &row("urban frames", format!("{} ({:.1}%)", c.urban_frames, c.urban_pct), format!("{} ({:.1}%)", a.urban_frames, a.urban_pct), "62.3%");
-    o += &row("roundabout frames", format!("{} ({:.1}%)", c.roundabout_frames, c.roundabout_pct), format!("{} ({:.1}%)", a.roundabout_frames, a.roundabout_pct), "37.7%");
-    o += &row("hours at 20 Hz", format!("{:.2}", c.hours), format!("{:.2}", a.hours), "~35");
-    let ms = |m: &crate::dataset::stats::MeanStd, d: usize| format!("{:.*} +/- {:.*}", d, m.mean, d, m.std);
-    o += &row("ego speed [m/s]", ms(&c.speed_mps, 2), ms(&a.speed_mps, 2), "6.36 +/- 3.71");
-    o += &row("acceleration [m/s^2]", ms(&c.accel_mps2, 3), ms(&a.accel_mps2, 3), "-0.177 +/- 1.012");
-    o += &row("|curvature| [1/m]", ms(&c.abs_kappa_per_m, 4), ms(&a.abs_kappa_per_m, 4), "0.0026 +/- 0.0269");
-    o += &row("frames stopped", format!("{:.1}%", c.stopped_pct), format!("{:.1}%", a.stopped_pct), "4.5%");
-    let (before, after) = (Histogram { counts: s.bins_before.clone() }, Histogram { counts: s.bins_after.clone() });
+    o += &row(
+        "episodes",
+        c.episodes.to_string(),
+        a.episodes.to_string(),
+        "~19k",
+    );
+    o += &row(
+        "total frames",
+        c.frames.to_string(),
+        a.frames.to_string(),
+        "2,524,298",
+    );
+    o += &row(
+        "urban frames",
+        format!("{} ({:.1}%)", c.urban_frames, c.urban_pct),
+        format!("{} ({:.1}%)", a.urban_frames, a.urban_pct),
+        "62.3%",
+    );
+    o += &row(
+        "roundabout frames",
+        format!("{} ({:.1}%)", c.roundabout_frames, c.roundabout_pct),
+        format!("{} ({:.1}%)", a.roundabout_frames, a.roundabout_pct),
+        "37.7%",
+    );
+    o += &row(
+        "hours at 20 Hz",
+        format!("{:.2}", c.hours),
+        format!("{:.2}", a.hours),
+        "~35",
+    );
+    let ms = |m: &crate::dataset::stats::MeanStd, d: usize| {
+        format!("{:.*} +/- {:.*}", d, m.mean, d, m.std)
+    };
+    o += &row(
+        "ego speed [m/s]",
+        ms(&c.speed_mps, 2),
+        ms(&a.speed_mps, 2),
+        "6.36 +/- 3.71",
+    );
+    o += &row(
+        "acceleration [m/s^2]",
+        ms(&c.accel_mps2, 3),
+        ms(&a.accel_mps2, 3),
+        "-0.177 +/- 1.012",
+    );
+    o += &row(
+        "|curvature| [1/m]",
+        ms(&c.abs_kappa_per_m, 4),
+        ms(&a.abs_kappa_per_m, 4),
+        "0.0026 +/- 0.0269",
+    );
+    o += &row(
+        "frames stopped",
+        format!("{:.1}%", c.stopped_pct),
+        format!("{:.1}%", a.stopped_pct),
+        "4.5%",
+    );
+    let (before, after) = (
+        Histogram {
+            counts: s.bins_before.clone(),
+        },
+        Histogram {
+            counts: s.bins_after.clone(),
+        },
+    );
     let _ = writeln!(o, "curation: {}", s.curation_rule);
     let _ = writeln!(o, "  acceleration bins [m/s^2]       before    after");
-    for (i, (b, a)) in before.accel_marginal().iter().zip(after.accel_marginal()).enumerate() {
-        let _ = writeln!(o, "  [{:>5.1}, {:>5.1})              {:>8} {:>8}", ACCEL_EDGES[i], ACCEL_EDGES[i + 1], b, a);
+    for (i, (b, a)) in before
+        .accel_marginal()
+        .iter()
+        .zip(after.accel_marginal())
+        .enumerate()
+    {
+        let _ = writeln!(
+            o,
+            "  [{:>5.1}, {:>5.1})              {:>8} {:>8}",
+            ACCEL_EDGES[i],
+            ACCEL_EDGES[i + 1],
+            b,
+            a
+        );
     }
     let _ = writeln!(o, "  curvature bins [1/m]            before    after");
-    for (i, (b, a)) in before.kappa_marginal().iter().zip(after.kappa_marginal()).enumerate() {
-        let _ = writeln!(o, "  [{:>6.3}, {:>6.3})            {:>8} {:>8}", KAPPA_EDGES[i], KAPPA_EDGES[i + 1], b, a);
+    for (i, (b, a)) in before
+        .kappa_marginal()
+        .iter()
+        .zip(after.kappa_marginal())
+        .enumerate()
+    {
+        let _ = writeln!(
+            o,
+            "  [{:>6.3}, {:>6.3})            {:>8} {:>8}",
+            KAPPA_EDGES[i],
+            KAPPA_EDGES[i + 1],
+            b,
+            a
+        );
     }
     o
 }

@@ -53,7 +53,10 @@ pub enum DoctorError {
 }
 
 fn broken(part: &'static str, cause: impl ToString) -> DoctorError {
-    DoctorError::Broken { part, cause: cause.to_string() }
+    DoctorError::Broken {
+        part,
+        cause: cause.to_string(),
+    }
 }
 
 pub fn run() -> Result<Report, DoctorError> {
@@ -69,7 +72,13 @@ pub fn run() -> Result<Report, DoctorError> {
             .unwrap_or_default()
             .to_owned(),
     };
-    Ok(Report { flowsim_version: env!("CARGO_PKG_VERSION").to_owned(), venv: rt.venv.clone(), sumo, torch, rerun })
+    Ok(Report {
+        flowsim_version: env!("CARGO_PKG_VERSION").to_owned(),
+        venv: rt.venv.clone(),
+        sumo,
+        torch,
+        rerun,
+    })
 }
 
 fn sumo_report(rt: &Runtime) -> Result<SumoReport, DoctorError> {
@@ -81,33 +90,56 @@ fn sumo_report(rt: &Runtime) -> Result<SumoReport, DoctorError> {
         .unwrap_or_default()
         .to_owned();
     let libsumo_version = libsumo_version(rt).map_err(|e| broken("libsumo", e))?;
-    Ok(SumoReport { libsumo_version, sumo_home: rt.sumo_home.clone(), netconvert_path, netconvert_version })
+    Ok(SumoReport {
+        libsumo_version,
+        sumo_home: rt.sumo_home.clone(),
+        netconvert_path,
+        netconvert_version,
+    })
 }
 
 fn torch_report() -> Result<TorchReport, DoctorError> {
     // Touch libtorch so that the library is certainly mapped before we look for it.
     let threads = tch::get_num_threads();
-    let library_path = loaded_library("libtorch_cpu.so").ok_or_else(|| broken("libtorch", "libtorch_cpu.so is not loaded"))?;
+    let library_path = loaded_library("libtorch_cpu.so")
+        .ok_or_else(|| broken("libtorch", "libtorch_cpu.so is not loaded"))?;
     let version_py = library_path
         .parent()
         .and_then(Path::parent)
         .map(|torch_dir| torch_dir.join("version.py"))
         .ok_or_else(|| broken("libtorch", "unexpected library location"))?;
-    let text = std::fs::read_to_string(&version_py).map_err(|e| broken("libtorch", format!("{}: {e}", version_py.display())))?;
+    let text = std::fs::read_to_string(&version_py)
+        .map_err(|e| broken("libtorch", format!("{}: {e}", version_py.display())))?;
     let version = text
         .lines()
         .find_map(|l| l.strip_prefix("__version__ = "))
         .map(|v| v.trim_matches(|c| c == '\'' || c == '"').to_owned())
-        .ok_or_else(|| broken("libtorch", format!("no __version__ in {}", version_py.display())))?;
+        .ok_or_else(|| {
+            broken(
+                "libtorch",
+                format!("no __version__ in {}", version_py.display()),
+            )
+        })?;
     let cuda_available = tch::Cuda::is_available();
     let cuda_device_count = tch::Cuda::device_count();
     let cuda_device_name = cuda_available.then(cuda_device_name).flatten();
-    Ok(TorchReport { version, library_path, cuda_available, cuda_device_count, cuda_device_name, threads })
+    Ok(TorchReport {
+        version,
+        library_path,
+        cuda_available,
+        cuda_device_count,
+        cuda_device_name,
+        threads,
+    })
 }
 
 /// libtorch's C API has no device-name call; nvidia-smi, shipped with the driver, does.
 fn cuda_device_name() -> Option<String> {
-    first_line_of(Path::new("nvidia-smi"), &["--query-gpu=name", "--format=csv,noheader", "--id=0"]).ok()
+    first_line_of(
+        Path::new("nvidia-smi"),
+        &["--query-gpu=name", "--format=csv,noheader", "--id=0"],
+    )
+    .ok()
 }
 
 /// The path of a shared library mapped into this process.
@@ -127,7 +159,12 @@ fn first_line_of(program: &Path, args: &[&str]) -> Result<String, String> {
     if !out.status.success() {
         return Err(format!("{} exited with {}", program.display(), out.status));
     }
-    Ok(String::from_utf8_lossy(&out.stdout).lines().next().unwrap_or_default().trim().to_owned())
+    Ok(String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .next()
+        .unwrap_or_default()
+        .trim()
+        .to_owned())
 }
 
 impl Report {

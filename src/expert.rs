@@ -43,7 +43,15 @@ pub struct ExpertParams {
 
 impl Default for ExpertParams {
     fn default() -> Self {
-        Self { max_speed_mps: 36.0, headway_secs: 1.4, min_gap_m: 2.5, comfortable_decel_mps2: 2.5, lateral_accel_mps2: 2.0, conflict_margin_secs: 1.2, conflict_radius_m: 2.5 }
+        Self {
+            max_speed_mps: 36.0,
+            headway_secs: 1.4,
+            min_gap_m: 2.5,
+            comfortable_decel_mps2: 2.5,
+            lateral_accel_mps2: 2.0,
+            conflict_margin_secs: 1.2,
+            conflict_radius_m: 2.5,
+        }
     }
 }
 
@@ -139,7 +147,11 @@ impl Default for SteerModel {
     fn default() -> Self {
         let car = PlantParams::suv();
         let delay = (car.dead_time_secs / DT_SECS).round() as usize;
-        Self { car, queue: std::iter::repeat_n(0.0, delay).collect(), steer_rad: 0.0 }
+        Self {
+            car,
+            queue: std::iter::repeat_n(0.0, delay).collect(),
+            steer_rad: 0.0,
+        }
     }
 }
 
@@ -150,10 +162,14 @@ impl SteerModel {
         let c = &self.car;
         self.queue.push_back(kappa);
         let k = self.queue.pop_front().unwrap_or(0.0);
-        let cmd = (c.wheelbase_m() * k).atan().clamp(-c.steer_max_rad, c.steer_max_rad);
+        let cmd = (c.wheelbase_m() * k)
+            .atan()
+            .clamp(-c.steer_max_rad, c.steer_max_rad);
         let h = DT_SECS / SUB as f64;
         for _ in 0..SUB {
-            self.steer_rad += ((cmd - self.steer_rad) / c.steer_lag_secs).clamp(-c.steer_rate_max_rad_per_s, c.steer_rate_max_rad_per_s) * h;
+            self.steer_rad += ((cmd - self.steer_rad) / c.steer_lag_secs)
+                .clamp(-c.steer_rate_max_rad_per_s, c.steer_rate_max_rad_per_s)
+                * h;
             let t = self.steer_rad.tan() / c.wheelbase_m();
             let slip = (c.lr_m * t).atan();
             p += v2((heading + slip).cos(), (heading + slip).sin()) * (v * h);
@@ -165,7 +181,10 @@ impl SteerModel {
 
 impl Expert {
     pub fn new(params: ExpertParams) -> Self {
-        Self { params, ..Default::default() }
+        Self {
+            params,
+            ..Default::default()
+        }
     }
 
     /// Whether the target lane `to` has room for the car beside it now: no vehicle on it within
@@ -176,35 +195,64 @@ impl Expert {
         let ego = v2(obs.ego.x_m, obs.ego.y_m);
         let s_ego = shape.project(ego).s_m;
         let (v, half) = (obs.ego.speed_mps, obs.params.length_m / 2.0);
-        obs.traffic.agents.iter().filter(|a| !matches!(a.class, crate::traffic::AgentClass::Pedestrian)).all(|a| {
-            let f = shape.project(a.center);
-            if f.d_m.abs() > obs.map.lane(to).width_m / 2.0 + 0.5 || (a.center - ego).norm() > 150.0 {
-                return true;
-            }
-            let ahead = f.s_m - s_ego;
-            let gap = ahead.abs() - half - a.length_m / 2.0;
-            if ahead >= 0.0 { gap > 3.0 + (v - a.speed_mps).max(0.0) * 1.0 + v * 0.3 } else { gap > 4.0 + (a.speed_mps - v).max(0.0) * 1.5 + a.speed_mps * 0.5 }
-        })
+        obs.traffic
+            .agents
+            .iter()
+            .filter(|a| !matches!(a.class, crate::traffic::AgentClass::Pedestrian))
+            .all(|a| {
+                let f = shape.project(a.center);
+                if f.d_m.abs() > obs.map.lane(to).width_m / 2.0 + 0.5
+                    || (a.center - ego).norm() > 150.0
+                {
+                    return true;
+                }
+                let ahead = f.s_m - s_ego;
+                let gap = ahead.abs() - half - a.length_m / 2.0;
+                if ahead >= 0.0 {
+                    gap > 3.0 + (v - a.speed_mps).max(0.0) * 1.0 + v * 0.3
+                } else {
+                    gap > 4.0 + (a.speed_mps - v).max(0.0) * 1.5 + a.speed_mps * 0.5
+                }
+            })
     }
 
     fn route_links(map: &Map, route: &EgoRoute) -> Vec<RouteLink> {
         let mut out = Vec::new();
         let lanes = &route.lanes.lanes;
-        let start_of = |lane: crate::map::LaneId| route.driven.iter().find(|(l, _)| *l == lane).map(|(_, s)| *s);
+        let start_of = |lane: crate::map::LaneId| {
+            route
+                .driven
+                .iter()
+                .find(|(l, _)| *l == lane)
+                .map(|(_, s)| *s)
+        };
         for w in lanes.windows(2) {
             let (from, next) = (w[0], w[1]);
-            if map.edge(map.lane(from).edge).function != EdgeFunction::Normal || map.edge(map.lane(next).edge).function != EdgeFunction::Internal {
+            if map.edge(map.lane(from).edge).function != EdgeFunction::Normal
+                || map.edge(map.lane(next).edge).function != EdgeFunction::Internal
+            {
                 continue;
             }
-            let Some(c) = map.outgoing(from).find(|c| c.via == Some(next)) else { continue };
+            let Some(c) = map.outgoing(from).find(|c| c.via == Some(next)) else {
+                continue;
+            };
             let Some(s0) = start_of(from) else { continue };
             let s_line_m = s0 + map.lane(from).shape.length_m();
             // Through the junction: the internal lanes that follow, then a car length.
             let mut s_clear_m = s_line_m;
-            for l in lanes.iter().skip_while(|l| **l != next).take_while(|l| map.edge(map.lane(**l).edge).function == EdgeFunction::Internal) {
+            for l in lanes
+                .iter()
+                .skip_while(|l| **l != next)
+                .take_while(|l| map.edge(map.lane(**l).edge).function == EdgeFunction::Internal)
+            {
                 s_clear_m += map.lane(*l).shape.length_m();
             }
-            out.push(RouteLink { s_line_m, s_clear_m: s_clear_m + 5.0, state: c.state, tl: c.tl.clone().zip(c.link_index.map(|k| k as usize)) });
+            out.push(RouteLink {
+                s_line_m,
+                s_clear_m: s_clear_m + 5.0,
+                state: c.state,
+                tl: c.tl.clone().zip(c.link_index.map(|k| k as usize)),
+            });
         }
         out
     }
@@ -212,7 +260,14 @@ impl Expert {
     /// The lateral law: curvature feedforward from the route centreline plus feedback on heading
     /// and on the lateral error to `offset_m` (positive left) over a speed-dependent preview.
     /// Returns the curvature and where the car is along the centreline.
-    fn kappa_law(line: &crate::geom::Polyline, p: Vec2, heading_rad: f64, v: f64, s_hint_m: f64, offset_m: f64) -> (f64, f64) {
+    fn kappa_law(
+        line: &crate::geom::Polyline,
+        p: Vec2,
+        heading_rad: f64,
+        v: f64,
+        s_hint_m: f64,
+        offset_m: f64,
+    ) -> (f64, f64) {
         let preview = (3.0 + 0.6 * v).clamp(4.0, 15.0);
         let f = line.project_window(p, s_hint_m - 2.0, s_hint_m + 5.0);
         // Feedforward from where the car will be once the command acts (dead time and steering
@@ -220,7 +275,10 @@ impl Expert {
         let s_ff = f.s_m + v * 0.4;
         let k_ref = line.curvature_at(s_ff, 2.5);
         let e_head = wrap_angle(line.heading_at(f.s_m + v * DT_SECS) - heading_rad);
-        (k_ref + 2.0 * e_head / preview - 2.0 * (f.d_m - offset_m) / (preview * preview), f.s_m)
+        (
+            k_ref + 2.0 * e_head / preview - 2.0 * (f.d_m - offset_m) / (preview * preview),
+            f.s_m,
+        )
     }
 
     /// Rolls the lateral law with `offset` forward over the speeds `speeds` through the car's
@@ -228,15 +286,35 @@ impl Expert {
     /// footprint corner gets outside the drivable area, and how far the car gets before its
     /// footprint first meets one of the `standing` boxes. With `hold_lane` it follows that lane
     /// instead of the centreline.
-    fn predict(&self, obs: &Observation<'_>, area: &NearDrivable<'_>, standing: &[OrientedBox], speeds: &[f64], offset: Offset, hold_lane: Option<LaneId>) -> Prediction {
+    fn predict(
+        &self,
+        obs: &Observation<'_>,
+        area: &NearDrivable<'_>,
+        standing: &[OrientedBox],
+        speeds: &[f64],
+        offset: Offset,
+        hold_lane: Option<LaneId>,
+    ) -> Prediction {
         let held = hold_lane.map(|l| &obs.map.lane(l).shape);
         let line = held.unwrap_or(&obs.route.centerline);
         let mut car = self.steer.clone();
         let (mut p, mut heading) = (v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad);
-        let mut s = if held.is_some() { line.project(p).s_m } else { obs.progress_m };
-        let mut out = Prediction { kappas: Vec::with_capacity(speeds.len()), worst_m: 0.0, hit_at_m: None };
+        let mut s = if held.is_some() {
+            line.project(p).s_m
+        } else {
+            obs.progress_m
+        };
+        let mut out = Prediction {
+            kappas: Vec::with_capacity(speeds.len()),
+            worst_m: 0.0,
+            hit_at_m: None,
+        };
         // Past the end of the route the episode is over and the road may be cut off by the map.
-        let s_end = if held.is_some() { f64::INFINITY } else { line.length_m() - crate::sim::SUCCESS_MARGIN_M };
+        let s_end = if held.is_some() {
+            f64::INFINITY
+        } else {
+            line.length_m() - crate::sim::SUCCESS_MARGIN_M
+        };
         let mut travelled = 0.0;
         for &v in speeds {
             let (k, s_now) = Self::kappa_law(line, p, heading, v, s, offset.at(travelled));
@@ -248,7 +326,12 @@ impl Expert {
             }
             out.kappas.push(k);
             (p, heading) = car.advance(k, p, heading, v);
-            let body = OrientedBox { center: p, heading_rad: heading, length_m: obs.params.length_m, width_m: obs.params.width_m };
+            let body = OrientedBox {
+                center: p,
+                heading_rad: heading,
+                length_m: obs.params.length_m,
+                width_m: obs.params.width_m,
+            };
             for c in body.corners() {
                 out.worst_m = out.worst_m.max(area.excess_m(c, FOOTPRINT_MARGIN_M));
             }
@@ -262,14 +345,26 @@ impl Expert {
 
     fn desired_speed(&self, obs: &Observation<'_>, s_from: f64) -> f64 {
         let line = &obs.route.centerline;
-        let mut v = self.params.max_speed_mps.min(obs.route.speed_limit_at(s_from));
+        let mut v = self
+            .params
+            .max_speed_mps
+            .min(obs.route.speed_limit_at(s_from));
         let mut s = s_from;
         while s < s_from + 40.0 {
             let k = line.curvature_at(s, 3.0).abs();
-            let v_curve = if k > 1e-3 { (self.params.lateral_accel_mps2 / k).sqrt() } else { f64::INFINITY };
+            let v_curve = if k > 1e-3 {
+                (self.params.lateral_accel_mps2 / k).sqrt()
+            } else {
+                f64::INFINITY
+            };
             // Slow in time for what lies ahead: v^2 = v_c^2 + 2 b d.
-            let reach = (v_curve * v_curve + 2.0 * self.params.comfortable_decel_mps2 * (s - s_from)).sqrt();
-            v = v.min(reach).min(obs.route.speed_limit_at(s).max(3.0) + 2.0 * self.params.comfortable_decel_mps2 * (s - s_from) / 10.0);
+            let reach = (v_curve * v_curve
+                + 2.0 * self.params.comfortable_decel_mps2 * (s - s_from))
+                .sqrt();
+            v = v.min(reach).min(
+                obs.route.speed_limit_at(s).max(3.0)
+                    + 2.0 * self.params.comfortable_decel_mps2 * (s - s_from) / 10.0,
+            );
             s += 2.0;
         }
         v.max(2.0)
@@ -277,7 +372,9 @@ impl Expert {
 
     fn idm(&self, v: f64, v0: f64, gap_m: f64, lead_v: f64) -> f64 {
         let b = self.params.comfortable_decel_mps2;
-        let s_star = self.params.min_gap_m + v * self.params.headway_secs + v * (v - lead_v) / (2.0 * (ACCEL_MAX_MPS2 * b).sqrt());
+        let s_star = self.params.min_gap_m
+            + v * self.params.headway_secs
+            + v * (v - lead_v) / (2.0 * (ACCEL_MAX_MPS2 * b).sqrt());
         ACCEL_MAX_MPS2 * (1.0 - (v / v0).powi(4) - (s_star.max(0.0) / gap_m.max(0.1)).powi(2))
     }
 
@@ -285,17 +382,31 @@ impl Expert {
     /// before the ego would be through it?
     /// Just after a permissive green comes on (`permissive`), oncoming cars standing at their
     /// line have the same green and are taken to move off at [`ONCOMING_START_ACCEL_MPS2`].
-    fn conflict(&self, obs: &Observation<'_>, link: &RouteLink, yaw_rates: &HashMap<String, f64>, permissive: bool) -> bool {
+    fn conflict(
+        &self,
+        obs: &Observation<'_>,
+        link: &RouteLink,
+        yaw_rates: &HashMap<String, f64>,
+        permissive: bool,
+    ) -> bool {
         let v = obs.ego.speed_mps;
         let to_clear = (link.s_clear_m - obs.progress_m).max(0.0);
         // From a stop, at 1.5 m/s^2: t = sqrt(2 d / a); moving, at the current speed.
-        let t_clear = if v < 2.0 { (2.0 * to_clear / 1.5).sqrt() } else { to_clear / v } + self.params.conflict_margin_secs;
+        let t_clear = if v < 2.0 {
+            (2.0 * to_clear / 1.5).sqrt()
+        } else {
+            to_clear / v
+        } + self.params.conflict_margin_secs;
         // Each zone point with the window of time the ego's body covers it (plus the margin):
         // an agent conflicts only if it is near a point while the ego is there, not whenever it
         // crosses some part of the junction before the ego is through all of it.
         let time_to = |x: f64| {
             let x = x.max(0.0);
-            if v < 2.0 { (-v + (v * v + 2.0 * FROM_STOP_ACCEL_MPS2 * x).sqrt()) / FROM_STOP_ACCEL_MPS2 } else { x / v }
+            if v < 2.0 {
+                (-v + (v * v + 2.0 * FROM_STOP_ACCEL_MPS2 * x).sqrt()) / FROM_STOP_ACCEL_MPS2
+            } else {
+                x / v
+            }
         };
         let half_body = obs.params.length_m / 2.0 + self.params.conflict_radius_m;
         let margin = self.params.conflict_margin_secs;
@@ -304,7 +415,11 @@ impl Expert {
             let mut s = link.s_line_m;
             while s <= link.s_clear_m {
                 let d = s - obs.progress_m;
-                pts.push((obs.route.centerline.point_at(s), time_to(d - half_body) - margin, time_to(d + half_body) + margin));
+                pts.push((
+                    obs.route.centerline.point_at(s),
+                    time_to(d - half_body) - margin,
+                    time_to(d + half_body) + margin,
+                ));
                 s += 1.5;
             }
             pts
@@ -318,18 +433,32 @@ impl Expert {
             }
             // Agents in our lane before the line or past the junction, going our way, are leaders
             // (the leader check handles them), not crossers; in the junction they are crossers.
-            let f = obs.route.centerline.project_window(a.center, obs.progress_m - 30.0, link.s_clear_m + 30.0);
-            let along = wrap_angle(a.heading_rad - obs.route.centerline.heading_at(f.s_m)).abs() < 0.5;
+            let f = obs.route.centerline.project_window(
+                a.center,
+                obs.progress_m - 30.0,
+                link.s_clear_m + 30.0,
+            );
+            let along =
+                wrap_angle(a.heading_rad - obs.route.centerline.heading_at(f.s_m)).abs() < 0.5;
             let outside_zone = f.s_m < link.s_line_m || f.s_m > link.s_clear_m;
             if f.d_m.abs() < 1.5 && along && outside_zone {
                 continue;
             }
             let oncoming = wrap_angle(a.heading_rad - heading_at_line).abs() > 2.6;
-            let vehicle = !matches!(a.class, crate::traffic::AgentClass::Pedestrian | crate::traffic::AgentClass::Bicycle);
-            let moves_off = permissive && a.speed_mps < 0.5 && oncoming && vehicle && (a.center - ego).norm() < 60.0;
+            let vehicle = !matches!(
+                a.class,
+                crate::traffic::AgentClass::Pedestrian | crate::traffic::AgentClass::Bicycle
+            );
+            let moves_off = permissive
+                && a.speed_mps < 0.5
+                && oncoming
+                && vehicle
+                && (a.center - ego).norm() < 60.0;
             // A standing agent conflicts only if it already stands in our path.
             if a.speed_mps < 0.5 && !moves_off {
-                if zone.iter().any(|(z, _, _)| (z - a.center).norm() < a.width_m / 2.0 + obs.params.width_m / 2.0 + 0.3) {
+                if zone.iter().any(|(z, _, _)| {
+                    (z - a.center).norm() < a.width_m / 2.0 + obs.params.width_m / 2.0 + 0.3
+                }) {
                     return true;
                 }
                 continue;
@@ -338,14 +467,29 @@ impl Expert {
             let (mut p, mut h) = (a.center, a.heading_rad);
             // Pedestrians and cyclists cross our path only on the roadway (a crossing, a lane);
             // walking the pavement beside our exit they are no conflict, however near.
-            let vulnerable = matches!(a.class, crate::traffic::AgentClass::Pedestrian | crate::traffic::AgentClass::Bicycle);
-            let reach = if vulnerable { obs.params.width_m / 2.0 + a.width_m / 2.0 + 0.5 } else { r + a.length_m / 2.0 };
-            let on_roadway = |q: Vec2| obs.map.nearest_lane(q).is_some_and(|(l, f)| f.d_m.abs() <= obs.map.lane(l).width_m / 2.0);
+            let vulnerable = matches!(
+                a.class,
+                crate::traffic::AgentClass::Pedestrian | crate::traffic::AgentClass::Bicycle
+            );
+            let reach = if vulnerable {
+                obs.params.width_m / 2.0 + a.width_m / 2.0 + 0.5
+            } else {
+                r + a.length_m / 2.0
+            };
+            let on_roadway = |q: Vec2| {
+                obs.map
+                    .nearest_lane(q)
+                    .is_some_and(|(l, f)| f.d_m.abs() <= obs.map.lane(l).width_m / 2.0)
+            };
             let dt = 0.25;
             let mut t = 0.0;
             let mut speed = a.speed_mps;
             while t <= t_clear {
-                if zone.iter().any(|(z, t_in, t_out)| (*t_in..=*t_out).contains(&t) && (z - p).norm() < reach) && (!vulnerable || on_roadway(p)) {
+                if zone
+                    .iter()
+                    .any(|(z, t_in, t_out)| (*t_in..=*t_out).contains(&t) && (z - p).norm() < reach)
+                    && (!vulnerable || on_roadway(p))
+                {
                     return true;
                 }
                 p += v2(h.cos(), h.sin()) * (speed * dt);
@@ -383,10 +527,18 @@ impl Driver for Expert {
             if let Some((h0, t0)) = self.last_headings.get(&a.id)
                 && obs.time_secs > *t0
             {
-                yaw_rates.insert(a.id.clone(), wrap_angle(a.heading_rad - h0) / (obs.time_secs - t0));
+                yaw_rates.insert(
+                    a.id.clone(),
+                    wrap_angle(a.heading_rad - h0) / (obs.time_secs - t0),
+                );
             }
         }
-        self.last_headings = obs.traffic.agents.iter().map(|a| (a.id.clone(), (a.heading_rad, obs.time_secs))).collect();
+        self.last_headings = obs
+            .traffic
+            .agents
+            .iter()
+            .map(|a| (a.id.clone(), (a.heading_rad, obs.time_secs)))
+            .collect();
 
         let v = obs.ego.speed_mps;
         // The car's steering as its path shows it (the model's estimate drifts from the real car).
@@ -394,7 +546,8 @@ impl Driver for Expert {
         if let Some((p0, h0)) = self.last_pose {
             let ds = (pose.0 - p0).norm();
             if ds > 0.05 {
-                self.steer.steer_rad = (self.steer.car.wheelbase_m() * wrap_angle(pose.1 - h0) / ds).atan();
+                self.steer.steer_rad =
+                    (self.steer.car.wheelbase_m() * wrap_angle(pose.1 - h0) / ds).atan();
             }
         }
         self.last_pose = Some(pose);
@@ -405,7 +558,12 @@ impl Driver for Expert {
         let caps: Vec<(f64, f64)> = self
             .links
             .iter()
-            .filter(|l| matches!(l.state, LinkState::Minor | LinkState::Stop | LinkState::AllWayStop | LinkState::Equal))
+            .filter(|l| {
+                matches!(
+                    l.state,
+                    LinkState::Minor | LinkState::Stop | LinkState::AllWayStop | LinkState::Equal
+                )
+            })
             .map(|l| (l.s_line_m - front, 4.0))
             .filter(|(d, _)| (0.5..80.0).contains(d))
             .collect();
@@ -422,14 +580,24 @@ impl Driver for Expert {
             // A virtual standing car whose rear is 0.5 m past the line: IDM's standstill gap then
             // brings the front to rest just before it.
             let stop_here = (dist + self.params.min_gap_m - 0.5, 0.0);
-            let light = link.tl.as_ref().map(|(tl, k)| obs.traffic.lights.iter().find(|l| &l.tl_id == tl).and_then(|l| l.state.chars().nth(*k)).unwrap_or('O'));
+            let light = link.tl.as_ref().map(|(tl, k)| {
+                obs.traffic
+                    .lights
+                    .iter()
+                    .find(|l| &l.tl_id == tl)
+                    .and_then(|l| l.state.chars().nth(*k))
+                    .unwrap_or('O')
+            });
             if let Some(c) = light
                 && self.light_since.get(&i).is_none_or(|(c0, _)| *c0 != c)
             {
                 self.light_since.insert(i, (c, obs.time_secs));
             }
             // Just after the switch, oncoming cars standing at their line move off with us.
-            let fresh_green = self.light_since.get(&i).is_some_and(|(_, t0)| obs.time_secs - t0 < FRESH_GREEN_SECS);
+            let fresh_green = self
+                .light_since
+                .get(&i)
+                .is_some_and(|(_, t0)| obs.time_secs - t0 < FRESH_GREEN_SECS);
             match light {
                 Some('r' | 'R' | 's' | 'u') => {
                     if dist > -0.5 {
@@ -445,7 +613,11 @@ impl Driver for Expert {
                     continue;
                 }
                 Some('g' | 'G') | None if link.tl.is_some() => {
-                    if matches!(light, Some('g')) && dist < 30.0 && dist > 0.0 && self.conflict(obs, link, &yaw_rates, fresh_green) {
+                    if matches!(light, Some('g'))
+                        && dist < 30.0
+                        && dist > 0.0
+                        && self.conflict(obs, link, &yaw_rates, fresh_green)
+                    {
                         constraints.push(stop_here);
                     }
                     continue;
@@ -461,7 +633,10 @@ impl Driver for Expert {
                     continue;
                 }
             }
-            let minor = matches!(link.state, LinkState::Minor | LinkState::Stop | LinkState::AllWayStop | LinkState::Equal);
+            let minor = matches!(
+                link.state,
+                LinkState::Minor | LinkState::Stop | LinkState::AllWayStop | LinkState::Equal
+            );
             let look = (v * v / (2.0 * self.params.comfortable_decel_mps2) + 15.0).max(35.0);
             if minor && dist > -0.5 && dist < look && self.conflict(obs, link, &yaw_rates, false) {
                 constraints.push(stop_here);
@@ -472,7 +647,10 @@ impl Driver for Expert {
         let mut hold_lane = None;
         if let Some((here, _)) = obs.map.nearest_lane(v2(obs.ego.x_m, obs.ego.y_m)) {
             for (to, s_end) in &obs.route.lane_changes {
-                if here != *to && obs.map.lane(here).edge == obs.map.lane(*to).edge && !Self::gap_on(obs, *to) {
+                if here != *to
+                    && obs.map.lane(here).edge == obs.map.lane(*to).edge
+                    && !Self::gap_on(obs, *to)
+                {
                     hold_lane = Some(here);
                     constraints.push((s_end - front - 1.0 + self.params.min_gap_m - 0.5, 0.0));
                 }
@@ -497,7 +675,12 @@ impl Driver for Expert {
             let mut speeds = Vec::with_capacity(HORIZON);
             let (mut vk, mut sk) = (v, 0.0);
             for _ in 0..HORIZON {
-                let a = Control { accel_mps2: accel_at(vk, sk), kappa_per_m: 0.0 }.clamped().accel_mps2;
+                let a = Control {
+                    accel_mps2: accel_at(vk, sk),
+                    kappa_per_m: 0.0,
+                }
+                .clamped()
+                .accel_mps2;
                 accels.push(a);
                 speeds.push(vk);
                 let v1 = (vk + a * DT_SECS).max(0.0);
@@ -511,7 +694,11 @@ impl Driver for Expert {
         // whose predicted footprint stays on the road, or else the one that strays least.
         // The speeds the footprint check assumes: the plan's, or, where the plan waits (at a
         // yield line), a start at 1.5 m/s^2 towards the desired speed, far enough to see the turn.
-        let mut lateral_speeds: Vec<f64> = speeds.iter().enumerate().map(|(k, vk)| vk.max((v + 1.5 * k as f64 * DT_SECS).min(v0))).collect();
+        let mut lateral_speeds: Vec<f64> = speeds
+            .iter()
+            .enumerate()
+            .map(|(k, vk)| vk.max((v + 1.5 * k as f64 * DT_SECS).min(v0)))
+            .collect();
         let mut reach: f64 = lateral_speeds.iter().sum::<f64>() * DT_SECS;
         while reach < LATERAL_CHECK_M {
             let v_end = lateral_speeds.last().copied().unwrap_or(v0).max(1.0);
@@ -519,31 +706,58 @@ impl Driver for Expert {
             reach += v_end * DT_SECS;
         }
         let ego_at = v2(obs.ego.x_m, obs.ego.y_m);
-        let area = obs.drivable.near(ego_at, reach + obs.params.length_m + 10.0);
+        let area = obs
+            .drivable
+            .near(ego_at, reach + obs.params.length_m + 10.0);
         // What stands still near the path: parked cars, a queue's tail, waiting pedestrians. The
         // leader check sees only what is in the lane; a turn that swings wide sees more.
         let standing: Vec<OrientedBox> = obs
             .traffic
             .agents
             .iter()
-            .filter(|a| a.speed_mps < 0.5 && (a.center - ego_at).norm() < reach + obs.params.length_m + a.length_m)
+            .filter(|a| {
+                a.speed_mps < 0.5
+                    && (a.center - ego_at).norm() < reach + obs.params.length_m + a.length_m
+            })
             .filter(|a| {
                 // One standing in our lane the way we go is a leader: the leader check stops
                 // behind it, and no offset gets past it.
-                let f = obs.route.centerline.project_window(a.center, obs.progress_m, obs.progress_m + reach + a.length_m);
-                !(f.d_m.abs() < 1.0 && wrap_angle(a.heading_rad - obs.route.centerline.heading_at(f.s_m)).abs() < 0.5)
+                let f = obs.route.centerline.project_window(
+                    a.center,
+                    obs.progress_m,
+                    obs.progress_m + reach + a.length_m,
+                );
+                !(f.d_m.abs() < 1.0
+                    && wrap_angle(a.heading_rad - obs.route.centerline.heading_at(f.s_m)).abs()
+                        < 0.5)
             })
             .map(|a| {
-                let pad = if matches!(a.class, crate::traffic::AgentClass::Pedestrian) { STANDING_PEDESTRIAN_CLEARANCE_M } else { STANDING_CLEARANCE_M };
-                OrientedBox { length_m: a.length_m + 2.0 * pad, width_m: a.width_m + 2.0 * pad, ..a.footprint() }
+                let pad = if matches!(a.class, crate::traffic::AgentClass::Pedestrian) {
+                    STANDING_PEDESTRIAN_CLEARANCE_M
+                } else {
+                    STANDING_CLEARANCE_M
+                };
+                OrientedBox {
+                    length_m: a.length_m + 2.0 * pad,
+                    width_m: a.width_m + 2.0 * pad,
+                    ..a.footprint()
+                }
             })
             .collect();
         let mut best: Option<(f64, Offset, Prediction)> = None;
         let mut tried = Vec::new();
         // The offset held so far, its far end easing back to the centreline (at 0.2 m/s).
         let far = self.offset.far_m;
-        let held = Offset { near_m: self.offset.at(v * DT_SECS), far_m: far - far.signum() * far.abs().min(0.01) };
-        let grid = OFFSETS_M.iter().flat_map(|n| OFFSETS_M.iter().map(|f| Offset { near_m: *n, far_m: *f }));
+        let held = Offset {
+            near_m: self.offset.at(v * DT_SECS),
+            far_m: far - far.signum() * far.abs().min(0.01),
+        };
+        let grid = OFFSETS_M.iter().flat_map(|n| {
+            OFFSETS_M.iter().map(|f| Offset {
+                near_m: *n,
+                far_m: *f,
+            })
+        });
         for o in [held, Offset::default()].into_iter().chain(grid) {
             if tried.contains(&o) {
                 continue;
@@ -553,7 +767,9 @@ impl Driver for Expert {
             // In centimetres, plus one for each 0.2 m of change: smaller differences are no
             // reason to leave the centreline or to switch offsets. Meeting a standing agent costs
             // more than any stray.
-            let cost = (pred.worst_m * 100.0).ceil() / 100.0 + 0.05 * ((o.near_m - held.near_m).abs() + (o.far_m - held.far_m).abs()) + if pred.hit_at_m.is_some() { 10.0 } else { 0.0 };
+            let cost = (pred.worst_m * 100.0).ceil() / 100.0
+                + 0.05 * ((o.near_m - held.near_m).abs() + (o.far_m - held.far_m).abs())
+                + if pred.hit_at_m.is_some() { 10.0 } else { 0.0 };
             if pred.worst_m == 0.0 && pred.hit_at_m.is_none() && tried.len() <= 2 {
                 best = Some((0.0, o, pred));
                 break;
@@ -562,7 +778,15 @@ impl Driver for Expert {
                 best = Some((cost, o, pred));
             }
         }
-        let (offset, pred) = best.map_or_else(|| (held, self.predict(obs, &area, &standing, &lateral_speeds, held, hold_lane)), |(_, o, p)| (o, p));
+        let (offset, pred) = best.map_or_else(
+            || {
+                (
+                    held,
+                    self.predict(obs, &area, &standing, &lateral_speeds, held, hold_lane),
+                )
+            },
+            |(_, o, p)| (o, p),
+        );
         let mut kappas = pred.kappas;
         kappas.resize(HORIZON, kappas.last().copied().unwrap_or(0.0));
         // No way past something standing: stop short of it, as behind a leader.
@@ -571,8 +795,23 @@ impl Driver for Expert {
             accels = plan_speeds(&constraints).0;
         }
         self.offset = offset;
-        let controls: Vec<Control> = accels.iter().zip(&kappas).map(|(a, k)| Control { accel_mps2: *a, kappa_per_m: *k }.clamped()).collect();
-        self.steer.advance(controls[0].kappa_per_m, v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad, v);
+        let controls: Vec<Control> = accels
+            .iter()
+            .zip(&kappas)
+            .map(|(a, k)| {
+                Control {
+                    accel_mps2: *a,
+                    kappa_per_m: *k,
+                }
+                .clamped()
+            })
+            .collect();
+        self.steer.advance(
+            controls[0].kappa_per_m,
+            v2(obs.ego.x_m, obs.ego.y_m),
+            obs.ego.heading_rad,
+            v,
+        );
         Ok(Plan { controls })
     }
 }

@@ -81,9 +81,17 @@ impl Polyline {
             return (0, 0.0);
         }
         let s = s_m.clamp(0.0, self.length_m());
-        let i = self.cum_m.partition_point(|c| *c <= s).saturating_sub(1).min(n - 2);
+        let i = self
+            .cum_m
+            .partition_point(|c| *c <= s)
+            .saturating_sub(1)
+            .min(n - 2);
         let seg = self.cum_m[i + 1] - self.cum_m[i];
-        let t = if seg > 0.0 { (s - self.cum_m[i]) / seg } else { 0.0 };
+        let t = if seg > 0.0 {
+            (s - self.cum_m[i]) / seg
+        } else {
+            0.0
+        };
         (i, t)
     }
 
@@ -94,15 +102,26 @@ impl Polyline {
             let (a, b) = (self.points[i], self.points[i + 1]);
             let ab = b - a;
             let len2 = ab.norm_squared();
-            let t = if len2 > 0.0 { ((p - a).dot(&ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+            let t = if len2 > 0.0 {
+                ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
             let q = a + ab * t;
             let dist = (p - q).norm();
             if dist < best.0 {
                 let side = ab.x * (p - a).y - ab.y * (p - a).x;
-                best = (dist, self.cum_m[i] + t * len2.sqrt(), if side >= 0.0 { dist } else { -dist });
+                best = (
+                    dist,
+                    self.cum_m[i] + t * len2.sqrt(),
+                    if side >= 0.0 { dist } else { -dist },
+                );
             }
         }
-        Frenet { s_m: best.1, d_m: best.2 }
+        Frenet {
+            s_m: best.1,
+            d_m: best.2,
+        }
     }
 
     /// The polygon covering `width_m` around the line (left side forward, right side back).
@@ -113,8 +132,16 @@ impl Polyline {
         let mut right = Vec::with_capacity(n);
         for i in 0..n {
             // The mean of the adjacent segment normals keeps the width at bends.
-            let dir_in = if i > 0 { (self.points[i] - self.points[i - 1]).try_normalize(1e-12) } else { None };
-            let dir_out = if i + 1 < n { (self.points[i + 1] - self.points[i]).try_normalize(1e-12) } else { None };
+            let dir_in = if i > 0 {
+                (self.points[i] - self.points[i - 1]).try_normalize(1e-12)
+            } else {
+                None
+            };
+            let dir_out = if i + 1 < n {
+                (self.points[i + 1] - self.points[i]).try_normalize(1e-12)
+            } else {
+                None
+            };
             let dir = match (dir_in, dir_out) {
                 (Some(a), Some(b)) => (a + b).try_normalize(1e-12).unwrap_or(a),
                 (Some(a), None) | (None, Some(a)) => a,
@@ -193,7 +220,12 @@ impl OrientedBox {
     pub fn corners(&self) -> [Vec2; 4] {
         let f = v2(self.heading_rad.cos(), self.heading_rad.sin()) * (self.length_m / 2.0);
         let l = v2(-self.heading_rad.sin(), self.heading_rad.cos()) * (self.width_m / 2.0);
-        [self.center + f + l, self.center - f + l, self.center - f - l, self.center + f - l]
+        [
+            self.center + f + l,
+            self.center - f + l,
+            self.center - f - l,
+            self.center + f - l,
+        ]
     }
 }
 
@@ -223,7 +255,10 @@ mod tests {
         let f = line.project(v2(4.0, 1.5));
         assert!((f.s_m - 4.0).abs() < 1e-12 && (f.d_m - 1.5).abs() < 1e-12);
         let f = line.project(v2(11.0, 5.0));
-        assert!((f.s_m - 15.0).abs() < 1e-12 && (f.d_m + 1.0).abs() < 1e-12, "right of travel is negative: {f:?}");
+        assert!(
+            (f.s_m - 15.0).abs() < 1e-12 && (f.d_m + 1.0).abs() < 1e-12,
+            "right of travel is negative: {f:?}"
+        );
         assert_eq!(line.point_at(15.0), v2(10.0, 5.0));
         assert!((line.heading_at(15.0) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
     }
@@ -261,7 +296,12 @@ mod tests {
 
     #[test]
     fn box_corners() {
-        let b = OrientedBox { center: v2(1.0, 2.0), heading_rad: std::f64::consts::FRAC_PI_2, length_m: 4.0, width_m: 2.0 };
+        let b = OrientedBox {
+            center: v2(1.0, 2.0),
+            heading_rad: std::f64::consts::FRAC_PI_2,
+            length_m: 4.0,
+            width_m: 2.0,
+        };
         let c = b.corners();
         assert!((c[0] - v2(0.0, 4.0)).norm() < 1e-12, "{c:?}");
     }
@@ -287,7 +327,12 @@ impl OrientedBox {
 }
 
 fn project(points: &[Vec2; 4], axis: &Vec2) -> (f64, f64) {
-    points.iter().map(|p| p.dot(axis)).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
+    points
+        .iter()
+        .map(|p| p.dot(axis))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        })
 }
 
 /// Wraps an angle to (-pi, pi].
@@ -301,13 +346,28 @@ mod box_tests {
 
     #[test]
     fn oriented_boxes_overlap_only_when_they_touch() {
-        let a = OrientedBox { center: v2(0.0, 0.0), heading_rad: 0.0, length_m: 4.0, width_m: 2.0 };
-        let mut b = OrientedBox { center: v2(4.1, 0.0), heading_rad: 0.0, length_m: 4.0, width_m: 2.0 };
+        let a = OrientedBox {
+            center: v2(0.0, 0.0),
+            heading_rad: 0.0,
+            length_m: 4.0,
+            width_m: 2.0,
+        };
+        let mut b = OrientedBox {
+            center: v2(4.1, 0.0),
+            heading_rad: 0.0,
+            length_m: 4.0,
+            width_m: 2.0,
+        };
         assert!(!a.intersects(&b));
         b.center.x = 3.9;
         assert!(a.intersects(&b));
         // Rotated 45 degrees, the corner reaches 2 + sqrt(2) ahead.
-        b = OrientedBox { center: v2(3.6, 0.0), heading_rad: std::f64::consts::FRAC_PI_4, length_m: 2.0, width_m: 2.0 };
+        b = OrientedBox {
+            center: v2(3.6, 0.0),
+            heading_rad: std::f64::consts::FRAC_PI_4,
+            length_m: 2.0,
+            width_m: 2.0,
+        };
         assert!(!a.intersects(&b));
         b.center.x = 3.3;
         assert!(a.intersects(&b));
@@ -329,11 +389,20 @@ impl Band {
     pub fn new(line: Polyline, half_m: f64) -> Self {
         let b = Polygon::new(line.points.clone());
         let pad = v2(half_m, half_m);
-        Band { lo: b.min - pad, hi: b.max + pad, line, half_m }
+        Band {
+            lo: b.min - pad,
+            hi: b.max + pad,
+            line,
+            half_m,
+        }
     }
 
     pub fn contains(&self, p: Vec2) -> bool {
-        p.x >= self.lo.x && p.y >= self.lo.y && p.x <= self.hi.x && p.y <= self.hi.y && self.line.project(p).d_m.abs() <= self.half_m
+        p.x >= self.lo.x
+            && p.y >= self.lo.y
+            && p.x <= self.hi.x
+            && p.y <= self.hi.y
+            && self.line.project(p).d_m.abs() <= self.half_m
     }
 
     /// How far `p` lies beyond the band's edge (negative inside).
@@ -366,17 +435,36 @@ impl Polyline {
             let ab = b - a;
             let len2 = ab.norm_squared();
             let seg = len2.sqrt();
-            let t_lo = if seg > 0.0 { ((s_lo - self.cum_m[i]) / seg).clamp(0.0, 1.0) } else { 0.0 };
-            let t_hi = if seg > 0.0 { ((s_hi - self.cum_m[i]) / seg).clamp(0.0, 1.0) } else { 0.0 };
-            let t = if len2 > 0.0 { ((p - a).dot(&ab) / len2).clamp(t_lo, t_hi) } else { 0.0 };
+            let t_lo = if seg > 0.0 {
+                ((s_lo - self.cum_m[i]) / seg).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let t_hi = if seg > 0.0 {
+                ((s_hi - self.cum_m[i]) / seg).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let t = if len2 > 0.0 {
+                ((p - a).dot(&ab) / len2).clamp(t_lo, t_hi)
+            } else {
+                0.0
+            };
             let q = a + ab * t;
             let dist = (p - q).norm();
             if dist < best.0 {
                 let side = ab.x * (p - a).y - ab.y * (p - a).x;
-                best = (dist, self.cum_m[i] + t * seg, if side >= 0.0 { dist } else { -dist });
+                best = (
+                    dist,
+                    self.cum_m[i] + t * seg,
+                    if side >= 0.0 { dist } else { -dist },
+                );
             }
         }
-        Frenet { s_m: best.1, d_m: best.2 }
+        Frenet {
+            s_m: best.1,
+            d_m: best.2,
+        }
     }
 
     /// The line lengthened by `m` straight ahead at both ends.
@@ -386,8 +474,12 @@ impl Polyline {
             return self.clone();
         }
         let mut pts = self.points.clone();
-        let d0 = (pts[0] - pts[1]).try_normalize(1e-12).unwrap_or_else(Vec2::zeros);
-        let d1 = (pts[n - 1] - pts[n - 2]).try_normalize(1e-12).unwrap_or_else(Vec2::zeros);
+        let d0 = (pts[0] - pts[1])
+            .try_normalize(1e-12)
+            .unwrap_or_else(Vec2::zeros);
+        let d1 = (pts[n - 1] - pts[n - 2])
+            .try_normalize(1e-12)
+            .unwrap_or_else(Vec2::zeros);
         pts[0] += d0 * m;
         pts[n - 1] += d1 * m;
         Polyline::new(pts)
@@ -398,7 +490,12 @@ impl Polyline {
     /// to lower the path's bending energy (squared second differences) by `iterations`
     /// Gauss-Seidel sweeps. The ends stay put. A route's centreline kinks where SUMO's lanes meet
     /// (a roundabout entry turns more sharply than a car can); a car can follow this path.
-    pub fn smoothed_within(&self, spacing_m: f64, max_offset_m: impl Fn(f64) -> f64, iterations: usize) -> Polyline {
+    pub fn smoothed_within(
+        &self,
+        spacing_m: f64,
+        max_offset_m: impl Fn(f64) -> f64,
+        iterations: usize,
+    ) -> Polyline {
         let len = self.length_m();
         let n = (len / spacing_m).ceil() as usize + 1;
         if n < 5 {
@@ -409,10 +506,14 @@ impl Polyline {
         let normals: Vec<Vec2> = (0..n)
             .map(|i| {
                 let d = base[(i + 1).min(n - 1)] - base[i.saturating_sub(1)];
-                v2(-d.y, d.x).try_normalize(1e-12).unwrap_or_else(Vec2::zeros)
+                v2(-d.y, d.x)
+                    .try_normalize(1e-12)
+                    .unwrap_or_else(Vec2::zeros)
             })
             .collect();
-        let bounds: Vec<f64> = (0..n).map(|i| max_offset_m(i as f64 * step).max(0.0)).collect();
+        let bounds: Vec<f64> = (0..n)
+            .map(|i| max_offset_m(i as f64 * step).max(0.0))
+            .collect();
         let mut pts = base.clone();
         for _ in 0..iterations {
             for i in 2..n - 2 {

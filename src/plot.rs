@@ -15,7 +15,9 @@ struct Canvas {
 
 impl Canvas {
     fn new() -> Self {
-        Canvas { rgb: vec![255; W * H * 3] }
+        Canvas {
+            rgb: vec![255; W * H * 3],
+        }
     }
     fn px(&mut self, x: usize, y: usize, c: [u8; 3]) {
         if x < W && y < H {
@@ -36,7 +38,13 @@ impl Canvas {
             for (row, bits) in glyph.iter().enumerate() {
                 for col in 0..8 {
                     if bits >> col & 1 == 1 {
-                        self.rect(x + (i * 8 + col) * scale, y + row * scale, x + (i * 8 + col + 1) * scale, y + (row + 1) * scale, [30, 30, 30]);
+                        self.rect(
+                            x + (i * 8 + col) * scale,
+                            y + row * scale,
+                            x + (i * 8 + col + 1) * scale,
+                            y + (row + 1) * scale,
+                            [30, 30, 30],
+                        );
                     }
                 }
             }
@@ -72,7 +80,15 @@ fn tick(v: f64) -> String {
 
 /// Writes a histogram over uniform bins from `lo` to `hi` of each series as the share of its
 /// frames (%), the series side by side in each bin. `log_y` plots log10 of the share.
-pub fn histogram_png(path: &Path, title: &str, x_label: &str, lo: f64, hi: f64, series: &[Series<'_>], log_y: bool) -> std::io::Result<()> {
+pub fn histogram_png(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    lo: f64,
+    hi: f64,
+    series: &[Series<'_>],
+    log_y: bool,
+) -> std::io::Result<()> {
     let mut c = Canvas::new();
     let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let bins = series.first().map_or(0, |s| s.counts.len()).max(1);
@@ -84,8 +100,20 @@ pub fn histogram_png(path: &Path, title: &str, x_label: &str, lo: f64, hi: f64, 
         })
         .collect();
     let floor = 1e-3;
-    let y_of = |v: f64| if log_y { (v.max(floor) / floor).log10() } else { v };
-    let y_max = shares.iter().flatten().map(|v| y_of(*v)).fold(0.0f64, f64::max).max(1e-9) * 1.05;
+    let y_of = |v: f64| {
+        if log_y {
+            (v.max(floor) / floor).log10()
+        } else {
+            v
+        }
+    };
+    let y_max = shares
+        .iter()
+        .flatten()
+        .map(|v| y_of(*v))
+        .fold(0.0f64, f64::max)
+        .max(1e-9)
+        * 1.05;
     c.text((W - Canvas::text_width(title, 2)) / 2, 18, title, 2);
     // Axes.
     c.rect(LEFT, TOP, LEFT + 2, TOP + ph, [0, 0, 0]);
@@ -109,9 +137,19 @@ pub fn histogram_png(path: &Path, title: &str, x_label: &str, lo: f64, hi: f64, 
         let x = LEFT + (pw as f64 * t as f64 / 5.0) as usize;
         c.rect(x, TOP + ph, x + 2, TOP + ph + 8, [0, 0, 0]);
         let s = tick(v);
-        c.text(x.saturating_sub(Canvas::text_width(&s, 1) / 2), TOP + ph + 12, &s, 1);
+        c.text(
+            x.saturating_sub(Canvas::text_width(&s, 1) / 2),
+            TOP + ph + 12,
+            &s,
+            1,
+        );
     }
-    c.text((W - Canvas::text_width(x_label, 1)) / 2, TOP + ph + 34, x_label, 1);
+    c.text(
+        (W - Canvas::text_width(x_label, 1)) / 2,
+        TOP + ph + 34,
+        x_label,
+        1,
+    );
     // y ticks.
     for t in 0..=4 {
         let yv = y_max * t as f64 / 4.0;
@@ -119,9 +157,23 @@ pub fn histogram_png(path: &Path, title: &str, x_label: &str, lo: f64, hi: f64, 
         let y = TOP + ph - (ph as f64 * t as f64 / 4.0) as usize;
         c.rect(LEFT - 8, y, LEFT, y + 2, [0, 0, 0]);
         let s = tick(v);
-        c.text(LEFT.saturating_sub(12 + Canvas::text_width(&s, 1)), y.saturating_sub(4), &s, 1);
+        c.text(
+            LEFT.saturating_sub(12 + Canvas::text_width(&s, 1)),
+            y.saturating_sub(4),
+            &s,
+            1,
+        );
     }
-    c.text(8, TOP - 22, if log_y { "% of frames (log)" } else { "% of frames" }, 1);
+    c.text(
+        8,
+        TOP - 22,
+        if log_y {
+            "% of frames (log)"
+        } else {
+            "% of frames"
+        },
+        1,
+    );
     // Legend.
     let mut lx = LEFT + 20;
     for s in series {
@@ -129,7 +181,8 @@ pub fn histogram_png(path: &Path, title: &str, x_label: &str, lo: f64, hi: f64, 
         c.text(lx + 20, H - 21, s.label, 1);
         lx += 40 + Canvas::text_width(s.label, 1);
     }
-    let bytes = crate::bev::png::encode(W, H, png::ColorType::Rgb, &c.rgb).map_err(std::io::Error::other)?;
+    let bytes = crate::bev::png::encode(W, H, png::ColorType::Rgb, &c.rgb)
+        .map_err(std::io::Error::other)?;
     crate::fsutil::write_atomic(path, &bytes)
 }
 
@@ -137,7 +190,9 @@ pub fn histogram_png(path: &Path, title: &str, x_label: &str, lo: f64, hi: f64, 
 pub fn bin_uniform(values: impl Iterator<Item = f64>, lo: f64, hi: f64, bins: usize) -> Vec<u64> {
     let mut out = vec![0u64; bins];
     for v in values {
-        let i = (((v - lo) / (hi - lo)) * bins as f64).floor().clamp(0.0, (bins - 1) as f64) as usize;
+        let i = (((v - lo) / (hi - lo)) * bins as f64)
+            .floor()
+            .clamp(0.0, (bins - 1) as f64) as usize;
         out[i] += 1;
     }
     out
@@ -153,7 +208,20 @@ mod tests {
         let p = dir.path().join("h.png");
         let counts = bin_uniform([0.0, 0.5, 0.5, 0.9, 2.0].into_iter(), 0.0, 1.0, 4);
         assert_eq!(counts, vec![1, 0, 2, 2]);
-        histogram_png(&p, "test", "x [m]", 0.0, 1.0, &[Series { label: "a", counts: &counts, color: [40, 90, 200] }], false).expect("write");
+        histogram_png(
+            &p,
+            "test",
+            "x [m]",
+            0.0,
+            1.0,
+            &[Series {
+                label: "a",
+                counts: &counts,
+                color: [40, 90, 200],
+            }],
+            false,
+        )
+        .expect("write");
         let bytes = std::fs::read(&p).expect("read");
         assert_eq!(&bytes[1..4], b"PNG");
     }

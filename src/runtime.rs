@@ -12,7 +12,11 @@ pub enum RuntimeError {
     #[error("no Python venv at {0}: {SETUP_FIX}")]
     NoVenv(PathBuf),
     #[error("venv {venv} lacks {what} ({path}): {SETUP_FIX}")]
-    Incomplete { venv: PathBuf, what: &'static str, path: PathBuf },
+    Incomplete {
+        venv: PathBuf,
+        what: &'static str,
+        path: PathBuf,
+    },
 }
 
 /// Resolved locations of the venv and of SUMO inside it.
@@ -33,14 +37,22 @@ impl Runtime {
         }
         let site_packages = venv.join("lib").join("python3.11").join("site-packages");
         let sumo_home = site_packages.join("sumo");
-        let rt = Self { venv, site_packages, sumo_home };
+        let rt = Self {
+            venv,
+            site_packages,
+            sumo_home,
+        };
         for (what, path) in [
             ("site-packages", rt.site_packages.clone()),
             ("eclipse-sumo", rt.sumo_tool("netconvert")),
             ("libsumo", rt.site_packages.join("libsumo")),
         ] {
             if !path.exists() {
-                return Err(RuntimeError::Incomplete { venv: rt.venv.clone(), what, path });
+                return Err(RuntimeError::Incomplete {
+                    venv: rt.venv.clone(),
+                    what,
+                    path,
+                });
             }
         }
         Ok(rt)
@@ -70,7 +82,11 @@ fn venv_candidate() -> PathBuf {
     if let Some(v) = std::env::var_os("FLOWSIM_VENV") {
         return PathBuf::from(v);
     }
-    if let Some(root) = std::env::current_exe().ok().as_deref().and_then(repo_root_above) {
+    if let Some(root) = std::env::current_exe()
+        .ok()
+        .as_deref()
+        .and_then(repo_root_above)
+    {
         return root.join(".venv");
     }
     repo_root().join(".venv")

@@ -11,8 +11,15 @@ fn root() -> PathBuf {
 }
 
 fn flowsim(args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_flowsim")).args(args).current_dir(root()).output().expect("run flowsim");
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into_owned())
+    let out = Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("run flowsim");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 fn scenario_text() -> String {
@@ -25,16 +32,33 @@ fn scenario_with_unknown_key_or_missing_field_is_refused() {
     let path = dir.path().join("parma_roundabout_03.toml");
     std::fs::write(&path, format!("colour = \"red\"\n{}", scenario_text())).expect("write");
     let err = Scenario::load(&path).expect_err("unknown key").to_string();
-    assert!(err.contains("parma_roundabout_03.toml") && err.contains("colour") && !err.contains('\n'), "{err}");
-    std::fs::write(&path, scenario_text().replace("max_duration_secs = ", "max_duration = ")).expect("write");
-    let err = Scenario::load(&path).expect_err("missing field").to_string();
-    assert!(err.contains("max_duration_secs") || err.contains("max_duration"), "{err}");
+    assert!(
+        err.contains("parma_roundabout_03.toml") && err.contains("colour") && !err.contains('\n'),
+        "{err}"
+    );
+    std::fs::write(
+        &path,
+        scenario_text().replace("max_duration_secs = ", "max_duration = "),
+    )
+    .expect("write");
+    let err = Scenario::load(&path)
+        .expect_err("missing field")
+        .to_string();
+    assert!(
+        err.contains("max_duration_secs") || err.contains("max_duration"),
+        "{err}"
+    );
     let mut ics = scenario_text();
     let cut = ics.rfind("[[initial_conditions]]").expect("ic");
     ics.truncate(cut);
     std::fs::write(&path, ics).expect("write");
-    let err = Scenario::load(&path).expect_err("9 initial conditions").to_string();
-    assert!(err.contains("initial_conditions") && err.contains("exactly 10"), "{err}");
+    let err = Scenario::load(&path)
+        .expect_err("9 initial conditions")
+        .to_string();
+    assert!(
+        err.contains("initial_conditions") && err.contains("exactly 10"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -43,7 +67,10 @@ fn scenario_names_cannot_escape_the_folder() {
     assert!(Scenario::resolve("Parma").is_err());
     let (code, err) = flowsim(&["map", "info", "--scenario", "no_such_scenario"]);
     assert_ne!(code, 0);
-    assert!(err.contains("no_such_scenario") && err.trim().lines().count() == 1, "{err}");
+    assert!(
+        err.contains("no_such_scenario") && err.trim().lines().count() == 1,
+        "{err}"
+    );
 }
 
 #[test]
@@ -53,12 +80,26 @@ fn bbox_outside_the_extract_is_refused() {
     let text = scenario_text();
     let start = text.find("bbox = [").expect("bbox");
     let end = start + text[start..].find(']').expect("]") + 1;
-    std::fs::write(&path, format!("{}bbox = [11.0, 45.0, 11.01, 45.01]{}", &text[..start], &text[end..])).expect("write");
+    std::fs::write(
+        &path,
+        format!(
+            "{}bbox = [11.0, 45.0, 11.01, 45.01]{}",
+            &text[..start],
+            &text[end..]
+        ),
+    )
+    .expect("write");
     let s = Scenario::load(&path).expect("valid toml");
     let osm_path = root().join("osm/parma.osm");
     let data = OsmData::read_roads(&osm_path).expect("osm");
-    let err = data.crop_roads(&s.bbox().expect("bbox"), &osm_path).expect_err("outside").to_string();
-    assert!(err.contains("parma.osm") && err.contains("outside"), "{err}");
+    let err = data
+        .crop_roads(&s.bbox().expect("bbox"), &osm_path)
+        .expect_err("outside")
+        .to_string();
+    assert!(
+        err.contains("parma.osm") && err.contains("outside"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -67,7 +108,10 @@ fn a_file_that_is_not_sumo_xml_is_refused() {
     let path = dir.path().join("bogus.net.xml");
     std::fs::write(&path, "<osm version=\"0.6\"></osm>").expect("write");
     let err = Map::load(&path).expect_err("not a net").to_string();
-    assert!(err.contains("bogus.net.xml") && err.contains("not a SUMO network"), "{err}");
+    assert!(
+        err.contains("bogus.net.xml") && err.contains("not a SUMO network"),
+        "{err}"
+    );
     std::fs::write(&path, "this is not xml <<<").expect("write");
     assert!(Map::load(&path).is_err());
 }
@@ -77,9 +121,21 @@ fn an_osm_file_with_no_roads_is_refused() {
     let dir = tempfile::tempdir().expect("tempdir");
     let path = dir.path().join("empty.osm");
     std::fs::write(&path, "<osm version=\"0.6\"><node id=\"1\" lat=\"44.8\" lon=\"10.3\"/><way id=\"2\"><nd ref=\"1\"/><nd ref=\"1\"/><tag k=\"building\" v=\"yes\"/></way></osm>").expect("write");
-    let err = OsmData::read_roads(&path).expect_err("no roads").to_string();
-    assert!(err.contains("empty.osm") && err.contains("no roads"), "{err}");
-    let (code, err) = flowsim(&["map", "build", "--scenario", "parma_roundabout_03", "--osm", path.to_str().expect("utf8")]);
+    let err = OsmData::read_roads(&path)
+        .expect_err("no roads")
+        .to_string();
+    assert!(
+        err.contains("empty.osm") && err.contains("no roads"),
+        "{err}"
+    );
+    let (code, err) = flowsim(&[
+        "map",
+        "build",
+        "--scenario",
+        "parma_roundabout_03",
+        "--osm",
+        path.to_str().expect("utf8"),
+    ]);
     assert_eq!(code, 1);
     assert!(err.contains("empty.osm"), "{err}");
 }

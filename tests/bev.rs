@@ -19,8 +19,24 @@ fn load(name: &str) -> (Scenario, Map) {
     (s, map)
 }
 
-fn car(id: &str, x: f64, y: f64, heading_rad: f64, speed_mps: f64, length_m: f64, width_m: f64) -> Agent {
-    Agent { id: id.to_owned(), class: AgentClass::Car, center: v2(x, y), heading_rad, speed_mps, length_m, width_m }
+fn car(
+    id: &str,
+    x: f64,
+    y: f64,
+    heading_rad: f64,
+    speed_mps: f64,
+    length_m: f64,
+    width_m: f64,
+) -> Agent {
+    Agent {
+        id: id.to_owned(),
+        class: AgentClass::Car,
+        center: v2(x, y),
+        heading_rad,
+        speed_mps,
+        length_m,
+        width_m,
+    }
 }
 
 /// Static layers of a map with nothing on it, far from the world origin.
@@ -30,17 +46,39 @@ fn empty_layers(spec: RasterSpec) -> StaticLayers {
 }
 
 fn frame<'a>(ego: Pose2, agents: &'a [Agent], lights: &'a [LightState]) -> FrameInput<'a> {
-    FrameInput { ego, ego_speed_mps: 5.0, ego_length_m: 4.0, ego_width_m: 2.0, agents, lights }
+    FrameInput {
+        ego,
+        ego_speed_mps: 5.0,
+        ego_length_m: 4.0,
+        ego_width_m: 2.0,
+        agents,
+        lights,
+    }
 }
 
 #[test]
 fn a_box_covers_exactly_the_expected_pixels() {
-    let spec = RasterSpec { size_px: 64, m_per_px: 0.5 };
+    let spec = RasterSpec {
+        size_px: 64,
+        m_per_px: 0.5,
+    };
     let layers = empty_layers(spec);
-    let ego = Pose2 { x_m: -5000.0, y_m: -5000.0, heading_rad: std::f64::consts::FRAC_PI_2 };
+    let ego = Pose2 {
+        x_m: -5000.0,
+        y_m: -5000.0,
+        heading_rad: std::f64::consts::FRAC_PI_2,
+    };
     // Ego heading north: a 4 m x 2 m car 10 m north and 3 m east, heading north, covers rows
     // (32 - (10 + 2)/0.5 ..= 32 - (10 - 2)/0.5 - 1) = 8..=15 and cols 32 + (3 - 1)/0.5 .. +4 = 36..=39.
-    let agents = [car("a", ego.x_m + 3.0, ego.y_m + 10.0, std::f64::consts::FRAC_PI_2, 0.0, 4.0, 2.0)];
+    let agents = [car(
+        "a",
+        ego.x_m + 3.0,
+        ego.y_m + 10.0,
+        std::f64::consts::FRAC_PI_2,
+        0.0,
+        4.0,
+        2.0,
+    )];
     let mut out = Bev::new(spec);
     render(&layers, &frame(ego, &agents, &[]), &mut out);
     let mut expected = Vec::new();
@@ -58,12 +96,21 @@ fn a_box_covers_exactly_the_expected_pixels() {
                 got.push((r, c));
             }
             if v == bev::EGO_VALUE {
-                assert!((28..=35).contains(&r) && (30..=33).contains(&c), "ego pixel at {r},{c}");
+                assert!(
+                    (28..=35).contains(&r) && (30..=33).contains(&c),
+                    "ego pixel at {r},{c}"
+                );
             }
         }
     }
     assert_eq!(got, expected);
-    assert_eq!((0..64).flat_map(|r| (0..64).map(move |c| (r, c))).filter(|(r, c)| out.at(bev::CH_OBSTACLES, *r, *c) == bev::EGO_VALUE).count(), 32);
+    assert_eq!(
+        (0..64)
+            .flat_map(|r| (0..64).map(move |c| (r, c)))
+            .filter(|(r, c)| out.at(bev::CH_OBSTACLES, *r, *c) == bev::EGO_VALUE)
+            .count(),
+        32
+    );
 }
 
 #[test]
@@ -71,23 +118,45 @@ fn ahead_is_up_and_left_is_left_whatever_the_heading() {
     let spec = RasterSpec::TINY;
     let layers = empty_layers(spec);
     for heading in [0.0, 0.7, 2.0, -2.5] {
-        let ego = Pose2 { x_m: -5000.0, y_m: -5000.0, heading_rad: heading };
-        let (f, l) = (v2(heading.cos(), heading.sin()), v2(-heading.sin(), heading.cos()));
+        let ego = Pose2 {
+            x_m: -5000.0,
+            y_m: -5000.0,
+            heading_rad: heading,
+        };
+        let (f, l) = (
+            v2(heading.cos(), heading.sin()),
+            v2(-heading.sin(), heading.cos()),
+        );
         let ahead = v2(ego.x_m, ego.y_m) + f * 30.0;
         let left = v2(ego.x_m, ego.y_m) + l * 30.0;
-        let agents = [car("ahead", ahead.x, ahead.y, heading, 10.0, 6.0, 6.0), car("left", left.x, left.y, heading, 0.0, 6.0, 6.0)];
+        let agents = [
+            car("ahead", ahead.x, ahead.y, heading, 10.0, 6.0, 6.0),
+            car("left", left.x, left.y, heading, 0.0, 6.0, 6.0),
+        ];
         let mut out = Bev::new(spec);
         render(&layers, &frame(ego, &agents, &[]), &mut out);
         let find = |value: u8| -> (usize, usize) {
-            let hits: Vec<(usize, usize)> = (0..64).flat_map(|r| (0..64).map(move |c| (r, c))).filter(|(r, c)| out.at(0, *r, *c) == value).collect();
+            let hits: Vec<(usize, usize)> = (0..64)
+                .flat_map(|r| (0..64).map(move |c| (r, c)))
+                .filter(|(r, c)| out.at(0, *r, *c) == value)
+                .collect();
             let n = hits.len();
             assert!(n > 0, "value {value} not drawn at heading {heading}");
-            (hits.iter().map(|h| h.0).sum::<usize>() / n, hits.iter().map(|h| h.1).sum::<usize>() / n)
+            (
+                hits.iter().map(|h| h.0).sum::<usize>() / n,
+                hits.iter().map(|h| h.1).sum::<usize>() / n,
+            )
         };
         let (ar, ac) = find(bev::speed_value(10.0));
         let (lr, lc) = find(bev::speed_value(0.0));
-        assert!(ar < 20 && (30..34).contains(&ac), "ahead at {ar},{ac} for heading {heading}");
-        assert!(lc < 20 && (30..34).contains(&lr), "left at {lr},{lc} for heading {heading}");
+        assert!(
+            ar < 20 && (30..34).contains(&ac),
+            "ahead at {ar},{ac} for heading {heading}"
+        );
+        assert!(
+            lc < 20 && (30..34).contains(&lr),
+            "left at {lr},{lc} for heading {heading}"
+        );
     }
 }
 
@@ -99,7 +168,15 @@ fn values_encode_as_documented() {
     assert_eq!(bev::speed_value(99.0), 230);
     assert_eq!(bev::limit_value(40.0), 255);
     assert_eq!(bev::limit_value(50.0 / 3.6), 89);
-    assert_eq!((bev::light_value('r'), bev::light_value('y'), bev::light_value('G'), bev::light_value('o')), (255, 204, 166, 140));
+    assert_eq!(
+        (
+            bev::light_value('r'),
+            bev::light_value('y'),
+            bev::light_value('G'),
+            bev::light_value('o')
+        ),
+        (255, 204, 166, 140)
+    );
     // And in a rendered frame: a car at 15 m/s reads 128, the drivable channel under the ego
     // reads its lane's speed limit.
     let (s, map) = load("parma_street_03");
@@ -110,7 +187,22 @@ fn values_encode_as_documented() {
     let ahead = p + v2(h.cos(), h.sin()) * 20.0;
     let agents = [car("a", ahead.x, ahead.y, h, 15.0, 4.5, 1.8)];
     let mut out = Bev::new(RasterSpec::SMALL);
-    render(&layers, &FrameInput { ego: Pose2 { x_m: p.x, y_m: p.y, heading_rad: h }, ego_speed_mps: 15.0, ego_length_m: 4.89, ego_width_m: 1.9, agents: &agents, lights: &[] }, &mut out);
+    render(
+        &layers,
+        &FrameInput {
+            ego: Pose2 {
+                x_m: p.x,
+                y_m: p.y,
+                heading_rad: h,
+            },
+            ego_speed_mps: 15.0,
+            ego_length_m: 4.89,
+            ego_width_m: 1.9,
+            agents: &agents,
+            lights: &[],
+        },
+        &mut out,
+    );
     assert_eq!(out.at(bev::CH_OBSTACLES, 96 - 20, 95), 128);
     let limit = map.lane(route.lanes.lanes[0]).speed_mps;
     assert_eq!(out.at(bev::CH_DRIVABLE, 96, 95), bev::limit_value(limit));
@@ -121,13 +213,40 @@ fn values_encode_as_documented() {
 fn the_route_channel_lights_up_only_the_route_lanes() {
     let (s, map) = load("parma_crossroad_01");
     let route = EgoRoute::new(&map, &s.routes[0].edges).expect("route");
-    let spec = RasterSpec { size_px: 256, m_per_px: 0.5 };
+    let spec = RasterSpec {
+        size_px: 256,
+        m_per_px: 0.5,
+    };
     let layers = StaticLayers::build(&map, &route.lanes.lanes, spec);
     let p = route.centerline.point_at(100.0);
-    let ego = Pose2 { x_m: p.x, y_m: p.y, heading_rad: route.centerline.heading_at(100.0) };
+    let ego = Pose2 {
+        x_m: p.x,
+        y_m: p.y,
+        heading_rad: route.centerline.heading_at(100.0),
+    };
     let mut out = Bev::new(spec);
-    render(&layers, &FrameInput { ego, ego_speed_mps: 5.0, ego_length_m: 4.89, ego_width_m: 1.9, agents: &[], lights: &[] }, &mut out);
-    let polys: Vec<_> = route.lanes.lanes.iter().map(|l| map.lane(*l).shape.buffer(map.lane(*l).width_m + 2.0 * spec.m_per_px)).collect();
+    render(
+        &layers,
+        &FrameInput {
+            ego,
+            ego_speed_mps: 5.0,
+            ego_length_m: 4.89,
+            ego_width_m: 1.9,
+            agents: &[],
+            lights: &[],
+        },
+        &mut out,
+    );
+    let polys: Vec<_> = route
+        .lanes
+        .lanes
+        .iter()
+        .map(|l| {
+            map.lane(*l)
+                .shape
+                .buffer(map.lane(*l).width_m + 2.0 * spec.m_per_px)
+        })
+        .collect();
     let (c, sn) = (ego.heading_rad.cos(), ego.heading_rad.sin());
     let mut lit = 0;
     for r in 0..256 {
@@ -136,68 +255,183 @@ fn the_route_channel_lights_up_only_the_route_lanes() {
                 continue;
             }
             lit += 1;
-            let (f, l) = ((128.0 - r as f64 - 0.5) * 0.5, (128.0 - col as f64 - 0.5) * 0.5);
+            let (f, l) = (
+                (128.0 - r as f64 - 0.5) * 0.5,
+                (128.0 - col as f64 - 0.5) * 0.5,
+            );
             let w = v2(ego.x_m + c * f - sn * l, ego.y_m + sn * f + c * l);
-            assert!(polys.iter().any(|poly| poly.contains(w)), "route pixel {r},{col} off the route");
+            assert!(
+                polys.iter().any(|poly| poly.contains(w)),
+                "route pixel {r},{col} off the route"
+            );
         }
     }
     assert!(lit > 1000, "{lit} route pixels");
     // A lane that is not on the route, away from it, stays dark.
-    let off = map.lanes.iter().enumerate().find(|(i, l)| l.for_vehicles && !route.lanes.lanes.iter().any(|x| x.idx() == *i) && l.shape.length_m() > 60.0 && polys.iter().all(|p| !p.contains(l.shape.point_at(30.0)))).expect("off-route lane").1;
+    let off = map
+        .lanes
+        .iter()
+        .enumerate()
+        .find(|(i, l)| {
+            l.for_vehicles
+                && !route.lanes.lanes.iter().any(|x| x.idx() == *i)
+                && l.shape.length_m() > 60.0
+                && polys.iter().all(|p| !p.contains(l.shape.point_at(30.0)))
+        })
+        .expect("off-route lane")
+        .1;
     let q = flowsim::bev::PixelFromWorld::new(ego, spec).apply(off.shape.point_at(30.0));
     if (0.0..256.0).contains(&q.0) && (0.0..256.0).contains(&q.1) {
         assert_eq!(out.at(bev::CH_ROUTE, q.1 as usize, q.0 as usize), 0);
-        assert!(out.at(bev::CH_DRIVABLE, q.1 as usize, q.0 as usize) > 0, "but it is drivable");
+        assert!(
+            out.at(bev::CH_DRIVABLE, q.1 as usize, q.0 as usize) > 0,
+            "but it is drivable"
+        );
     }
 }
 
 #[test]
 fn a_light_state_change_shows_in_channel_4() {
     let (s, map) = load("parma_crossroad_05");
-    let line = map.stop_lines().into_iter().find(|l| l.kind == LineKind::TrafficLight).expect("signal line");
+    let line = map
+        .stop_lines()
+        .into_iter()
+        .find(|l| l.kind == LineKind::TrafficLight)
+        .expect("signal line");
     let tl = line.tl.clone().expect("tl");
-    let n = map.tl_logics.iter().find(|t| t.sumo_id == tl).expect("logic").phases[0].state.len();
+    let n = map
+        .tl_logics
+        .iter()
+        .find(|t| t.sumo_id == tl)
+        .expect("logic")
+        .phases[0]
+        .state
+        .len();
     let spec = RasterSpec::SMALL;
     let layers = StaticLayers::build(&map, &[], spec);
     let h = line.heading_rad;
     let ego_p = line.center - v2(h.cos(), h.sin()) * 15.0;
-    let ego = Pose2 { x_m: ego_p.x, y_m: ego_p.y, heading_rad: h };
-    let px = flowsim::bev::PixelFromWorld::new(ego, spec).apply(line.center - v2(h.cos(), h.sin()) * 0.5);
+    let ego = Pose2 {
+        x_m: ego_p.x,
+        y_m: ego_p.y,
+        heading_rad: h,
+    };
+    let px = flowsim::bev::PixelFromWorld::new(ego, spec)
+        .apply(line.center - v2(h.cos(), h.sin()) * 0.5);
     let mut values = Vec::new();
     for letter in ['r', 'y', 'G'] {
-        let lights = [LightState { tl_id: tl.clone(), state: std::iter::repeat_n(letter, n).collect() }];
+        let lights = [LightState {
+            tl_id: tl.clone(),
+            state: std::iter::repeat_n(letter, n).collect(),
+        }];
         let mut out = Bev::new(spec);
-        render(&layers, &FrameInput { ego, ego_speed_mps: 0.0, ego_length_m: 4.89, ego_width_m: 1.9, agents: &[], lights: &lights }, &mut out);
+        render(
+            &layers,
+            &FrameInput {
+                ego,
+                ego_speed_mps: 0.0,
+                ego_length_m: 4.89,
+                ego_width_m: 1.9,
+                agents: &[],
+                lights: &lights,
+            },
+            &mut out,
+        );
         values.push(out.at(bev::CH_REGULATIONS, px.1 as usize, px.0 as usize));
     }
-    assert_eq!(values, vec![bev::LIGHT_RED_VALUE, bev::LIGHT_YELLOW_VALUE, bev::LIGHT_GREEN_VALUE], "{}", s.name);
+    assert_eq!(
+        values,
+        vec![
+            bev::LIGHT_RED_VALUE,
+            bev::LIGHT_YELLOW_VALUE,
+            bev::LIGHT_GREEN_VALUE
+        ],
+        "{}",
+        s.name
+    );
 }
 
 #[test]
 fn golden_rasters_one_scene_per_category() {
     let spec = RasterSpec::SMALL;
-    for name in ["parma_street_02", "parma_tjunction_02", "parma_crossroad_06", "parma_roundabout_03", "parma_highway_03", "parma_heldout_03"] {
+    for name in [
+        "parma_street_02",
+        "parma_tjunction_02",
+        "parma_crossroad_06",
+        "parma_roundabout_03",
+        "parma_highway_03",
+        "parma_heldout_03",
+    ] {
         let (s, map) = load(name);
         let ic = &s.initial_conditions[0];
         let route = EgoRoute::new(&map, &s.route(&ic.route).expect("route").edges).expect("route");
         let layers = StaticLayers::build(&map, &route.lanes.lanes, spec);
         // A fixed scene: the ego 40% along its route, cars ahead and behind on it.
         let len = route.length_m();
-        let at = |f: f64| (route.centerline.point_at(f * len), route.centerline.heading_at(f * len));
+        let at = |f: f64| {
+            (
+                route.centerline.point_at(f * len),
+                route.centerline.heading_at(f * len),
+            )
+        };
         let (p, h) = at(0.4);
-        let agents: Vec<Agent> = [0.25, 0.5, 0.6].iter().enumerate().map(|(i, f)| { let (q, hq) = at(*f); car(&format!("c{i}"), q.x, q.y, hq, 4.0 * i as f64, 4.5, 1.8) }).collect();
-        let lights: Vec<LightState> = map.tl_logics.iter().map(|t| LightState { tl_id: t.sumo_id.clone(), state: t.phases[0].state.clone() }).collect();
+        let agents: Vec<Agent> = [0.25, 0.5, 0.6]
+            .iter()
+            .enumerate()
+            .map(|(i, f)| {
+                let (q, hq) = at(*f);
+                car(&format!("c{i}"), q.x, q.y, hq, 4.0 * i as f64, 4.5, 1.8)
+            })
+            .collect();
+        let lights: Vec<LightState> = map
+            .tl_logics
+            .iter()
+            .map(|t| LightState {
+                tl_id: t.sumo_id.clone(),
+                state: t.phases[0].state.clone(),
+            })
+            .collect();
         let mut out = Bev::new(spec);
-        render(&layers, &FrameInput { ego: Pose2 { x_m: p.x, y_m: p.y, heading_rad: h }, ego_speed_mps: 6.0, ego_length_m: 4.89, ego_width_m: 1.9, agents: &agents, lights: &lights }, &mut out);
-        let png = flowsim::bev::png::encode(spec.size_px, spec.size_px, png_color(), &flowsim::bev::png::composite(&out)).expect("png");
+        render(
+            &layers,
+            &FrameInput {
+                ego: Pose2 {
+                    x_m: p.x,
+                    y_m: p.y,
+                    heading_rad: h,
+                },
+                ego_speed_mps: 6.0,
+                ego_length_m: 4.89,
+                ego_width_m: 1.9,
+                agents: &agents,
+                lights: &lights,
+            },
+            &mut out,
+        );
+        let png = flowsim::bev::png::encode(
+            spec.size_px,
+            spec.size_px,
+            png_color(),
+            &flowsim::bev::png::composite(&out),
+        )
+        .expect("png");
         let path = root().join("tests/golden/bev").join(format!("{name}.png"));
         if std::env::var_os("FLOWSIM_UPDATE_GOLDEN").is_some() {
             std::fs::create_dir_all(path.parent().expect("dir")).expect("mkdir");
             std::fs::write(&path, &png).expect("write");
             continue;
         }
-        let kept = std::fs::read(&path).unwrap_or_else(|_| panic!("{} missing: run with FLOWSIM_UPDATE_GOLDEN=1", path.display()));
-        assert!(kept == png, "{} differs (FLOWSIM_UPDATE_GOLDEN=1 regenerates it)", path.display());
+        let kept = std::fs::read(&path).unwrap_or_else(|_| {
+            panic!(
+                "{} missing: run with FLOWSIM_UPDATE_GOLDEN=1",
+                path.display()
+            )
+        });
+        assert!(
+            kept == png,
+            "{} differs (FLOWSIM_UPDATE_GOLDEN=1 regenerates it)",
+            path.display()
+        );
     }
 }
 

@@ -18,12 +18,30 @@ fn root() -> std::path::PathBuf {
 
 fn collect_cmd(out: &Path) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_flowsim"));
-    c.args(["collect", "--episodes", EPISODES, "--jobs", "2", "--category", "street", "--shard-episodes", "1", "--seed", "7", "--out"]).arg(out).current_dir(root());
+    c.args([
+        "collect",
+        "--episodes",
+        EPISODES,
+        "--jobs",
+        "2",
+        "--category",
+        "street",
+        "--shard-episodes",
+        "1",
+        "--seed",
+        "7",
+        "--out",
+    ])
+    .arg(out)
+    .current_dir(root());
     c
 }
 
 fn episodes_of(m: &Manifest) -> Vec<(u64, u64, String)> {
-    m.episodes.iter().map(|(e, _)| (e.info.attempt, e.frames, e.info.scenario.clone())).collect()
+    m.episodes
+        .iter()
+        .map(|(e, _)| (e.info.attempt, e.frames, e.info.scenario.clone()))
+        .collect()
 }
 
 #[test]
@@ -37,26 +55,46 @@ fn collection_killed_with_sigkill_resumes_to_the_same_dataset() {
     assert_eq!(ma.episodes.len(), 4);
 
     // Kill the whole process group (coordinator and workers) once a shard is on disk.
-    let mut child = collect_cmd(&b).stderr(Stdio::null()).process_group(0).spawn().expect("ok");
+    let mut child = collect_cmd(&b)
+        .stderr(Stdio::null())
+        .process_group(0)
+        .spawn()
+        .expect("ok");
     let started = std::time::Instant::now();
     loop {
-        let n = std::fs::read_dir(b.join("shards")).map(|d| d.filter_map(|e| e.ok()).filter(|e| e.path().extension().is_some_and(|x| x == "parquet")).count()).unwrap_or(0);
+        let n = std::fs::read_dir(b.join("shards"))
+            .map(|d| {
+                d.filter_map(|e| e.ok())
+                    .filter(|e| e.path().extension().is_some_and(|x| x == "parquet"))
+                    .count()
+            })
+            .unwrap_or(0);
         if n >= 1 || started.elapsed().as_secs() > 120 {
             break;
         }
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
     let pgid = child.id();
-    Command::new("kill").args(["-9", "--", &format!("-{pgid}")]).status().expect("ok");
+    Command::new("kill")
+        .args(["-9", "--", &format!("-{pgid}")])
+        .status()
+        .expect("ok");
     let _ = child.wait();
-    assert!(!b.join("manifest.json").exists(), "killed before it finished");
+    assert!(
+        !b.join("manifest.json").exists(),
+        "killed before it finished"
+    );
     let partial = scan(&b).expect("ok");
     assert!(!partial.is_empty());
 
     let status = collect_cmd(&b).stderr(Stdio::null()).status().expect("ok");
     assert!(status.success());
     let mb = Manifest::load(&b).expect("ok");
-    assert_eq!(episodes_of(&mb), episodes_of(&ma), "same episodes whether interrupted or not");
+    assert_eq!(
+        episodes_of(&mb),
+        episodes_of(&ma),
+        "same episodes whether interrupted or not"
+    );
     assert_eq!(mb.curation.kept, ma.curation.kept);
 
     // Every shard reads whole; each episode appears once; the shards hold exactly the manifest's.
@@ -64,14 +102,32 @@ fn collection_killed_with_sigkill_resumes_to_the_same_dataset() {
     let mut frames = 0;
     for e in std::fs::read_dir(b.join("shards")).expect("ok") {
         let p = e.expect("ok").path();
-        assert_eq!(p.extension().and_then(|x| x.to_str()), Some("parquet"), "no temporary left: {}", p.display());
+        assert_eq!(
+            p.extension().and_then(|x| x.to_str()),
+            Some("parquet"),
+            "no temporary left: {}",
+            p.display()
+        );
         for ep in shard::read_episodes(&p).expect("ok") {
-            assert!(seen.insert(ep.info.attempt), "episode {} twice", ep.info.attempt);
-            assert!(ep.frames.iter().enumerate().all(|(i, f)| f.step as usize == i), "frames in step order");
+            assert!(
+                seen.insert(ep.info.attempt),
+                "episode {} twice",
+                ep.info.attempt
+            );
+            assert!(
+                ep.frames
+                    .iter()
+                    .enumerate()
+                    .all(|(i, f)| f.step as usize == i),
+                "frames in step order"
+            );
             frames += ep.frames.len() as u64;
         }
     }
-    assert_eq!(seen, mb.episodes.iter().map(|(e, _)| e.info.attempt).collect());
+    assert_eq!(
+        seen,
+        mb.episodes.iter().map(|(e, _)| e.info.attempt).collect()
+    );
     assert_eq!(frames, mb.frames);
 
     // pyarrow reads the shards.
@@ -81,29 +137,62 @@ fn collection_killed_with_sigkill_resumes_to_the_same_dataset() {
         .arg(b.join("shards"))
         .output()
         .expect("ok");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(text.starts_with(&format!("{frames} 4 list<item: struct<id: string")), "{text}");
+    assert!(
+        text.starts_with(&format!("{frames} 4 list<item: struct<id: string")),
+        "{text}"
+    );
 
     // dataset stats: the table and three plots.
     let plots = tmp.path().join("plots");
-    let out = Command::new(env!("CARGO_BIN_EXE_flowsim")).args(["dataset", "stats", "--json", "--plots"]).arg(&plots).arg(&b).current_dir(root()).output().expect("ok");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args(["dataset", "stats", "--json", "--plots"])
+        .arg(&plots)
+        .arg(&b)
+        .current_dir(root())
+        .output()
+        .expect("ok");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stats: serde_json::Value = serde_json::from_slice(&out.stdout).expect("ok");
     assert_eq!(stats["collected"]["frames"].as_u64(), Some(frames));
-    assert!(stats["collected"]["speed_mps"]["mean"].as_f64().expect("ok") > 1.0);
+    assert!(
+        stats["collected"]["speed_mps"]["mean"]
+            .as_f64()
+            .expect("ok")
+            > 1.0
+    );
     for f in ["accel.png", "curvature.png", "speed.png"] {
-        assert!(std::fs::metadata(plots.join(f)).expect("ok").len() > 1000, "{f}");
+        assert!(
+            std::fs::metadata(plots.join(f)).expect("ok").len() > 1000,
+            "{f}"
+        );
     }
 }
 
 #[test]
 fn stats_on_a_folder_without_a_manifest_is_a_clear_error() {
     let tmp = tempfile::tempdir().expect("ok");
-    let out = Command::new(env!("CARGO_BIN_EXE_flowsim")).args(["dataset", "stats"]).arg(tmp.path()).current_dir(root()).output().expect("ok");
+    let out = Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args(["dataset", "stats"])
+        .arg(tmp.path())
+        .current_dir(root())
+        .output()
+        .expect("ok");
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("manifest.json") && err.lines().count() <= 2, "{err}");
+    assert!(
+        err.contains("manifest.json") && err.lines().count() <= 2,
+        "{err}"
+    );
 }
 
 #[test]
@@ -114,19 +203,63 @@ fn shard_round_trip_keeps_every_field() {
     let frame = |i: u32| Frame {
         step: i,
         time_secs: 10.0 + i as f64 * 0.05,
-        ego: EgoState { x_m: 1.0 + i as f64, y_m: 2.0, heading_rad: 0.3, speed_mps: 5.0 },
+        ego: EgoState {
+            x_m: 1.0 + i as f64,
+            y_m: 2.0,
+            heading_rad: 0.3,
+            speed_mps: 5.0,
+        },
         progress_m: i as f64,
-        agents: (0..i).map(|k| Agent { id: format!("v{k}"), class: AgentClass::Bicycle, center: flowsim::geom::v2(k as f64, 1.0), heading_rad: 0.1, speed_mps: 3.0, length_m: 1.8, width_m: 0.6 }).collect(),
-        lights: vec![LightState { tl_id: "tl1".into(), state: "GgrR".into() }],
-        action: Control { accel_mps2: 0.5, kappa_per_m: -0.015625 },
+        agents: (0..i)
+            .map(|k| Agent {
+                id: format!("v{k}"),
+                class: AgentClass::Bicycle,
+                center: flowsim::geom::v2(k as f64, 1.0),
+                heading_rad: 0.1,
+                speed_mps: 3.0,
+                length_m: 1.8,
+                width_m: 0.6,
+            })
+            .collect(),
+        lights: vec![LightState {
+            tl_id: "tl1".into(),
+            state: "GgrR".into(),
+        }],
+        action: Control {
+            accel_mps2: 0.5,
+            kappa_per_m: -0.015625,
+        },
     };
     let ep = |attempt: u64| Episode {
-        info: EpisodeInfo { attempt, scenario: "s".into(), category: flowsim::scenario::Category::Street, route: "r01".into(), route_edges: vec!["e1".into()], route_lanes: vec!["e1_0".into()], traffic_seed: 9, spawn_time_secs: 5.5, initial_speed_mps: 1.5 },
+        info: EpisodeInfo {
+            attempt,
+            scenario: "s".into(),
+            category: flowsim::scenario::Category::Street,
+            route: "r01".into(),
+            route_edges: vec!["e1".into()],
+            route_lanes: vec!["e1_0".into()],
+            traffic_seed: 9,
+            spawn_time_secs: 5.5,
+            initial_speed_mps: 1.5,
+        },
         frames: (0..3).map(frame).collect(),
     };
     let tmp = tempfile::tempdir().expect("ok");
     let p = tmp.path().join("x.parquet");
-    let attempts = vec![shard::Attempt { attempt: 3, scenario: "s".into(), outcome: "success".into(), frames: 3 }, shard::Attempt { attempt: 5, scenario: "s".into(), outcome: "timeout".into(), frames: 0 }];
+    let attempts = vec![
+        shard::Attempt {
+            attempt: 3,
+            scenario: "s".into(),
+            outcome: "success".into(),
+            frames: 3,
+        },
+        shard::Attempt {
+            attempt: 5,
+            scenario: "s".into(),
+            outcome: "timeout".into(),
+            frames: 0,
+        },
+    ];
     shard::write(&p, &[ep(3)], &attempts).expect("ok");
     assert_eq!(shard::read_episodes(&p).expect("ok"), vec![ep(3)]);
     assert_eq!(shard::footer(&p).expect("ok").attempts, attempts);

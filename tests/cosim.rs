@@ -11,13 +11,15 @@ use flowsim::planner::lane_follower::pursuit_kappa;
 use flowsim::runtime::Runtime;
 use flowsim::scenario::Scenario;
 use flowsim::sim::runner::LoadedScenario;
-use flowsim::sim::{Driver, DriverError, EgoRoute, EpisodeContext, HORIZON, Observation, Observer, Outcome, Plan, SimState, StepRecord};
+use flowsim::sim::{
+    Driver, DriverError, EgoRoute, EpisodeContext, HORIZON, Observation, Observer, Outcome, Plan,
+    SimState, StepRecord,
+};
 use flowsim::traffic::{EgoPlacement, SumoTraffic, TrafficBackend};
 use flowsim::vehicle::{Control, VehicleParams};
 
 /// libsumo runs one simulation per process: tests here take turns.
 static SUMO: Mutex<()> = Mutex::new(());
-
 
 /// Holds a speed along the route (pure pursuit), or with `kappa_bias` set, a fixed curvature.
 struct Cruise {
@@ -31,10 +33,22 @@ impl Driver for Cruise {
     }
     fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
         let target = obs.route.centerline.point_at(obs.progress_m + 8.0);
-        let pursuit = if self.kappa_bias == 0.0 { pursuit_kappa(v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad, target) } else { 0.0 };
+        let pursuit = if self.kappa_bias == 0.0 {
+            pursuit_kappa(v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad, target)
+        } else {
+            0.0
+        };
         let kappa = pursuit + self.kappa_bias;
         let accel = (self.speed_mps - obs.ego.speed_mps) * 2.0;
-        Ok(Plan { controls: vec![Control { accel_mps2: accel, kappa_per_m: kappa }; HORIZON] })
+        Ok(Plan {
+            controls: vec![
+                Control {
+                    accel_mps2: accel,
+                    kappa_per_m: kappa
+                };
+                HORIZON
+            ],
+        })
     }
 }
 
@@ -50,7 +64,12 @@ struct Trace {
 
 impl Observer for Trace {
     fn on_step(&mut self, rec: &StepRecord<'_>) {
-        let agents = rec.traffic.agents.iter().map(|a| (a.id.clone(), a.center.x, a.center.y, a.speed_mps)).collect();
+        let agents = rec
+            .traffic
+            .agents
+            .iter()
+            .map(|a| (a.id.clone(), a.center.x, a.center.y, a.speed_mps))
+            .collect();
         self.steps.push((rec.step, rec.progress_m, agents));
         self.off_drivable += u64::from(rec.off_drivable);
     }
@@ -67,25 +86,67 @@ fn setup(name: &str, route_id: &str) -> Setup {
     let loaded = quiet(name);
     let spec = loaded.scenario.route(route_id).expect("route").clone();
     let route = EgoRoute::new(&loaded.map, &spec.edges).expect("ego route");
-    let traffic = SumoTraffic::start(&rt, &root(), &loaded.scenario, &loaded.map, 7, 200.0).expect("start SUMO");
-    Setup { loaded, route, traffic }
+    let traffic = SumoTraffic::start(&rt, &root(), &loaded.scenario, &loaded.map, 7, 200.0)
+        .expect("start SUMO");
+    Setup {
+        loaded,
+        route,
+        traffic,
+    }
 }
 
 /// Spawns the ego `s_m` along its route and steps until an outcome or `max_steps`.
-fn drive(setup: &mut Setup, s_m: f64, speed_mps: f64, driver: &mut dyn Driver, trace: &mut Trace, max_steps: u64, before: &mut dyn FnMut(&mut SumoTraffic, u64)) -> Option<Outcome> {
+fn drive(
+    setup: &mut Setup,
+    s_m: f64,
+    speed_mps: f64,
+    driver: &mut dyn Driver,
+    trace: &mut Trace,
+    max_steps: u64,
+    before: &mut dyn FnMut(&mut SumoTraffic, u64),
+) -> Option<Outcome> {
     let params = VehicleParams::mid_size_suv();
     let p = setup.route.centerline.point_at(s_m);
-    let ego = flowsim::vehicle::EgoState { x_m: p.x, y_m: p.y, heading_rad: setup.route.centerline.heading_at(s_m), speed_mps };
+    let ego = flowsim::vehicle::EgoState {
+        x_m: p.x,
+        y_m: p.y,
+        heading_rad: setup.route.centerline.heading_at(s_m),
+        speed_mps,
+    };
     setup.traffic.step(None).expect("first step");
-    setup.traffic.spawn_ego(&setup.route.edges, &EgoPlacement { center: p, heading_rad: ego.heading_rad, speed_mps, length_m: params.length_m }).expect("spawn ego");
+    setup
+        .traffic
+        .spawn_ego(
+            &setup.route.edges,
+            &EgoPlacement {
+                center: p,
+                heading_rad: ego.heading_rad,
+                speed_mps,
+                length_m: params.length_m,
+            },
+        )
+        .expect("spawn ego");
     let mut state = SimState::new(ego, s_m, setup.traffic.frame().time_secs);
-    let ctx = EpisodeContext { scenario: &setup.loaded.scenario, map: &setup.loaded.map, route: &setup.route, params, drivable: &setup.loaded.drivable };
+    let ctx = EpisodeContext {
+        scenario: &setup.loaded.scenario,
+        map: &setup.loaded.map,
+        route: &setup.route,
+        params,
+        drivable: &setup.loaded.drivable,
+    };
     // The exact kinematic bicycle, so expectations can be computed by hand.
     let mut vehicle = flowsim::vehicle::Kinematic::new(&params);
     flowsim::vehicle::VehicleModel::reset(&mut vehicle, &ego);
     for k in 0..max_steps {
         before(&mut setup.traffic, k);
-        if let Some(o) = flowsim::sim::step(&mut state, &ctx, &mut setup.traffic, driver, &mut vehicle, &mut [trace]) {
+        if let Some(o) = flowsim::sim::step(
+            &mut state,
+            &ctx,
+            &mut setup.traffic,
+            driver,
+            &mut vehicle,
+            &mut [trace],
+        ) {
             return Some(o);
         }
     }
@@ -99,19 +160,46 @@ fn a_sumo_follower_brakes_behind_a_slow_ego_and_does_not_hit_it() {
     let edges = s.route.edges.clone();
     let mut trace = Trace::default();
     let mut added = false;
-    let outcome = drive(&mut s, 60.0, 3.0, &mut Cruise { speed_mps: 3.0, kappa_bias: 0.0 }, &mut trace, 500, &mut |t, _| {
-        if !added {
-            t.sumo().add_route("follow", &edges).expect("route");
-            t.sumo().add_vehicle("follower", "follow", "DEFAULT_VEHTYPE").expect("follower");
-            added = true;
-        }
-    });
-    assert!(outcome.is_none() || outcome == Some(Outcome::Success), "{outcome:?}");
-    let speeds: Vec<f64> = trace.steps.iter().filter_map(|(_, _, a)| a.iter().find(|x| x.0 == "follower").map(|x| x.3)).collect();
-    assert!(speeds.len() > 300, "the follower was in the network: {}", speeds.len());
+    let outcome = drive(
+        &mut s,
+        60.0,
+        3.0,
+        &mut Cruise {
+            speed_mps: 3.0,
+            kappa_bias: 0.0,
+        },
+        &mut trace,
+        500,
+        &mut |t, _| {
+            if !added {
+                t.sumo().add_route("follow", &edges).expect("route");
+                t.sumo()
+                    .add_vehicle("follower", "follow", "DEFAULT_VEHTYPE")
+                    .expect("follower");
+                added = true;
+            }
+        },
+    );
+    assert!(
+        outcome.is_none() || outcome == Some(Outcome::Success),
+        "{outcome:?}"
+    );
+    let speeds: Vec<f64> = trace
+        .steps
+        .iter()
+        .filter_map(|(_, _, a)| a.iter().find(|x| x.0 == "follower").map(|x| x.3))
+        .collect();
+    assert!(
+        speeds.len() > 300,
+        "the follower was in the network: {}",
+        speeds.len()
+    );
     let peak = speeds.iter().copied().fold(0.0, f64::max);
     let last = speeds[speeds.len() - 1];
-    assert!(peak > 5.0, "it drove faster than the ego first: peak {peak:.1}");
+    assert!(
+        peak > 5.0,
+        "it drove faster than the ego first: peak {peak:.1}"
+    );
     assert!(last < 3.5, "then it slowed to the ego's 3 m/s: {last:.2}");
 }
 
@@ -122,15 +210,38 @@ fn a_car_on_the_minor_arm_yields_to_the_ego_on_the_priority_road() {
     // give-way arm and turns left (west) across the ego's lane.
     let mut s = setup("parma_tjunction_01", "r04");
     let minor_edges = s.loaded.scenario.route("r02").expect("r02").edges.clone();
-    let junction = s.loaded.map.junctions.iter().find(|j| j.kind.starts_with("priority")).expect("junction").center;
+    let junction = s
+        .loaded
+        .map
+        .junctions
+        .iter()
+        .find(|j| j.kind.starts_with("priority"))
+        .expect("junction")
+        .center;
     let mut trace = Trace::default();
-    let outcome = drive(&mut s, 20.0, 6.0, &mut Cruise { speed_mps: 6.0, kappa_bias: 0.0 }, &mut trace, 700, &mut |t, k| {
-        if k == 0 {
-            t.sumo().add_route("minor", &minor_edges).expect("route");
-            t.sumo().add_vehicle("minor_car", "minor", "DEFAULT_VEHTYPE").expect("car");
-        }
-    });
-    assert!(!matches!(outcome, Some(Outcome::Collision { .. })), "{outcome:?}");
+    let outcome = drive(
+        &mut s,
+        20.0,
+        6.0,
+        &mut Cruise {
+            speed_mps: 6.0,
+            kappa_bias: 0.0,
+        },
+        &mut trace,
+        700,
+        &mut |t, k| {
+            if k == 0 {
+                t.sumo().add_route("minor", &minor_edges).expect("route");
+                t.sumo()
+                    .add_vehicle("minor_car", "minor", "DEFAULT_VEHTYPE")
+                    .expect("car");
+            }
+        },
+    );
+    assert!(
+        !matches!(outcome, Some(Outcome::Collision { .. })),
+        "{outcome:?}"
+    );
     let ego_s_at_junction = s.route.centerline.project(junction).s_m;
     // While the ego had not yet passed the junction, the minor car stopped short of it.
     let mut waited_steps = 0;
@@ -139,14 +250,21 @@ fn a_car_on_the_minor_arm_yields_to_the_ego_on_the_priority_road() {
         if let Some(m) = agents.iter().find(|a| a.0 == "minor_car") {
             let d = (v2(m.1, m.2) - junction).norm();
             if *step % 20 == 0 {
-                log.push_str(&format!("step {step}: ego {:.1} m to junction, car {d:.1} m at {:.1} m/s\n", ego_s_at_junction - progress, m.3));
+                log.push_str(&format!(
+                    "step {step}: ego {:.1} m to junction, car {d:.1} m at {:.1} m/s\n",
+                    ego_s_at_junction - progress,
+                    m.3
+                ));
             }
             if m.3 < 0.3 && d < 25.0 && *progress < ego_s_at_junction + 3.0 {
                 waited_steps += 1;
             }
         }
     }
-    assert!(waited_steps > 10, "the minor-road car should wait for the ego:\n{log}");
+    assert!(
+        waited_steps > 10,
+        "the minor-road car should wait for the ego:\n{log}"
+    );
 }
 
 #[test]
@@ -155,21 +273,48 @@ fn driving_into_a_stopped_car_is_a_collision_at_the_right_step() {
     let mut s = setup("parma_street_01", "r00");
     let first = s.route.edges[0].clone();
     let map = &s.loaded.map;
-    let lane_index = map.edge(map.edge_by_name(&first).expect("edge")).lanes.iter().map(|l| map.lane(*l)).find(|l| l.for_vehicles).expect("vehicle lane").index;
+    let lane_index = map
+        .edge(map.edge_by_name(&first).expect("edge"))
+        .lanes
+        .iter()
+        .map(|l| map.lane(*l))
+        .find(|l| l.for_vehicles)
+        .expect("vehicle lane")
+        .index;
     // A car standing in the lane with its front 120 m along; the ego's centre starts at 20 m
     // and it cruises at 10 m/s (0.5 m a step) without braking.
     let mut trace = Trace::default();
-    let outcome = drive(&mut s, 20.0, 10.0, &mut Cruise { speed_mps: 10.0, kappa_bias: 0.0 }, &mut trace, 400, &mut |t, k| {
-        if k == 0 {
-            t.sumo().add_route("block", std::slice::from_ref(&first)).expect("route");
-            t.sumo().add_stopped_vehicle("blocker", "block", &first, lane_index, 120.0).expect("add");
-        }
-    });
-    let Some(Outcome::Collision { with }) = outcome else { panic!("expected a collision, got {outcome:?}") };
+    let outcome = drive(
+        &mut s,
+        20.0,
+        10.0,
+        &mut Cruise {
+            speed_mps: 10.0,
+            kappa_bias: 0.0,
+        },
+        &mut trace,
+        400,
+        &mut |t, k| {
+            if k == 0 {
+                t.sumo()
+                    .add_route("block", std::slice::from_ref(&first))
+                    .expect("route");
+                t.sumo()
+                    .add_stopped_vehicle("blocker", "block", &first, lane_index, 120.0)
+                    .expect("add");
+            }
+        },
+    );
+    let Some(Outcome::Collision { with }) = outcome else {
+        panic!("expected a collision, got {outcome:?}")
+    };
     assert_eq!(with, "blocker");
     // DEFAULT_VEHTYPE is 5 m long: contact when 20 + 4.89/2 + 0.5 k >= 115, first at k = 186.
     let (last_step, _, _) = trace.steps.last().expect("steps");
-    assert!((185..=187).contains(last_step), "collision at step {last_step}");
+    assert!(
+        (185..=187).contains(last_step),
+        "collision at step {last_step}"
+    );
 }
 
 #[test]
@@ -179,8 +324,22 @@ fn steering_off_the_road_records_drivable_area_violations() {
     let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
     let mut s = setup("parma_street_03", "r00");
     let mut trace = Trace::default();
-    let outcome = drive(&mut s, 30.0, 8.0, &mut Cruise { speed_mps: 8.0, kappa_bias: -0.08 }, &mut trace, 400, &mut |_, _| {});
-    assert!(trace.off_drivable > 0, "no off-drivable step recorded ({outcome:?})");
+    let outcome = drive(
+        &mut s,
+        30.0,
+        8.0,
+        &mut Cruise {
+            speed_mps: 8.0,
+            kappa_bias: -0.08,
+        },
+        &mut trace,
+        400,
+        &mut |_, _| {},
+    );
+    assert!(
+        trace.off_drivable > 0,
+        "no off-drivable step recorded ({outcome:?})"
+    );
     assert_eq!(outcome, Some(Outcome::OutOfRoute));
 }
 
@@ -190,22 +349,51 @@ fn same_seed_same_trace_and_sumo_errors_end_only_the_episode() {
     let rt = Runtime::discover().expect("venv");
     let (s, _) = Scenario::resolve("parma_roundabout_03").expect("scenario");
     let loaded = LoadedScenario::load(&root(), s).expect("load");
-    let run = |seed: Option<u64>| loaded.run(&rt, 0, seed, &mut flowsim::planner::LaneFollower::default(), &mut flowsim::vehicle::Kinematic::new(&VehicleParams::mid_size_suv()), &mut []).expect("episode");
+    let run = |seed: Option<u64>| {
+        loaded
+            .run(
+                &rt,
+                0,
+                seed,
+                &mut flowsim::planner::LaneFollower::default(),
+                &mut flowsim::vehicle::Kinematic::new(&VehicleParams::mid_size_suv()),
+                &mut [],
+            )
+            .expect("episode")
+    };
     let a = run(None);
     let b = run(None);
     assert!(a.steps > 100, "{a:?}");
     assert_eq!(a.trace_sha256, b.trace_sha256, "same seed, same trace");
     assert_eq!(a.steps, b.steps);
     let c = run(Some(a.seed + 1));
-    assert_ne!(a.trace_sha256, c.trace_sha256, "another seed, another trace");
+    assert_ne!(
+        a.trace_sha256, c.trace_sha256,
+        "another seed, another trace"
+    );
 
     // SUMO refuses an ego whose route is not connected: that episode's error, not the process's.
-    let mut traffic = SumoTraffic::start(&rt, &root(), &loaded.scenario, &loaded.map, 1, 60.0).expect("start");
+    let mut traffic =
+        SumoTraffic::start(&rt, &root(), &loaded.scenario, &loaded.map, 1, 60.0).expect("start");
     traffic.step(None).expect("step");
-    let bogus = vec![loaded.scenario.routes[0].edges[0].clone(), "no_such_edge".to_owned()];
-    let err = traffic.spawn_ego(&bogus, &EgoPlacement { center: v2(0.0, 0.0), heading_rad: 0.0, speed_mps: 0.0, length_m: 4.89 });
+    let bogus = vec![
+        loaded.scenario.routes[0].edges[0].clone(),
+        "no_such_edge".to_owned(),
+    ];
+    let err = traffic.spawn_ego(
+        &bogus,
+        &EgoPlacement {
+            center: v2(0.0, 0.0),
+            heading_rad: 0.0,
+            speed_mps: 0.0,
+            length_m: 4.89,
+        },
+    );
     assert!(err.is_err(), "SUMO accepted a bogus route");
     drop(traffic);
     let again = run(None);
-    assert_eq!(again.trace_sha256, a.trace_sha256, "the next episode runs as before");
+    assert_eq!(
+        again.trace_sha256, a.trace_sha256,
+        "the next episode runs as before"
+    );
 }

@@ -10,11 +10,23 @@ fn model_dir() -> PathBuf {
 }
 
 fn drive(m: &mut LearnedDynamics) -> Vec<EgoState> {
-    m.reset(&EgoState { x_m: 10.0, y_m: -5.0, heading_rad: 0.3, speed_mps: 8.0 });
+    m.reset(&EgoState {
+        x_m: 10.0,
+        y_m: -5.0,
+        heading_rad: 0.3,
+        speed_mps: 8.0,
+    });
     (0..200)
         .map(|k| {
             let t = k as f64 * DT_SECS;
-            m.step(Control { accel_mps2: (0.7 * t).sin(), kappa_per_m: 0.03 * (0.4 * t).sin() }, DT_SECS).expect("step")
+            m.step(
+                Control {
+                    accel_mps2: (0.7 * t).sin(),
+                    kappa_per_m: 0.03 * (0.4 * t).sin(),
+                },
+                DT_SECS,
+            )
+            .expect("step")
         })
         .collect()
 }
@@ -25,7 +37,20 @@ fn learned_model_inference_is_deterministic() {
     let mut b = LearnedDynamics::load(&model_dir()).expect("load");
     let (ta, tb) = (drive(&mut a), drive(&mut b));
     for (x, y) in ta.iter().zip(&tb) {
-        assert_eq!((x.x_m.to_bits(), x.y_m.to_bits(), x.heading_rad.to_bits(), x.speed_mps.to_bits()), (y.x_m.to_bits(), y.y_m.to_bits(), y.heading_rad.to_bits(), y.speed_mps.to_bits()));
+        assert_eq!(
+            (
+                x.x_m.to_bits(),
+                x.y_m.to_bits(),
+                x.heading_rad.to_bits(),
+                x.speed_mps.to_bits()
+            ),
+            (
+                y.x_m.to_bits(),
+                y.y_m.to_bits(),
+                y.heading_rad.to_bits(),
+                y.speed_mps.to_bits()
+            )
+        );
     }
     // And a reset replays the same trajectory.
     assert_eq!(drive(&mut a), ta);
@@ -35,17 +60,36 @@ fn learned_model_inference_is_deterministic() {
 fn learned_model_beats_the_kinematic_bicycle_against_the_plant() {
     let mut m = LearnedDynamics::load(&model_dir()).expect("load");
     let e = evaluate(&mut m, 77, 100);
-    assert!(e.learned.rollout64_position_m.median < 0.5, "{:?}", e.learned.rollout64_position_m);
+    assert!(
+        e.learned.rollout64_position_m.median < 0.5,
+        "{:?}",
+        e.learned.rollout64_position_m
+    );
     assert!(e.learned.rollout64_position_m.median < e.kinematic.rollout64_position_m.median);
 }
 
 #[test]
 fn a_wrong_checkpoint_is_refused_with_the_path() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let err = LearnedDynamics::load(dir.path()).expect_err("empty dir").to_string();
-    assert!(err.contains("config.json") && err.contains("flowsim dynamics train"), "{err}");
-    std::fs::copy(model_dir().join("config.json"), dir.path().join("config.json")).expect("copy");
-    std::fs::write(dir.path().join("model.safetensors"), b"not a safetensors file").expect("write");
-    let err = LearnedDynamics::load(dir.path()).expect_err("corrupt weights").to_string();
+    let err = LearnedDynamics::load(dir.path())
+        .expect_err("empty dir")
+        .to_string();
+    assert!(
+        err.contains("config.json") && err.contains("flowsim dynamics train"),
+        "{err}"
+    );
+    std::fs::copy(
+        model_dir().join("config.json"),
+        dir.path().join("config.json"),
+    )
+    .expect("copy");
+    std::fs::write(
+        dir.path().join("model.safetensors"),
+        b"not a safetensors file",
+    )
+    .expect("write");
+    let err = LearnedDynamics::load(dir.path())
+        .expect_err("corrupt weights")
+        .to_string();
     assert!(err.contains("model.safetensors"), "{err}");
 }

@@ -16,7 +16,6 @@ use flowsim::vehicle::{EgoState, Kinematic, VehicleModel, VehicleParams};
 
 static SUMO: Mutex<()> = Mutex::new(());
 
-
 /// (id, x, y, speed) of an agent.
 type AgentRow = (String, f64, f64, f64);
 /// (step, ego progress, ego speed, agents).
@@ -29,39 +28,92 @@ struct Log {
 
 impl Observer for Log {
     fn on_step(&mut self, r: &StepRecord<'_>) {
-        self.steps.push((r.step, r.progress_m, r.ego.speed_mps, r.traffic.agents.iter().map(|a| (a.id.clone(), a.center.x, a.center.y, a.speed_mps)).collect()));
+        self.steps.push((
+            r.step,
+            r.progress_m,
+            r.ego.speed_mps,
+            r.traffic
+                .agents
+                .iter()
+                .map(|a| (a.id.clone(), a.center.x, a.center.y, a.speed_mps))
+                .collect(),
+        ));
     }
 }
 
 /// Runs the expert from `s_m` along `route_id` at `speed_mps`; `each` runs before every step.
-fn run(loaded: &LoadedScenario, route_id: &str, s_m: f64, speed_mps: f64, steps: u64, each: &mut dyn FnMut(&mut SumoTraffic, u64)) -> (Option<Outcome>, Log, EgoRoute) {
+fn run(
+    loaded: &LoadedScenario,
+    route_id: &str,
+    s_m: f64,
+    speed_mps: f64,
+    steps: u64,
+    each: &mut dyn FnMut(&mut SumoTraffic, u64),
+) -> (Option<Outcome>, Log, EgoRoute) {
     run_after(loaded, route_id, s_m, speed_mps, 0, steps, each)
 }
 
 /// Like [`run`], with `pre_steps` of traffic (and `each`) before the ego spawns.
-fn run_after(loaded: &LoadedScenario, route_id: &str, s_m: f64, speed_mps: f64, pre_steps: u64, steps: u64, each: &mut dyn FnMut(&mut SumoTraffic, u64)) -> (Option<Outcome>, Log, EgoRoute) {
+fn run_after(
+    loaded: &LoadedScenario,
+    route_id: &str,
+    s_m: f64,
+    speed_mps: f64,
+    pre_steps: u64,
+    steps: u64,
+    each: &mut dyn FnMut(&mut SumoTraffic, u64),
+) -> (Option<Outcome>, Log, EgoRoute) {
     let rt = flowsim::runtime::Runtime::discover().expect("venv");
     let spec = loaded.scenario.route(route_id).expect("route").clone();
     let route = EgoRoute::new(&loaded.map, &spec.edges).expect("ego route");
-    let mut traffic = SumoTraffic::start(&rt, &root(), &loaded.scenario, &loaded.map, 3, 300.0).expect("SUMO");
+    let mut traffic =
+        SumoTraffic::start(&rt, &root(), &loaded.scenario, &loaded.map, 3, 300.0).expect("SUMO");
     let params = VehicleParams::mid_size_suv();
     let p = route.centerline.point_at(s_m);
-    let ego = EgoState { x_m: p.x, y_m: p.y, heading_rad: route.centerline.heading_at(s_m), speed_mps };
+    let ego = EgoState {
+        x_m: p.x,
+        y_m: p.y,
+        heading_rad: route.centerline.heading_at(s_m),
+        speed_mps,
+    };
     for k in 0..pre_steps {
         each(&mut traffic, k);
         traffic.step(None).expect("step");
     }
     traffic.step(None).expect("step");
-    traffic.spawn_ego(&route.edges, &EgoPlacement { center: p, heading_rad: ego.heading_rad, speed_mps, length_m: params.length_m }).expect("ego");
+    traffic
+        .spawn_ego(
+            &route.edges,
+            &EgoPlacement {
+                center: p,
+                heading_rad: ego.heading_rad,
+                speed_mps,
+                length_m: params.length_m,
+            },
+        )
+        .expect("ego");
     let mut vehicle = Kinematic::new(&params);
     vehicle.reset(&ego);
     let mut state = SimState::new(ego, s_m, traffic.frame().time_secs);
-    let ctx = EpisodeContext { scenario: &loaded.scenario, map: &loaded.map, route: &route, params, drivable: &loaded.drivable };
+    let ctx = EpisodeContext {
+        scenario: &loaded.scenario,
+        map: &loaded.map,
+        route: &route,
+        params,
+        drivable: &loaded.drivable,
+    };
     let mut expert = Expert::default();
     let mut log = Log::default();
     for k in pre_steps..pre_steps + steps {
         each(&mut traffic, k);
-        if let Some(o) = flowsim::sim::step(&mut state, &ctx, &mut traffic, &mut expert, &mut vehicle, &mut [&mut log]) {
+        if let Some(o) = flowsim::sim::step(
+            &mut state,
+            &ctx,
+            &mut traffic,
+            &mut expert,
+            &mut vehicle,
+            &mut [&mut log],
+        ) {
             return (Some(o), log, route);
         }
     }
@@ -77,14 +129,23 @@ fn the_expert_stops_at_a_red_light() {
     let n = map.tl_logics[0].phases[0].state.len();
     let red: String = "r".repeat(n);
     let route_id = loaded.scenario.routes[0].id.clone();
-    let (outcome, log, route) = run(&loaded, &route_id, 20.0, 8.0, 600, &mut |t, _| t.sumo().set_light_state(&tl, &red).expect("red"));
+    let (outcome, log, route) = run(&loaded, &route_id, 20.0, 8.0, 600, &mut |t, _| {
+        t.sumo().set_light_state(&tl, &red).expect("red")
+    });
     assert!(outcome.is_none(), "{outcome:?}");
-    let line = map.stop_lines().into_iter().find(|l| l.kind == LineKind::TrafficLight && route.lanes.lanes.contains(&l.lane)).expect("a light on the route");
+    let line = map
+        .stop_lines()
+        .into_iter()
+        .find(|l| l.kind == LineKind::TrafficLight && route.lanes.lanes.contains(&l.lane))
+        .expect("a light on the route");
     let s_line = route.centerline.project(line.center).s_m;
     let (_, progress, speed, _) = log.steps.last().expect("steps").clone();
     assert!(speed < 0.1, "stopped: {speed}");
     let front = progress + VehicleParams::mid_size_suv().length_m / 2.0;
-    assert!(front < s_line && front > s_line - 6.0, "front {front:.1} m, line at {s_line:.1} m");
+    assert!(
+        front < s_line && front > s_line - 6.0,
+        "front {front:.1} m, line at {s_line:.1} m"
+    );
 }
 
 #[test]
@@ -92,11 +153,27 @@ fn the_expert_yields_at_a_roundabout_entry_to_a_circulating_car() {
     let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
     let loaded = quiet("parma_roundabout_03");
     let s = &loaded.scenario;
-    let ego_route = s.routes.iter().find(|r| r.entry == "e0").expect("route from e0").clone();
+    let ego_route = s
+        .routes
+        .iter()
+        .find(|r| r.entry == "e0")
+        .expect("route from e0")
+        .clone();
     let ego_r = EgoRoute::new(&loaded.map, &ego_route.edges).expect("ego route");
     // Where the ego joins the ring: the start of its first lane on a roundabout edge.
-    let ring: Vec<_> = loaded.map.roundabouts.iter().flat_map(|r| r.edges.iter().copied()).collect();
-    let ring_lane = ego_r.lanes.lanes.iter().copied().find(|l| ring.contains(&loaded.map.lane(*l).edge)).expect("a ring lane on the route");
+    let ring: Vec<_> = loaded
+        .map
+        .roundabouts
+        .iter()
+        .flat_map(|r| r.edges.iter().copied())
+        .collect();
+    let ring_lane = ego_r
+        .lanes
+        .lanes
+        .iter()
+        .copied()
+        .find(|l| ring.contains(&loaded.map.lane(*l).edge))
+        .expect("a ring lane on the route");
     let merge = loaded.map.lane(ring_lane).shape.points[0];
     // A car from another arm whose route passes that point on the ring.
     let car_route = s
@@ -105,7 +182,8 @@ fn the_expert_yields_at_a_roundabout_entry_to_a_circulating_car() {
         .filter(|r| r.entry != "e0" && r.exit != ego_route.exit)
         .find(|r| {
             let er = EgoRoute::new(&loaded.map, &r.edges).expect("route");
-            (0..(er.length_m() as usize)).any(|k| (er.centerline.point_at(k as f64) - merge).norm() < 2.0)
+            (0..(er.length_m() as usize))
+                .any(|k| (er.centerline.point_at(k as f64) - merge).norm() < 2.0)
         })
         .expect("a route through the ego's merge point")
         .edges
@@ -115,13 +193,26 @@ fn the_expert_yields_at_a_roundabout_entry_to_a_circulating_car() {
     let mut notes = String::new();
     // The car starts first; the ego follows after `delay` steps, so they meet at the merge.
     for delay in [40u64, 80, 120, 160, 200] {
-        let (outcome, log, route) = run_after(&loaded, &ego_route.id, 20.0, 5.0, delay, 900, &mut |t, k| {
-            if k == 0 {
-                t.sumo().add_route("ring_car", &car_route).expect("route");
-                t.sumo().add_vehicle("ring_car", "ring_car", "DEFAULT_VEHTYPE").expect("car");
-            }
-        });
-        assert!(!matches!(outcome, Some(Outcome::Collision { .. })), "delay {delay}: {outcome:?}");
+        let (outcome, log, route) = run_after(
+            &loaded,
+            &ego_route.id,
+            20.0,
+            5.0,
+            delay,
+            900,
+            &mut |t, k| {
+                if k == 0 {
+                    t.sumo().add_route("ring_car", &car_route).expect("route");
+                    t.sumo()
+                        .add_vehicle("ring_car", "ring_car", "DEFAULT_VEHTYPE")
+                        .expect("car");
+                }
+            },
+        );
+        assert!(
+            !matches!(outcome, Some(Outcome::Collision { .. })),
+            "delay {delay}: {outcome:?}"
+        );
         let s_merge = route.centerline.project(merge).s_m;
         let mut best = (f64::INFINITY, 0.0, 0.0, 0u64);
         for (step, progress, speed, agents) in &log.steps {
@@ -147,7 +238,10 @@ fn the_expert_yields_at_a_roundabout_entry_to_a_circulating_car() {
             break;
         }
     }
-    assert!(yielded, "the ego never waited for the circulating car (closest approach {closest:.1} m): {notes}");
+    assert!(
+        yielded,
+        "the ego never waited for the circulating car (closest approach {closest:.1} m): {notes}"
+    );
 }
 
 #[test]
@@ -157,19 +251,38 @@ fn the_expert_follows_a_slower_leader() {
     let edges = loaded.scenario.routes[0].edges.clone();
     let route_id = loaded.scenario.routes[0].id.clone();
     let map = &loaded.map;
-    let lane_index = map.edge(map.edge_by_name(&edges[0]).expect("edge")).lanes.iter().map(|l| map.lane(*l)).find(|l| l.for_vehicles).expect("lane").index;
+    let lane_index = map
+        .edge(map.edge_by_name(&edges[0]).expect("edge"))
+        .lanes
+        .iter()
+        .map(|l| map.lane(*l))
+        .find(|l| l.for_vehicles)
+        .expect("lane")
+        .index;
     // A 3 m/s crawler 45 m ahead of the ego, which starts at 8 m/s.
     let (outcome, log, _) = run(&loaded, &route_id, 15.0, 8.0, 500, &mut |t, k| {
         if k == 0 {
             t.sumo().add_route("lead", &edges).expect("route");
-            t.sumo().add_vehicle_at("leader", "lead", lane_index, 60.0, 3.0, 3.0).expect("leader");
+            t.sumo()
+                .add_vehicle_at("leader", "lead", lane_index, 60.0, 3.0, 3.0)
+                .expect("leader");
         }
     });
-    assert!(!matches!(outcome, Some(Outcome::Collision { .. })), "{outcome:?}");
-    let seen: Vec<&StepRow> = log.steps.iter().filter(|s| s.3.iter().any(|a| a.0 == "leader")).collect();
+    assert!(
+        !matches!(outcome, Some(Outcome::Collision { .. })),
+        "{outcome:?}"
+    );
+    let seen: Vec<&StepRow> = log
+        .steps
+        .iter()
+        .filter(|s| s.3.iter().any(|a| a.0 == "leader"))
+        .collect();
     assert!(seen.len() > 200, "leader present for {} steps", seen.len());
     let (_, _, ego_speed, _) = seen[seen.len() - 1];
-    assert!(*ego_speed < 3.5, "the ego slowed to the leader's pace: {ego_speed:.2} m/s");
+    assert!(
+        *ego_speed < 3.5,
+        "the ego slowed to the leader's pace: {ego_speed:.2} m/s"
+    );
 }
 
 #[test]
@@ -181,10 +294,24 @@ fn the_expert_keeps_every_corner_on_the_road_through_tight_roundabout_entries() 
     for (name, init) in [("parma_roundabout_02", 1), ("parma_roundabout_04", 0)] {
         let (scenario, _) = flowsim::scenario::Scenario::resolve(name).expect("scenario");
         let loaded = LoadedScenario::load(&root(), scenario).expect("load");
-        let mut vehicle = flowsim::vehicle::by_name("learned", &root().join("models/dynamics")).expect("dynamics model");
-        let summary = loaded.run(&rt, init, None, &mut Expert::default(), vehicle.as_mut(), &mut []).expect("episode");
+        let mut vehicle = flowsim::vehicle::by_name("learned", &root().join("models/dynamics"))
+            .expect("dynamics model");
+        let summary = loaded
+            .run(
+                &rt,
+                init,
+                None,
+                &mut Expert::default(),
+                vehicle.as_mut(),
+                &mut [],
+            )
+            .expect("episode");
         assert_eq!(summary.outcome, Outcome::Success, "{name} init {init}");
-        assert!(summary.dac_ok, "{name} init {init}: off the road at {:?}", summary.first_off_drivable);
+        assert!(
+            summary.dac_ok,
+            "{name} init {init}: off the road at {:?}",
+            summary.first_off_drivable
+        );
     }
 }
 
@@ -196,7 +323,15 @@ struct Poses(Vec<PoseRow>);
 
 impl Observer for Poses {
     fn on_step(&mut self, r: &StepRecord<'_>) {
-        self.0.push((r.ego.x_m, r.ego.y_m, r.traffic.agents.iter().find(|a| a.id == "fast").map(|a| (a.center.x, a.center.y))));
+        self.0.push((
+            r.ego.x_m,
+            r.ego.y_m,
+            r.traffic
+                .agents
+                .iter()
+                .find(|a| a.id == "fast")
+                .map(|a| (a.center.x, a.center.y)),
+        ));
     }
 }
 
@@ -212,40 +347,89 @@ fn the_expert_waits_for_a_gap_before_changing_lanes_off_an_on_ramp() {
         .iter()
         .find_map(|r| {
             let er = EgoRoute::new(map, &r.edges).expect("route");
-            er.lanes.lanes.windows(2).find(|w| map.lane(w[0]).edge == map.lane(w[1]).edge).map(|w| (r.clone(), w[0], w[1]))
+            er.lanes
+                .lanes
+                .windows(2)
+                .find(|w| map.lane(w[0]).edge == map.lane(w[1]).edge)
+                .map(|w| (r.clone(), w[0], w[1]))
         })
         .expect("a route with a lane change inside an edge");
     let route = EgoRoute::new(map, &spec.edges).expect("route");
     let edge = map.edge(map.lane(to).edge).sumo_id.clone();
-    let s_edge = route.driven.iter().find(|(l, _)| *l == to).expect("target lane on the centreline").1;
-    let car_edges: Vec<String> = spec.edges.iter().skip_while(|e| **e != edge).cloned().collect();
+    let s_edge = route
+        .driven
+        .iter()
+        .find(|(l, _)| *l == to)
+        .expect("target lane on the centreline")
+        .1;
+    let car_edges: Vec<String> = spec
+        .edges
+        .iter()
+        .skip_while(|e| **e != edge)
+        .cloned()
+        .collect();
     let to_index = map.lane(to).index;
     // The ego 8 m into the edge at 8 m/s on the acceleration lane; a car at 13 m/s comes up the
     // target lane from 7 m behind.
     let rt = flowsim::runtime::Runtime::discover().expect("venv");
-    let mut traffic = SumoTraffic::start(&rt, &root(), &loaded.scenario, map, 3, 300.0).expect("SUMO");
+    let mut traffic =
+        SumoTraffic::start(&rt, &root(), &loaded.scenario, map, 3, 300.0).expect("SUMO");
     let params = VehicleParams::mid_size_suv();
     let s0 = s_edge + 8.0;
     let p = route.centerline.point_at(s0);
-    let ego = EgoState { x_m: p.x, y_m: p.y, heading_rad: route.centerline.heading_at(s0), speed_mps: 8.0 };
+    let ego = EgoState {
+        x_m: p.x,
+        y_m: p.y,
+        heading_rad: route.centerline.heading_at(s0),
+        speed_mps: 8.0,
+    };
     traffic.step(None).expect("step");
-    traffic.spawn_ego(&route.edges, &EgoPlacement { center: p, heading_rad: ego.heading_rad, speed_mps: 8.0, length_m: params.length_m }).expect("ego");
+    traffic
+        .spawn_ego(
+            &route.edges,
+            &EgoPlacement {
+                center: p,
+                heading_rad: ego.heading_rad,
+                speed_mps: 8.0,
+                length_m: params.length_m,
+            },
+        )
+        .expect("ego");
     traffic.sumo().add_route("fast", &car_edges).expect("route");
-    traffic.sumo().add_vehicle_at("fast", "fast", to_index, 1.0, 13.0, 13.0).expect("car");
+    traffic
+        .sumo()
+        .add_vehicle_at("fast", "fast", to_index, 1.0, 13.0, 13.0)
+        .expect("car");
     let mut vehicle = Kinematic::new(&params);
     vehicle.reset(&ego);
     let mut state = SimState::new(ego, s0, traffic.frame().time_secs);
-    let ctx = EpisodeContext { scenario: &loaded.scenario, map, route: &route, params, drivable: &loaded.drivable };
+    let ctx = EpisodeContext {
+        scenario: &loaded.scenario,
+        map,
+        route: &route,
+        params,
+        drivable: &loaded.drivable,
+    };
     let mut expert = Expert::default();
     let mut poses = Poses::default();
     let mut outcome = None;
     for _ in 0..200 {
-        if let Some(o) = flowsim::sim::step(&mut state, &ctx, &mut traffic, &mut expert, &mut vehicle, &mut [&mut poses]) {
+        if let Some(o) = flowsim::sim::step(
+            &mut state,
+            &ctx,
+            &mut traffic,
+            &mut expert,
+            &mut vehicle,
+            &mut [&mut poses],
+        ) {
             outcome = Some(o);
             break;
         }
     }
-    assert!(!matches!(outcome, Some(Outcome::Collision { .. })), "{outcome:?}");
+    assert!(
+        !matches!(outcome, Some(Outcome::Collision { .. })),
+        "{outcome:?}"
+    );
     let target = &map.lane(to).shape;
     let half_lane = map.lane(to).width_m / 2.0;
     let mut passed = false;
@@ -257,7 +441,14 @@ fn the_expert_waits_for_a_gap_before_changing_lanes_off_an_on_ramp() {
             let c = target.project(v2(*cx, *cy));
             // Until the car is clear ahead, the ego's centre stays off the target lane.
             if c.s_m < e.s_m + params.length_m {
-                assert!(e.d_m.abs() > half_lane, "ego moved into {} beside the car: lateral {:.2} m, car {:.1} m along vs ego {:.1} m", map.lane(to).sumo_id, e.d_m, c.s_m, e.s_m);
+                assert!(
+                    e.d_m.abs() > half_lane,
+                    "ego moved into {} beside the car: lateral {:.2} m, car {:.1} m along vs ego {:.1} m",
+                    map.lane(to).sumo_id,
+                    e.d_m,
+                    c.s_m,
+                    e.s_m
+                );
             } else {
                 passed = true;
             }
@@ -266,5 +457,9 @@ fn the_expert_waits_for_a_gap_before_changing_lanes_off_an_on_ramp() {
             return;
         }
     }
-    panic!("the ego never changed from {} to {} after the car passed (car seen {seen} steps, passed: {passed})", map.lane(from).sumo_id, map.lane(to).sumo_id);
+    panic!(
+        "the ego never changed from {} to {} after the car passed (car seen {seen} steps, passed: {passed})",
+        map.lane(from).sumo_id,
+        map.lane(to).sumo_id
+    );
 }

@@ -23,14 +23,32 @@ fn golden(name: &str, actual: &str) {
         std::fs::write(&path, actual).expect("write golden");
         return;
     }
-    let expected = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{} is missing: run with FLOWSIM_UPDATE_GOLDEN=1", path.display()));
-    assert_eq!(expected, actual, "{} differs (FLOWSIM_UPDATE_GOLDEN=1 regenerates it)", path.display());
+    let expected = std::fs::read_to_string(&path).unwrap_or_else(|_| {
+        panic!(
+            "{} is missing: run with FLOWSIM_UPDATE_GOLDEN=1",
+            path.display()
+        )
+    });
+    assert_eq!(
+        expected,
+        actual,
+        "{} differs (FLOWSIM_UPDATE_GOLDEN=1 regenerates it)",
+        path.display()
+    );
 }
 
 #[test]
 fn golden_summaries_of_imported_nets() {
-    for name in ["parma_roundabout_03", "parma_crossroad_04", "parma_crossroad_05", "parma_tjunction_02", "parma_highway_03", "parma_heldout_03"] {
-        let map = Map::load(&root().join("sumo_nets").join(format!("{name}.net.xml"))).expect("load");
+    for name in [
+        "parma_roundabout_03",
+        "parma_crossroad_04",
+        "parma_crossroad_05",
+        "parma_tjunction_02",
+        "parma_highway_03",
+        "parma_heldout_03",
+    ] {
+        let map =
+            Map::load(&root().join("sumo_nets").join(format!("{name}.net.xml"))).expect("load");
         golden(&format!("maps/{name}.txt"), &map.summary());
     }
 }
@@ -45,30 +63,62 @@ fn catalog_has_50_scenarios_with_10_initial_conditions_each() {
     assert!(all.iter().any(|s| s.name == "parma_roundabout_03"));
     let id: Vec<&Scenario> = all.iter().filter(|s| s.split == Split::Id).collect();
     let roundabouts = id.iter().filter(|s| s.category.is_roundabout()).count();
-    assert_eq!(roundabouts, 15, "15 of 40 in-distribution scenarios (37.5%) are roundabouts");
+    assert_eq!(
+        roundabouts, 15,
+        "15 of 40 in-distribution scenarios (37.5%) are roundabouts"
+    );
 }
 
 #[test]
 fn invariants_hold_and_every_route_resolves_on_all_50_nets() {
     for s in catalog() {
         let map = Map::load(&s.net_path(&root())).unwrap_or_else(|e| panic!("{}: {e}", s.name));
-        assert!(map.violations().is_empty(), "{}: {:?}", s.name, map.violations());
-        assert!(map.warnings().is_empty(), "{}: {:?}", s.name, map.warnings());
-        s.check_routes(&map).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+        assert!(
+            map.violations().is_empty(),
+            "{}: {:?}",
+            s.name,
+            map.violations()
+        );
+        assert!(
+            map.warnings().is_empty(),
+            "{}: {:?}",
+            s.name,
+            map.warnings()
+        );
+        s.check_routes(&map)
+            .unwrap_or_else(|e| panic!("{}: {e}", s.name));
         for ic in &s.initial_conditions {
             let route = s.route(&ic.route).expect("route id");
             let first = map.edge_by_name(&route.edges[0]).expect("first edge");
-            let last = map.edge_by_name(route.edges.last().expect("edges")).expect("last edge");
-            let lanes = map.route(first, last).unwrap_or_else(|| panic!("{} ic {}: no lane route", s.name, ic.index));
-            assert_eq!(map.route_edges(&lanes), route.edges, "{} ic {}", s.name, ic.index);
+            let last = map
+                .edge_by_name(route.edges.last().expect("edges"))
+                .expect("last edge");
+            let lanes = map
+                .route(first, last)
+                .unwrap_or_else(|| panic!("{} ic {}: no lane route", s.name, ic.index));
+            assert_eq!(
+                map.route_edges(&lanes),
+                route.edges,
+                "{} ic {}",
+                s.name,
+                ic.index
+            );
         }
         // Spatial queries agree with the geometry: a lane's midpoint is nearest to that lane.
-        let lane = map.lanes.iter().position(|l| l.for_vehicles).expect("a vehicle lane");
+        let lane = map
+            .lanes
+            .iter()
+            .position(|l| l.for_vehicles)
+            .expect("a vehicle lane");
         let l = &map.lanes[lane];
         let mid = l.shape.point_at(l.shape.length_m() / 2.0);
         let (_, frenet) = map.nearest_lane(mid).expect("nearest");
         assert!(frenet.d_m.abs() < 1e-6, "{}: {frenet:?}", s.name);
-        assert!(map.drivable_area().contains(mid), "{}: lane midpoint is drivable", s.name);
+        assert!(
+            map.drivable_area().contains(mid),
+            "{}: lane midpoint is drivable",
+            s.name
+        );
     }
 }
 
@@ -77,16 +127,31 @@ fn map_build_regenerates_the_committed_extract_and_nets_byte_for_byte() {
     let rt = Runtime::discover().expect("venv");
     let (data, catalog) = flowsim::osm::synth::generate();
     let committed = std::fs::read_to_string(root().join("osm/parma.osm")).expect("osm/parma.osm");
-    assert!(data.to_xml() == committed, "osm synth differs from osm/parma.osm");
+    assert!(
+        data.to_xml() == committed,
+        "osm synth differs from osm/parma.osm"
+    );
     let dir = tempfile::tempdir().expect("tempdir");
     let osm_path = root().join("osm/parma.osm");
     for entry in catalog {
         let s = Scenario::resolve(&entry.name).expect("scenario").0;
         let out = dir.path().join(format!("{}.net.xml", s.name));
-        flowsim::map::build::build_net(&rt, &s.name, &data, &osm_path, &s.bbox().expect("bbox"), &out).expect("build");
+        flowsim::map::build::build_net(
+            &rt,
+            &s.name,
+            &data,
+            &osm_path,
+            &s.bbox().expect("bbox"),
+            &out,
+        )
+        .expect("build");
         let fresh = std::fs::read(&out).expect("fresh");
         let kept = std::fs::read(s.net_path(&root())).expect("committed");
-        assert!(fresh == kept, "{}: rebuilt net differs from the committed one", s.name);
+        assert!(
+            fresh == kept,
+            "{}: rebuilt net differs from the committed one",
+            s.name
+        );
     }
 }
 
@@ -96,20 +161,34 @@ fn pbf_import_round_trips_through_osmium() {
     assert!(osmium.exists(), "osmium-tool is missing: run tools/setup");
     let dir = tempfile::tempdir().expect("tempdir");
     let data = OsmData::read_xml(&root().join("osm/parma.osm")).expect("read");
-    let s = Scenario::resolve("parma_roundabout_03").expect("scenario").0;
+    let s = Scenario::resolve("parma_roundabout_03")
+        .expect("scenario")
+        .0;
     let bbox = s.bbox().expect("bbox");
     let crop = data.crop(&bbox);
     let xml = dir.path().join("crop.osm");
     let pbf = dir.path().join("crop.osm.pbf");
     std::fs::write(&xml, data.to_xml()).expect("write xml");
-    let status = std::process::Command::new(osmium).arg("cat").arg(&xml).arg("-o").arg(&pbf).arg("--overwrite").status().expect("osmium");
+    let status = std::process::Command::new(osmium)
+        .arg("cat")
+        .arg(&xml)
+        .arg("-o")
+        .arg(&pbf)
+        .arg("--overwrite")
+        .status()
+        .expect("osmium");
     assert!(status.success());
     let back = flowsim::osm::pbf::read(&pbf, Some(&bbox)).expect("pbf import");
     assert_eq!(back.ways, crop.ways, "complete ways in the bbox");
     assert_eq!(back.nodes.len(), crop.nodes.len());
     for (id, n) in &crop.nodes {
         let m = &back.nodes[id];
-        assert!((m.lat_deg - n.lat_deg).abs() < 1e-9 && (m.lon_deg - n.lon_deg).abs() < 1e-9 && m.tags == n.tags, "node {id}");
+        assert!(
+            (m.lat_deg - n.lat_deg).abs() < 1e-9
+                && (m.lon_deg - n.lon_deg).abs() < 1e-9
+                && m.tags == n.tags,
+            "node {id}"
+        );
     }
     // And through the CLI: the imported XML equals our own crop's XML.
     let out = dir.path().join("imported.osm");
@@ -122,7 +201,14 @@ fn pbf_import_round_trips_through_osmium() {
         .arg(&out)
         .output()
         .expect("flowsim osm import");
-    assert!(cli.status.success(), "{}", String::from_utf8_lossy(&cli.stderr));
-    assert_eq!(std::fs::read_to_string(&out).expect("imported"), crop.to_xml());
+    assert!(
+        cli.status.success(),
+        "{}",
+        String::from_utf8_lossy(&cli.stderr)
+    );
+    assert_eq!(
+        std::fs::read_to_string(&out).expect("imported"),
+        crop.to_xml()
+    );
     let _ = BBox::from_array(s.bbox).expect("bbox");
 }

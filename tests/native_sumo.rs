@@ -9,7 +9,15 @@ fn libsumo_moves_vehicles_on_a_generated_grid() {
     let net = dir.path().join("grid.net.xml");
     let status = rt
         .sumo_command("netgenerate")
-        .args(["--grid", "--grid.number", "3", "--grid.length", "100", "--default.lanenumber", "1"])
+        .args([
+            "--grid",
+            "--grid.number",
+            "3",
+            "--grid.length",
+            "100",
+            "--default.lanenumber",
+            "1",
+        ])
         .arg("--output-file")
         .arg(&net)
         .status()
@@ -19,9 +27,11 @@ fn libsumo_moves_vehicles_on_a_generated_grid() {
     let mut sumo = Sumo::start(&rt, &SumoConfig::new(&net, 42)).expect("start SUMO");
     // A second simulation in the same process is refused, not silently shared.
     assert!(Sumo::start(&rt, &SumoConfig::new(&net, 42)).is_err());
-    sumo.add_route("north", &["A0A1".to_owned(), "A1A2".to_owned()]).expect("route");
+    sumo.add_route("north", &["A0A1".to_owned(), "A1A2".to_owned()])
+        .expect("route");
     for i in 0..3 {
-        sumo.add_vehicle(&format!("veh{i}"), "north", "DEFAULT_VEHTYPE").expect("vehicle");
+        sumo.add_vehicle(&format!("veh{i}"), "north", "DEFAULT_VEHTYPE")
+            .expect("vehicle");
     }
     let mut first_seen = std::collections::BTreeMap::new();
     let mut last_seen = std::collections::BTreeMap::new();
@@ -33,8 +43,15 @@ fn libsumo_moves_vehicles_on_a_generated_grid() {
             last_seen.insert(id, pos);
         }
     }
-    assert!((sumo.time_secs().expect("time") - 10.0).abs() < 1e-9, "200 steps of 50 ms");
-    assert_eq!(first_seen.len(), 3, "all three vehicles were inserted: {first_seen:?}");
+    assert!(
+        (sumo.time_secs().expect("time") - 10.0).abs() < 1e-9,
+        "200 steps of 50 ms"
+    );
+    assert_eq!(
+        first_seen.len(),
+        3,
+        "all three vehicles were inserted: {first_seen:?}"
+    );
     for (id, (x0, y0)) in &first_seen {
         let (x1, y1) = last_seen[id];
         let moved_m = (x1 - x0).hypot(y1 - y0);

@@ -8,10 +8,13 @@ fn every_committed_net_steps_100_times_in_libsumo() {
     let rt = Runtime::discover().expect("venv");
     let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     for s in scenario::list(&root).expect("scenarios") {
-        let mut sumo = Sumo::start(&rt, &SumoConfig::new(s.net_path(&root), 1)).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+        let mut sumo = Sumo::start(&rt, &SumoConfig::new(s.net_path(&root), 1))
+            .unwrap_or_else(|e| panic!("{}: {e}", s.name));
         let route = &s.routes[0];
-        sumo.add_route("probe", &route.edges).unwrap_or_else(|e| panic!("{}: {e}", s.name));
-        sumo.add_vehicle("probe0", "probe", "DEFAULT_VEHTYPE").unwrap_or_else(|e| panic!("{}: {e}", s.name));
+        sumo.add_route("probe", &route.edges)
+            .unwrap_or_else(|e| panic!("{}: {e}", s.name));
+        sumo.add_vehicle("probe0", "probe", "DEFAULT_VEHTYPE")
+            .unwrap_or_else(|e| panic!("{}: {e}", s.name));
         for _ in 0..100 {
             sumo.step().unwrap_or_else(|e| panic!("{}: {e}", s.name));
         }

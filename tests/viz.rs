@@ -21,18 +21,50 @@ fn an_episode_saved_to_rrd_reads_back_with_its_entities_and_steps() {
     let path = dir.path().join("episode.rrd");
     let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, RasterSpec::TINY);
     let bev_every = 20;
-    let mut logger = RerunLogger::new(&rt, &Sink::Save(path.clone()), &loaded.map, &route, layers, bev_every, VehicleParams::mid_size_suv()).expect("logger");
-    let summary = loaded.run(&rt, 0, None, &mut flowsim::planner::LaneFollower::default(), &mut flowsim::vehicle::Kinematic::new(&VehicleParams::mid_size_suv()), &mut [&mut logger]).expect("episode");
+    let mut logger = RerunLogger::new(
+        &rt,
+        &Sink::Save(path.clone()),
+        &loaded.map,
+        &route,
+        layers,
+        bev_every,
+        VehicleParams::mid_size_suv(),
+    )
+    .expect("logger");
+    let summary = loaded
+        .run(
+            &rt,
+            0,
+            None,
+            &mut flowsim::planner::LaneFollower::default(),
+            &mut flowsim::vehicle::Kinematic::new(&VehicleParams::mid_size_suv()),
+            &mut [&mut logger],
+        )
+        .expect("episode");
     logger.flush().expect("flush");
     assert!(logger.error().is_none(), "{:?}", logger.error());
     drop(logger);
-    let out = std::process::Command::new(rt.venv_bin("rerun")).args(["rrd", "print"]).arg(&path).env("RERUN_ANALYTICS", "0").output().expect("rerun rrd print");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = std::process::Command::new(rt.venv_bin("rerun"))
+        .args(["rrd", "print"])
+        .arg(&path)
+        .env("RERUN_ANALYTICS", "0")
+        .output()
+        .expect("rerun rrd print");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     // "Chunk(...) with N rows (...) - /entity - data columns: [...]"
     let mut rows: BTreeMap<String, u64> = BTreeMap::new();
     for line in text.lines().filter(|l| l.starts_with("Chunk(")) {
-        let n: u64 = line.split(" with ").nth(1).and_then(|r| r.split(' ').next()).and_then(|v| v.parse().ok()).expect("row count");
+        let n: u64 = line
+            .split(" with ")
+            .nth(1)
+            .and_then(|r| r.split(' ').next())
+            .and_then(|v| v.parse().ok())
+            .expect("row count");
         let entity = line.split(" - ").nth(1).expect("entity").to_owned();
         *rows.entry(entity).or_default() += n;
     }
@@ -59,10 +91,18 @@ fn an_episode_saved_to_rrd_reads_back_with_its_entities_and_steps() {
         "/scalars/route_progress_m",
         "/events",
     ] {
-        assert!(rows.contains_key(entity), "{entity} missing; have {:?}", rows.keys().collect::<Vec<_>>());
+        assert!(
+            rows.contains_key(entity),
+            "{entity} missing; have {:?}",
+            rows.keys().collect::<Vec<_>>()
+        );
     }
     assert!(summary.steps > 100, "{summary:?}");
     assert_eq!(rows["/world/ego"], summary.steps, "one ego row per step");
     assert_eq!(rows["/scalars/speed_mps"], summary.steps);
-    assert_eq!(rows["/bev/composite"], summary.steps.div_ceil(bev_every), "BEV decimated to every {bev_every} steps");
+    assert_eq!(
+        rows["/bev/composite"],
+        summary.steps.div_ceil(bev_every),
+        "BEV decimated to every {bev_every} steps"
+    );
 }

@@ -16,7 +16,11 @@ pub struct Augment {
 
 impl Default for Augment {
     fn default() -> Self {
-        Self { position_sigma_m: 0.3, heading_sigma_rad: 0.05, speed_sigma_frac: 0.1 }
+        Self {
+            position_sigma_m: 0.3,
+            heading_sigma_rad: 0.05,
+            speed_sigma_frac: 0.1,
+        }
     }
 }
 
@@ -33,7 +37,8 @@ impl Augment {
         for a in agents {
             a.center += v2(gaussian(&mut rng), gaussian(&mut rng)) * self.position_sigma_m;
             a.heading_rad += gaussian(&mut rng) * self.heading_sigma_rad;
-            a.speed_mps = (a.speed_mps * (1.0 + gaussian(&mut rng) * self.speed_sigma_frac)).max(0.0);
+            a.speed_mps =
+                (a.speed_mps * (1.0 + gaussian(&mut rng) * self.speed_sigma_frac)).max(0.0);
         }
     }
 }

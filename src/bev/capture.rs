@@ -24,12 +24,31 @@ pub struct BevCapture {
 impl BevCapture {
     pub fn new(layers: StaticLayers, params: VehicleParams, at_step: u64) -> Self {
         let spec: RasterSpec = layers.spec();
-        Self { layers, bev: Bev::new(spec), params, at_step, captured_step: None, captured_time_secs: 0.0, last: None }
+        Self {
+            layers,
+            bev: Bev::new(spec),
+            params,
+            at_step,
+            captured_step: None,
+            captured_time_secs: 0.0,
+            last: None,
+        }
     }
 
-    fn render_step(&mut self, step: u64, time_secs: f64, ego: &EgoState, agents: &[Agent], lights: &[LightState]) {
+    fn render_step(
+        &mut self,
+        step: u64,
+        time_secs: f64,
+        ego: &EgoState,
+        agents: &[Agent],
+        lights: &[LightState],
+    ) {
         let frame = FrameInput {
-            ego: Pose2 { x_m: ego.x_m, y_m: ego.y_m, heading_rad: ego.heading_rad },
+            ego: Pose2 {
+                x_m: ego.x_m,
+                y_m: ego.y_m,
+                heading_rad: ego.heading_rad,
+            },
             ego_speed_mps: ego.speed_mps,
             ego_length_m: self.params.length_m,
             ego_width_m: self.params.width_m,
@@ -48,10 +67,22 @@ impl Observer for BevCapture {
             return;
         }
         if rec.step >= self.at_step {
-            self.render_step(rec.step, rec.time_secs, rec.ego, &rec.traffic.agents, &rec.traffic.lights);
+            self.render_step(
+                rec.step,
+                rec.time_secs,
+                rec.ego,
+                &rec.traffic.agents,
+                &rec.traffic.lights,
+            );
             self.last = None;
         } else {
-            self.last = Some((rec.step, rec.time_secs, *rec.ego, rec.traffic.agents.clone(), rec.traffic.lights.clone()));
+            self.last = Some((
+                rec.step,
+                rec.time_secs,
+                *rec.ego,
+                rec.traffic.agents.clone(),
+                rec.traffic.lights.clone(),
+            ));
         }
     }
 

@@ -36,11 +36,20 @@ pub struct RasterSpec {
 
 impl RasterSpec {
     /// The paper's raster: 768 px at 0.25 m/px, 192 m square.
-    pub const PAPER: RasterSpec = RasterSpec { size_px: 768, m_per_px: 0.25 };
+    pub const PAPER: RasterSpec = RasterSpec {
+        size_px: 768,
+        m_per_px: 0.25,
+    };
     /// CPU preset: 192 px at 1 m/px, the same 192 m square.
-    pub const SMALL: RasterSpec = RasterSpec { size_px: 192, m_per_px: 1.0 };
+    pub const SMALL: RasterSpec = RasterSpec {
+        size_px: 192,
+        m_per_px: 1.0,
+    };
     /// Test preset: 64 px at 2 m/px, 128 m square.
-    pub const TINY: RasterSpec = RasterSpec { size_px: 64, m_per_px: 2.0 };
+    pub const TINY: RasterSpec = RasterSpec {
+        size_px: 64,
+        m_per_px: 2.0,
+    };
 
     pub fn extent_m(&self) -> f64 {
         self.size_px as f64 * self.m_per_px
@@ -74,7 +83,9 @@ pub fn speed_value(speed_mps: f64) -> u8 {
 
 /// Drivable-area value of a speed limit: 255 * min(limit / 40 m/s, 1), at least 1.
 pub fn limit_value(limit_mps: f64) -> u8 {
-    (255.0 * (limit_mps / LIMIT_SCALE_MPS).min(1.0)).round().max(1.0) as u8
+    (255.0 * (limit_mps / LIMIT_SCALE_MPS).min(1.0))
+        .round()
+        .max(1.0) as u8
 }
 
 /// Channel-4 value of a traffic light's state letter.
@@ -97,7 +108,11 @@ pub struct Bev {
 
 impl Bev {
     pub fn new(spec: RasterSpec) -> Self {
-        Self { spec, data: vec![0; CHANNELS * spec.size_px * spec.size_px], scratch: Vec::with_capacity(64) }
+        Self {
+            spec,
+            data: vec![0; CHANNELS * spec.size_px * spec.size_px],
+            scratch: Vec::with_capacity(64),
+        }
     }
     pub fn channel(&self, c: usize) -> &[u8] {
         let n = self.spec.size_px * self.spec.size_px;
@@ -138,7 +153,13 @@ pub struct StaticLayers {
 
 /// Fills a simple polygon given in pixel coordinates (x right, y down, pixel (i, j) centred at
 /// (j + 0.5, i + 0.5)) with the even-odd rule, calling `put(row, col_start, col_end)` per span.
-fn fill_polygon(points: &[(f64, f64)], rows: usize, cols: usize, xs: &mut Vec<f64>, mut put: impl FnMut(usize, usize, usize)) {
+fn fill_polygon(
+    points: &[(f64, f64)],
+    rows: usize,
+    cols: usize,
+    xs: &mut Vec<f64>,
+    mut put: impl FnMut(usize, usize, usize),
+) {
     if points.len() < 3 || rows == 0 || cols == 0 {
         return;
     }
@@ -193,7 +214,14 @@ impl StaticLayers {
         let rows = ((b[3] - b[1] + 2.0 * margin) / res).ceil() as usize;
         // Whole tiles only: round the grid up to a multiple of the tile size.
         let (cols, rows) = (cols.div_ceil(TILE) * TILE, rows.div_ceil(TILE) * TILE);
-        let mut layers = StaticLayers { spec, origin, cols, rows, cells: vec![[0; 4]; cols * rows], light_lines: Vec::new() };
+        let mut layers = StaticLayers {
+            spec,
+            origin,
+            cols,
+            rows,
+            cells: vec![[0; 4]; cols * rows],
+            light_lines: Vec::new(),
+        };
         // Drivable area: the faster limit wins where areas overlap.
         let mut polys: Vec<(crate::geom::Polygon, u8)> = Vec::new();
         for l in map.lanes.iter().filter(|l| l.for_vehicles) {
@@ -216,7 +244,9 @@ impl StaticLayers {
         }
         for l in route_lanes {
             let lane = map.lane(*l);
-            layers.fill_world(&lane.shape.buffer(lane.width_m).points, |cell| cell[1] = 255);
+            layers.fill_world(&lane.shape.buffer(lane.width_m).points, |cell| {
+                cell[1] = 255
+            });
         }
         let depth = (1.5 * res).max(0.5);
         for line in map.stop_lines() {
@@ -227,7 +257,11 @@ impl StaticLayers {
                 LineKind::AllWayStop => ALLWAY_STOP_VALUE,
                 LineKind::TrafficLight => {
                     if let (Some(tl), Some(k)) = (&line.tl, line.link_indices.first()) {
-                        layers.light_lines.push(LightLine { corners, tl_id: tl.clone(), link_index: *k as usize });
+                        layers.light_lines.push(LightLine {
+                            corners,
+                            tl_id: tl.clone(),
+                            link_index: *k as usize,
+                        });
                     }
                     continue;
                 }
@@ -244,7 +278,10 @@ impl StaticLayers {
     /// Calls `f(cell, row, col)` for every cell whose centre lies inside the world polygon.
     fn fill_world_at(&mut self, points: &[Vec2], mut f: impl FnMut(&mut [u8; 4], usize, usize)) {
         let res = self.spec.m_per_px;
-        let pts: Vec<(f64, f64)> = points.iter().map(|p| ((p.x - self.origin.x) / res, (p.y - self.origin.y) / res)).collect();
+        let pts: Vec<(f64, f64)> = points
+            .iter()
+            .map(|p| ((p.x - self.origin.x) / res, (p.y - self.origin.y) / res))
+            .collect();
         let cols = self.cols;
         let cells = &mut self.cells;
         let mut xs = Vec::new();
@@ -261,7 +298,16 @@ impl StaticLayers {
 
     /// Centre, tlLogic and link index of every traffic-light stop line.
     pub fn light_points(&self) -> Vec<(Vec2, String, usize)> {
-        self.light_lines.iter().map(|l| ((l.corners[0] + l.corners[2]) / 2.0, l.tl_id.clone(), l.link_index)).collect()
+        self.light_lines
+            .iter()
+            .map(|l| {
+                (
+                    (l.corners[0] + l.corners[2]) / 2.0,
+                    l.tl_id.clone(),
+                    l.link_index,
+                )
+            })
+            .collect()
     }
 }
 
@@ -289,19 +335,37 @@ pub struct PixelFromWorld {
 
 impl PixelFromWorld {
     pub fn new(ego: Pose2, spec: RasterSpec) -> Self {
-        Self { ego: v2(ego.x_m, ego.y_m), cos: ego.heading_rad.cos(), sin: ego.heading_rad.sin(), half: spec.size_px as f64 / 2.0, inv_res: 1.0 / spec.m_per_px }
+        Self {
+            ego: v2(ego.x_m, ego.y_m),
+            cos: ego.heading_rad.cos(),
+            sin: ego.heading_rad.sin(),
+            half: spec.size_px as f64 / 2.0,
+            inv_res: 1.0 / spec.m_per_px,
+        }
     }
     pub fn apply(&self, p: Vec2) -> (f64, f64) {
         let d = p - self.ego;
         let forward = self.cos * d.x + self.sin * d.y;
         let left = -self.sin * d.x + self.cos * d.y;
-        (self.half - left * self.inv_res, self.half - forward * self.inv_res)
+        (
+            self.half - left * self.inv_res,
+            self.half - forward * self.inv_res,
+        )
     }
 }
 
-fn fill_box(plane: &mut [u8], size: usize, to_px: &PixelFromWorld, corners: &[Vec2; 4], xs: &mut Vec<f64>, value: u8) {
+fn fill_box(
+    plane: &mut [u8],
+    size: usize,
+    to_px: &PixelFromWorld,
+    corners: &[Vec2; 4],
+    xs: &mut Vec<f64>,
+    value: u8,
+) {
     let pts = corners.map(|c| to_px.apply(c));
-    fill_polygon(&pts, size, size, xs, |r, c0, c1| plane[r * size + c0..r * size + c1].fill(value));
+    fill_polygon(&pts, size, size, xs, |r, c0, c1| {
+        plane[r * size + c0..r * size + c1].fill(value)
+    });
 }
 
 /// Renders one frame into `out` (same spec as the layers).
@@ -320,7 +384,10 @@ pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
     let to_grid = |forward_px: f64, left_px: f64| -> (f64, f64) {
         let wx = frame.ego.x_m + (c * forward_px - s * left_px) * spec.m_per_px;
         let wy = frame.ego.y_m + (s * forward_px + c * left_px) * spec.m_per_px;
-        ((wx - layers.origin.x) / spec.m_per_px, (wy - layers.origin.y) / spec.m_per_px)
+        (
+            (wx - layers.origin.x) / spec.m_per_px,
+            (wy - layers.origin.y) / spec.m_per_px,
+        )
     };
     const ONE: f64 = 65536.0;
     // The cache has the output's resolution; one column right is one pixel less "left".
@@ -332,10 +399,18 @@ pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
         let mut u = (gx * ONE) as i64;
         let mut v = (gy * ONE) as i64;
         let row = r * size..(r + 1) * size;
-        let (drow, rrow, grow) = (&mut drivable[row.clone()], &mut route[row.clone()], &mut regulations[row]);
+        let (drow, rrow, grow) = (
+            &mut drivable[row.clone()],
+            &mut route[row.clone()],
+            &mut regulations[row],
+        );
         for col in 0..size {
             let (ix, iy) = ((u >> 16) as u64, (v >> 16) as u64);
-            let cell = if ix < cols && iy < rows { layers.cells[tiled_index(iy as usize, ix as usize, layers.cols)] } else { [0; 4] };
+            let cell = if ix < cols && iy < rows {
+                layers.cells[tiled_index(iy as usize, ix as usize, layers.cols)]
+            } else {
+                [0; 4]
+            };
             drow[col] = cell[0];
             rrow[col] = cell[1] & route_value;
             grow[col] = cell[2];
@@ -352,12 +427,29 @@ pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
         if (a.center - ego_center).norm() > reach {
             continue;
         }
-        fill_box(obstacles, size, &to_px, &a.footprint().corners(), xs, speed_value(a.speed_mps));
+        fill_box(
+            obstacles,
+            size,
+            &to_px,
+            &a.footprint().corners(),
+            xs,
+            speed_value(a.speed_mps),
+        );
     }
-    let ego_box = crate::geom::OrientedBox { center: ego_center, heading_rad: frame.ego.heading_rad, length_m: frame.ego_length_m, width_m: frame.ego_width_m };
+    let ego_box = crate::geom::OrientedBox {
+        center: ego_center,
+        heading_rad: frame.ego.heading_rad,
+        length_m: frame.ego_length_m,
+        width_m: frame.ego_width_m,
+    };
     fill_box(obstacles, size, &to_px, &ego_box.corners(), xs, EGO_VALUE);
     for line in &layers.light_lines {
-        let letter = frame.lights.iter().find(|l| l.tl_id == line.tl_id).and_then(|l| l.state.chars().nth(line.link_index)).unwrap_or('O');
+        let letter = frame
+            .lights
+            .iter()
+            .find(|l| l.tl_id == line.tl_id)
+            .and_then(|l| l.state.chars().nth(line.link_index))
+            .unwrap_or('O');
         let value = light_value(letter);
         let pts = line.corners.map(|p| to_px.apply(p));
         fill_polygon(&pts, size, size, xs, |r, c0, c1| {

@@ -2,11 +2,19 @@
 //! paper's channel figure.
 use std::path::{Path, PathBuf};
 
-use super::{Bev, CH_DRIVABLE, CH_OBSTACLES, CH_REGULATIONS, CH_ROUTE, EGO_VALUE, LIGHT_GREEN_VALUE, LIGHT_RED_VALUE, LIGHT_YELLOW_VALUE};
+use super::{
+    Bev, CH_DRIVABLE, CH_OBSTACLES, CH_REGULATIONS, CH_ROUTE, EGO_VALUE, LIGHT_GREEN_VALUE,
+    LIGHT_RED_VALUE, LIGHT_YELLOW_VALUE,
+};
 
 pub const CHANNEL_NAMES: [&str; 4] = ["obstacles", "drivable", "route", "regulations"];
 
-pub fn encode(width: usize, height: usize, color: png::ColorType, data: &[u8]) -> Result<Vec<u8>, png::EncodingError> {
+pub fn encode(
+    width: usize,
+    height: usize,
+    color: png::ColorType,
+    data: &[u8],
+) -> Result<Vec<u8>, png::EncodingError> {
     let mut out = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut out, width as u32, height as u32);
@@ -22,7 +30,12 @@ pub fn encode(width: usize, height: usize, color: png::ColorType, data: &[u8]) -
 /// colours, the ego white and other agents orange by speed.
 pub fn composite(bev: &Bev) -> Vec<u8> {
     let n = bev.spec.size_px * bev.spec.size_px;
-    let (obs, drv, route, reg) = (bev.channel(CH_OBSTACLES), bev.channel(CH_DRIVABLE), bev.channel(CH_ROUTE), bev.channel(CH_REGULATIONS));
+    let (obs, drv, route, reg) = (
+        bev.channel(CH_OBSTACLES),
+        bev.channel(CH_DRIVABLE),
+        bev.channel(CH_ROUTE),
+        bev.channel(CH_REGULATIONS),
+    );
     let mut rgb = vec![0u8; 3 * n];
     for i in 0..n {
         let g = (u16::from(drv[i]) * 2 / 5) as u8;
@@ -52,11 +65,17 @@ pub fn write_all(bev: &Bev, path: &Path) -> std::io::Result<Vec<PathBuf>> {
     let size = bev.spec.size_px;
     let err = |e: png::EncodingError| std::io::Error::other(e.to_string());
     let mut written = vec![path.to_owned()];
-    crate::fsutil::write_atomic(path, &encode(size, size, png::ColorType::Rgb, &composite(bev)).map_err(err)?)?;
+    crate::fsutil::write_atomic(
+        path,
+        &encode(size, size, png::ColorType::Rgb, &composite(bev)).map_err(err)?,
+    )?;
     let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("bev");
     for (c, name) in CHANNEL_NAMES.iter().enumerate() {
         let p = path.with_file_name(format!("{stem}_{name}.png"));
-        crate::fsutil::write_atomic(&p, &encode(size, size, png::ColorType::Grayscale, bev.channel(c)).map_err(err)?)?;
+        crate::fsutil::write_atomic(
+            &p,
+            &encode(size, size, png::ColorType::Grayscale, bev.channel(c)).map_err(err)?,
+        )?;
         written.push(p);
     }
     Ok(written)

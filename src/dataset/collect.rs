@@ -34,12 +34,21 @@ pub enum CollectError {
     Io { path: String, cause: String },
     #[error("worker {worker}: {cause}")]
     Worker { worker: usize, cause: String },
-    #[error("only {found} of {wanted} episodes succeeded in {attempts} attempts (the limit): see the outcomes in the shards' footers")]
-    Exhausted { found: usize, wanted: usize, attempts: u64 },
+    #[error(
+        "only {found} of {wanted} episodes succeeded in {attempts} attempts (the limit): see the outcomes in the shards' footers"
+    )]
+    Exhausted {
+        found: usize,
+        wanted: usize,
+        attempts: u64,
+    },
 }
 
 fn io_err(path: &Path) -> impl Fn(std::io::Error) -> CollectError + '_ {
-    move |e| CollectError::Io { path: path.display().to_string(), cause: e.to_string() }
+    move |e| CollectError::Io {
+        path: path.display().to_string(),
+        cause: e.to_string(),
+    }
 }
 
 /// What a collection is: fixed at its first start, checked on every restart.
@@ -65,11 +74,17 @@ impl Settings {
         let mut all: Vec<Scenario> = crate::scenario::list(root)
             .map_err(|e| CollectError::Settings(e.to_string()))?
             .into_iter()
-            .filter(|s| s.split == self.split && (self.categories.is_empty() || self.categories.contains(&s.category)))
+            .filter(|s| {
+                s.split == self.split
+                    && (self.categories.is_empty() || self.categories.contains(&s.category))
+            })
             .collect();
         all.sort_by(|a, b| a.name.cmp(&b.name));
         if all.is_empty() {
-            return Err(CollectError::Settings(format!("no {:?} scenarios in the categories {:?}", self.split, self.categories)));
+            return Err(CollectError::Settings(format!(
+                "no {:?} scenarios in the categories {:?}",
+                self.split, self.categories
+            )));
         }
         Ok(all)
     }
@@ -87,17 +102,32 @@ pub struct Draw {
 /// Attempt `attempt`'s scenario and initial condition. Its traffic seed never equals one of the
 /// scenario's fixed evaluation seeds.
 pub fn draw(seed: u64, attempt: u64, scenarios: &[Scenario]) -> Draw {
-    let mut rng = SplitMix64::new(seed ^ attempt.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    let mut rng =
+        SplitMix64::new(seed ^ attempt.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
     let si = rng.below(scenarios.len());
     let s = &scenarios[si];
     let route = s.routes[rng.below(s.routes.len())].id.clone();
     let spawn_time_secs = (rng.range(5.0, 40.0) * 10.0).round() / 10.0;
     let speed_share = rng.range(0.0, 0.6);
     let mut traffic_seed = rng.next_u64() >> 33;
-    while s.initial_conditions.iter().any(|ic| ic.seed == traffic_seed) {
+    while s
+        .initial_conditions
+        .iter()
+        .any(|ic| ic.seed == traffic_seed)
+    {
         traffic_seed = rng.next_u64() >> 33;
     }
-    Draw { scenario: si, ic: InitialCondition { index: 0, seed: traffic_seed, route, spawn_time_secs, initial_speed_mps: 0.0 }, speed_share }
+    Draw {
+        scenario: si,
+        ic: InitialCondition {
+            index: 0,
+            seed: traffic_seed,
+            route,
+            spawn_time_secs,
+            initial_speed_mps: 0.0,
+        },
+        speed_share,
+    }
 }
 
 /// What a worker reports after each shard it writes (one JSON line on its stdout).
@@ -120,13 +150,22 @@ pub struct WorkerReport {
 pub fn scan(out: &Path) -> Result<BTreeMap<u64, (Attempt, PathBuf)>, CollectError> {
     let dir = out.join("shards");
     let mut map = BTreeMap::new();
-    let Ok(rd) = std::fs::read_dir(&dir) else { return Ok(map) };
-    let mut paths: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|x| x == "parquet")).collect();
+    let Ok(rd) = std::fs::read_dir(&dir) else {
+        return Ok(map);
+    };
+    let mut paths: Vec<PathBuf> = rd
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "parquet"))
+        .collect();
     paths.sort();
     for p in paths {
         for a in shard::footer(&p)?.attempts {
             if let Some((_, other)) = map.insert(a.attempt, (a, p.clone())) {
-                return Err(CollectError::Settings(format!("attempt recorded twice: in {} and {}", other.display(), p.display())));
+                return Err(CollectError::Settings(format!(
+                    "attempt recorded twice: in {} and {}",
+                    other.display(),
+                    p.display()
+                )));
             }
         }
     }
@@ -163,7 +202,10 @@ pub fn selection(done: &BTreeMap<u64, (Attempt, PathBuf)>, n: usize) -> Option<V
 }
 
 fn outcome_name(o: &Outcome) -> String {
-    serde_json::to_value(o).ok().and_then(|v| v.get("kind").and_then(|k| k.as_str()).map(str::to_owned)).unwrap_or_else(|| "error".to_owned())
+    serde_json::to_value(o)
+        .ok()
+        .and_then(|v| v.get("kind").and_then(|k| k.as_str()).map(str::to_owned))
+        .unwrap_or_else(|| "error".to_owned())
 }
 
 /// The most attempts a collection of `n` episodes makes before it gives up.
@@ -181,18 +223,41 @@ pub struct WorkerRole {
     pub episodes: usize,
 }
 
-pub fn worker(rt: &Runtime, root: &Path, out: &Path, role: WorkerRole, stop: &AtomicBool, report: &mut dyn Write) -> Result<(), CollectError> {
-    let WorkerRole { index: worker, jobs, episodes } = role;
-    let settings: Settings = serde_json::from_str(&std::fs::read_to_string(Settings::path(out)).map_err(io_err(&Settings::path(out)))?).map_err(|e| CollectError::Settings(format!("{}: {e}", Settings::path(out).display())))?;
+pub fn worker(
+    rt: &Runtime,
+    root: &Path,
+    out: &Path,
+    role: WorkerRole,
+    stop: &AtomicBool,
+    report: &mut dyn Write,
+) -> Result<(), CollectError> {
+    let WorkerRole {
+        index: worker,
+        jobs,
+        episodes,
+    } = role;
+    let settings: Settings = serde_json::from_str(
+        &std::fs::read_to_string(Settings::path(out)).map_err(io_err(&Settings::path(out)))?,
+    )
+    .map_err(|e| CollectError::Settings(format!("{}: {e}", Settings::path(out).display())))?;
     let scenarios = settings.scenarios(root)?;
     let done = scan(out)?;
-    let mut vehicle = crate::vehicle::by_name(&settings.vehicle, &settings.dynamics).map_err(|e| CollectError::Settings(e.to_string()))?;
+    let mut vehicle = crate::vehicle::by_name(&settings.vehicle, &settings.dynamics)
+        .map_err(|e| CollectError::Settings(e.to_string()))?;
     let mut loaded: HashMap<usize, LoadedScenario> = HashMap::new();
     let (mut eps, mut atts): (Vec<Episode>, Vec<Attempt>) = (Vec::new(), Vec::new());
     let (mut steps, mut started) = (0u64, std::time::Instant::now());
-    let mut flush = |eps: &mut Vec<Episode>, atts: &mut Vec<Attempt>, steps: &mut u64, started: &mut std::time::Instant| -> Result<bool, CollectError> {
-        let Some(first) = atts.first() else { return Ok(true) };
-        let path = out.join("shards").join(format!("shard-{:08}.parquet", first.attempt));
+    let mut flush = |eps: &mut Vec<Episode>,
+                     atts: &mut Vec<Attempt>,
+                     steps: &mut u64,
+                     started: &mut std::time::Instant|
+     -> Result<bool, CollectError> {
+        let Some(first) = atts.first() else {
+            return Ok(true);
+        };
+        let path = out
+            .join("shards")
+            .join(format!("shard-{:08}.parquet", first.attempt));
         shard::write(&path, eps, atts)?;
         let r = WorkerReport {
             worker,
@@ -209,30 +274,71 @@ pub fn worker(rt: &Runtime, root: &Path, out: &Path, role: WorkerRole, stop: &At
         *steps = 0;
         *started = std::time::Instant::now();
         // A closed pipe means the coordinator is gone: stop.
-        Ok(writeln!(report, "{}", serde_json::to_string(&r).expect("report serializes")).and_then(|_| report.flush()).is_ok())
+        Ok(writeln!(
+            report,
+            "{}",
+            serde_json::to_string(&r).expect("report serializes")
+        )
+        .and_then(|_| report.flush())
+        .is_ok())
     };
     let mut k = worker as u64;
     while k < max_attempts(episodes) && !stop.load(Ordering::SeqCst) {
         if !done.contains_key(&k) {
             let d = draw(settings.seed, k, &scenarios);
             if let std::collections::hash_map::Entry::Vacant(v) = loaded.entry(d.scenario) {
-                v.insert(LoadedScenario::load(root, scenarios[d.scenario].clone()).map_err(|e| CollectError::Settings(e.to_string()))?);
+                v.insert(
+                    LoadedScenario::load(root, scenarios[d.scenario].clone())
+                        .map_err(|e| CollectError::Settings(e.to_string()))?,
+                );
             }
             let ls = &loaded[&d.scenario];
             let mut recorder = Recorder::default();
             let (outcome, route_edges, route_lanes, ic) = match ls.route(&d.ic.route) {
                 Ok(route) => {
-                    let ic = InitialCondition { initial_speed_mps: ((d.speed_share * route.speed_limit_at(0.0)) * 100.0).round() / 100.0, ..d.ic.clone() };
+                    let ic = InitialCondition {
+                        initial_speed_mps: ((d.speed_share * route.speed_limit_at(0.0)) * 100.0)
+                            .round()
+                            / 100.0,
+                        ..d.ic.clone()
+                    };
                     let mut expert = crate::expert::Expert::default();
-                    let summary = ls.run_ic(rt, &ic, &route, &mut expert, vehicle.as_mut(), &mut [&mut recorder]);
+                    let summary = ls.run_ic(
+                        rt,
+                        &ic,
+                        &route,
+                        &mut expert,
+                        vehicle.as_mut(),
+                        &mut [&mut recorder],
+                    );
                     steps += summary.as_ref().map_or(0, |s| s.steps);
-                    let outcome = summary.map_or_else(|_| "error".to_owned(), |s| outcome_name(&s.outcome));
-                    (outcome, route.edges.clone(), route.lanes.lanes.iter().map(|l| ls.map.lane(*l).sumo_id.clone()).collect(), ic)
+                    let outcome =
+                        summary.map_or_else(|_| "error".to_owned(), |s| outcome_name(&s.outcome));
+                    (
+                        outcome,
+                        route.edges.clone(),
+                        route
+                            .lanes
+                            .lanes
+                            .iter()
+                            .map(|l| ls.map.lane(*l).sumo_id.clone())
+                            .collect(),
+                        ic,
+                    )
                 }
                 Err(_) => ("error".to_owned(), Vec::new(), Vec::new(), d.ic.clone()),
             };
-            let frames = if outcome == "success" { recorder.frames.len() as u64 } else { 0 };
-            atts.push(Attempt { attempt: k, scenario: ls.scenario.name.clone(), outcome: outcome.clone(), frames });
+            let frames = if outcome == "success" {
+                recorder.frames.len() as u64
+            } else {
+                0
+            };
+            atts.push(Attempt {
+                attempt: k,
+                scenario: ls.scenario.name.clone(),
+                outcome: outcome.clone(),
+                frames,
+            });
             if outcome == "success" {
                 let info = EpisodeInfo {
                     attempt: k,
@@ -245,9 +351,14 @@ pub fn worker(rt: &Runtime, root: &Path, out: &Path, role: WorkerRole, stop: &At
                     spawn_time_secs: ic.spawn_time_secs,
                     initial_speed_mps: ic.initial_speed_mps,
                 };
-                eps.push(Episode { info, frames: std::mem::take(&mut recorder.frames) });
+                eps.push(Episode {
+                    info,
+                    frames: std::mem::take(&mut recorder.frames),
+                });
             }
-            if (eps.len() >= settings.shard_episodes || atts.len() >= 4 * settings.shard_episodes) && !flush(&mut eps, &mut atts, &mut steps, &mut started)? {
+            if (eps.len() >= settings.shard_episodes || atts.len() >= 4 * settings.shard_episodes)
+                && !flush(&mut eps, &mut atts, &mut steps, &mut started)?
+            {
                 return Ok(());
             }
         }
@@ -288,10 +399,18 @@ impl Manifest {
     }
     pub fn load(dir: &Path) -> Result<Manifest, CollectError> {
         let p = Self::path(dir);
-        let text = std::fs::read_to_string(&p).map_err(|e| CollectError::Io { path: p.display().to_string(), cause: format!("{e} (is this a dataset made by `flowsim collect`?)") })?;
-        let m: Manifest = serde_json::from_str(&text).map_err(|e| CollectError::Settings(format!("{}: {e}", p.display())))?;
+        let text = std::fs::read_to_string(&p).map_err(|e| CollectError::Io {
+            path: p.display().to_string(),
+            cause: format!("{e} (is this a dataset made by `flowsim collect`?)"),
+        })?;
+        let m: Manifest = serde_json::from_str(&text)
+            .map_err(|e| CollectError::Settings(format!("{}: {e}", p.display())))?;
         if m.schema_version != SCHEMA_VERSION {
-            return Err(CollectError::Settings(format!("{}: schema version {} (this flowsim reads {SCHEMA_VERSION})", p.display(), m.schema_version)));
+            return Err(CollectError::Settings(format!(
+                "{}: schema version {} (this flowsim reads {SCHEMA_VERSION})",
+                p.display(),
+                m.schema_version
+            )));
         }
         Ok(m)
     }
@@ -311,24 +430,48 @@ pub struct Progress {
 
 /// The whole collection: starts (or resumes) `jobs` workers until the first `episodes`
 /// successful attempts are on disk, then curates and writes the manifest.
-pub fn collect(root: &Path, out: &Path, settings: &Settings, episodes: usize, jobs: usize, exe: &Path, on_progress: &mut dyn FnMut(&Progress)) -> Result<(Manifest, Progress), CollectError> {
+pub fn collect(
+    root: &Path,
+    out: &Path,
+    settings: &Settings,
+    episodes: usize,
+    jobs: usize,
+    exe: &Path,
+    on_progress: &mut dyn FnMut(&Progress),
+) -> Result<(Manifest, Progress), CollectError> {
     let shards = out.join("shards");
     std::fs::create_dir_all(&shards).map_err(io_err(&shards))?;
     let sp = Settings::path(out);
     match std::fs::read_to_string(&sp) {
         Ok(text) => {
-            let old: Settings = serde_json::from_str(&text).map_err(|e| CollectError::Settings(format!("{}: {e}", sp.display())))?;
+            let old: Settings = serde_json::from_str(&text)
+                .map_err(|e| CollectError::Settings(format!("{}: {e}", sp.display())))?;
             if &old != settings {
-                return Err(CollectError::Settings(format!("{} was collected with other settings ({}); use the same options or a new --out", out.display(), text.trim())));
+                return Err(CollectError::Settings(format!(
+                    "{} was collected with other settings ({}); use the same options or a new --out",
+                    out.display(),
+                    text.trim()
+                )));
             }
         }
-        Err(_) => crate::fsutil::write_atomic(&sp, serde_json::to_string_pretty(settings).expect("settings serialize").as_bytes()).map_err(io_err(&sp))?,
+        Err(_) => crate::fsutil::write_atomic(
+            &sp,
+            serde_json::to_string_pretty(settings)
+                .expect("settings serialize")
+                .as_bytes(),
+        )
+        .map_err(io_err(&sp))?,
     }
     settings.scenarios(root)?;
     clean_temporaries(out);
     let mut done = scan(out)?;
     let mut progress = Progress::default();
-    let count = |done: &BTreeMap<u64, (Attempt, PathBuf)>| done.values().filter(|(a, _)| a.outcome == "success").count().min(episodes);
+    let count = |done: &BTreeMap<u64, (Attempt, PathBuf)>| {
+        done.values()
+            .filter(|(a, _)| a.outcome == "success")
+            .count()
+            .min(episodes)
+    };
     progress.episodes = count(&done);
     progress.attempts = done.len() as u64;
     on_progress(&progress);
@@ -337,22 +480,41 @@ pub fn collect(root: &Path, out: &Path, settings: &Settings, episodes: usize, jo
         let (tx, rx) = std::sync::mpsc::channel::<Result<WorkerReport, (usize, String)>>();
         for w in 0..jobs {
             let mut child = std::process::Command::new(exe)
-                .args(["collect", "--worker", &w.to_string(), "--jobs", &jobs.to_string(), "--episodes", &episodes.to_string(), "--out"])
+                .args([
+                    "collect",
+                    "--worker",
+                    &w.to_string(),
+                    "--jobs",
+                    &jobs.to_string(),
+                    "--episodes",
+                    &episodes.to_string(),
+                    "--out",
+                ])
                 .arg(out)
                 .stdin(std::process::Stdio::piped())
                 .stdout(std::process::Stdio::piped())
                 .stderr(std::process::Stdio::piped())
                 .spawn()
-                .map_err(|e| CollectError::Worker { worker: w, cause: format!("cannot start {}: {e}", exe.display()) })?;
+                .map_err(|e| CollectError::Worker {
+                    worker: w,
+                    cause: format!("cannot start {}: {e}", exe.display()),
+                })?;
             let stdout = child.stdout.take().expect("piped");
             let stderr = child.stderr.take().expect("piped");
             let tx = tx.clone();
             std::thread::spawn(move || {
-                for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
-                    let _ = tx.send(serde_json::from_str(&line).map_err(|e| (w, format!("bad report {line:?}: {e}"))));
+                for line in std::io::BufReader::new(stdout)
+                    .lines()
+                    .map_while(Result::ok)
+                {
+                    let _ = tx.send(
+                        serde_json::from_str(&line)
+                            .map_err(|e| (w, format!("bad report {line:?}: {e}"))),
+                    );
                 }
                 let mut err = String::new();
-                let _ = std::io::Read::read_to_string(&mut std::io::BufReader::new(stderr), &mut err);
+                let _ =
+                    std::io::Read::read_to_string(&mut std::io::BufReader::new(stderr), &mut err);
                 let _ = tx.send(Err((w, err)));
             });
             children.push(child);
@@ -387,10 +549,21 @@ pub fn collect(root: &Path, out: &Path, settings: &Settings, episodes: usize, jo
                 }
                 Err((w, stderr)) => {
                     exited += 1;
-                    let status = children[w].wait().map_err(|e| CollectError::Worker { worker: w, cause: e.to_string() })?;
+                    let status = children[w].wait().map_err(|e| CollectError::Worker {
+                        worker: w,
+                        cause: e.to_string(),
+                    })?;
                     if !status.success() && failure.is_none() {
-                        let last = stderr.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("no message").to_owned();
-                        failure = Some(CollectError::Worker { worker: w, cause: format!("{status}: {last}") });
+                        let last = stderr
+                            .lines()
+                            .rev()
+                            .find(|l| !l.trim().is_empty())
+                            .unwrap_or("no message")
+                            .to_owned();
+                        failure = Some(CollectError::Worker {
+                            worker: w,
+                            cause: format!("{status}: {last}"),
+                        });
                         for c in children.iter_mut() {
                             drop(c.stdin.take());
                         }
@@ -407,7 +580,11 @@ pub fn collect(root: &Path, out: &Path, settings: &Settings, episodes: usize, jo
         done = scan(out)?;
     }
     let Some(selected) = selection(&done, episodes) else {
-        return Err(CollectError::Exhausted { found: count(&done), wanted: episodes, attempts: done.len() as u64 });
+        return Err(CollectError::Exhausted {
+            found: count(&done),
+            wanted: episodes,
+            attempts: done.len() as u64,
+        });
     };
     let manifest = finalize(out, settings, &done, &selected)?;
     Ok((manifest, progress))
@@ -417,20 +594,33 @@ pub fn collect(root: &Path, out: &Path, settings: &Settings, episodes: usize, jo
 /// without them, so the shards hold exactly the dataset. Each rewrite is atomic; dropped attempts
 /// are simply run again if a later collection asks for more episodes.
 fn trim(done: &BTreeMap<u64, (Attempt, PathBuf)>, last: u64) -> Result<(), CollectError> {
-    let shards: std::collections::BTreeSet<&PathBuf> = done.range(last + 1..).map(|(_, (_, p))| p).collect();
+    let shards: std::collections::BTreeSet<&PathBuf> =
+        done.range(last + 1..).map(|(_, (_, p))| p).collect();
     for p in shards {
-        let attempts: Vec<Attempt> = shard::footer(p)?.attempts.into_iter().filter(|a| a.attempt <= last).collect();
+        let attempts: Vec<Attempt> = shard::footer(p)?
+            .attempts
+            .into_iter()
+            .filter(|a| a.attempt <= last)
+            .collect();
         if attempts.is_empty() {
             std::fs::remove_file(p).map_err(io_err(p))?;
             continue;
         }
-        let episodes: Vec<Episode> = shard::read_episodes(p)?.into_iter().filter(|e| e.info.attempt <= last).collect();
+        let episodes: Vec<Episode> = shard::read_episodes(p)?
+            .into_iter()
+            .filter(|e| e.info.attempt <= last)
+            .collect();
         shard::write(p, &episodes, &attempts)?;
     }
     Ok(())
 }
 
-fn finalize(out: &Path, settings: &Settings, done: &BTreeMap<u64, (Attempt, PathBuf)>, selected: &[u64]) -> Result<Manifest, CollectError> {
+fn finalize(
+    out: &Path,
+    settings: &Settings,
+    done: &BTreeMap<u64, (Attempt, PathBuf)>,
+    selected: &[u64],
+) -> Result<Manifest, CollectError> {
     let last = selected.last().copied().unwrap_or(0);
     trim(done, last)?;
     let mut outcomes = BTreeMap::new();
@@ -446,7 +636,11 @@ fn finalize(out: &Path, settings: &Settings, done: &BTreeMap<u64, (Attempt, Path
     let mut controls: BTreeMap<u64, Vec<(f64, f64)>> = BTreeMap::new();
     for (path, ks) in &by_shard {
         let rel = path.strip_prefix(out).unwrap_or(path).display().to_string();
-        for m in shard::footer(path)?.episodes.into_iter().filter(|m| ks.contains(&m.info.attempt)) {
+        for m in shard::footer(path)?
+            .episodes
+            .into_iter()
+            .filter(|m| ks.contains(&m.info.attempt))
+        {
             metas.insert(m.info.attempt, (m, rel.clone()));
         }
         for (ep, _, a, k) in shard::read_controls(path)? {
@@ -455,7 +649,10 @@ fn finalize(out: &Path, settings: &Settings, done: &BTreeMap<u64, (Attempt, Path
             }
         }
     }
-    let candidates: Vec<(u64, Vec<(f64, f64)>)> = selected.iter().map(|k| (*k, controls.remove(k).unwrap_or_default())).collect();
+    let candidates: Vec<(u64, Vec<(f64, f64)>)> = selected
+        .iter()
+        .map(|k| (*k, controls.remove(k).unwrap_or_default()))
+        .collect();
     let c = super::curate::curate(&candidates);
     let manifest = Manifest {
         schema_version: SCHEMA_VERSION,
@@ -478,12 +675,23 @@ fn finalize(out: &Path, settings: &Settings, done: &BTreeMap<u64, (Attempt, Path
         },
     };
     let p = Manifest::path(out);
-    crate::fsutil::write_atomic(&p, serde_json::to_string_pretty(&manifest).expect("manifest serializes").as_bytes()).map_err(io_err(&p))?;
+    crate::fsutil::write_atomic(
+        &p,
+        serde_json::to_string_pretty(&manifest)
+            .expect("manifest serializes")
+            .as_bytes(),
+    )
+    .map_err(io_err(&p))?;
     Ok(manifest)
 }
 
 /// The worker process's entry: stops when stdin closes.
-pub fn worker_main(rt: &Runtime, root: &Path, out: &Path, role: WorkerRole) -> Result<(), CollectError> {
+pub fn worker_main(
+    rt: &Runtime,
+    root: &Path,
+    out: &Path,
+    role: WorkerRole,
+) -> Result<(), CollectError> {
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
     std::thread::spawn(move || {

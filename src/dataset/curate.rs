@@ -13,14 +13,19 @@
 use serde::Serialize;
 
 pub const ACCEL_EDGES: [f64; 11] = [-3.0, -2.5, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0];
-pub const KAPPA_EDGES: [f64; 13] = [-0.2, -0.1, -0.05, -0.02, -0.01, -0.005, 0.0, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2];
+pub const KAPPA_EDGES: [f64; 13] = [
+    -0.2, -0.1, -0.05, -0.02, -0.01, -0.005, 0.0, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2,
+];
 pub const BINS: usize = (ACCEL_EDGES.len() - 1) * (KAPPA_EDGES.len() - 1);
 pub const CAP_FACTOR: f64 = 2.0;
 pub const MIN_NOVEL_SHARE: f64 = 0.3;
 
 fn index(edges: &[f64], x: f64) -> usize {
     // The first edge above x, minus one; clamped into the bins.
-    edges.partition_point(|e| *e <= x).saturating_sub(1).min(edges.len() - 2)
+    edges
+        .partition_point(|e| *e <= x)
+        .saturating_sub(1)
+        .min(edges.len() - 2)
 }
 
 pub fn bin_of(accel_mps2: f64, kappa_per_m: f64) -> usize {
@@ -35,7 +40,9 @@ pub struct Histogram {
 
 impl Default for Histogram {
     fn default() -> Self {
-        Histogram { counts: vec![0; BINS] }
+        Histogram {
+            counts: vec![0; BINS],
+        }
     }
 }
 
@@ -51,12 +58,17 @@ impl Histogram {
     }
     /// Counts per acceleration bin (summed over curvature).
     pub fn accel_marginal(&self) -> Vec<u64> {
-        self.counts.chunks(KAPPA_EDGES.len() - 1).map(|r| r.iter().sum()).collect()
+        self.counts
+            .chunks(KAPPA_EDGES.len() - 1)
+            .map(|r| r.iter().sum())
+            .collect()
     }
     /// Counts per curvature bin (summed over acceleration).
     pub fn kappa_marginal(&self) -> Vec<u64> {
         let nk = KAPPA_EDGES.len() - 1;
-        (0..nk).map(|j| self.counts.iter().skip(j).step_by(nk).sum()).collect()
+        (0..nk)
+            .map(|j| self.counts.iter().skip(j).step_by(nk).sum())
+            .collect()
     }
 }
 
@@ -81,7 +93,10 @@ pub fn curate(episodes: &[(u64, Vec<(f64, f64)>)]) -> Curation {
     let mut after = Histogram::default();
     let mut kept = Vec::new();
     for (id, frames) in episodes {
-        let novel = frames.iter().filter(|(a, k)| after.counts[bin_of(*a, *k)] < cap).count();
+        let novel = frames
+            .iter()
+            .filter(|(a, k)| after.counts[bin_of(*a, *k)] < cap)
+            .count();
         if !frames.is_empty() && novel as f64 >= MIN_NOVEL_SHARE * frames.len() as f64 {
             kept.push(*id);
             for (a, k) in frames {
@@ -89,7 +104,12 @@ pub fn curate(episodes: &[(u64, Vec<(f64, f64)>)]) -> Curation {
             }
         }
     }
-    Curation { cap_frames: cap, kept, before, after }
+    Curation {
+        cap_frames: cap,
+        kept,
+        before,
+        after,
+    }
 }
 
 #[cfg(test)]
@@ -112,7 +132,18 @@ mod tests {
         for j in 0..10 {
             turn.extend(vec![(-2.5 + 0.5 * j as f64, 0.03 + 0.01 * j as f64); 5]);
         }
-        let eps: Vec<(u64, Vec<(f64, f64)>)> = (0..20).map(|i| (i, if i % 5 == 4 { turn.clone() } else { vec![(0.1, 0.0); 100] })).collect();
+        let eps: Vec<(u64, Vec<(f64, f64)>)> = (0..20)
+            .map(|i| {
+                (
+                    i,
+                    if i % 5 == 4 {
+                        turn.clone()
+                    } else {
+                        vec![(0.1, 0.0); 100]
+                    },
+                )
+            })
+            .collect();
         let c = curate(&eps);
         assert_eq!(c.before.total(), 2000);
         for i in [4, 9, 14, 19] {

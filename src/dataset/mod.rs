@@ -73,7 +73,15 @@ pub struct Recorder {
 
 impl Recorder {
     fn hold(&mut self, step: u64, ego: &EgoState, progress_m: f64, frame: &TrafficFrame) {
-        self.pending = Some(Frame { step: step as u32, time_secs: frame.time_secs, ego: *ego, progress_m, agents: frame.agents.clone(), lights: frame.lights.clone(), action: Control::default() });
+        self.pending = Some(Frame {
+            step: step as u32,
+            time_secs: frame.time_secs,
+            ego: *ego,
+            progress_m,
+            agents: frame.agents.clone(),
+            lights: frame.lights.clone(),
+            action: Control::default(),
+        });
     }
 }
 
@@ -85,7 +93,10 @@ impl Observer for Recorder {
 
     fn on_step(&mut self, rec: &StepRecord<'_>) {
         if let Some(f) = self.pending.take() {
-            self.frames.push(Frame { action: rec.control, ..f });
+            self.frames.push(Frame {
+                action: rec.control,
+                ..f
+            });
         }
         self.hold(rec.step, rec.ego, rec.progress_m, rec.traffic);
     }
@@ -111,7 +122,12 @@ mod tests {
 
     #[test]
     fn label_repeats_the_last_action_past_the_end() {
-        let actions: Vec<Control> = (0..70).map(|i| Control { accel_mps2: i as f64, kappa_per_m: 0.0 }).collect();
+        let actions: Vec<Control> = (0..70)
+            .map(|i| Control {
+                accel_mps2: i as f64,
+                kappa_per_m: 0.0,
+            })
+            .collect();
         let l = label(&actions, 0);
         assert_eq!(l[63].accel_mps2, 63.0);
         let l = label(&actions, 60);

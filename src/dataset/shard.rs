@@ -6,7 +6,10 @@ use std::sync::Arc;
 
 use arrow_array::cast::AsArray;
 use arrow_array::types::{Float32Type, Float64Type, UInt32Type, UInt64Type};
-use arrow_array::{Array, ArrayRef, Float32Array, Float64Array, ListArray, RecordBatch, StringArray, StructArray, UInt32Array, UInt64Array};
+use arrow_array::{
+    Array, ArrayRef, Float32Array, Float64Array, ListArray, RecordBatch, StringArray, StructArray,
+    UInt32Array, UInt64Array,
+};
 use arrow_buffer::OffsetBuffer;
 use arrow_schema::{DataType, Field, Fields, Schema, SchemaRef};
 use parquet::arrow::ArrowWriter;
@@ -30,11 +33,17 @@ pub enum ShardError {
 }
 
 fn io(path: &Path) -> impl Fn(std::io::Error) -> ShardError + '_ {
-    move |e| ShardError::Io { path: path.display().to_string(), cause: e.to_string() }
+    move |e| ShardError::Io {
+        path: path.display().to_string(),
+        cause: e.to_string(),
+    }
 }
 
 fn format_err(path: &Path, cause: impl ToString) -> ShardError {
-    ShardError::Format { path: path.display().to_string(), cause: cause.to_string() }
+    ShardError::Format {
+        path: path.display().to_string(),
+        cause: cause.to_string(),
+    }
 }
 
 /// What became of one collection attempt.
@@ -58,7 +67,10 @@ pub struct EpisodeMeta {
 
 impl EpisodeMeta {
     pub fn of(e: &Episode) -> Self {
-        EpisodeMeta { info: e.info.clone(), frames: e.frames.len() as u64 }
+        EpisodeMeta {
+            info: e.info.clone(),
+            frames: e.frames.len() as u64,
+        }
     }
 }
 
@@ -86,11 +98,18 @@ fn agent_fields() -> Fields {
 }
 
 fn light_fields() -> Fields {
-    Fields::from(vec![Field::new("tl_id", DataType::Utf8, false), Field::new("state", DataType::Utf8, false)])
+    Fields::from(vec![
+        Field::new("tl_id", DataType::Utf8, false),
+        Field::new("state", DataType::Utf8, false),
+    ])
 }
 
 fn list_type(fields: Fields) -> DataType {
-    DataType::List(Arc::new(Field::new("item", DataType::Struct(fields), false)))
+    DataType::List(Arc::new(Field::new(
+        "item",
+        DataType::Struct(fields),
+        false,
+    )))
 }
 
 /// The frame table's columns. Positions and headings are in the scenario net's frame (metres,
@@ -131,21 +150,49 @@ fn class_from(name: &str) -> Option<AgentClass> {
 }
 
 /// One list of structs per frame, `lengths` items each.
-fn list_of(fields: Fields, lengths: impl Iterator<Item = usize>, items: StructArray) -> Result<ListArray, arrow_schema::ArrowError> {
-    ListArray::try_new(Arc::new(Field::new("item", DataType::Struct(fields), false)), OffsetBuffer::from_lengths(lengths), Arc::new(items), None)
+fn list_of(
+    fields: Fields,
+    lengths: impl Iterator<Item = usize>,
+    items: StructArray,
+) -> Result<ListArray, arrow_schema::ArrowError> {
+    ListArray::try_new(
+        Arc::new(Field::new("item", DataType::Struct(fields), false)),
+        OffsetBuffer::from_lengths(lengths),
+        Arc::new(items),
+        None,
+    )
 }
 
 fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> {
-    let frames: Vec<(&EpisodeInfo, &Frame)> = episodes.iter().flat_map(|e| e.frames.iter().map(move |f| (&e.info, f))).collect();
-    let col_f64 = |g: &dyn Fn(&Frame) -> f64| Arc::new(Float64Array::from(frames.iter().map(|(_, f)| g(f)).collect::<Vec<_>>())) as ArrayRef;
-    let col_f32 = |g: &dyn Fn(&Frame) -> f64| Arc::new(Float32Array::from(frames.iter().map(|(_, f)| g(f) as f32).collect::<Vec<_>>())) as ArrayRef;
+    let frames: Vec<(&EpisodeInfo, &Frame)> = episodes
+        .iter()
+        .flat_map(|e| e.frames.iter().map(move |f| (&e.info, f)))
+        .collect();
+    let col_f64 = |g: &dyn Fn(&Frame) -> f64| {
+        Arc::new(Float64Array::from(
+            frames.iter().map(|(_, f)| g(f)).collect::<Vec<_>>(),
+        )) as ArrayRef
+    };
+    let col_f32 = |g: &dyn Fn(&Frame) -> f64| {
+        Arc::new(Float32Array::from(
+            frames.iter().map(|(_, f)| g(f) as f32).collect::<Vec<_>>(),
+        )) as ArrayRef
+    };
     let agents: Vec<&Agent> = frames.iter().flat_map(|(_, f)| f.agents.iter()).collect();
-    let a_f64 = |g: &dyn Fn(&Agent) -> f64| Arc::new(Float64Array::from(agents.iter().map(|a| g(a)).collect::<Vec<_>>())) as ArrayRef;
+    let a_f64 = |g: &dyn Fn(&Agent) -> f64| {
+        Arc::new(Float64Array::from(
+            agents.iter().map(|a| g(a)).collect::<Vec<_>>(),
+        )) as ArrayRef
+    };
     let agent_struct = StructArray::try_new(
         agent_fields(),
         vec![
-            Arc::new(StringArray::from_iter_values(agents.iter().map(|a| a.id.as_str()))),
-            Arc::new(StringArray::from_iter_values(agents.iter().map(|a| class_name(a.class)))),
+            Arc::new(StringArray::from_iter_values(
+                agents.iter().map(|a| a.id.as_str()),
+            )),
+            Arc::new(StringArray::from_iter_values(
+                agents.iter().map(|a| class_name(a.class)),
+            )),
             a_f64(&|a| a.center.x),
             a_f64(&|a| a.center.y),
             a_f64(&|a| a.heading_rad),
@@ -155,20 +202,41 @@ fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> 
         ],
         None,
     )?;
-    let agents_list = list_of(agent_fields(), frames.iter().map(|(_, f)| f.agents.len()), agent_struct)?;
+    let agents_list = list_of(
+        agent_fields(),
+        frames.iter().map(|(_, f)| f.agents.len()),
+        agent_struct,
+    )?;
     let lights: Vec<&LightState> = frames.iter().flat_map(|(_, f)| f.lights.iter()).collect();
     let light_struct = StructArray::try_new(
         light_fields(),
-        vec![Arc::new(StringArray::from_iter_values(lights.iter().map(|l| l.tl_id.as_str()))), Arc::new(StringArray::from_iter_values(lights.iter().map(|l| l.state.as_str())))],
+        vec![
+            Arc::new(StringArray::from_iter_values(
+                lights.iter().map(|l| l.tl_id.as_str()),
+            )),
+            Arc::new(StringArray::from_iter_values(
+                lights.iter().map(|l| l.state.as_str()),
+            )),
+        ],
         None,
     )?;
-    let lights_list = list_of(light_fields(), frames.iter().map(|(_, f)| f.lights.len()), light_struct)?;
+    let lights_list = list_of(
+        light_fields(),
+        frames.iter().map(|(_, f)| f.lights.len()),
+        light_struct,
+    )?;
     RecordBatch::try_new(
         schema(),
         vec![
-            Arc::new(StringArray::from_iter_values(frames.iter().map(|(e, _)| e.scenario.as_str()))),
-            Arc::new(UInt64Array::from(frames.iter().map(|(e, _)| e.attempt).collect::<Vec<_>>())),
-            Arc::new(UInt32Array::from(frames.iter().map(|(_, f)| f.step).collect::<Vec<_>>())),
+            Arc::new(StringArray::from_iter_values(
+                frames.iter().map(|(e, _)| e.scenario.as_str()),
+            )),
+            Arc::new(UInt64Array::from(
+                frames.iter().map(|(e, _)| e.attempt).collect::<Vec<_>>(),
+            )),
+            Arc::new(UInt32Array::from(
+                frames.iter().map(|(_, f)| f.step).collect::<Vec<_>>(),
+            )),
             col_f64(&|f| f.time_secs),
             col_f64(&|f| f.ego.x_m),
             col_f64(&|f| f.ego.y_m),
@@ -185,17 +253,31 @@ fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> 
 
 /// Writes `episodes` (and the record of `attempts`) to `path`, atomically.
 pub fn write(path: &Path, episodes: &[Episode], attempts: &[Attempt]) -> Result<(), ShardError> {
-    let footer = ShardFooter { schema_version: SCHEMA_VERSION, attempts: attempts.to_vec(), episodes: episodes.iter().map(EpisodeMeta::of).collect() };
+    let footer = ShardFooter {
+        schema_version: SCHEMA_VERSION,
+        attempts: attempts.to_vec(),
+        episodes: episodes.iter().map(EpisodeMeta::of).collect(),
+    };
     let batch = batch(episodes).map_err(|e| format_err(path, e))?;
-    let props = WriterProperties::builder().set_compression(Compression::SNAPPY).set_max_row_group_row_count(Some(65_536)).build();
+    let props = WriterProperties::builder()
+        .set_compression(Compression::SNAPPY)
+        .set_max_row_group_row_count(Some(65_536))
+        .build();
     let mut bytes = Vec::new();
     {
-        let mut w = ArrowWriter::try_new(&mut bytes, schema(), Some(props)).map_err(|e| format_err(path, e))?;
+        let mut w = ArrowWriter::try_new(&mut bytes, schema(), Some(props))
+            .map_err(|e| format_err(path, e))?;
         w.write(&batch).map_err(|e| format_err(path, e))?;
-        w.append_key_value_metadata(KeyValue::new(FOOTER_KEY.to_owned(), serde_json::to_string(&footer).expect("footer serializes")));
+        w.append_key_value_metadata(KeyValue::new(
+            FOOTER_KEY.to_owned(),
+            serde_json::to_string(&footer).expect("footer serializes"),
+        ));
         w.close().map_err(|e| format_err(path, e))?;
     }
-    crate::fsutil::write_atomic(path, &bytes).map_err(|e| ShardError::Io { path: path.display().to_string(), cause: e.to_string() })
+    crate::fsutil::write_atomic(path, &bytes).map_err(|e| ShardError::Io {
+        path: path.display().to_string(),
+        cause: e.to_string(),
+    })
 }
 
 fn open(path: &Path) -> Result<ParquetRecordBatchReaderBuilder<std::fs::File>, ShardError> {
@@ -206,11 +288,22 @@ fn open(path: &Path) -> Result<ParquetRecordBatchReaderBuilder<std::fs::File>, S
 /// The footer alone (cheap: no column is read).
 pub fn footer(path: &Path) -> Result<ShardFooter, ShardError> {
     let b = open(path)?;
-    let kv = b.metadata().file_metadata().key_value_metadata().and_then(|kv| kv.iter().find(|k| k.key == FOOTER_KEY)).and_then(|k| k.value.clone());
+    let kv = b
+        .metadata()
+        .file_metadata()
+        .key_value_metadata()
+        .and_then(|kv| kv.iter().find(|k| k.key == FOOTER_KEY))
+        .and_then(|k| k.value.clone());
     let kv = kv.ok_or_else(|| format_err(path, format!("no {FOOTER_KEY} footer")))?;
     let f: ShardFooter = serde_json::from_str(&kv).map_err(|e| format_err(path, e))?;
     if f.schema_version != SCHEMA_VERSION {
-        return Err(format_err(path, format!("schema version {} (this flowsim reads {SCHEMA_VERSION})", f.schema_version)));
+        return Err(format_err(
+            path,
+            format!(
+                "schema version {} (this flowsim reads {SCHEMA_VERSION})",
+                f.schema_version
+            ),
+        ));
     }
     Ok(f)
 }
@@ -219,9 +312,15 @@ pub fn footer(path: &Path) -> Result<ShardFooter, ShardError> {
 pub fn read_controls(path: &Path) -> Result<Vec<(u64, f64, f64, f64)>, ShardError> {
     let b = open(path)?;
     let names = ["episode", "ego_speed_mps", "accel_mps2", "kappa_per_m"];
-    let idx: Vec<usize> = names.iter().map(|n| b.schema().index_of(n).map_err(|e| format_err(path, e))).collect::<Result<_, _>>()?;
+    let idx: Vec<usize> = names
+        .iter()
+        .map(|n| b.schema().index_of(n).map_err(|e| format_err(path, e)))
+        .collect::<Result<_, _>>()?;
     let mask = parquet::arrow::ProjectionMask::roots(b.parquet_schema(), idx);
-    let reader = b.with_projection(mask).build().map_err(|e| format_err(path, e))?;
+    let reader = b
+        .with_projection(mask)
+        .build()
+        .map_err(|e| format_err(path, e))?;
     let mut out = Vec::new();
     for batch in reader {
         let batch = batch.map_err(|e| format_err(path, e))?;
@@ -230,7 +329,12 @@ pub fn read_controls(path: &Path) -> Result<Vec<(u64, f64, f64, f64)>, ShardErro
         let a = batch.column(2).as_primitive::<Float32Type>();
         let k = batch.column(3).as_primitive::<Float32Type>();
         for i in 0..batch.num_rows() {
-            out.push((ep.value(i), v.value(i), a.value(i) as f64, k.value(i) as f64));
+            out.push((
+                ep.value(i),
+                v.value(i),
+                a.value(i) as f64,
+                k.value(i) as f64,
+            ));
         }
     }
     Ok(out)
@@ -243,36 +347,82 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
     let mut frames: std::collections::BTreeMap<u64, Vec<Frame>> = std::collections::BTreeMap::new();
     for batch in reader {
         let batch = batch.map_err(|e| format_err(path, e))?;
-        let c = |n: &str| batch.column_by_name(n).ok_or_else(|| format_err(path, format!("no column {n}")));
+        let c = |n: &str| {
+            batch
+                .column_by_name(n)
+                .ok_or_else(|| format_err(path, format!("no column {n}")))
+        };
         let f64s = |n: &str| c(n).map(|a| a.as_primitive::<Float64Type>().clone());
-        let (ep, step) = (c("episode")?.as_primitive::<UInt64Type>().clone(), c("step")?.as_primitive::<UInt32Type>().clone());
-        let (t, x, y, h, v, s) = (f64s("time_secs")?, f64s("ego_x_m")?, f64s("ego_y_m")?, f64s("ego_heading_rad")?, f64s("ego_speed_mps")?, f64s("progress_m")?);
-        let (acc, kap) = (c("accel_mps2")?.as_primitive::<Float32Type>().clone(), c("kappa_per_m")?.as_primitive::<Float32Type>().clone());
+        let (ep, step) = (
+            c("episode")?.as_primitive::<UInt64Type>().clone(),
+            c("step")?.as_primitive::<UInt32Type>().clone(),
+        );
+        let (t, x, y, h, v, s) = (
+            f64s("time_secs")?,
+            f64s("ego_x_m")?,
+            f64s("ego_y_m")?,
+            f64s("ego_heading_rad")?,
+            f64s("ego_speed_mps")?,
+            f64s("progress_m")?,
+        );
+        let (acc, kap) = (
+            c("accel_mps2")?.as_primitive::<Float32Type>().clone(),
+            c("kappa_per_m")?.as_primitive::<Float32Type>().clone(),
+        );
         let agents = c("agents")?.as_list::<i32>().clone();
         let lights = c("lights")?.as_list::<i32>().clone();
         for i in 0..batch.num_rows() {
             let ag = agents.value(i);
             let ag = ag.as_struct();
             let col = |k: usize| ag.column(k).as_primitive::<Float64Type>().clone();
-            let (ids, classes) = (ag.column(0).as_string::<i32>(), ag.column(1).as_string::<i32>());
+            let (ids, classes) = (
+                ag.column(0).as_string::<i32>(),
+                ag.column(1).as_string::<i32>(),
+            );
             let (ax, ay, ah, av, al, aw) = (col(2), col(3), col(4), col(5), col(6), col(7));
             let mut agent_rows = Vec::with_capacity(ag.len());
             for j in 0..ag.len() {
-                let class = class_from(classes.value(j)).ok_or_else(|| format_err(path, format!("unknown agent class {}", classes.value(j))))?;
-                agent_rows.push(Agent { id: ids.value(j).to_owned(), class, center: v2(ax.value(j), ay.value(j)), heading_rad: ah.value(j), speed_mps: av.value(j), length_m: al.value(j), width_m: aw.value(j) });
+                let class = class_from(classes.value(j)).ok_or_else(|| {
+                    format_err(path, format!("unknown agent class {}", classes.value(j)))
+                })?;
+                agent_rows.push(Agent {
+                    id: ids.value(j).to_owned(),
+                    class,
+                    center: v2(ax.value(j), ay.value(j)),
+                    heading_rad: ah.value(j),
+                    speed_mps: av.value(j),
+                    length_m: al.value(j),
+                    width_m: aw.value(j),
+                });
             }
             let li = lights.value(i);
             let li = li.as_struct();
-            let (tl, st) = (li.column(0).as_string::<i32>(), li.column(1).as_string::<i32>());
-            let light_rows = (0..li.len()).map(|j| LightState { tl_id: tl.value(j).to_owned(), state: st.value(j).to_owned() }).collect();
+            let (tl, st) = (
+                li.column(0).as_string::<i32>(),
+                li.column(1).as_string::<i32>(),
+            );
+            let light_rows = (0..li.len())
+                .map(|j| LightState {
+                    tl_id: tl.value(j).to_owned(),
+                    state: st.value(j).to_owned(),
+                })
+                .collect();
             frames.entry(ep.value(i)).or_default().push(Frame {
-                    step: step.value(i),
-                    time_secs: t.value(i),
-                    ego: EgoState { x_m: x.value(i), y_m: y.value(i), heading_rad: h.value(i), speed_mps: v.value(i) },
-                    progress_m: s.value(i),
-                    agents: agent_rows,
-                    lights: light_rows,
-                action: Control { accel_mps2: acc.value(i) as f64, kappa_per_m: kap.value(i) as f64 },
+                step: step.value(i),
+                time_secs: t.value(i),
+                ego: EgoState {
+                    x_m: x.value(i),
+                    y_m: y.value(i),
+                    heading_rad: h.value(i),
+                    speed_mps: v.value(i),
+                },
+                progress_m: s.value(i),
+                agents: agent_rows,
+                lights: light_rows,
+                action: Control {
+                    accel_mps2: acc.value(i) as f64,
+                    kappa_per_m: kap.value(i) as f64,
+                },
             });
         }
     }
@@ -280,9 +430,20 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
     for m in meta.episodes {
         let frames = frames.remove(&m.info.attempt).unwrap_or_default();
         if frames.len() as u64 != m.frames {
-            return Err(format_err(path, format!("episode {} has {} frames, its footer says {}", m.info.attempt, frames.len(), m.frames)));
+            return Err(format_err(
+                path,
+                format!(
+                    "episode {} has {} frames, its footer says {}",
+                    m.info.attempt,
+                    frames.len(),
+                    m.frames
+                ),
+            ));
         }
-        out.push(Episode { info: m.info, frames });
+        out.push(Episode {
+            info: m.info,
+            frames,
+        });
     }
     Ok(out)
 }

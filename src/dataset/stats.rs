@@ -19,7 +19,10 @@ fn mean_std(xs: &[f64]) -> MeanStd {
     let n = xs.len().max(1) as f64;
     let mean = xs.iter().sum::<f64>() / n;
     let var = xs.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / n;
-    MeanStd { mean, std: var.sqrt() }
+    MeanStd {
+        mean,
+        std: var.sqrt(),
+    }
 }
 
 /// Table 2 for one selection of episodes.
@@ -75,7 +78,13 @@ struct PlotSpec {
 fn table(rows: &[&Row], episodes: usize) -> Table {
     let frames = rows.len() as u64;
     let round = rows.iter().filter(|r| r.1).count() as u64;
-    let pct = |n: u64| if frames == 0 { 0.0 } else { 100.0 * n as f64 / frames as f64 };
+    let pct = |n: u64| {
+        if frames == 0 {
+            0.0
+        } else {
+            100.0 * n as f64 / frames as f64
+        }
+    };
     let speed: Vec<f64> = rows.iter().map(|r| r.2).collect();
     let accel: Vec<f64> = rows.iter().map(|r| r.3).collect();
     let kappa: Vec<f64> = rows.iter().map(|r| r.4.abs()).collect();
@@ -98,8 +107,14 @@ fn read_rows(dir: &Path, m: &Manifest) -> Result<Rows, CollectError> {
     let mut by_shard: BTreeMap<&str, BTreeSet<u64>> = BTreeMap::new();
     let mut round: BTreeMap<u64, bool> = BTreeMap::new();
     for (e, shard) in &m.episodes {
-        by_shard.entry(shard.as_str()).or_default().insert(e.info.attempt);
-        round.insert(e.info.attempt, e.info.category == crate::scenario::Category::Roundabout);
+        by_shard
+            .entry(shard.as_str())
+            .or_default()
+            .insert(e.info.attempt);
+        round.insert(
+            e.info.attempt,
+            e.info.category == crate::scenario::Category::Roundabout,
+        );
     }
     let mut rows = Vec::new();
     for (s, ks) in by_shard {
@@ -133,18 +148,70 @@ pub fn stats(dir: &Path, plots: Option<&Path>) -> Result<(Stats, Vec<PathBuf>), 
     };
     let mut written = Vec::new();
     if let Some(pd) = plots {
-        std::fs::create_dir_all(pd).map_err(|e| CollectError::Io { path: pd.display().to_string(), cause: e.to_string() })?;
+        std::fs::create_dir_all(pd).map_err(|e| CollectError::Io {
+            path: pd.display().to_string(),
+            cause: e.to_string(),
+        })?;
         let specs = [
-            PlotSpec { file: "accel.png", title: "Acceleration", x_label: "a [m/s^2]", lo: -3.0, hi: 2.0, bins: 50, log_y: false, value: |r| r.3 },
-            PlotSpec { file: "curvature.png", title: "Curvature", x_label: "kappa [1/m]", lo: -0.2, hi: 0.2, bins: 80, log_y: true, value: |r| r.4 },
-            PlotSpec { file: "speed.png", title: "Ego speed", x_label: "v [m/s]", lo: 0.0, hi: 20.0, bins: 40, log_y: false, value: |r| r.2 },
+            PlotSpec {
+                file: "accel.png",
+                title: "Acceleration",
+                x_label: "a [m/s^2]",
+                lo: -3.0,
+                hi: 2.0,
+                bins: 50,
+                log_y: false,
+                value: |r| r.3,
+            },
+            PlotSpec {
+                file: "curvature.png",
+                title: "Curvature",
+                x_label: "kappa [1/m]",
+                lo: -0.2,
+                hi: 0.2,
+                bins: 80,
+                log_y: true,
+                value: |r| r.4,
+            },
+            PlotSpec {
+                file: "speed.png",
+                title: "Ego speed",
+                x_label: "v [m/s]",
+                lo: 0.0,
+                hi: 20.0,
+                bins: 40,
+                log_y: false,
+                value: |r| r.2,
+            },
         ];
         for sp in specs {
             let a = bin_uniform(all.iter().map(|r| (sp.value)(r)), sp.lo, sp.hi, sp.bins);
             let c = bin_uniform(cur.iter().map(|r| (sp.value)(r)), sp.lo, sp.hi, sp.bins);
             let p = pd.join(sp.file);
-            histogram_png(&p, sp.title, sp.x_label, sp.lo, sp.hi, &[Series { label: "collected", counts: &a, color: [170, 170, 170] }, Series { label: "curated", counts: &c, color: [40, 90, 200] }], sp.log_y)
-                .map_err(|e| CollectError::Io { path: p.display().to_string(), cause: e.to_string() })?;
+            histogram_png(
+                &p,
+                sp.title,
+                sp.x_label,
+                sp.lo,
+                sp.hi,
+                &[
+                    Series {
+                        label: "collected",
+                        counts: &a,
+                        color: [170, 170, 170],
+                    },
+                    Series {
+                        label: "curated",
+                        counts: &c,
+                        color: [40, 90, 200],
+                    },
+                ],
+                sp.log_y,
+            )
+            .map_err(|e| CollectError::Io {
+                path: p.display().to_string(),
+                cause: e.to_string(),
+            })?;
             written.push(p);
         }
     }

@@ -42,32 +42,83 @@ pub struct BuildOutcome {
 
 /// Crops `osm` to `bbox`, runs netconvert on the crop and writes `out` atomically. netconvert's
 /// header (timestamp and temp paths) is replaced by a fixed one, so a rebuild gives the same bytes.
-pub fn build_net(rt: &Runtime, scenario: &str, osm: &OsmData, osm_path: &Path, bbox: &BBox, out: &Path) -> Result<BuildOutcome, MapError> {
+pub fn build_net(
+    rt: &Runtime,
+    scenario: &str,
+    osm: &OsmData,
+    osm_path: &Path,
+    bbox: &BBox,
+    out: &Path,
+) -> Result<BuildOutcome, MapError> {
     let crop = osm.crop_roads(bbox, osm_path)?;
-    let work = tempfile::Builder::new().prefix("flowsim-netconvert-").tempdir().map_err(|source| MapError::Io { path: std::env::temp_dir(), source })?;
+    let work = tempfile::Builder::new()
+        .prefix("flowsim-netconvert-")
+        .tempdir()
+        .map_err(|source| MapError::Io {
+            path: std::env::temp_dir(),
+            source,
+        })?;
     let crop_path = work.path().join("crop.osm.xml");
     let net_tmp = work.path().join("net.xml");
-    std::fs::write(&crop_path, crop.to_xml()).map_err(|source| MapError::Io { path: crop_path.clone(), source })?;
-    let typemaps: Vec<String> = TYPEMAPS.iter().map(|t| rt.sumo_home.join("data").join("typemap").join(t).display().to_string()).collect();
+    std::fs::write(&crop_path, crop.to_xml()).map_err(|source| MapError::Io {
+        path: crop_path.clone(),
+        source,
+    })?;
+    let typemaps: Vec<String> = TYPEMAPS
+        .iter()
+        .map(|t| {
+            rt.sumo_home
+                .join("data")
+                .join("typemap")
+                .join(t)
+                .display()
+                .to_string()
+        })
+        .collect();
     let output = rt
         .sumo_command("netconvert")
         .current_dir(work.path())
-        .args(["--osm-files", "crop.osm.xml", "--output-file", "net.xml", "--type-files"])
+        .args([
+            "--osm-files",
+            "crop.osm.xml",
+            "--output-file",
+            "net.xml",
+            "--type-files",
+        ])
         .arg(typemaps.join(","))
         .args(NETCONVERT_OPTIONS)
         .output()
-        .map_err(|source| MapError::Io { path: rt.sumo_tool("netconvert"), source })?;
+        .map_err(|source| MapError::Io {
+            path: rt.sumo_tool("netconvert"),
+            source,
+        })?;
     if !output.status.success() {
-        return Err(MapError::Netconvert { scenario: scenario.to_owned(), status: output.status.to_string(), stderr: String::from_utf8_lossy(&output.stderr).trim().to_owned() });
+        return Err(MapError::Netconvert {
+            scenario: scenario.to_owned(),
+            status: output.status.to_string(),
+            stderr: String::from_utf8_lossy(&output.stderr).trim().to_owned(),
+        });
     }
-    let mut text = std::fs::read_to_string(&net_tmp).map_err(|source| MapError::Io { path: net_tmp.clone(), source })?;
-    let patch = stop_controlled_junctions(&crop, &text).map_err(|cause| MapError::NotSumoNet { path: net_tmp.clone(), cause })?;
+    let mut text = std::fs::read_to_string(&net_tmp).map_err(|source| MapError::Io {
+        path: net_tmp.clone(),
+        source,
+    })?;
+    let patch = stop_controlled_junctions(&crop, &text).map_err(|cause| MapError::NotSumoNet {
+        path: net_tmp.clone(),
+        cause,
+    })?;
     if !patch.is_empty() {
         text = apply_node_types(rt, scenario, work.path(), &patch)?;
     }
     let text = normalize_header(&text, scenario, bbox);
-    crate::fsutil::write_atomic(out, text.as_bytes()).map_err(|source| MapError::Io { path: out.to_owned(), source })?;
-    Ok(BuildOutcome { net_path: out.to_owned(), bytes: text.len() })
+    crate::fsutil::write_atomic(out, text.as_bytes()).map_err(|source| MapError::Io {
+        path: out.to_owned(),
+        source,
+    })?;
+    Ok(BuildOutcome {
+        net_path: out.to_owned(),
+        bytes: text.len(),
+    })
 }
 
 /// A junction whose type netconvert's OSM import leaves as priority but OSM's stop signs make a
@@ -81,22 +132,42 @@ fn stop_controlled_junctions(crop: &OsmData, net_text: &str) -> Result<NodeTypeP
     use std::collections::BTreeMap;
     const SIGN_REACH_M: f64 = 25.0;
     let mut ways_at: BTreeMap<i64, usize> = BTreeMap::new();
-    for w in crop.ways.values().filter(|w| w.tags.contains_key("highway")) {
+    for w in crop
+        .ways
+        .values()
+        .filter(|w| w.tags.contains_key("highway"))
+    {
         for (k, n) in w.node_ids.iter().enumerate() {
             // An arm is a way leaving the node: an end node has one, an inner node two.
-            *ways_at.entry(*n).or_default() += if k == 0 || k + 1 == w.node_ids.len() { 1 } else { 2 };
+            *ways_at.entry(*n).or_default() += if k == 0 || k + 1 == w.node_ids.len() {
+                1
+            } else {
+                2
+            };
         }
     }
     let dist_m = |a: i64, b: i64| -> f64 {
-        let (Some(p), Some(q)) = (crop.nodes.get(&a), crop.nodes.get(&b)) else { return f64::INFINITY };
+        let (Some(p), Some(q)) = (crop.nodes.get(&a), crop.nodes.get(&b)) else {
+            return f64::INFINITY;
+        };
         let dy = (p.lat_deg - q.lat_deg) * 111_132.954;
         let dx = (p.lon_deg - q.lon_deg) * 111_132.954 * p.lat_deg.to_radians().cos();
         dx.hypot(dy)
     };
     let mut stopped: BTreeMap<i64, usize> = BTreeMap::new();
-    for w in crop.ways.values().filter(|w| w.tags.contains_key("highway")) {
+    for w in crop
+        .ways
+        .values()
+        .filter(|w| w.tags.contains_key("highway"))
+    {
         for (k, n) in w.node_ids.iter().enumerate() {
-            if crop.nodes.get(n).and_then(|node| node.tags.get("highway")).map(String::as_str) != Some("stop") {
+            if crop
+                .nodes
+                .get(n)
+                .and_then(|node| node.tags.get("highway"))
+                .map(String::as_str)
+                != Some("stop")
+            {
                 continue;
             }
             let junction = w
@@ -120,9 +191,15 @@ fn stop_controlled_junctions(crop: &OsmData, net_text: &str) -> Result<NodeTypeP
     for (osm_id, signs) in stopped {
         let id = osm_id.to_string();
         // --junctions.join renames merged nodes "cluster_<id>_<id>...".
-        let found = raw.junctions.iter().find(|j| j.id == id || (j.id.starts_with("cluster") && j.id.split(['_', '#']).any(|t| t == id)));
+        let found = raw.junctions.iter().find(|j| {
+            j.id == id || (j.id.starts_with("cluster") && j.id.split(['_', '#']).any(|t| t == id))
+        });
         if let Some(j) = found {
-            let kind = if signs >= ways_at.get(&osm_id).copied().unwrap_or(usize::MAX) { "allway_stop" } else { "priority_stop" };
+            let kind = if signs >= ways_at.get(&osm_id).copied().unwrap_or(usize::MAX) {
+                "allway_stop"
+            } else {
+                "priority_stop"
+            };
             patch.push((j.id.clone(), j.x, j.y, kind));
         }
     }
@@ -132,22 +209,48 @@ fn stop_controlled_junctions(crop: &OsmData, net_text: &str) -> Result<NodeTypeP
 }
 
 /// Rewrites the types of `patch`'s junctions with a second netconvert pass over the net.
-fn apply_node_types(rt: &Runtime, scenario: &str, work: &Path, patch: &NodeTypePatch) -> Result<String, MapError> {
+fn apply_node_types(
+    rt: &Runtime,
+    scenario: &str,
+    work: &Path,
+    patch: &NodeTypePatch,
+) -> Result<String, MapError> {
     let mut nodes = String::from("<nodes>\n");
     for (id, x, y, kind) in patch {
-        nodes.push_str(&format!("  <node id=\"{}\" x=\"{x}\" y=\"{y}\" type=\"{kind}\"/>\n", crate::osm::xml_escape(id)));
+        nodes.push_str(&format!(
+            "  <node id=\"{}\" x=\"{x}\" y=\"{y}\" type=\"{kind}\"/>\n",
+            crate::osm::xml_escape(id)
+        ));
     }
     nodes.push_str("</nodes>\n");
     let nod = work.join("stops.nod.xml");
-    std::fs::write(&nod, nodes).map_err(|source| MapError::Io { path: nod.clone(), source })?;
+    std::fs::write(&nod, nodes).map_err(|source| MapError::Io {
+        path: nod.clone(),
+        source,
+    })?;
     let output = rt
         .sumo_command("netconvert")
         .current_dir(work)
-        .args(["--sumo-net-file", "net.xml", "--node-files", "stops.nod.xml", "--output-file", "net2.xml", "--no-warnings"])
+        .args([
+            "--sumo-net-file",
+            "net.xml",
+            "--node-files",
+            "stops.nod.xml",
+            "--output-file",
+            "net2.xml",
+            "--no-warnings",
+        ])
         .output()
-        .map_err(|source| MapError::Io { path: rt.sumo_tool("netconvert"), source })?;
+        .map_err(|source| MapError::Io {
+            path: rt.sumo_tool("netconvert"),
+            source,
+        })?;
     if !output.status.success() {
-        return Err(MapError::Netconvert { scenario: scenario.to_owned(), status: output.status.to_string(), stderr: String::from_utf8_lossy(&output.stderr).trim().to_owned() });
+        return Err(MapError::Netconvert {
+            scenario: scenario.to_owned(),
+            status: output.status.to_string(),
+            stderr: String::from_utf8_lossy(&output.stderr).trim().to_owned(),
+        });
     }
     let out = work.join("net2.xml");
     std::fs::read_to_string(&out).map_err(|source| MapError::Io { path: out, source })
@@ -158,18 +261,31 @@ fn apply_node_types(rt: &Runtime, scenario: &str, work: &Path, patch: &NodeTypeP
 fn normalize_header(text: &str, scenario: &str, bbox: &BBox) -> String {
     // netconvert's comment follows the XML declaration directly.
     let prolog_end = text.find("?>").map_or(0, |p| p + 2);
-    let body = match text[prolog_end..].trim_start().strip_prefix("<!--").and_then(|rest| rest.find("-->").map(|e| (rest, e))) {
+    let body = match text[prolog_end..]
+        .trim_start()
+        .strip_prefix("<!--")
+        .and_then(|rest| rest.find("-->").map(|e| (rest, e)))
+    {
         Some((rest, e)) => format!("{}{}", &text[..prolog_end], &rest[e + 3..]),
         None => text.to_owned(),
     };
     let header = format!(
         "<!-- flowsim map build: scenario {scenario}, osm/parma.osm cropped to bbox {bbox}, netconvert options {} with typemaps {} -->\n",
         // XML comments may not hold "--": name the options without their dashes.
-        NETCONVERT_OPTIONS.iter().map(|o| o.trim_start_matches('-')).collect::<Vec<_>>().join(" "),
+        NETCONVERT_OPTIONS
+            .iter()
+            .map(|o| o.trim_start_matches('-'))
+            .collect::<Vec<_>>()
+            .join(" "),
         TYPEMAPS.join(",")
     );
     match body.find("?>") {
-        Some(p) => format!("{}\n{}{}", &body[..p + 2], header, body[p + 2..].trim_start_matches(['\n', '\r'])),
+        Some(p) => format!(
+            "{}\n{}{}",
+            &body[..p + 2],
+            header,
+            body[p + 2..].trim_start_matches(['\n', '\r'])
+        ),
         None => format!("{header}{body}"),
     }
 }

@@ -18,22 +18,44 @@ use net::RawNet;
 #[derive(Debug, thiserror::Error)]
 pub enum MapError {
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{path}: not a SUMO network: {cause}")]
     NotSumoNet { path: PathBuf, cause: String },
     #[error("{path}: {cause}")]
     Invalid { path: PathBuf, cause: String },
     #[error("{path}: {count} invariant violation(s), first: {first}")]
-    Invariants { path: PathBuf, count: usize, first: String },
+    Invariants {
+        path: PathBuf,
+        count: usize,
+        first: String,
+    },
     #[error("scenario {scenario}: netconvert failed ({status}):\n{stderr}")]
-    Netconvert { scenario: String, status: String, stderr: String },
+    Netconvert {
+        scenario: String,
+        status: String,
+        stderr: String,
+    },
     #[error(transparent)]
     Osm(#[from] crate::osm::OsmError),
 }
 
 macro_rules! typed_id {
     ($name:ident) => {
-        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize)]
+        #[derive(
+            Debug,
+            Clone,
+            Copy,
+            PartialEq,
+            Eq,
+            PartialOrd,
+            Ord,
+            Hash,
+            serde::Serialize,
+            serde::Deserialize,
+        )]
         pub struct $name(pub u32);
         impl $name {
             pub fn idx(self) -> usize {
@@ -216,19 +238,27 @@ pub struct DrivableArea {
 
 impl DrivableArea {
     pub fn contains(&self, p: Vec2) -> bool {
-        self.lanes.iter().any(|b| b.contains(p)) || in_open_junction(&self.junctions, &self.walking, p)
+        self.lanes.iter().any(|b| b.contains(p))
+            || in_open_junction(&self.junctions, &self.walking, p)
     }
 
     /// Distance from `p` to the nearest vehicle lane's tolerated edge (negative inside a lane).
     pub fn beyond_lane_m(&self, p: Vec2) -> f64 {
-        self.lanes.iter().map(|b| b.beyond_m(p)).fold(f64::INFINITY, f64::min)
+        self.lanes
+            .iter()
+            .map(|b| b.beyond_m(p))
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// The parts within `radius_m` of `center`: for many queries in one neighbourhood (a
     /// driver checking predicted footprints).
     pub fn near(&self, center: Vec2, radius_m: f64) -> NearDrivable<'_> {
-        let (lo, hi) = (center - Vec2::new(radius_m, radius_m), center + Vec2::new(radius_m, radius_m));
-        let meets = |p: &&Polygon| p.min.x <= hi.x && p.min.y <= hi.y && p.max.x >= lo.x && p.max.y >= lo.y;
+        let (lo, hi) = (
+            center - Vec2::new(radius_m, radius_m),
+            center + Vec2::new(radius_m, radius_m),
+        );
+        let meets =
+            |p: &&Polygon| p.min.x <= hi.x && p.min.y <= hi.y && p.max.x >= lo.x && p.max.y >= lo.y;
         NearDrivable {
             lanes: self.lanes.iter().filter(|b| b.meets(lo, hi)).collect(),
             junctions: self.junctions.iter().filter(meets).collect(),
@@ -238,7 +268,11 @@ impl DrivableArea {
 }
 
 /// In some junction's area and outside its walking areas.
-fn in_open_junction<'a>(junctions: impl IntoIterator<Item = &'a Polygon>, walking: impl IntoIterator<Item = &'a Polygon>, p: Vec2) -> bool {
+fn in_open_junction<'a>(
+    junctions: impl IntoIterator<Item = &'a Polygon>,
+    walking: impl IntoIterator<Item = &'a Polygon>,
+    p: Vec2,
+) -> bool {
     junctions.into_iter().any(|j| j.contains(p)) && !walking.into_iter().any(|w| w.contains(p))
 }
 
@@ -256,13 +290,27 @@ impl NearDrivable<'_> {
     pub fn excess_m(&self, p: Vec2, margin_m: f64) -> f64 {
         // Most points lie well inside some lane: find one through the bounding boxes first.
         let pad = Vec2::new(margin_m.min(0.0), margin_m.min(0.0));
-        if self.lanes.iter().any(|b| b.meets(p + pad, p - pad) && b.beyond_m(p) + margin_m <= 0.0) {
+        if self
+            .lanes
+            .iter()
+            .any(|b| b.meets(p + pad, p - pad) && b.beyond_m(p) + margin_m <= 0.0)
+        {
             return 0.0;
         }
-        if in_open_junction(self.junctions.iter().copied(), self.walking.iter().copied(), p) {
+        if in_open_junction(
+            self.junctions.iter().copied(),
+            self.walking.iter().copied(),
+            p,
+        ) {
             return 0.0;
         }
-        (self.lanes.iter().map(|b| b.beyond_m(p)).fold(f64::INFINITY, f64::min) + margin_m).max(0.0)
+        (self
+            .lanes
+            .iter()
+            .map(|b| b.beyond_m(p))
+            .fold(f64::INFINITY, f64::min)
+            + margin_m)
+            .max(0.0)
     }
 }
 
@@ -291,7 +339,13 @@ pub struct Map {
 
 impl std::fmt::Debug for Map {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Map({}: {} lanes, {} junctions)", self.path.display(), self.lanes.len(), self.junctions.len())
+        write!(
+            f,
+            "Map({}: {} lanes, {} junctions)",
+            self.path.display(),
+            self.lanes.len(),
+            self.junctions.len()
+        )
     }
 }
 
@@ -307,7 +361,10 @@ impl Lane {
 const DEFAULT_LANE_WIDTH_M: f64 = 3.2;
 
 fn bounds4(text: &str) -> [f64; 4] {
-    let v: Vec<f64> = text.split(',').filter_map(|p| p.trim().parse().ok()).collect();
+    let v: Vec<f64> = text
+        .split(',')
+        .filter_map(|p| p.trim().parse().ok())
+        .collect();
     v.try_into().unwrap_or([0.0; 4])
 }
 
@@ -321,7 +378,10 @@ impl Map {
     }
 
     pub fn from_raw(raw: RawNet, path: &Path) -> Result<Map, MapError> {
-        let invalid = |cause: String| MapError::Invalid { path: path.to_owned(), cause };
+        let invalid = |cause: String| MapError::Invalid {
+            path: path.to_owned(),
+            cause,
+        };
         if raw.edges.is_empty() {
             return Err(invalid("no edges".to_owned()));
         }
@@ -344,11 +404,18 @@ impl Map {
             };
             let mut lane_ids = Vec::new();
             for l in &e.lanes {
-                let shape = parse_shape(&l.shape).map_err(|c| invalid(format!("lane {}: {c}", l.id)))?;
+                let shape =
+                    parse_shape(&l.shape).map_err(|c| invalid(format!("lane {}: {c}", l.id)))?;
                 let allow: Vec<String> = l.allow.split_whitespace().map(str::to_owned).collect();
-                let disallow: Vec<String> = l.disallow.split_whitespace().map(str::to_owned).collect();
-                let allows = |class: &str| (allow.is_empty() || allow.iter().any(|a| a == class || a == "all")) && !disallow.iter().any(|d| d == class || d == "all");
-                let for_vehicles = matches!(function, EdgeFunction::Normal | EdgeFunction::Internal) && allows("passenger");
+                let disallow: Vec<String> =
+                    l.disallow.split_whitespace().map(str::to_owned).collect();
+                let allows = |class: &str| {
+                    (allow.is_empty() || allow.iter().any(|a| a == class || a == "all"))
+                        && !disallow.iter().any(|d| d == class || d == "all")
+                };
+                let for_vehicles =
+                    matches!(function, EdgeFunction::Normal | EdgeFunction::Internal)
+                        && allows("passenger");
                 let id = LaneId(lanes.len() as u32);
                 lane_by_name.insert(l.id.clone(), id);
                 lane_ids.push(id);
@@ -376,24 +443,46 @@ impl Map {
                 lanes: lane_ids,
             });
         }
-        let lane_list = |text: &str| -> Vec<LaneId> { text.split_whitespace().filter_map(|n| lane_by_name.get(n).copied()).collect() };
+        let lane_list = |text: &str| -> Vec<LaneId> {
+            text.split_whitespace()
+                .filter_map(|n| lane_by_name.get(n).copied())
+                .collect()
+        };
         let junctions = raw
             .junctions
             .iter()
             .map(|j| {
-                let shape = parse_shape(&j.shape).ok().filter(|p| p.len() >= 3).map(Polygon::new);
-                Junction { sumo_id: j.id.clone(), kind: j.junction_type.clone(), center: v2(j.x, j.y), shape, inc_lanes: lane_list(&j.inc_lanes), int_lanes: lane_list(&j.int_lanes) }
+                let shape = parse_shape(&j.shape)
+                    .ok()
+                    .filter(|p| p.len() >= 3)
+                    .map(Polygon::new);
+                Junction {
+                    sumo_id: j.id.clone(),
+                    kind: j.junction_type.clone(),
+                    center: v2(j.x, j.y),
+                    shape,
+                    inc_lanes: lane_list(&j.inc_lanes),
+                    int_lanes: lane_list(&j.int_lanes),
+                }
             })
             .collect();
         let lane_of = |edge: &str, index: u32| -> Result<LaneId, MapError> {
-            lane_by_name.get(&format!("{edge}_{index}")).copied().ok_or_else(|| invalid(format!("connection names missing lane {edge}_{index}")))
+            lane_by_name
+                .get(&format!("{edge}_{index}"))
+                .copied()
+                .ok_or_else(|| invalid(format!("connection names missing lane {edge}_{index}")))
         };
         let mut connections = Vec::with_capacity(raw.connections.len());
         for c in &raw.connections {
             let via = if c.via.is_empty() {
                 None
             } else {
-                Some(lane_by_name.get(&c.via).copied().ok_or_else(|| invalid(format!("connection via missing lane {}", c.via)))?)
+                Some(
+                    lane_by_name
+                        .get(&c.via)
+                        .copied()
+                        .ok_or_else(|| invalid(format!("connection via missing lane {}", c.via)))?,
+                )
             };
             connections.push(Connection {
                 from_lane: lane_of(&c.from, c.from_lane)?,
@@ -417,27 +506,62 @@ impl Map {
                 program_id: t.program_id.clone(),
                 kind: t.logic_type.clone(),
                 offset_secs: t.offset_secs,
-                phases: t.phases.iter().map(|p| TlPhase { duration_secs: p.duration_secs, state: p.state.clone() }).collect(),
+                phases: t
+                    .phases
+                    .iter()
+                    .map(|p| TlPhase {
+                        duration_secs: p.duration_secs,
+                        state: p.state.clone(),
+                    })
+                    .collect(),
             })
             .collect();
         let roundabouts = raw
             .roundabouts
             .iter()
             .map(|r| Roundabout {
-                edges: r.edges.split_whitespace().filter_map(|e| edge_by_name.get(e).copied()).collect(),
-                junctions: r.nodes.split_whitespace().filter_map(|n| junction_by_name.get(n).copied()).collect(),
+                edges: r
+                    .edges
+                    .split_whitespace()
+                    .filter_map(|e| edge_by_name.get(e).copied())
+                    .collect(),
+                junctions: r
+                    .nodes
+                    .split_whitespace()
+                    .filter_map(|n| junction_by_name.get(n).copied())
+                    .collect(),
             })
             .collect();
         let loc = &raw.location;
-        let off: Vec<f64> = loc.net_offset.split(',').filter_map(|p| p.trim().parse().ok()).collect();
+        let off: Vec<f64> = loc
+            .net_offset
+            .split(',')
+            .filter_map(|p| p.trim().parse().ok())
+            .collect();
         let location = Location {
-            net_offset: v2(off.first().copied().unwrap_or(0.0), off.get(1).copied().unwrap_or(0.0)),
+            net_offset: v2(
+                off.first().copied().unwrap_or(0.0),
+                off.get(1).copied().unwrap_or(0.0),
+            ),
             conv_boundary: bounds4(&loc.conv_boundary),
             orig_boundary: bounds4(&loc.orig_boundary),
             proj_parameter: loc.proj_parameter.clone(),
         };
         let index = LaneIndex::build(&lanes);
-        Ok(Map { path: path.to_owned(), lanes, edges, junctions, connections, tl_logics, roundabouts, location, lane_by_name, edge_by_name, out_connections, index })
+        Ok(Map {
+            path: path.to_owned(),
+            lanes,
+            edges,
+            junctions,
+            connections,
+            tl_logics,
+            roundabouts,
+            location,
+            lane_by_name,
+            edge_by_name,
+            out_connections,
+            index,
+        })
     }
 
     pub fn lane(&self, id: LaneId) -> &Lane {
@@ -453,7 +577,9 @@ impl Map {
         self.edge_by_name.get(name).copied()
     }
     pub fn outgoing(&self, lane: LaneId) -> impl Iterator<Item = &Connection> {
-        self.out_connections[lane.idx()].iter().map(|i| &self.connections[*i])
+        self.out_connections[lane.idx()]
+            .iter()
+            .map(|i| &self.connections[*i])
     }
 
     /// Every structural violation (broken references, shapes, signal indices), in a stable order.
@@ -464,17 +590,32 @@ impl Map {
             if n < 2 {
                 v.push(format!("lane {} has {n} shape point(s)", l.sumo_id));
             }
-            if l.shape.points.iter().any(|p| !p.x.is_finite() || !p.y.is_finite()) {
+            if l.shape
+                .points
+                .iter()
+                .any(|p| !p.x.is_finite() || !p.y.is_finite())
+            {
                 v.push(format!("lane {} has a non-finite shape point", l.sumo_id));
             }
             if !(l.width_m > 0.0 && l.speed_mps > 0.0 && l.length_m > 0.0) {
-                v.push(format!("lane {} has width {} speed {} length {}", l.sumo_id, l.width_m, l.speed_mps, l.length_m));
+                v.push(format!(
+                    "lane {} has width {} speed {} length {}",
+                    l.sumo_id, l.width_m, l.speed_mps, l.length_m
+                ));
             }
             let edge = self.edge(l.edge);
-            if edge.function == EdgeFunction::Normal && l.for_vehicles && (l.shape.length_m() - l.length_m).abs() > 0.5 * l.length_m + 2.0 {
+            if edge.function == EdgeFunction::Normal
+                && l.for_vehicles
+                && (l.shape.length_m() - l.length_m).abs() > 0.5 * l.length_m + 2.0
+            {
                 // SUMO's lane length is the edge's, so outer lanes of a bend are drawn longer than
                 // it; only a gross gap means a broken geometry.
-                v.push(format!("lane {} length {:.1} differs from its shape {:.1}", l.sumo_id, l.length_m, l.shape.length_m()));
+                v.push(format!(
+                    "lane {} length {:.1} differs from its shape {:.1}",
+                    l.sumo_id,
+                    l.length_m,
+                    l.shape.length_m()
+                ));
             }
         }
         for e in &self.edges {
@@ -485,28 +626,59 @@ impl Map {
                 v.push(format!("edge {} has no lanes", e.sumo_id));
             }
         }
-        let tl_size: HashMap<&str, usize> = self.tl_logics.iter().map(|t| (t.sumo_id.as_str(), t.phases.first().map_or(0, |p| p.state.len()))).collect();
+        let tl_size: HashMap<&str, usize> = self
+            .tl_logics
+            .iter()
+            .map(|t| {
+                (
+                    t.sumo_id.as_str(),
+                    t.phases.first().map_or(0, |p| p.state.len()),
+                )
+            })
+            .collect();
         for t in &self.tl_logics {
-            if t.phases.is_empty() || t.phases.iter().any(|p| p.state.len() != t.phases[0].state.len() || p.duration_secs <= 0.0) {
-                v.push(format!("tlLogic {} has empty or inconsistent phases", t.sumo_id));
+            if t.phases.is_empty()
+                || t.phases
+                    .iter()
+                    .any(|p| p.state.len() != t.phases[0].state.len() || p.duration_secs <= 0.0)
+            {
+                v.push(format!(
+                    "tlLogic {} has empty or inconsistent phases",
+                    t.sumo_id
+                ));
             }
         }
         for c in &self.connections {
             if let Some(tl) = &c.tl {
                 match (tl_size.get(tl.as_str()), c.link_index) {
                     (Some(n), Some(k)) if (k as usize) < *n => {}
-                    (None, _) => v.push(format!("connection {}->{} names unknown tl {tl}", self.lane(c.from_lane).sumo_id, self.lane(c.to_lane).sumo_id)),
-                    _ => v.push(format!("connection {}->{} has linkIndex {:?} outside tl {tl}", self.lane(c.from_lane).sumo_id, self.lane(c.to_lane).sumo_id, c.link_index)),
+                    (None, _) => v.push(format!(
+                        "connection {}->{} names unknown tl {tl}",
+                        self.lane(c.from_lane).sumo_id,
+                        self.lane(c.to_lane).sumo_id
+                    )),
+                    _ => v.push(format!(
+                        "connection {}->{} has linkIndex {:?} outside tl {tl}",
+                        self.lane(c.from_lane).sumo_id,
+                        self.lane(c.to_lane).sumo_id,
+                        c.link_index
+                    )),
                 }
             }
             if let Some(via) = c.via
                 && self.edge(self.lane(via).edge).function != EdgeFunction::Internal
             {
-                v.push(format!("connection via {} is not an internal lane", self.lane(via).sumo_id));
+                v.push(format!(
+                    "connection via {} is not an internal lane",
+                    self.lane(via).sumo_id
+                ));
             }
         }
         for j in &self.junctions {
-            if j.kind != "dead_end" && j.kind != "internal" && j.shape.as_ref().is_none_or(|s| s.area_m2() <= 0.0) {
+            if j.kind != "dead_end"
+                && j.kind != "internal"
+                && j.shape.as_ref().is_none_or(|s| s.area_m2() <= 0.0)
+            {
                 v.push(format!("junction {} ({}) has no shape", j.sumo_id, j.kind));
             }
         }
@@ -528,11 +700,21 @@ impl Map {
             if !l.for_vehicles || edge.function != EdgeFunction::Normal {
                 continue;
             }
-            let dead_end = edge.to.is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
-            let leaves = self.out_connections[i].iter().any(|c| self.lane(self.connections[*c].to_lane).for_vehicles);
-            let changes = edge.lanes.iter().any(|o| o.idx() != i && self.lane(*o).for_vehicles);
+            let dead_end = edge
+                .to
+                .is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
+            let leaves = self.out_connections[i]
+                .iter()
+                .any(|c| self.lane(self.connections[*c].to_lane).for_vehicles);
+            let changes = edge
+                .lanes
+                .iter()
+                .any(|o| o.idx() != i && self.lane(*o).for_vehicles);
             if !dead_end && !leaves && !changes {
-                w.push(format!("vehicle lane {} is a trap: no connection and no lane change", l.sumo_id));
+                w.push(format!(
+                    "vehicle lane {} is a trap: no connection and no lane change",
+                    l.sumo_id
+                ));
             }
         }
         w
@@ -544,7 +726,11 @@ impl Map {
         let v = self.violations();
         match v.first() {
             None => Ok(()),
-            Some(first) => Err(MapError::Invariants { path: self.path.clone(), count: v.len(), first: first.clone() }),
+            Some(first) => Err(MapError::Invariants {
+                path: self.path.clone(),
+                count: v.len(),
+                first: first.clone(),
+            }),
         }
     }
 
@@ -583,7 +769,10 @@ impl Map {
         }
         impl Ord for Item {
             fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-                other.0.total_cmp(&self.0).then_with(|| other.1.cmp(&self.1))
+                other
+                    .0
+                    .total_cmp(&self.0)
+                    .then_with(|| other.1.cmp(&self.1))
             }
         }
         let mut dist = vec![f64::INFINITY; self.lanes.len()];
@@ -637,10 +826,19 @@ impl Map {
 
     /// Edges where traffic can enter (start at a dead end) and leave (end at one), sorted by id.
     pub fn fringe_edges(&self) -> (Vec<EdgeId>, Vec<EdgeId>) {
-        let is_dead = |j: Option<JunctionId>| j.is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
-        let vehicle = |e: &Edge| e.function == EdgeFunction::Normal && e.lanes.iter().any(|l| self.lane(*l).for_vehicles);
-        let mut entries: Vec<EdgeId> = (0..self.edges.len()).map(|i| EdgeId(i as u32)).filter(|e| vehicle(self.edge(*e)) && is_dead(self.edge(*e).from)).collect();
-        let mut exits: Vec<EdgeId> = (0..self.edges.len()).map(|i| EdgeId(i as u32)).filter(|e| vehicle(self.edge(*e)) && is_dead(self.edge(*e).to)).collect();
+        let is_dead =
+            |j: Option<JunctionId>| j.is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
+        let vehicle = |e: &Edge| {
+            e.function == EdgeFunction::Normal && e.lanes.iter().any(|l| self.lane(*l).for_vehicles)
+        };
+        let mut entries: Vec<EdgeId> = (0..self.edges.len())
+            .map(|i| EdgeId(i as u32))
+            .filter(|e| vehicle(self.edge(*e)) && is_dead(self.edge(*e).from))
+            .collect();
+        let mut exits: Vec<EdgeId> = (0..self.edges.len())
+            .map(|i| EdgeId(i as u32))
+            .filter(|e| vehicle(self.edge(*e)) && is_dead(self.edge(*e).to))
+            .collect();
         entries.sort_by(|a, b| self.edge(*a).sumo_id.cmp(&self.edge(*b).sumo_id));
         exits.sort_by(|a, b| self.edge(*a).sumo_id.cmp(&self.edge(*b).sumo_id));
         (entries, exits)
@@ -672,14 +870,23 @@ impl Map {
     /// and the shapes of junctions with vehicle links. Where a junction has walking areas
     /// (sidewalk corners inside its shape), [`DrivableArea`] subtracts them.
     pub fn drivable_polygons(&self) -> Vec<Polygon> {
-        let mut polys: Vec<Polygon> = self.lanes.iter().filter(|l| l.for_vehicles).map(Lane::drivable_polygon).collect();
+        let mut polys: Vec<Polygon> = self
+            .lanes
+            .iter()
+            .filter(|l| l.for_vehicles)
+            .map(Lane::drivable_polygon)
+            .collect();
         polys.extend(self.drivable_junction_shapes());
         polys
     }
 
     /// The shapes of junctions with vehicle links.
     pub fn drivable_junction_shapes(&self) -> Vec<Polygon> {
-        self.junctions.iter().filter(|j| j.int_lanes.iter().any(|l| self.lane(*l).for_vehicles)).filter_map(|j| j.shape.clone()).collect()
+        self.junctions
+            .iter()
+            .filter(|j| j.int_lanes.iter().any(|l| self.lane(*l).for_vehicles))
+            .filter_map(|j| j.shape.clone())
+            .collect()
     }
 
     /// Walking areas: the sidewalk corners of junctions, never drivable.
@@ -687,7 +894,11 @@ impl Map {
         self.edges
             .iter()
             .filter(|e| e.function == EdgeFunction::WalkingArea)
-            .flat_map(|e| e.lanes.iter().map(|l| Polygon::new(self.lane(*l).shape.points.clone())))
+            .flat_map(|e| {
+                e.lanes
+                    .iter()
+                    .map(|l| Polygon::new(self.lane(*l).shape.points.clone()))
+            })
             .filter(|p| p.points.len() >= 3)
             .collect()
     }
@@ -708,18 +919,34 @@ impl Map {
     /// The union of the drivable polygons, square metres.
     pub fn drivable_area_m2(&self) -> f64 {
         use geo::{Area, BooleanOps};
-        let to_geo = |p: &Polygon| geo::Polygon::new(geo::LineString::from(p.points.iter().map(|q| (q.x, q.y)).collect::<Vec<_>>()), vec![]);
+        let to_geo = |p: &Polygon| {
+            geo::Polygon::new(
+                geo::LineString::from(p.points.iter().map(|q| (q.x, q.y)).collect::<Vec<_>>()),
+                vec![],
+            )
+        };
         let area = self.drivable_area();
-        let lanes: Vec<geo::Polygon<f64>> = self.lanes.iter().filter(|l| l.for_vehicles).map(|l| to_geo(&l.drivable_polygon())).collect();
+        let lanes: Vec<geo::Polygon<f64>> = self
+            .lanes
+            .iter()
+            .filter(|l| l.for_vehicles)
+            .map(|l| to_geo(&l.drivable_polygon()))
+            .collect();
         let junctions: Vec<geo::Polygon<f64>> = area.junctions.iter().map(to_geo).collect();
         let walking: Vec<geo::Polygon<f64>> = area.walking.iter().map(to_geo).collect();
         let open_junctions = geo::unary_union(&junctions).difference(&geo::unary_union(&walking));
-        geo::unary_union(&lanes).union(&open_junctions).unsigned_area()
+        geo::unary_union(&lanes)
+            .union(&open_junctions)
+            .unsigned_area()
     }
 
     /// The lanes' buffered polygons for a route (what the route channel and metrics use).
     pub fn route_polygons(&self, route: &LaneRoute) -> Vec<Polygon> {
-        route.lanes.iter().map(|l| self.lane(*l).shape.buffer(self.lane(*l).width_m)).collect()
+        route
+            .lanes
+            .iter()
+            .map(|l| self.lane(*l).shape.buffer(self.lane(*l).width_m))
+            .collect()
     }
 
     /// Stop, yield and traffic-light lines at the ends of lanes that enter junctions, sorted by lane.
@@ -751,7 +978,15 @@ impl Map {
                 link_indices.sort_unstable();
                 link_indices.dedup();
                 let len = l.shape.length_m();
-                out.push(StopLine { lane: LaneId(i as u32), kind, center: l.shape.point_at(len), heading_rad: l.shape.heading_at(len), width_m: l.width_m, tl, link_indices });
+                out.push(StopLine {
+                    lane: LaneId(i as u32),
+                    kind,
+                    center: l.shape.point_at(len),
+                    heading_rad: l.shape.heading_at(len),
+                    width_m: l.width_m,
+                    tl,
+                    link_indices,
+                });
             }
         }
         out
@@ -761,30 +996,82 @@ impl Map {
     pub fn summary(&self) -> String {
         let mut s = String::new();
         let count = |f: EdgeFunction| self.edges.iter().filter(|e| e.function == f).count();
-        let vehicle_lanes = self.lanes.iter().filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Normal).count();
-        let internal_lanes = self.lanes.iter().filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Internal).count();
-        let _ = writeln!(s, "edges: {} normal, {} internal, {} crossing, {} walkingarea", count(EdgeFunction::Normal), count(EdgeFunction::Internal), count(EdgeFunction::Crossing), count(EdgeFunction::WalkingArea));
-        let _ = writeln!(s, "lanes: {} total, {vehicle_lanes} vehicle, {internal_lanes} internal vehicle", self.lanes.len());
+        let vehicle_lanes = self
+            .lanes
+            .iter()
+            .filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Normal)
+            .count();
+        let internal_lanes = self
+            .lanes
+            .iter()
+            .filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Internal)
+            .count();
+        let _ = writeln!(
+            s,
+            "edges: {} normal, {} internal, {} crossing, {} walkingarea",
+            count(EdgeFunction::Normal),
+            count(EdgeFunction::Internal),
+            count(EdgeFunction::Crossing),
+            count(EdgeFunction::WalkingArea)
+        );
+        let _ = writeln!(
+            s,
+            "lanes: {} total, {vehicle_lanes} vehicle, {internal_lanes} internal vehicle",
+            self.lanes.len()
+        );
         let mut jt: BTreeMap<&str, usize> = BTreeMap::new();
         for j in &self.junctions {
             *jt.entry(j.kind.as_str()).or_default() += 1;
         }
-        let _ = writeln!(s, "junctions: {}", jt.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" "));
+        let _ = writeln!(
+            s,
+            "junctions: {}",
+            jt.iter()
+                .map(|(k, v)| format!("{k}={v}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
         let mut cs: BTreeMap<char, usize> = BTreeMap::new();
         for c in &self.connections {
             if self.lane(c.from_lane).for_vehicles {
                 *cs.entry(c.state.letter()).or_default() += 1;
             }
         }
-        let _ = writeln!(s, "vehicle connection states: {}", cs.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" "));
-        let _ = writeln!(s, "traffic lights: {}, roundabouts: {}", self.tl_logics.len(), self.roundabouts.len());
+        let _ = writeln!(
+            s,
+            "vehicle connection states: {}",
+            cs.iter()
+                .map(|(k, v)| format!("{k}={v}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+        let _ = writeln!(
+            s,
+            "traffic lights: {}, roundabouts: {}",
+            self.tl_logics.len(),
+            self.roundabouts.len()
+        );
         let mut lk: BTreeMap<LineKind, usize> = BTreeMap::new();
         for l in self.stop_lines() {
             *lk.entry(l.kind).or_default() += 1;
         }
-        let _ = writeln!(s, "stop lines: {}", lk.iter().map(|(k, v)| format!("{k:?}={v}")).collect::<Vec<_>>().join(" "));
+        let _ = writeln!(
+            s,
+            "stop lines: {}",
+            lk.iter()
+                .map(|(k, v)| format!("{k:?}={v}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
         for (e, x, r) in self.all_routes() {
-            let _ = writeln!(s, "route {} -> {}: {:.1} m via {}", self.edge(e).sumo_id, self.edge(x).sumo_id, r.length_m, self.route_edges(&r).join(" "));
+            let _ = writeln!(
+                s,
+                "route {} -> {}: {:.1} m via {}",
+                self.edge(e).sumo_id,
+                self.edge(x).sumo_id,
+                r.length_m,
+                self.route_edges(&r).join(" ")
+            );
         }
         s
     }
@@ -814,11 +1101,23 @@ impl LaneIndex {
             }
         }
         if !min.x.is_finite() {
-            return LaneIndex { origin: v2(0.0, 0.0), cell_m: Self::CELL_M, cols: 0, rows: 0, cells: Vec::new() };
+            return LaneIndex {
+                origin: v2(0.0, 0.0),
+                cell_m: Self::CELL_M,
+                cols: 0,
+                rows: 0,
+                cells: Vec::new(),
+            };
         }
         let cols = ((max.x - min.x) / Self::CELL_M).floor() as usize + 1;
         let rows = ((max.y - min.y) / Self::CELL_M).floor() as usize + 1;
-        let mut idx = LaneIndex { origin: min, cell_m: Self::CELL_M, cols, rows, cells: vec![Vec::new(); cols * rows] };
+        let mut idx = LaneIndex {
+            origin: min,
+            cell_m: Self::CELL_M,
+            cols,
+            rows,
+            cells: vec![Vec::new(); cols * rows],
+        };
         for (i, l) in lanes.iter().enumerate().filter(|(_, l)| l.for_vehicles) {
             for seg in l.shape.points.windows(2) {
                 let (a, b) = (seg[0].inf(&seg[1]), seg[0].sup(&seg[1]));
@@ -842,8 +1141,12 @@ impl LaneIndex {
     }
 
     fn cell(&self, p: Vec2) -> (usize, usize) {
-        let c = ((p.x - self.origin.x) / self.cell_m).floor().clamp(0.0, (self.cols.max(1) - 1) as f64) as usize;
-        let r = ((p.y - self.origin.y) / self.cell_m).floor().clamp(0.0, (self.rows.max(1) - 1) as f64) as usize;
+        let c = ((p.x - self.origin.x) / self.cell_m)
+            .floor()
+            .clamp(0.0, (self.cols.max(1) - 1) as f64) as usize;
+        let r = ((p.y - self.origin.y) / self.cell_m)
+            .floor()
+            .clamp(0.0, (self.rows.max(1) - 1) as f64) as usize;
         (c, r)
     }
 
@@ -870,7 +1173,9 @@ impl LaneIndex {
                     }
                     for lane in &self.cells[rr * self.cols + cc] {
                         let f = map.lane(*lane).shape.project(p);
-                        let better = best.as_ref().is_none_or(|(d, l, _)| f.d_m.abs() < *d || (f.d_m.abs() == *d && lane < l));
+                        let better = best.as_ref().is_none_or(|(d, l, _)| {
+                            f.d_m.abs() < *d || (f.d_m.abs() == *d && lane < l)
+                        });
                         if better {
                             best = Some((f.d_m.abs(), *lane, f));
                         }
@@ -890,16 +1195,41 @@ mod tests {
     fn near_drivable_measures_how_far_a_point_strays_and_counts_open_junction_area_as_road() {
         // A straight lane along x (half width 1.75 m) running into a 10 m square junction with a
         // walking area in its far corner.
-        let square = |x0: f64, y0: f64, a: f64| Polygon::new(vec![v2(x0, y0), v2(x0 + a, y0), v2(x0 + a, y0 + a), v2(x0, y0 + a)]);
-        let area = DrivableArea { lanes: vec![Band::new(Polyline::new(vec![v2(0.0, 0.0), v2(50.0, 0.0)]), 1.75)], junctions: vec![square(50.0, -5.0, 10.0)], walking: vec![square(57.0, 2.0, 3.0)] };
+        let square = |x0: f64, y0: f64, a: f64| {
+            Polygon::new(vec![
+                v2(x0, y0),
+                v2(x0 + a, y0),
+                v2(x0 + a, y0 + a),
+                v2(x0, y0 + a),
+            ])
+        };
+        let area = DrivableArea {
+            lanes: vec![Band::new(
+                Polyline::new(vec![v2(0.0, 0.0), v2(50.0, 0.0)]),
+                1.75,
+            )],
+            junctions: vec![square(50.0, -5.0, 10.0)],
+            walking: vec![square(57.0, 2.0, 3.0)],
+        };
         let near = area.near(v2(40.0, 0.0), 30.0);
         assert_eq!(near.excess_m(v2(20.0, 1.0), 0.0), 0.0);
         assert!((near.excess_m(v2(20.0, 2.0), 0.0) - 0.25).abs() < 1e-12);
         // The margin narrows the lane on both sides.
         assert!((near.excess_m(v2(20.0, -1.5), 0.5) - 0.25).abs() < 1e-12);
-        assert_eq!(near.excess_m(v2(55.0, 4.0), 0.3), 0.0, "inside the junction, away from the lane");
-        assert!(near.excess_m(v2(58.0, 4.0), 0.0) > 2.0, "in the walking area");
+        assert_eq!(
+            near.excess_m(v2(55.0, 4.0), 0.3),
+            0.0,
+            "inside the junction, away from the lane"
+        );
+        assert!(
+            near.excess_m(v2(58.0, 4.0), 0.0) > 2.0,
+            "in the walking area"
+        );
         // Far from the query centre nothing is kept, so everything strays.
-        assert_eq!(area.near(v2(500.0, 500.0), 10.0).excess_m(v2(20.0, 0.0), 0.0), f64::INFINITY);
+        assert_eq!(
+            area.near(v2(500.0, 500.0), 10.0)
+                .excess_m(v2(20.0, 0.0), 0.0),
+            f64::INFINITY
+        );
     }
 }

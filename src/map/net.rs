@@ -104,7 +104,11 @@ impl Attrs<'_> {
         for a in self.e.attributes() {
             let a = a.map_err(|err| err.to_string())?;
             if a.key.into_inner() == name {
-                return Ok(Some(a.normalized_value(quick_xml::XmlVersion::Implicit1_0).map_err(|err| err.to_string())?.into_owned()));
+                return Ok(Some(
+                    a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                        .map_err(|err| err.to_string())?
+                        .into_owned(),
+                ));
             }
         }
         Ok(None)
@@ -113,23 +117,34 @@ impl Attrs<'_> {
         Ok(self.opt(name)?.unwrap_or_default())
     }
     fn need(&self, name: &str) -> Result<String, String> {
-        self.opt(name)?.ok_or_else(|| format!("<{}> without {name}", self.element))
+        self.opt(name)?
+            .ok_or_else(|| format!("<{}> without {name}", self.element))
     }
     fn num<T: std::str::FromStr>(&self, name: &str) -> Result<Option<T>, String> {
         match self.opt(name)? {
             None => Ok(None),
-            Some(v) => v.parse::<T>().map(Some).map_err(|_| format!("<{}> has bad {name}={v:?}", self.element)),
+            Some(v) => v
+                .parse::<T>()
+                .map(Some)
+                .map_err(|_| format!("<{}> has bad {name}={v:?}", self.element)),
         }
     }
     fn need_num<T: std::str::FromStr>(&self, name: &str) -> Result<T, String> {
-        self.num(name)?.ok_or_else(|| format!("<{}> without {name}", self.element))
+        self.num(name)?
+            .ok_or_else(|| format!("<{}> without {name}", self.element))
     }
 }
 
 impl RawNet {
     pub fn read(path: &Path) -> Result<RawNet, MapError> {
-        let text = std::fs::read_to_string(path).map_err(|source| MapError::Io { path: path.to_owned(), source })?;
-        Self::parse(&text).map_err(|cause| MapError::NotSumoNet { path: path.to_owned(), cause })
+        let text = std::fs::read_to_string(path).map_err(|source| MapError::Io {
+            path: path.to_owned(),
+            source,
+        })?;
+        Self::parse(&text).map_err(|cause| MapError::NotSumoNet {
+            path: path.to_owned(),
+            cause,
+        })
     }
 
     pub fn parse(text: &str) -> Result<RawNet, String> {
@@ -137,7 +152,9 @@ impl RawNet {
         let mut net = RawNet::default();
         let mut saw_root = false;
         loop {
-            let ev = reader.read_event().map_err(|e| format!("at byte {}: {e}", reader.buffer_position()))?;
+            let ev = reader
+                .read_event()
+                .map_err(|e| format!("at byte {}: {e}", reader.buffer_position()))?;
             let e = match ev {
                 Event::Start(e) | Event::Empty(e) => e,
                 Event::Eof => break,
@@ -189,7 +206,11 @@ impl RawNet {
                         disallow: a.get("disallow")?,
                         shape: a.need("shape")?,
                     };
-                    net.edges.last_mut().ok_or("<lane> outside <edge>")?.lanes.push(lane);
+                    net.edges
+                        .last_mut()
+                        .ok_or("<lane> outside <edge>")?
+                        .lanes
+                        .push(lane);
                 }
                 "junction" => net.junctions.push(RawJunction {
                     id: a.need("id")?,
@@ -219,10 +240,20 @@ impl RawNet {
                     phases: Vec::new(),
                 }),
                 "phase" => {
-                    let phase = RawPhase { duration_secs: a.need_num("duration")?, state: a.need("state")? };
-                    net.tl_logics.last_mut().ok_or("<phase> outside <tlLogic>")?.phases.push(phase);
+                    let phase = RawPhase {
+                        duration_secs: a.need_num("duration")?,
+                        state: a.need("state")?,
+                    };
+                    net.tl_logics
+                        .last_mut()
+                        .ok_or("<phase> outside <tlLogic>")?
+                        .phases
+                        .push(phase);
                 }
-                "roundabout" => net.roundabouts.push(RawRoundabout { nodes: a.get("nodes")?, edges: a.get("edges")? }),
+                "roundabout" => net.roundabouts.push(RawRoundabout {
+                    nodes: a.get("nodes")?,
+                    edges: a.get("edges")?,
+                }),
                 _ => {}
             }
         }

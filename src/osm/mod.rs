@@ -12,7 +12,10 @@ pub mod synth;
 #[derive(Debug, thiserror::Error)]
 pub enum OsmError {
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{path}: not OSM XML: {cause}")]
     NotOsm { path: PathBuf, cause: String },
     #[error("{path}: {cause}")]
@@ -20,7 +23,11 @@ pub enum OsmError {
     #[error("{path}: holds no roads (no way tagged highway=*)")]
     NoRoads { path: PathBuf },
     #[error("{path}: bbox {bbox} lies outside the extract's data ({extent})")]
-    BboxOutside { path: PathBuf, bbox: BBox, extent: String },
+    BboxOutside {
+        path: PathBuf,
+        bbox: BBox,
+        extent: String,
+    },
     #[error("bad bbox {0:?}: expected W,S,E,N in degrees with W<E and S<N")]
     BadBbox(String),
 }
@@ -36,7 +43,8 @@ pub struct BBox {
 
 impl BBox {
     pub fn contains(&self, lon_deg: f64, lat_deg: f64) -> bool {
-        (self.west_deg..=self.east_deg).contains(&lon_deg) && (self.south_deg..=self.north_deg).contains(&lat_deg)
+        (self.west_deg..=self.east_deg).contains(&lon_deg)
+            && (self.south_deg..=self.north_deg).contains(&lat_deg)
     }
 
     pub fn to_array(self) -> [f64; 4] {
@@ -45,25 +53,46 @@ impl BBox {
 
     pub fn from_array(a: [f64; 4]) -> Result<Self, OsmError> {
         let [w, s, e, n] = a;
-        if !(w < e && s < n && (-180.0..=180.0).contains(&w) && (-180.0..=180.0).contains(&e) && (-90.0..=90.0).contains(&s) && (-90.0..=90.0).contains(&n)) {
+        if !(w < e
+            && s < n
+            && (-180.0..=180.0).contains(&w)
+            && (-180.0..=180.0).contains(&e)
+            && (-90.0..=90.0).contains(&s)
+            && (-90.0..=90.0).contains(&n))
+        {
             return Err(OsmError::BadBbox(format!("{w},{s},{e},{n}")));
         }
-        Ok(Self { west_deg: w, south_deg: s, east_deg: e, north_deg: n })
+        Ok(Self {
+            west_deg: w,
+            south_deg: s,
+            east_deg: e,
+            north_deg: n,
+        })
     }
 }
 
 impl std::str::FromStr for BBox {
     type Err = OsmError;
     fn from_str(s: &str) -> Result<Self, OsmError> {
-        let parts: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| OsmError::BadBbox(s.to_owned()))?;
-        let arr: [f64; 4] = parts.try_into().map_err(|_| OsmError::BadBbox(s.to_owned()))?;
+        let parts: Vec<f64> = s
+            .split(',')
+            .map(|p| p.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| OsmError::BadBbox(s.to_owned()))?;
+        let arr: [f64; 4] = parts
+            .try_into()
+            .map_err(|_| OsmError::BadBbox(s.to_owned()))?;
         Self::from_array(arr)
     }
 }
 
 impl std::fmt::Display for BBox {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{:.7},{:.7},{:.7},{:.7}", self.west_deg, self.south_deg, self.east_deg, self.north_deg)
+        write!(
+            f,
+            "{:.7},{:.7},{:.7},{:.7}",
+            self.west_deg, self.south_deg, self.east_deg, self.north_deg
+        )
     }
 }
 
@@ -91,14 +120,22 @@ pub struct OsmData {
 
 impl OsmData {
     pub fn road_count(&self) -> usize {
-        self.ways.values().filter(|w| w.tags.contains_key("highway")).count()
+        self.ways
+            .values()
+            .filter(|w| w.tags.contains_key("highway"))
+            .count()
     }
 
     /// The box around every node.
     pub fn extent(&self) -> Option<BBox> {
         let mut it = self.nodes.values();
         let first = it.next()?;
-        let mut b = BBox { west_deg: first.lon_deg, south_deg: first.lat_deg, east_deg: first.lon_deg, north_deg: first.lat_deg };
+        let mut b = BBox {
+            west_deg: first.lon_deg,
+            south_deg: first.lat_deg,
+            east_deg: first.lon_deg,
+            north_deg: first.lat_deg,
+        };
         for n in it {
             b.west_deg = b.west_deg.min(n.lon_deg);
             b.east_deg = b.east_deg.max(n.lon_deg);
@@ -112,11 +149,31 @@ impl OsmData {
     /// those outside), and the tagged nodes inside. netconvert then sees whole roads, and a
     /// scenario's boundary roads keep their full shape.
     pub fn crop(&self, bbox: &BBox) -> OsmData {
-        let inside = |id: &i64| self.nodes.get(id).is_some_and(|n| bbox.contains(n.lon_deg, n.lat_deg));
-        let ways: BTreeMap<i64, Way> = self.ways.iter().filter(|(_, w)| w.node_ids.iter().any(inside)).map(|(id, w)| (*id, w.clone())).collect();
-        let mut keep: BTreeSet<i64> = ways.values().flat_map(|w| w.node_ids.iter().copied()).collect();
-        keep.extend(self.nodes.iter().filter(|(id, n)| !n.tags.is_empty() && inside(id)).map(|(id, _)| *id));
-        let nodes = keep.into_iter().filter_map(|id| self.nodes.get(&id).map(|n| (id, n.clone()))).collect();
+        let inside = |id: &i64| {
+            self.nodes
+                .get(id)
+                .is_some_and(|n| bbox.contains(n.lon_deg, n.lat_deg))
+        };
+        let ways: BTreeMap<i64, Way> = self
+            .ways
+            .iter()
+            .filter(|(_, w)| w.node_ids.iter().any(inside))
+            .map(|(id, w)| (*id, w.clone()))
+            .collect();
+        let mut keep: BTreeSet<i64> = ways
+            .values()
+            .flat_map(|w| w.node_ids.iter().copied())
+            .collect();
+        keep.extend(
+            self.nodes
+                .iter()
+                .filter(|(id, n)| !n.tags.is_empty() && inside(id))
+                .map(|(id, _)| *id),
+        );
+        let nodes = keep
+            .into_iter()
+            .filter_map(|id| self.nodes.get(&id).map(|n| (id, n.clone())))
+            .collect();
         OsmData { nodes, ways }
     }
 
@@ -124,8 +181,14 @@ impl OsmData {
     pub fn crop_roads(&self, bbox: &BBox, path: &Path) -> Result<OsmData, OsmError> {
         let cropped = self.crop(bbox);
         if cropped.road_count() == 0 {
-            let extent = self.extent().map_or_else(|| "empty".to_owned(), |e| e.to_string());
-            return Err(OsmError::BboxOutside { path: path.to_owned(), bbox: *bbox, extent });
+            let extent = self
+                .extent()
+                .map_or_else(|| "empty".to_owned(), |e| e.to_string());
+            return Err(OsmError::BboxOutside {
+                path: path.to_owned(),
+                bbox: *bbox,
+                extent,
+            });
         }
         Ok(cropped)
     }
@@ -134,10 +197,18 @@ impl OsmData {
         let mut out = String::with_capacity(64 * (self.nodes.len() + self.ways.len()) + 256);
         out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<osm version=\"0.6\" generator=\"flowsim\">\n");
         if let Some(b) = self.extent() {
-            let _ = writeln!(out, " <bounds minlat=\"{:.7}\" minlon=\"{:.7}\" maxlat=\"{:.7}\" maxlon=\"{:.7}\"/>", b.south_deg, b.west_deg, b.north_deg, b.east_deg);
+            let _ = writeln!(
+                out,
+                " <bounds minlat=\"{:.7}\" minlon=\"{:.7}\" maxlat=\"{:.7}\" maxlon=\"{:.7}\"/>",
+                b.south_deg, b.west_deg, b.north_deg, b.east_deg
+            );
         }
         for (id, n) in &self.nodes {
-            let _ = write!(out, " <node id=\"{id}\" version=\"1\" lat=\"{:.7}\" lon=\"{:.7}\"", n.lat_deg, n.lon_deg);
+            let _ = write!(
+                out,
+                " <node id=\"{id}\" version=\"1\" lat=\"{:.7}\" lon=\"{:.7}\"",
+                n.lat_deg, n.lon_deg
+            );
             if n.tags.is_empty() {
                 out.push_str("/>\n");
             } else {
@@ -159,15 +230,27 @@ impl OsmData {
     }
 
     pub fn read_xml(path: &Path) -> Result<OsmData, OsmError> {
-        let text = std::fs::read_to_string(path).map_err(|source| OsmError::Io { path: path.to_owned(), source })?;
-        Self::parse_xml(&text).map_err(|cause| OsmError::NotOsm { path: path.to_owned(), cause })
+        let text = std::fs::read_to_string(path).map_err(|source| OsmError::Io {
+            path: path.to_owned(),
+            source,
+        })?;
+        Self::parse_xml(&text).map_err(|cause| OsmError::NotOsm {
+            path: path.to_owned(),
+            cause,
+        })
     }
 
     /// Reads OSM XML or, by extension `.pbf`, OSM PBF; refuses data with no roads.
     pub fn read_roads(path: &Path) -> Result<OsmData, OsmError> {
-        let data = if path.extension().is_some_and(|e| e == "pbf") { pbf::read(path, None)? } else { Self::read_xml(path)? };
+        let data = if path.extension().is_some_and(|e| e == "pbf") {
+            pbf::read(path, None)?
+        } else {
+            Self::read_xml(path)?
+        };
         if data.road_count() == 0 {
-            return Err(OsmError::NoRoads { path: path.to_owned() });
+            return Err(OsmError::NoRoads {
+                path: path.to_owned(),
+            });
         }
         Ok(data)
     }
@@ -185,7 +268,9 @@ impl OsmData {
         }
         let mut cur = Cur::None;
         loop {
-            let ev = reader.read_event().map_err(|e| format!("at byte {}: {e}", reader.buffer_position()))?;
+            let ev = reader
+                .read_event()
+                .map_err(|e| format!("at byte {}: {e}", reader.buffer_position()))?;
             let (e, empty) = match ev {
                 Event::Start(e) => (e, false),
                 Event::Empty(e) => (e, true),
@@ -202,26 +287,49 @@ impl OsmData {
                 for a in e.attributes() {
                     let a = a.map_err(|err| err.to_string())?;
                     if a.key.into_inner() == name {
-                        return Ok(Some(a.normalized_value(quick_xml::XmlVersion::Implicit1_0).map_err(|err| err.to_string())?.into_owned()));
+                        return Ok(Some(
+                            a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                                .map_err(|err| err.to_string())?
+                                .into_owned(),
+                        ));
                     }
                 }
                 Ok(None)
             };
-            let need = |name: &str, tag: &str| -> Result<String, String> { attr(name)?.ok_or_else(|| format!("<{tag}> without {name}")) };
-            let num = |v: String, what: &str| -> Result<f64, String> { v.parse::<f64>().map_err(|_| format!("bad {what} {v:?}")) };
-            let int = |v: String, what: &str| -> Result<i64, String> { v.parse::<i64>().map_err(|_| format!("bad {what} {v:?}")) };
+            let need = |name: &str, tag: &str| -> Result<String, String> {
+                attr(name)?.ok_or_else(|| format!("<{tag}> without {name}"))
+            };
+            let num = |v: String, what: &str| -> Result<f64, String> {
+                v.parse::<f64>().map_err(|_| format!("bad {what} {v:?}"))
+            };
+            let int = |v: String, what: &str| -> Result<i64, String> {
+                v.parse::<i64>().map_err(|_| format!("bad {what} {v:?}"))
+            };
             match e.name().into_inner() {
                 "osm" => saw_root = true,
                 "node" => {
                     let id = int(need("id", "node")?, "node id")?;
                     let lat_deg = num(need("lat", "node")?, "lat")?;
                     let lon_deg = num(need("lon", "node")?, "lon")?;
-                    data.nodes.insert(id, Node { lat_deg, lon_deg, tags: Tags::new() });
+                    data.nodes.insert(
+                        id,
+                        Node {
+                            lat_deg,
+                            lon_deg,
+                            tags: Tags::new(),
+                        },
+                    );
                     cur = if empty { Cur::None } else { Cur::Node(id) };
                 }
                 "way" => {
                     let id = int(need("id", "way")?, "way id")?;
-                    data.ways.insert(id, Way { node_ids: Vec::new(), tags: Tags::new() });
+                    data.ways.insert(
+                        id,
+                        Way {
+                            node_ids: Vec::new(),
+                            tags: Tags::new(),
+                        },
+                    );
                     cur = if empty { Cur::None } else { Cur::Way(id) };
                 }
                 "relation" => cur = if empty { Cur::None } else { Cur::Other },
@@ -266,10 +374,18 @@ impl OsmData {
 
 fn write_tags(out: &mut String, tags: &Tags) {
     for (k, v) in tags {
-        let _ = writeln!(out, "  <tag k=\"{}\" v=\"{}\"/>", xml_escape(k), xml_escape(v));
+        let _ = writeln!(
+            out,
+            "  <tag k=\"{}\" v=\"{}\"/>",
+            xml_escape(k),
+            xml_escape(v)
+        );
     }
 }
 
 pub fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }

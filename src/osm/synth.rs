@@ -27,7 +27,9 @@ pub enum Split {
     Ood,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Category {
     Street,
@@ -77,7 +79,13 @@ struct Road {
 
 impl Road {
     const fn urban(highway: &'static str, lanes: u32, maxspeed_kmh: u32) -> Self {
-        Road { highway, lanes, oneway: false, maxspeed_kmh, sidewalk: true }
+        Road {
+            highway,
+            lanes,
+            oneway: false,
+            maxspeed_kmh,
+            sidewalk: true,
+        }
     }
     fn tags(&self, name: &str) -> Vec<(String, String)> {
         let mut t = vec![
@@ -122,15 +130,31 @@ impl Tile<'_> {
         let lon_deg = self.lon0 + p.0 / (M_PER_DEG_LAT * self.lat0.to_radians().cos());
         // Round to OSM's 7 decimals here, so the data in memory equals the data written.
         let r = |v: f64| (v * 1e7).round() / 1e7;
-        let tags: Tags = tags.iter().map(|(k, v)| ((*k).to_owned(), (*v).to_owned())).collect();
-        self.data.nodes.insert(id, Node { lat_deg: r(lat_deg), lon_deg: r(lon_deg), tags });
+        let tags: Tags = tags
+            .iter()
+            .map(|(k, v)| ((*k).to_owned(), (*v).to_owned()))
+            .collect();
+        self.data.nodes.insert(
+            id,
+            Node {
+                lat_deg: r(lat_deg),
+                lon_deg: r(lon_deg),
+                tags,
+            },
+        );
         id
     }
 
     fn way(&mut self, node_ids: Vec<i64>, tags: Vec<(String, String)>) -> i64 {
         let id = self.next_way;
         self.next_way += 1;
-        self.data.ways.insert(id, Way { node_ids, tags: tags.into_iter().collect() });
+        self.data.ways.insert(
+            id,
+            Way {
+                node_ids,
+                tags: tags.into_iter().collect(),
+            },
+        );
         id
     }
 
@@ -140,19 +164,44 @@ impl Tile<'_> {
     }
 
     /// A road through existing or new nodes; `None` makes a plain shape node.
-    fn road(&mut self, points: &[(P, Option<i64>)], road: Road, extra: &[(&str, &str)]) -> Vec<i64> {
-        let ids: Vec<i64> = points.iter().map(|(p, id)| id.unwrap_or_else(|| self.node(*p, &[]))).collect();
+    fn road(
+        &mut self,
+        points: &[(P, Option<i64>)],
+        road: Road,
+        extra: &[(&str, &str)],
+    ) -> Vec<i64> {
+        let ids: Vec<i64> = points
+            .iter()
+            .map(|(p, id)| id.unwrap_or_else(|| self.node(*p, &[])))
+            .collect();
         let name = self.street_name();
         let mut tags = road.tags(&name);
-        tags.extend(extra.iter().map(|(k, v)| ((*k).to_owned(), (*v).to_owned())));
+        tags.extend(
+            extra
+                .iter()
+                .map(|(k, v)| ((*k).to_owned(), (*v).to_owned())),
+        );
         self.way(ids.clone(), tags);
         ids
     }
 
     /// A straight arm from junction node `from` (at `origin`) out to `ARM_M` at `angle_rad`, with
     /// an optional regulation node (stop / give_way) and crossing node near the junction.
-    fn arm(&mut self, from: i64, origin: P, angle_rad: f64, road: Road, sign: Option<&str>, crossing: Option<&str>) -> Vec<i64> {
-        let at = |d: f64| (origin.0 + d * angle_rad.cos(), origin.1 + d * angle_rad.sin());
+    fn arm(
+        &mut self,
+        from: i64,
+        origin: P,
+        angle_rad: f64,
+        road: Road,
+        sign: Option<&str>,
+        crossing: Option<&str>,
+    ) -> Vec<i64> {
+        let at = |d: f64| {
+            (
+                origin.0 + d * angle_rad.cos(),
+                origin.1 + d * angle_rad.sin(),
+            )
+        };
         let len = arm_length(origin, angle_rad);
         let mut pts = vec![(origin, Some(from))];
         if let Some(kind) = sign {
@@ -198,13 +247,43 @@ fn deg(d: f64) -> f64 {
 /// What each layout draws.
 #[derive(Debug, Clone)]
 enum Layout {
-    Straight { road: Road, crossing: Option<&'static str> },
-    Curved { road: Road, radius_m: f64 },
-    SCurve { road: Road },
-    Tjunction { main: Road, minor: Road, minor_angle_deg: f64, sign: Option<&'static str>, signals: bool },
-    Crossroad { a: Road, b: Road, skew_deg: f64, control: Control },
-    Roundabout { radius_m: f64, lanes: u32, arm_angles_deg: Vec<f64>, arm: Road },
-    Highway { lanes: u32, maxspeed_kmh: u32, on_ramp: bool, off_ramp: bool, both_directions: bool },
+    Straight {
+        road: Road,
+        crossing: Option<&'static str>,
+    },
+    Curved {
+        road: Road,
+        radius_m: f64,
+    },
+    SCurve {
+        road: Road,
+    },
+    Tjunction {
+        main: Road,
+        minor: Road,
+        minor_angle_deg: f64,
+        sign: Option<&'static str>,
+        signals: bool,
+    },
+    Crossroad {
+        a: Road,
+        b: Road,
+        skew_deg: f64,
+        control: Control,
+    },
+    Roundabout {
+        radius_m: f64,
+        lanes: u32,
+        arm_angles_deg: Vec<f64>,
+        arm: Road,
+    },
+    Highway {
+        lanes: u32,
+        maxspeed_kmh: u32,
+        on_ramp: bool,
+        off_ramp: bool,
+        both_directions: bool,
+    },
     OffsetCrossroad,
     TurnLaneJunction,
 }
@@ -231,7 +310,11 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
             // A bend of up to 120 degrees, centred vertically in the tile.
             let half = (ARM_M / radius_m).min(1.0).asin().min(deg(60.0));
             let c = (0.0, -(radius_m + radius_m * half.cos()) / 2.0);
-            let pts: Vec<(P, Option<i64>)> = arc(c, *radius_m, PI / 2.0 + half, PI / 2.0 - half, 10.0).into_iter().map(|p| (p, None)).collect();
+            let pts: Vec<(P, Option<i64>)> =
+                arc(c, *radius_m, PI / 2.0 + half, PI / 2.0 - half, 10.0)
+                    .into_iter()
+                    .map(|p| (p, None))
+                    .collect();
             tile.road(&pts, *road, &[]);
         }
         Layout::SCurve { road } => {
@@ -243,14 +326,48 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
                 .collect();
             tile.road(&pts, *road, &[]);
         }
-        Layout::Tjunction { main, minor, minor_angle_deg, sign, signals } => {
-            let tags: &[(&str, &str)] = if *signals { &[("highway", "traffic_signals")] } else { &[] };
+        Layout::Tjunction {
+            main,
+            minor,
+            minor_angle_deg,
+            sign,
+            signals,
+        } => {
+            let tags: &[(&str, &str)] = if *signals {
+                &[("highway", "traffic_signals")]
+            } else {
+                &[]
+            };
             let j = tile.node((0.0, 0.0), tags);
-            tile.road(&[((-ARM_M, 0.0), None), ((0.0, 0.0), Some(j)), ((ARM_M, 0.0), None)], *main, &[]);
-            let crossing = if *signals { Some("traffic_signals") } else { None };
-            tile.arm(j, (0.0, 0.0), deg(-*minor_angle_deg), *minor, *sign, crossing);
+            tile.road(
+                &[
+                    ((-ARM_M, 0.0), None),
+                    ((0.0, 0.0), Some(j)),
+                    ((ARM_M, 0.0), None),
+                ],
+                *main,
+                &[],
+            );
+            let crossing = if *signals {
+                Some("traffic_signals")
+            } else {
+                None
+            };
+            tile.arm(
+                j,
+                (0.0, 0.0),
+                deg(-*minor_angle_deg),
+                *minor,
+                *sign,
+                crossing,
+            );
         }
-        Layout::Crossroad { a, b, skew_deg, control } => {
+        Layout::Crossroad {
+            a,
+            b,
+            skew_deg,
+            control,
+        } => {
             let tags: &[(&str, &str)] = match control {
                 Control::Signals => &[("highway", "traffic_signals")],
                 _ => &[],
@@ -266,13 +383,25 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
                 _ => Some("zebra"),
             };
             for (k, angle) in [0.0, 180.0].into_iter().enumerate() {
-                tile.arm(j, (0.0, 0.0), deg(angle), *a, sign_a, if k == 0 { crossing } else { None });
+                tile.arm(
+                    j,
+                    (0.0, 0.0),
+                    deg(angle),
+                    *a,
+                    sign_a,
+                    if k == 0 { crossing } else { None },
+                );
             }
             for angle in [90.0 + skew_deg, 270.0 + skew_deg] {
                 tile.arm(j, (0.0, 0.0), deg(angle), *b, sign_b, None);
             }
         }
-        Layout::Roundabout { radius_m, lanes, arm_angles_deg, arm } => {
+        Layout::Roundabout {
+            radius_m,
+            lanes,
+            arm_angles_deg,
+            arm,
+        } => {
             let n = ((2.0 * PI * radius_m / 6.0).round() as usize).max(12);
             let step = 360.0 / n as f64;
             // Ring nodes counter-clockwise (right-hand traffic); arms attach at the nearest one.
@@ -284,7 +413,13 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
                 .collect();
             let mut ids = ring.clone();
             ids.push(ring[0]);
-            let ring_road = Road { highway: if *lanes > 1 { "secondary" } else { "tertiary" }, lanes: *lanes, oneway: true, maxspeed_kmh: 40, sidewalk: false };
+            let ring_road = Road {
+                highway: if *lanes > 1 { "secondary" } else { "tertiary" },
+                lanes: *lanes,
+                oneway: true,
+                maxspeed_kmh: 40,
+                sidewalk: false,
+            };
             let name = tile.street_name();
             let mut tags = ring_road.tags(&format!("Rotatoria {name}"));
             tags.push(("junction".to_owned(), "roundabout".to_owned()));
@@ -296,9 +431,27 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
                 tile.arm(ring[i], at, ang, *arm, Some("give_way"), Some("zebra"));
             }
         }
-        Layout::Highway { lanes, maxspeed_kmh, on_ramp, off_ramp, both_directions } => {
-            let mw = Road { highway: "motorway", lanes: *lanes, oneway: true, maxspeed_kmh: *maxspeed_kmh, sidewalk: false };
-            let link = Road { highway: "motorway_link", lanes: 1, oneway: true, maxspeed_kmh: 60, sidewalk: false };
+        Layout::Highway {
+            lanes,
+            maxspeed_kmh,
+            on_ramp,
+            off_ramp,
+            both_directions,
+        } => {
+            let mw = Road {
+                highway: "motorway",
+                lanes: *lanes,
+                oneway: true,
+                maxspeed_kmh: *maxspeed_kmh,
+                sidewalk: false,
+            };
+            let link = Road {
+                highway: "motorway_link",
+                lanes: 1,
+                oneway: true,
+                maxspeed_kmh: 60,
+                sidewalk: false,
+            };
             let y_east = -4.0 * f64::from(*lanes);
             let merge = tile.node((-30.0, y_east), &[]);
             let diverge = tile.node((60.0, y_east), &[]);
@@ -312,31 +465,63 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
             east.push(((ARM_M, y_east), None));
             tile.road(&east, mw, &[]);
             if *on_ramp {
-                let pts = [(-ARM_M, y_east - 70.0), (-110.0, y_east - 45.0), (-80.0, y_east - 20.0), (-55.0, y_east - 6.0)];
+                let pts = [
+                    (-ARM_M, y_east - 70.0),
+                    (-110.0, y_east - 45.0),
+                    (-80.0, y_east - 20.0),
+                    (-55.0, y_east - 6.0),
+                ];
                 let mut r: Vec<(P, Option<i64>)> = pts.iter().map(|p| (*p, None)).collect();
                 r.push(((-30.0, y_east), Some(merge)));
                 tile.road(&r, link, &[]);
             }
             if *off_ramp {
-                let pts = [(85.0, y_east - 6.0), (110.0, y_east - 20.0), (ARM_M, y_east - 45.0)];
+                let pts = [
+                    (85.0, y_east - 6.0),
+                    (110.0, y_east - 20.0),
+                    (ARM_M, y_east - 45.0),
+                ];
                 let mut r: Vec<(P, Option<i64>)> = vec![((60.0, y_east), Some(diverge))];
                 r.extend(pts.iter().map(|p| (*p, None)));
                 tile.road(&r, link, &[]);
             }
             if *both_directions {
-                tile.road(&[((ARM_M, -y_east), None), ((-ARM_M, -y_east), None)], mw, &[]);
+                tile.road(
+                    &[((ARM_M, -y_east), None), ((-ARM_M, -y_east), None)],
+                    mw,
+                    &[],
+                );
             }
         }
         Layout::OffsetCrossroad => {
             let a = tile.node((-25.0, 0.0), &[]);
             let b = tile.node((25.0, 0.0), &[]);
-            tile.road(&[((-ARM_M, 0.0), None), ((-25.0, 0.0), Some(a)), ((25.0, 0.0), Some(b)), ((ARM_M, 0.0), None)], TERTIARY, &[]);
-            tile.arm(a, (-25.0, 0.0), deg(90.0), RESIDENTIAL, Some("give_way"), None);
+            tile.road(
+                &[
+                    ((-ARM_M, 0.0), None),
+                    ((-25.0, 0.0), Some(a)),
+                    ((25.0, 0.0), Some(b)),
+                    ((ARM_M, 0.0), None),
+                ],
+                TERTIARY,
+                &[],
+            );
+            tile.arm(
+                a,
+                (-25.0, 0.0),
+                deg(90.0),
+                RESIDENTIAL,
+                Some("give_way"),
+                None,
+            );
             tile.arm(b, (25.0, 0.0), deg(-90.0), RESIDENTIAL, Some("stop"), None);
         }
         Layout::TurnLaneJunction => {
             let j = tile.node((0.0, 0.0), &[("highway", "traffic_signals")]);
-            let turn = [("turn:lanes:forward", "left|through|through;right"), ("turn:lanes:backward", "left|through|through;right")];
+            let turn = [
+                ("turn:lanes:forward", "left|through|through;right"),
+                ("turn:lanes:backward", "left|through|through;right"),
+            ];
             let main = Road::urban("primary", 6, 50);
             for angle in [0.0_f64, 180.0] {
                 let at = |d: f64| (d * deg(angle).cos(), d * deg(angle).sin());
@@ -344,7 +529,14 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
                 tile.road(&[(at(ARM_M), None), (at(0.0), Some(j))], main, &turn[..1]);
             }
             for angle in [90.0, 270.0] {
-                tile.arm(j, (0.0, 0.0), deg(angle), SECONDARY4, None, Some("traffic_signals"));
+                tile.arm(
+                    j,
+                    (0.0, 0.0),
+                    deg(angle),
+                    SECONDARY4,
+                    None,
+                    Some("traffic_signals"),
+                );
             }
         }
     }
@@ -353,59 +545,474 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
 fn catalog_layouts() -> Vec<(Category, Split, Layout, &'static str)> {
     use Category as C;
     use Layout as L;
-    let one_way = Road { oneway: true, lanes: 1, ..RESIDENTIAL };
-    let ring = |r: f64, lanes: u32, arms: &[f64], arm: Road| L::Roundabout { radius_m: r, lanes, arm_angles_deg: arms.to_vec(), arm };
+    let one_way = Road {
+        oneway: true,
+        lanes: 1,
+        ..RESIDENTIAL
+    };
+    let ring = |r: f64, lanes: u32, arms: &[f64], arm: Road| L::Roundabout {
+        radius_m: r,
+        lanes,
+        arm_angles_deg: arms.to_vec(),
+        arm,
+    };
     vec![
-        (C::Street, Split::Id, L::Straight { road: RESIDENTIAL, crossing: None }, "straight single-lane residential street, 30 km/h"),
-        (C::Street, Split::Id, L::Curved { road: RESIDENTIAL, radius_m: 120.0 }, "curved single-lane street, radius 120 m"),
-        (C::Street, Split::Id, L::Straight { road: SECONDARY4, crossing: None }, "straight dual-lane street, 50 km/h"),
-        (C::Street, Split::Id, L::Curved { road: SECONDARY4, radius_m: 160.0 }, "curved dual-lane street, radius 160 m"),
-        (C::Street, Split::Id, L::Straight { road: TERTIARY, crossing: Some("zebra") }, "single-lane street with a mid-block zebra crossing"),
-        (C::Street, Split::Id, L::Straight { road: SECONDARY4, crossing: Some("traffic_signals") }, "dual-lane street with a signalized pedestrian crossing"),
-        (C::Street, Split::Id, L::SCurve { road: TERTIARY }, "S-curve single-lane street"),
-        (C::Street, Split::Id, L::Straight { road: one_way, crossing: None }, "one-way single-lane residential street"),
-        (C::Tjunction, Split::Id, L::Tjunction { main: TERTIARY, minor: RESIDENTIAL, minor_angle_deg: 90.0, sign: Some("give_way"), signals: false }, "T-junction, single-lane priority road, give-way arm"),
-        (C::Tjunction, Split::Id, L::Tjunction { main: TERTIARY, minor: RESIDENTIAL, minor_angle_deg: 90.0, sign: Some("stop"), signals: false }, "T-junction with a stop sign on the minor arm"),
-        (C::Tjunction, Split::Id, L::Tjunction { main: SECONDARY4, minor: RESIDENTIAL, minor_angle_deg: 90.0, sign: Some("give_way"), signals: false }, "T-junction on a dual-lane priority road"),
-        (C::Tjunction, Split::Id, L::Tjunction { main: TERTIARY, minor: RESIDENTIAL, minor_angle_deg: 65.0, sign: Some("give_way"), signals: false }, "skewed T-junction (65 degrees)"),
-        (C::Tjunction, Split::Id, L::Tjunction { main: TERTIARY, minor: TERTIARY, minor_angle_deg: 115.0, sign: Some("stop"), signals: false }, "skewed T-junction (115 degrees) with a stop sign"),
-        (C::Tjunction, Split::Id, L::Tjunction { main: SECONDARY4, minor: SECONDARY4, minor_angle_deg: 90.0, sign: Some("give_way"), signals: false }, "T-junction of two dual-lane roads"),
-        (C::Tjunction, Split::Id, L::Tjunction { main: TERTIARY, minor: TERTIARY, minor_angle_deg: 90.0, sign: None, signals: true }, "signalized T-junction"),
-        (C::Tjunction, Split::Id, L::Tjunction { main: SECONDARY4, minor: TERTIARY, minor_angle_deg: 90.0, sign: None, signals: true }, "signalized T-junction on a dual-lane road"),
-        (C::Crossroad, Split::Id, L::Crossroad { a: TERTIARY, b: RESIDENTIAL, skew_deg: 0.0, control: Control::Priority }, "4-way crossroads, priority road and give-way arms"),
-        (C::Crossroad, Split::Id, L::Crossroad { a: SECONDARY4, b: RESIDENTIAL, skew_deg: 0.0, control: Control::Priority }, "4-way crossroads on a dual-lane priority road"),
-        (C::Crossroad, Split::Id, L::Crossroad { a: TERTIARY, b: RESIDENTIAL, skew_deg: 15.0, control: Control::Priority }, "skewed 4-way crossroads without lights"),
-        (C::Crossroad, Split::Id, L::Crossroad { a: RESIDENTIAL, b: RESIDENTIAL, skew_deg: 0.0, control: Control::AllWayStop }, "4-way all-way-stop crossroads"),
-        (C::Crossroad, Split::Id, L::Crossroad { a: TERTIARY, b: TERTIARY, skew_deg: 0.0, control: Control::Signals }, "signalized 4-way crossroads, single lanes"),
-        (C::Crossroad, Split::Id, L::Crossroad { a: SECONDARY4, b: TERTIARY, skew_deg: 0.0, control: Control::Signals }, "signalized crossroads, dual-lane main road"),
-        (C::Crossroad, Split::Id, L::Crossroad { a: SECONDARY4, b: SECONDARY4, skew_deg: 0.0, control: Control::Signals }, "signalized crossroads of two dual-lane roads"),
-        (C::Crossroad, Split::Id, L::Crossroad { a: PRIMARY4, b: TERTIARY, skew_deg: 10.0, control: Control::Signals }, "skewed signalized crossroads"),
-        (C::Crossroad, Split::Id, L::Crossroad { a: TERTIARY, b: TERTIARY, skew_deg: 0.0, control: Control::Priority }, "4-way crossroads of two single-lane roads, priority"),
-        (C::Roundabout, Split::Id, ring(10.0, 1, &[0.0, 120.0, 240.0], RESIDENTIAL), "mini roundabout, radius 10 m, 3 arms"),
-        (C::Roundabout, Split::Id, ring(12.0, 1, &[0.0, 90.0, 180.0, 270.0], RESIDENTIAL), "small roundabout, radius 12 m, 4 arms"),
-        (C::Roundabout, Split::Id, ring(18.0, 1, &[0.0, 90.0, 180.0, 270.0], TERTIARY), "roundabout, radius 18 m, 4 arms, 1 circulating lane"),
-        (C::Roundabout, Split::Id, ring(15.0, 1, &[30.0, 150.0, 270.0], TERTIARY), "roundabout, radius 15 m, 3 arms"),
-        (C::Roundabout, Split::Id, ring(20.0, 1, &[0.0, 72.0, 144.0, 216.0, 288.0], TERTIARY), "roundabout, radius 20 m, 5 arms"),
-        (C::Roundabout, Split::Id, ring(22.0, 2, &[0.0, 90.0, 180.0, 270.0], SECONDARY4), "roundabout, radius 22 m, 2 circulating lanes"),
-        (C::Roundabout, Split::Id, ring(25.0, 1, &[10.0, 100.0, 190.0, 280.0], TERTIARY), "roundabout, radius 25 m, 4 arms"),
-        (C::Roundabout, Split::Id, ring(28.0, 2, &[0.0, 120.0, 240.0], SECONDARY4), "roundabout, radius 28 m, 3 arms, 2 lanes"),
-        (C::Roundabout, Split::Id, ring(30.0, 2, &[0.0, 72.0, 144.0, 216.0, 288.0], SECONDARY4), "large roundabout, radius 30 m, 5 arms, 2 lanes"),
-        (C::Roundabout, Split::Id, ring(32.0, 1, &[45.0, 135.0, 225.0, 315.0], TERTIARY), "large roundabout, radius 32 m, diagonal arms"),
-        (C::Roundabout, Split::Id, ring(35.0, 2, &[0.0, 90.0, 180.0, 270.0], SECONDARY4), "large roundabout, radius 35 m, 2 lanes"),
-        (C::Roundabout, Split::Id, ring(40.0, 2, &[0.0, 90.0, 180.0, 270.0], PRIMARY4), "large roundabout, radius 40 m, 4 arms, 2 lanes"),
-        (C::Roundabout, Split::Id, ring(14.0, 1, &[0.0, 100.0, 200.0, 290.0], RESIDENTIAL), "small roundabout, radius 14 m, irregular arms"),
-        (C::Roundabout, Split::Id, ring(38.0, 1, &[0.0, 120.0, 240.0], TERTIARY), "large roundabout, radius 38 m, 3 arms, 1 lane"),
-        (C::Roundabout, Split::Id, ring(24.0, 1, &[20.0, 110.0, 200.0, 290.0], RESIDENTIAL), "roundabout, radius 24 m, residential arms"),
-        (C::Highway, Split::Ood, L::Highway { lanes: 2, maxspeed_kmh: 90, on_ramp: true, off_ramp: false, both_directions: true }, "2-lane highway, 90 km/h, on-ramp"),
-        (C::Highway, Split::Ood, L::Highway { lanes: 2, maxspeed_kmh: 110, on_ramp: false, off_ramp: true, both_directions: true }, "2-lane highway, 110 km/h, off-ramp"),
-        (C::Highway, Split::Ood, L::Highway { lanes: 3, maxspeed_kmh: 130, on_ramp: true, off_ramp: true, both_directions: true }, "3-lane motorway, 130 km/h, on- and off-ramp"),
-        (C::Highway, Split::Ood, L::Highway { lanes: 2, maxspeed_kmh: 100, on_ramp: true, off_ramp: true, both_directions: false }, "2-lane carriageway, 100 km/h, on- and off-ramp"),
-        (C::Highway, Split::Ood, L::Highway { lanes: 3, maxspeed_kmh: 110, on_ramp: true, off_ramp: false, both_directions: true }, "3-lane highway, 110 km/h, on-ramp"),
-        (C::Highway, Split::Ood, L::Highway { lanes: 3, maxspeed_kmh: 90, on_ramp: false, off_ramp: true, both_directions: false }, "3-lane carriageway, 90 km/h, off-ramp"),
-        (C::Heldout, Split::Ood, ring(26.0, 2, &[0.0, 72.0, 144.0, 216.0, 288.0], PRIMARY4), "held-out 5-arm 2-lane roundabout on primary roads"),
-        (C::Heldout, Split::Ood, L::OffsetCrossroad, "held-out offset crossroads (two staggered T-junctions)"),
-        (C::Heldout, Split::Ood, L::TurnLaneJunction, "held-out multi-lane signalized junction with turn lanes"),
-        (C::Heldout, Split::Ood, L::Tjunction { main: PRIMARY4, minor: SECONDARY4, minor_angle_deg: 35.0, sign: None, signals: true }, "held-out sharp Y-junction (35 degrees), signalized"),
+        (
+            C::Street,
+            Split::Id,
+            L::Straight {
+                road: RESIDENTIAL,
+                crossing: None,
+            },
+            "straight single-lane residential street, 30 km/h",
+        ),
+        (
+            C::Street,
+            Split::Id,
+            L::Curved {
+                road: RESIDENTIAL,
+                radius_m: 120.0,
+            },
+            "curved single-lane street, radius 120 m",
+        ),
+        (
+            C::Street,
+            Split::Id,
+            L::Straight {
+                road: SECONDARY4,
+                crossing: None,
+            },
+            "straight dual-lane street, 50 km/h",
+        ),
+        (
+            C::Street,
+            Split::Id,
+            L::Curved {
+                road: SECONDARY4,
+                radius_m: 160.0,
+            },
+            "curved dual-lane street, radius 160 m",
+        ),
+        (
+            C::Street,
+            Split::Id,
+            L::Straight {
+                road: TERTIARY,
+                crossing: Some("zebra"),
+            },
+            "single-lane street with a mid-block zebra crossing",
+        ),
+        (
+            C::Street,
+            Split::Id,
+            L::Straight {
+                road: SECONDARY4,
+                crossing: Some("traffic_signals"),
+            },
+            "dual-lane street with a signalized pedestrian crossing",
+        ),
+        (
+            C::Street,
+            Split::Id,
+            L::SCurve { road: TERTIARY },
+            "S-curve single-lane street",
+        ),
+        (
+            C::Street,
+            Split::Id,
+            L::Straight {
+                road: one_way,
+                crossing: None,
+            },
+            "one-way single-lane residential street",
+        ),
+        (
+            C::Tjunction,
+            Split::Id,
+            L::Tjunction {
+                main: TERTIARY,
+                minor: RESIDENTIAL,
+                minor_angle_deg: 90.0,
+                sign: Some("give_way"),
+                signals: false,
+            },
+            "T-junction, single-lane priority road, give-way arm",
+        ),
+        (
+            C::Tjunction,
+            Split::Id,
+            L::Tjunction {
+                main: TERTIARY,
+                minor: RESIDENTIAL,
+                minor_angle_deg: 90.0,
+                sign: Some("stop"),
+                signals: false,
+            },
+            "T-junction with a stop sign on the minor arm",
+        ),
+        (
+            C::Tjunction,
+            Split::Id,
+            L::Tjunction {
+                main: SECONDARY4,
+                minor: RESIDENTIAL,
+                minor_angle_deg: 90.0,
+                sign: Some("give_way"),
+                signals: false,
+            },
+            "T-junction on a dual-lane priority road",
+        ),
+        (
+            C::Tjunction,
+            Split::Id,
+            L::Tjunction {
+                main: TERTIARY,
+                minor: RESIDENTIAL,
+                minor_angle_deg: 65.0,
+                sign: Some("give_way"),
+                signals: false,
+            },
+            "skewed T-junction (65 degrees)",
+        ),
+        (
+            C::Tjunction,
+            Split::Id,
+            L::Tjunction {
+                main: TERTIARY,
+                minor: TERTIARY,
+                minor_angle_deg: 115.0,
+                sign: Some("stop"),
+                signals: false,
+            },
+            "skewed T-junction (115 degrees) with a stop sign",
+        ),
+        (
+            C::Tjunction,
+            Split::Id,
+            L::Tjunction {
+                main: SECONDARY4,
+                minor: SECONDARY4,
+                minor_angle_deg: 90.0,
+                sign: Some("give_way"),
+                signals: false,
+            },
+            "T-junction of two dual-lane roads",
+        ),
+        (
+            C::Tjunction,
+            Split::Id,
+            L::Tjunction {
+                main: TERTIARY,
+                minor: TERTIARY,
+                minor_angle_deg: 90.0,
+                sign: None,
+                signals: true,
+            },
+            "signalized T-junction",
+        ),
+        (
+            C::Tjunction,
+            Split::Id,
+            L::Tjunction {
+                main: SECONDARY4,
+                minor: TERTIARY,
+                minor_angle_deg: 90.0,
+                sign: None,
+                signals: true,
+            },
+            "signalized T-junction on a dual-lane road",
+        ),
+        (
+            C::Crossroad,
+            Split::Id,
+            L::Crossroad {
+                a: TERTIARY,
+                b: RESIDENTIAL,
+                skew_deg: 0.0,
+                control: Control::Priority,
+            },
+            "4-way crossroads, priority road and give-way arms",
+        ),
+        (
+            C::Crossroad,
+            Split::Id,
+            L::Crossroad {
+                a: SECONDARY4,
+                b: RESIDENTIAL,
+                skew_deg: 0.0,
+                control: Control::Priority,
+            },
+            "4-way crossroads on a dual-lane priority road",
+        ),
+        (
+            C::Crossroad,
+            Split::Id,
+            L::Crossroad {
+                a: TERTIARY,
+                b: RESIDENTIAL,
+                skew_deg: 15.0,
+                control: Control::Priority,
+            },
+            "skewed 4-way crossroads without lights",
+        ),
+        (
+            C::Crossroad,
+            Split::Id,
+            L::Crossroad {
+                a: RESIDENTIAL,
+                b: RESIDENTIAL,
+                skew_deg: 0.0,
+                control: Control::AllWayStop,
+            },
+            "4-way all-way-stop crossroads",
+        ),
+        (
+            C::Crossroad,
+            Split::Id,
+            L::Crossroad {
+                a: TERTIARY,
+                b: TERTIARY,
+                skew_deg: 0.0,
+                control: Control::Signals,
+            },
+            "signalized 4-way crossroads, single lanes",
+        ),
+        (
+            C::Crossroad,
+            Split::Id,
+            L::Crossroad {
+                a: SECONDARY4,
+                b: TERTIARY,
+                skew_deg: 0.0,
+                control: Control::Signals,
+            },
+            "signalized crossroads, dual-lane main road",
+        ),
+        (
+            C::Crossroad,
+            Split::Id,
+            L::Crossroad {
+                a: SECONDARY4,
+                b: SECONDARY4,
+                skew_deg: 0.0,
+                control: Control::Signals,
+            },
+            "signalized crossroads of two dual-lane roads",
+        ),
+        (
+            C::Crossroad,
+            Split::Id,
+            L::Crossroad {
+                a: PRIMARY4,
+                b: TERTIARY,
+                skew_deg: 10.0,
+                control: Control::Signals,
+            },
+            "skewed signalized crossroads",
+        ),
+        (
+            C::Crossroad,
+            Split::Id,
+            L::Crossroad {
+                a: TERTIARY,
+                b: TERTIARY,
+                skew_deg: 0.0,
+                control: Control::Priority,
+            },
+            "4-way crossroads of two single-lane roads, priority",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(10.0, 1, &[0.0, 120.0, 240.0], RESIDENTIAL),
+            "mini roundabout, radius 10 m, 3 arms",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(12.0, 1, &[0.0, 90.0, 180.0, 270.0], RESIDENTIAL),
+            "small roundabout, radius 12 m, 4 arms",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(18.0, 1, &[0.0, 90.0, 180.0, 270.0], TERTIARY),
+            "roundabout, radius 18 m, 4 arms, 1 circulating lane",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(15.0, 1, &[30.0, 150.0, 270.0], TERTIARY),
+            "roundabout, radius 15 m, 3 arms",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(20.0, 1, &[0.0, 72.0, 144.0, 216.0, 288.0], TERTIARY),
+            "roundabout, radius 20 m, 5 arms",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(22.0, 2, &[0.0, 90.0, 180.0, 270.0], SECONDARY4),
+            "roundabout, radius 22 m, 2 circulating lanes",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(25.0, 1, &[10.0, 100.0, 190.0, 280.0], TERTIARY),
+            "roundabout, radius 25 m, 4 arms",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(28.0, 2, &[0.0, 120.0, 240.0], SECONDARY4),
+            "roundabout, radius 28 m, 3 arms, 2 lanes",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(30.0, 2, &[0.0, 72.0, 144.0, 216.0, 288.0], SECONDARY4),
+            "large roundabout, radius 30 m, 5 arms, 2 lanes",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(32.0, 1, &[45.0, 135.0, 225.0, 315.0], TERTIARY),
+            "large roundabout, radius 32 m, diagonal arms",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(35.0, 2, &[0.0, 90.0, 180.0, 270.0], SECONDARY4),
+            "large roundabout, radius 35 m, 2 lanes",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(40.0, 2, &[0.0, 90.0, 180.0, 270.0], PRIMARY4),
+            "large roundabout, radius 40 m, 4 arms, 2 lanes",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(14.0, 1, &[0.0, 100.0, 200.0, 290.0], RESIDENTIAL),
+            "small roundabout, radius 14 m, irregular arms",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(38.0, 1, &[0.0, 120.0, 240.0], TERTIARY),
+            "large roundabout, radius 38 m, 3 arms, 1 lane",
+        ),
+        (
+            C::Roundabout,
+            Split::Id,
+            ring(24.0, 1, &[20.0, 110.0, 200.0, 290.0], RESIDENTIAL),
+            "roundabout, radius 24 m, residential arms",
+        ),
+        (
+            C::Highway,
+            Split::Ood,
+            L::Highway {
+                lanes: 2,
+                maxspeed_kmh: 90,
+                on_ramp: true,
+                off_ramp: false,
+                both_directions: true,
+            },
+            "2-lane highway, 90 km/h, on-ramp",
+        ),
+        (
+            C::Highway,
+            Split::Ood,
+            L::Highway {
+                lanes: 2,
+                maxspeed_kmh: 110,
+                on_ramp: false,
+                off_ramp: true,
+                both_directions: true,
+            },
+            "2-lane highway, 110 km/h, off-ramp",
+        ),
+        (
+            C::Highway,
+            Split::Ood,
+            L::Highway {
+                lanes: 3,
+                maxspeed_kmh: 130,
+                on_ramp: true,
+                off_ramp: true,
+                both_directions: true,
+            },
+            "3-lane motorway, 130 km/h, on- and off-ramp",
+        ),
+        (
+            C::Highway,
+            Split::Ood,
+            L::Highway {
+                lanes: 2,
+                maxspeed_kmh: 100,
+                on_ramp: true,
+                off_ramp: true,
+                both_directions: false,
+            },
+            "2-lane carriageway, 100 km/h, on- and off-ramp",
+        ),
+        (
+            C::Highway,
+            Split::Ood,
+            L::Highway {
+                lanes: 3,
+                maxspeed_kmh: 110,
+                on_ramp: true,
+                off_ramp: false,
+                both_directions: true,
+            },
+            "3-lane highway, 110 km/h, on-ramp",
+        ),
+        (
+            C::Highway,
+            Split::Ood,
+            L::Highway {
+                lanes: 3,
+                maxspeed_kmh: 90,
+                on_ramp: false,
+                off_ramp: true,
+                both_directions: false,
+            },
+            "3-lane carriageway, 90 km/h, off-ramp",
+        ),
+        (
+            C::Heldout,
+            Split::Ood,
+            ring(26.0, 2, &[0.0, 72.0, 144.0, 216.0, 288.0], PRIMARY4),
+            "held-out 5-arm 2-lane roundabout on primary roads",
+        ),
+        (
+            C::Heldout,
+            Split::Ood,
+            L::OffsetCrossroad,
+            "held-out offset crossroads (two staggered T-junctions)",
+        ),
+        (
+            C::Heldout,
+            Split::Ood,
+            L::TurnLaneJunction,
+            "held-out multi-lane signalized junction with turn lanes",
+        ),
+        (
+            C::Heldout,
+            Split::Ood,
+            L::Tjunction {
+                main: PRIMARY4,
+                minor: SECONDARY4,
+                minor_angle_deg: 35.0,
+                sign: None,
+                signals: true,
+            },
+            "held-out sharp Y-junction (35 degrees), signalized",
+        ),
     ]
 }
 
@@ -428,13 +1035,32 @@ pub fn generate() -> (OsmData, Vec<CatalogEntry>) {
         let lat0 = origin.0 - row * TILE_PITCH_M / M_PER_DEG_LAT;
         let lon0 = origin.1 + col * TILE_PITCH_M / (M_PER_DEG_LAT * origin.0.to_radians().cos());
         let base = 1_000_000 + 10_000 * k as i64;
-        let mut tile = Tile { lat0, lon0, data: &mut data, next_node: base, next_way: base, street_no: 0, prefix: format!("{} {:02}", category.as_str(), no) };
+        let mut tile = Tile {
+            lat0,
+            lon0,
+            data: &mut data,
+            next_node: base,
+            next_way: base,
+            street_no: 0,
+            prefix: format!("{} {:02}", category.as_str(), no),
+        };
         draw(&mut tile, &layout);
         let dlat = TILE_HALF_M / M_PER_DEG_LAT;
         let dlon = TILE_HALF_M / (M_PER_DEG_LAT * lat0.to_radians().cos());
         let r = |v: f64| (v * 1e6).round() / 1e6;
-        let bbox = BBox { west_deg: r(lon0 - dlon), south_deg: r(lat0 - dlat), east_deg: r(lon0 + dlon), north_deg: r(lat0 + dlat) };
-        catalog.push(CatalogEntry { name, split, category, bbox, description: description.to_owned() });
+        let bbox = BBox {
+            west_deg: r(lon0 - dlon),
+            south_deg: r(lat0 - dlat),
+            east_deg: r(lon0 + dlon),
+            north_deg: r(lat0 + dlat),
+        };
+        catalog.push(CatalogEntry {
+            name,
+            split,
+            category,
+            bbox,
+            description: description.to_owned(),
+        });
     }
     (data, catalog)
 }

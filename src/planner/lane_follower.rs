@@ -21,7 +21,13 @@ pub struct LaneFollower {
 
 impl Default for LaneFollower {
     fn default() -> Self {
-        Self { max_speed_mps: 14.0, headway_secs: 1.5, min_gap_m: 2.5, lateral_accel_mps2: 2.0, corridor_half_width_m: 1.25 }
+        Self {
+            max_speed_mps: 14.0,
+            headway_secs: 1.5,
+            min_gap_m: 2.5,
+            lateral_accel_mps2: 2.0,
+            corridor_half_width_m: 1.25,
+        }
     }
 }
 
@@ -60,7 +66,9 @@ pub fn pursuit_kappa(ego: Vec2, heading_rad: f64, target: Vec2) -> f64 {
 impl LaneFollower {
     fn desired_speed(&self, obs: &Observation<'_>) -> f64 {
         let line = &obs.route.centerline;
-        let mut v = self.max_speed_mps.min(obs.route.speed_limit_at(obs.progress_m));
+        let mut v = self
+            .max_speed_mps
+            .min(obs.route.speed_limit_at(obs.progress_m));
         // Slow for the sharpest bend within the next 30 m.
         let mut s = obs.progress_m;
         while s < obs.progress_m + 30.0 {
@@ -89,10 +97,18 @@ impl Driver for LaneFollower {
         let b = 2.0;
         let mut accel = ACCEL_MAX_MPS2 * (1.0 - (v / v0).powi(4));
         if let Some((gap, lead_v)) = leader_gap(obs, 60.0, self.corridor_half_width_m) {
-            let s_star = self.min_gap_m + v * self.headway_secs + v * (v - lead_v) / (2.0 * (ACCEL_MAX_MPS2 * b).sqrt());
+            let s_star = self.min_gap_m
+                + v * self.headway_secs
+                + v * (v - lead_v) / (2.0 * (ACCEL_MAX_MPS2 * b).sqrt());
             accel -= ACCEL_MAX_MPS2 * (s_star.max(0.0) / gap.max(0.1)).powi(2);
         }
-        let c = Control { accel_mps2: accel, kappa_per_m: kappa }.clamped();
-        Ok(Plan { controls: vec![c; HORIZON] })
+        let c = Control {
+            accel_mps2: accel,
+            kappa_per_m: kappa,
+        }
+        .clamped();
+        Ok(Plan {
+            controls: vec![c; HORIZON],
+        })
     }
 }

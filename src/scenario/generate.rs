@@ -3,7 +3,10 @@
 //! scenario's name, and write `scenarios/NAME.toml`. Run by `flowsim scenarios generate`.
 use std::path::Path;
 
-use super::{Endpoint, EntryDensity, InitialCondition, QueueSpec, RouteSpec, Scenario, StaticObstacleSpec, TrafficSpec, VehicleMix, INITIAL_CONDITIONS};
+use super::{
+    Endpoint, EntryDensity, INITIAL_CONDITIONS, InitialCondition, QueueSpec, RouteSpec, Scenario,
+    StaticObstacleSpec, TrafficSpec, VehicleMix,
+};
 use crate::map::{EdgeFunction, Map, MapError};
 use crate::osm::OsmData;
 use crate::osm::synth::{CatalogEntry, Category};
@@ -16,8 +19,16 @@ fn round(v: f64, digits: i32) -> f64 {
 }
 
 /// Builds the entry's net under `root/sumo_nets` and returns its scenario.
-pub fn scenario_for(rt: &Runtime, root: &Path, osm: &OsmData, osm_path: &Path, entry: &CatalogEntry) -> Result<Scenario, MapError> {
-    let net_path = root.join("sumo_nets").join(format!("{}.net.xml", entry.name));
+pub fn scenario_for(
+    rt: &Runtime,
+    root: &Path,
+    osm: &OsmData,
+    osm_path: &Path,
+    entry: &CatalogEntry,
+) -> Result<Scenario, MapError> {
+    let net_path = root
+        .join("sumo_nets")
+        .join(format!("{}.net.xml", entry.name));
     crate::map::build::build_net(rt, &entry.name, osm, osm_path, &entry.bbox, &net_path)?;
     let map = Map::load(&net_path)?;
     from_map(entry, &map)
@@ -26,15 +37,40 @@ pub fn scenario_for(rt: &Runtime, root: &Path, osm: &OsmData, osm_path: &Path, e
 pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
     let mut rng = SplitMix64::from_name(&entry.name);
     let routes_found = map.all_routes();
-    let mut entry_edges: Vec<String> = routes_found.iter().map(|(e, _, _)| map.edge(*e).sumo_id.clone()).collect();
-    let mut exit_edges: Vec<String> = routes_found.iter().map(|(_, x, _)| map.edge(*x).sumo_id.clone()).collect();
+    let mut entry_edges: Vec<String> = routes_found
+        .iter()
+        .map(|(e, _, _)| map.edge(*e).sumo_id.clone())
+        .collect();
+    let mut exit_edges: Vec<String> = routes_found
+        .iter()
+        .map(|(_, x, _)| map.edge(*x).sumo_id.clone())
+        .collect();
     entry_edges.sort();
     entry_edges.dedup();
     exit_edges.sort();
     exit_edges.dedup();
-    let entries: Vec<Endpoint> = entry_edges.iter().enumerate().map(|(i, e)| Endpoint { id: format!("e{i}"), edge: e.clone() }).collect();
-    let exits: Vec<Endpoint> = exit_edges.iter().enumerate().map(|(i, e)| Endpoint { id: format!("x{i}"), edge: e.clone() }).collect();
-    let id_of = |list: &[Endpoint], edge: &str| list.iter().find(|p| p.edge == edge).map(|p| p.id.clone()).unwrap_or_default();
+    let entries: Vec<Endpoint> = entry_edges
+        .iter()
+        .enumerate()
+        .map(|(i, e)| Endpoint {
+            id: format!("e{i}"),
+            edge: e.clone(),
+        })
+        .collect();
+    let exits: Vec<Endpoint> = exit_edges
+        .iter()
+        .enumerate()
+        .map(|(i, e)| Endpoint {
+            id: format!("x{i}"),
+            edge: e.clone(),
+        })
+        .collect();
+    let id_of = |list: &[Endpoint], edge: &str| {
+        list.iter()
+            .find(|p| p.edge == edge)
+            .map(|p| p.id.clone())
+            .unwrap_or_default()
+    };
     let routes: Vec<RouteSpec> = routes_found
         .iter()
         .enumerate()
@@ -47,7 +83,10 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
         })
         .collect();
     if routes.is_empty() {
-        return Err(MapError::Invalid { path: map.path.clone(), cause: format!("scenario {}: no route from an entry to an exit", entry.name) });
+        return Err(MapError::Invalid {
+            path: map.path.clone(),
+            cause: format!("scenario {}: no route from an entry to an exit", entry.name),
+        });
     }
 
     let highway = entry.category == Category::Highway;
@@ -62,34 +101,69 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
         .map(|e| EntryDensity {
             entry: e.id.clone(),
             vehicles_per_hour: round(base_rate * rng.range(0.6, 1.2), 0),
-            profile: [0.0, 60.0, 120.0, 180.0].iter().map(|t| [*t, round(rng.range(0.5, 1.4), 2)]).collect(),
+            profile: [0.0, 60.0, 120.0, 180.0]
+                .iter()
+                .map(|t| [*t, round(rng.range(0.5, 1.4), 2)])
+                .collect(),
         })
         .collect();
     let vehicle_mix = if highway {
-        VehicleMix { car: 0.78, truck: 0.15, bus: 0.02, motorcycle: 0.05 }
+        VehicleMix {
+            car: 0.78,
+            truck: 0.15,
+            bus: 0.02,
+            motorcycle: 0.05,
+        }
     } else {
-        VehicleMix { car: 0.82, truck: 0.05, bus: 0.04, motorcycle: 0.09 }
+        VehicleMix {
+            car: 0.82,
+            truck: 0.05,
+            bus: 0.04,
+            motorcycle: 0.09,
+        }
     };
     let junction = !matches!(entry.category, Category::Street | Category::Highway);
     let queues = if junction && !routes.is_empty() {
-        vec![QueueSpec { route: routes[rng.below(routes.len())].id.clone(), vehicles: 2 + rng.below(3) as u32, speed_mps: if rng.unit() < 0.5 { 0.0 } else { 1.5 } }]
+        vec![QueueSpec {
+            route: routes[rng.below(routes.len())].id.clone(),
+            vehicles: 2 + rng.below(3) as u32,
+            speed_mps: if rng.unit() < 0.5 { 0.0 } else { 1.5 },
+        }]
     } else {
         Vec::new()
     };
-    let normal_lanes: Vec<&crate::map::Lane> = map.lanes.iter().filter(|l| l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Normal && l.length_m > 40.0).collect();
+    let normal_lanes: Vec<&crate::map::Lane> = map
+        .lanes
+        .iter()
+        .filter(|l| {
+            l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Normal && l.length_m > 40.0
+        })
+        .collect();
     let mut normal_lanes = normal_lanes;
     normal_lanes.sort_by(|a, b| a.sumo_id.cmp(&b.sumo_id));
     let static_obstacles = if normal_lanes.is_empty() || highway {
         Vec::new()
     } else {
         let l = normal_lanes[rng.below(normal_lanes.len())];
-        vec![StaticObstacleSpec { lane: l.sumo_id.clone(), pos_m: round(l.length_m * rng.range(0.3, 0.6), 1), placement: "roadside".to_owned() }]
+        vec![StaticObstacleSpec {
+            lane: l.sumo_id.clone(),
+            pos_m: round(l.length_m * rng.range(0.3, 0.6), 1),
+            placement: "roadside".to_owned(),
+        }]
     };
     let traffic = TrafficSpec {
         vehicle_mix,
         density,
-        pedestrians_per_hour: if highway { 0.0 } else { round(rng.range(100.0, 260.0), 0) },
-        cyclists_per_hour: if highway { 0.0 } else { round(rng.range(20.0, 70.0), 0) },
+        pedestrians_per_hour: if highway {
+            0.0
+        } else {
+            round(rng.range(100.0, 260.0), 0)
+        },
+        cyclists_per_hour: if highway {
+            0.0
+        } else {
+            round(rng.range(20.0, 70.0), 0)
+        },
         driver_spread: round(rng.range(0.5, 1.0), 2),
         queues,
         static_obstacles,
@@ -102,7 +176,10 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
     let initial_conditions = (0..INITIAL_CONDITIONS)
         .map(|k| {
             let route = &routes[order[k % order.len().max(1)]];
-            let first_lane_speed = map.edge_by_name(&route.edges[0]).and_then(|e| map.edge(e).lanes.first().map(|l| map.lane(*l).speed_mps)).unwrap_or(10.0);
+            let first_lane_speed = map
+                .edge_by_name(&route.edges[0])
+                .and_then(|e| map.edge(e).lanes.first().map(|l| map.lane(*l).speed_mps))
+                .unwrap_or(10.0);
             InitialCondition {
                 index: k as u32,
                 seed: rng.next_u64() >> 33,

@@ -21,11 +21,18 @@ pub enum ScenarioError {
     #[error("no scenario {name}: {path} does not exist (see `flowsim scenarios list`)")]
     Unknown { name: String, path: PathBuf },
     #[error("{path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{path}: {cause}")]
     Parse { path: PathBuf, cause: String },
     #[error("{path}: field {field}: {cause}")]
-    Invalid { path: PathBuf, field: String, cause: String },
+    Invalid {
+        path: PathBuf,
+        field: String,
+        cause: String,
+    },
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -126,7 +133,11 @@ pub struct InitialCondition {
 
 /// Scenario names are identifiers, so a name can never escape the scenarios folder.
 pub fn check_name(name: &str) -> Result<(), ScenarioError> {
-    if name.is_empty() || !name.bytes().all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_') {
+    if name.is_empty()
+        || !name
+            .bytes()
+            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_')
+    {
         return Err(ScenarioError::BadName(name.to_owned()));
     }
     Ok(())
@@ -151,9 +162,14 @@ impl Scenario {
             PathBuf::from(name_or_path)
         } else {
             check_name(name_or_path)?;
-            let path = project_root().join("scenarios").join(format!("{name_or_path}.toml"));
+            let path = project_root()
+                .join("scenarios")
+                .join(format!("{name_or_path}.toml"));
             if !path.is_file() {
-                return Err(ScenarioError::Unknown { name: name_or_path.to_owned(), path });
+                return Err(ScenarioError::Unknown {
+                    name: name_or_path.to_owned(),
+                    path,
+                });
             }
             path
         };
@@ -161,8 +177,14 @@ impl Scenario {
     }
 
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io { path: path.to_owned(), source })?;
-        let s: Scenario = toml::from_str(&text).map_err(|e| ScenarioError::Parse { path: path.to_owned(), cause: one_line(&e.to_string()) })?;
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+            path: path.to_owned(),
+            source,
+        })?;
+        let s: Scenario = toml::from_str(&text).map_err(|e| ScenarioError::Parse {
+            path: path.to_owned(),
+            cause: one_line(&e.to_string()),
+        })?;
         s.validate(path)?;
         Ok(s)
     }
@@ -177,7 +199,8 @@ impl Scenario {
 
     /// Where the scenario's net lives under the project root.
     pub fn net_path(&self, root: &Path) -> PathBuf {
-        root.join("sumo_nets").join(format!("{}.net.xml", self.name))
+        root.join("sumo_nets")
+            .join(format!("{}.net.xml", self.name))
     }
 
     pub fn route(&self, id: &str) -> Option<&RouteSpec> {
@@ -185,16 +208,26 @@ impl Scenario {
     }
 
     fn validate(&self, path: &Path) -> Result<(), ScenarioError> {
-        let bad = |field: &str, cause: String| ScenarioError::Invalid { path: path.to_owned(), field: field.to_owned(), cause };
+        let bad = |field: &str, cause: String| ScenarioError::Invalid {
+            path: path.to_owned(),
+            field: field.to_owned(),
+            cause,
+        };
         check_name(&self.name).map_err(|e| bad("name", e.to_string()))?;
         if let Some(stem) = path.file_stem().and_then(|s| s.to_str())
             && stem != self.name
         {
-            return Err(bad("name", format!("{:?} differs from the file name {stem:?}", self.name)));
+            return Err(bad(
+                "name",
+                format!("{:?} differs from the file name {stem:?}", self.name),
+            ));
         }
         self.bbox().map_err(|e| bad("bbox", e.to_string()))?;
         if self.max_duration_secs.is_nan() || self.max_duration_secs <= 0.0 {
-            return Err(bad("max_duration_secs", format!("{} is not positive", self.max_duration_secs)));
+            return Err(bad(
+                "max_duration_secs",
+                format!("{} is not positive", self.max_duration_secs),
+            ));
         }
         let entries: BTreeSet<&str> = self.entries.iter().map(|e| e.id.as_str()).collect();
         let exits: BTreeSet<&str> = self.exits.iter().map(|e| e.id.as_str()).collect();
@@ -207,7 +240,13 @@ impl Scenario {
                 return Err(bad("routes", format!("duplicate id {}", r.id)));
             }
             if !entries.contains(r.entry.as_str()) || !exits.contains(r.exit.as_str()) {
-                return Err(bad("routes", format!("{} names unknown entry {} or exit {}", r.id, r.entry, r.exit)));
+                return Err(bad(
+                    "routes",
+                    format!(
+                        "{} names unknown entry {} or exit {}",
+                        r.id, r.entry, r.exit
+                    ),
+                ));
             }
             if r.edges.is_empty() {
                 return Err(bad("routes", format!("{} has no edges", r.id)));
@@ -215,15 +254,31 @@ impl Scenario {
         }
         let m = &self.traffic.vehicle_mix;
         let sum = m.car + m.truck + m.bus + m.motorcycle;
-        if (sum - 1.0).abs() > 1e-6 || [m.car, m.truck, m.bus, m.motorcycle].iter().any(|v| *v < 0.0) {
-            return Err(bad("traffic.vehicle_mix", format!("shares sum to {sum}, expected 1")));
+        if (sum - 1.0).abs() > 1e-6
+            || [m.car, m.truck, m.bus, m.motorcycle]
+                .iter()
+                .any(|v| *v < 0.0)
+        {
+            return Err(bad(
+                "traffic.vehicle_mix",
+                format!("shares sum to {sum}, expected 1"),
+            ));
         }
         for d in &self.traffic.density {
             if !entries.contains(d.entry.as_str()) {
                 return Err(bad("traffic.density", format!("unknown entry {}", d.entry)));
             }
-            if d.profile.is_empty() || d.profile.windows(2).any(|w| w[1][0] <= w[0][0]) || d.profile.iter().any(|p| p[1] < 0.0) {
-                return Err(bad("traffic.density", format!("entry {}: profile times must increase and factors be >= 0", d.entry)));
+            if d.profile.is_empty()
+                || d.profile.windows(2).any(|w| w[1][0] <= w[0][0])
+                || d.profile.iter().any(|p| p[1] < 0.0)
+            {
+                return Err(bad(
+                    "traffic.density",
+                    format!(
+                        "entry {}: profile times must increase and factors be >= 0",
+                        d.entry
+                    ),
+                ));
             }
         }
         for q in &self.traffic.queues {
@@ -232,17 +287,32 @@ impl Scenario {
             }
         }
         if self.initial_conditions.len() != INITIAL_CONDITIONS {
-            return Err(bad("initial_conditions", format!("{} given, exactly {INITIAL_CONDITIONS} required", self.initial_conditions.len())));
+            return Err(bad(
+                "initial_conditions",
+                format!(
+                    "{} given, exactly {INITIAL_CONDITIONS} required",
+                    self.initial_conditions.len()
+                ),
+            ));
         }
         for (k, ic) in self.initial_conditions.iter().enumerate() {
             if ic.index as usize != k {
-                return Err(bad("initial_conditions", format!("entry {k} has index {}", ic.index)));
+                return Err(bad(
+                    "initial_conditions",
+                    format!("entry {k} has index {}", ic.index),
+                ));
             }
             if !route_ids.contains(ic.route.as_str()) {
-                return Err(bad("initial_conditions", format!("{k}: unknown route {}", ic.route)));
+                return Err(bad(
+                    "initial_conditions",
+                    format!("{k}: unknown route {}", ic.route),
+                ));
             }
             if !(ic.initial_speed_mps >= 0.0 && ic.spawn_time_secs >= 0.0) {
-                return Err(bad("initial_conditions", format!("{k}: negative speed or spawn time")));
+                return Err(bad(
+                    "initial_conditions",
+                    format!("{k}: negative speed or spawn time"),
+                ));
             }
         }
         Ok(())
@@ -256,9 +326,16 @@ impl Scenario {
                 let (Some(a), Some(b)) = (a, b) else {
                     return Err(format!("route {}: unknown edge {} or {}", r.id, w[0], w[1]));
                 };
-                let linked = map.edge(a).lanes.iter().any(|l| map.outgoing(*l).any(|c| map.lane(c.to_lane).edge == b));
+                let linked = map
+                    .edge(a)
+                    .lanes
+                    .iter()
+                    .any(|l| map.outgoing(*l).any(|c| map.lane(c.to_lane).edge == b));
                 if !linked {
-                    return Err(format!("route {}: no connection from {} to {}", r.id, w[0], w[1]));
+                    return Err(format!(
+                        "route {}: no connection from {} to {}",
+                        r.id, w[0], w[1]
+                    ));
                 }
             }
             if let Some(e) = r.edges.iter().find(|e| map.edge_by_name(e).is_none()) {
@@ -276,8 +353,14 @@ fn one_line(s: &str) -> String {
 /// Every scenario under `root/scenarios`, sorted by name.
 pub fn list(root: &Path) -> Result<Vec<Scenario>, ScenarioError> {
     let dir = root.join("scenarios");
-    let rd = std::fs::read_dir(&dir).map_err(|source| ScenarioError::Io { path: dir.clone(), source })?;
-    let mut paths: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|e| e == "toml")).collect();
+    let rd = std::fs::read_dir(&dir).map_err(|source| ScenarioError::Io {
+        path: dir.clone(),
+        source,
+    })?;
+    let mut paths: Vec<PathBuf> = rd
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
     paths.sort();
     paths.iter().map(|p| Scenario::load(p)).collect()
 }

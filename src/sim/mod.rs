@@ -228,11 +228,21 @@ fn hash_frame(h: &mut Sha256, step: u64, ego: &EgoState, frame: &TrafficFrame) {
 const CORNER_NAMES: [&str; 4] = ["front_left", "rear_left", "rear_right", "front_right"];
 
 fn footprint(ego: &EgoState, p: &VehicleParams) -> OrientedBox {
-    OrientedBox { center: v2(ego.x_m, ego.y_m), heading_rad: ego.heading_rad, length_m: p.length_m, width_m: p.width_m }
+    OrientedBox {
+        center: v2(ego.x_m, ego.y_m),
+        heading_rad: ego.heading_rad,
+        length_m: p.length_m,
+        width_m: p.width_m,
+    }
 }
 
 fn placement(ego: &EgoState, p: &VehicleParams) -> EgoPlacement {
-    EgoPlacement { center: v2(ego.x_m, ego.y_m), heading_rad: ego.heading_rad, speed_mps: ego.speed_mps, length_m: p.length_m }
+    EgoPlacement {
+        center: v2(ego.x_m, ego.y_m),
+        heading_rad: ego.heading_rad,
+        speed_mps: ego.speed_mps,
+        length_m: p.length_m,
+    }
 }
 
 /// The first agent whose footprint overlaps the ego's, by id order.
@@ -241,19 +251,46 @@ pub fn first_collision(ego: &OrientedBox, frame: &TrafficFrame) -> Option<String
     frame
         .agents
         .iter()
-        .filter(|a| (a.center - ego.center).norm() <= reach / 2.0 + a.length_m.hypot(a.width_m) / 2.0)
+        .filter(|a| {
+            (a.center - ego.center).norm() <= reach / 2.0 + a.length_m.hypot(a.width_m) / 2.0
+        })
         .find(|a| a.footprint().intersects(ego))
         .map(|a| a.id.clone())
 }
 
 /// One closed-loop step. Returns the outcome when the episode ends.
-pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> Option<Outcome> {
+pub fn step(
+    state: &mut SimState,
+    ctx: &EpisodeContext<'_>,
+    traffic: &mut dyn TrafficBackend,
+    driver: &mut dyn Driver,
+    vehicle: &mut dyn VehicleModel,
+    observers: &mut [&mut dyn Observer],
+) -> Option<Outcome> {
     let frame = traffic.frame();
-    let obs = Observation { step: state.step, time_secs: frame.time_secs, ego: &state.ego, params: &ctx.params, traffic: frame, route: ctx.route, progress_m: state.progress_m, map: ctx.map, drivable: ctx.drivable };
+    let obs = Observation {
+        step: state.step,
+        time_secs: frame.time_secs,
+        ego: &state.ego,
+        params: &ctx.params,
+        traffic: frame,
+        route: ctx.route,
+        progress_m: state.progress_m,
+        map: ctx.map,
+        drivable: ctx.drivable,
+    };
     let plan = match driver.plan(&obs) {
         Ok(p) if !p.controls.is_empty() => p,
-        Ok(_) => return Some(Outcome::Error { cause: format!("driver {} returned an empty plan", driver.name()) }),
-        Err(e) => return Some(Outcome::Error { cause: e.to_string() }),
+        Ok(_) => {
+            return Some(Outcome::Error {
+                cause: format!("driver {} returned an empty plan", driver.name()),
+            });
+        }
+        Err(e) => {
+            return Some(Outcome::Error {
+                cause: e.to_string(),
+            });
+        }
     };
     let control = plan.controls[0].clamped();
     if let Some(prev) = state.last_control {
@@ -263,18 +300,35 @@ pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn Tr
     state.last_control = Some(control);
     state.ego = match vehicle.step(control, DT_SECS) {
         Ok(s) => s,
-        Err(e) => return Some(Outcome::Error { cause: e.to_string() }),
+        Err(e) => {
+            return Some(Outcome::Error {
+                cause: e.to_string(),
+            });
+        }
     };
     let frame = match traffic.step(Some(&placement(&state.ego, &ctx.params))) {
         Ok(f) => f,
-        Err(e) => return Some(Outcome::Error { cause: e.to_string() }),
+        Err(e) => {
+            return Some(Outcome::Error {
+                cause: e.to_string(),
+            });
+        }
     };
     state.step += 1;
     let center = v2(state.ego.x_m, state.ego.y_m);
     let lookahead = (state.ego.speed_mps * DT_SECS * 4.0).max(5.0);
-    state.progress_m = ctx.route.centerline.project_window(center, state.progress_m - 2.0, state.progress_m + lookahead).s_m.max(state.progress_m);
+    state.progress_m = ctx
+        .route
+        .centerline
+        .project_window(center, state.progress_m - 2.0, state.progress_m + lookahead)
+        .s_m
+        .max(state.progress_m);
     let ego_box = footprint(&state.ego, &ctx.params);
-    let outside = ego_box.corners().into_iter().zip(CORNER_NAMES).find(|(c, _)| !ctx.drivable.contains(*c));
+    let outside = ego_box
+        .corners()
+        .into_iter()
+        .zip(CORNER_NAMES)
+        .find(|(c, _)| !ctx.drivable.contains(*c));
     let off_drivable = outside.is_some();
     state.off_drivable_steps += u64::from(off_drivable);
     if let (Some((c, corner)), None) = (outside, state.first_off_drivable) {
@@ -290,18 +344,46 @@ pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn Tr
             route_kappa_per_m,
         });
     }
-    state.sumo_ego_collisions += frame.sumo_collisions.iter().filter(|(a, b)| a == crate::traffic::EGO_ID || b == crate::traffic::EGO_ID).count() as u64;
+    state.sumo_ego_collisions += frame
+        .sumo_collisions
+        .iter()
+        .filter(|(a, b)| a == crate::traffic::EGO_ID || b == crate::traffic::EGO_ID)
+        .count() as u64;
     state.max_agents = state.max_agents.max(frame.agents.len());
     hash_frame(&mut state.hasher, state.step, &state.ego, frame);
-    let rec = StepRecord { step: state.step, time_secs: frame.time_secs, ego: &state.ego, control, plan: &plan, traffic: frame, progress_m: state.progress_m, off_drivable };
+    let rec = StepRecord {
+        step: state.step,
+        time_secs: frame.time_secs,
+        ego: &state.ego,
+        control,
+        plan: &plan,
+        traffic: frame,
+        progress_m: state.progress_m,
+        off_drivable,
+    };
     for o in observers.iter_mut() {
         o.on_step(&rec);
     }
     if let Some(with) = first_collision(&ego_box, frame) {
         if let Some(a) = frame.agents.iter().find(|a| a.id == with) {
-            let ahead = (a.center - ego_box.center).dot(&v2(state.ego.heading_rad.cos(), state.ego.heading_rad.sin()));
-            let side = if ahead > ego_box.length_m / 2.0 { "front" } else if ahead < -ego_box.length_m / 2.0 { "rear" } else { "side" };
-            state.collision = Some(CollisionInfo { with: with.clone(), class: a.class, side, ego_speed_mps: state.ego.speed_mps, other_speed_mps: a.speed_mps });
+            let ahead = (a.center - ego_box.center).dot(&v2(
+                state.ego.heading_rad.cos(),
+                state.ego.heading_rad.sin(),
+            ));
+            let side = if ahead > ego_box.length_m / 2.0 {
+                "front"
+            } else if ahead < -ego_box.length_m / 2.0 {
+                "rear"
+            } else {
+                "side"
+            };
+            state.collision = Some(CollisionInfo {
+                with: with.clone(),
+                class: a.class,
+                side,
+                ego_speed_mps: state.ego.speed_mps,
+                other_speed_mps: a.speed_mps,
+            });
         }
         return Some(Outcome::Collision { with });
     }
@@ -321,12 +403,25 @@ pub fn step(state: &mut SimState, ctx: &EpisodeContext<'_>, traffic: &mut dyn Tr
 pub fn spawn_state(route: &EgoRoute, params: &VehicleParams, ic: &InitialCondition) -> EgoState {
     let s = params.length_m / 2.0 + 1.0;
     let p = route.centerline.point_at(s);
-    EgoState { x_m: p.x, y_m: p.y, heading_rad: route.centerline.heading_at(s), speed_mps: ic.initial_speed_mps }
+    EgoState {
+        x_m: p.x,
+        y_m: p.y,
+        heading_rad: route.centerline.heading_at(s),
+        speed_mps: ic.initial_speed_mps,
+    }
 }
 
 /// Runs one episode to its end: traffic warm-up until the spawn time, a wait for free space at
 /// the spawn point, then closed-loop steps until an outcome.
-pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, traffic: &mut dyn TrafficBackend, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> EpisodeSummary {
+pub fn run_episode(
+    ctx: &EpisodeContext<'_>,
+    ic: &InitialCondition,
+    seed: u64,
+    traffic: &mut dyn TrafficBackend,
+    driver: &mut dyn Driver,
+    vehicle: &mut dyn VehicleModel,
+    observers: &mut [&mut dyn Observer],
+) -> EpisodeSummary {
     let ego = spawn_state(ctx.route, &ctx.params, ic);
     vehicle.reset(&ego);
     let mut state = SimState::new(ego, ctx.params.length_m / 2.0 + 1.0, 0.0);
@@ -337,18 +432,31 @@ pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, t
         loop {
             let frame = match traffic.step(None) {
                 Ok(f) => f,
-                Err(e) => return Outcome::Error { cause: e.to_string() },
+                Err(e) => {
+                    return Outcome::Error {
+                        cause: e.to_string(),
+                    };
+                }
             };
-            if frame.time_secs + 1e-9 >= ic.spawn_time_secs && first_collision(&spawn_box, frame).is_none() {
+            if frame.time_secs + 1e-9 >= ic.spawn_time_secs
+                && first_collision(&spawn_box, frame).is_none()
+            {
                 break;
             }
             if frame.time_secs > ic.spawn_time_secs + SPAWN_WAIT_SECS {
-                return Outcome::Error { cause: format!("spawn point blocked for {SPAWN_WAIT_SECS} s after t={} s", ic.spawn_time_secs) };
+                return Outcome::Error {
+                    cause: format!(
+                        "spawn point blocked for {SPAWN_WAIT_SECS} s after t={} s",
+                        ic.spawn_time_secs
+                    ),
+                };
             }
         }
         state.spawn_time_secs = traffic.frame().time_secs;
         if let Err(e) = traffic.spawn_ego(&ctx.route.edges, &placement(&state.ego, &ctx.params)) {
-            return Outcome::Error { cause: e.to_string() };
+            return Outcome::Error {
+                cause: e.to_string(),
+            };
         }
         for o in observers.iter_mut() {
             o.on_start(&state.ego, traffic.frame());
@@ -375,7 +483,11 @@ pub fn run_episode(ctx: &EpisodeContext<'_>, ic: &InitialCondition, seed: u64, t
         first_off_drivable: state.first_off_drivable,
         collision: state.collision.clone(),
         sumo_ego_collisions: state.sumo_ego_collisions,
-        j_exec: if state.jerk_count > 0 { state.jerk_sum / state.jerk_count as f64 } else { 0.0 },
+        j_exec: if state.jerk_count > 0 {
+            state.jerk_sum / state.jerk_count as f64
+        } else {
+            0.0
+        },
         trace_sha256: format!("{:x}", state.hasher.clone().finalize()),
         max_agents: state.max_agents,
     };

@@ -25,12 +25,23 @@ pub struct EgoRoute {
 
 impl EgoRoute {
     pub fn new(map: &Map, edges: &[String]) -> Result<EgoRoute, String> {
-        let (Some(first), Some(last)) = (edges.first().and_then(|e| map.edge_by_name(e)), edges.last().and_then(|e| map.edge_by_name(e))) else {
+        let (Some(first), Some(last)) = (
+            edges.first().and_then(|e| map.edge_by_name(e)),
+            edges.last().and_then(|e| map.edge_by_name(e)),
+        ) else {
             return Err(format!("route {edges:?}: unknown first or last edge"));
         };
-        let lanes = map.route(first, last).ok_or_else(|| format!("no lane route from {} to {}", edges[0], edges[edges.len() - 1]))?;
+        let lanes = map.route(first, last).ok_or_else(|| {
+            format!(
+                "no lane route from {} to {}",
+                edges[0],
+                edges[edges.len() - 1]
+            )
+        })?;
         if map.route_edges(&lanes) != edges {
-            return Err(format!("route {edges:?} is not the shortest lane route on this map"));
+            return Err(format!(
+                "route {edges:?} is not the shortest lane route on this map"
+            ));
         }
         // Before a lane change the car is still on the earlier lane; the centreline follows the
         // lane it ends up on.
@@ -38,7 +49,12 @@ impl EgoRoute {
             .lanes
             .iter()
             .enumerate()
-            .filter(|(i, l)| lanes.lanes.get(i + 1).is_none_or(|n| map.lane(*n).edge != map.lane(**l).edge))
+            .filter(|(i, l)| {
+                lanes
+                    .lanes
+                    .get(i + 1)
+                    .is_none_or(|n| map.lane(*n).edge != map.lane(**l).edge)
+            })
             .map(|(_, l)| *l)
             .collect();
         // Where the route changes lanes within an edge, the centreline moves across over most of
@@ -50,8 +66,17 @@ impl EgoRoute {
         let mut s = 0.0;
         for l in &driven {
             let lane = map.lane(*l);
-            let first = lanes.lanes.iter().copied().find(|x| map.lane(*x).edge == lane.edge).unwrap_or(*l);
-            let shape = if first == *l { lane.shape.clone() } else { lane_change_path(&map.lane(first).shape, &lane.shape) };
+            let first = lanes
+                .lanes
+                .iter()
+                .copied()
+                .find(|x| map.lane(*x).edge == lane.edge)
+                .unwrap_or(*l);
+            let shape = if first == *l {
+                lane.shape.clone()
+            } else {
+                lane_change_path(&map.lane(first).shape, &lane.shape)
+            };
             speed_limits.push((s, lane.speed_mps));
             driven_at.push((*l, s));
             s += shape.length_m();
@@ -65,22 +90,43 @@ impl EgoRoute {
         for l in &lanes.lanes {
             let lane = map.lane(*l);
             let edge = map.edge(lane.edge);
-            let members: Vec<_> = if edge.function == EdgeFunction::Normal { edge.lanes.iter().copied().filter(|x| map.lane(*x).for_vehicles).collect() } else { vec![*l] };
+            let members: Vec<_> = if edge.function == EdgeFunction::Normal {
+                edge.lanes
+                    .iter()
+                    .copied()
+                    .filter(|x| map.lane(*x).for_vehicles)
+                    .collect()
+            } else {
+                vec![*l]
+            };
             for m in members {
                 let ml = map.lane(m);
-                corridor.push(Band::new(ml.shape.clone(), ml.width_m / 2.0 + OUT_OF_ROUTE_MARGIN_M));
+                corridor.push(Band::new(
+                    ml.shape.clone(),
+                    ml.width_m / 2.0 + OUT_OF_ROUTE_MARGIN_M,
+                ));
             }
         }
-        Ok(EgoRoute { edges: edges.to_vec(), lanes, centerline, speed_limits, driven: driven_at, lane_changes, corridor })
+        Ok(EgoRoute {
+            edges: edges.to_vec(),
+            lanes,
+            centerline,
+            speed_limits,
+            driven: driven_at,
+            lane_changes,
+            corridor,
+        })
     }
 
     pub fn length_m(&self) -> f64 {
         self.centerline.length_m()
     }
 
-
     pub fn speed_limit_at(&self, s_m: f64) -> f64 {
-        let i = self.speed_limits.partition_point(|(s0, _)| *s0 <= s_m).saturating_sub(1);
+        let i = self
+            .speed_limits
+            .partition_point(|(s0, _)| *s0 <= s_m)
+            .saturating_sub(1);
         self.speed_limits.get(i).map_or(13.9, |(_, v)| *v)
     }
 
@@ -120,8 +166,15 @@ mod tests {
         assert_eq!(path.points.first().copied(), Some(v2(0.0, 0.0)));
         assert!((path.points.last().expect("end") - v2(100.0, 3.2)).norm() < 1e-9);
         // Across 3.2 m over 60 m: the steepest heading of a smoothstep is 1.5 x 3.2 / 60.
-        let steepest = path.points.windows(2).map(|w| ((w[1].y - w[0].y) / (w[1].x - w[0].x)).atan()).fold(0.0, f64::max);
-        assert!((steepest - (1.5f64 * 3.2 / 60.0).atan()).abs() < 0.005, "{steepest}");
+        let steepest = path
+            .points
+            .windows(2)
+            .map(|w| ((w[1].y - w[0].y) / (w[1].x - w[0].x)).atan())
+            .fold(0.0, f64::max);
+        assert!(
+            (steepest - (1.5f64 * 3.2 / 60.0).atan()).abs() < 0.005,
+            "{steepest}"
+        );
         assert_eq!(path.point_at(10.0).y, 0.0, "still on the first lane");
     }
 }

@@ -11,7 +11,11 @@ use crate::vehicle::{VehicleModel, VehicleParams};
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
     #[error("{scenario}: no initial condition {init} (it has {count}: 0..{count})")]
-    NoInit { scenario: String, init: usize, count: usize },
+    NoInit {
+        scenario: String,
+        init: usize,
+        count: usize,
+    },
     #[error("{scenario}: {cause}")]
     Route { scenario: String, cause: String },
     #[error(transparent)]
@@ -34,38 +38,95 @@ impl LoadedScenario {
     pub fn load(root: &Path, scenario: Scenario) -> Result<Self, RunError> {
         let map = Map::load(&scenario.net_path(root))?;
         let drivable = map.drivable_area();
-        Ok(Self { root: root.to_owned(), scenario, map, drivable })
+        Ok(Self {
+            root: root.to_owned(),
+            scenario,
+            map,
+            drivable,
+        })
     }
 
     /// Initial condition `init` and its ego route.
-    pub fn initial(&self, init: usize) -> Result<(&crate::scenario::InitialCondition, EgoRoute), RunError> {
+    pub fn initial(
+        &self,
+        init: usize,
+    ) -> Result<(&crate::scenario::InitialCondition, EgoRoute), RunError> {
         let s = &self.scenario;
-        let ic = s.initial_conditions.get(init).ok_or(RunError::NoInit { scenario: s.name.clone(), init, count: s.initial_conditions.len() })?;
+        let ic = s.initial_conditions.get(init).ok_or(RunError::NoInit {
+            scenario: s.name.clone(),
+            init,
+            count: s.initial_conditions.len(),
+        })?;
         Ok((ic, self.route(&ic.route)?))
     }
 
     /// Runs initial condition `init` with `seed` (the condition's own seed when `None`).
-    pub fn run(&self, rt: &Runtime, init: usize, seed: Option<u64>, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> Result<EpisodeSummary, RunError> {
+    pub fn run(
+        &self,
+        rt: &Runtime,
+        init: usize,
+        seed: Option<u64>,
+        driver: &mut dyn Driver,
+        vehicle: &mut dyn VehicleModel,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<EpisodeSummary, RunError> {
         let (ic, route) = self.initial(init)?;
-        let ic = crate::scenario::InitialCondition { seed: seed.unwrap_or(ic.seed), ..ic.clone() };
+        let ic = crate::scenario::InitialCondition {
+            seed: seed.unwrap_or(ic.seed),
+            ..ic.clone()
+        };
         self.run_ic(rt, &ic, &route, driver, vehicle, observers)
     }
 
     /// The ego route of one of this scenario's routes.
     pub fn route(&self, name: &str) -> Result<EgoRoute, RunError> {
         let s = &self.scenario;
-        let spec = s.route(name).ok_or_else(|| RunError::Route { scenario: s.name.clone(), cause: format!("unknown route {name}") })?;
-        EgoRoute::new(&self.map, &spec.edges).map_err(|cause| RunError::Route { scenario: s.name.clone(), cause })
+        let spec = s.route(name).ok_or_else(|| RunError::Route {
+            scenario: s.name.clone(),
+            cause: format!("unknown route {name}"),
+        })?;
+        EgoRoute::new(&self.map, &spec.edges).map_err(|cause| RunError::Route {
+            scenario: s.name.clone(),
+            cause,
+        })
     }
 
     /// Runs any initial condition (a fixed one, or one drawn for data collection) on `route`.
-    pub fn run_ic(&self, rt: &Runtime, ic: &crate::scenario::InitialCondition, route: &EgoRoute, driver: &mut dyn Driver, vehicle: &mut dyn VehicleModel, observers: &mut [&mut dyn Observer]) -> Result<EpisodeSummary, RunError> {
+    pub fn run_ic(
+        &self,
+        rt: &Runtime,
+        ic: &crate::scenario::InitialCondition,
+        route: &EgoRoute,
+        driver: &mut dyn Driver,
+        vehicle: &mut dyn VehicleModel,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<EpisodeSummary, RunError> {
         let root = self.root.as_path();
         let s = &self.scenario;
         let seed = ic.seed;
         let horizon = ic.spawn_time_secs + super::SPAWN_WAIT_SECS + s.max_duration_secs + 5.0;
-        let mut traffic = SumoTraffic::start(rt, root, s, &self.map, seed, horizon).map_err(|e| RunError::Start { scenario: s.name.clone(), cause: e.to_string() })?;
-        let ctx = EpisodeContext { scenario: s, map: &self.map, route, params: VehicleParams::mid_size_suv(), drivable: &self.drivable };
-        Ok(run_episode(&ctx, ic, seed, &mut traffic, driver, vehicle, observers))
+        let mut traffic =
+            SumoTraffic::start(rt, root, s, &self.map, seed, horizon).map_err(|e| {
+                RunError::Start {
+                    scenario: s.name.clone(),
+                    cause: e.to_string(),
+                }
+            })?;
+        let ctx = EpisodeContext {
+            scenario: s,
+            map: &self.map,
+            route,
+            params: VehicleParams::mid_size_suv(),
+            drivable: &self.drivable,
+        };
+        Ok(run_episode(
+            &ctx,
+            ic,
+            seed,
+            &mut traffic,
+            driver,
+            vehicle,
+            observers,
+        ))
     }
 }

@@ -32,11 +32,51 @@ struct ClassSpec {
     max_speed_mps: f64,
 }
 
-const CAR: ClassSpec = ClassSpec { vclass: "passenger", shape: "passenger", length_m: (4.0, 4.9), width_m: (1.7, 1.9), accel_mps2: 2.6, decel_mps2: 4.5, max_speed_mps: 50.0 };
-const TRUCK: ClassSpec = ClassSpec { vclass: "truck", shape: "truck", length_m: (7.5, 12.0), width_m: (2.4, 2.55), accel_mps2: 1.3, decel_mps2: 4.0, max_speed_mps: 25.0 };
-const BUS: ClassSpec = ClassSpec { vclass: "bus", shape: "bus", length_m: (11.5, 12.5), width_m: (2.5, 2.55), accel_mps2: 1.2, decel_mps2: 4.0, max_speed_mps: 22.0 };
-const MOTORCYCLE: ClassSpec = ClassSpec { vclass: "motorcycle", shape: "motorcycle", length_m: (1.9, 2.3), width_m: (0.7, 0.9), accel_mps2: 4.0, decel_mps2: 6.0, max_speed_mps: 50.0 };
-const BICYCLE: ClassSpec = ClassSpec { vclass: "bicycle", shape: "bicycle", length_m: (1.6, 1.9), width_m: (0.6, 0.7), accel_mps2: 1.2, decel_mps2: 3.0, max_speed_mps: 7.0 };
+const CAR: ClassSpec = ClassSpec {
+    vclass: "passenger",
+    shape: "passenger",
+    length_m: (4.0, 4.9),
+    width_m: (1.7, 1.9),
+    accel_mps2: 2.6,
+    decel_mps2: 4.5,
+    max_speed_mps: 50.0,
+};
+const TRUCK: ClassSpec = ClassSpec {
+    vclass: "truck",
+    shape: "truck",
+    length_m: (7.5, 12.0),
+    width_m: (2.4, 2.55),
+    accel_mps2: 1.3,
+    decel_mps2: 4.0,
+    max_speed_mps: 25.0,
+};
+const BUS: ClassSpec = ClassSpec {
+    vclass: "bus",
+    shape: "bus",
+    length_m: (11.5, 12.5),
+    width_m: (2.5, 2.55),
+    accel_mps2: 1.2,
+    decel_mps2: 4.0,
+    max_speed_mps: 22.0,
+};
+const MOTORCYCLE: ClassSpec = ClassSpec {
+    vclass: "motorcycle",
+    shape: "motorcycle",
+    length_m: (1.9, 2.3),
+    width_m: (0.7, 0.9),
+    accel_mps2: 4.0,
+    decel_mps2: 6.0,
+    max_speed_mps: 50.0,
+};
+const BICYCLE: ClassSpec = ClassSpec {
+    vclass: "bicycle",
+    shape: "bicycle",
+    length_m: (1.6, 1.9),
+    width_m: (0.6, 0.7),
+    accel_mps2: 1.2,
+    decel_mps2: 3.0,
+    max_speed_mps: 7.0,
+};
 
 /// The factor of a density profile at `t_secs`: linear between points, held beyond the ends.
 pub fn profile_factor(profile: &[[f64; 2]], t_secs: f64) -> f64 {
@@ -127,18 +167,42 @@ pub const ROADSIDE_OFFSET_M: f64 = 0.6;
 
 pub fn roadside_obstacles(scenario: &Scenario, map: &Map) -> Vec<crate::traffic::Agent> {
     let mut out = Vec::new();
-    for (si, o) in scenario.traffic.static_obstacles.iter().enumerate().filter(|(_, o)| o.placement == "roadside") {
-        let Some(named) = map.lane_by_name(&o.lane) else { continue };
+    for (si, o) in scenario
+        .traffic
+        .static_obstacles
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| o.placement == "roadside")
+    {
+        let Some(named) = map.lane_by_name(&o.lane) else {
+            continue;
+        };
         // Parked at the kerb: beside the edge's rightmost vehicle lane, whichever lane the
         // scenario names (a "roadside" car between two lanes would block the one it names).
         let edge = map.edge(map.lane(named).edge);
-        let lane = edge.lanes.iter().map(|l| map.lane(*l)).filter(|l| l.for_vehicles).min_by_key(|l| l.index).unwrap_or(map.lane(named));
+        let lane = edge
+            .lanes
+            .iter()
+            .map(|l| map.lane(*l))
+            .filter(|l| l.for_vehicles)
+            .min_by_key(|l| l.index)
+            .unwrap_or(map.lane(named));
         let (length_m, width_m) = (4.5, 1.8);
-        let s = o.pos_m.clamp(length_m, (lane.shape.length_m() - length_m).max(length_m));
+        let s = o
+            .pos_m
+            .clamp(length_m, (lane.shape.length_m() - length_m).max(length_m));
         let h = lane.shape.heading_at(s);
         let right = crate::geom::v2(h.sin(), -h.cos());
         let center = lane.shape.point_at(s) + right * (lane.width_m / 2.0 + ROADSIDE_OFFSET_M);
-        out.push(crate::traffic::Agent { id: format!("{STATIC_PREFIX}{si}"), class: crate::traffic::AgentClass::Static, center, heading_rad: h, speed_mps: 0.0, length_m, width_m });
+        out.push(crate::traffic::Agent {
+            id: format!("{STATIC_PREFIX}{si}"),
+            class: crate::traffic::AgentClass::Static,
+            center,
+            heading_rad: h,
+            speed_mps: 0.0,
+            length_m,
+            width_m,
+        });
     }
     out
 }
@@ -152,13 +216,25 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         types,
         r#"    <vType id="{EGO_TYPE}" vClass="passenger" length="{EGO_LENGTH_M}" width="{EGO_WIDTH_M}" minGap="0.5" accel="2" decel="3" emergencyDecel="9" maxSpeed="50" speedFactor="2" speedDev="0" carFollowModel="IDM" color="0,200,255"/>"#
     );
-    let _ = writeln!(types, r#"    <vType id="{STATIC_PREFIX}_obstacle" vClass="passenger" length="4.5" width="1.8" maxSpeed="0.1" color="128,128,128"/>"#);
+    let _ = writeln!(
+        types,
+        r#"    <vType id="{STATIC_PREFIX}_obstacle" vClass="passenger" length="4.5" width="1.8" maxSpeed="0.1" color="128,128,128"/>"#
+    );
     let mut items: Vec<Item> = Vec::new();
     let mix = &t.vehicle_mix;
-    let classes = [(mix.car, CAR), (mix.truck, TRUCK), (mix.bus, BUS), (mix.motorcycle, MOTORCYCLE)];
+    let classes = [
+        (mix.car, CAR),
+        (mix.truck, TRUCK),
+        (mix.bus, BUS),
+        (mix.motorcycle, MOTORCYCLE),
+    ];
     let mut n = 0usize;
     for d in &t.density {
-        let routes: Vec<&crate::scenario::RouteSpec> = scenario.routes.iter().filter(|r| r.entry == d.entry).collect();
+        let routes: Vec<&crate::scenario::RouteSpec> = scenario
+            .routes
+            .iter()
+            .filter(|r| r.entry == d.entry)
+            .collect();
         if routes.is_empty() {
             continue;
         }
@@ -192,14 +268,22 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         let mut v: Vec<&str> = map
             .edges
             .iter()
-            .filter(|e| e.function == EdgeFunction::Normal && e.lanes.iter().any(|l| map.lane(*l).allow.iter().any(|a| a == "pedestrian")))
+            .filter(|e| {
+                e.function == EdgeFunction::Normal
+                    && e.lanes
+                        .iter()
+                        .any(|l| map.lane(*l).allow.iter().any(|a| a == "pedestrian"))
+            })
             .map(|e| e.sumo_id.as_str())
             .collect();
         v.sort_unstable();
         v
     };
     if cyclist_rate > 0.0 {
-        for (k, time) in poisson_times(cyclist_rate, horizon_secs, &mut rng).into_iter().enumerate() {
+        for (k, time) in poisson_times(cyclist_rate, horizon_secs, &mut rng)
+            .into_iter()
+            .enumerate()
+        {
             let route = &scenario.routes[rng.below(scenario.routes.len())];
             let id = format!("c{k:04}");
             let type_id = format!("t_{id}");
@@ -212,11 +296,15 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
     }
     let ped_rate = t.pedestrians_per_hour / 3600.0;
     if ped_rate > 0.0 && walk_edges.len() >= 2 {
-        for (k, time) in poisson_times(ped_rate, horizon_secs, &mut rng).into_iter().enumerate() {
+        for (k, time) in poisson_times(ped_rate, horizon_secs, &mut rng)
+            .into_iter()
+            .enumerate()
+        {
             let from = walk_edges[rng.below(walk_edges.len())];
             let mut to = walk_edges[rng.below(walk_edges.len())];
             if to == from {
-                to = walk_edges[(walk_edges.iter().position(|e| *e == from).unwrap_or(0) + 1) % walk_edges.len()];
+                to = walk_edges[(walk_edges.iter().position(|e| *e == from).unwrap_or(0) + 1)
+                    % walk_edges.len()];
             }
             let id = format!("p{k:04}");
             items.push(Item {
@@ -227,11 +315,22 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
     }
     // Queues: vehicles that wait (or crawl) at the end of the approach to the route's junction.
     for (qi, q) in t.queues.iter().enumerate() {
-        let Some(route) = scenario.route(&q.route) else { continue };
-        let approach_idx = (route.edges.len() / 2).saturating_sub(1).min(route.edges.len() - 1);
+        let Some(route) = scenario.route(&q.route) else {
+            continue;
+        };
+        let approach_idx = (route.edges.len() / 2)
+            .saturating_sub(1)
+            .min(route.edges.len() - 1);
         let approach = &route.edges[approach_idx];
-        let Some(edge) = map.edge_by_name(approach) else { continue };
-        let lane = map.edge(edge).lanes.iter().copied().find(|l| map.lane(*l).for_vehicles);
+        let Some(edge) = map.edge_by_name(approach) else {
+            continue;
+        };
+        let lane = map
+            .edge(edge)
+            .lanes
+            .iter()
+            .copied()
+            .find(|l| map.lane(*l).for_vehicles);
         let Some(lane) = lane else { continue };
         let lane = map.lane(lane);
         let type_id = format!("t_q{qi}");
@@ -239,8 +338,16 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         for k in 0..q.vehicles {
             // A standing queue waits 15-45 s at the line; a slow one (speed_mps > 0) only
             // 3-8 s, then both drive on normally, so no queue blocks a route for good.
-            let wait = if q.speed_mps > 0.0 { 3.0 + 5.0 * rng.unit() } else { 15.0 + 30.0 * rng.unit() };
-            let stop = format!("<stop lane=\"{}\" endPos=\"{:.1}\" duration=\"{wait:.0}\"/>", lane.sumo_id, (lane.length_m - 1.0).max(1.0));
+            let wait = if q.speed_mps > 0.0 {
+                3.0 + 5.0 * rng.unit()
+            } else {
+                15.0 + 30.0 * rng.unit()
+            };
+            let stop = format!(
+                "<stop lane=\"{}\" endPos=\"{:.1}\" duration=\"{wait:.0}\"/>",
+                lane.sumo_id,
+                (lane.length_m - 1.0).max(1.0)
+            );
             items.push(Item {
                 depart_secs: 0.5 * f64::from(k),
                 xml: format!(
@@ -251,12 +358,25 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
             });
         }
     }
-    for (si, o) in t.static_obstacles.iter().enumerate().filter(|(_, o)| o.placement == "lane") {
-        let Some(named) = map.lane_by_name(&o.lane) else { continue };
+    for (si, o) in t
+        .static_obstacles
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| o.placement == "lane")
+    {
+        let Some(named) = map.lane_by_name(&o.lane) else {
+            continue;
+        };
         // Parked at the kerb: beside the edge's rightmost vehicle lane, whichever lane the
         // scenario names (a "roadside" car between two lanes would block the one it names).
         let edge = map.edge(map.lane(named).edge);
-        let lane = edge.lanes.iter().map(|l| map.lane(*l)).filter(|l| l.for_vehicles).min_by_key(|l| l.index).unwrap_or(map.lane(named));
+        let lane = edge
+            .lanes
+            .iter()
+            .map(|l| map.lane(*l))
+            .filter(|l| l.for_vehicles)
+            .min_by_key(|l| l.index)
+            .unwrap_or(map.lane(named));
         let edge = &map.edge(lane.edge).sumo_id;
         let pos = o.pos_m.clamp(5.0, (lane.length_m - 1.0).max(5.0));
         items.push(Item {
@@ -271,7 +391,11 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
             ),
         });
     }
-    items.sort_by(|a, b| a.depart_secs.total_cmp(&b.depart_secs).then_with(|| a.xml.cmp(&b.xml)));
+    items.sort_by(|a, b| {
+        a.depart_secs
+            .total_cmp(&b.depart_secs)
+            .then_with(|| a.xml.cmp(&b.xml))
+    });
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
     out.push_str(&types);
     for i in items {
@@ -282,5 +406,13 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
 }
 
 fn first_lane_speed(map: &Map, edge: &str) -> f64 {
-    map.edge_by_name(edge).and_then(|e| map.edge(e).lanes.iter().find(|l| map.lane(**l).for_vehicles).map(|l| map.lane(*l).speed_mps)).unwrap_or(10.0)
+    map.edge_by_name(edge)
+        .and_then(|e| {
+            map.edge(e)
+                .lanes
+                .iter()
+                .find(|l| map.lane(**l).for_vehicles)
+                .map(|l| map.lane(*l).speed_mps)
+        })
+        .unwrap_or(10.0)
 }

@@ -12,7 +12,9 @@ use crate::runtime::Runtime;
 use crate::scenario::Scenario;
 pub use sumo::{Sumo, SumoConfig, SumoError, libsumo_version};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum AgentClass {
     Car,
@@ -54,7 +56,12 @@ pub struct Agent {
 
 impl Agent {
     pub fn footprint(&self) -> OrientedBox {
-        OrientedBox { center: self.center, heading_rad: self.heading_rad, length_m: self.length_m, width_m: self.width_m }
+        OrientedBox {
+            center: self.center,
+            heading_rad: self.heading_rad,
+            length_m: self.length_m,
+            width_m: self.width_m,
+        }
     }
 }
 
@@ -123,16 +130,39 @@ pub struct SumoTraffic {
 
 impl SumoTraffic {
     /// Starts SUMO on the scenario's net with the episode's demand (seeded) for `horizon_secs`.
-    pub fn start(rt: &Runtime, root: &std::path::Path, scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) -> Result<Self, SumoError> {
-        let dir = tempfile::Builder::new().prefix("flowsim-demand-").tempdir().map_err(|e| SumoError::Sumo(format!("temp dir: {e}")))?;
+    pub fn start(
+        rt: &Runtime,
+        root: &std::path::Path,
+        scenario: &Scenario,
+        map: &Map,
+        seed: u64,
+        horizon_secs: f64,
+    ) -> Result<Self, SumoError> {
+        let dir = tempfile::Builder::new()
+            .prefix("flowsim-demand-")
+            .tempdir()
+            .map_err(|e| SumoError::Sumo(format!("temp dir: {e}")))?;
         let demand_file = dir.path().join(format!("{}.rou.xml", scenario.name));
-        std::fs::write(&demand_file, demand::demand_xml(scenario, map, seed, horizon_secs)).map_err(|e| SumoError::Sumo(format!("{}: {e}", demand_file.display())))?;
+        std::fs::write(
+            &demand_file,
+            demand::demand_xml(scenario, map, seed, horizon_secs),
+        )
+        .map_err(|e| SumoError::Sumo(format!("{}: {e}", demand_file.display())))?;
         let mut config = SumoConfig::new(scenario.net_path(root), seed);
         config.route_files.push(demand_file.clone());
-        config.extra_args.extend(["--ignore-route-errors", "true", "--no-warnings", "true"].map(str::to_owned));
+        config
+            .extra_args
+            .extend(["--ignore-route-errors", "true", "--no-warnings", "true"].map(str::to_owned));
         let sumo = Sumo::start(rt, &config)?;
         let statics = demand::roadside_obstacles(scenario, map);
-        Ok(Self { sumo, statics, frame: TrafficFrame::default(), ego_spawned: false, _demand_dir: dir, demand_file })
+        Ok(Self {
+            sumo,
+            statics,
+            frame: TrafficFrame::default(),
+            ego_spawned: false,
+            _demand_dir: dir,
+            demand_file,
+        })
     }
 
     pub fn sumo(&mut self) -> &mut Sumo {
@@ -141,7 +171,13 @@ impl SumoTraffic {
 
     fn place(&mut self, p: &EgoPlacement) -> Result<(), SumoError> {
         let front = p.center + v2(p.heading_rad.cos(), p.heading_rad.sin()) * (p.length_m / 2.0);
-        self.sumo.move_ego(EGO_ID, front.x, front.y, nav_deg_from_heading(p.heading_rad), p.speed_mps)
+        self.sumo.move_ego(
+            EGO_ID,
+            front.x,
+            front.y,
+            nav_deg_from_heading(p.heading_rad),
+            p.speed_mps,
+        )
     }
 
     fn observe(&mut self) -> Result<(), SumoError> {
@@ -149,10 +185,21 @@ impl SumoTraffic {
         let mut agents = Vec::with_capacity(raw.agents.len());
         let mut ego = None;
         for (id, m) in raw.agents {
-            let Some(info) = self.sumo.agent_info(&id) else { continue };
+            let Some(info) = self.sumo.agent_info(&id) else {
+                continue;
+            };
             let heading_rad = heading_from_nav_deg(m.angle_deg);
-            let center = v2(m.front_x_m, m.front_y_m) - v2(heading_rad.cos(), heading_rad.sin()) * (info.length_m / 2.0);
-            let agent = Agent { class: AgentClass::from_sumo(&info.vclass, &info.type_id), id, center, heading_rad, speed_mps: m.speed_mps, length_m: info.length_m, width_m: info.width_m };
+            let center = v2(m.front_x_m, m.front_y_m)
+                - v2(heading_rad.cos(), heading_rad.sin()) * (info.length_m / 2.0);
+            let agent = Agent {
+                class: AgentClass::from_sumo(&info.vclass, &info.type_id),
+                id,
+                center,
+                heading_rad,
+                speed_mps: m.speed_mps,
+                length_m: info.length_m,
+                width_m: info.width_m,
+            };
             if agent.id == EGO_ID {
                 ego = Some(agent);
             } else {
@@ -165,7 +212,11 @@ impl SumoTraffic {
             time_secs: raw.time_secs,
             agents,
             ego,
-            lights: raw.tls.into_iter().map(|(tl_id, state)| LightState { tl_id, state }).collect(),
+            lights: raw
+                .tls
+                .into_iter()
+                .map(|(tl_id, state)| LightState { tl_id, state })
+                .collect(),
             sumo_collisions: raw.collisions,
         };
         Ok(())
@@ -174,7 +225,13 @@ impl SumoTraffic {
 
 impl TrafficBackend for SumoTraffic {
     fn spawn_ego(&mut self, edges: &[String], placement: &EgoPlacement) -> Result<(), SumoError> {
-        self.sumo.add_ego(EGO_ID, "ego_route", edges, demand::EGO_TYPE, placement.speed_mps)?;
+        self.sumo.add_ego(
+            EGO_ID,
+            "ego_route",
+            edges,
+            demand::EGO_TYPE,
+            placement.speed_mps,
+        )?;
         self.ego_spawned = true;
         self.place(placement)
     }
@@ -199,9 +256,15 @@ mod tests {
 
     #[test]
     fn navigational_angles_convert_both_ways() {
-        assert!((heading_from_nav_deg(0.0) - std::f64::consts::FRAC_PI_2).abs() < 1e-12, "north");
+        assert!(
+            (heading_from_nav_deg(0.0) - std::f64::consts::FRAC_PI_2).abs() < 1e-12,
+            "north"
+        );
         assert!(heading_from_nav_deg(90.0).abs() < 1e-12, "east");
-        assert!((nav_deg_from_heading(std::f64::consts::PI) - 270.0).abs() < 1e-9, "west");
+        assert!(
+            (nav_deg_from_heading(std::f64::consts::PI) - 270.0).abs() < 1e-9,
+            "west"
+        );
         for a in [0.0, 45.0, 170.0, 265.0, 359.0] {
             assert!((nav_deg_from_heading(heading_from_nav_deg(a)) - a).abs() < 1e-9);
         }

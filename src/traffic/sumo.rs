@@ -26,7 +26,13 @@ impl From<PyErr> for SumoError {
     fn from(err: PyErr) -> Self {
         // One line: libsumo's exceptions carry the cause in their message.
         let msg = Python::attach(|py| err.value(py).to_string());
-        SumoError::Sumo(msg.lines().next().unwrap_or("unknown libsumo error").trim().to_owned())
+        SumoError::Sumo(
+            msg.lines()
+                .next()
+                .unwrap_or("unknown libsumo error")
+                .trim()
+                .to_owned(),
+        )
     }
 }
 
@@ -75,7 +81,11 @@ impl SumoConfig {
             "true".to_owned(),
         ];
         if !self.route_files.is_empty() {
-            let files: Vec<String> = self.route_files.iter().map(|p| p.display().to_string()).collect();
+            let files: Vec<String> = self
+                .route_files
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect();
             args.push("--route-files".to_owned());
             args.push(files.join(","));
         }
@@ -114,7 +124,8 @@ fn helper(py: Python<'_>) -> PyResult<Bound<'_, PyModule>> {
     if let Some(m) = HELPER.get() {
         return Ok(m.bind(py).clone());
     }
-    let code = std::ffi::CString::new(include_str!("sumo_helper.py")).map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+    let code = std::ffi::CString::new(include_str!("sumo_helper.py"))
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
     let module = PyModule::from_code(py, &code, c"flowsim_sumo_helper.py", c"flowsim_sumo_helper")?;
     let _ = HELPER.set(module.clone().unbind());
     Ok(module)
@@ -152,11 +163,30 @@ pub struct RawFrame {
 }
 
 type NewInfo = Vec<(String, String, String, f64, f64)>;
-type ObserveTuple = (f64, Vec<String>, Vec<f64>, NewInfo, Vec<String>, Vec<f64>, NewInfo, Vec<String>, Vec<String>, Vec<(String, String)>);
+type ObserveTuple = (
+    f64,
+    Vec<String>,
+    Vec<f64>,
+    NewInfo,
+    Vec<String>,
+    Vec<f64>,
+    NewInfo,
+    Vec<String>,
+    Vec<String>,
+    Vec<(String, String)>,
+);
 
 fn motions(ids: Vec<String>, vals: &[f64], out: &mut Vec<(String, RawMotion)>) {
     for (id, v) in ids.into_iter().zip(vals.chunks_exact(4)) {
-        out.push((id, RawMotion { front_x_m: v[0], front_y_m: v[1], angle_deg: v[2], speed_mps: v[3] }));
+        out.push((
+            id,
+            RawMotion {
+                front_x_m: v[0],
+                front_y_m: v[1],
+                angle_deg: v[2],
+                speed_mps: v[3],
+            },
+        ));
     }
 }
 
@@ -193,14 +223,21 @@ impl Sumo {
             RUNNING.store(false, Ordering::SeqCst);
             return Err(err.into());
         }
-        Ok(Self { open: true, net_file: config.net_file.clone(), info: std::collections::HashMap::new() })
+        Ok(Self {
+            open: true,
+            net_file: config.net_file.clone(),
+            info: std::collections::HashMap::new(),
+        })
     }
 
     pub fn net_file(&self) -> &Path {
         &self.net_file
     }
 
-    fn call<T>(&self, f: impl for<'py> FnOnce(&Bound<'py, PyModule>) -> PyResult<T>) -> Result<T, SumoError> {
+    fn call<T>(
+        &self,
+        f: impl for<'py> FnOnce(&Bound<'py, PyModule>) -> PyResult<T>,
+    ) -> Result<T, SumoError> {
         if !self.open {
             return Err(SumoError::Closed);
         }
@@ -218,11 +255,20 @@ impl Sumo {
 
     /// Adds a route made of `edges` under `route_id`.
     pub fn add_route(&mut self, route_id: &str, edges: &[String]) -> Result<(), SumoError> {
-        self.call(|m| m.getattr("route")?.call_method1("add", (route_id, edges.to_vec())).map(drop))
+        self.call(|m| {
+            m.getattr("route")?
+                .call_method1("add", (route_id, edges.to_vec()))
+                .map(drop)
+        })
     }
 
     /// Adds a vehicle that departs now on `route_id` (SUMO inserts it when there is room).
-    pub fn add_vehicle(&mut self, vehicle_id: &str, route_id: &str, type_id: &str) -> Result<(), SumoError> {
+    pub fn add_vehicle(
+        &mut self,
+        vehicle_id: &str,
+        route_id: &str,
+        type_id: &str,
+    ) -> Result<(), SumoError> {
         self.call(|m| {
             m.getattr("vehicle")?
                 .call_method1("add", (vehicle_id, route_id, type_id, "now"))
@@ -232,18 +278,27 @@ impl Sumo {
 
     /// The vehicles in the network, sorted by id (SUMO's order is insertion order).
     pub fn vehicle_ids(&self) -> Result<Vec<String>, SumoError> {
-        let mut ids: Vec<String> = self.call(|m| m.getattr("vehicle")?.call_method0("getIDList")?.extract())?;
+        let mut ids: Vec<String> =
+            self.call(|m| m.getattr("vehicle")?.call_method0("getIDList")?.extract())?;
         ids.sort();
         Ok(ids)
     }
 
     /// Front-bumper centre of a vehicle in SUMO's network frame, metres.
     pub fn vehicle_position_m(&self, vehicle_id: &str) -> Result<(f64, f64), SumoError> {
-        self.call(|m| m.getattr("vehicle")?.call_method1("getPosition", (vehicle_id,))?.extract())
+        self.call(|m| {
+            m.getattr("vehicle")?
+                .call_method1("getPosition", (vehicle_id,))?
+                .extract()
+        })
     }
 
     pub fn vehicle_speed_mps(&self, vehicle_id: &str) -> Result<f64, SumoError> {
-        self.call(|m| m.getattr("vehicle")?.call_method1("getSpeed", (vehicle_id,))?.extract())
+        self.call(|m| {
+            m.getattr("vehicle")?
+                .call_method1("getSpeed", (vehicle_id,))?
+                .extract()
+        })
     }
 
     /// Positions and speeds of every vehicle and person, light states and collisions.
@@ -251,15 +306,31 @@ impl Sumo {
         if !self.open {
             return Err(SumoError::Closed);
         }
-        let t: ObserveTuple = Python::attach(|py| -> PyResult<ObserveTuple> { helper(py)?.call_method0("observe")?.extract() }).map_err(SumoError::from)?;
+        let t: ObserveTuple = Python::attach(|py| -> PyResult<ObserveTuple> {
+            helper(py)?.call_method0("observe")?.extract()
+        })
+        .map_err(SumoError::from)?;
         let (time_secs, ids, vals, new, pids, pvals, pnew, tl_ids, tl_states, collisions) = t;
         for (id, vclass, type_id, length_m, width_m) in new.into_iter().chain(pnew) {
-            self.info.insert(id, AgentInfo { vclass, type_id, length_m, width_m });
+            self.info.insert(
+                id,
+                AgentInfo {
+                    vclass,
+                    type_id,
+                    length_m,
+                    width_m,
+                },
+            );
         }
         let mut agents = Vec::with_capacity(ids.len() + pids.len());
         motions(ids, &vals, &mut agents);
         motions(pids, &pvals, &mut agents);
-        Ok(RawFrame { time_secs, agents, tls: tl_ids.into_iter().zip(tl_states).collect(), collisions })
+        Ok(RawFrame {
+            time_secs,
+            agents,
+            tls: tl_ids.into_iter().zip(tl_states).collect(),
+            collisions,
+        })
     }
 
     /// The static facts of an agent seen by [`observe`](Self::observe).
@@ -268,26 +339,74 @@ impl Sumo {
     }
 
     /// Adds the ego on its full route, with SUMO's own speed and lane-change control off.
-    pub fn add_ego(&mut self, ego_id: &str, route_id: &str, edges: &[String], type_id: &str, depart_speed_mps: f64) -> Result<(), SumoError> {
-        self.helper_call("add_ego", (ego_id, route_id, edges.to_vec(), type_id, depart_speed_mps))
+    pub fn add_ego(
+        &mut self,
+        ego_id: &str,
+        route_id: &str,
+        edges: &[String],
+        type_id: &str,
+        depart_speed_mps: f64,
+    ) -> Result<(), SumoError> {
+        self.helper_call(
+            "add_ego",
+            (ego_id, route_id, edges.to_vec(), type_id, depart_speed_mps),
+        )
     }
 
     /// Places the ego: `front_x_m, front_y_m` is the front-bumper centre, `angle_deg` SUMO's
     /// navigational angle.
-    pub fn move_ego(&mut self, ego_id: &str, front_x_m: f64, front_y_m: f64, angle_deg: f64, speed_mps: f64) -> Result<(), SumoError> {
-        self.helper_call("move_ego", (ego_id, front_x_m, front_y_m, angle_deg, speed_mps))
+    pub fn move_ego(
+        &mut self,
+        ego_id: &str,
+        front_x_m: f64,
+        front_y_m: f64,
+        angle_deg: f64,
+        speed_mps: f64,
+    ) -> Result<(), SumoError> {
+        self.helper_call(
+            "move_ego",
+            (ego_id, front_x_m, front_y_m, angle_deg, speed_mps),
+        )
     }
 
     /// Adds a vehicle that stands still on `edge`'s lane `lane_index` with its front at `pos_m`
     /// (a broken-down car, a test obstacle) on route `route_id`.
-    pub fn add_stopped_vehicle(&mut self, vehicle_id: &str, route_id: &str, edge: &str, lane_index: u32, pos_m: f64) -> Result<(), SumoError> {
-        self.helper_call("add_stopped", (vehicle_id, route_id, edge, lane_index, pos_m))
+    pub fn add_stopped_vehicle(
+        &mut self,
+        vehicle_id: &str,
+        route_id: &str,
+        edge: &str,
+        lane_index: u32,
+        pos_m: f64,
+    ) -> Result<(), SumoError> {
+        self.helper_call(
+            "add_stopped",
+            (vehicle_id, route_id, edge, lane_index, pos_m),
+        )
     }
 
     /// Adds a vehicle on lane `lane_index` of its route's first edge with its front at `pos_m`,
     /// moving at `speed_mps` and never faster than `max_speed_mps`.
-    pub fn add_vehicle_at(&mut self, vehicle_id: &str, route_id: &str, lane_index: u32, pos_m: f64, speed_mps: f64, max_speed_mps: f64) -> Result<(), SumoError> {
-        self.helper_call("add_at", (vehicle_id, route_id, lane_index, pos_m, speed_mps, max_speed_mps))
+    pub fn add_vehicle_at(
+        &mut self,
+        vehicle_id: &str,
+        route_id: &str,
+        lane_index: u32,
+        pos_m: f64,
+        speed_mps: f64,
+        max_speed_mps: f64,
+    ) -> Result<(), SumoError> {
+        self.helper_call(
+            "add_at",
+            (
+                vehicle_id,
+                route_id,
+                lane_index,
+                pos_m,
+                speed_mps,
+                max_speed_mps,
+            ),
+        )
     }
 
     /// Overrides a traffic light's state letters (by linkIndex) until its program resumes.
@@ -300,7 +419,11 @@ impl Sumo {
         self.helper_call("set_max_speed", (vehicle_id, speed_mps))
     }
 
-    fn helper_call<A: for<'py> pyo3::call::PyCallArgs<'py>>(&mut self, name: &str, args: A) -> Result<(), SumoError> {
+    fn helper_call<A: for<'py> pyo3::call::PyCallArgs<'py>>(
+        &mut self,
+        name: &str,
+        args: A,
+    ) -> Result<(), SumoError> {
         if !self.open {
             return Err(SumoError::Closed);
         }

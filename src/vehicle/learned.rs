@@ -59,10 +59,22 @@ impl DynamicsNet {
         let mut seq = nn::seq();
         let mut width = cfg.history * FEATURES;
         for i in 0..cfg.layers {
-            seq = seq.add(nn::linear(p / format!("fc{i}"), width as i64, cfg.hidden as i64, Default::default())).add_fn(|x| x.silu());
+            seq = seq
+                .add(nn::linear(
+                    p / format!("fc{i}"),
+                    width as i64,
+                    cfg.hidden as i64,
+                    Default::default(),
+                ))
+                .add_fn(|x| x.silu());
             width = cfg.hidden;
         }
-        seq = seq.add(nn::linear(p / "out", width as i64, OUTPUTS as i64, Default::default()));
+        seq = seq.add(nn::linear(
+            p / "out",
+            width as i64,
+            OUTPUTS as i64,
+            Default::default(),
+        ));
         Self { seq }
     }
     /// [batch, history * FEATURES] -> [batch, OUTPUTS], both normalized.
@@ -86,7 +98,11 @@ pub struct LearnedDynamics {
 
 impl std::fmt::Debug for LearnedDynamics {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "LearnedDynamics(history {}, hidden {})", self.cfg.history, self.cfg.hidden)
+        write!(
+            f,
+            "LearnedDynamics(history {}, hidden {})",
+            self.cfg.history, self.cfg.hidden
+        )
     }
 }
 
@@ -105,30 +121,71 @@ impl LearnedDynamics {
     pub fn load(dir: &Path) -> Result<Self, DynamicsError> {
         tch::set_num_threads(1);
         let cfg_path = dir.join("config.json");
-        let bad = |path: &Path, cause: String| DynamicsError::Load { path: path.display().to_string(), cause };
-        let text = std::fs::read_to_string(&cfg_path).map_err(|e| bad(&cfg_path, format!("{e} (train one with `flowsim dynamics train`)")))?;
-        let cfg: DynamicsConfig = serde_json::from_str(&text).map_err(|e| bad(&cfg_path, e.to_string()))?;
+        let bad = |path: &Path, cause: String| DynamicsError::Load {
+            path: path.display().to_string(),
+            cause,
+        };
+        let text = std::fs::read_to_string(&cfg_path).map_err(|e| {
+            bad(
+                &cfg_path,
+                format!("{e} (train one with `flowsim dynamics train`)"),
+            )
+        })?;
+        let cfg: DynamicsConfig =
+            serde_json::from_str(&text).map_err(|e| bad(&cfg_path, e.to_string()))?;
         if cfg.format != FORMAT {
-            return Err(bad(&cfg_path, format!("format {:?}, expected {FORMAT:?}", cfg.format)));
+            return Err(bad(
+                &cfg_path,
+                format!("format {:?}, expected {FORMAT:?}", cfg.format),
+            ));
         }
         let n_in = cfg.history * FEATURES;
-        if cfg.input_mean.len() != n_in || cfg.input_std.len() != n_in || cfg.output_mean.len() != OUTPUTS || cfg.output_std.len() != OUTPUTS {
-            return Err(bad(&cfg_path, "normalization sizes do not match the architecture".to_owned()));
+        if cfg.input_mean.len() != n_in
+            || cfg.input_std.len() != n_in
+            || cfg.output_mean.len() != OUTPUTS
+            || cfg.output_std.len() != OUTPUTS
+        {
+            return Err(bad(
+                &cfg_path,
+                "normalization sizes do not match the architecture".to_owned(),
+            ));
         }
         let mut vs = nn::VarStore::new(Device::Cpu);
         let net = DynamicsNet::new(&vs.root(), &cfg);
         let weights = dir.join("model.safetensors");
-        vs.load(&weights).map_err(|e| bad(&weights, e.to_string()))?;
+        vs.load(&weights)
+            .map_err(|e| bad(&weights, e.to_string()))?;
         Ok(Self::from_parts(cfg, vs, net))
     }
 
     fn from_parts(cfg: DynamicsConfig, vs: nn::VarStore, net: DynamicsNet) -> Self {
         let h = cfg.history;
-        Self { input: vec![0.0; h * FEATURES], cfg, _vs: vs, net, pose: EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 0.0 }, vx: 0.0, vy: 0.0, r: 0.0, history: VecDeque::with_capacity(h) }
+        Self {
+            input: vec![0.0; h * FEATURES],
+            cfg,
+            _vs: vs,
+            net,
+            pose: EgoState {
+                x_m: 0.0,
+                y_m: 0.0,
+                heading_rad: 0.0,
+                speed_mps: 0.0,
+            },
+            vx: 0.0,
+            vy: 0.0,
+            r: 0.0,
+            history: VecDeque::with_capacity(h),
+        }
     }
 
     /// Seeds the history with an explicit past (oldest first), for evaluation on recorded data.
-    pub fn reset_with_history(&mut self, pose: EgoState, past: &[[f64; FEATURES]], vy: f64, r: f64) {
+    pub fn reset_with_history(
+        &mut self,
+        pose: EgoState,
+        past: &[[f64; FEATURES]],
+        vy: f64,
+        r: f64,
+    ) {
         self.pose = pose;
         self.vx = pose.speed_mps;
         self.vy = vy;
@@ -143,10 +200,12 @@ impl LearnedDynamics {
         while self.history.len() >= h {
             self.history.pop_front();
         }
-        self.history.push_back([self.vx, self.vy, self.r, c.accel_mps2, c.kappa_per_m]);
+        self.history
+            .push_back([self.vx, self.vy, self.r, c.accel_mps2, c.kappa_per_m]);
         while self.history.len() < h {
             let first = self.history[0];
-            self.history.push_front([first[0], first[1], first[2], 0.0, 0.0]);
+            self.history
+                .push_front([first[0], first[1], first[2], 0.0, 0.0]);
         }
         for (k, e) in self.history.iter().enumerate() {
             for (j, v) in e.iter().enumerate() {
@@ -156,12 +215,18 @@ impl LearnedDynamics {
         }
         let x = Tensor::from_slice(&self.input).view([1, (h * FEATURES) as i64]);
         let y = tch::no_grad(|| self.net.forward(&x));
-        let y: Vec<f32> = Vec::<f32>::try_from(y.view([-1])).map_err(|e| VehicleError::Model { model: "learned".into(), cause: e.to_string() })?;
+        let y: Vec<f32> = Vec::<f32>::try_from(y.view([-1])).map_err(|e| VehicleError::Model {
+            model: "learned".into(),
+            cause: e.to_string(),
+        })?;
         let mut out = [0.0; OUTPUTS];
         for j in 0..OUTPUTS {
             out[j] = f64::from(y[j]) * self.cfg.output_std[j] + self.cfg.output_mean[j];
             if !out[j].is_finite() {
-                return Err(VehicleError::Model { model: "learned".into(), cause: format!("non-finite output {j}") });
+                return Err(VehicleError::Model {
+                    model: "learned".into(),
+                    cause: format!("non-finite output {j}"),
+                });
             }
         }
         Ok(out)
@@ -206,11 +271,21 @@ pub struct Sample {
 /// Plant rollouts under rich excitation: piecewise-constant commands held 0.2-2.5 s, with
 /// curvature kept to what the speed allows (lateral acceleration up to ~5 m/s^2), speed kept
 /// in 0-25 m/s, and slow sinusoidal steering on a third of the segments.
-pub fn excitation_rollouts(plant: PlantParams, sequences: usize, steps: usize, seed: u64) -> Vec<Vec<Sample>> {
+pub fn excitation_rollouts(
+    plant: PlantParams,
+    sequences: usize,
+    steps: usize,
+    seed: u64,
+) -> Vec<Vec<Sample>> {
     let mut rng = SplitMix64::new(seed);
     (0..sequences)
         .map(|_| {
-            let start = EgoState { x_m: 0.0, y_m: 0.0, heading_rad: rng.range(-std::f64::consts::PI, std::f64::consts::PI), speed_mps: rng.range(0.0, 20.0) };
+            let start = EgoState {
+                x_m: 0.0,
+                y_m: 0.0,
+                heading_rad: rng.range(-std::f64::consts::PI, std::f64::consts::PI),
+                speed_mps: rng.range(0.0, 20.0),
+            };
             let mut p = Plant::new(plant, &start, DT_SECS);
             let mut seq = Vec::with_capacity(steps + 1);
             let (mut hold, mut a, mut k, mut sine, mut phase) = (0usize, 0.0, 0.0, false, 0.0);
@@ -231,9 +306,23 @@ pub fn excitation_rollouts(plant: PlantParams, sequences: usize, steps: usize, s
                 if p.vx_mps < 0.5 && rng.unit() < 0.05 {
                     a = rng.range(0.5, 2.0);
                 }
-                let kappa = if sine { k * (phase + t as f64 * DT_SECS * 1.5).sin() } else { k };
-                let c = Control { accel_mps2: a, kappa_per_m: kappa }.clamped();
-                seq.push(Sample { pose: p.state(), vx: p.vx_mps, vy: p.vy_mps, r: p.yaw_rate_rad_per_s, command: c });
+                let kappa = if sine {
+                    k * (phase + t as f64 * DT_SECS * 1.5).sin()
+                } else {
+                    k
+                };
+                let c = Control {
+                    accel_mps2: a,
+                    kappa_per_m: kappa,
+                }
+                .clamped();
+                seq.push(Sample {
+                    pose: p.state(),
+                    vx: p.vx_mps,
+                    vy: p.vy_mps,
+                    r: p.yaw_rate_rad_per_s,
+                    command: c,
+                });
                 p.step(c, DT_SECS);
             }
             seq
@@ -244,7 +333,14 @@ pub fn excitation_rollouts(plant: PlantParams, sequences: usize, steps: usize, s
 fn target(a: &Sample, b: &Sample) -> [f64; OUTPUTS] {
     let (c, s) = (a.pose.heading_rad.cos(), a.pose.heading_rad.sin());
     let (dx, dy) = (b.pose.x_m - a.pose.x_m, b.pose.y_m - a.pose.y_m);
-    [c * dx + s * dy, -s * dx + c * dy, crate::geom::wrap_angle(b.pose.heading_rad - a.pose.heading_rad), b.vx - a.vx, b.vy - a.vy, b.r - a.r]
+    [
+        c * dx + s * dy,
+        -s * dx + c * dy,
+        crate::geom::wrap_angle(b.pose.heading_rad - a.pose.heading_rad),
+        b.vx - a.vx,
+        b.vy - a.vy,
+        b.r - a.r,
+    ]
 }
 
 fn features(seq: &[Sample], t: usize, h: usize) -> Vec<f64> {
@@ -286,12 +382,25 @@ pub struct TrainOptions {
 
 impl Default for TrainOptions {
     fn default() -> Self {
-        Self { seed: 1, sequences: 400, steps_per_sequence: 600, optimizer_steps: 12_000, batch: 1024, history: 8, hidden: 128, layers: 2 }
+        Self {
+            seed: 1,
+            sequences: 400,
+            steps_per_sequence: 600,
+            optimizer_steps: 12_000,
+            batch: 1024,
+            history: 8,
+            hidden: 128,
+            layers: 2,
+        }
     }
 }
 
 /// Trains a model on fresh plant rollouts and writes it to `dir` (temp files, then renames).
-pub fn train(opts: &TrainOptions, dir: &Path, mut progress: impl FnMut(usize, f64)) -> Result<DynamicsConfig, DynamicsError> {
+pub fn train(
+    opts: &TrainOptions,
+    dir: &Path,
+    mut progress: impl FnMut(usize, f64),
+) -> Result<DynamicsConfig, DynamicsError> {
     tch::manual_seed(opts.seed as i64);
     let plant = PlantParams::suv();
     let data = excitation_rollouts(plant, opts.sequences, opts.steps_per_sequence, opts.seed);
@@ -305,7 +414,15 @@ pub fn train(opts: &TrainOptions, dir: &Path, mut progress: impl FnMut(usize, f6
     }
     let (in_mean, in_std) = mean_std(&xs, h * FEATURES);
     let (out_mean, out_std) = mean_std(&ys, OUTPUTS);
-    let norm = |rows: &[Vec<f64>], m: &[f64], s: &[f64]| -> Vec<f32> { rows.iter().flat_map(|r| r.iter().enumerate().map(|(j, v)| ((v - m[j]) / s[j]) as f32)).collect() };
+    let norm = |rows: &[Vec<f64>], m: &[f64], s: &[f64]| -> Vec<f32> {
+        rows.iter()
+            .flat_map(|r| {
+                r.iter()
+                    .enumerate()
+                    .map(|(j, v)| ((v - m[j]) / s[j]) as f32)
+            })
+            .collect()
+    };
     let n = xs.len() as i64;
     let x_all = Tensor::from_slice(&norm(&xs, &in_mean, &in_std)).view([n, (h * FEATURES) as i64]);
     let y_all = Tensor::from_slice(&norm(&ys, &out_mean, &out_std)).view([n, OUTPUTS as i64]);
@@ -319,35 +436,66 @@ pub fn train(opts: &TrainOptions, dir: &Path, mut progress: impl FnMut(usize, f6
         input_std: in_std,
         output_mean: out_mean,
         output_std: out_std,
-        train: TrainInfo { seed: opts.seed, sequences: opts.sequences, steps_per_sequence: opts.steps_per_sequence, optimizer_steps: opts.optimizer_steps, batch: opts.batch, final_loss: 0.0, plant },
+        train: TrainInfo {
+            seed: opts.seed,
+            sequences: opts.sequences,
+            steps_per_sequence: opts.steps_per_sequence,
+            optimizer_steps: opts.optimizer_steps,
+            batch: opts.batch,
+            final_loss: 0.0,
+            plant,
+        },
     };
     let vs = nn::VarStore::new(Device::Cpu);
     let net = DynamicsNet::new(&vs.root(), &cfg);
-    let mut opt = nn::AdamW::default().build(&vs, 1e-3).map_err(|e| DynamicsError::Train(e.to_string()))?;
+    let mut opt = nn::AdamW::default()
+        .build(&vs, 1e-3)
+        .map_err(|e| DynamicsError::Train(e.to_string()))?;
     let mut rng = SplitMix64::new(opts.seed ^ 0xbeef);
     let mut recent = 0.0;
     for step in 0..opts.optimizer_steps {
         // Cosine decay from 1e-3 to 1e-5.
-        let lr = 1e-5 + 0.5 * (1e-3 - 1e-5) * (1.0 + (std::f64::consts::PI * step as f64 / opts.optimizer_steps as f64).cos());
+        let lr = 1e-5
+            + 0.5
+                * (1e-3 - 1e-5)
+                * (1.0 + (std::f64::consts::PI * step as f64 / opts.optimizer_steps as f64).cos());
         opt.set_lr(lr);
-        let idx: Vec<i64> = (0..opts.batch).map(|_| rng.below(n as usize) as i64).collect();
+        let idx: Vec<i64> = (0..opts.batch)
+            .map(|_| rng.below(n as usize) as i64)
+            .collect();
         let idx = Tensor::from_slice(&idx);
-        let loss = net.forward(&x_all.index_select(0, &idx)).mse_loss(&y_all.index_select(0, &idx), tch::Reduction::Mean);
+        let loss = net
+            .forward(&x_all.index_select(0, &idx))
+            .mse_loss(&y_all.index_select(0, &idx), tch::Reduction::Mean);
         opt.backward_step(&loss);
         let l = loss.double_value(&[]);
         if !l.is_finite() {
-            return Err(DynamicsError::Train(format!("loss became {l} at step {step}")));
+            return Err(DynamicsError::Train(format!(
+                "loss became {l} at step {step}"
+            )));
         }
-        recent = if step == 0 { l } else { 0.98 * recent + 0.02 * l };
+        recent = if step == 0 {
+            l
+        } else {
+            0.98 * recent + 0.02 * l
+        };
         progress(step, recent);
     }
     cfg.train.final_loss = recent;
-    std::fs::create_dir_all(dir).map_err(|e| DynamicsError::Train(format!("{}: {e}", dir.display())))?;
-    let tmp = dir.join(format!("model.safetensors.{}.tmp.safetensors", std::process::id()));
-    vs.save(&tmp).map_err(|e| DynamicsError::Train(e.to_string()))?;
-    std::fs::rename(&tmp, dir.join("model.safetensors")).map_err(|e| DynamicsError::Train(e.to_string()))?;
-    let json = serde_json::to_string_pretty(&cfg).map_err(|e| DynamicsError::Train(e.to_string()))?;
-    crate::fsutil::write_atomic(&dir.join("config.json"), json.as_bytes()).map_err(|e| DynamicsError::Train(e.to_string()))?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| DynamicsError::Train(format!("{}: {e}", dir.display())))?;
+    let tmp = dir.join(format!(
+        "model.safetensors.{}.tmp.safetensors",
+        std::process::id()
+    ));
+    vs.save(&tmp)
+        .map_err(|e| DynamicsError::Train(e.to_string()))?;
+    std::fs::rename(&tmp, dir.join("model.safetensors"))
+        .map_err(|e| DynamicsError::Train(e.to_string()))?;
+    let json =
+        serde_json::to_string_pretty(&cfg).map_err(|e| DynamicsError::Train(e.to_string()))?;
+    crate::fsutil::write_atomic(&dir.join("config.json"), json.as_bytes())
+        .map_err(|e| DynamicsError::Train(e.to_string()))?;
     Ok(cfg)
 }
 
@@ -361,7 +509,11 @@ pub struct ErrorStats {
 fn stats(mut v: Vec<f64>) -> ErrorStats {
     v.sort_by(f64::total_cmp);
     let n = v.len().max(1);
-    ErrorStats { median: v[n / 2], p90: v[(n * 9 / 10).min(n - 1)], mean: v.iter().sum::<f64>() / n as f64 }
+    ErrorStats {
+        median: v[n / 2],
+        p90: v[(n * 9 / 10).min(n - 1)],
+        mean: v.iter().sum::<f64>() / n as f64,
+    }
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -391,9 +543,22 @@ pub fn evaluate(model: &mut LearnedDynamics, seed: u64, windows: usize) -> Dynam
     let mut acc: [Vec<Vec<f64>>; 2] = [vec![Vec::new(); 6], vec![Vec::new(); 6]];
     for seq in &data {
         let t0 = h - 1;
-        let past: Vec<[f64; FEATURES]> = (0..t0).map(|k| [seq[k].vx, seq[k].vy, seq[k].r, seq[k].command.accel_mps2, seq[k].command.kappa_per_m]).collect();
+        let past: Vec<[f64; FEATURES]> = (0..t0)
+            .map(|k| {
+                [
+                    seq[k].vx,
+                    seq[k].vy,
+                    seq[k].r,
+                    seq[k].command.accel_mps2,
+                    seq[k].command.kappa_per_m,
+                ]
+            })
+            .collect();
         let start = seq[t0];
-        let pose0 = EgoState { speed_mps: start.vx, ..start.pose };
+        let pose0 = EgoState {
+            speed_mps: start.vx,
+            ..start.pose
+        };
         model.reset_with_history(pose0, &past, start.vy, start.r);
         let mut kin = start.pose;
         kin.speed_mps = start.vx;
@@ -428,5 +593,10 @@ pub fn evaluate(model: &mut LearnedDynamics, seed: u64, windows: usize) -> Dynam
         rollout64_speed_mps: stats(std::mem::take(&mut a[5])),
     };
     let [mut a0, mut a1] = acc;
-    DynamicsEval { windows: data.len(), horizon_steps: HORIZON, learned: errs(&mut a0), kinematic: errs(&mut a1) }
+    DynamicsEval {
+        windows: data.len(),
+        horizon_steps: HORIZON,
+        learned: errs(&mut a0),
+        kinematic: errs(&mut a1),
+    }
 }

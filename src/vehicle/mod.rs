@@ -20,7 +20,13 @@ pub struct VehicleParams {
 impl VehicleParams {
     /// A mid-size SUV like the paper's Lexus RX 350h.
     pub const fn mid_size_suv() -> Self {
-        Self { length_m: 4.89, width_m: 1.90, wheelbase_m: 2.79, mass_kg: 2000.0, max_speed_mps: 40.0 }
+        Self {
+            length_m: 4.89,
+            width_m: 1.90,
+            wheelbase_m: 2.79,
+            mass_kg: 2000.0,
+            max_speed_mps: 40.0,
+        }
     }
 }
 
@@ -43,9 +49,20 @@ pub struct Control {
 impl Control {
     /// Clamped to the paper's bounds; NaN becomes a full stop request with no steering.
     pub fn clamped(self) -> Control {
-        let a = if self.accel_mps2.is_finite() { self.accel_mps2.clamp(ACCEL_MIN_MPS2, ACCEL_MAX_MPS2) } else { ACCEL_MIN_MPS2 };
-        let k = if self.kappa_per_m.is_finite() { self.kappa_per_m.clamp(-KAPPA_MAX_PER_M, KAPPA_MAX_PER_M) } else { 0.0 };
-        Control { accel_mps2: a, kappa_per_m: k }
+        let a = if self.accel_mps2.is_finite() {
+            self.accel_mps2.clamp(ACCEL_MIN_MPS2, ACCEL_MAX_MPS2)
+        } else {
+            ACCEL_MIN_MPS2
+        };
+        let k = if self.kappa_per_m.is_finite() {
+            self.kappa_per_m.clamp(-KAPPA_MAX_PER_M, KAPPA_MAX_PER_M)
+        } else {
+            0.0
+        };
+        Control {
+            accel_mps2: a,
+            kappa_per_m: k,
+        }
     }
 }
 
@@ -57,16 +74,32 @@ pub fn bicycle_step(s: &EgoState, c: Control, dt_secs: f64, max_speed_mps: f64) 
     let ds = 0.5 * (s.speed_mps + v1) * dt_secs;
     let dtheta = c.kappa_per_m * ds;
     let (x, y) = if dtheta.abs() < 1e-9 {
-        (s.x_m + ds * s.heading_rad.cos(), s.y_m + ds * s.heading_rad.sin())
+        (
+            s.x_m + ds * s.heading_rad.cos(),
+            s.y_m + ds * s.heading_rad.sin(),
+        )
     } else {
         let r = 1.0 / c.kappa_per_m;
-        (s.x_m + r * ((s.heading_rad + dtheta).sin() - s.heading_rad.sin()), s.y_m - r * ((s.heading_rad + dtheta).cos() - s.heading_rad.cos()))
+        (
+            s.x_m + r * ((s.heading_rad + dtheta).sin() - s.heading_rad.sin()),
+            s.y_m - r * ((s.heading_rad + dtheta).cos() - s.heading_rad.cos()),
+        )
     };
-    EgoState { x_m: x, y_m: y, heading_rad: crate::geom::wrap_angle(s.heading_rad + dtheta), speed_mps: v1 }
+    EgoState {
+        x_m: x,
+        y_m: y,
+        heading_rad: crate::geom::wrap_angle(s.heading_rad + dtheta),
+        speed_mps: v1,
+    }
 }
 
 /// The poses a plan of controls leads to (the predicted trajectory).
-pub fn rollout(start: &EgoState, controls: &[Control], dt_secs: f64, max_speed_mps: f64) -> Vec<EgoState> {
+pub fn rollout(
+    start: &EgoState,
+    controls: &[Control],
+    dt_secs: f64,
+    max_speed_mps: f64,
+) -> Vec<EgoState> {
     let mut out = Vec::with_capacity(controls.len());
     let mut s = *start;
     for c in controls {
@@ -82,21 +115,56 @@ mod tests {
 
     #[test]
     fn constant_curvature_traces_a_closed_form_circle() {
-        let start = EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 10.0 };
+        let start = EgoState {
+            x_m: 0.0,
+            y_m: 0.0,
+            heading_rad: 0.0,
+            speed_mps: 10.0,
+        };
         let kappa = 0.05; // radius 20 m
-        let path = rollout(&start, &vec![Control { accel_mps2: 0.0, kappa_per_m: kappa }; 200], DT_SECS, 40.0);
+        let path = rollout(
+            &start,
+            &vec![
+                Control {
+                    accel_mps2: 0.0,
+                    kappa_per_m: kappa
+                };
+                200
+            ],
+            DT_SECS,
+            40.0,
+        );
         for (i, s) in path.iter().enumerate() {
             let t = (i + 1) as f64 * DT_SECS;
             let theta = 10.0 * t * kappa;
             let (x, y) = (theta.sin() / kappa, (1.0 - theta.cos()) / kappa);
-            assert!((s.x_m - x).abs() < 1e-9 && (s.y_m - y).abs() < 1e-9, "step {i}: {s:?} vs ({x}, {y})");
+            assert!(
+                (s.x_m - x).abs() < 1e-9 && (s.y_m - y).abs() < 1e-9,
+                "step {i}: {s:?} vs ({x}, {y})"
+            );
         }
     }
 
     #[test]
     fn braking_stops_at_zero_and_covers_v2_over_2a() {
-        let start = EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 12.0 };
-        let path = rollout(&start, &vec![Control { accel_mps2: -3.0, kappa_per_m: 0.0 }; 100], DT_SECS, 40.0);
+        let start = EgoState {
+            x_m: 0.0,
+            y_m: 0.0,
+            heading_rad: 0.0,
+            speed_mps: 12.0,
+        };
+        let path = rollout(
+            &start,
+            &vec![
+                Control {
+                    accel_mps2: -3.0,
+                    kappa_per_m: 0.0
+                };
+                100
+            ],
+            DT_SECS,
+            40.0,
+        );
         let last = path.last().expect("path");
         assert_eq!(last.speed_mps, 0.0);
         assert!((last.x_m - 12.0 * 12.0 / 6.0).abs() < 1e-9, "{}", last.x_m);
@@ -104,9 +172,20 @@ mod tests {
 
     #[test]
     fn controls_are_clamped_and_nan_is_safe() {
-        let c = Control { accel_mps2: 9.0, kappa_per_m: -1.0 }.clamped();
-        assert_eq!((c.accel_mps2, c.kappa_per_m), (ACCEL_MAX_MPS2, -KAPPA_MAX_PER_M));
-        let c = Control { accel_mps2: f64::NAN, kappa_per_m: f64::NAN }.clamped();
+        let c = Control {
+            accel_mps2: 9.0,
+            kappa_per_m: -1.0,
+        }
+        .clamped();
+        assert_eq!(
+            (c.accel_mps2, c.kappa_per_m),
+            (ACCEL_MAX_MPS2, -KAPPA_MAX_PER_M)
+        );
+        let c = Control {
+            accel_mps2: f64::NAN,
+            kappa_per_m: f64::NAN,
+        }
+        .clamped();
         assert_eq!((c.accel_mps2, c.kappa_per_m), (ACCEL_MIN_MPS2, 0.0));
     }
 }
@@ -138,7 +217,15 @@ pub struct Kinematic {
 
 impl Kinematic {
     pub fn new(params: &VehicleParams) -> Self {
-        Self { state: EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 0.0 }, max_speed_mps: params.max_speed_mps }
+        Self {
+            state: EgoState {
+                x_m: 0.0,
+                y_m: 0.0,
+                heading_rad: 0.0,
+                speed_mps: 0.0,
+            },
+            max_speed_mps: params.max_speed_mps,
+        }
     }
 }
 
@@ -170,12 +257,29 @@ impl VehicleModel for plant::Plant {
 
 /// The ego's vehicle models by name: `learned` (the deep dynamics model in `dynamics_dir`),
 /// `plant` (the reference plant it was trained on) or `kinematic`.
-pub fn by_name(kind: &str, dynamics_dir: &std::path::Path) -> Result<Box<dyn VehicleModel>, learned::DynamicsError> {
+pub fn by_name(
+    kind: &str,
+    dynamics_dir: &std::path::Path,
+) -> Result<Box<dyn VehicleModel>, learned::DynamicsError> {
     let params = VehicleParams::mid_size_suv();
     Ok(match kind {
         "kinematic" => Box::new(Kinematic::new(&params)),
-        "plant" => Box::new(plant::Plant::new(plant::PlantParams::suv(), &EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 0.0 }, DT_SECS)),
+        "plant" => Box::new(plant::Plant::new(
+            plant::PlantParams::suv(),
+            &EgoState {
+                x_m: 0.0,
+                y_m: 0.0,
+                heading_rad: 0.0,
+                speed_mps: 0.0,
+            },
+            DT_SECS,
+        )),
         "learned" => Box::new(learned::LearnedDynamics::load(dynamics_dir)?),
-        other => return Err(learned::DynamicsError::Load { path: dynamics_dir.display().to_string(), cause: format!("unknown vehicle model {other:?} (learned, plant or kinematic)") }),
+        other => {
+            return Err(learned::DynamicsError::Load {
+                path: dynamics_dir.display().to_string(),
+                cause: format!("unknown vehicle model {other:?} (learned, plant or kinematic)"),
+            });
+        }
     })
 }

@@ -102,7 +102,12 @@ impl Plant {
     }
 
     pub fn state(&self) -> EgoState {
-        EgoState { x_m: self.x_m, y_m: self.y_m, heading_rad: self.heading_rad, speed_mps: self.vx_mps.hypot(self.vy_mps) }
+        EgoState {
+            x_m: self.x_m,
+            y_m: self.y_m,
+            heading_rad: self.heading_rad,
+            speed_mps: self.vx_mps.hypot(self.vy_mps),
+        }
     }
 
     /// Applies `command` (after the dead time) for `dt_secs`.
@@ -110,26 +115,38 @@ impl Plant {
         let p = self.params;
         self.queue.push_back(command);
         let c = self.queue.pop_front().unwrap_or_default();
-        let steer_cmd = (p.wheelbase_m() * c.kappa_per_m).atan().clamp(-p.steer_max_rad, p.steer_max_rad);
+        let steer_cmd = (p.wheelbase_m() * c.kappa_per_m)
+            .atan()
+            .clamp(-p.steer_max_rad, p.steer_max_rad);
         let h = dt_secs / SUBSTEPS as f64;
-        let (fzf, fzr) = (p.mass_kg * G * p.lr_m / p.wheelbase_m(), p.mass_kg * G * p.lf_m / p.wheelbase_m());
+        let (fzf, fzr) = (
+            p.mass_kg * G * p.lr_m / p.wheelbase_m(),
+            p.mass_kg * G * p.lf_m / p.wheelbase_m(),
+        );
         for _ in 0..SUBSTEPS {
-            let dsteer = ((steer_cmd - self.steer_rad) / p.steer_lag_secs).clamp(-p.steer_rate_max_rad_per_s, p.steer_rate_max_rad_per_s);
+            let dsteer = ((steer_cmd - self.steer_rad) / p.steer_lag_secs)
+                .clamp(-p.steer_rate_max_rad_per_s, p.steer_rate_max_rad_per_s);
             self.steer_rad += dsteer * h;
             self.accel_mps2 += (c.accel_mps2 - self.accel_mps2) / p.accel_lag_secs * h;
             self.accel_mps2 = self.accel_mps2.clamp(p.accel_min_mps2, p.accel_max_mps2);
             let v = self.vx_mps;
-            let resist = if v > 0.0 { (p.drag_coeff_kg_per_m * v * v) / p.mass_kg + p.rolling_coeff * G } else { 0.0 };
+            let resist = if v > 0.0 {
+                (p.drag_coeff_kg_per_m * v * v) / p.mass_kg + p.rolling_coeff * G
+            } else {
+                0.0
+            };
             let ax = self.accel_mps2 - resist;
             // Dynamic single-track above 3 m/s, kinematic below 1.5 m/s, blended between.
             let w = ((v - 1.5) / 1.5).clamp(0.0, 1.0);
             let (mut dvy_dyn, mut dr_dyn) = (0.0, 0.0);
             if w > 0.0 {
-                let af = self.steer_rad - ((self.vy_mps + p.lf_m * self.yaw_rate_rad_per_s) / v.max(0.1)).atan();
+                let af = self.steer_rad
+                    - ((self.vy_mps + p.lf_m * self.yaw_rate_rad_per_s) / v.max(0.1)).atan();
                 let ar = -((self.vy_mps - p.lr_m * self.yaw_rate_rad_per_s) / v.max(0.1)).atan();
                 let fyf = (p.cf_n_per_rad * af).clamp(-p.mu * fzf, p.mu * fzf);
                 let fyr = (p.cr_n_per_rad * ar).clamp(-p.mu * fzr, p.mu * fzr);
-                dvy_dyn = (fyf * self.steer_rad.cos() + fyr) / p.mass_kg - v * self.yaw_rate_rad_per_s;
+                dvy_dyn =
+                    (fyf * self.steer_rad.cos() + fyr) / p.mass_kg - v * self.yaw_rate_rad_per_s;
                 dr_dyn = (p.lf_m * fyf * self.steer_rad.cos() - p.lr_m * fyr) / p.yaw_inertia_kgm2;
             }
             let vx_new = (v + (ax + self.vy_mps * self.yaw_rate_rad_per_s * w) * h).max(0.0);
@@ -143,7 +160,8 @@ impl Plant {
             let (cpsi, spsi) = (self.heading_rad.cos(), self.heading_rad.sin());
             self.x_m += (self.vx_mps * cpsi - self.vy_mps * spsi) * h;
             self.y_m += (self.vx_mps * spsi + self.vy_mps * cpsi) * h;
-            self.heading_rad = crate::geom::wrap_angle(self.heading_rad + self.yaw_rate_rad_per_s * h);
+            self.heading_rad =
+                crate::geom::wrap_angle(self.heading_rad + self.yaw_rate_rad_per_s * h);
         }
     }
 }
@@ -154,7 +172,16 @@ mod tests {
     use crate::vehicle::DT_SECS;
 
     fn run(start_speed: f64, c: Control, steps: usize) -> Plant {
-        let mut p = Plant::new(PlantParams::suv(), &EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: start_speed }, DT_SECS);
+        let mut p = Plant::new(
+            PlantParams::suv(),
+            &EgoState {
+                x_m: 0.0,
+                y_m: 0.0,
+                heading_rad: 0.0,
+                speed_mps: start_speed,
+            },
+            DT_SECS,
+        );
         for _ in 0..steps {
             p.step(c, DT_SECS);
         }
@@ -163,17 +190,35 @@ mod tests {
 
     #[test]
     fn braking_from_20_mps_stops_in_a_bit_more_than_the_ideal_distance() {
-        let p = run(20.0, Control { accel_mps2: -3.0, kappa_per_m: 0.0 }, 400);
+        let p = run(
+            20.0,
+            Control {
+                accel_mps2: -3.0,
+                kappa_per_m: 0.0,
+            },
+            400,
+        );
         assert_eq!(p.vx_mps, 0.0);
         // v^2 / 2a = 66.7 m; dead time and lag add about v * (0.1 + 0.25) = 7 m, drag and
         // rolling resistance take some back.
-        assert!((66.0..76.0).contains(&p.x_m), "stopped after {:.1} m", p.x_m);
+        assert!(
+            (66.0..76.0).contains(&p.x_m),
+            "stopped after {:.1} m",
+            p.x_m
+        );
     }
 
     #[test]
     fn steady_state_turning_matches_the_commanded_curvature_at_low_lateral_acceleration() {
         // 10 m/s on a 50 m radius: 2 m/s^2 lateral, well inside the tyres' linear range.
-        let p = run(10.0, Control { accel_mps2: 0.3, kappa_per_m: 0.02 }, 300);
+        let p = run(
+            10.0,
+            Control {
+                accel_mps2: 0.3,
+                kappa_per_m: 0.02,
+            },
+            300,
+        );
         let kappa = p.yaw_rate_rad_per_s / p.vx_mps;
         assert!((kappa - 0.02).abs() < 0.004, "path curvature {kappa}");
         // Understeer: the SUV turns a little less than the kinematic command.
@@ -182,11 +227,38 @@ mod tests {
 
     #[test]
     fn commands_act_after_the_dead_time() {
-        let mut p = Plant::new(PlantParams::suv(), &EgoState { x_m: 0.0, y_m: 0.0, heading_rad: 0.0, speed_mps: 10.0 }, DT_SECS);
-        p.step(Control { accel_mps2: 2.0, kappa_per_m: 0.0 }, DT_SECS);
-        p.step(Control { accel_mps2: 2.0, kappa_per_m: 0.0 }, DT_SECS);
+        let mut p = Plant::new(
+            PlantParams::suv(),
+            &EgoState {
+                x_m: 0.0,
+                y_m: 0.0,
+                heading_rad: 0.0,
+                speed_mps: 10.0,
+            },
+            DT_SECS,
+        );
+        p.step(
+            Control {
+                accel_mps2: 2.0,
+                kappa_per_m: 0.0,
+            },
+            DT_SECS,
+        );
+        p.step(
+            Control {
+                accel_mps2: 2.0,
+                kappa_per_m: 0.0,
+            },
+            DT_SECS,
+        );
         assert_eq!(p.accel_mps2, 0.0, "nothing delivered within 0.1 s");
-        p.step(Control { accel_mps2: 2.0, kappa_per_m: 0.0 }, DT_SECS);
+        p.step(
+            Control {
+                accel_mps2: 2.0,
+                kappa_per_m: 0.0,
+            },
+            DT_SECS,
+        );
         assert!(p.accel_mps2 > 0.0);
     }
 }

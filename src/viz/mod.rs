@@ -37,11 +37,15 @@ fn err(e: impl std::fmt::Display) -> VizError {
 
 /// A layout that opens on the world view, the raster and the scalars.
 fn blueprint() -> rerun::blueprint::Blueprint {
-    use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TextLogView, TimeSeriesView, Vertical};
+    use rerun::blueprint::{
+        Blueprint, Horizontal, Spatial2DView, TextLogView, TimeSeriesView, Vertical,
+    };
     Blueprint::new(Horizontal::new([
         Spatial2DView::new("world").with_origin("world").into(),
         Vertical::new([
-            Spatial2DView::new("BEV").with_origin("bev/composite").into(),
+            Spatial2DView::new("BEV")
+                .with_origin("bev/composite")
+                .into(),
             TimeSeriesView::new("scalars").with_origin("scalars").into(),
             TextLogView::new("events").with_origin("events").into(),
         ])
@@ -89,8 +93,17 @@ impl std::fmt::Debug for RerunLogger {
 
 impl RerunLogger {
     /// Opens the sink and logs the static map and the route.
-    pub fn new(rt: &Runtime, sink: &Sink, map: &Map, route: &EgoRoute, layers: StaticLayers, bev_every: u64, params: VehicleParams) -> Result<Self, VizError> {
-        let builder = rerun::RecordingStreamBuilder::new("flowsim").with_default_blueprint(blueprint());
+    pub fn new(
+        rt: &Runtime,
+        sink: &Sink,
+        map: &Map,
+        route: &EgoRoute,
+        layers: StaticLayers,
+        bev_every: u64,
+        params: VehicleParams,
+    ) -> Result<Self, VizError> {
+        let builder =
+            rerun::RecordingStreamBuilder::new("flowsim").with_default_blueprint(blueprint());
         let rec = match sink {
             Sink::Save(path) => {
                 if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -99,23 +112,52 @@ impl RerunLogger {
                 builder.save(path).map_err(err)?
             }
             Sink::Spawn => {
-                let opts = rerun::SpawnOptions { executable_path: Some(rt.venv_bin("rerun").display().to_string()), ..Default::default() };
+                let opts = rerun::SpawnOptions {
+                    executable_path: Some(rt.venv_bin("rerun").display().to_string()),
+                    ..Default::default()
+                };
                 builder.spawn_opts(&opts).map_err(err)?
             }
             Sink::Connect(addr) => builder.connect_grpc_opts(addr.clone()).map_err(err)?,
         };
         let bev = Bev::new(layers.spec());
         let light_points = layers.light_points();
-        let logger = Self { rec, layers, light_points, bev, bev_every: bev_every.max(1), params, path: Vec::new(), prev_accel: None, steps_logged: 0, first_error: None };
+        let logger = Self {
+            rec,
+            layers,
+            light_points,
+            bev,
+            bev_every: bev_every.max(1),
+            params,
+            path: Vec::new(),
+            prev_accel: None,
+            steps_logged: 0,
+            first_error: None,
+        };
         logger.log_map(map, route)?;
         Ok(logger)
     }
 
     fn log_map(&self, map: &Map, route: &EgoRoute) -> Result<(), VizError> {
         let rec = &self.rec;
-        let strips = |it: &mut dyn Iterator<Item = &crate::geom::Polyline>| -> Vec<Vec<[f32; 2]>> { it.map(|l| l.points.iter().map(|p| xy(*p)).collect()).collect() };
-        let lanes = strips(&mut map.lanes.iter().filter(|l| l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Normal).map(|l| &l.shape));
-        rec.log_static("world/map/lanes", &rerun::LineStrips2D::new(lanes).with_colors([rerun::Color::from_rgb(110, 110, 110)]).with_radii([0.15])).map_err(err)?;
+        let strips = |it: &mut dyn Iterator<Item = &crate::geom::Polyline>| -> Vec<Vec<[f32; 2]>> {
+            it.map(|l| l.points.iter().map(|p| xy(*p)).collect())
+                .collect()
+        };
+        let lanes = strips(
+            &mut map
+                .lanes
+                .iter()
+                .filter(|l| l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Normal)
+                .map(|l| &l.shape),
+        );
+        rec.log_static(
+            "world/map/lanes",
+            &rerun::LineStrips2D::new(lanes)
+                .with_colors([rerun::Color::from_rgb(110, 110, 110)])
+                .with_radii([0.15]),
+        )
+        .map_err(err)?;
         let drivable: Vec<Vec<[f32; 2]>> = map
             .drivable_polygons()
             .iter()
@@ -126,7 +168,13 @@ impl RerunLogger {
                 v
             })
             .collect();
-        rec.log_static("world/map/drivable", &rerun::LineStrips2D::new(drivable).with_colors([rerun::Color::from_rgb(60, 60, 60)]).with_radii([0.05])).map_err(err)?;
+        rec.log_static(
+            "world/map/drivable",
+            &rerun::LineStrips2D::new(drivable)
+                .with_colors([rerun::Color::from_rgb(60, 60, 60)])
+                .with_radii([0.05]),
+        )
+        .map_err(err)?;
         let lines = map.stop_lines();
         let (mut strips_l, mut colors) = (Vec::new(), Vec::new());
         for l in &lines {
@@ -138,10 +186,39 @@ impl RerunLogger {
                 LineKind::TrafficLight => rerun::Color::from_rgb(255, 200, 0),
             });
         }
-        rec.log_static("world/map/stop_lines", &rerun::LineStrips2D::new(strips_l).with_colors(colors).with_radii([0.3])).map_err(err)?;
-        let crossings = strips(&mut map.lanes.iter().filter(|l| map.edge(l.edge).function == EdgeFunction::Crossing).map(|l| &l.shape));
-        rec.log_static("world/map/crossings", &rerun::LineStrips2D::new(crossings).with_colors([rerun::Color::from_rgb(230, 230, 230)]).with_radii([1.0])).map_err(err)?;
-        rec.log_static("world/route", &rerun::LineStrips2D::new([route.centerline.points.iter().map(|p| xy(*p)).collect::<Vec<_>>()]).with_colors([rerun::Color::from_rgb(40, 90, 255)]).with_radii([0.6])).map_err(err)?;
+        rec.log_static(
+            "world/map/stop_lines",
+            &rerun::LineStrips2D::new(strips_l)
+                .with_colors(colors)
+                .with_radii([0.3]),
+        )
+        .map_err(err)?;
+        let crossings = strips(
+            &mut map
+                .lanes
+                .iter()
+                .filter(|l| map.edge(l.edge).function == EdgeFunction::Crossing)
+                .map(|l| &l.shape),
+        );
+        rec.log_static(
+            "world/map/crossings",
+            &rerun::LineStrips2D::new(crossings)
+                .with_colors([rerun::Color::from_rgb(230, 230, 230)])
+                .with_radii([1.0]),
+        )
+        .map_err(err)?;
+        rec.log_static(
+            "world/route",
+            &rerun::LineStrips2D::new([route
+                .centerline
+                .points
+                .iter()
+                .map(|p| xy(*p))
+                .collect::<Vec<_>>()])
+            .with_colors([rerun::Color::from_rgb(40, 90, 255)])
+            .with_radii([0.6]),
+        )
+        .map_err(err)?;
         Ok(())
     }
 
@@ -149,12 +226,24 @@ impl RerunLogger {
         let rec = &self.rec;
         rec.set_time_sequence("step", r.step as i64);
         rec.set_duration_secs("sim_time", r.time_secs);
-        let ego_box = crate::geom::OrientedBox { center: crate::geom::v2(r.ego.x_m, r.ego.y_m), heading_rad: r.ego.heading_rad, length_m: self.params.length_m, width_m: self.params.width_m };
+        let ego_box = crate::geom::OrientedBox {
+            center: crate::geom::v2(r.ego.x_m, r.ego.y_m),
+            heading_rad: r.ego.heading_rad,
+            length_m: self.params.length_m,
+            width_m: self.params.width_m,
+        };
         let closed = |b: &crate::geom::OrientedBox| -> Vec<[f32; 2]> {
             let c = b.corners();
             vec![xy(c[0]), xy(c[1]), xy(c[2]), xy(c[3]), xy(c[0])]
         };
-        rec.log("world/ego", &rerun::LineStrips2D::new([closed(&ego_box)]).with_colors([rerun::Color::from_rgb(255, 255, 255)]).with_radii([0.2]).with_labels(["ego"])).map_err(err)?;
+        rec.log(
+            "world/ego",
+            &rerun::LineStrips2D::new([closed(&ego_box)])
+                .with_colors([rerun::Color::from_rgb(255, 255, 255)])
+                .with_radii([0.2])
+                .with_labels(["ego"]),
+        )
+        .map_err(err)?;
         let agents = &r.traffic.agents;
         rec.log(
             "world/agents",
@@ -166,7 +255,13 @@ impl RerunLogger {
         .map_err(err)?;
         let (mut pts, mut cols, mut labels) = (Vec::new(), Vec::new(), Vec::new());
         for l in &self.light_points {
-            let letter = r.traffic.lights.iter().find(|s| s.tl_id == l.1).and_then(|s| s.state.chars().nth(l.2)).unwrap_or('O');
+            let letter = r
+                .traffic
+                .lights
+                .iter()
+                .find(|s| s.tl_id == l.1)
+                .and_then(|s| s.state.chars().nth(l.2))
+                .unwrap_or('O');
             pts.push(xy(l.0));
             cols.push(match letter {
                 'g' | 'G' => rerun::Color::from_rgb(40, 230, 60),
@@ -177,35 +272,100 @@ impl RerunLogger {
             labels.push(letter.to_string());
         }
         if !pts.is_empty() {
-            rec.log("world/lights", &rerun::Points2D::new(pts).with_colors(cols).with_radii([0.8]).with_labels(labels)).map_err(err)?;
+            rec.log(
+                "world/lights",
+                &rerun::Points2D::new(pts)
+                    .with_colors(cols)
+                    .with_radii([0.8])
+                    .with_labels(labels),
+            )
+            .map_err(err)?;
         }
         let plan = rollout(r.ego, &r.plan.controls, DT_SECS, self.params.max_speed_mps);
         let mut strip = vec![xy(crate::geom::v2(r.ego.x_m, r.ego.y_m))];
         strip.extend(plan.iter().map(|s| xy(crate::geom::v2(s.x_m, s.y_m))));
-        rec.log("world/plan", &rerun::LineStrips2D::new([strip]).with_colors([rerun::Color::from_rgb(0, 255, 200)]).with_radii([0.25])).map_err(err)?;
+        rec.log(
+            "world/plan",
+            &rerun::LineStrips2D::new([strip])
+                .with_colors([rerun::Color::from_rgb(0, 255, 200)])
+                .with_radii([0.25]),
+        )
+        .map_err(err)?;
         self.path.push(xy(crate::geom::v2(r.ego.x_m, r.ego.y_m)));
         if r.step % 10 == 1 {
-            rec.log("world/path", &rerun::LineStrips2D::new([self.path.clone()]).with_colors([rerun::Color::from_rgb(255, 255, 255)]).with_radii([0.1])).map_err(err)?;
+            rec.log(
+                "world/path",
+                &rerun::LineStrips2D::new([self.path.clone()])
+                    .with_colors([rerun::Color::from_rgb(255, 255, 255)])
+                    .with_radii([0.1]),
+            )
+            .map_err(err)?;
         }
         let a = r.control.accel_mps2;
         let jerk = self.prev_accel.map_or(0.0, |p| (a - p) / DT_SECS);
         self.prev_accel = Some(a);
-        for (name, v) in [("speed_mps", r.ego.speed_mps), ("accel_mps2", a), ("kappa_per_m", r.control.kappa_per_m), ("jerk_mps3", jerk), ("route_progress_m", r.progress_m)] {
-            rec.log(format!("scalars/{name}"), &rerun::Scalars::new([v])).map_err(err)?;
+        for (name, v) in [
+            ("speed_mps", r.ego.speed_mps),
+            ("accel_mps2", a),
+            ("kappa_per_m", r.control.kappa_per_m),
+            ("jerk_mps3", jerk),
+            ("route_progress_m", r.progress_m),
+        ] {
+            rec.log(format!("scalars/{name}"), &rerun::Scalars::new([v]))
+                .map_err(err)?;
         }
         if r.off_drivable {
-            rec.log("events", &rerun::TextLog::new(format!("step {}: ego corner outside the drivable area", r.step)).with_level(rerun::TextLogLevel::WARN)).map_err(err)?;
+            rec.log(
+                "events",
+                &rerun::TextLog::new(format!(
+                    "step {}: ego corner outside the drivable area",
+                    r.step
+                ))
+                .with_level(rerun::TextLogLevel::WARN),
+            )
+            .map_err(err)?;
         }
         if (r.step - 1).is_multiple_of(self.bev_every) {
-            let frame = FrameInput { ego: Pose2 { x_m: r.ego.x_m, y_m: r.ego.y_m, heading_rad: r.ego.heading_rad }, ego_speed_mps: r.ego.speed_mps, ego_length_m: self.params.length_m, ego_width_m: self.params.width_m, agents, lights: &r.traffic.lights };
+            let frame = FrameInput {
+                ego: Pose2 {
+                    x_m: r.ego.x_m,
+                    y_m: r.ego.y_m,
+                    heading_rad: r.ego.heading_rad,
+                },
+                ego_speed_mps: r.ego.speed_mps,
+                ego_length_m: self.params.length_m,
+                ego_width_m: self.params.width_m,
+                agents,
+                lights: &r.traffic.lights,
+            };
             render(&self.layers, &frame, &mut self.bev);
             // PNG-encoded: a raster of mostly flat regions compresses ~50x.
             let size = self.bev.spec.size_px;
-            let composite = crate::bev::png::encode(size, size, png::ColorType::Rgb, &crate::bev::png::composite(&self.bev)).map_err(err)?;
-            rec.log("bev/composite", &rerun::EncodedImage::from_file_contents(composite)).map_err(err)?;
+            let composite = crate::bev::png::encode(
+                size,
+                size,
+                png::ColorType::Rgb,
+                &crate::bev::png::composite(&self.bev),
+            )
+            .map_err(err)?;
+            rec.log(
+                "bev/composite",
+                &rerun::EncodedImage::from_file_contents(composite),
+            )
+            .map_err(err)?;
             for (c, name) in crate::bev::png::CHANNEL_NAMES.iter().enumerate() {
-                let bytes = crate::bev::png::encode(size, size, png::ColorType::Grayscale, self.bev.channel(c)).map_err(err)?;
-                rec.log(format!("bev/{name}"), &rerun::EncodedImage::from_file_contents(bytes)).map_err(err)?;
+                let bytes = crate::bev::png::encode(
+                    size,
+                    size,
+                    png::ColorType::Grayscale,
+                    self.bev.channel(c),
+                )
+                .map_err(err)?;
+                rec.log(
+                    format!("bev/{name}"),
+                    &rerun::EncodedImage::from_file_contents(bytes),
+                )
+                .map_err(err)?;
             }
         }
         self.steps_logged += 1;
@@ -233,7 +393,12 @@ impl Observer for RerunLogger {
 
     fn on_end(&mut self, s: &EpisodeSummary) {
         let rec = &self.rec;
-        let _ = rec.log("world/path", &rerun::LineStrips2D::new([self.path.clone()]).with_colors([rerun::Color::from_rgb(255, 255, 255)]).with_radii([0.1]));
+        let _ = rec.log(
+            "world/path",
+            &rerun::LineStrips2D::new([self.path.clone()])
+                .with_colors([rerun::Color::from_rgb(255, 255, 255)])
+                .with_radii([0.1]),
+        );
         let text = format!(
             "{} init {}: {} after {:.1} s, route progress {:.1}%, DAC {}",
             s.scenario,
@@ -247,7 +412,11 @@ impl Observer for RerunLogger {
             100.0 * s.route_progress,
             if s.dac_ok { "ok" } else { "violated" }
         );
-        let level = if matches!(s.outcome, crate::sim::Outcome::Success) { rerun::TextLogLevel::INFO } else { rerun::TextLogLevel::WARN };
+        let level = if matches!(s.outcome, crate::sim::Outcome::Success) {
+            rerun::TextLogLevel::INFO
+        } else {
+            rerun::TextLogLevel::WARN
+        };
         let _ = rec.log("events", &rerun::TextLog::new(text).with_level(level));
     }
 }
