@@ -5,7 +5,7 @@ use std::time::Instant;
 use crate::planner::LaneFollower;
 use crate::runtime::Runtime;
 use crate::sim::runner::{LoadedScenario, RunError};
-use crate::sim::{EpisodeContext, SimState, spawn_state};
+use crate::sim::{EpisodeContext, SimState, spawn_progress_m, spawn_state};
 use crate::traffic::{SumoTraffic, TrafficBackend};
 use crate::vehicle::VehicleParams;
 
@@ -35,19 +35,6 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-/// Peak resident set size (VmHWM) of this process, MiB.
-pub fn peak_rss_mib() -> f64 {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1))
-                .and_then(|kb| kb.parse::<f64>().ok())
-        })
-        .map_or(0.0, |kb| kb / 1024.0)
-}
-
 /// Bare SUMO stepping against the full flowsim step (traffic, observation, driver, ego update,
 /// outcome checks) on the same scenario, demand and seed, alternating `rounds` times.
 pub fn sim(
@@ -70,7 +57,7 @@ pub fn sim(
             }
         })
     };
-    let warm_steps = (ic.spawn_time_secs / crate::vehicle::DT_SECS).ceil() as u64;
+    let warm_steps = (ic.spawn_time_secs / crate::protocol::DT_SECS).ceil() as u64;
     let (mut bare, mut full, mut observed) = (Vec::new(), Vec::new(), Vec::new());
     let mut steps = 0;
     let mut agents_sum = 0usize;
@@ -84,12 +71,12 @@ pub fn sim(
             })?;
         }
         let ego = spawn_state(&route, &params, ic);
-        let mut state = SimState::new(ego, params.length_m / 2.0 + 1.0, traffic.frame().time_secs);
+        let mut state = SimState::new(ego, spawn_progress_m(&params), traffic.frame().time_secs);
         traffic
             .spawn_ego(
                 &route.edges,
                 &crate::traffic::EgoPlacement {
-                    center: crate::geom::v2(ego.x_m, ego.y_m),
+                    center: ego.position(),
                     heading_rad: ego.heading_rad,
                     speed_mps: ego.speed_mps,
                     length_m: params.length_m,
@@ -169,7 +156,7 @@ pub fn sim(
         ratio: f / b,
         bare_sumo_steps_per_sec: 1.0 / b,
         flowsim_steps_per_sec: 1.0 / f,
-        peak_rss_mib: peak_rss_mib(),
+        peak_rss_mib: crate::runtime::peak_rss_mib(),
     })
 }
 

@@ -66,7 +66,7 @@ pub enum Command {
 #[derive(Debug, Args)]
 pub struct CollectArgs {
     /// Which scenarios: id (training) or ood.
-    #[arg(long, default_value = "id", value_parser = parse_split)]
+    #[arg(long, default_value = "id")]
     split: Split,
     /// Successful episodes to collect: the first N successful attempts, whatever --jobs.
     #[arg(long)]
@@ -82,7 +82,7 @@ pub struct CollectArgs {
     seed: u64,
     /// Only these scenario categories (comma-separated: street, tjunction, crossroad,
     /// roundabout, ...); default: all of the split.
-    #[arg(long, value_delimiter = ',', value_parser = parse_category)]
+    #[arg(long, value_delimiter = ',')]
     category: Vec<crate::scenario::Category>,
     /// Successful episodes per shard: what an interruption can cost at most, per worker.
     #[arg(long, default_value_t = 8)]
@@ -111,29 +111,22 @@ pub enum DatasetCommand {
     },
 }
 
-fn parse_category(s: &str) -> Result<crate::scenario::Category, String> {
-    serde_json::from_value(serde_json::Value::String(s.to_owned())).map_err(|_| {
-        format!(
-            "{s:?} is not a category: street, tjunction, crossroad, roundabout, highway or heldout"
-        )
-    })
-}
-
 #[derive(Debug, Args, Clone)]
 pub struct VehicleArgs {
     /// What moves the ego: the learned deep dynamics model (default, as in the paper), the
     /// reference plant it was trained on, or the kinematic bicycle.
-    #[arg(long, default_value = "learned", value_parser = ["learned", "plant", "kinematic"])]
-    vehicle: String,
-    /// The learned model's folder (config.json + model.safetensors).
-    #[arg(long, default_value = "models/dynamics")]
-    dynamics: PathBuf,
+    #[arg(long, default_value = "learned")]
+    vehicle: crate::vehicle::VehicleKind,
+    /// The learned model's folder (config.json + model.safetensors) [default: models/dynamics
+    /// in the project root].
+    #[arg(long)]
+    dynamics: Option<PathBuf>,
 }
 
 fn vehicle_model(args: &VehicleArgs) -> Result<Box<dyn crate::vehicle::VehicleModel>> {
-    Ok(crate::vehicle::by_name(
-        &args.vehicle,
-        &root_path(&args.dynamics),
+    Ok(crate::vehicle::by_kind(
+        args.vehicle,
+        &in_project(args.dynamics.as_deref(), "models/dynamics"),
     )?)
 }
 
@@ -142,9 +135,9 @@ pub enum DynamicsCommand {
     /// Train the deep dynamics model on fresh plant rollouts with rich excitation and write
     /// DIR/config.json and DIR/model.safetensors.
     Train {
-        /// Output folder.
-        #[arg(long, default_value = "models/dynamics")]
-        out: PathBuf,
+        /// Output folder [default: models/dynamics in the project root].
+        #[arg(long)]
+        out: Option<PathBuf>,
         /// Optimizer steps.
         #[arg(long, default_value_t = 12_000)]
         steps: usize,
@@ -158,9 +151,9 @@ pub enum DynamicsCommand {
     /// One-step and 64-step open-loop errors (position, heading, speed) against the plant on
     /// held-out rollouts: the learned model and the kinematic bicycle.
     Eval {
-        /// The model's folder.
-        #[arg(long, default_value = "models/dynamics")]
-        model: PathBuf,
+        /// The model's folder [default: models/dynamics in the project root].
+        #[arg(long)]
+        model: Option<PathBuf>,
         /// Held-out rollout windows.
         #[arg(long, default_value_t = 500)]
         windows: usize,
@@ -188,8 +181,8 @@ pub enum BevCommand {
         #[arg(long, default_value_t = 5.0)]
         time_secs: f64,
         /// Raster preset: paper (768 px at 0.25 m/px), small (192 at 1.0) or tiny (64 at 2.0).
-        #[arg(long, default_value = "paper", value_parser = ["paper", "small", "tiny"])]
-        preset: String,
+        #[arg(long, default_value = "paper")]
+        preset: crate::bev::Preset,
         /// Where to write the composite PNG.
         #[arg(long)]
         png: PathBuf,
@@ -198,14 +191,6 @@ pub enum BevCommand {
         #[command(flatten)]
         vehicle: VehicleArgs,
     },
-}
-
-fn raster_spec(preset: &str) -> crate::bev::RasterSpec {
-    match preset {
-        "small" => crate::bev::RasterSpec::SMALL,
-        "tiny" => crate::bev::RasterSpec::TINY,
-        _ => crate::bev::RasterSpec::PAPER,
-    }
 }
 
 #[derive(Debug, Subcommand)]
@@ -251,15 +236,8 @@ pub enum BenchCommand {
 pub struct DriverArgs {
     /// Who drives the ego: `expert` (privileged rules: IDM, lights, stop signs, yielding by
     /// predicted conflicts) or `lane` (pure pursuit + IDM along the route, no lights or yielding).
-    #[arg(long, default_value = "expert", value_parser = ["expert", "lane"])]
-    driver: String,
-}
-
-fn driver(args: &DriverArgs) -> Box<dyn crate::sim::Driver> {
-    match args.driver.as_str() {
-        "lane" => Box::new(crate::planner::LaneFollower::default()),
-        _ => Box::new(crate::expert::Expert::default()),
-    }
+    #[arg(long, default_value = "expert")]
+    driver: crate::planner::DriverKind,
 }
 
 #[derive(Debug, Args)]
@@ -280,7 +258,7 @@ pub struct RunArgs {
     json: bool,
     #[command(flatten)]
     vehicle: VehicleArgs,
-    /// Save the rerun recording here (default: runs/<scenario>-init<K>.rrd).
+    /// Save the rerun recording here [default: runs/<scenario>-init<K>.rrd in the project root].
     #[arg(long, conflicts_with_all = ["rerun_spawn", "rerun_connect", "no_rerun"])]
     rerun_save: Option<PathBuf>,
     /// Stream to a newly spawned rerun viewer (the venv's) instead of a file.
@@ -296,17 +274,17 @@ pub struct RunArgs {
     #[arg(long, default_value_t = 10)]
     rerun_bev_every: u64,
     /// Raster preset of the logged BEV: paper, small or tiny.
-    #[arg(long, default_value = "small", value_parser = ["paper", "small", "tiny"])]
-    rerun_bev_preset: String,
+    #[arg(long, default_value = "small")]
+    rerun_bev_preset: crate::bev::Preset,
 }
 
 #[derive(Debug, Subcommand)]
 pub enum OsmCommand {
     /// Regenerate the Parma extract (deterministic: the same bytes every time).
     Synth {
-        /// Where to write the OSM XML.
-        #[arg(long, default_value = "osm/parma.osm")]
-        out: PathBuf,
+        /// Where to write the OSM XML [default: osm/parma.osm in the project root].
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Keep what lies in a bbox of a real OSM PBF (complete ways with all their nodes) and write
     /// it as OSM XML that `map build` accepts.
@@ -341,9 +319,9 @@ pub enum MapCommand {
     Build {
         #[command(flatten)]
         which: Which,
-        /// The OSM extract to crop.
-        #[arg(long, default_value = "osm/parma.osm")]
-        osm: PathBuf,
+        /// The OSM extract to crop [default: osm/parma.osm in the project root].
+        #[arg(long)]
+        osm: Option<PathBuf>,
     },
     /// Lane, junction, traffic-light and route counts, the area and the total lane length of a
     /// scenario's net.
@@ -362,7 +340,7 @@ pub enum ScenariosCommand {
     /// List the scenarios with their split, category and counts.
     List {
         /// Only this split: id (in-distribution) or ood (out-of-distribution).
-        #[arg(long, value_parser = parse_split)]
+        #[arg(long)]
         split: Option<Split>,
         /// Print one JSON document on stdout instead of text.
         #[arg(long)]
@@ -371,18 +349,10 @@ pub enum ScenariosCommand {
     /// Author the catalog: build every layout's net from the extract, compute all feasible
     /// routes, and (re)write scenarios/NAME.toml with traffic and 10 initial conditions each.
     Generate {
-        /// The OSM extract.
-        #[arg(long, default_value = "osm/parma.osm")]
-        osm: PathBuf,
+        /// The OSM extract [default: osm/parma.osm in the project root].
+        #[arg(long)]
+        osm: Option<PathBuf>,
     },
-}
-
-fn parse_split(s: &str) -> Result<Split, String> {
-    match s {
-        "id" => Ok(Split::Id),
-        "ood" => Ok(Split::Ood),
-        _ => Err(format!("{s:?} is not a split: use id or ood")),
-    }
 }
 
 pub fn main() -> ExitCode {
@@ -427,18 +397,20 @@ fn fail(message: &str, code: u8) -> ExitCode {
     ExitCode::from(code)
 }
 
-fn root_path(p: &Path) -> PathBuf {
-    if p.is_absolute() {
-        p.to_owned()
-    } else {
-        scenario::project_root().join(p)
+/// A path the user gave (relative to the working directory, as everywhere on the command line),
+/// or else `default` in the project root.
+fn in_project(given: Option<&Path>, default: &str) -> PathBuf {
+    match given {
+        Some(p) => std::path::absolute(p).unwrap_or_else(|_| p.to_owned()),
+        None => scenario::project_root().join(default),
     }
 }
 
 fn osm(cmd: OsmCommand) -> Result<()> {
     match cmd {
         OsmCommand::Synth { out } => {
-            let (data, catalog) = crate::osm::synth::generate();
+            let out = in_project(out.as_deref(), "osm/parma.osm");
+            let (data, catalog) = crate::scenario::synth::generate();
             let xml = data.to_xml();
             crate::fsutil::write_atomic(&out, xml.as_bytes())
                 .with_context(|| format!("writing {}", out.display()))?;
@@ -498,7 +470,7 @@ fn map(cmd: MapCommand) -> Result<()> {
         MapCommand::Build { which, osm } => {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
-            let osm_path = root_path(&osm);
+            let osm_path = in_project(osm.as_deref(), "osm/parma.osm");
             let data = OsmData::read_roads(&osm_path)?;
             let list = selected(&which)?;
             let started = std::time::Instant::now();
@@ -506,7 +478,7 @@ fn map(cmd: MapCommand) -> Result<()> {
             let mut bytes = 0;
             for s in &list {
                 bar.set_message(s.name.clone());
-                let bbox = s.bbox().with_context(|| format!("scenario {}", s.name))?;
+                let bbox = s.bbox;
                 let out = crate::map::build::build_net(
                     &rt,
                     &s.name,
@@ -595,7 +567,7 @@ impl MapInfo {
             junctions: map
                 .junctions
                 .iter()
-                .filter(|j| j.kind != "internal")
+                .filter(|j| j.kind != crate::map::JunctionKind::Internal)
                 .count(),
             traffic_lights: map.tl_logics.len(),
             roundabouts: map.roundabouts.len(),
@@ -620,7 +592,7 @@ impl MapInfo {
 struct ListedScenario<'a> {
     name: &'a str,
     split: Split,
-    category: crate::osm::synth::Category,
+    category: crate::scenario::Category,
     description: &'a str,
     routes: usize,
     initial_conditions: usize,
@@ -661,9 +633,9 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
         ScenariosCommand::Generate { osm } => {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
-            let osm_path = root_path(&osm);
+            let osm_path = in_project(osm.as_deref(), "osm/parma.osm");
             let data = OsmData::read_roads(&osm_path)?;
-            let (_, catalog) = crate::osm::synth::generate();
+            let (_, catalog) = crate::scenario::synth::generate();
             let bar = progress(catalog.len(), "generate");
             for entry in &catalog {
                 bar.set_message(entry.name.clone());
@@ -689,7 +661,7 @@ fn run(args: RunArgs) -> Result<()> {
     let root = scenario::project_root();
     let (s, _) = Scenario::resolve(&args.scenario)?;
     let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
-    let mut driver = driver(&args.driver);
+    let mut driver = args.driver.driver.build();
     let mut vehicle = vehicle_model(&args.vehicle)?;
     let sink = if args.no_rerun {
         None
@@ -711,7 +683,7 @@ fn run(args: RunArgs) -> Result<()> {
             let layers = crate::bev::StaticLayers::build(
                 &loaded.map,
                 &route.lanes.lanes,
-                raster_spec(&args.rerun_bev_preset),
+                crate::bev::RasterSpec::of(args.rerun_bev_preset),
             );
             Some(crate::viz::RerunLogger::new(
                 &rt,
@@ -883,15 +855,15 @@ fn bev(cmd: BevCommand) -> Result<()> {
             let (s, _) = Scenario::resolve(&scenario)?;
             let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
             let (_, route) = loaded.initial(init)?;
-            let spec = raster_spec(&preset);
+            let spec = crate::bev::RasterSpec::of(preset);
             let layers = crate::bev::StaticLayers::build(&loaded.map, &route.lanes.lanes, spec);
-            let at_step = (time_secs / crate::vehicle::DT_SECS).round().max(1.0) as u64;
-            let mut capture = crate::bev::capture::BevCapture::new(
+            let at_step = (time_secs / crate::protocol::DT_SECS).round().max(1.0) as u64;
+            let mut capture = crate::viz::capture::BevCapture::new(
                 layers,
                 crate::vehicle::VehicleParams::mid_size_suv(),
                 at_step,
             );
-            let mut driver = driver(&driver_args);
+            let mut driver = driver_args.driver.build();
             let mut vehicle = vehicle_model(&vehicle)?;
             let summary = loaded.run(
                 &rt,
@@ -937,9 +909,10 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
                 optimizer_steps: steps,
                 ..Default::default()
             };
+            let out = in_project(out.as_deref(), "models/dynamics");
             let bar = progress(steps, "train");
             let started = std::time::Instant::now();
-            let cfg = learned::train(&opts, &root_path(&out), |step, loss| {
+            let cfg = learned::train(&opts, &out, |step, loss| {
                 if step % 100 == 0 {
                     bar.set_position(step as u64);
                     bar.set_message(format!("loss {loss:.5}"));
@@ -961,7 +934,8 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
             seed,
             json,
         } => {
-            let mut m = learned::LearnedDynamics::load(&root_path(&model))?;
+            let mut m =
+                learned::LearnedDynamics::load(&in_project(model.as_deref(), "models/dynamics"))?;
             let e = learned::evaluate(&mut m, seed, windows);
             if json {
                 println!("{}", serde_json::to_string_pretty(&e)?);
@@ -1027,8 +1001,8 @@ fn collect(args: CollectArgs) -> Result<()> {
         split: args.split,
         categories,
         seed: args.seed,
-        vehicle: args.vehicle.vehicle.clone(),
-        dynamics: root_path(&args.vehicle.dynamics),
+        vehicle: args.vehicle.vehicle,
+        dynamics: in_project(args.vehicle.dynamics.as_deref(), "models/dynamics"),
         shard_episodes: args.shard_episodes,
     };
     let exe = std::env::current_exe()?;
@@ -1066,7 +1040,7 @@ fn collect(args: CollectArgs) -> Result<()> {
             p.frames,
             p.frames_per_sec_per_worker,
             p.steps_per_sec_per_worker,
-            p.frames_per_sec_per_worker * crate::vehicle::DT_SECS,
+            p.frames_per_sec_per_worker * crate::protocol::DT_SECS,
             p.peak_rss_mib
         );
     }

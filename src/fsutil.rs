@@ -1,4 +1,4 @@
-//! File helpers shared by every writer.
+//! File helpers shared by every writer: atomic writes and the PNG encoder of rasters and plots.
 use std::path::{Path, PathBuf};
 
 /// Writes `contents` to `path` through a temp file and a rename, so a killed run never leaves a
@@ -12,4 +12,22 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     let tmp = PathBuf::from(tmp);
     std::fs::write(&tmp, contents)?;
     std::fs::rename(&tmp, path)
+}
+
+/// An 8-bit PNG of `data` (rows top to bottom, `color`'s channels per pixel).
+pub fn encode_png(
+    width: usize,
+    height: usize,
+    color: png::ColorType,
+    data: &[u8],
+) -> Result<Vec<u8>, png::EncodingError> {
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, width as u32, height as u32);
+        enc.set_color(color);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut w = enc.write_header()?;
+        w.write_image_data(data)?;
+    }
+    Ok(out)
 }

@@ -8,12 +8,53 @@ pub fn v2(x: f64, y: f64) -> Vec2 {
     Vec2::new(x, y)
 }
 
+/// The unit vector along `heading_rad`: an ego frame's forward axis in the world.
+pub fn heading_vec(heading_rad: f64) -> Vec2 {
+    v2(heading_rad.cos(), heading_rad.sin())
+}
+
+/// The unit vector 90 degrees left of `heading_rad`: an ego frame's left axis in the world.
+pub fn left_vec(heading_rad: f64) -> Vec2 {
+    v2(-heading_rad.sin(), heading_rad.cos())
+}
+
 /// A position and a heading.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Pose2 {
     pub x_m: f64,
     pub y_m: f64,
     pub heading_rad: f64,
+}
+
+impl Pose2 {
+    pub fn position(&self) -> Vec2 {
+        v2(self.x_m, self.y_m)
+    }
+
+    /// A direction in this pose's frame (x forward, y left) as a world direction.
+    pub fn world_from_ego_dir(&self, v_ego: Vec2) -> Vec2 {
+        let (c, s) = (self.heading_rad.cos(), self.heading_rad.sin());
+        v2(c * v_ego.x - s * v_ego.y, s * v_ego.x + c * v_ego.y)
+    }
+
+    /// A point in this pose's frame (x forward, y left) in the world frame.
+    pub fn world_from_ego(&self, p_ego: Vec2) -> Vec2 {
+        self.position() + self.world_from_ego_dir(p_ego)
+    }
+
+    /// A world direction in this pose's frame (x forward, y left).
+    pub fn ego_from_world_dir(&self, v_world: Vec2) -> Vec2 {
+        let (c, s) = (self.heading_rad.cos(), self.heading_rad.sin());
+        v2(
+            c * v_world.x + s * v_world.y,
+            -s * v_world.x + c * v_world.y,
+        )
+    }
+
+    /// A world point in this pose's frame (x forward, y left).
+    pub fn ego_from_world(&self, p_world: Vec2) -> Vec2 {
+        self.ego_from_world_dir(p_world - self.position())
+    }
 }
 
 /// Where a point falls along a polyline.
@@ -218,8 +259,8 @@ pub struct OrientedBox {
 impl OrientedBox {
     /// Corners counter-clockwise from front-left.
     pub fn corners(&self) -> [Vec2; 4] {
-        let f = v2(self.heading_rad.cos(), self.heading_rad.sin()) * (self.length_m / 2.0);
-        let l = v2(-self.heading_rad.sin(), self.heading_rad.cos()) * (self.width_m / 2.0);
+        let f = heading_vec(self.heading_rad) * (self.length_m / 2.0);
+        let l = left_vec(self.heading_rad) * (self.width_m / 2.0);
         [
             self.center + f + l,
             self.center - f + l,
@@ -272,29 +313,6 @@ mod tests {
     }
 
     #[test]
-    fn smoothing_a_right_angle_bounds_curvature_and_offset() {
-        let line = Polyline::new(vec![v2(0.0, 0.0), v2(30.0, 0.0), v2(30.0, 30.0)]);
-        let path = line.smoothed_within(1.0, |_| 0.8, 3000);
-        let max_curvature = |l: &Polyline| {
-            let (mut k, mut s) = (0.0f64, 2.0);
-            while s < l.length_m() - 2.0 {
-                k = k.max(l.curvature_at(s, 1.0).abs());
-                s += 0.5;
-            }
-            k
-        };
-        for p in &path.points {
-            assert!(line.project(*p).d_m.abs() <= 0.8 + 1e-9, "{p:?} strays");
-        }
-        assert!(max_curvature(&line) > 0.7, "the corner is a kink");
-        // An arc that cuts the corner by at most 0.8 m has a radius of at most 0.8 / (sqrt 2 - 1)
-        // = 1.9 m (curvature 0.52); swinging wide before and after the corner does a bit better.
-        assert!(max_curvature(&path) < 0.52, "{}", max_curvature(&path));
-        assert_eq!(path.points[0], line.points[0]);
-        assert!((path.points[path.points.len() - 1] - v2(30.0, 30.0)).norm() < 1e-9);
-    }
-
-    #[test]
     fn box_corners() {
         let b = OrientedBox {
             center: v2(1.0, 2.0),
@@ -313,10 +331,10 @@ impl OrientedBox {
         let a = self.corners();
         let b = other.corners();
         let axes = [
-            v2(self.heading_rad.cos(), self.heading_rad.sin()),
-            v2(-self.heading_rad.sin(), self.heading_rad.cos()),
-            v2(other.heading_rad.cos(), other.heading_rad.sin()),
-            v2(-other.heading_rad.sin(), other.heading_rad.cos()),
+            heading_vec(self.heading_rad),
+            left_vec(self.heading_rad),
+            heading_vec(other.heading_rad),
+            left_vec(other.heading_rad),
         ];
         axes.iter().all(|axis| {
             let (amin, amax) = project(&a, axis);
@@ -482,46 +500,6 @@ impl Polyline {
             .unwrap_or_else(Vec2::zeros);
         pts[0] += d0 * m;
         pts[n - 1] += d1 * m;
-        Polyline::new(pts)
-    }
-
-    /// A path of bounded curvature that stays within `max_offset_m(s)` of this line (s: arc
-    /// length along it): the line resampled every `spacing_m`, each sample moved along its normal
-    /// to lower the path's bending energy (squared second differences) by `iterations`
-    /// Gauss-Seidel sweeps. The ends stay put. A route's centreline kinks where SUMO's lanes meet
-    /// (a roundabout entry turns more sharply than a car can); a car can follow this path.
-    pub fn smoothed_within(
-        &self,
-        spacing_m: f64,
-        max_offset_m: impl Fn(f64) -> f64,
-        iterations: usize,
-    ) -> Polyline {
-        let len = self.length_m();
-        let n = (len / spacing_m).ceil() as usize + 1;
-        if n < 5 {
-            return self.clone();
-        }
-        let step = len / (n - 1) as f64;
-        let base: Vec<Vec2> = (0..n).map(|i| self.point_at(i as f64 * step)).collect();
-        let normals: Vec<Vec2> = (0..n)
-            .map(|i| {
-                let d = base[(i + 1).min(n - 1)] - base[i.saturating_sub(1)];
-                v2(-d.y, d.x)
-                    .try_normalize(1e-12)
-                    .unwrap_or_else(Vec2::zeros)
-            })
-            .collect();
-        let bounds: Vec<f64> = (0..n)
-            .map(|i| max_offset_m(i as f64 * step).max(0.0))
-            .collect();
-        let mut pts = base.clone();
-        for _ in 0..iterations {
-            for i in 2..n - 2 {
-                let q = (4.0 * (pts[i - 1] + pts[i + 1]) - (pts[i - 2] + pts[i + 2])) / 6.0;
-                let o = (q - base[i]).dot(&normals[i]).clamp(-bounds[i], bounds[i]);
-                pts[i] = base[i] + normals[i] * o;
-            }
-        }
         Polyline::new(pts)
     }
 

@@ -181,7 +181,7 @@ pub fn histogram_png(
         c.text(lx + 20, H - 21, s.label, 1);
         lx += 40 + Canvas::text_width(s.label, 1);
     }
-    let bytes = crate::bev::png::encode(W, H, png::ColorType::Rgb, &c.rgb)
+    let bytes = crate::fsutil::encode_png(W, H, png::ColorType::Rgb, &c.rgb)
         .map_err(std::io::Error::other)?;
     crate::fsutil::write_atomic(path, &bytes)
 }

@@ -104,3 +104,16 @@ fn repo_root_above(path: &Path) -> Option<PathBuf> {
         .find(|dir| dir.join("Cargo.toml").is_file() && dir.join("tools").join("setup").is_file())
         .map(Path::to_path_buf)
 }
+
+/// Peak resident set size (VmHWM) of this process, MiB.
+pub fn peak_rss_mib() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|kb| kb.parse::<f64>().ok())
+        })
+        .map_or(0.0, |kb| kb / 1024.0)
+}

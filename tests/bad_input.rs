@@ -93,7 +93,7 @@ fn bbox_outside_the_extract_is_refused() {
     let osm_path = root().join("osm/parma.osm");
     let data = OsmData::read_roads(&osm_path).expect("osm");
     let err = data
-        .crop_roads(&s.bbox().expect("bbox"), &osm_path)
+        .crop_roads(&s.bbox, &osm_path)
         .expect_err("outside")
         .to_string();
     assert!(

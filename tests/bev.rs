@@ -7,7 +7,7 @@ use flowsim::geom::{Pose2, v2};
 use flowsim::map::{LineKind, Map};
 use flowsim::scenario::Scenario;
 use flowsim::sim::EgoRoute;
-use flowsim::traffic::{Agent, AgentClass, LightState};
+use flowsim::traffic::{Agent, AgentClass, LightState, SignalState};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -127,8 +127,8 @@ fn ahead_is_up_and_left_is_left_whatever_the_heading() {
             v2(heading.cos(), heading.sin()),
             v2(-heading.sin(), heading.cos()),
         );
-        let ahead = v2(ego.x_m, ego.y_m) + f * 30.0;
-        let left = v2(ego.x_m, ego.y_m) + l * 30.0;
+        let ahead = ego.position() + f * 30.0;
+        let left = ego.position() + l * 30.0;
         let agents = [
             car("ahead", ahead.x, ahead.y, heading, 10.0, 6.0, 6.0),
             car("left", left.x, left.y, heading, 0.0, 6.0, 6.0),
@@ -170,10 +170,10 @@ fn values_encode_as_documented() {
     assert_eq!(bev::limit_value(50.0 / 3.6), 89);
     assert_eq!(
         (
-            bev::light_value('r'),
-            bev::light_value('y'),
-            bev::light_value('G'),
-            bev::light_value('o')
+            bev::light_value(SignalState::from_letter('r')),
+            bev::light_value(SignalState::from_letter('y')),
+            bev::light_value(SignalState::from_letter('G')),
+            bev::light_value(SignalState::from_letter('o'))
         ),
         (255, 204, 166, 140)
     );
@@ -408,7 +408,7 @@ fn golden_rasters_one_scene_per_category() {
             },
             &mut out,
         );
-        let png = flowsim::bev::png::encode(
+        let png = flowsim::fsutil::encode_png(
             spec.size_px,
             spec.size_px,
             png_color(),

@@ -9,6 +9,7 @@ use std::process::{Command, Stdio};
 
 use flowsim::dataset::collect::{Manifest, scan};
 use flowsim::dataset::shard;
+use flowsim::sim::OutcomeKind;
 
 const EPISODES: &str = "4";
 
@@ -250,13 +251,13 @@ fn shard_round_trip_keeps_every_field() {
         shard::Attempt {
             attempt: 3,
             scenario: "s".into(),
-            outcome: "success".into(),
+            outcome: OutcomeKind::Success,
             frames: 3,
         },
         shard::Attempt {
             attempt: 5,
             scenario: "s".into(),
-            outcome: "timeout".into(),
+            outcome: OutcomeKind::Timeout,
             frames: 0,
         },
     ];

@@ -7,13 +7,14 @@ use common::{quiet, root};
 use std::sync::Mutex;
 
 use flowsim::geom::v2;
-use flowsim::planner::lane_follower::pursuit_kappa;
+use flowsim::planner::follow::pursuit_kappa;
+use flowsim::protocol::HORIZON;
 use flowsim::runtime::Runtime;
 use flowsim::scenario::Scenario;
 use flowsim::sim::runner::LoadedScenario;
 use flowsim::sim::{
-    Driver, DriverError, EgoRoute, EpisodeContext, HORIZON, Observation, Observer, Outcome, Plan,
-    SimState, StepRecord,
+    Driver, DriverError, EgoRoute, EpisodeContext, Observation, Observer, Outcome, Plan, SimState,
+    StepRecord,
 };
 use flowsim::traffic::{EgoPlacement, SumoTraffic, TrafficBackend};
 use flowsim::vehicle::{Control, VehicleParams};
@@ -34,7 +35,7 @@ impl Driver for Cruise {
     fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
         let target = obs.route.centerline.point_at(obs.progress_m + 8.0);
         let pursuit = if self.kappa_bias == 0.0 {
-            pursuit_kappa(v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad, target)
+            pursuit_kappa(obs.ego.position(), obs.ego.heading_rad, target)
         } else {
             0.0
         };
@@ -215,7 +216,7 @@ fn a_car_on_the_minor_arm_yields_to_the_ego_on_the_priority_road() {
         .map
         .junctions
         .iter()
-        .find(|j| j.kind.starts_with("priority"))
+        .find(|j| j.kind.as_str().starts_with("priority"))
         .expect("junction")
         .center;
     let mut trace = Trace::default();

@@ -2,8 +2,9 @@
 //! than the kinematic bicycle, and a wrong checkpoint gets a clear error.
 use std::path::PathBuf;
 
+use flowsim::protocol::DT_SECS;
 use flowsim::vehicle::learned::{LearnedDynamics, evaluate};
-use flowsim::vehicle::{Control, DT_SECS, EgoState, VehicleModel};
+use flowsim::vehicle::{Control, EgoState, VehicleModel};
 
 fn model_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models/dynamics")

@@ -6,9 +6,9 @@ mod common;
 use common::{quiet, root};
 use std::sync::Mutex;
 
-use flowsim::expert::Expert;
 use flowsim::geom::v2;
 use flowsim::map::LineKind;
+use flowsim::planner::Expert;
 use flowsim::sim::runner::LoadedScenario;
 use flowsim::sim::{EgoRoute, EpisodeContext, Observer, Outcome, SimState, StepRecord};
 use flowsim::traffic::{EgoPlacement, SumoTraffic, TrafficBackend};
@@ -294,8 +294,11 @@ fn the_expert_keeps_every_corner_on_the_road_through_tight_roundabout_entries() 
     for (name, init) in [("parma_roundabout_02", 1), ("parma_roundabout_04", 0)] {
         let (scenario, _) = flowsim::scenario::Scenario::resolve(name).expect("scenario");
         let loaded = LoadedScenario::load(&root(), scenario).expect("load");
-        let mut vehicle = flowsim::vehicle::by_name("learned", &root().join("models/dynamics"))
-            .expect("dynamics model");
+        let mut vehicle = flowsim::vehicle::by_kind(
+            flowsim::vehicle::VehicleKind::Learned,
+            &root().join("models/dynamics"),
+        )
+        .expect("dynamics model");
         let summary = loaded
             .run(
                 &rt,

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use flowsim::map::Map;
-use flowsim::osm::{BBox, OsmData};
+use flowsim::osm::OsmData;
 use flowsim::runtime::Runtime;
 use flowsim::scenario::{self, Scenario, Split};
 
@@ -62,7 +62,10 @@ fn catalog_has_50_scenarios_with_10_initial_conditions_each() {
     assert!(all.iter().all(|s| s.initial_conditions.len() == 10));
     assert!(all.iter().any(|s| s.name == "parma_roundabout_03"));
     let id: Vec<&Scenario> = all.iter().filter(|s| s.split == Split::Id).collect();
-    let roundabouts = id.iter().filter(|s| s.category.is_roundabout()).count();
+    let roundabouts = id
+        .iter()
+        .filter(|s| s.category == flowsim::scenario::Category::Roundabout)
+        .count();
     assert_eq!(
         roundabouts, 15,
         "15 of 40 in-distribution scenarios (37.5%) are roundabouts"
@@ -125,7 +128,7 @@ fn invariants_hold_and_every_route_resolves_on_all_50_nets() {
 #[test]
 fn map_build_regenerates_the_committed_extract_and_nets_byte_for_byte() {
     let rt = Runtime::discover().expect("venv");
-    let (data, catalog) = flowsim::osm::synth::generate();
+    let (data, catalog) = flowsim::scenario::synth::generate();
     let committed = std::fs::read_to_string(root().join("osm/parma.osm")).expect("osm/parma.osm");
     assert!(
         data.to_xml() == committed,
@@ -136,15 +139,8 @@ fn map_build_regenerates_the_committed_extract_and_nets_byte_for_byte() {
     for entry in catalog {
         let s = Scenario::resolve(&entry.name).expect("scenario").0;
         let out = dir.path().join(format!("{}.net.xml", s.name));
-        flowsim::map::build::build_net(
-            &rt,
-            &s.name,
-            &data,
-            &osm_path,
-            &s.bbox().expect("bbox"),
-            &out,
-        )
-        .expect("build");
+        flowsim::map::build::build_net(&rt, &s.name, &data, &osm_path, &s.bbox, &out)
+            .expect("build");
         let fresh = std::fs::read(&out).expect("fresh");
         let kept = std::fs::read(s.net_path(&root())).expect("committed");
         assert!(
@@ -164,7 +160,7 @@ fn pbf_import_round_trips_through_osmium() {
     let s = Scenario::resolve("parma_roundabout_03")
         .expect("scenario")
         .0;
-    let bbox = s.bbox().expect("bbox");
+    let bbox = s.bbox;
     let crop = data.crop(&bbox);
     let xml = dir.path().join("crop.osm");
     let pbf = dir.path().join("crop.osm.pbf");
@@ -210,5 +206,4 @@ fn pbf_import_round_trips_through_osmium() {
         std::fs::read_to_string(&out).expect("imported"),
         crop.to_xml()
     );
-    let _ = BBox::from_array(s.bbox).expect("bbox");
 }

@@ -20,14 +20,25 @@
 //! world-aligned raster and sampled per frame through the ego transform; agents and light
 //! states are drawn per frame. The output buffer is reused: rendering allocates nothing.
 pub mod augment;
-pub mod capture;
 pub mod png;
 
-use crate::geom::{Pose2, Vec2, v2};
+use crate::geom::{Pose2, Vec2, heading_vec, left_vec, v2};
 use crate::map::{LaneId, LineKind, Map};
-use crate::traffic::{Agent, LightState};
+use crate::traffic::{Agent, LightState, SignalState};
 
 /// Size and resolution of a raster.
+/// The raster presets by name: `paper` (768 px at 0.25 m/px), `small` (192 px at 1 m/px, the
+/// CPU model's) and `tiny` (64 px at 2 m/px, for tests).
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum Preset {
+    Paper,
+    Small,
+    Tiny,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RasterSpec {
     pub size_px: usize,
@@ -50,6 +61,14 @@ impl RasterSpec {
         size_px: 64,
         m_per_px: 2.0,
     };
+
+    pub fn of(preset: Preset) -> RasterSpec {
+        match preset {
+            Preset::Paper => RasterSpec::PAPER,
+            Preset::Small => RasterSpec::SMALL,
+            Preset::Tiny => RasterSpec::TINY,
+        }
+    }
 
     pub fn extent_m(&self) -> f64 {
         self.size_px as f64 * self.m_per_px
@@ -88,13 +107,13 @@ pub fn limit_value(limit_mps: f64) -> u8 {
         .max(1.0) as u8
 }
 
-/// Channel-4 value of a traffic light's state letter.
-pub fn light_value(letter: char) -> u8 {
-    match letter {
-        'g' | 'G' => LIGHT_GREEN_VALUE,
-        'y' | 'Y' => LIGHT_YELLOW_VALUE,
-        'r' | 'R' | 's' | 'u' => LIGHT_RED_VALUE,
-        _ => LIGHT_OFF_VALUE,
+/// Channel-4 value of a traffic light's state.
+pub fn light_value(signal: SignalState) -> u8 {
+    match signal {
+        SignalState::Green | SignalState::PermissiveGreen => LIGHT_GREEN_VALUE,
+        SignalState::Yellow => LIGHT_YELLOW_VALUE,
+        SignalState::Stop => LIGHT_RED_VALUE,
+        SignalState::Dark => LIGHT_OFF_VALUE,
     }
 }
 
@@ -195,8 +214,8 @@ fn fill_polygon(
 }
 
 fn line_corners(center: Vec2, heading_rad: f64, width_m: f64, depth_m: f64) -> [Vec2; 4] {
-    let f = v2(heading_rad.cos(), heading_rad.sin()) * (depth_m / 2.0);
-    let l = v2(-heading_rad.sin(), heading_rad.cos()) * (width_m / 2.0);
+    let f = heading_vec(heading_rad) * (depth_m / 2.0);
+    let l = left_vec(heading_rad) * (width_m / 2.0);
     // Centred half a depth behind the lane end, so the line sits on the lane.
     let c = center - f;
     [c + f + l, c - f + l, c - f - l, c + f - l]
@@ -336,7 +355,7 @@ pub struct PixelFromWorld {
 impl PixelFromWorld {
     pub fn new(ego: Pose2, spec: RasterSpec) -> Self {
         Self {
-            ego: v2(ego.x_m, ego.y_m),
+            ego: ego.position(),
             cos: ego.heading_rad.cos(),
             sin: ego.heading_rad.sin(),
             half: spec.size_px as f64 / 2.0,
@@ -422,7 +441,7 @@ pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
     obstacles.fill(0);
     let to_px = PixelFromWorld::new(frame.ego, spec);
     let reach = spec.extent_m() * std::f64::consts::FRAC_1_SQRT_2 + 20.0;
-    let ego_center = v2(frame.ego.x_m, frame.ego.y_m);
+    let ego_center = frame.ego.position();
     for a in frame.agents {
         if (a.center - ego_center).norm() > reach {
             continue;
@@ -444,13 +463,7 @@ pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
     };
     fill_box(obstacles, size, &to_px, &ego_box.corners(), xs, EGO_VALUE);
     for line in &layers.light_lines {
-        let letter = frame
-            .lights
-            .iter()
-            .find(|l| l.tl_id == line.tl_id)
-            .and_then(|l| l.state.chars().nth(line.link_index))
-            .unwrap_or('O');
-        let value = light_value(letter);
+        let value = light_value(SignalState::of(frame.lights, &line.tl_id, line.link_index));
         let pts = line.corners.map(|p| to_px.apply(p));
         fill_polygon(&pts, size, size, xs, |r, c0, c1| {
             for px in &mut regulations[r * size + c0..r * size + c1] {

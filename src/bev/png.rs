@@ -9,23 +9,6 @@ use super::{
 
 pub const CHANNEL_NAMES: [&str; 4] = ["obstacles", "drivable", "route", "regulations"];
 
-pub fn encode(
-    width: usize,
-    height: usize,
-    color: png::ColorType,
-    data: &[u8],
-) -> Result<Vec<u8>, png::EncodingError> {
-    let mut out = Vec::new();
-    {
-        let mut enc = png::Encoder::new(&mut out, width as u32, height as u32);
-        enc.set_color(color);
-        enc.set_depth(png::BitDepth::Eight);
-        let mut w = enc.write_header()?;
-        w.write_image_data(data)?;
-    }
-    Ok(out)
-}
-
 /// RGB composite: drivable area grey by speed limit, route blue, regulation lines in their
 /// colours, the ego white and other agents orange by speed.
 pub fn composite(bev: &Bev) -> Vec<u8> {
@@ -67,14 +50,16 @@ pub fn write_all(bev: &Bev, path: &Path) -> std::io::Result<Vec<PathBuf>> {
     let mut written = vec![path.to_owned()];
     crate::fsutil::write_atomic(
         path,
-        &encode(size, size, png::ColorType::Rgb, &composite(bev)).map_err(err)?,
+        &crate::fsutil::encode_png(size, size, png::ColorType::Rgb, &composite(bev))
+            .map_err(err)?,
     )?;
     let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("bev");
     for (c, name) in CHANNEL_NAMES.iter().enumerate() {
         let p = path.with_file_name(format!("{stem}_{name}.png"));
         crate::fsutil::write_atomic(
             &p,
-            &encode(size, size, png::ColorType::Grayscale, bev.channel(c)).map_err(err)?,
+            &crate::fsutil::encode_png(size, size, png::ColorType::Grayscale, bev.channel(c))
+                .map_err(err)?,
         )?;
         written.push(p);
     }

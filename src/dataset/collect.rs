@@ -20,8 +20,8 @@ use super::shard::{self, Attempt, EpisodeMeta};
 use super::{Episode, EpisodeInfo, Recorder, SCHEMA_VERSION};
 use crate::rng::SplitMix64;
 use crate::runtime::Runtime;
-use crate::scenario::{Category, InitialCondition, Scenario, Split};
-use crate::sim::Outcome;
+use crate::scenario::{Category, InitialCondition, Scenario, Split, StartDraw};
+use crate::sim::OutcomeKind;
 use crate::sim::runner::LoadedScenario;
 
 #[derive(Debug, thiserror::Error)]
@@ -58,7 +58,7 @@ pub struct Settings {
     /// Scenario categories to draw from; empty: all of the split.
     pub categories: Vec<Category>,
     pub seed: u64,
-    pub vehicle: String,
+    pub vehicle: crate::vehicle::VehicleKind,
     pub dynamics: PathBuf,
     /// Successful episodes per shard.
     pub shard_episodes: usize,
@@ -95,8 +95,8 @@ impl Settings {
 pub struct Draw {
     pub scenario: usize,
     pub ic: InitialCondition,
-    /// The initial speed as a share of the route's first speed limit.
-    pub speed_share: f64,
+    /// The initial speed is drawn as a share of the route's first speed limit.
+    pub start: StartDraw,
 }
 
 /// Attempt `attempt`'s scenario and initial condition. Its traffic seed never equals one of the
@@ -107,8 +107,7 @@ pub fn draw(seed: u64, attempt: u64, scenarios: &[Scenario]) -> Draw {
     let si = rng.below(scenarios.len());
     let s = &scenarios[si];
     let route = s.routes[rng.below(s.routes.len())].id.clone();
-    let spawn_time_secs = (rng.range(5.0, 40.0) * 10.0).round() / 10.0;
-    let speed_share = rng.range(0.0, 0.6);
+    let start = StartDraw::draw(&mut rng);
     let mut traffic_seed = rng.next_u64() >> 33;
     while s
         .initial_conditions
@@ -123,10 +122,10 @@ pub fn draw(seed: u64, attempt: u64, scenarios: &[Scenario]) -> Draw {
             index: 0,
             seed: traffic_seed,
             route,
-            spawn_time_secs,
+            spawn_time_secs: start.spawn_time_secs,
             initial_speed_mps: 0.0,
         },
-        speed_share,
+        start,
     }
 }
 
@@ -191,7 +190,7 @@ pub fn selection(done: &BTreeMap<u64, (Attempt, PathBuf)>, n: usize) -> Option<V
         if *k != expect as u64 {
             return None;
         }
-        if a.outcome == "success" {
+        if a.outcome == OutcomeKind::Success {
             out.push(*k);
             if out.len() == n {
                 return Some(out);
@@ -199,13 +198,6 @@ pub fn selection(done: &BTreeMap<u64, (Attempt, PathBuf)>, n: usize) -> Option<V
         }
     }
     if n == 0 { Some(out) } else { None }
-}
-
-fn outcome_name(o: &Outcome) -> String {
-    serde_json::to_value(o)
-        .ok()
-        .and_then(|v| v.get("kind").and_then(|k| k.as_str()).map(str::to_owned))
-        .unwrap_or_else(|| "error".to_owned())
 }
 
 /// The most attempts a collection of `n` episodes makes before it gives up.
@@ -242,7 +234,7 @@ pub fn worker(
     .map_err(|e| CollectError::Settings(format!("{}: {e}", Settings::path(out).display())))?;
     let scenarios = settings.scenarios(root)?;
     let done = scan(out)?;
-    let mut vehicle = crate::vehicle::by_name(&settings.vehicle, &settings.dynamics)
+    let mut vehicle = crate::vehicle::by_kind(settings.vehicle, &settings.dynamics)
         .map_err(|e| CollectError::Settings(e.to_string()))?;
     let mut loaded: HashMap<usize, LoadedScenario> = HashMap::new();
     let (mut eps, mut atts): (Vec<Episode>, Vec<Attempt>) = (Vec::new(), Vec::new());
@@ -267,7 +259,7 @@ pub fn worker(
             frames: eps.iter().map(|e| e.frames.len() as u64).sum(),
             steps: *steps,
             wall_secs: started.elapsed().as_secs_f64(),
-            peak_rss_mib: crate::bench::peak_rss_mib(),
+            peak_rss_mib: crate::runtime::peak_rss_mib(),
         };
         eps.clear();
         atts.clear();
@@ -297,12 +289,10 @@ pub fn worker(
             let (outcome, route_edges, route_lanes, ic) = match ls.route(&d.ic.route) {
                 Ok(route) => {
                     let ic = InitialCondition {
-                        initial_speed_mps: ((d.speed_share * route.speed_limit_at(0.0)) * 100.0)
-                            .round()
-                            / 100.0,
+                        initial_speed_mps: d.start.initial_speed_mps(route.speed_limit_at(0.0)),
                         ..d.ic.clone()
                     };
-                    let mut expert = crate::expert::Expert::default();
+                    let mut expert = crate::planner::Expert::default();
                     let summary = ls.run_ic(
                         rt,
                         &ic,
@@ -312,8 +302,7 @@ pub fn worker(
                         &mut [&mut recorder],
                     );
                     steps += summary.as_ref().map_or(0, |s| s.steps);
-                    let outcome =
-                        summary.map_or_else(|_| "error".to_owned(), |s| outcome_name(&s.outcome));
+                    let outcome = summary.map_or(OutcomeKind::Error, |s| s.outcome.kind());
                     (
                         outcome,
                         route.edges.clone(),
@@ -326,9 +315,9 @@ pub fn worker(
                         ic,
                     )
                 }
-                Err(_) => ("error".to_owned(), Vec::new(), Vec::new(), d.ic.clone()),
+                Err(_) => (OutcomeKind::Error, Vec::new(), Vec::new(), d.ic.clone()),
             };
-            let frames = if outcome == "success" {
+            let frames = if outcome == OutcomeKind::Success {
                 recorder.frames.len() as u64
             } else {
                 0
@@ -336,10 +325,10 @@ pub fn worker(
             atts.push(Attempt {
                 attempt: k,
                 scenario: ls.scenario.name.clone(),
-                outcome: outcome.clone(),
+                outcome,
                 frames,
             });
-            if outcome == "success" {
+            if outcome == OutcomeKind::Success {
                 let info = EpisodeInfo {
                     attempt: k,
                     scenario: ls.scenario.name.clone(),
@@ -375,7 +364,7 @@ pub struct Manifest {
     pub settings: Settings,
     pub attempts: u64,
     /// Attempts by outcome, up to the last selected episode.
-    pub outcomes: BTreeMap<String, u64>,
+    pub outcomes: BTreeMap<OutcomeKind, u64>,
     pub frames: u64,
     /// The episodes, in attempt order, each with its shard (relative to the dataset folder).
     pub episodes: Vec<(EpisodeMeta, String)>,
@@ -468,7 +457,7 @@ pub fn collect(
     let mut progress = Progress::default();
     let count = |done: &BTreeMap<u64, (Attempt, PathBuf)>| {
         done.values()
-            .filter(|(a, _)| a.outcome == "success")
+            .filter(|(a, _)| a.outcome == OutcomeKind::Success)
             .count()
             .min(episodes)
     };
@@ -625,7 +614,7 @@ fn finalize(
     trim(done, last)?;
     let mut outcomes = BTreeMap::new();
     for (a, _) in done.range(..=last).map(|(_, v)| v) {
-        *outcomes.entry(a.outcome.clone()).or_insert(0) += 1;
+        *outcomes.entry(a.outcome).or_insert(0) += 1;
     }
     // Episode records and controls from the shards that hold the selection.
     let mut by_shard: BTreeMap<PathBuf, Vec<u64>> = BTreeMap::new();

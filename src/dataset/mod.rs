@@ -108,7 +108,7 @@ impl Observer for Recorder {
 
 /// The 64-step label of frame `t`: the executed controls from `t` on, the last one repeated past
 /// the episode's end.
-pub fn label(actions: &[Control], t: usize) -> [Control; crate::sim::HORIZON] {
+pub fn label(actions: &[Control], t: usize) -> [Control; crate::protocol::HORIZON] {
     let last = actions.len().saturating_sub(1);
     std::array::from_fn(|k| actions.get(t + k).copied().unwrap_or(actions[last]))
 }

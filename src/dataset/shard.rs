@@ -21,6 +21,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{Episode, EpisodeInfo, Frame, SCHEMA_VERSION};
 use crate::geom::v2;
+use crate::sim::OutcomeKind;
 use crate::traffic::{Agent, AgentClass, LightState};
 use crate::vehicle::{Control, EgoState};
 
@@ -51,8 +52,7 @@ fn format_err(path: &Path, cause: impl ToString) -> ShardError {
 pub struct Attempt {
     pub attempt: u64,
     pub scenario: String,
-    /// `success`, `collision`, `out_of_route`, `timeout` or `error`.
-    pub outcome: String,
+    pub outcome: OutcomeKind,
     /// Frames recorded in this shard for it (0 unless it succeeded).
     pub frames: u64,
 }
@@ -133,22 +133,6 @@ pub fn schema() -> SchemaRef {
     ]))
 }
 
-fn class_name(c: AgentClass) -> &'static str {
-    match c {
-        AgentClass::Car => "car",
-        AgentClass::Truck => "truck",
-        AgentClass::Bus => "bus",
-        AgentClass::Motorcycle => "motorcycle",
-        AgentClass::Bicycle => "bicycle",
-        AgentClass::Pedestrian => "pedestrian",
-        AgentClass::Static => "static",
-    }
-}
-
-fn class_from(name: &str) -> Option<AgentClass> {
-    serde_json::from_value(serde_json::Value::String(name.to_owned())).ok()
-}
-
 /// One list of structs per frame, `lengths` items each.
 fn list_of(
     fields: Fields,
@@ -191,7 +175,7 @@ fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> 
                 agents.iter().map(|a| a.id.as_str()),
             )),
             Arc::new(StringArray::from_iter_values(
-                agents.iter().map(|a| class_name(a.class)),
+                agents.iter().map(|a| a.class.as_str()),
             )),
             a_f64(&|a| a.center.x),
             a_f64(&|a| a.center.y),
@@ -382,7 +366,7 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
             let (ax, ay, ah, av, al, aw) = (col(2), col(3), col(4), col(5), col(6), col(7));
             let mut agent_rows = Vec::with_capacity(ag.len());
             for j in 0..ag.len() {
-                let class = class_from(classes.value(j)).ok_or_else(|| {
+                let class = AgentClass::parse(classes.value(j)).ok_or_else(|| {
                     format_err(path, format!("unknown agent class {}", classes.value(j)))
                 })?;
                 agent_rows.push(Agent {

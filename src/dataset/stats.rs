@@ -8,6 +8,7 @@ use super::STOPPED_MPS;
 use super::collect::{CollectError, Manifest};
 use super::shard;
 use crate::plot::{Series, bin_uniform, histogram_png};
+use crate::sim::OutcomeKind;
 
 #[derive(Debug, Clone, Serialize)]
 pub struct MeanStd {
@@ -50,7 +51,7 @@ pub struct Stats {
     /// Every collected episode.
     pub collected: Table,
     pub attempts: u64,
-    pub outcomes: BTreeMap<String, u64>,
+    pub outcomes: BTreeMap<OutcomeKind, u64>,
     pub curation_rule: String,
     /// (a, kappa) bin counts before and after curation, accel-major (see `dataset::curate`).
     pub bins_before: Vec<u64>,
@@ -95,7 +96,7 @@ fn table(rows: &[&Row], episodes: usize) -> Table {
         roundabout_frames: round,
         urban_pct: pct(frames - round),
         roundabout_pct: pct(round),
-        hours: frames as f64 * crate::vehicle::DT_SECS / 3600.0,
+        hours: frames as f64 * crate::protocol::DT_SECS / 3600.0,
         speed_mps: mean_std(&speed),
         accel_mps2: mean_std(&accel),
         abs_kappa_per_m: mean_std(&kappa),

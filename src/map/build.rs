@@ -150,8 +150,8 @@ fn stop_controlled_junctions(crop: &OsmData, net_text: &str) -> Result<NodeTypeP
         let (Some(p), Some(q)) = (crop.nodes.get(&a), crop.nodes.get(&b)) else {
             return f64::INFINITY;
         };
-        let dy = (p.lat_deg - q.lat_deg) * 111_132.954;
-        let dx = (p.lon_deg - q.lon_deg) * 111_132.954 * p.lat_deg.to_radians().cos();
+        let dy = (p.lat_deg - q.lat_deg) * crate::osm::M_PER_DEG_LAT;
+        let dx = (p.lon_deg - q.lon_deg) * crate::osm::M_PER_DEG_LAT * p.lat_deg.to_radians().cos();
         dx.hypot(dy)
     };
     let mut stopped: BTreeMap<i64, usize> = BTreeMap::new();

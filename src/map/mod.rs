@@ -103,10 +103,70 @@ pub struct Lane {
     pub for_vehicles: bool,
 }
 
+/// SUMO's junction types (`type` of `<junction>`); the rest keep their name.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum JunctionKind {
+    Priority,
+    PriorityStop,
+    TrafficLight,
+    TrafficLightRightOnRed,
+    RightBeforeLeft,
+    LeftBeforeRight,
+    AllwayStop,
+    Unregulated,
+    Zipper,
+    DeadEnd,
+    Internal,
+    Other(String),
+}
+
+impl JunctionKind {
+    pub fn parse(s: &str) -> Self {
+        match s {
+            "priority" => JunctionKind::Priority,
+            "priority_stop" => JunctionKind::PriorityStop,
+            "traffic_light" => JunctionKind::TrafficLight,
+            "traffic_light_right_on_red" => JunctionKind::TrafficLightRightOnRed,
+            "right_before_left" => JunctionKind::RightBeforeLeft,
+            "left_before_right" => JunctionKind::LeftBeforeRight,
+            "allway_stop" => JunctionKind::AllwayStop,
+            "unregulated" => JunctionKind::Unregulated,
+            "zipper" => JunctionKind::Zipper,
+            "dead_end" => JunctionKind::DeadEnd,
+            "internal" => JunctionKind::Internal,
+            other => JunctionKind::Other(other.to_owned()),
+        }
+    }
+
+    /// SUMO's name for it.
+    pub fn as_str(&self) -> &str {
+        match self {
+            JunctionKind::Priority => "priority",
+            JunctionKind::PriorityStop => "priority_stop",
+            JunctionKind::TrafficLight => "traffic_light",
+            JunctionKind::TrafficLightRightOnRed => "traffic_light_right_on_red",
+            JunctionKind::RightBeforeLeft => "right_before_left",
+            JunctionKind::LeftBeforeRight => "left_before_right",
+            JunctionKind::AllwayStop => "allway_stop",
+            JunctionKind::Unregulated => "unregulated",
+            JunctionKind::Zipper => "zipper",
+            JunctionKind::DeadEnd => "dead_end",
+            JunctionKind::Internal => "internal",
+            JunctionKind::Other(s) => s,
+        }
+    }
+}
+
+impl std::fmt::Display for JunctionKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct Junction {
     pub sumo_id: String,
-    pub kind: String,
+    pub kind: JunctionKind,
     pub center: Vec2,
     pub shape: Option<Polygon>,
     pub inc_lanes: Vec<LaneId>,
@@ -144,6 +204,14 @@ impl LinkState {
             c => LinkState::Other(c),
         }
     }
+    /// The ego must give way here: a yield, stop or all-way-stop link, or one of equal rank.
+    pub fn is_minor(self) -> bool {
+        matches!(
+            self,
+            LinkState::Minor | LinkState::Stop | LinkState::AllWayStop | LinkState::Equal
+        )
+    }
+
     pub fn letter(self) -> char {
         match self {
             LinkState::Major => 'M',
@@ -458,7 +526,7 @@ impl Map {
                     .map(Polygon::new);
                 Junction {
                     sumo_id: j.id.clone(),
-                    kind: j.junction_type.clone(),
+                    kind: JunctionKind::parse(&j.junction_type),
                     center: v2(j.x, j.y),
                     shape,
                     inc_lanes: lane_list(&j.inc_lanes),
@@ -675,8 +743,8 @@ impl Map {
             }
         }
         for j in &self.junctions {
-            if j.kind != "dead_end"
-                && j.kind != "internal"
+            if j.kind != JunctionKind::DeadEnd
+                && j.kind != JunctionKind::Internal
                 && j.shape.as_ref().is_none_or(|s| s.area_m2() <= 0.0)
             {
                 v.push(format!("junction {} ({}) has no shape", j.sumo_id, j.kind));
@@ -702,7 +770,7 @@ impl Map {
             }
             let dead_end = edge
                 .to
-                .is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
+                .is_some_and(|j| self.junctions[j.idx()].kind == JunctionKind::DeadEnd);
             let leaves = self.out_connections[i]
                 .iter()
                 .any(|c| self.lane(self.connections[*c].to_lane).for_vehicles);
@@ -826,8 +894,9 @@ impl Map {
 
     /// Edges where traffic can enter (start at a dead end) and leave (end at one), sorted by id.
     pub fn fringe_edges(&self) -> (Vec<EdgeId>, Vec<EdgeId>) {
-        let is_dead =
-            |j: Option<JunctionId>| j.is_some_and(|j| self.junctions[j.idx()].kind == "dead_end");
+        let is_dead = |j: Option<JunctionId>| {
+            j.is_some_and(|j| self.junctions[j.idx()].kind == JunctionKind::DeadEnd)
+        };
         let vehicle = |e: &Edge| {
             e.function == EdgeFunction::Normal && e.lanes.iter().any(|l| self.lane(*l).for_vehicles)
         };

@@ -7,7 +7,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 pub mod pbf;
-pub mod synth;
+
+/// Metres per degree of latitude near 45 N (the local flat-earth scale of small extracts).
+pub const M_PER_DEG_LAT: f64 = 111_132.954;
 
 #[derive(Debug, thiserror::Error)]
 pub enum OsmError {

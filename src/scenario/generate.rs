@@ -3,20 +3,16 @@
 //! scenario's name, and write `scenarios/NAME.toml`. Run by `flowsim scenarios generate`.
 use std::path::Path;
 
+use super::synth::CatalogEntry;
+use super::{Category, ObstaclePlacement, StartDraw, round};
 use super::{
     Endpoint, EntryDensity, INITIAL_CONDITIONS, InitialCondition, QueueSpec, RouteSpec, Scenario,
     StaticObstacleSpec, TrafficSpec, VehicleMix,
 };
 use crate::map::{EdgeFunction, Map, MapError};
 use crate::osm::OsmData;
-use crate::osm::synth::{CatalogEntry, Category};
 use crate::rng::SplitMix64;
 use crate::runtime::Runtime;
-
-fn round(v: f64, digits: i32) -> f64 {
-    let k = 10f64.powi(digits);
-    (v * k).round() / k
-}
 
 /// Builds the entry's net under `root/sumo_nets` and returns its scenario.
 pub fn scenario_for(
@@ -148,7 +144,7 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
         vec![StaticObstacleSpec {
             lane: l.sumo_id.clone(),
             pos_m: round(l.length_m * rng.range(0.3, 0.6), 1),
-            placement: "roadside".to_owned(),
+            placement: ObstaclePlacement::Roadside,
         }]
     };
     let traffic = TrafficSpec {
@@ -180,12 +176,14 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
                 .edge_by_name(&route.edges[0])
                 .and_then(|e| map.edge(e).lanes.first().map(|l| map.lane(*l).speed_mps))
                 .unwrap_or(10.0);
+            let seed = rng.next_u64() >> 33;
+            let start = StartDraw::draw(&mut rng);
             InitialCondition {
                 index: k as u32,
-                seed: rng.next_u64() >> 33,
+                seed,
                 route: route.id.clone(),
-                spawn_time_secs: round(rng.range(5.0, 40.0), 1),
-                initial_speed_mps: round(first_lane_speed * rng.range(0.0, 0.6), 2),
+                spawn_time_secs: start.spawn_time_secs,
+                initial_speed_mps: start.initial_speed_mps(first_lane_speed),
             }
         })
         .collect();
@@ -195,7 +193,7 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
         split: entry.split,
         category: entry.category,
         description: entry.description.clone(),
-        bbox: entry.bbox.to_array(),
+        bbox: entry.bbox,
         max_duration_secs: round(40.0 + longest / 3.0, 0),
         entries,
         exits,

@@ -7,12 +7,58 @@ use serde::{Deserialize, Serialize};
 
 use crate::map::Map;
 use crate::osm::BBox;
-pub use crate::osm::synth::{Category, Split};
-
+use crate::rng::SplitMix64;
 pub mod generate;
+pub mod synth;
 
 /// Every scenario has this many fixed initial conditions (the paper's protocol).
 pub const INITIAL_CONDITIONS: usize = 10;
+
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum Split {
+    Id,
+    Ood,
+}
+
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    PartialOrd,
+    Ord,
+    serde::Serialize,
+    serde::Deserialize,
+    clap::ValueEnum,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum Category {
+    Street,
+    Tjunction,
+    Crossroad,
+    Roundabout,
+    Highway,
+    Heldout,
+}
+
+impl Category {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Category::Street => "street",
+            Category::Tjunction => "tjunction",
+            Category::Crossroad => "crossroad",
+            Category::Roundabout => "roundabout",
+            Category::Highway => "highway",
+            Category::Heldout => "heldout",
+        }
+    }
+}
+
+impl Split {}
 
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
@@ -42,8 +88,9 @@ pub struct Scenario {
     pub split: Split,
     pub category: Category,
     pub description: String,
-    /// W, S, E, N in degrees: the crop of `osm/parma.osm`.
-    pub bbox: [f64; 4],
+    /// The crop of `osm/parma.osm`; in the file, `[W, S, E, N]` in degrees.
+    #[serde(with = "bbox_array")]
+    pub bbox: BBox,
     /// Beyond this the episode ends as a timeout.
     pub max_duration_secs: f64,
     pub entries: Vec<Endpoint>,
@@ -117,8 +164,7 @@ pub struct QueueSpec {
 pub struct StaticObstacleSpec {
     pub lane: String,
     pub pos_m: f64,
-    /// "roadside" (half on the kerb) or "lane" (blocking the lane).
-    pub placement: String,
+    pub placement: ObstaclePlacement,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -129,6 +175,61 @@ pub struct InitialCondition {
     pub route: String,
     pub spawn_time_secs: f64,
     pub initial_speed_mps: f64,
+}
+
+/// A scenario file's bbox: `[W, S, E, N]`, checked when it is read.
+mod bbox_array {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    use crate::osm::BBox;
+
+    pub fn serialize<S: Serializer>(b: &BBox, s: S) -> Result<S::Ok, S::Error> {
+        b.to_array().serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<BBox, D::Error> {
+        BBox::from_array(<[f64; 4]>::deserialize(d)?).map_err(serde::de::Error::custom)
+    }
+}
+
+/// Where a static obstacle stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ObstaclePlacement {
+    /// Half on the kerb beside the edge's rightmost lane.
+    Roadside,
+    /// Blocking the lane.
+    Lane,
+}
+
+/// The random part of an initial condition, drawn alike for the fixed ones (`generate`) and for
+/// data collection: when the ego spawns, and how fast, as a share of the speed limit where its
+/// route starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StartDraw {
+    pub spawn_time_secs: f64,
+    pub speed_share: f64,
+}
+
+impl StartDraw {
+    pub fn draw(rng: &mut SplitMix64) -> Self {
+        let spawn_time_secs = round(rng.range(5.0, 40.0), 1);
+        let speed_share = rng.range(0.0, 0.6);
+        Self {
+            spawn_time_secs,
+            speed_share,
+        }
+    }
+
+    pub fn initial_speed_mps(&self, speed_limit_mps: f64) -> f64 {
+        round(speed_limit_mps * self.speed_share, 2)
+    }
+}
+
+/// `v` rounded to `digits` decimals: what the scenario files store.
+pub(crate) fn round(v: f64, digits: i32) -> f64 {
+    let k = 10f64.powi(digits);
+    (v * k).round() / k
 }
 
 /// Scenario names are identifiers, so a name can never escape the scenarios folder.
@@ -193,10 +294,6 @@ impl Scenario {
         toml::to_string(self).unwrap_or_default()
     }
 
-    pub fn bbox(&self) -> Result<BBox, crate::osm::OsmError> {
-        BBox::from_array(self.bbox)
-    }
-
     /// Where the scenario's net lives under the project root.
     pub fn net_path(&self, root: &Path) -> PathBuf {
         root.join("sumo_nets")
@@ -222,7 +319,6 @@ impl Scenario {
                 format!("{:?} differs from the file name {stem:?}", self.name),
             ));
         }
-        self.bbox().map_err(|e| bad("bbox", e.to_string()))?;
         if self.max_duration_secs.is_nan() || self.max_duration_secs <= 0.0 {
             return Err(bad(
                 "max_duration_secs",

@@ -7,15 +7,14 @@ pub mod runner;
 
 use sha2::{Digest, Sha256};
 
-use crate::geom::{OrientedBox, v2};
+use crate::geom::{OrientedBox, heading_vec};
 use crate::map::{DrivableArea, Map};
+use crate::protocol::DT_SECS;
 use crate::scenario::{InitialCondition, Scenario};
 use crate::traffic::{EgoPlacement, TrafficBackend, TrafficFrame};
-use crate::vehicle::{Control, DT_SECS, EgoState, VehicleModel, VehicleParams};
+use crate::vehicle::{Control, EgoState, VehicleModel, VehicleParams};
 pub use route::EgoRoute;
 
-/// The planner's horizon: 64 controls, 3.2 s.
-pub const HORIZON: usize = 64;
 /// The episode succeeds when the ego's centre is this close to the end of its route.
 pub const SUCCESS_MARGIN_M: f64 = 3.0;
 /// Longest extra wait for free space at the spawn point after the spawn time.
@@ -65,15 +64,51 @@ pub enum Outcome {
     Error { cause: String },
 }
 
-impl Outcome {
-    pub fn label(&self) -> &'static str {
+/// An [`Outcome`] without its details: what shards, tables and counts are keyed by.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "snake_case")]
+// Alphabetical, so that maps keyed by it sort as their JSON keys do.
+pub enum OutcomeKind {
+    Collision,
+    Error,
+    OutOfRoute,
+    Success,
+    Timeout,
+}
+
+impl OutcomeKind {
+    pub fn label(self) -> &'static str {
         match self {
-            Outcome::Success => "success",
-            Outcome::OutOfRoute => "out_of_route",
-            Outcome::Timeout => "timeout",
-            Outcome::Collision { .. } => "collision",
-            Outcome::Error { .. } => "error",
+            OutcomeKind::Success => "success",
+            OutcomeKind::OutOfRoute => "out_of_route",
+            OutcomeKind::Timeout => "timeout",
+            OutcomeKind::Collision => "collision",
+            OutcomeKind::Error => "error",
         }
+    }
+}
+
+impl std::fmt::Display for OutcomeKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.label())
+    }
+}
+
+impl Outcome {
+    pub fn kind(&self) -> OutcomeKind {
+        match self {
+            Outcome::Success => OutcomeKind::Success,
+            Outcome::OutOfRoute => OutcomeKind::OutOfRoute,
+            Outcome::Timeout => OutcomeKind::Timeout,
+            Outcome::Collision { .. } => OutcomeKind::Collision,
+            Outcome::Error { .. } => OutcomeKind::Error,
+        }
+    }
+
+    pub fn label(&self) -> &'static str {
+        self.kind().label()
     }
 }
 
@@ -229,7 +264,7 @@ const CORNER_NAMES: [&str; 4] = ["front_left", "rear_left", "rear_right", "front
 
 fn footprint(ego: &EgoState, p: &VehicleParams) -> OrientedBox {
     OrientedBox {
-        center: v2(ego.x_m, ego.y_m),
+        center: ego.position(),
         heading_rad: ego.heading_rad,
         length_m: p.length_m,
         width_m: p.width_m,
@@ -238,7 +273,7 @@ fn footprint(ego: &EgoState, p: &VehicleParams) -> OrientedBox {
 
 fn placement(ego: &EgoState, p: &VehicleParams) -> EgoPlacement {
     EgoPlacement {
-        center: v2(ego.x_m, ego.y_m),
+        center: ego.position(),
         heading_rad: ego.heading_rad,
         speed_mps: ego.speed_mps,
         length_m: p.length_m,
@@ -315,7 +350,7 @@ pub fn step(
         }
     };
     state.step += 1;
-    let center = v2(state.ego.x_m, state.ego.y_m);
+    let center = state.ego.position();
     let lookahead = (state.ego.speed_mps * DT_SECS * 4.0).max(5.0);
     state.progress_m = ctx
         .route
@@ -366,10 +401,7 @@ pub fn step(
     }
     if let Some(with) = first_collision(&ego_box, frame) {
         if let Some(a) = frame.agents.iter().find(|a| a.id == with) {
-            let ahead = (a.center - ego_box.center).dot(&v2(
-                state.ego.heading_rad.cos(),
-                state.ego.heading_rad.sin(),
-            ));
+            let ahead = (a.center - ego_box.center).dot(&heading_vec(state.ego.heading_rad));
             let side = if ahead > ego_box.length_m / 2.0 {
                 "front"
             } else if ahead < -ego_box.length_m / 2.0 {
@@ -399,9 +431,14 @@ pub fn step(
     None
 }
 
-/// Where the ego starts: on its route's centreline, its rear 1 m past the route's start.
+/// How far along its route the ego's centre starts: its rear 1 m past the route's start.
+pub fn spawn_progress_m(params: &VehicleParams) -> f64 {
+    params.length_m / 2.0 + 1.0
+}
+
+/// Where the ego starts: on its route's centreline at [`spawn_progress_m`].
 pub fn spawn_state(route: &EgoRoute, params: &VehicleParams, ic: &InitialCondition) -> EgoState {
-    let s = params.length_m / 2.0 + 1.0;
+    let s = spawn_progress_m(params);
     let p = route.centerline.point_at(s);
     EgoState {
         x_m: p.x,
@@ -424,7 +461,7 @@ pub fn run_episode(
 ) -> EpisodeSummary {
     let ego = spawn_state(ctx.route, &ctx.params, ic);
     vehicle.reset(&ego);
-    let mut state = SimState::new(ego, ctx.params.length_m / 2.0 + 1.0, 0.0);
+    let mut state = SimState::new(ego, spawn_progress_m(&ctx.params), 0.0);
     let outcome = (|| -> Outcome {
         let mut spawn_box = footprint(&ego, &ctx.params);
         spawn_box.length_m += 4.0;

@@ -6,13 +6,13 @@ use std::fmt::Write as _;
 
 use crate::map::{EdgeFunction, Map};
 use crate::rng::SplitMix64;
-use crate::scenario::{EntryDensity, Scenario};
+use crate::scenario::{EntryDensity, ObstaclePlacement, Scenario};
+use crate::vehicle::VehicleParams;
 
 /// The ego's vType: a mid-size SUV like the paper's Lexus RX 350h. speedFactor 2 keeps SUMO from
 /// clamping the speed implied by our moves.
 pub const EGO_TYPE: &str = "ego";
-pub const EGO_LENGTH_M: f64 = 4.89;
-pub const EGO_WIDTH_M: f64 = 1.90;
+const EGO: VehicleParams = VehicleParams::mid_size_suv();
 /// Prefix of the vTypes of static obstacles (parked or broken-down vehicles).
 pub const STATIC_PREFIX: &str = "static";
 
@@ -172,7 +172,7 @@ pub fn roadside_obstacles(scenario: &Scenario, map: &Map) -> Vec<crate::traffic:
         .static_obstacles
         .iter()
         .enumerate()
-        .filter(|(_, o)| o.placement == "roadside")
+        .filter(|(_, o)| o.placement == ObstaclePlacement::Roadside)
     {
         let Some(named) = map.lane_by_name(&o.lane) else {
             continue;
@@ -192,7 +192,7 @@ pub fn roadside_obstacles(scenario: &Scenario, map: &Map) -> Vec<crate::traffic:
             .pos_m
             .clamp(length_m, (lane.shape.length_m() - length_m).max(length_m));
         let h = lane.shape.heading_at(s);
-        let right = crate::geom::v2(h.sin(), -h.cos());
+        let right = -crate::geom::left_vec(h);
         let center = lane.shape.point_at(s) + right * (lane.width_m / 2.0 + ROADSIDE_OFFSET_M);
         out.push(crate::traffic::Agent {
             id: format!("{STATIC_PREFIX}{si}"),
@@ -214,7 +214,8 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
     let mut types = String::new();
     let _ = writeln!(
         types,
-        r#"    <vType id="{EGO_TYPE}" vClass="passenger" length="{EGO_LENGTH_M}" width="{EGO_WIDTH_M}" minGap="0.5" accel="2" decel="3" emergencyDecel="9" maxSpeed="50" speedFactor="2" speedDev="0" carFollowModel="IDM" color="0,200,255"/>"#
+        r#"    <vType id="{EGO_TYPE}" vClass="passenger" length="{}" width="{}" minGap="0.5" accel="2" decel="3" emergencyDecel="9" maxSpeed="50" speedFactor="2" speedDev="0" carFollowModel="IDM" color="0,200,255"/>"#,
+        EGO.length_m, EGO.width_m
     );
     let _ = writeln!(
         types,
@@ -362,7 +363,7 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         .static_obstacles
         .iter()
         .enumerate()
-        .filter(|(_, o)| o.placement == "lane")
+        .filter(|(_, o)| o.placement == ObstaclePlacement::Lane)
     {
         let Some(named) = map.lane_by_name(&o.lane) else {
             continue;

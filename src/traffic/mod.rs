@@ -6,7 +6,7 @@ pub mod sumo;
 
 use std::path::PathBuf;
 
-use crate::geom::{OrientedBox, Vec2, v2};
+use crate::geom::{OrientedBox, Vec2, heading_vec, v2};
 use crate::map::Map;
 use crate::runtime::Runtime;
 use crate::scenario::Scenario;
@@ -27,6 +27,33 @@ pub enum AgentClass {
 }
 
 impl AgentClass {
+    const ALL: [AgentClass; 7] = [
+        AgentClass::Car,
+        AgentClass::Truck,
+        AgentClass::Bus,
+        AgentClass::Motorcycle,
+        AgentClass::Bicycle,
+        AgentClass::Pedestrian,
+        AgentClass::Static,
+    ];
+
+    /// Its name in shards and summaries (as serde writes it).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            AgentClass::Car => "car",
+            AgentClass::Truck => "truck",
+            AgentClass::Bus => "bus",
+            AgentClass::Motorcycle => "motorcycle",
+            AgentClass::Bicycle => "bicycle",
+            AgentClass::Pedestrian => "pedestrian",
+            AgentClass::Static => "static",
+        }
+    }
+
+    pub fn parse(name: &str) -> Option<AgentClass> {
+        Self::ALL.into_iter().find(|c| c.as_str() == name)
+    }
+
     fn from_sumo(vclass: &str, type_id: &str) -> AgentClass {
         if type_id.starts_with(demand::STATIC_PREFIX) {
             return AgentClass::Static;
@@ -80,7 +107,52 @@ pub fn nav_deg_from_heading(heading_rad: f64) -> f64 {
 #[derive(Debug, Clone, PartialEq)]
 pub struct LightState {
     pub tl_id: String,
+    /// SUMO's state letters, one per link index.
     pub state: String,
+}
+
+impl LightState {
+    /// The signal link `link_index` shows (dark past the end of the state string).
+    pub fn signal(&self, link_index: usize) -> SignalState {
+        self.state
+            .chars()
+            .nth(link_index)
+            .map_or(SignalState::Dark, SignalState::from_letter)
+    }
+}
+
+/// What a traffic light shows one link, grouped the way a driver (and the raster) reads SUMO's
+/// letters: r/R red, u red-yellow and s (stop, then go) hold the car at the line; y/Y yellow;
+/// G a protected green; g a permissive green (yield to oncoming traffic and crossers); o/O and
+/// anything else, dark.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SignalState {
+    Stop,
+    Yellow,
+    Green,
+    PermissiveGreen,
+    Dark,
+}
+
+impl SignalState {
+    pub fn from_letter(letter: char) -> Self {
+        match letter {
+            'r' | 'R' | 's' | 'u' => SignalState::Stop,
+            'y' | 'Y' => SignalState::Yellow,
+            'G' => SignalState::Green,
+            'g' => SignalState::PermissiveGreen,
+            _ => SignalState::Dark,
+        }
+    }
+
+    /// The state link `link_index` of light `tl_id` shows in `lights` (dark where the light is
+    /// not reported).
+    pub fn of(lights: &[LightState], tl_id: &str, link_index: usize) -> Self {
+        lights
+            .iter()
+            .find(|l| l.tl_id == tl_id)
+            .map_or(SignalState::Dark, |l| l.signal(link_index))
+    }
 }
 
 /// What the traffic looks like after a step.
@@ -170,7 +242,7 @@ impl SumoTraffic {
     }
 
     fn place(&mut self, p: &EgoPlacement) -> Result<(), SumoError> {
-        let front = p.center + v2(p.heading_rad.cos(), p.heading_rad.sin()) * (p.length_m / 2.0);
+        let front = p.center + heading_vec(p.heading_rad) * (p.length_m / 2.0);
         self.sumo.move_ego(
             EGO_ID,
             front.x,
@@ -189,8 +261,8 @@ impl SumoTraffic {
                 continue;
             };
             let heading_rad = heading_from_nav_deg(m.angle_deg);
-            let center = v2(m.front_x_m, m.front_y_m)
-                - v2(heading_rad.cos(), heading_rad.sin()) * (info.length_m / 2.0);
+            let center =
+                v2(m.front_x_m, m.front_y_m) - heading_vec(heading_rad) * (info.length_m / 2.0);
             let agent = Agent {
                 class: AgentClass::from_sumo(&info.vclass, &info.type_id),
                 id,
@@ -253,6 +325,48 @@ impl TrafficBackend for SumoTraffic {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn agent_class_names_are_serdes_and_parse_back() {
+        for c in AgentClass::ALL {
+            let json = serde_json::to_string(&c).expect("json");
+            assert_eq!(json, format!("\"{}\"", c.as_str()));
+            assert_eq!(AgentClass::parse(c.as_str()), Some(c));
+        }
+        assert_eq!(AgentClass::parse("tram"), None);
+    }
+
+    #[test]
+    fn signal_letters_group_as_a_driver_reads_them() {
+        let states: Vec<SignalState> = "rRsuyYGgoOx"
+            .chars()
+            .map(SignalState::from_letter)
+            .collect();
+        use SignalState::*;
+        assert_eq!(
+            states,
+            [
+                Stop,
+                Stop,
+                Stop,
+                Stop,
+                Yellow,
+                Yellow,
+                Green,
+                PermissiveGreen,
+                Dark,
+                Dark,
+                Dark
+            ]
+        );
+        let light = LightState {
+            tl_id: "j".into(),
+            state: "rG".into(),
+        };
+        assert_eq!(light.signal(1), Green);
+        assert_eq!(light.signal(5), Dark);
+        assert_eq!(SignalState::of(&[light], "other", 0), Dark);
+    }
 
     #[test]
     fn navigational_angles_convert_both_ways() {

@@ -52,7 +52,7 @@ impl SumoConfig {
         Self {
             net_file: net_file.into(),
             route_files: Vec::new(),
-            step_length_secs: 0.05,
+            step_length_secs: crate::protocol::DT_SECS,
             seed,
             extra_args: Vec::new(),
         }

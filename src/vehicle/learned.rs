@@ -9,7 +9,9 @@ use tch::nn::{self, Module, OptimizerConfig};
 use tch::{Device, Tensor};
 
 use super::plant::{Plant, PlantParams};
-use super::{Control, DT_SECS, EgoState, VehicleError, VehicleModel, bicycle_step};
+use super::{Control, EgoState, VehicleError, VehicleModel, bicycle_step};
+use crate::geom::v2;
+use crate::protocol::{DT_SECS, HORIZON};
 use crate::rng::SplitMix64;
 
 /// Per history entry: vx, vy, yaw rate, commanded a, commanded kappa.
@@ -242,9 +244,9 @@ impl VehicleModel for LearnedDynamics {
     }
     fn step(&mut self, c: Control, _dt_secs: f64) -> Result<EgoState, VehicleError> {
         let d = self.predict(c.clamped())?;
-        let (cs, sn) = (self.pose.heading_rad.cos(), self.pose.heading_rad.sin());
-        self.pose.x_m += cs * d[0] - sn * d[1];
-        self.pose.y_m += sn * d[0] + cs * d[1];
+        let moved = self.pose.pose().world_from_ego_dir(v2(d[0], d[1]));
+        self.pose.x_m += moved.x;
+        self.pose.y_m += moved.y;
         self.pose.heading_rad = crate::geom::wrap_angle(self.pose.heading_rad + d[2]);
         self.vx = (self.vx + d[3]).max(0.0);
         self.vy += d[4];
@@ -331,11 +333,10 @@ pub fn excitation_rollouts(
 }
 
 fn target(a: &Sample, b: &Sample) -> [f64; OUTPUTS] {
-    let (c, s) = (a.pose.heading_rad.cos(), a.pose.heading_rad.sin());
-    let (dx, dy) = (b.pose.x_m - a.pose.x_m, b.pose.y_m - a.pose.y_m);
+    let d = a.pose.pose().ego_from_world(b.pose.position());
     [
-        c * dx + s * dy,
-        -s * dx + c * dy,
+        d.x,
+        d.y,
         crate::geom::wrap_angle(b.pose.heading_rad - a.pose.heading_rad),
         b.vx - a.vx,
         b.vy - a.vy,
@@ -537,7 +538,6 @@ pub struct DynamicsEval {
 /// One-step and 64-step open-loop errors against the plant on held-out rollouts (a seed the
 /// training never saw): the learned model and the kinematic bicycle.
 pub fn evaluate(model: &mut LearnedDynamics, seed: u64, windows: usize) -> DynamicsEval {
-    const HORIZON: usize = 64;
     let h = model.cfg.history;
     let data = excitation_rollouts(model.cfg.train.plant, windows, h + HORIZON + 1, seed);
     let mut acc: [Vec<Vec<f64>>; 2] = [vec![Vec::new(); 6], vec![Vec::new(); 6]];

@@ -1,12 +1,8 @@
 //! The ego vehicle: its parameters and the kinematic bicycle driven by (acceleration,
 //! curvature). The reference point is the box centre; curvature is that of the centre's path.
 
-/// The paper's control bounds.
-pub const ACCEL_MIN_MPS2: f64 = -3.0;
-pub const ACCEL_MAX_MPS2: f64 = 2.0;
-pub const KAPPA_MAX_PER_M: f64 = 0.2;
-/// 20 Hz simulation and re-planning.
-pub const DT_SECS: f64 = 0.05;
+use crate::geom::{Pose2, Vec2, v2};
+use crate::protocol::{ACCEL_MAX_MPS2, ACCEL_MIN_MPS2, DT_SECS, KAPPA_MAX_PER_M};
 
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct VehicleParams {
@@ -37,6 +33,20 @@ pub struct EgoState {
     pub y_m: f64,
     pub heading_rad: f64,
     pub speed_mps: f64,
+}
+
+impl EgoState {
+    pub fn position(&self) -> Vec2 {
+        v2(self.x_m, self.y_m)
+    }
+
+    pub fn pose(&self) -> Pose2 {
+        Pose2 {
+            x_m: self.x_m,
+            y_m: self.y_m,
+            heading_rad: self.heading_rad,
+        }
+    }
 }
 
 /// One control: longitudinal acceleration and path curvature.
@@ -255,16 +265,27 @@ impl VehicleModel for plant::Plant {
     }
 }
 
-/// The ego's vehicle models by name: `learned` (the deep dynamics model in `dynamics_dir`),
-/// `plant` (the reference plant it was trained on) or `kinematic`.
-pub fn by_name(
-    kind: &str,
+/// The ego's vehicle models: the deep dynamics model (as in the paper), the reference plant it
+/// was trained on, or the kinematic bicycle.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum VehicleKind {
+    Learned,
+    Plant,
+    Kinematic,
+}
+
+/// The ego's vehicle model of `kind`; the learned one is loaded from `dynamics_dir`.
+pub fn by_kind(
+    kind: VehicleKind,
     dynamics_dir: &std::path::Path,
 ) -> Result<Box<dyn VehicleModel>, learned::DynamicsError> {
     let params = VehicleParams::mid_size_suv();
     Ok(match kind {
-        "kinematic" => Box::new(Kinematic::new(&params)),
-        "plant" => Box::new(plant::Plant::new(
+        VehicleKind::Kinematic => Box::new(Kinematic::new(&params)),
+        VehicleKind::Plant => Box::new(plant::Plant::new(
             plant::PlantParams::suv(),
             &EgoState {
                 x_m: 0.0,
@@ -274,12 +295,6 @@ pub fn by_name(
             },
             DT_SECS,
         )),
-        "learned" => Box::new(learned::LearnedDynamics::load(dynamics_dir)?),
-        other => {
-            return Err(learned::DynamicsError::Load {
-                path: dynamics_dir.display().to_string(),
-                cause: format!("unknown vehicle model {other:?} (learned, plant or kinematic)"),
-            });
-        }
+        VehicleKind::Learned => Box::new(learned::LearnedDynamics::load(dynamics_dir)?),
     })
 }

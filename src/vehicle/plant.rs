@@ -6,7 +6,8 @@
 //! gravity, taken as the box centre.
 use std::collections::VecDeque;
 
-use super::{Control, EgoState};
+use super::{Control, EgoState, VehicleParams};
+use crate::geom::{Pose2, v2};
 
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlantParams {
@@ -37,13 +38,16 @@ pub struct PlantParams {
 }
 
 impl PlantParams {
-    /// A 2000 kg SUV with a 2.79 m wheelbase.
+    /// The ego (a 2000 kg SUV with a 2.79 m wheelbase, [`VehicleParams::mid_size_suv`]) with
+    /// its centre of gravity 1.25 m behind the front axle.
     pub const fn suv() -> Self {
+        const CAR: VehicleParams = VehicleParams::mid_size_suv();
+        const LF_M: f64 = 1.25;
         Self {
-            mass_kg: 2000.0,
+            mass_kg: CAR.mass_kg,
             yaw_inertia_kgm2: 3800.0,
-            lf_m: 1.25,
-            lr_m: 1.54,
+            lf_m: LF_M,
+            lr_m: CAR.wheelbase_m - LF_M,
             cf_n_per_rad: 90_000.0,
             cr_n_per_rad: 110_000.0,
             mu: 0.9,
@@ -157,9 +161,14 @@ impl Plant {
             self.vy_mps = w * vy_dyn + (1.0 - w) * vy_kin;
             self.yaw_rate_rad_per_s = w * r_dyn + (1.0 - w) * r_kin;
             self.vx_mps = vx_new;
-            let (cpsi, spsi) = (self.heading_rad.cos(), self.heading_rad.sin());
-            self.x_m += (self.vx_mps * cpsi - self.vy_mps * spsi) * h;
-            self.y_m += (self.vx_mps * spsi + self.vy_mps * cpsi) * h;
+            let pose = Pose2 {
+                x_m: self.x_m,
+                y_m: self.y_m,
+                heading_rad: self.heading_rad,
+            };
+            let v_world = pose.world_from_ego_dir(v2(self.vx_mps, self.vy_mps));
+            self.x_m += v_world.x * h;
+            self.y_m += v_world.y * h;
             self.heading_rad =
                 crate::geom::wrap_angle(self.heading_rad + self.yaw_rate_rad_per_s * h);
         }
@@ -169,7 +178,17 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vehicle::DT_SECS;
+    use crate::protocol::DT_SECS;
+
+    #[test]
+    fn the_plant_is_the_ego_vehicle() {
+        let (plant, car) = (PlantParams::suv(), VehicleParams::mid_size_suv());
+        assert_eq!(
+            (plant.mass_kg, plant.wheelbase_m()),
+            (car.mass_kg, car.wheelbase_m)
+        );
+        assert_eq!(plant.lr_m, 1.54);
+    }
 
     fn run(start_speed: f64, c: Control, steps: usize) -> Plant {
         let mut p = Plant::new(

@@ -7,17 +7,20 @@
 //! (executed), `bev/*` (the 4 channels and a composite, every `bev_every` steps),
 //! `scalars/*` (speed, a, kappa, jerk, route progress) and `events` (text log). Timelines:
 //! `step` and `sim_time`.
+pub mod capture;
+
 use std::path::PathBuf;
 
 use rerun::RecordingStream;
 
 use crate::bev::{Bev, FrameInput, StaticLayers, render};
-use crate::geom::{Pose2, Vec2};
+use crate::geom::{Pose2, Vec2, left_vec};
 use crate::map::{EdgeFunction, LineKind, Map};
+use crate::protocol::DT_SECS;
 use crate::runtime::Runtime;
 use crate::sim::{EgoRoute, EpisodeSummary, Observer, StepRecord};
-use crate::traffic::AgentClass;
-use crate::vehicle::{DT_SECS, VehicleParams, rollout};
+use crate::traffic::{AgentClass, SignalState};
+use crate::vehicle::{VehicleParams, rollout};
 
 /// Where the recording goes.
 #[derive(Debug, Clone)]
@@ -178,7 +181,7 @@ impl RerunLogger {
         let lines = map.stop_lines();
         let (mut strips_l, mut colors) = (Vec::new(), Vec::new());
         for l in &lines {
-            let n = crate::geom::v2(-l.heading_rad.sin(), l.heading_rad.cos()) * (l.width_m / 2.0);
+            let n = left_vec(l.heading_rad) * (l.width_m / 2.0);
             strips_l.push(vec![xy(l.center + n), xy(l.center - n)]);
             colors.push(match l.kind {
                 LineKind::Yield => rerun::Color::from_rgb(255, 255, 255),
@@ -227,7 +230,7 @@ impl RerunLogger {
         rec.set_time_sequence("step", r.step as i64);
         rec.set_duration_secs("sim_time", r.time_secs);
         let ego_box = crate::geom::OrientedBox {
-            center: crate::geom::v2(r.ego.x_m, r.ego.y_m),
+            center: r.ego.position(),
             heading_rad: r.ego.heading_rad,
             length_m: self.params.length_m,
             width_m: self.params.width_m,
@@ -263,11 +266,13 @@ impl RerunLogger {
                 .and_then(|s| s.state.chars().nth(l.2))
                 .unwrap_or('O');
             pts.push(xy(l.0));
-            cols.push(match letter {
-                'g' | 'G' => rerun::Color::from_rgb(40, 230, 60),
-                'y' | 'Y' => rerun::Color::from_rgb(255, 210, 0),
-                'r' | 'R' | 's' | 'u' => rerun::Color::from_rgb(255, 40, 40),
-                _ => rerun::Color::from_rgb(128, 128, 128),
+            cols.push(match SignalState::from_letter(letter) {
+                SignalState::Green | SignalState::PermissiveGreen => {
+                    rerun::Color::from_rgb(40, 230, 60)
+                }
+                SignalState::Yellow => rerun::Color::from_rgb(255, 210, 0),
+                SignalState::Stop => rerun::Color::from_rgb(255, 40, 40),
+                SignalState::Dark => rerun::Color::from_rgb(128, 128, 128),
             });
             labels.push(letter.to_string());
         }
@@ -282,8 +287,8 @@ impl RerunLogger {
             .map_err(err)?;
         }
         let plan = rollout(r.ego, &r.plan.controls, DT_SECS, self.params.max_speed_mps);
-        let mut strip = vec![xy(crate::geom::v2(r.ego.x_m, r.ego.y_m))];
-        strip.extend(plan.iter().map(|s| xy(crate::geom::v2(s.x_m, s.y_m))));
+        let mut strip = vec![xy(r.ego.position())];
+        strip.extend(plan.iter().map(|s| xy(s.position())));
         rec.log(
             "world/plan",
             &rerun::LineStrips2D::new([strip])
@@ -291,7 +296,7 @@ impl RerunLogger {
                 .with_radii([0.25]),
         )
         .map_err(err)?;
-        self.path.push(xy(crate::geom::v2(r.ego.x_m, r.ego.y_m)));
+        self.path.push(xy(r.ego.position()));
         if r.step % 10 == 1 {
             rec.log(
                 "world/path",
@@ -341,7 +346,7 @@ impl RerunLogger {
             render(&self.layers, &frame, &mut self.bev);
             // PNG-encoded: a raster of mostly flat regions compresses ~50x.
             let size = self.bev.spec.size_px;
-            let composite = crate::bev::png::encode(
+            let composite = crate::fsutil::encode_png(
                 size,
                 size,
                 png::ColorType::Rgb,
@@ -354,7 +359,7 @@ impl RerunLogger {
             )
             .map_err(err)?;
             for (c, name) in crate::bev::png::CHANNEL_NAMES.iter().enumerate() {
-                let bytes = crate::bev::png::encode(
+                let bytes = crate::fsutil::encode_png(
                     size,
                     size,
                     png::ColorType::Grayscale,

@@ -1,5 +1,5 @@
 //! An observer that renders the raster of one chosen step (for `flowsim bev render`).
-use super::{Bev, FrameInput, RasterSpec, StaticLayers, render};
+use crate::bev::{Bev, FrameInput, RasterSpec, StaticLayers, render};
 use crate::geom::Pose2;
 use crate::sim::{EpisodeSummary, Observer, StepRecord};
 use crate::traffic::{Agent, LightState};

@@ -21,12 +21,15 @@
 //!   constraints and the curvatures of the footprint check.
 use std::collections::HashMap;
 
-use crate::geom::{OrientedBox, Vec2, v2, wrap_angle};
+use super::follow::{Idm, leader_gap};
+use crate::geom::{OrientedBox, Polyline, Vec2, heading_vec, wrap_angle};
 use crate::map::{EdgeFunction, LaneId, LinkState, Map, NearDrivable};
-use crate::planner::lane_follower::leader_gap;
-use crate::sim::{Driver, DriverError, EgoRoute, HORIZON, Observation, Plan};
+
+use crate::protocol::{DT_SECS, HORIZON, KAPPA_MAX_PER_M};
+use crate::sim::{Driver, DriverError, EgoRoute, Observation, Plan};
+use crate::traffic::{AgentClass, SignalState};
+use crate::vehicle::Control;
 use crate::vehicle::plant::PlantParams;
-use crate::vehicle::{ACCEL_MAX_MPS2, Control, DT_SECS, KAPPA_MAX_PER_M};
 
 #[derive(Debug, Clone)]
 pub struct ExpertParams {
@@ -39,6 +42,41 @@ pub struct ExpertParams {
     pub conflict_margin_secs: f64,
     /// An agent within this distance of the ego's junction path counts as crossing it, m.
     pub conflict_radius_m: f64,
+    /// How far ahead the leader check looks, and how far beyond the ego's half-width an agent's
+    /// near edge may be to count as in its way, m.
+    pub leader_look_m: f64,
+    pub leader_corridor_pad_m: f64,
+    /// Route links (stop lines) farther ahead than this are ignored, m.
+    pub link_window_m: f64,
+    /// The ego stops with its front this far before a line it must stop at, m (the rear of the
+    /// virtual car it stops behind is this far past the line, IDM adds its standstill gap).
+    pub stop_past_line_m: f64,
+    /// Yield lines are approached at this speed at most, from this distance before them on.
+    pub yield_approach_mps: f64,
+    pub yield_cap_from_m: f64,
+    /// A stop sign counts as obeyed once the car stood within this distance of its line.
+    pub stopped_within_m: f64,
+    pub stopped_below_mps: f64,
+    /// On a permissive green, crossing conflicts are checked within this distance of the line, m.
+    pub permissive_look_m: f64,
+    /// On minor links: within the comfortable stopping distance plus this, and at least this, m.
+    pub minor_look_extra_m: f64,
+    pub minor_look_min_m: f64,
+    /// The footprint check assumes a start at this acceleration where the plan waits, m/s^2.
+    pub lateral_check_start_accel_mps2: f64,
+    /// Agents slower than this count as standing, m/s.
+    pub standing_below_mps: f64,
+    /// A standing agent this close to the centreline and this well aligned with it is a leader.
+    pub in_lane_within_m: f64,
+    pub along_within_rad: f64,
+    /// The held offset's far end eases back to the centreline by this much each step (0.2 m/s).
+    pub offset_ease_m_per_step: f64,
+    /// Offset search costs: per metre of change of the offset, and for meeting a standing agent
+    /// (the footprint's stray off the road costs its size in metres).
+    pub offset_change_cost_per_m: f64,
+    pub standing_hit_cost: f64,
+    /// The car's path curvature is measured only over moves longer than this, m.
+    pub steer_sync_min_travel_m: f64,
 }
 
 impl Default for ExpertParams {
@@ -51,6 +89,25 @@ impl Default for ExpertParams {
             lateral_accel_mps2: 2.0,
             conflict_margin_secs: 1.2,
             conflict_radius_m: 2.5,
+            leader_look_m: 60.0,
+            leader_corridor_pad_m: 0.3,
+            link_window_m: 80.0,
+            stop_past_line_m: 0.5,
+            yield_approach_mps: 4.0,
+            yield_cap_from_m: 0.5,
+            stopped_within_m: 2.0,
+            stopped_below_mps: 0.3,
+            permissive_look_m: 30.0,
+            minor_look_extra_m: 15.0,
+            minor_look_min_m: 35.0,
+            lateral_check_start_accel_mps2: 1.5,
+            standing_below_mps: 0.5,
+            in_lane_within_m: 1.0,
+            along_within_rad: 0.5,
+            offset_ease_m_per_step: 0.01,
+            offset_change_cost_per_m: 0.05,
+            standing_hit_cost: 10.0,
+            steer_sync_min_travel_m: 0.05,
         }
     }
 }
@@ -84,7 +141,7 @@ pub struct Expert {
     last_headings: HashMap<String, (f64, f64)>,
     stopped_at: Vec<usize>,
     /// Per route link with a light: its last state and when it took it, s.
-    light_since: HashMap<usize, (char, f64)>,
+    light_since: HashMap<usize, (SignalState, f64)>,
     steer: SteerModel,
     /// The ego's pose at the previous step, to measure its path curvature.
     last_pose: Option<(Vec2, f64)>,
@@ -172,7 +229,7 @@ impl SteerModel {
                 * h;
             let t = self.steer_rad.tan() / c.wheelbase_m();
             let slip = (c.lr_m * t).atan();
-            p += v2((heading + slip).cos(), (heading + slip).sin()) * (v * h);
+            p += heading_vec(heading + slip) * (v * h);
             heading += v * t * h;
         }
         (p, heading)
@@ -192,13 +249,13 @@ impl Expert {
     /// faster, plus a few metres either way).
     fn gap_on(obs: &Observation<'_>, to: LaneId) -> bool {
         let shape = &obs.map.lane(to).shape;
-        let ego = v2(obs.ego.x_m, obs.ego.y_m);
+        let ego = obs.ego.position();
         let s_ego = shape.project(ego).s_m;
         let (v, half) = (obs.ego.speed_mps, obs.params.length_m / 2.0);
         obs.traffic
             .agents
             .iter()
-            .filter(|a| !matches!(a.class, crate::traffic::AgentClass::Pedestrian))
+            .filter(|a| !matches!(a.class, AgentClass::Pedestrian))
             .all(|a| {
                 let f = shape.project(a.center);
                 if f.d_m.abs() > obs.map.lane(to).width_m / 2.0 + 0.5
@@ -261,7 +318,7 @@ impl Expert {
     /// and on the lateral error to `offset_m` (positive left) over a speed-dependent preview.
     /// Returns the curvature and where the car is along the centreline.
     fn kappa_law(
-        line: &crate::geom::Polyline,
+        line: &Polyline,
         p: Vec2,
         heading_rad: f64,
         v: f64,
@@ -298,7 +355,7 @@ impl Expert {
         let held = hold_lane.map(|l| &obs.map.lane(l).shape);
         let line = held.unwrap_or(&obs.route.centerline);
         let mut car = self.steer.clone();
-        let (mut p, mut heading) = (v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad);
+        let (mut p, mut heading) = (obs.ego.position(), obs.ego.heading_rad);
         let mut s = if held.is_some() {
             line.project(p).s_m
         } else {
@@ -370,12 +427,12 @@ impl Expert {
         v.max(2.0)
     }
 
-    fn idm(&self, v: f64, v0: f64, gap_m: f64, lead_v: f64) -> f64 {
-        let b = self.params.comfortable_decel_mps2;
-        let s_star = self.params.min_gap_m
-            + v * self.params.headway_secs
-            + v * (v - lead_v) / (2.0 * (ACCEL_MAX_MPS2 * b).sqrt());
-        ACCEL_MAX_MPS2 * (1.0 - (v / v0).powi(4) - (s_star.max(0.0) / gap_m.max(0.1)).powi(2))
+    fn idm(&self) -> Idm {
+        Idm {
+            headway_secs: self.params.headway_secs,
+            min_gap_m: self.params.min_gap_m,
+            comfortable_decel_mps2: self.params.comfortable_decel_mps2,
+        }
     }
 
     /// Does any agent's predicted path come within reach of the ego's path through a link
@@ -424,7 +481,7 @@ impl Expert {
             }
             pts
         };
-        let ego = v2(obs.ego.x_m, obs.ego.y_m);
+        let ego = obs.ego.position();
         let r = self.params.conflict_radius_m;
         let heading_at_line = obs.route.centerline.heading_at(link.s_line_m);
         for a in &obs.traffic.agents {
@@ -445,10 +502,7 @@ impl Expert {
                 continue;
             }
             let oncoming = wrap_angle(a.heading_rad - heading_at_line).abs() > 2.6;
-            let vehicle = !matches!(
-                a.class,
-                crate::traffic::AgentClass::Pedestrian | crate::traffic::AgentClass::Bicycle
-            );
+            let vehicle = !matches!(a.class, AgentClass::Pedestrian | AgentClass::Bicycle);
             let moves_off = permissive
                 && a.speed_mps < 0.5
                 && oncoming
@@ -467,10 +521,7 @@ impl Expert {
             let (mut p, mut h) = (a.center, a.heading_rad);
             // Pedestrians and cyclists cross our path only on the roadway (a crossing, a lane);
             // walking the pavement beside our exit they are no conflict, however near.
-            let vulnerable = matches!(
-                a.class,
-                crate::traffic::AgentClass::Pedestrian | crate::traffic::AgentClass::Bicycle
-            );
+            let vulnerable = matches!(a.class, AgentClass::Pedestrian | AgentClass::Bicycle);
             let reach = if vulnerable {
                 obs.params.width_m / 2.0 + a.width_m / 2.0 + 0.5
             } else {
@@ -492,7 +543,7 @@ impl Expert {
                 {
                     return true;
                 }
-                p += v2(h.cos(), h.sin()) * (speed * dt);
+                p += heading_vec(h) * (speed * dt);
                 h += w * dt;
                 t += dt;
                 if moves_off {
@@ -504,12 +555,17 @@ impl Expert {
     }
 }
 
-impl Driver for Expert {
-    fn name(&self) -> &str {
-        "expert"
-    }
+/// The speed plan's inputs: virtual or real leaders, `(gap_m, speed_mps)` along the route from
+/// the ego's front, and speed caps, `(distance_m, speed_mps)` to reach by then.
+#[derive(Debug, Default)]
+struct Constraints {
+    leaders: Vec<(f64, f64)>,
+    caps: Vec<(f64, f64)>,
+}
 
-    fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
+impl Expert {
+    /// A new route (a new episode): forget everything about the previous one.
+    fn start_route_if_new(&mut self, obs: &Observation<'_>) {
         let key = (obs.route.lanes.lanes.len(), obs.route.length_m());
         if self.links_for != Some(key) {
             self.links = Self::route_links(obs.map, obs.route);
@@ -521,7 +577,10 @@ impl Driver for Expert {
             self.offset = Offset::default();
             self.last_pose = None;
         }
-        // Yaw rates from the previous frame's headings.
+    }
+
+    /// Every agent's yaw rate from its heading in the previous frame.
+    fn yaw_rates(&mut self, obs: &Observation<'_>) -> HashMap<String, f64> {
         let mut yaw_rates = HashMap::new();
         for a in &obs.traffic.agents {
             if let Some((h0, t0)) = self.last_headings.get(&a.id)
@@ -539,55 +598,62 @@ impl Driver for Expert {
             .iter()
             .map(|a| (a.id.clone(), (a.heading_rad, obs.time_secs)))
             .collect();
+        yaw_rates
+    }
 
-        let v = obs.ego.speed_mps;
-        // The car's steering as its path shows it (the model's estimate drifts from the real car).
-        let pose = (v2(obs.ego.x_m, obs.ego.y_m), obs.ego.heading_rad);
+    /// The car's steering as its path shows it: the model's estimate drifts from the real car.
+    fn sync_steering(&mut self, obs: &Observation<'_>) {
+        let pose = (obs.ego.position(), obs.ego.heading_rad);
         if let Some((p0, h0)) = self.last_pose {
             let ds = (pose.0 - p0).norm();
-            if ds > 0.05 {
+            if ds > self.params.steer_sync_min_travel_m {
                 self.steer.steer_rad =
                     (self.steer.car.wheelbase_m() * wrap_angle(pose.1 - h0) / ds).atan();
             }
         }
         self.last_pose = Some(pose);
-        let v0 = self.desired_speed(obs, obs.progress_m);
-        // Approach yield lines slowly enough to stop if a crossing shows up: at most 4 m/s at the
-        // line (a speed cap: distance to the line, speed there).
+    }
+
+    /// Stage 1, the route's regulations: the leader in the route corridor; red and yellow lights;
+    /// stop signs until the car has stopped; and, on minor links and permissive greens, the line
+    /// while a predicted crossing conflicts. Yield lines also cap the approach speed.
+    fn link_constraints(
+        &mut self,
+        obs: &Observation<'_>,
+        yaw_rates: &HashMap<String, f64>,
+    ) -> Constraints {
+        let p = &self.params;
+        let v = obs.ego.speed_mps;
         let front = obs.progress_m + obs.params.length_m / 2.0;
-        let caps: Vec<(f64, f64)> = self
-            .links
-            .iter()
-            .filter(|l| {
-                matches!(
-                    l.state,
-                    LinkState::Minor | LinkState::Stop | LinkState::AllWayStop | LinkState::Equal
-                )
-            })
-            .map(|l| (l.s_line_m - front, 4.0))
-            .filter(|(d, _)| (0.5..80.0).contains(d))
-            .collect();
-        // Constraints: (gap to a virtual or real leader, its speed along the route).
-        let mut constraints: Vec<(f64, f64)> = Vec::new();
-        if let Some(l) = leader_gap(obs, 60.0, obs.params.width_m / 2.0 + 0.3) {
-            constraints.push(l);
+        let mut out = Constraints {
+            leaders: Vec::new(),
+            // Approach yield lines slowly enough to stop if a crossing shows up.
+            caps: self
+                .links
+                .iter()
+                .filter(|l| l.state.is_minor())
+                .map(|l| (l.s_line_m - front, p.yield_approach_mps))
+                .filter(|(d, _)| (p.yield_cap_from_m..p.link_window_m).contains(d))
+                .collect(),
+        };
+        if let Some(l) = leader_gap(
+            obs,
+            p.leader_look_m,
+            obs.params.width_m / 2.0 + p.leader_corridor_pad_m,
+        ) {
+            out.leaders.push(l);
         }
-        for (i, link) in self.links.iter().enumerate() {
+        for i in 0..self.links.len() {
+            let link = &self.links[i];
             let dist = link.s_line_m - front;
-            if !(-1.0..=80.0).contains(&dist) {
+            if !(-1.0..=p.link_window_m).contains(&dist) {
                 continue;
             }
-            // A virtual standing car whose rear is 0.5 m past the line: IDM's standstill gap then
-            // brings the front to rest just before it.
-            let stop_here = (dist + self.params.min_gap_m - 0.5, 0.0);
-            let light = link.tl.as_ref().map(|(tl, k)| {
-                obs.traffic
-                    .lights
-                    .iter()
-                    .find(|l| &l.tl_id == tl)
-                    .and_then(|l| l.state.chars().nth(*k))
-                    .unwrap_or('O')
-            });
+            let stop_here = (self.stop_gap_m(dist), 0.0);
+            let light = link
+                .tl
+                .as_ref()
+                .map(|(tl, k)| SignalState::of(&obs.traffic.lights, tl, *k));
             if let Some(c) = light
                 && self.light_since.get(&i).is_none_or(|(c0, _)| *c0 != c)
             {
@@ -598,27 +664,32 @@ impl Driver for Expert {
                 .light_since
                 .get(&i)
                 .is_some_and(|(_, t0)| obs.time_secs - t0 < FRESH_GREEN_SECS);
+            let link = &self.links[i];
+            let p = &self.params;
+            let stop_dist_m = v * v / (2.0 * p.comfortable_decel_mps2);
             match light {
-                Some('r' | 'R' | 's' | 'u') => {
+                Some(SignalState::Stop) => {
                     if dist > -0.5 {
-                        constraints.push(stop_here);
+                        out.leaders.push(stop_here);
                     }
                     continue;
                 }
-                Some('y' | 'Y') => {
+                Some(SignalState::Yellow) => {
                     // Stop for yellow only where a comfortable stop is still possible.
-                    if dist > v * v / (2.0 * self.params.comfortable_decel_mps2) {
-                        constraints.push(stop_here);
+                    if dist > stop_dist_m {
+                        out.leaders.push(stop_here);
                     }
                     continue;
                 }
-                Some('g' | 'G') | None if link.tl.is_some() => {
-                    if matches!(light, Some('g'))
-                        && dist < 30.0
+                Some(SignalState::Green | SignalState::PermissiveGreen) | None
+                    if link.tl.is_some() =>
+                {
+                    if matches!(light, Some(SignalState::PermissiveGreen))
+                        && dist < p.permissive_look_m
                         && dist > 0.0
-                        && self.conflict(obs, link, &yaw_rates, fresh_green)
+                        && self.conflict(obs, link, yaw_rates, fresh_green)
                     {
-                        constraints.push(stop_here);
+                        out.leaders.push(stop_here);
                     }
                     continue;
                 }
@@ -626,98 +697,119 @@ impl Driver for Expert {
             }
             let must_stop = matches!(link.state, LinkState::Stop | LinkState::AllWayStop);
             if must_stop && !self.stopped_at.contains(&i) {
-                if dist < 2.0 && v < 0.3 {
+                if dist < p.stopped_within_m && v < p.stopped_below_mps {
                     self.stopped_at.push(i);
                 } else if dist > -0.5 {
-                    constraints.push(stop_here);
+                    out.leaders.push(stop_here);
                     continue;
                 }
             }
-            let minor = matches!(
-                link.state,
-                LinkState::Minor | LinkState::Stop | LinkState::AllWayStop | LinkState::Equal
-            );
-            let look = (v * v / (2.0 * self.params.comfortable_decel_mps2) + 15.0).max(35.0);
-            if minor && dist > -0.5 && dist < look && self.conflict(obs, link, &yaw_rates, false) {
-                constraints.push(stop_here);
+            let look = (stop_dist_m + p.minor_look_extra_m).max(p.minor_look_min_m);
+            if link.state.is_minor()
+                && dist > -0.5
+                && dist < look
+                && self.conflict(obs, link, yaw_rates, false)
+            {
+                out.leaders.push(stop_here);
             }
         }
-        // A lane change within an edge: wait on the current lane, stopping before it ends if
-        // need be, until the target lane has a gap.
+        out
+    }
+
+    /// The gap to a virtual standing car that brings the front to rest just before a line
+    /// `dist_m` ahead: its rear is [`ExpertParams::stop_past_line_m`] past the line, and IDM
+    /// keeps its standstill gap.
+    fn stop_gap_m(&self, dist_m: f64) -> f64 {
+        dist_m + self.params.min_gap_m - self.params.stop_past_line_m
+    }
+
+    /// Stage 2, a lane change within an edge: wait on the current lane, stopping before it ends
+    /// if need be, until the target lane has a gap. Returns the lane to hold.
+    fn lane_change_hold(&self, obs: &Observation<'_>, c: &mut Constraints) -> Option<LaneId> {
+        let front = obs.progress_m + obs.params.length_m / 2.0;
         let mut hold_lane = None;
-        if let Some((here, _)) = obs.map.nearest_lane(v2(obs.ego.x_m, obs.ego.y_m)) {
+        if let Some((here, _)) = obs.map.nearest_lane(obs.ego.position()) {
             for (to, s_end) in &obs.route.lane_changes {
                 if here != *to
                     && obs.map.lane(here).edge == obs.map.lane(*to).edge
                     && !Self::gap_on(obs, *to)
                 {
                     hold_lane = Some(here);
-                    constraints.push((s_end - front - 1.0 + self.params.min_gap_m - 0.5, 0.0));
+                    c.leaders.push((self.stop_gap_m(s_end - front - 1.0), 0.0));
                 }
             }
         }
-        let plan_speeds = |constraints: &[(f64, f64)]| {
-            let accel_at = |v: f64, travelled: f64| -> f64 {
-                let mut a = ACCEL_MAX_MPS2 * (1.0 - (v / v0).powi(4));
-                for (gap, lead_v) in constraints {
-                    a = a.min(self.idm(v, v0, gap - travelled, *lead_v));
-                }
-                for (dist, v_line) in &caps {
-                    let d = dist - travelled;
-                    if d > 0.5 && v > *v_line {
-                        a = a.min((v_line * v_line - v * v) / (2.0 * d));
-                    }
-                }
-                a
-            };
-            // The same policy rolled forward against the frozen constraints.
-            let mut accels = Vec::with_capacity(HORIZON);
-            let mut speeds = Vec::with_capacity(HORIZON);
-            let (mut vk, mut sk) = (v, 0.0);
-            for _ in 0..HORIZON {
-                let a = Control {
-                    accel_mps2: accel_at(vk, sk),
-                    kappa_per_m: 0.0,
-                }
-                .clamped()
-                .accel_mps2;
-                accels.push(a);
-                speeds.push(vk);
-                let v1 = (vk + a * DT_SECS).max(0.0);
-                sk += 0.5 * (vk + v1) * DT_SECS;
-                vk = v1;
+        hold_lane
+    }
+
+    /// Stage 3, the speed profile: the longitudinal policy (IDM towards `v0_mps` behind the
+    /// tightest leader, braking to each cap) rolled forward against the frozen constraints.
+    /// Returns the accelerations and the speeds at each step.
+    fn speed_profile(&self, v_mps: f64, v0_mps: f64, c: &Constraints) -> (Vec<f64>, Vec<f64>) {
+        let idm = self.idm();
+        let accel_at = |v: f64, travelled: f64| -> f64 {
+            let mut a = Idm::free_road_accel_mps2(v, v0_mps);
+            for (gap, lead_v) in &c.leaders {
+                a = a.min(idm.accel_mps2(v, v0_mps, gap - travelled, *lead_v));
             }
-            (accels, speeds)
+            for (dist, v_line) in &c.caps {
+                let d = dist - travelled;
+                if d > 0.5 && v > *v_line {
+                    a = a.min((v_line * v_line - v * v) / (2.0 * d));
+                }
+            }
+            a
         };
-        let (mut accels, speeds) = plan_speeds(&constraints);
-        // Steering: track the centreline, or the nearest offset from it (the current one first)
-        // whose predicted footprint stays on the road, or else the one that strays least.
-        // The speeds the footprint check assumes: the plan's, or, where the plan waits (at a
-        // yield line), a start at 1.5 m/s^2 towards the desired speed, far enough to see the turn.
+        let mut accels = Vec::with_capacity(HORIZON);
+        let mut speeds = Vec::with_capacity(HORIZON);
+        let (mut vk, mut sk) = (v_mps, 0.0);
+        for _ in 0..HORIZON {
+            let a = Control {
+                accel_mps2: accel_at(vk, sk),
+                kappa_per_m: 0.0,
+            }
+            .clamped()
+            .accel_mps2;
+            accels.push(a);
+            speeds.push(vk);
+            let v1 = (vk + a * DT_SECS).max(0.0);
+            sk += 0.5 * (vk + v1) * DT_SECS;
+            vk = v1;
+        }
+        (accels, speeds)
+    }
+
+    /// The speeds the footprint check assumes: the plan's or, where the plan waits (at a yield
+    /// line), a start towards the desired speed, over at least [`LATERAL_CHECK_M`] so that it
+    /// sees the turn ahead.
+    fn lateral_speeds(&self, v_mps: f64, v0_mps: f64, speeds: &[f64]) -> (Vec<f64>, f64) {
+        let a = self.params.lateral_check_start_accel_mps2;
         let mut lateral_speeds: Vec<f64> = speeds
             .iter()
             .enumerate()
-            .map(|(k, vk)| vk.max((v + 1.5 * k as f64 * DT_SECS).min(v0)))
+            .map(|(k, vk)| vk.max((v_mps + a * k as f64 * DT_SECS).min(v0_mps)))
             .collect();
         let mut reach: f64 = lateral_speeds.iter().sum::<f64>() * DT_SECS;
         while reach < LATERAL_CHECK_M {
-            let v_end = lateral_speeds.last().copied().unwrap_or(v0).max(1.0);
+            let v_end = lateral_speeds.last().copied().unwrap_or(v0_mps).max(1.0);
             lateral_speeds.push(v_end);
             reach += v_end * DT_SECS;
         }
-        let ego_at = v2(obs.ego.x_m, obs.ego.y_m);
-        let area = obs
-            .drivable
-            .near(ego_at, reach + obs.params.length_m + 10.0);
-        // What stands still near the path: parked cars, a queue's tail, waiting pedestrians. The
-        // leader check sees only what is in the lane; a turn that swings wide sees more.
-        let standing: Vec<OrientedBox> = obs
-            .traffic
+        (lateral_speeds, reach)
+    }
+
+    /// What stands still near the path within `reach_m`: parked cars, a queue's tail, waiting
+    /// pedestrians, padded by their clearance. The leader check sees only what is in the lane; a
+    /// turn that swings wide sees more.
+    fn standing_boxes(&self, obs: &Observation<'_>, reach_m: f64) -> Vec<OrientedBox> {
+        let p = &self.params;
+        let ego_at = obs.ego.position();
+        obs.traffic
             .agents
             .iter()
             .filter(|a| {
-                a.speed_mps < 0.5
-                    && (a.center - ego_at).norm() < reach + obs.params.length_m + a.length_m
+                a.speed_mps < p.standing_below_mps
+                    && (a.center - ego_at).norm() < reach_m + obs.params.length_m + a.length_m
             })
             .filter(|a| {
                 // One standing in our lane the way we go is a leader: the leader check stops
@@ -725,14 +817,14 @@ impl Driver for Expert {
                 let f = obs.route.centerline.project_window(
                     a.center,
                     obs.progress_m,
-                    obs.progress_m + reach + a.length_m,
+                    obs.progress_m + reach_m + a.length_m,
                 );
-                !(f.d_m.abs() < 1.0
+                !(f.d_m.abs() < p.in_lane_within_m
                     && wrap_angle(a.heading_rad - obs.route.centerline.heading_at(f.s_m)).abs()
-                        < 0.5)
+                        < p.along_within_rad)
             })
             .map(|a| {
-                let pad = if matches!(a.class, crate::traffic::AgentClass::Pedestrian) {
+                let pad = if matches!(a.class, AgentClass::Pedestrian) {
                     STANDING_PEDESTRIAN_CLEARANCE_M
                 } else {
                     STANDING_CLEARANCE_M
@@ -743,14 +835,32 @@ impl Driver for Expert {
                     ..a.footprint()
                 }
             })
-            .collect();
+            .collect()
+    }
+
+    /// Stage 4, footprint and offset search: track the centreline, or the nearest offset from
+    /// it (the current one first) whose predicted footprint stays on the road and clear of
+    /// standing agents, or else the one that strays least.
+    fn choose_offset(
+        &self,
+        obs: &Observation<'_>,
+        lateral_speeds: &[f64],
+        reach_m: f64,
+        hold_lane: Option<LaneId>,
+    ) -> (Offset, Prediction) {
+        let p = &self.params;
+        let v = obs.ego.speed_mps;
+        let area = obs
+            .drivable
+            .near(obs.ego.position(), reach_m + obs.params.length_m + 10.0);
+        let standing = self.standing_boxes(obs, reach_m);
         let mut best: Option<(f64, Offset, Prediction)> = None;
         let mut tried = Vec::new();
-        // The offset held so far, its far end easing back to the centreline (at 0.2 m/s).
+        // The offset held so far, its far end easing back to the centreline.
         let far = self.offset.far_m;
         let held = Offset {
             near_m: self.offset.at(v * DT_SECS),
-            far_m: far - far.signum() * far.abs().min(0.01),
+            far_m: far - far.signum() * far.abs().min(p.offset_ease_m_per_step),
         };
         let grid = OFFSETS_M.iter().flat_map(|n| {
             OFFSETS_M.iter().map(|f| Offset {
@@ -763,13 +873,18 @@ impl Driver for Expert {
                 continue;
             }
             tried.push(o);
-            let pred = self.predict(obs, &area, &standing, &lateral_speeds, o, hold_lane);
-            // In centimetres, plus one for each 0.2 m of change: smaller differences are no
-            // reason to leave the centreline or to switch offsets. Meeting a standing agent costs
-            // more than any stray.
+            let pred = self.predict(obs, &area, &standing, lateral_speeds, o, hold_lane);
+            // In centimetres, plus a cost per metre of change: smaller differences are no
+            // reason to leave the centreline or to switch offsets. Meeting a standing agent
+            // costs more than any stray.
             let cost = (pred.worst_m * 100.0).ceil() / 100.0
-                + 0.05 * ((o.near_m - held.near_m).abs() + (o.far_m - held.far_m).abs())
-                + if pred.hit_at_m.is_some() { 10.0 } else { 0.0 };
+                + p.offset_change_cost_per_m
+                    * ((o.near_m - held.near_m).abs() + (o.far_m - held.far_m).abs())
+                + if pred.hit_at_m.is_some() {
+                    p.standing_hit_cost
+                } else {
+                    0.0
+                };
             if pred.worst_m == 0.0 && pred.hit_at_m.is_none() && tried.len() <= 2 {
                 best = Some((0.0, o, pred));
                 break;
@@ -778,21 +893,40 @@ impl Driver for Expert {
                 best = Some((cost, o, pred));
             }
         }
-        let (offset, pred) = best.map_or_else(
+        best.map_or_else(
             || {
                 (
                     held,
-                    self.predict(obs, &area, &standing, &lateral_speeds, held, hold_lane),
+                    self.predict(obs, &area, &standing, lateral_speeds, held, hold_lane),
                 )
             },
             |(_, o, p)| (o, p),
-        );
+        )
+    }
+}
+
+impl Driver for Expert {
+    fn name(&self) -> &str {
+        "expert"
+    }
+
+    fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
+        self.start_route_if_new(obs);
+        let yaw_rates = self.yaw_rates(obs);
+        self.sync_steering(obs);
+        let v = obs.ego.speed_mps;
+        let v0 = self.desired_speed(obs, obs.progress_m);
+        let mut constraints = self.link_constraints(obs, &yaw_rates);
+        let hold_lane = self.lane_change_hold(obs, &mut constraints);
+        let (mut accels, speeds) = self.speed_profile(v, v0, &constraints);
+        let (lateral_speeds, reach_m) = self.lateral_speeds(v, v0, &speeds);
+        let (offset, pred) = self.choose_offset(obs, &lateral_speeds, reach_m, hold_lane);
         let mut kappas = pred.kappas;
         kappas.resize(HORIZON, kappas.last().copied().unwrap_or(0.0));
         // No way past something standing: stop short of it, as behind a leader.
         if let Some(d) = pred.hit_at_m {
-            constraints.push((d + self.params.min_gap_m - 0.5, 0.0));
-            accels = plan_speeds(&constraints).0;
+            constraints.leaders.push((self.stop_gap_m(d), 0.0));
+            accels = self.speed_profile(v, v0, &constraints).0;
         }
         self.offset = offset;
         let controls: Vec<Control> = accels
@@ -808,7 +942,7 @@ impl Driver for Expert {
             .collect();
         self.steer.advance(
             controls[0].kappa_per_m,
-            v2(obs.ego.x_m, obs.ego.y_m),
+            obs.ego.position(),
             obs.ego.heading_rad,
             v,
         );

@@ -10,7 +10,8 @@
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
 
-use super::{BBox, Node, OsmData, Tags, Way};
+use super::{Category, Split};
+use crate::osm::{BBox, M_PER_DEG_LAT, Node, OsmData, Tags, Way};
 
 /// Half the side of a scenario tile, metres. Roads stay 10 m inside it.
 pub const TILE_HALF_M: f64 = 150.0;
@@ -18,44 +19,6 @@ const ARM_M: f64 = 140.0;
 const TILE_PITCH_M: f64 = 420.0;
 const PARMA_ID_ORIGIN: (f64, f64) = (44.812, 10.296); // lat, lon of the first ID tile
 const PARMA_OOD_ORIGIN: (f64, f64) = (44.770, 10.372);
-const M_PER_DEG_LAT: f64 = 111_132.954;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Split {
-    Id,
-    Ood,
-}
-
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
-)]
-#[serde(rename_all = "lowercase")]
-pub enum Category {
-    Street,
-    Tjunction,
-    Crossroad,
-    Roundabout,
-    Highway,
-    Heldout,
-}
-
-impl Category {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Category::Street => "street",
-            Category::Tjunction => "tjunction",
-            Category::Crossroad => "crossroad",
-            Category::Roundabout => "roundabout",
-            Category::Highway => "highway",
-            Category::Heldout => "heldout",
-        }
-    }
-    /// The paper's data split of urban against roundabout frames.
-    pub fn is_roundabout(self) -> bool {
-        self == Category::Roundabout
-    }
-}
 
 /// One scenario of the catalog: where its tile is and what it holds.
 #[derive(Debug, Clone)]

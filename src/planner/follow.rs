@@ -1,0 +1,67 @@
+//! What every route-following driver needs: the leader in the route corridor, pure pursuit and
+//! IDM. The lane follower and the expert share these so that they judge gaps alike.
+use crate::geom::{Pose2, Vec2};
+use crate::protocol::ACCEL_MAX_MPS2;
+use crate::sim::Observation;
+
+/// The gap to the nearest agent ahead in the route corridor, and its speed along the route.
+pub fn leader_gap(obs: &Observation<'_>, look_m: f64, half_width_m: f64) -> Option<(f64, f64)> {
+    let line = &obs.route.centerline;
+    let ego = obs.ego.position();
+    let mut best: Option<(f64, f64)> = None;
+    for a in &obs.traffic.agents {
+        if (a.center - ego).norm() > look_m + 10.0 {
+            continue;
+        }
+        let f = line.project_window(a.center, obs.progress_m, obs.progress_m + look_m);
+        // In the way when its near edge is within `half_width_m` of the route's centreline.
+        if f.s_m <= obs.progress_m || f.d_m.abs() - a.width_m / 2.0 > half_width_m {
+            continue;
+        }
+        let gap = f.s_m - obs.progress_m - obs.params.length_m / 2.0 - a.length_m / 2.0;
+        let along = (a.heading_rad - line.heading_at(f.s_m)).cos() * a.speed_mps;
+        if best.is_none_or(|(g, _)| gap < g) {
+            best = Some((gap, along.max(0.0)));
+        }
+    }
+    best
+}
+
+/// The curvature that pure pursuit steers to reach `target` from the ego pose.
+pub fn pursuit_kappa(ego: Vec2, heading_rad: f64, target: Vec2) -> f64 {
+    let pose = Pose2 {
+        x_m: ego.x,
+        y_m: ego.y,
+        heading_rad,
+    };
+    let d = pose.ego_from_world(target);
+    let (x, y) = (d.x, d.y);
+    let l2 = x * x + y * y;
+    if l2 < 1e-6 { 0.0 } else { 2.0 * y / l2 }
+}
+
+/// The intelligent driver model's parameters (the acceleration is the paper's maximum).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Idm {
+    pub headway_secs: f64,
+    /// Standstill gap, m.
+    pub min_gap_m: f64,
+    pub comfortable_decel_mps2: f64,
+}
+
+impl Idm {
+    /// The acceleration on a free road towards `v0_mps`.
+    pub fn free_road_accel_mps2(v_mps: f64, v0_mps: f64) -> f64 {
+        ACCEL_MAX_MPS2 * (1.0 - (v_mps / v0_mps).powi(4))
+    }
+
+    /// The acceleration towards `v0_mps` behind a leader `gap_m` ahead moving at `lead_mps`.
+    pub fn accel_mps2(&self, v_mps: f64, v0_mps: f64, gap_m: f64, lead_mps: f64) -> f64 {
+        let b = self.comfortable_decel_mps2;
+        let s_star = self.min_gap_m
+            + v_mps * self.headway_secs
+            + v_mps * (v_mps - lead_mps) / (2.0 * (ACCEL_MAX_MPS2 * b).sqrt());
+        ACCEL_MAX_MPS2
+            * (1.0 - (v_mps / v0_mps).powi(4) - (s_star.max(0.0) / gap_m.max(0.1)).powi(2))
+    }
+}
