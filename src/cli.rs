@@ -962,7 +962,7 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
             json,
         } => {
             let mut m = learned::LearnedDynamics::load(&root_path(&model))?;
-            let e = learned::evaluate(&mut m, seed, windows);
+            let e = learned::evaluate(&mut m, seed, windows)?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&e)?);
             } else {

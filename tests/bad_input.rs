@@ -139,3 +139,14 @@ fn an_osm_file_with_no_roads_is_refused() {
     assert_eq!(code, 1);
     assert!(err.contains("empty.osm"), "{err}");
 }
+
+#[test]
+fn dynamics_eval_over_zero_windows_is_refused() {
+    let (code, err) = flowsim(&["dynamics", "eval", "--windows", "0"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("no one-step position samples from 0 held-out windows")
+            && err.trim().lines().count() == 1,
+        "{err}"
+    );
+}

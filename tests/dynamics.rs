@@ -59,7 +59,7 @@ fn learned_model_inference_is_deterministic() {
 #[test]
 fn learned_model_beats_the_kinematic_bicycle_against_the_plant() {
     let mut m = LearnedDynamics::load(&model_dir()).expect("load");
-    let e = evaluate(&mut m, 77, 100);
+    let e = evaluate(&mut m, 77, 100).expect("100 windows");
     assert!(
         e.learned.rollout64_position_m.median < 0.5,
         "{:?}",

@@ -112,6 +112,12 @@ pub enum DynamicsError {
     Load { path: String, cause: String },
     #[error("training: {0}")]
     Train(String),
+    /// Nothing to take a median of: no windows were asked for, or none got that far.
+    #[error("dynamics eval: no {metric} samples from {windows} held-out windows (need at least 1)")]
+    NoSamples {
+        metric: &'static str,
+        windows: usize,
+    },
 }
 
 impl LearnedDynamics {
@@ -506,14 +512,21 @@ pub struct ErrorStats {
     pub mean: f64,
 }
 
-fn stats(mut v: Vec<f64>) -> ErrorStats {
+fn stats(
+    metric: &'static str,
+    windows: usize,
+    mut v: Vec<f64>,
+) -> Result<ErrorStats, DynamicsError> {
+    if v.is_empty() {
+        return Err(DynamicsError::NoSamples { metric, windows });
+    }
     v.sort_by(f64::total_cmp);
-    let n = v.len().max(1);
-    ErrorStats {
+    let n = v.len();
+    Ok(ErrorStats {
         median: v[n / 2],
         p90: v[(n * 9 / 10).min(n - 1)],
         mean: v.iter().sum::<f64>() / n as f64,
-    }
+    })
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -536,7 +549,11 @@ pub struct DynamicsEval {
 
 /// One-step and 64-step open-loop errors against the plant on held-out rollouts (a seed the
 /// training never saw): the learned model and the kinematic bicycle.
-pub fn evaluate(model: &mut LearnedDynamics, seed: u64, windows: usize) -> DynamicsEval {
+pub fn evaluate(
+    model: &mut LearnedDynamics,
+    seed: u64,
+    windows: usize,
+) -> Result<DynamicsEval, DynamicsError> {
     const HORIZON: usize = 64;
     let h = model.cfg.history;
     let data = excitation_rollouts(model.cfg.train.plant, windows, h + HORIZON + 1, seed);
@@ -584,19 +601,40 @@ pub fn evaluate(model: &mut LearnedDynamics, seed: u64, windows: usize) -> Dynam
             }
         }
     }
-    let errs = |a: &mut Vec<Vec<f64>>| ModelErrors {
-        one_step_position_m: stats(std::mem::take(&mut a[0])),
-        one_step_heading_rad: stats(std::mem::take(&mut a[1])),
-        one_step_speed_mps: stats(std::mem::take(&mut a[2])),
-        rollout64_position_m: stats(std::mem::take(&mut a[3])),
-        rollout64_heading_rad: stats(std::mem::take(&mut a[4])),
-        rollout64_speed_mps: stats(std::mem::take(&mut a[5])),
+    let errs = |a: &mut Vec<Vec<f64>>| -> Result<ModelErrors, DynamicsError> {
+        let mut s = |i: usize, metric| stats(metric, windows, std::mem::take(&mut a[i]));
+        Ok(ModelErrors {
+            one_step_position_m: s(0, "one-step position")?,
+            one_step_heading_rad: s(1, "one-step heading")?,
+            one_step_speed_mps: s(2, "one-step speed")?,
+            rollout64_position_m: s(3, "64-step position")?,
+            rollout64_heading_rad: s(4, "64-step heading")?,
+            rollout64_speed_mps: s(5, "64-step speed")?,
+        })
     };
     let [mut a0, mut a1] = acc;
-    DynamicsEval {
+    Ok(DynamicsEval {
         windows: data.len(),
         horizon_steps: HORIZON,
-        learned: errs(&mut a0),
-        kinematic: errs(&mut a1),
+        learned: errs(&mut a0)?,
+        kinematic: errs(&mut a1)?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stats_of_no_samples_is_an_error_naming_the_window_count() {
+        let err = stats("one-step position", 0, Vec::new())
+            .expect_err("empty")
+            .to_string();
+        assert_eq!(
+            err,
+            "dynamics eval: no one-step position samples from 0 held-out windows (need at least 1)"
+        );
+        let s = stats("x", 3, vec![3.0, 1.0, 2.0]).expect("three samples");
+        assert_eq!((s.median, s.p90, s.mean), (2.0, 3.0, 2.0));
     }
 }
