@@ -106,11 +106,22 @@ impl Observer for Recorder {
     }
 }
 
+/// An episode has no control to repeat past its end when it has no frames at all.
+#[derive(Debug, thiserror::Error)]
+pub enum LabelError {
+    #[error("label of frame {t}: the episode has 0 actions")]
+    EmptyEpisode { t: usize },
+}
+
 /// The 64-step label of frame `t`: the executed controls from `t` on, the last one repeated past
 /// the episode's end.
-pub fn label(actions: &[Control], t: usize) -> [Control; crate::sim::HORIZON] {
-    let last = actions.len().saturating_sub(1);
-    std::array::from_fn(|k| actions.get(t + k).copied().unwrap_or(actions[last]))
+pub fn label(actions: &[Control], t: usize) -> Result<[Control; crate::sim::HORIZON], LabelError> {
+    let Some(&last) = actions.last() else {
+        return Err(LabelError::EmptyEpisode { t });
+    };
+    Ok(std::array::from_fn(|k| {
+        actions.get(t + k).copied().unwrap_or(last)
+    }))
 }
 
 /// Below this speed a frame counts as stopped (Table 2's "% frames stopped").
@@ -128,11 +139,17 @@ mod tests {
                 kappa_per_m: 0.0,
             })
             .collect();
-        let l = label(&actions, 0);
+        let l = label(&actions, 0).expect("70 actions");
         assert_eq!(l[63].accel_mps2, 63.0);
-        let l = label(&actions, 60);
+        let l = label(&actions, 60).expect("70 actions");
         assert_eq!(l[0].accel_mps2, 60.0);
         assert_eq!(l[9].accel_mps2, 69.0);
         assert!(l[10..].iter().all(|c| c.accel_mps2 == 69.0));
+    }
+
+    #[test]
+    fn the_label_of_an_empty_episode_is_an_error() {
+        let err = label(&[], 0).expect_err("no actions").to_string();
+        assert_eq!(err, "label of frame 0: the episode has 0 actions");
     }
 }
