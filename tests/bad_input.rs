@@ -36,16 +36,19 @@ fn scenario_with_unknown_key_or_missing_field_is_refused() {
         err.contains("parma_roundabout_03.toml") && err.contains("colour") && !err.contains('\n'),
         "{err}"
     );
-    std::fs::write(
-        &path,
-        scenario_text().replace("max_duration_secs = ", "max_duration = "),
-    )
-    .expect("write");
+    let text = scenario_text();
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("max_duration_secs = "))
+        .expect("the field in the scenario");
+    std::fs::write(&path, text.replace(&format!("{line}\n"), "")).expect("write");
     let err = Scenario::load(&path)
         .expect_err("missing field")
         .to_string();
     assert!(
-        err.contains("max_duration_secs") || err.contains("max_duration"),
+        err.contains("parma_roundabout_03.toml")
+            && err.contains("missing field `max_duration_secs`")
+            && !err.contains('\n'),
         "{err}"
     );
     let mut ics = scenario_text();
