@@ -1,14 +1,12 @@
 //! Bad input gets a one-line error naming the file and the field, and a non-zero exit.
-use std::path::PathBuf;
+mod common;
+
+use common::root;
 use std::process::Command;
 
 use flowsim::map::Map;
 use flowsim::osm::OsmData;
 use flowsim::scenario::Scenario;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn flowsim(args: &[&str]) -> (i32, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_flowsim"))

@@ -1,6 +1,8 @@
 //! The BEV raster: analytic coverage, orientation, value encodings, the route channel, light
 //! states, and golden PNGs for one scene per scenario category.
-use std::path::PathBuf;
+mod common;
+
+use common::root;
 
 use flowsim::bev::{self, Bev, FrameInput, RasterSpec, StaticLayers, render};
 use flowsim::geom::{Pose2, v2};
@@ -8,10 +10,10 @@ use flowsim::map::{LineKind, Map};
 use flowsim::scenario::Scenario;
 use flowsim::sim::EgoRoute;
 use flowsim::traffic::{Agent, AgentClass, LightState};
+use flowsim::vehicle::VehicleParams;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+/// The ego in the rendered scenes.
+const SUV: VehicleParams = VehicleParams::mid_size_suv();
 
 fn load(name: &str) -> (Scenario, Map) {
     let (s, _) = Scenario::resolve(name).expect("scenario");
@@ -196,8 +198,8 @@ fn values_encode_as_documented() {
                 heading_rad: h,
             },
             ego_speed_mps: 15.0,
-            ego_length_m: 4.89,
-            ego_width_m: 1.9,
+            ego_length_m: SUV.length_m,
+            ego_width_m: SUV.width_m,
             agents: &agents,
             lights: &[],
         },
@@ -230,8 +232,8 @@ fn the_route_channel_lights_up_only_the_route_lanes() {
         &FrameInput {
             ego,
             ego_speed_mps: 5.0,
-            ego_length_m: 4.89,
-            ego_width_m: 1.9,
+            ego_length_m: SUV.length_m,
+            ego_width_m: SUV.width_m,
             agents: &[],
             lights: &[],
         },
@@ -330,8 +332,8 @@ fn a_light_state_change_shows_in_channel_4() {
             &FrameInput {
                 ego,
                 ego_speed_mps: 0.0,
-                ego_length_m: 4.89,
-                ego_width_m: 1.9,
+                ego_length_m: SUV.length_m,
+                ego_width_m: SUV.width_m,
                 agents: &[],
                 lights: &lights,
             },
@@ -354,14 +356,15 @@ fn a_light_state_change_shows_in_channel_4() {
 #[test]
 fn golden_rasters_one_scene_per_category() {
     let spec = RasterSpec::SMALL;
-    for name in [
+    let goldens = [
         "parma_street_02",
         "parma_tjunction_02",
         "parma_crossroad_06",
         "parma_roundabout_03",
         "parma_highway_03",
         "parma_heldout_03",
-    ] {
+    ]
+    .map(|name| {
         let (s, map) = load(name);
         let ic = &s.initial_conditions[0];
         let route = EgoRoute::new(&map, &s.route(&ic.route).expect("route").edges).expect("route");
@@ -401,8 +404,8 @@ fn golden_rasters_one_scene_per_category() {
                     heading_rad: h,
                 },
                 ego_speed_mps: 6.0,
-                ego_length_m: 4.89,
-                ego_width_m: 1.9,
+                ego_length_m: SUV.length_m,
+                ego_width_m: SUV.width_m,
                 agents: &agents,
                 lights: &lights,
             },
@@ -415,24 +418,9 @@ fn golden_rasters_one_scene_per_category() {
             &flowsim::bev::png::composite(&out),
         )
         .expect("png");
-        let path = root().join("tests/golden/bev").join(format!("{name}.png"));
-        if std::env::var_os("FLOWSIM_UPDATE_GOLDEN").is_some() {
-            std::fs::create_dir_all(path.parent().expect("dir")).expect("mkdir");
-            std::fs::write(&path, &png).expect("write");
-            continue;
-        }
-        let kept = std::fs::read(&path).unwrap_or_else(|_| {
-            panic!(
-                "{} missing: run with FLOWSIM_UPDATE_GOLDEN=1",
-                path.display()
-            )
-        });
-        assert!(
-            kept == png,
-            "{} differs (FLOWSIM_UPDATE_GOLDEN=1 regenerates it)",
-            path.display()
-        );
-    }
+        (format!("bev/{name}.png"), png)
+    });
+    common::assert_goldens(goldens);
 }
 
 fn png_color() -> png::ColorType {

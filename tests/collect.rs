@@ -2,6 +2,9 @@
 //! collection, and one killed with kill -9 (coordinator and workers) part-way and restarted, give
 //! the same episodes; no episode is duplicated, every shard reads back, pyarrow reads the shards,
 //! and `dataset stats` writes its table and plots.
+mod common;
+
+use common::root;
 use std::collections::BTreeSet;
 use std::os::unix::process::CommandExt;
 use std::path::Path;
@@ -11,10 +14,6 @@ use flowsim::dataset::collect::{Manifest, scan};
 use flowsim::dataset::shard;
 
 const EPISODES: &str = "4";
-
-fn root() -> std::path::PathBuf {
-    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn collect_cmd(out: &Path) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_flowsim"));

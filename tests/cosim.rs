@@ -3,8 +3,7 @@
 //! record, same seeds give the same trace, and SUMO refusing something ends only that episode.
 mod common;
 
-use common::{quiet, root};
-use std::sync::Mutex;
+use common::{Spawn, drive, quiet, root};
 
 use flowsim::geom::v2;
 use flowsim::planner::lane_follower::pursuit_kappa;
@@ -12,14 +11,10 @@ use flowsim::runtime::Runtime;
 use flowsim::scenario::Scenario;
 use flowsim::sim::runner::LoadedScenario;
 use flowsim::sim::{
-    Driver, DriverError, EgoRoute, EpisodeContext, HORIZON, Observation, Observer, Outcome, Plan,
-    SimState, StepRecord,
+    Driver, DriverError, HORIZON, Observation, Observer, Outcome, Plan, StepRecord,
 };
 use flowsim::traffic::{EgoPlacement, SumoTraffic, TrafficBackend};
 use flowsim::vehicle::{Control, VehicleParams};
-
-/// libsumo runs one simulation per process: tests here take turns.
-static SUMO: Mutex<()> = Mutex::new(());
 
 /// Holds a speed along the route (pure pursuit), or with `kappa_bias` set, a fixed curvature.
 struct Cruise {
@@ -75,101 +70,33 @@ impl Observer for Trace {
     }
 }
 
-struct Setup {
-    loaded: LoadedScenario,
-    route: EgoRoute,
-    traffic: SumoTraffic,
-}
-
-fn setup(name: &str, route_id: &str) -> Setup {
-    let rt = Runtime::discover().expect("venv");
-    let loaded = quiet(name);
-    let spec = loaded.scenario.route(route_id).expect("route").clone();
-    let route = EgoRoute::new(&loaded.map, &spec.edges).expect("ego route");
-    let traffic = SumoTraffic::start(&rt, &root(), &loaded.scenario, &loaded.map, 7, 200.0)
-        .expect("start SUMO");
-    Setup {
-        loaded,
-        route,
-        traffic,
-    }
-}
-
-/// Spawns the ego `s_m` along its route and steps until an outcome or `max_steps`.
-fn drive(
-    setup: &mut Setup,
-    s_m: f64,
-    speed_mps: f64,
-    driver: &mut dyn Driver,
-    trace: &mut Trace,
-    max_steps: u64,
-    before: &mut dyn FnMut(&mut SumoTraffic, u64),
-) -> Option<Outcome> {
-    let params = VehicleParams::mid_size_suv();
-    let p = setup.route.centerline.point_at(s_m);
-    let ego = flowsim::vehicle::EgoState {
-        x_m: p.x,
-        y_m: p.y,
-        heading_rad: setup.route.centerline.heading_at(s_m),
+/// Where the cosim tests' seed puts a cruising ego.
+fn spawn(s_m: f64, speed_mps: f64, steps: u64) -> Spawn {
+    Spawn {
+        s_m,
         speed_mps,
-    };
-    setup.traffic.step(None).expect("first step");
-    setup
-        .traffic
-        .spawn_ego(
-            &setup.route.edges,
-            &EgoPlacement {
-                center: p,
-                heading_rad: ego.heading_rad,
-                speed_mps,
-                length_m: params.length_m,
-            },
-        )
-        .expect("spawn ego");
-    let mut state = SimState::new(ego, s_m, setup.traffic.frame().time_secs);
-    let ctx = EpisodeContext {
-        scenario: &setup.loaded.scenario,
-        map: &setup.loaded.map,
-        route: &setup.route,
-        params,
-        drivable: &setup.loaded.drivable,
-    };
-    // The exact kinematic bicycle, so expectations can be computed by hand.
-    let mut vehicle = flowsim::vehicle::Kinematic::new(&params);
-    flowsim::vehicle::VehicleModel::reset(&mut vehicle, &ego);
-    for k in 0..max_steps {
-        before(&mut setup.traffic, k);
-        if let Some(o) = flowsim::sim::step(
-            &mut state,
-            &ctx,
-            &mut setup.traffic,
-            driver,
-            &mut vehicle,
-            &mut [trace],
-        ) {
-            return Some(o);
-        }
+        seed: 7,
+        pre_steps: 0,
+        steps,
     }
-    None
 }
 
 #[test]
 fn a_sumo_follower_brakes_behind_a_slow_ego_and_does_not_hit_it() {
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
-    let mut s = setup("parma_street_01", "r00");
-    let edges = s.route.edges.clone();
+    let loaded = quiet("parma_street_01");
+    let route = common::route(&loaded, "r00");
+    let edges = route.edges.clone();
     let mut trace = Trace::default();
     let mut added = false;
     let outcome = drive(
-        &mut s,
-        60.0,
-        3.0,
+        &loaded,
+        &route,
+        spawn(60.0, 3.0, 500),
         &mut Cruise {
             speed_mps: 3.0,
             kappa_bias: 0.0,
         },
-        &mut trace,
-        500,
+        &mut [&mut trace],
         &mut |t, _| {
             if !added {
                 t.sumo().add_route("follow", &edges).expect("route");
@@ -205,13 +132,12 @@ fn a_sumo_follower_brakes_behind_a_slow_ego_and_does_not_hit_it() {
 
 #[test]
 fn a_car_on_the_minor_arm_yields_to_the_ego_on_the_priority_road() {
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
     // parma_tjunction_01: r04 drives east on the priority road; r02 comes north from the
     // give-way arm and turns left (west) across the ego's lane.
-    let mut s = setup("parma_tjunction_01", "r04");
-    let minor_edges = s.loaded.scenario.route("r02").expect("r02").edges.clone();
-    let junction = s
-        .loaded
+    let loaded = quiet("parma_tjunction_01");
+    let route = common::route(&loaded, "r04");
+    let minor_edges = loaded.scenario.route("r02").expect("r02").edges.clone();
+    let junction = loaded
         .map
         .junctions
         .iter()
@@ -220,15 +146,14 @@ fn a_car_on_the_minor_arm_yields_to_the_ego_on_the_priority_road() {
         .center;
     let mut trace = Trace::default();
     let outcome = drive(
-        &mut s,
-        20.0,
-        6.0,
+        &loaded,
+        &route,
+        spawn(20.0, 6.0, 700),
         &mut Cruise {
             speed_mps: 6.0,
             kappa_bias: 0.0,
         },
-        &mut trace,
-        700,
+        &mut [&mut trace],
         &mut |t, k| {
             if k == 0 {
                 t.sumo().add_route("minor", &minor_edges).expect("route");
@@ -242,7 +167,7 @@ fn a_car_on_the_minor_arm_yields_to_the_ego_on_the_priority_road() {
         !matches!(outcome, Some(Outcome::Collision { .. })),
         "{outcome:?}"
     );
-    let ego_s_at_junction = s.route.centerline.project(junction).s_m;
+    let ego_s_at_junction = route.centerline.project(junction).s_m;
     // While the ego had not yet passed the junction, the minor car stopped short of it.
     let mut waited_steps = 0;
     let mut log = String::new();
@@ -269,10 +194,10 @@ fn a_car_on_the_minor_arm_yields_to_the_ego_on_the_priority_road() {
 
 #[test]
 fn driving_into_a_stopped_car_is_a_collision_at_the_right_step() {
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
-    let mut s = setup("parma_street_01", "r00");
-    let first = s.route.edges[0].clone();
-    let map = &s.loaded.map;
+    let loaded = quiet("parma_street_01");
+    let route = common::route(&loaded, "r00");
+    let first = route.edges[0].clone();
+    let map = &loaded.map;
     let lane_index = map
         .edge(map.edge_by_name(&first).expect("edge"))
         .lanes
@@ -285,15 +210,14 @@ fn driving_into_a_stopped_car_is_a_collision_at_the_right_step() {
     // and it cruises at 10 m/s (0.5 m a step) without braking.
     let mut trace = Trace::default();
     let outcome = drive(
-        &mut s,
-        20.0,
-        10.0,
+        &loaded,
+        &route,
+        spawn(20.0, 10.0, 400),
         &mut Cruise {
             speed_mps: 10.0,
             kappa_bias: 0.0,
         },
-        &mut trace,
-        400,
+        &mut [&mut trace],
         &mut |t, k| {
             if k == 0 {
                 t.sumo()
@@ -309,11 +233,14 @@ fn driving_into_a_stopped_car_is_a_collision_at_the_right_step() {
         panic!("expected a collision, got {outcome:?}")
     };
     assert_eq!(with, "blocker");
-    // DEFAULT_VEHTYPE is 5 m long: contact when 20 + 4.89/2 + 0.5 k >= 115, first at k = 186.
+    // DEFAULT_VEHTYPE is 5 m long, so the blocker's rear is at 115 m: contact when the ego's front
+    // (its centre plus half its length, 0.5 m further each step) reaches it; 186 for the SUV.
+    let half_m = VehicleParams::mid_size_suv().length_m / 2.0;
+    let contact = ((115.0 - 20.0 - half_m) / 0.5).ceil() as u64;
     let (last_step, _, _) = trace.steps.last().expect("steps");
     assert!(
-        (185..=187).contains(last_step),
-        "collision at step {last_step}"
+        (contact - 1..=contact + 1).contains(last_step),
+        "collision at step {last_step}, contact at {contact}"
     );
 }
 
@@ -321,19 +248,18 @@ fn driving_into_a_stopped_car_is_a_collision_at_the_right_step() {
 fn steering_off_the_road_records_drivable_area_violations() {
     // Steering right, towards the kerb: corners leave the drivable area before the centre leaves
     // the route corridor.
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
-    let mut s = setup("parma_street_03", "r00");
+    let loaded = quiet("parma_street_03");
+    let route = common::route(&loaded, "r00");
     let mut trace = Trace::default();
     let outcome = drive(
-        &mut s,
-        30.0,
-        8.0,
+        &loaded,
+        &route,
+        spawn(30.0, 8.0, 400),
         &mut Cruise {
             speed_mps: 8.0,
             kappa_bias: -0.08,
         },
-        &mut trace,
-        400,
+        &mut [&mut trace],
         &mut |_, _| {},
     );
     assert!(
@@ -345,7 +271,6 @@ fn steering_off_the_road_records_drivable_area_violations() {
 
 #[test]
 fn same_seed_same_trace_and_sumo_errors_end_only_the_episode() {
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
     let rt = Runtime::discover().expect("venv");
     let (s, _) = Scenario::resolve("parma_roundabout_03").expect("scenario");
     let loaded = LoadedScenario::load(&root(), s).expect("load");
@@ -386,7 +311,7 @@ fn same_seed_same_trace_and_sumo_errors_end_only_the_episode() {
             center: v2(0.0, 0.0),
             heading_rad: 0.0,
             speed_mps: 0.0,
-            length_m: 4.89,
+            length_m: VehicleParams::mid_size_suv().length_m,
         },
     );
     assert!(err.is_err(), "SUMO accepted a bogus route");

@@ -1,12 +1,14 @@
 //! The shipped learned dynamics model: it loads, it is deterministic, it tracks the plant better
 //! than the kinematic bicycle, and a wrong checkpoint gets a clear error.
+mod common;
+
 use std::path::PathBuf;
 
 use flowsim::vehicle::learned::{LearnedDynamics, evaluate};
 use flowsim::vehicle::{Control, DT_SECS, EgoState, VehicleModel};
 
 fn model_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models/dynamics")
+    common::root().join("models/dynamics")
 }
 
 fn drive(m: &mut LearnedDynamics) -> Vec<EgoState> {

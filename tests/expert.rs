@@ -3,18 +3,15 @@
 //! through tight roundabout entries, and waits for a gap before changing lanes off an on-ramp.
 mod common;
 
-use common::{quiet, root};
-use std::sync::Mutex;
+use common::{Spawn, drive, quiet, root};
 
 use flowsim::expert::Expert;
 use flowsim::geom::v2;
 use flowsim::map::LineKind;
 use flowsim::sim::runner::LoadedScenario;
-use flowsim::sim::{EgoRoute, EpisodeContext, Observer, Outcome, SimState, StepRecord};
-use flowsim::traffic::{EgoPlacement, SumoTraffic, TrafficBackend};
-use flowsim::vehicle::{EgoState, Kinematic, VehicleModel, VehicleParams};
-
-static SUMO: Mutex<()> = Mutex::new(());
+use flowsim::sim::{EgoRoute, Observer, Outcome, StepRecord};
+use flowsim::traffic::SumoTraffic;
+use flowsim::vehicle::VehicleParams;
 
 /// (id, x, y, speed) of an agent.
 type AgentRow = (String, f64, f64, f64);
@@ -41,95 +38,46 @@ impl Observer for Log {
     }
 }
 
-/// Runs the expert from `s_m` along `route_id` at `speed_mps`; `each` runs before every step.
+/// Runs the expert from `s_m` along `route` at `speed_mps`, after `pre_steps` of traffic alone;
+/// `each` runs before every step.
 fn run(
     loaded: &LoadedScenario,
-    route_id: &str,
-    s_m: f64,
-    speed_mps: f64,
-    steps: u64,
+    route: &EgoRoute,
+    spawn: Spawn,
     each: &mut dyn FnMut(&mut SumoTraffic, u64),
-) -> (Option<Outcome>, Log, EgoRoute) {
-    run_after(loaded, route_id, s_m, speed_mps, 0, steps, each)
+) -> (Option<Outcome>, Log) {
+    let mut log = Log::default();
+    let outcome = drive(
+        loaded,
+        route,
+        spawn,
+        &mut Expert::default(),
+        &mut [&mut log],
+        each,
+    );
+    (outcome, log)
 }
 
-/// Like [`run`], with `pre_steps` of traffic (and `each`) before the ego spawns.
-fn run_after(
-    loaded: &LoadedScenario,
-    route_id: &str,
-    s_m: f64,
-    speed_mps: f64,
-    pre_steps: u64,
-    steps: u64,
-    each: &mut dyn FnMut(&mut SumoTraffic, u64),
-) -> (Option<Outcome>, Log, EgoRoute) {
-    let rt = flowsim::runtime::Runtime::discover().expect("venv");
-    let spec = loaded.scenario.route(route_id).expect("route").clone();
-    let route = EgoRoute::new(&loaded.map, &spec.edges).expect("ego route");
-    let mut traffic =
-        SumoTraffic::start(&rt, &root(), &loaded.scenario, &loaded.map, 3, 300.0).expect("SUMO");
-    let params = VehicleParams::mid_size_suv();
-    let p = route.centerline.point_at(s_m);
-    let ego = EgoState {
-        x_m: p.x,
-        y_m: p.y,
-        heading_rad: route.centerline.heading_at(s_m),
+/// The expert tests' seed, the ego spawning at once.
+fn spawn(s_m: f64, speed_mps: f64, steps: u64) -> Spawn {
+    Spawn {
+        s_m,
         speed_mps,
-    };
-    for k in 0..pre_steps {
-        each(&mut traffic, k);
-        traffic.step(None).expect("step");
+        seed: 3,
+        pre_steps: 0,
+        steps,
     }
-    traffic.step(None).expect("step");
-    traffic
-        .spawn_ego(
-            &route.edges,
-            &EgoPlacement {
-                center: p,
-                heading_rad: ego.heading_rad,
-                speed_mps,
-                length_m: params.length_m,
-            },
-        )
-        .expect("ego");
-    let mut vehicle = Kinematic::new(&params);
-    vehicle.reset(&ego);
-    let mut state = SimState::new(ego, s_m, traffic.frame().time_secs);
-    let ctx = EpisodeContext {
-        scenario: &loaded.scenario,
-        map: &loaded.map,
-        route: &route,
-        params,
-        drivable: &loaded.drivable,
-    };
-    let mut expert = Expert::default();
-    let mut log = Log::default();
-    for k in pre_steps..pre_steps + steps {
-        each(&mut traffic, k);
-        if let Some(o) = flowsim::sim::step(
-            &mut state,
-            &ctx,
-            &mut traffic,
-            &mut expert,
-            &mut vehicle,
-            &mut [&mut log],
-        ) {
-            return (Some(o), log, route);
-        }
-    }
-    (None, log, route)
 }
 
 #[test]
 fn the_expert_stops_at_a_red_light() {
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
     let loaded = quiet("parma_crossroad_05");
     let map = &loaded.map;
     let tl = map.tl_logics[0].sumo_id.clone();
     let n = map.tl_logics[0].phases[0].state.len();
     let red: String = "r".repeat(n);
-    let route_id = loaded.scenario.routes[0].id.clone();
-    let (outcome, log, route) = run(&loaded, &route_id, 20.0, 8.0, 600, &mut |t, _| {
+    let route = common::route(&loaded, &loaded.scenario.routes[0].id);
+    let (outcome, log) = run(&loaded, &route, spawn(20.0, 8.0, 600), &mut |t, _| {
         t.sumo().set_light_state(&tl, &red).expect("red")
     });
     assert!(outcome.is_none(), "{outcome:?}");
@@ -148,9 +96,11 @@ fn the_expert_stops_at_a_red_light() {
     );
 }
 
+/// Steps the circulating car drives alone before the ego spawns in the roundabout test.
+const DELAY_STEPS: u64 = 20;
+
 #[test]
 fn the_expert_yields_at_a_roundabout_entry_to_a_circulating_car() {
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
     let loaded = quiet("parma_roundabout_03");
     let s = &loaded.scenario;
     let ego_route = s
@@ -188,68 +138,57 @@ fn the_expert_yields_at_a_roundabout_entry_to_a_circulating_car() {
         .expect("a route through the ego's merge point")
         .edges
         .clone();
-    let mut yielded = false;
-    let mut closest = f64::INFINITY;
-    let mut notes = String::new();
-    // The car starts first; the ego follows after `delay` steps, so they meet at the merge.
-    for delay in [40u64, 80, 120, 160, 200] {
-        let (outcome, log, route) = run_after(
-            &loaded,
-            &ego_route.id,
-            20.0,
-            5.0,
-            delay,
-            900,
-            &mut |t, k| {
-                if k == 0 {
-                    t.sumo().add_route("ring_car", &car_route).expect("route");
-                    t.sumo()
-                        .add_vehicle("ring_car", "ring_car", "DEFAULT_VEHTYPE")
-                        .expect("car");
-                }
-            },
-        );
-        assert!(
-            !matches!(outcome, Some(Outcome::Collision { .. })),
-            "delay {delay}: {outcome:?}"
-        );
-        let s_merge = route.centerline.project(merge).s_m;
-        let mut best = (f64::INFINITY, 0.0, 0.0, 0u64);
-        for (step, progress, speed, agents) in &log.steps {
-            if let Some(c) = agents.iter().find(|a| a.0 == "ring_car") {
-                let d = (v2(c.1, c.2) - merge).norm();
-                if d < best.0 {
-                    best = (d, s_merge - (progress + 2.45), *speed, *step);
-                }
+    // The car starts first and the ego spawns DELAY_STEPS later, which brings both to the merge
+    // at once (SUMO seed 3): with no delay the ego is through first, and from 60 steps on the car
+    // is past the merge while the ego is still over 11 m short of it.
+    let (outcome, log) = run(
+        &loaded,
+        &ego_r,
+        Spawn {
+            pre_steps: DELAY_STEPS,
+            ..spawn(20.0, 5.0, 900)
+        },
+        &mut |t, k| {
+            if k == 0 {
+                t.sumo().add_route("ring_car", &car_route).expect("route");
+                t.sumo()
+                    .add_vehicle("ring_car", "ring_car", "DEFAULT_VEHTYPE")
+                    .expect("car");
             }
-        }
-        notes.push_str(&format!("delay {delay}: car closest {:.1} m at step {}, ego front {:.1} m before the merge at {:.1} m/s; ", best.0, best.3, best.1, best.2));
-        for (_, progress, speed, agents) in &log.steps {
-            if let Some(c) = agents.iter().find(|a| a.0 == "ring_car") {
-                let d = (v2(c.1, c.2) - merge).norm();
-                closest = closest.min(d);
-                // The car is at our merge point while we wait short of it.
-                if d < 6.0 && *progress + 2.5 < s_merge - 3.0 && *speed < 2.0 {
-                    yielded = true;
-                }
+        },
+    );
+    assert_eq!(outcome, Some(Outcome::Success), "it went on after yielding");
+    let s_merge = ego_r.centerline.project(merge).s_m;
+    let half_m = VehicleParams::mid_size_suv().length_m / 2.0;
+    // (car's distance to the merge, ego front's distance before it, ego speed, step)
+    let mut closest = (f64::INFINITY, 0.0, 0.0, 0u64);
+    let mut waited_steps = 0;
+    for (step, progress, speed, agents) in &log.steps {
+        if let Some(c) = agents.iter().find(|a| a.0 == "ring_car") {
+            let d = (v2(c.1, c.2) - merge).norm();
+            let front_before_m = s_merge - (progress + half_m);
+            if d < closest.0 {
+                closest = (d, front_before_m, *speed, *step);
             }
-        }
-        if yielded {
-            break;
+            // The car is at our merge point while we wait short of it.
+            if d < 6.0 && front_before_m > 3.0 && *speed < 2.0 {
+                waited_steps += 1;
+            }
         }
     }
+    let (d, before, speed, step) = closest;
     assert!(
-        yielded,
-        "the ego never waited for the circulating car (closest approach {closest:.1} m): {notes}"
+        waited_steps > 10,
+        "the ego waited {waited_steps} steps for the circulating car: closest approach {d:.1} m \
+         at step {step}, ego front {before:.1} m before the merge at {speed:.1} m/s"
     );
 }
 
 #[test]
 fn the_expert_follows_a_slower_leader() {
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
     let loaded = quiet("parma_street_01");
     let edges = loaded.scenario.routes[0].edges.clone();
-    let route_id = loaded.scenario.routes[0].id.clone();
+    let route = common::route(&loaded, &loaded.scenario.routes[0].id);
     let map = &loaded.map;
     let lane_index = map
         .edge(map.edge_by_name(&edges[0]).expect("edge"))
@@ -260,7 +199,7 @@ fn the_expert_follows_a_slower_leader() {
         .expect("lane")
         .index;
     // A 3 m/s crawler 45 m ahead of the ego, which starts at 8 m/s.
-    let (outcome, log, _) = run(&loaded, &route_id, 15.0, 8.0, 500, &mut |t, k| {
+    let (outcome, log) = run(&loaded, &route, spawn(15.0, 8.0, 500), &mut |t, k| {
         if k == 0 {
             t.sumo().add_route("lead", &edges).expect("route");
             t.sumo()
@@ -287,7 +226,6 @@ fn the_expert_follows_a_slower_leader() {
 
 #[test]
 fn the_expert_keeps_every_corner_on_the_road_through_tight_roundabout_entries() {
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
     let rt = flowsim::runtime::Runtime::discover().expect("venv");
     // Entries whose internal lanes bend tighter than the car's 0.2 1/m; the expert used to
     // swing its front corner over the central island in both.
@@ -337,7 +275,6 @@ impl Observer for Poses {
 
 #[test]
 fn the_expert_waits_for_a_gap_before_changing_lanes_off_an_on_ramp() {
-    let _g = SUMO.lock().unwrap_or_else(|e| e.into_inner());
     let loaded = quiet("parma_highway_03");
     let map = &loaded.map;
     // The route from the on-ramp: its acceleration lane and the lane it must move to, on one edge.
@@ -371,61 +308,23 @@ fn the_expert_waits_for_a_gap_before_changing_lanes_off_an_on_ramp() {
     let to_index = map.lane(to).index;
     // The ego 8 m into the edge at 8 m/s on the acceleration lane; a car at 13 m/s comes up the
     // target lane from 7 m behind.
-    let rt = flowsim::runtime::Runtime::discover().expect("venv");
-    let mut traffic =
-        SumoTraffic::start(&rt, &root(), &loaded.scenario, map, 3, 300.0).expect("SUMO");
     let params = VehicleParams::mid_size_suv();
-    let s0 = s_edge + 8.0;
-    let p = route.centerline.point_at(s0);
-    let ego = EgoState {
-        x_m: p.x,
-        y_m: p.y,
-        heading_rad: route.centerline.heading_at(s0),
-        speed_mps: 8.0,
-    };
-    traffic.step(None).expect("step");
-    traffic
-        .spawn_ego(
-            &route.edges,
-            &EgoPlacement {
-                center: p,
-                heading_rad: ego.heading_rad,
-                speed_mps: 8.0,
-                length_m: params.length_m,
-            },
-        )
-        .expect("ego");
-    traffic.sumo().add_route("fast", &car_edges).expect("route");
-    traffic
-        .sumo()
-        .add_vehicle_at("fast", "fast", to_index, 1.0, 13.0, 13.0)
-        .expect("car");
-    let mut vehicle = Kinematic::new(&params);
-    vehicle.reset(&ego);
-    let mut state = SimState::new(ego, s0, traffic.frame().time_secs);
-    let ctx = EpisodeContext {
-        scenario: &loaded.scenario,
-        map,
-        route: &route,
-        params,
-        drivable: &loaded.drivable,
-    };
-    let mut expert = Expert::default();
     let mut poses = Poses::default();
-    let mut outcome = None;
-    for _ in 0..200 {
-        if let Some(o) = flowsim::sim::step(
-            &mut state,
-            &ctx,
-            &mut traffic,
-            &mut expert,
-            &mut vehicle,
-            &mut [&mut poses],
-        ) {
-            outcome = Some(o);
-            break;
-        }
-    }
+    let outcome = drive(
+        &loaded,
+        &route,
+        spawn(s_edge + 8.0, 8.0, 200),
+        &mut Expert::default(),
+        &mut [&mut poses],
+        &mut |t, k| {
+            if k == 0 {
+                t.sumo().add_route("fast", &car_edges).expect("route");
+                t.sumo()
+                    .add_vehicle_at("fast", "fast", to_index, 1.0, 13.0, 13.0)
+                    .expect("car");
+            }
+        },
+    );
     assert!(
         !matches!(outcome, Some(Outcome::Collision { .. })),
         "{outcome:?}"

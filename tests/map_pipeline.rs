@@ -1,56 +1,35 @@
 //! The Parma map pipeline: golden summaries, invariants on all 50 nets, routes that resolve,
 //! byte-for-byte rebuilds, and the PBF import round trip.
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::root;
+use std::path::Path;
 
 use flowsim::map::Map;
 use flowsim::osm::{BBox, OsmData};
 use flowsim::runtime::Runtime;
 use flowsim::scenario::{self, Scenario, Split};
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
 fn catalog() -> Vec<Scenario> {
     scenario::list(&root()).expect("scenarios load")
 }
 
-/// Compares with `tests/golden/NAME`; `FLOWSIM_UPDATE_GOLDEN=1` rewrites it instead.
-fn golden(name: &str, actual: &str) {
-    let path = root().join("tests").join("golden").join(name);
-    if std::env::var_os("FLOWSIM_UPDATE_GOLDEN").is_some() {
-        std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
-        std::fs::write(&path, actual).expect("write golden");
-        return;
-    }
-    let expected = std::fs::read_to_string(&path).unwrap_or_else(|_| {
-        panic!(
-            "{} is missing: run with FLOWSIM_UPDATE_GOLDEN=1",
-            path.display()
-        )
-    });
-    assert_eq!(
-        expected,
-        actual,
-        "{} differs (FLOWSIM_UPDATE_GOLDEN=1 regenerates it)",
-        path.display()
-    );
-}
-
 #[test]
 fn golden_summaries_of_imported_nets() {
-    for name in [
+    let goldens = [
         "parma_roundabout_03",
         "parma_crossroad_04",
         "parma_crossroad_05",
         "parma_tjunction_02",
         "parma_highway_03",
         "parma_heldout_03",
-    ] {
+    ]
+    .map(|name| {
         let map =
             Map::load(&root().join("sumo_nets").join(format!("{name}.net.xml"))).expect("load");
-        golden(&format!("maps/{name}.txt"), &map.summary());
-    }
+        (format!("maps/{name}.txt"), map.summary().into_bytes())
+    });
+    common::assert_goldens(goldens);
 }
 
 #[test]

@@ -1,4 +1,6 @@
 //! Each committed net loads in SUMO through libsumo and steps 100 times without error.
+mod common;
+
 use flowsim::runtime::Runtime;
 use flowsim::scenario;
 use flowsim::traffic::{Sumo, SumoConfig};
@@ -6,7 +8,7 @@ use flowsim::traffic::{Sumo, SumoConfig};
 #[test]
 fn every_committed_net_steps_100_times_in_libsumo() {
     let rt = Runtime::discover().expect("venv");
-    let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = common::root();
     for s in scenario::list(&root).expect("scenarios") {
         let mut sumo = Sumo::start(&rt, &SumoConfig::new(s.net_path(&root), 1))
             .unwrap_or_else(|e| panic!("{}: {e}", s.name));

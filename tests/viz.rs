@@ -1,7 +1,8 @@
 //! rerun debugging: an episode saved to .rrd and read back with the venv's `rerun rrd print`
 //! holds the expected entity paths and one ego row per step.
+mod common;
+
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 
 use flowsim::bev::{RasterSpec, StaticLayers};
 use flowsim::runtime::Runtime;
@@ -13,7 +14,7 @@ use flowsim::viz::{RerunLogger, Sink};
 #[test]
 fn an_episode_saved_to_rrd_reads_back_with_its_entities_and_steps() {
     let rt = Runtime::discover().expect("venv");
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = common::root();
     let (s, _) = Scenario::resolve("parma_crossroad_05").expect("scenario");
     let loaded = LoadedScenario::load(&root, s).expect("load");
     let (_, route) = loaded.initial(0).expect("route");
