@@ -269,27 +269,29 @@ fn the_route_channel_lights_up_only_the_route_lanes() {
         }
     }
     assert!(lit > 1000, "{lit} route pixels");
-    // A lane that is not on the route, away from it, stays dark.
-    let off = map
+    // A lane that is not on the route, away from it, stays dark: the first point along any
+    // off-route vehicle lane that lies well inside the raster and clear of the route lanes.
+    let to_px = flowsim::bev::PixelFromWorld::new(ego, spec);
+    let inside = |q: (f64, f64)| (16.0..240.0).contains(&q.0) && (16.0..240.0).contains(&q.1);
+    let (off, q) = map
         .lanes
         .iter()
         .enumerate()
-        .find(|(i, l)| {
-            l.for_vehicles
-                && !route.lanes.lanes.iter().any(|x| x.idx() == *i)
-                && l.shape.length_m() > 60.0
-                && polys.iter().all(|p| !p.contains(l.shape.point_at(30.0)))
+        .filter(|(i, l)| l.for_vehicles && !route.lanes.lanes.iter().any(|x| x.idx() == *i))
+        .find_map(|(_, l)| {
+            (0..l.shape.length_m() as usize)
+                .map(|s| l.shape.point_at(s as f64))
+                .find(|w| inside(to_px.apply(*w)) && polys.iter().all(|p| !p.contains(*w)))
+                .map(|w| (l, to_px.apply(w)))
         })
-        .expect("off-route lane")
-        .1;
-    let q = flowsim::bev::PixelFromWorld::new(ego, spec).apply(off.shape.point_at(30.0));
-    if (0.0..256.0).contains(&q.0) && (0.0..256.0).contains(&q.1) {
-        assert_eq!(out.at(bev::CH_ROUTE, q.1 as usize, q.0 as usize), 0);
-        assert!(
-            out.at(bev::CH_DRIVABLE, q.1 as usize, q.0 as usize) > 0,
-            "but it is drivable"
-        );
-    }
+        .expect("a point of an off-route lane inside the raster, clear of the route");
+    let (r, col) = (q.1 as usize, q.0 as usize);
+    assert_eq!(out.at(bev::CH_ROUTE, r, col), 0, "{} is lit", off.sumo_id);
+    assert!(
+        out.at(bev::CH_DRIVABLE, r, col) > 0,
+        "but {} is drivable",
+        off.sumo_id
+    );
 }
 
 #[test]

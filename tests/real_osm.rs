@@ -1,5 +1,8 @@
 //! The importer on messy real-world OpenStreetMap data from ../shared/fixtures/real_osm/ (kept
-//! outside the repository). Skips, saying so, where the fixtures are absent.
+//! outside the repository). Skips, saying so, where the fixtures are absent, except on CI (the
+//! `CI` variable set), which has them: there their absence fails.
+mod common;
+
 use std::path::PathBuf;
 
 use flowsim::map::Map;
@@ -7,13 +10,18 @@ use flowsim::osm::OsmData;
 use flowsim::runtime::Runtime;
 
 fn fixtures() -> Option<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/fixtures/real_osm");
+    let dir = common::root().join("../shared/fixtures/real_osm");
     if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!("SKIPPED: {} is absent", dir.display());
-        None
+        return Some(dir);
     }
+    if std::env::var_os("CI").is_some() {
+        panic!(
+            "{} is absent, and CI has it beside the clone",
+            dir.display()
+        );
+    }
+    eprintln!("SKIPPED: {} is absent", dir.display());
+    None
 }
 
 #[test]
