@@ -1,7 +1,8 @@
 //! Link-time wiring of the native parts, so the binary runs with nothing exported:
 //! - an rpath to the venv torch's lib folder and to libpython's folder;
-//! - libtorch_cuda linked with --no-as-needed where torch has it, so that CUDA registers
-//!   itself when the binary starts (the linker would otherwise drop it: no symbol is used);
+//! - libtorch_cuda linked into the binary with --no-as-needed where torch has it, so that CUDA
+//!   registers itself when the binary starts (the linker would otherwise drop it: no symbol is
+//!   used);
 //! - the venv path baked in as the default place to look at run time.
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -23,11 +24,13 @@ fn main() {
         .unwrap_or_else(|_| panic!("no torch at {}: run tools/setup", libtorch.display()));
     let torch_lib = libtorch.join("lib");
     println!("cargo:rustc-link-arg=-Wl,-rpath,{}", torch_lib.display());
+    // Only into the binary: the test binaries run on CPU, and loading libtorch_cuda costs each
+    // of their processes about 0.15 s (nextest starts one per test).
     if torch_lib.join("libtorch_cuda.so").exists() {
-        println!("cargo:rustc-link-arg=-Wl,--no-as-needed");
-        println!("cargo:rustc-link-arg=-L{}", torch_lib.display());
-        println!("cargo:rustc-link-arg=-ltorch_cuda");
-        println!("cargo:rustc-link-arg=-Wl,--as-needed");
+        println!("cargo:rustc-link-arg-bins=-Wl,--no-as-needed");
+        println!("cargo:rustc-link-arg-bins=-L{}", torch_lib.display());
+        println!("cargo:rustc-link-arg-bins=-ltorch_cuda");
+        println!("cargo:rustc-link-arg-bins=-Wl,--as-needed");
     }
 
     let python = std::env::var("PYO3_PYTHON").expect("PYO3_PYTHON is not set: run tools/setup");

@@ -936,7 +936,7 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
         } => {
             let mut m =
                 learned::LearnedDynamics::load(&in_project(model.as_deref(), "models/dynamics"))?;
-            let e = learned::evaluate(&mut m, seed, windows);
+            let e = learned::evaluate(&mut m, seed, windows)?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&e)?);
             } else {

@@ -1,14 +1,12 @@
 //! Bad input gets a one-line error naming the file and the field, and a non-zero exit.
-use std::path::PathBuf;
+mod common;
+
+use common::root;
 use std::process::Command;
 
 use flowsim::map::Map;
 use flowsim::osm::OsmData;
 use flowsim::scenario::Scenario;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn flowsim(args: &[&str]) -> (i32, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_flowsim"))
@@ -36,16 +34,19 @@ fn scenario_with_unknown_key_or_missing_field_is_refused() {
         err.contains("parma_roundabout_03.toml") && err.contains("colour") && !err.contains('\n'),
         "{err}"
     );
-    std::fs::write(
-        &path,
-        scenario_text().replace("max_duration_secs = ", "max_duration = "),
-    )
-    .expect("write");
+    let text = scenario_text();
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("max_duration_secs = "))
+        .expect("the field in the scenario");
+    std::fs::write(&path, text.replace(&format!("{line}\n"), "")).expect("write");
     let err = Scenario::load(&path)
         .expect_err("missing field")
         .to_string();
     assert!(
-        err.contains("max_duration_secs") || err.contains("max_duration"),
+        err.contains("parma_roundabout_03.toml")
+            && err.contains("missing field `max_duration_secs`")
+            && !err.contains('\n'),
         "{err}"
     );
     let mut ics = scenario_text();
@@ -138,4 +139,15 @@ fn an_osm_file_with_no_roads_is_refused() {
     ]);
     assert_eq!(code, 1);
     assert!(err.contains("empty.osm"), "{err}");
+}
+
+#[test]
+fn dynamics_eval_over_zero_windows_is_refused() {
+    let (code, err) = flowsim(&["dynamics", "eval", "--windows", "0"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("no one-step position samples from 0 held-out windows")
+            && err.trim().lines().count() == 1,
+        "{err}"
+    );
 }

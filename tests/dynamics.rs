@@ -1,5 +1,7 @@
 //! The shipped learned dynamics model: it loads, it is deterministic, it tracks the plant better
 //! than the kinematic bicycle, and a wrong checkpoint gets a clear error.
+mod common;
+
 use std::path::PathBuf;
 
 use flowsim::protocol::DT_SECS;
@@ -7,7 +9,7 @@ use flowsim::vehicle::learned::{LearnedDynamics, evaluate};
 use flowsim::vehicle::{Control, EgoState, VehicleModel};
 
 fn model_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models/dynamics")
+    common::root().join("models/dynamics")
 }
 
 fn drive(m: &mut LearnedDynamics) -> Vec<EgoState> {
@@ -60,7 +62,7 @@ fn learned_model_inference_is_deterministic() {
 #[test]
 fn learned_model_beats_the_kinematic_bicycle_against_the_plant() {
     let mut m = LearnedDynamics::load(&model_dir()).expect("load");
-    let e = evaluate(&mut m, 77, 100);
+    let e = evaluate(&mut m, 77, 100).expect("100 windows");
     assert!(
         e.learned.rollout64_position_m.median < 0.5,
         "{:?}",
