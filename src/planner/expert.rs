@@ -447,16 +447,8 @@ impl Expert {
         permissive: bool,
     ) -> bool {
         let v = obs.ego.speed_mps;
-        let to_clear = (link.s_clear_m - obs.progress_m).max(0.0);
-        // From a stop, at 1.5 m/s^2: t = sqrt(2 d / a); moving, at the current speed.
-        let t_clear = if v < 2.0 {
-            (2.0 * to_clear / 1.5).sqrt()
-        } else {
-            to_clear / v
-        } + self.params.conflict_margin_secs;
-        // Each zone point with the window of time the ego's body covers it (plus the margin):
-        // an agent conflicts only if it is near a point while the ego is there, not whenever it
-        // crosses some part of the junction before the ego is through all of it.
+        // When the ego gets `x` metres on: from (nearly) a stop at the acceleration it gets going
+        // with, moving at its current speed.
         let time_to = |x: f64| {
             let x = x.max(0.0);
             if v < 2.0 {
@@ -465,6 +457,10 @@ impl Expert {
                 x / v
             }
         };
+        let t_clear = time_to(link.s_clear_m - obs.progress_m) + self.params.conflict_margin_secs;
+        // Each zone point with the window of time the ego's body covers it (plus the margin):
+        // an agent conflicts only if it is near a point while the ego is there, not whenever it
+        // crosses some part of the junction before the ego is through all of it.
         let half_body = obs.params.length_m / 2.0 + self.params.conflict_radius_m;
         let margin = self.params.conflict_margin_secs;
         let zone: Vec<(Vec2, f64, f64)> = {
