@@ -1,7 +1,7 @@
 //! The expert's behaviours in real SUMO: it stops at a red light, yields at a roundabout entry to
 //! a circulating car, follows a slower leader without hitting it, keeps every corner on the road
 //! through tight roundabout entries, and waits for a gap before changing lanes off an on-ramp.
-mod common;
+use crate::common;
 
 use common::{Spawn, drive, quiet, root};
 

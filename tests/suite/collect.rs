@@ -2,7 +2,7 @@
 //! collection, and one killed with kill -9 (coordinator and workers) part-way and restarted, give
 //! the same episodes; no episode is duplicated, every shard reads back, pyarrow reads the shards,
 //! and `dataset stats` writes its table and plots.
-mod common;
+use crate::common;
 
 use common::root;
 use std::collections::BTreeSet;

@@ -1,6 +1,6 @@
 //! rerun debugging: an episode saved to .rrd and read back with the venv's `rerun rrd print`
 //! holds the expected entity paths and one ego row per step.
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 

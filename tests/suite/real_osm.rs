@@ -1,7 +1,7 @@
 //! The importer on messy real-world OpenStreetMap data from ../shared/fixtures/real_osm/ (kept
 //! outside the repository). Skips, saying so, where the fixtures are absent, except on CI (the
 //! `CI` variable set), which has them: there their absence fails.
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 

@@ -1,6 +1,6 @@
 //! The Parma map pipeline: golden summaries, invariants on all 50 nets, routes that resolve,
 //! byte-for-byte rebuilds, and the PBF import round trip.
-mod common;
+use crate::common;
 
 use common::root;
 use std::path::Path;

@@ -1,5 +1,5 @@
 //! Each committed net loads in SUMO through libsumo and steps 100 times without error.
-mod common;
+use crate::common;
 
 use flowsim::runtime::Runtime;
 use flowsim::scenario;

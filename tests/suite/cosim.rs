@@ -1,7 +1,7 @@
 //! The co-simulation through real SUMO: followers brake for the ego, minor-road cars yield to it,
 //! our collision check fires at the right step, steering off the road shows in the drivable-area
 //! record, same seeds give the same trace, and SUMO refusing something ends only that episode.
-mod common;
+use crate::common;
 
 use common::{Spawn, drive, quiet, root};
 

@@ -1,6 +1,6 @@
 //! The BEV raster: analytic coverage, orientation, value encodings, the route channel, light
 //! states, and golden PNGs for one scene per scenario category.
-mod common;
+use crate::common;
 
 use common::root;
 

@@ -1,5 +1,5 @@
 //! Bad input gets a one-line error naming the file and the field, and a non-zero exit.
-mod common;
+use crate::common;
 
 use common::root;
 use std::process::Command;

@@ -1,6 +1,6 @@
 //! The shipped learned dynamics model: it loads, it is deterministic, it tracks the plant better
 //! than the kinematic bicycle, and a wrong checkpoint gets a clear error.
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 

@@ -1,0 +1,18 @@
+//! flowsim's integration tests, in one test binary: one link instead of one per file, and one
+//! listing for nextest (which still runs each test in its own process, as libsumo needs).
+mod common;
+
+mod architecture;
+mod bad_input;
+mod bev;
+mod collect;
+mod cosim;
+mod dynamics;
+mod expert;
+mod map_pipeline;
+mod native_rerun;
+mod native_sumo;
+mod native_torch;
+mod real_osm;
+mod sumo_nets;
+mod viz;
