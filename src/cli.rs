@@ -397,6 +397,15 @@ fn fail(message: &str, code: u8) -> ExitCode {
     ExitCode::from(code)
 }
 
+/// `success 12, timeout 1`: attempts by outcome, in the map's order.
+fn outcome_counts(counts: &std::collections::BTreeMap<crate::sim::OutcomeKind, u64>) -> String {
+    counts
+        .iter()
+        .map(|(k, n)| format!("{k} {n}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// A path the user gave (relative to the working directory, as everywhere on the command line),
 /// or else `default` in the project root.
 fn in_project(given: Option<&Path>, default: &str) -> PathBuf {
@@ -1026,13 +1035,13 @@ fn collect(args: CollectArgs) -> Result<()> {
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     eprintln!(
-        "collected {} episodes ({} frames) from {} attempts in {:.1} s with {} workers; outcomes {:?}",
+        "collected {} episodes ({} frames) from {} attempts in {:.1} s with {} workers; outcomes {}",
         m.episodes.len(),
         m.frames,
         m.attempts,
         wall,
         args.jobs,
-        m.outcomes
+        outcome_counts(&m.outcomes)
     );
     if p.frames > 0 {
         eprintln!(
@@ -1079,11 +1088,11 @@ fn stats_text(s: &crate::dataset::stats::Stats) -> String {
     let mut o = String::new();
     let _ = writeln!(
         o,
-        "dataset {} (schema {}): {} attempts, outcomes {:?}",
+        "dataset {} (schema {}): {} attempts, outcomes {}",
         s.dir.display(),
         s.schema_version,
         s.attempts,
-        s.outcomes
+        outcome_counts(&s.outcomes)
     );
     let _ = writeln!(
         o,
