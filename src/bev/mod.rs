@@ -4,17 +4,21 @@
 //! The raster is `size_px` x `size_px` at `m_per_px`, centred on the ego's centre, rotated so that
 //! the ego's heading points up. Row 0 is the farthest ahead, column 0 the farthest to the left.
 //! Pixel (row, col) has its centre at ego-frame forward `(size/2 - row - 0.5) * m_per_px` and left
-//! `(size/2 - col - 0.5) * m_per_px`; a pixel belongs to a shape when its centre lies inside it.
-//! The same convention holds for the world-frame static cache (row index grows northwards).
+//! `(size/2 - col - 0.5) * m_per_px`. A pixel belongs to a map shape (lanes, lines) when its
+//! centre lies inside it, and to an agent's box when the box touches it at all (conservative
+//! coverage), so that a pedestrian (0.2 x 0.5 m) covers at least one pixel even at 2 m/px. The
+//! same convention holds for the world-frame static cache (row index grows northwards).
 //!
 //! # Channels (u8, channel-major `[4][size][size]`; value / 255 is the normalized value)
 //! 0. Obstacles: the ego's box at 255; every other agent's box (vehicles, cyclists,
-//!    pedestrians, static obstacles) at [`speed_value`]: 26 at standstill up to 230 at 30 m/s.
+//!    pedestrians, static obstacles) at [`speed_value`]: 26 at standstill up to 230 at 45 m/s.
 //! 1. Drivable area: [`limit_value`] of the speed limit, 255 at 40 m/s.
 //! 2. Ego route: the union of the route's lanes (internal junction lanes included) at
 //!    [`speed_value`] of the ego's speed.
 //! 3. Regulations: yield lines 64, stop signs 102, all-way stops 128, traffic lights by state:
-//!    off 140, green 166, yellow 204, red 255.
+//!    off 140, green 166, yellow 204, red 255. A lane's light line shows the signal of the link
+//!    the route takes from it; a lane off the route (or the route's last) shows its straight-on
+//!    link's signal, or else its lowest link index's (the link a driver going ahead watches).
 //!
 //! Static layers (drivable area, route, non-signal lines) are drawn once per episode into a
 //! world-aligned raster and sampled per frame through the ego transform; agents and light
@@ -89,12 +93,13 @@ pub const LIGHT_OFF_VALUE: u8 = 140;
 pub const LIGHT_GREEN_VALUE: u8 = 166;
 pub const LIGHT_YELLOW_VALUE: u8 = 204;
 pub const LIGHT_RED_VALUE: u8 = 255;
-/// Speeds at and above this saturate the obstacle and route values.
-pub const SPEED_SCALE_MPS: f64 = 30.0;
+/// Speeds at and above this saturate the obstacle and route values: above the fastest in any
+/// scenario (the 130 km/h motorway's limit times the fastest driver's speed factor, 41.5 m/s).
+pub const SPEED_SCALE_MPS: f64 = 45.0;
 /// Speed limits at and above this give 255 in the drivable channel.
 pub const LIMIT_SCALE_MPS: f64 = 40.0;
 
-/// Obstacle and route value of a speed: 26 + 204 * min(v / 30 m/s, 1), never 0, so a standing
+/// Obstacle and route value of a speed: 26 + 204 * min(v / 45 m/s, 1), never 0, so a standing
 /// car is still visible.
 pub fn speed_value(speed_mps: f64) -> u8 {
     (26.0 + 204.0 * (speed_mps.max(0.0) / SPEED_SCALE_MPS).min(1.0)).round() as u8
@@ -213,6 +218,86 @@ fn fill_polygon(
     }
 }
 
+/// The link whose signal a traffic-light line shows (see the module docs): the one the route
+/// takes from the line's lane, else the lane's straight-on link, else its lowest link index.
+fn governing_link(map: &Map, route_lanes: &[LaneId], line: &crate::map::StopLine) -> Option<u32> {
+    let signalled = |c: &&crate::map::Connection| c.tl.is_some() && c.link_index.is_some();
+    let next = route_lanes
+        .iter()
+        .position(|l| *l == line.lane)
+        .and_then(|i| route_lanes.get(i + 1));
+    if let Some(next) = next
+        && let Some(c) = map
+            .outgoing(line.lane)
+            .filter(signalled)
+            .find(|c| c.via == Some(*next) || c.to_lane == *next)
+    {
+        return c.link_index;
+    }
+    map.outgoing(line.lane)
+        .filter(signalled)
+        .filter(|c| c.dir == "s")
+        .filter_map(|c| c.link_index)
+        .min()
+        .or_else(|| line.link_indices.first().copied())
+}
+
+/// Fills every pixel whose inside a convex polygon in pixel coordinates overlaps (conservative
+/// coverage), calling `put(row, col_start, col_end)` per row. Small shapes (a pedestrian at
+/// 2 m/px) never vanish between pixel centres; a box on pixel borders covers just its pixels.
+fn fill_convex_touched(
+    points: &[(f64, f64)],
+    rows: usize,
+    cols: usize,
+    mut put: impl FnMut(usize, usize, usize),
+) {
+    // Rounding in the ego transform must not spill a shape that ends on a border into the next
+    // pixel.
+    const EPS: f64 = 1e-9;
+    if points.len() < 3 || rows == 0 || cols == 0 {
+        return;
+    }
+    let (mut ymin, mut ymax) = (f64::INFINITY, f64::NEG_INFINITY);
+    for p in points {
+        ymin = ymin.min(p.1);
+        ymax = ymax.max(p.1);
+    }
+    let r0 = (ymin + EPS).floor().max(0.0);
+    let r1 = ((ymax - EPS).ceil()).min(rows as f64);
+    if r1 <= r0 {
+        return;
+    }
+    let n = points.len();
+    for r in r0 as usize..r1 as usize {
+        // The polygon's x extent within the row's strip: its vertices inside the strip and its
+        // edges' crossings of the strip's two borders.
+        let (y0, y1) = ((r as f64).max(ymin), (r as f64 + 1.0).min(ymax));
+        let (mut x0, mut x1) = (f64::INFINITY, f64::NEG_INFINITY);
+        for i in 0..n {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            if (y0..=y1).contains(&a.1) {
+                x0 = x0.min(a.0);
+                x1 = x1.max(a.0);
+            }
+            for y in [y0, y1] {
+                if (a.1 - y) * (b.1 - y) < 0.0 {
+                    let x = a.0 + (y - a.1) * (b.0 - a.0) / (b.1 - a.1);
+                    x0 = x0.min(x);
+                    x1 = x1.max(x);
+                }
+            }
+        }
+        if x1 <= 0.0 || x0 >= cols as f64 {
+            continue;
+        }
+        let c0 = (x0 + EPS).floor().max(0.0);
+        let c1 = (x1 - EPS).ceil().max(c0 + 1.0).min(cols as f64);
+        if c1 > c0 {
+            put(r, c0 as usize, c1 as usize);
+        }
+    }
+}
+
 fn line_corners(center: Vec2, heading_rad: f64, width_m: f64, depth_m: f64) -> [Vec2; 4] {
     let f = heading_vec(heading_rad) * (depth_m / 2.0);
     let l = left_vec(heading_rad) * (width_m / 2.0);
@@ -275,11 +360,12 @@ impl StaticLayers {
                 LineKind::Stop => STOP_SIGN_VALUE,
                 LineKind::AllWayStop => ALLWAY_STOP_VALUE,
                 LineKind::TrafficLight => {
-                    if let (Some(tl), Some(k)) = (&line.tl, line.link_indices.first()) {
+                    if let (Some(tl), Some(k)) = (&line.tl, governing_link(map, route_lanes, &line))
+                    {
                         layers.light_lines.push(LightLine {
                             corners,
                             tl_id: tl.clone(),
-                            link_index: *k as usize,
+                            link_index: k as usize,
                         });
                     }
                     continue;
@@ -373,16 +459,9 @@ impl PixelFromWorld {
     }
 }
 
-fn fill_box(
-    plane: &mut [u8],
-    size: usize,
-    to_px: &PixelFromWorld,
-    corners: &[Vec2; 4],
-    xs: &mut Vec<f64>,
-    value: u8,
-) {
+fn fill_box(plane: &mut [u8], size: usize, to_px: &PixelFromWorld, corners: &[Vec2; 4], value: u8) {
     let pts = corners.map(|c| to_px.apply(c));
-    fill_polygon(&pts, size, size, xs, |r, c0, c1| {
+    fill_convex_touched(&pts, size, size, |r, c0, c1| {
         plane[r * size + c0..r * size + c1].fill(value)
     });
 }
@@ -451,7 +530,6 @@ pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
             size,
             &to_px,
             &a.footprint().corners(),
-            xs,
             speed_value(a.speed_mps),
         );
     }
@@ -461,7 +539,7 @@ pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
         length_m: frame.ego_length_m,
         width_m: frame.ego_width_m,
     };
-    fill_box(obstacles, size, &to_px, &ego_box.corners(), xs, EGO_VALUE);
+    fill_box(obstacles, size, &to_px, &ego_box.corners(), EGO_VALUE);
     for line in &layers.light_lines {
         let value = light_value(SignalState::of(frame.lights, &line.tl_id, line.link_index));
         let pts = line.corners.map(|p| to_px.apply(p));

@@ -13,6 +13,9 @@ use crate::vehicle::VehicleParams;
 /// clamping the speed implied by our moves.
 pub const EGO_TYPE: &str = "ego";
 const EGO: VehicleParams = VehicleParams::mid_size_suv();
+/// The fastest background driver's speed factor (`0.85 + 0.3 * desired`, desired at most 1):
+/// on a 130 km/h motorway it drives at 41.5 m/s.
+pub const MAX_SPEED_FACTOR: f64 = 1.15;
 /// Prefix of the vTypes of static obstacles (parked or broken-down vehicles).
 pub const STATIC_PREFIX: &str = "static";
 

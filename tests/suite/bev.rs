@@ -165,8 +165,8 @@ fn ahead_is_up_and_left_is_left_whatever_the_heading() {
 #[test]
 fn values_encode_as_documented() {
     assert_eq!(bev::speed_value(0.0), 26);
-    assert_eq!(bev::speed_value(15.0), 128);
-    assert_eq!(bev::speed_value(30.0), 230);
+    assert_eq!(bev::speed_value(22.5), 128);
+    assert_eq!(bev::speed_value(45.0), 230);
     assert_eq!(bev::speed_value(99.0), 230);
     assert_eq!(bev::limit_value(40.0), 255);
     assert_eq!(bev::limit_value(50.0 / 3.6), 89);
@@ -179,7 +179,7 @@ fn values_encode_as_documented() {
         ),
         (255, 204, 166, 140)
     );
-    // And in a rendered frame: a car at 15 m/s reads 128, the drivable channel under the ego
+    // And in a rendered frame: a car at 22.5 m/s reads 128, the drivable channel under the ego
     // reads its lane's speed limit.
     let (s, map) = load("parma_street_03");
     let route = EgoRoute::new(&map, &s.routes[0].edges).expect("route");
@@ -187,7 +187,7 @@ fn values_encode_as_documented() {
     let p = route.centerline.point_at(60.0);
     let h = route.centerline.heading_at(60.0);
     let ahead = p + v2(h.cos(), h.sin()) * 20.0;
-    let agents = [car("a", ahead.x, ahead.y, h, 15.0, 4.5, 1.8)];
+    let agents = [car("a", ahead.x, ahead.y, h, 22.5, 4.5, 1.8)];
     let mut out = Bev::new(RasterSpec::SMALL);
     render(
         &layers,
@@ -427,4 +427,164 @@ fn golden_rasters_one_scene_per_category() {
 
 fn png_color() -> png::ColorType {
     png::ColorType::Rgb
+}
+
+#[test]
+fn pedestrians_and_cyclists_are_visible_in_every_frame_at_every_preset() {
+    let mut rng = flowsim::rng::SplitMix64::new(14);
+    for spec in [RasterSpec::PAPER, RasterSpec::SMALL, RasterSpec::TINY] {
+        let layers = empty_layers(spec);
+        let mut out = Bev::new(spec);
+        for (class, length_m, width_m) in [
+            (AgentClass::Pedestrian, 0.5, 0.2),
+            (AgentClass::Bicycle, 1.6, 0.65),
+        ] {
+            for k in 0..400 {
+                let ego = Pose2 {
+                    x_m: -5000.0 + rng.range(-1.0, 1.0),
+                    y_m: -5000.0 + rng.range(-1.0, 1.0),
+                    heading_rad: rng.range(-3.2, 3.2),
+                };
+                // Anywhere in the raster but clear of the ego's box.
+                let reach = spec.extent_m() / 2.0 - 2.0;
+                let at = v2(rng.range(8.0, reach), 0.0);
+                let at = flowsim::geom::Pose2 {
+                    heading_rad: rng.range(-3.2, 3.2),
+                    ..ego
+                }
+                .world_from_ego(at);
+                let agents = [Agent {
+                    id: "a".into(),
+                    class,
+                    center: at,
+                    heading_rad: rng.range(-3.2, 3.2),
+                    speed_mps: 1.0,
+                    length_m,
+                    width_m,
+                }];
+                render(&layers, &frame(ego, &agents, &[]), &mut out);
+                let value = bev::speed_value(1.0);
+                let seen = out
+                    .channel(bev::CH_OBSTACLES)
+                    .iter()
+                    .filter(|v| **v == value)
+                    .count();
+                assert!(
+                    seen >= 1,
+                    "{class:?} at {at:?} invisible at {} px / {} m/px (frame {k})",
+                    spec.size_px,
+                    spec.m_per_px
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn no_speed_in_any_scenario_saturates_the_raster() {
+    let fastest_limit_mps = flowsim::scenario::list(&root())
+        .expect("catalog")
+        .iter()
+        .map(|s| {
+            let map = Map::load(&s.net_path(&root())).expect("map");
+            map.lanes.iter().map(|l| l.speed_mps).fold(0.0, f64::max)
+        })
+        .fold(0.0, f64::max);
+    let fastest_agent_mps = fastest_limit_mps * flowsim::traffic::demand::MAX_SPEED_FACTOR;
+    assert!(
+        fastest_limit_mps > 36.0,
+        "the 130 km/h motorway: {fastest_limit_mps}"
+    );
+    assert!(
+        fastest_agent_mps < bev::SPEED_SCALE_MPS,
+        "{fastest_agent_mps} m/s saturates at {} m/s",
+        bev::SPEED_SCALE_MPS
+    );
+    assert!(bev::speed_value(fastest_agent_mps) < bev::speed_value(bev::SPEED_SCALE_MPS));
+}
+
+#[test]
+fn a_light_line_shows_the_signal_of_the_link_the_route_takes() {
+    // A signalized lane with two links; a state (as a real OSM net's program can have) that
+    // holds one of them on red while the other goes.
+    let mut found = None;
+    'scan: for s in flowsim::scenario::list(&root()).expect("catalog") {
+        let map = Map::load(&s.net_path(&root())).expect("map");
+        for line in map.stop_lines() {
+            let Some(tl) = line.tl.clone() else { continue };
+            let conns: Vec<_> = map
+                .outgoing(line.lane)
+                .filter(|c| c.link_index.is_some())
+                .cloned()
+                .collect();
+            if let Some(b) = conns.iter().find(|b| b.link_index != conns[0].link_index) {
+                let n = map
+                    .tl_logics
+                    .iter()
+                    .find(|t| t.sumo_id == tl)
+                    .expect("logic")
+                    .phases[0]
+                    .state
+                    .len();
+                let mut state: Vec<char> = vec!['G'; n];
+                state[conns[0].link_index.expect("index") as usize] = 'r';
+                let state: String = state.into_iter().collect();
+                found = Some((
+                    s.name.clone(),
+                    line.lane,
+                    conns[0].clone(),
+                    b.clone(),
+                    state,
+                    tl,
+                ));
+                break 'scan;
+            }
+        }
+    }
+    let (name, lane, red, green, state, tl) = found.expect("a lane with two signalled links");
+    let (_, map) = load(&name);
+    let spec = RasterSpec::SMALL;
+    for (taken, expected) in [
+        (&red, bev::LIGHT_RED_VALUE),
+        (&green, bev::LIGHT_GREEN_VALUE),
+    ] {
+        let route = [lane, taken.via.unwrap_or(taken.to_lane)];
+        let layers = StaticLayers::build(&map, &route, spec);
+        let line = map
+            .stop_lines()
+            .into_iter()
+            .find(|l| l.lane == lane)
+            .expect("line");
+        let (_, _, link) = layers
+            .light_points()
+            .into_iter()
+            .filter(|(_, t, _)| *t == tl)
+            .min_by(|a, b| {
+                (a.0 - line.center)
+                    .norm()
+                    .total_cmp(&(b.0 - line.center).norm())
+            })
+            .expect("this lane's light line");
+        assert_eq!(link, taken.link_index.expect("index") as usize, "{name}");
+        let h = line.heading_rad;
+        let ego = Pose2 {
+            x_m: line.center.x - h.cos() * 15.0,
+            y_m: line.center.y - h.sin() * 15.0,
+            heading_rad: h,
+        };
+        let lights = [LightState {
+            tl_id: tl.clone(),
+            state: state.clone(),
+        }];
+        let mut out = Bev::new(spec);
+        render(&layers, &frame(ego, &[], &lights), &mut out);
+        let px = flowsim::bev::PixelFromWorld::new(ego, spec)
+            .apply(line.center - v2(h.cos(), h.sin()) * 0.5);
+        assert_eq!(
+            out.at(bev::CH_REGULATIONS, px.1 as usize, px.0 as usize),
+            expected,
+            "{name}: the route takes link {:?} in phase {state}",
+            taken.link_index
+        );
+    }
 }
