@@ -139,10 +139,10 @@ pub enum DynamicsCommand {
         #[arg(long)]
         out: Option<PathBuf>,
         /// Optimizer steps.
-        #[arg(long, default_value_t = 12_000)]
+        #[arg(long, default_value_t = 24_000)]
         steps: usize,
         /// Plant rollouts of 30 s each.
-        #[arg(long, default_value_t = 400)]
+        #[arg(long, default_value_t = 800)]
         sequences: usize,
         /// Seed of the rollouts, the initialization and the batches.
         #[arg(long, default_value_t = 1)]
@@ -968,6 +968,19 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
                         m.rollout64_heading_rad.p90,
                         m.rollout64_speed_mps.median,
                         m.rollout64_speed_mps.p90
+                    );
+                }
+                eprintln!("  by start speed, 64-step position (median / p90):");
+                for b in &e.bands {
+                    eprintln!(
+                        "  {:>4.0}-{:<3.0} m/s {:>4} windows: learned {:.3}/{:.3} m, kinematic {:.3}/{:.3} m",
+                        b.from_mps,
+                        b.to_mps,
+                        b.windows,
+                        b.learned.rollout64_position_m.median,
+                        b.learned.rollout64_position_m.p90,
+                        b.kinematic.rollout64_position_m.median,
+                        b.kinematic.rollout64_position_m.p90
                     );
                 }
             }

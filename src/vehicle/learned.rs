@@ -276,9 +276,14 @@ pub struct Sample {
     pub command: Control,
 }
 
+/// The speeds the model is trained and judged over, m/s: beyond the fastest the expert drives
+/// (36 m/s on the 130 km/h motorway).
+pub const SPEED_RANGE_MPS: (f64, f64) = (0.0, 40.0);
+
 /// Plant rollouts under rich excitation: piecewise-constant commands held 0.2-2.5 s, with
 /// curvature kept to what the speed allows (lateral acceleration up to ~5 m/s^2), speed kept
-/// in 0-25 m/s, and slow sinusoidal steering on a third of the segments.
+/// in [`SPEED_RANGE_MPS`], and slow sinusoidal steering on a third of the segments. Starts are
+/// spread over the whole range, so the fast end is as well covered as the slow one.
 pub fn excitation_rollouts(
     plant: PlantParams,
     sequences: usize,
@@ -292,7 +297,7 @@ pub fn excitation_rollouts(
                 x_m: 0.0,
                 y_m: 0.0,
                 heading_rad: rng.range(-std::f64::consts::PI, std::f64::consts::PI),
-                speed_mps: rng.range(0.0, 20.0),
+                speed_mps: rng.range(SPEED_RANGE_MPS.0, SPEED_RANGE_MPS.1 - 2.0),
             };
             let mut p = Plant::new(plant, &start, DT_SECS);
             let mut seq = Vec::with_capacity(steps + 1);
@@ -308,7 +313,7 @@ pub fn excitation_rollouts(
                     phase = rng.range(0.0, std::f64::consts::TAU);
                 }
                 hold -= 1;
-                if p.vx_mps > 24.0 {
+                if p.vx_mps > SPEED_RANGE_MPS.1 - 1.0 {
                     a = a.min(-0.5);
                 }
                 if p.vx_mps < 0.5 && rng.unit() < 0.05 {
@@ -391,9 +396,9 @@ impl Default for TrainOptions {
     fn default() -> Self {
         Self {
             seed: 1,
-            sequences: 400,
+            sequences: 800,
             steps_per_sequence: 600,
-            optimizer_steps: 12_000,
+            optimizer_steps: 24_000,
             batch: 1024,
             history: 8,
             hidden: 128,
@@ -540,10 +545,25 @@ pub struct ModelErrors {
     pub rollout64_speed_mps: ErrorStats,
 }
 
+/// Window start speeds by band, m/s: urban, fast roads, and the highways above 25 m/s.
+pub const SPEED_BANDS_MPS: [(f64, f64); 3] = [(0.0, 10.0), (10.0, 25.0), (25.0, 40.0)];
+
+/// The errors of the windows that start in one speed band.
+#[derive(Debug, Clone, Serialize)]
+pub struct BandErrors {
+    pub from_mps: f64,
+    pub to_mps: f64,
+    pub windows: usize,
+    pub learned: ModelErrors,
+    pub kinematic: ModelErrors,
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct DynamicsEval {
     pub windows: usize,
     pub horizon_steps: usize,
+    /// The same errors by the window's start speed ([`SPEED_BANDS_MPS`]).
+    pub bands: Vec<BandErrors>,
     pub learned: ModelErrors,
     pub kinematic: ModelErrors,
 }
@@ -557,7 +577,8 @@ pub fn evaluate(
 ) -> Result<DynamicsEval, DynamicsError> {
     let h = model.cfg.history;
     let data = excitation_rollouts(model.cfg.train.plant, windows, h + HORIZON + 1, seed);
-    let mut acc: [Vec<Vec<f64>>; 2] = [vec![Vec::new(); 6], vec![Vec::new(); 6]];
+    // Per window: its start speed and, per model, the six errors.
+    let mut rows: Vec<(f64, [[f64; 6]; 2])> = Vec::with_capacity(data.len());
     for seq in &data {
         let t0 = h - 1;
         let past: Vec<[f64; FEATURES]> = (0..t0)
@@ -579,45 +600,65 @@ pub fn evaluate(
         model.reset_with_history(pose0, &past, start.vy, start.r);
         let mut kin = start.pose;
         kin.speed_mps = start.vx;
+        let mut row = [[f64::NAN; 6]; 2];
         for k in 0..HORIZON {
             let c = seq[t0 + k].command;
             let Ok(p) = model.step(c, DT_SECS) else { break };
-            kin = bicycle_step(&kin, c, DT_SECS, 40.0);
+            kin = bicycle_step(&kin, c, DT_SECS, SPEED_RANGE_MPS.1);
             let truth = seq[t0 + k + 1];
             for (m, s) in [(0usize, p), (1usize, kin)] {
                 let pos = (s.x_m - truth.pose.x_m).hypot(s.y_m - truth.pose.y_m);
                 let head = crate::geom::wrap_angle(s.heading_rad - truth.pose.heading_rad).abs();
                 let speed = (s.speed_mps - truth.vx).abs();
                 if k == 0 {
-                    acc[m][0].push(pos);
-                    acc[m][1].push(head);
-                    acc[m][2].push(speed);
+                    row[m][..3].copy_from_slice(&[pos, head, speed]);
                 }
                 if k == HORIZON - 1 {
-                    acc[m][3].push(pos);
-                    acc[m][4].push(head);
-                    acc[m][5].push(speed);
+                    row[m][3..].copy_from_slice(&[pos, head, speed]);
                 }
             }
         }
+        rows.push((start.vx, row));
     }
-    let errs = |a: &mut Vec<Vec<f64>>| -> Result<ModelErrors, DynamicsError> {
-        let mut s = |i: usize, metric| stats(metric, windows, std::mem::take(&mut a[i]));
+    let errs = |m: usize, keep: &dyn Fn(f64) -> bool| -> Result<ModelErrors, DynamicsError> {
+        let column = |i: usize| -> Vec<f64> {
+            rows.iter()
+                .filter(|(v, _)| keep(*v))
+                .map(|(_, r)| r[m][i])
+                .filter(|x| !x.is_nan())
+                .collect()
+        };
         Ok(ModelErrors {
-            one_step_position_m: s(0, "one-step position")?,
-            one_step_heading_rad: s(1, "one-step heading")?,
-            one_step_speed_mps: s(2, "one-step speed")?,
-            rollout64_position_m: s(3, "64-step position")?,
-            rollout64_heading_rad: s(4, "64-step heading")?,
-            rollout64_speed_mps: s(5, "64-step speed")?,
+            one_step_position_m: stats("one-step position", windows, column(0))?,
+            one_step_heading_rad: stats("one-step heading", windows, column(1))?,
+            one_step_speed_mps: stats("one-step speed", windows, column(2))?,
+            rollout64_position_m: stats("64-step position", windows, column(3))?,
+            rollout64_heading_rad: stats("64-step heading", windows, column(4))?,
+            rollout64_speed_mps: stats("64-step speed", windows, column(5))?,
         })
     };
-    let [mut a0, mut a1] = acc;
+    let all = |_: f64| true;
+    let mut bands = Vec::new();
+    for (lo, hi) in SPEED_BANDS_MPS {
+        let inside = move |v: f64| v >= lo && v < hi;
+        let n = rows.iter().filter(|(v, _)| inside(*v)).count();
+        if n == 0 {
+            continue;
+        }
+        bands.push(BandErrors {
+            from_mps: lo,
+            to_mps: hi,
+            windows: n,
+            learned: errs(0, &inside)?,
+            kinematic: errs(1, &inside)?,
+        });
+    }
     Ok(DynamicsEval {
         windows: data.len(),
         horizon_steps: HORIZON,
-        learned: errs(&mut a0)?,
-        kinematic: errs(&mut a1)?,
+        learned: errs(0, &all)?,
+        kinematic: errs(1, &all)?,
+        bands,
     })
 }
 

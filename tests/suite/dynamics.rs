@@ -69,6 +69,18 @@ fn learned_model_beats_the_kinematic_bicycle_against_the_plant() {
         e.learned.rollout64_position_m
     );
     assert!(e.learned.rollout64_position_m.median < e.kinematic.rollout64_position_m.median);
+    // Over the whole speed range the scenarios reach, highways above 25 m/s included.
+    assert_eq!(e.bands.len(), 3, "{:?}", e.bands);
+    for b in &e.bands {
+        assert!(
+            b.learned.rollout64_position_m.median < 0.5 && b.windows >= 20,
+            "{}-{} m/s ({} windows): {:?}",
+            b.from_mps,
+            b.to_mps,
+            b.windows,
+            b.learned.rollout64_position_m
+        );
+    }
 }
 
 #[test]
