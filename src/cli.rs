@@ -1155,16 +1155,28 @@ fn stats_text(s: &crate::dataset::stats::Stats) -> String {
         "6.36 +/- 3.71",
     );
     o += &row(
-        "acceleration [m/s^2]",
+        "commanded accel [m/s^2]",
         ms(&c.accel_mps2, 3),
         ms(&a.accel_mps2, 3),
         "-0.177 +/- 1.012",
     );
     o += &row(
+        "achieved accel [m/s^2]",
+        ms(&c.achieved_accel_mps2, 3),
+        ms(&a.achieved_accel_mps2, 3),
+        "-0.177 +/- 1.012",
+    );
+    o += &row(
+        "curvature [1/m]",
+        ms(&c.kappa_per_m, 4),
+        ms(&a.kappa_per_m, 4),
+        "0.0026 +/- 0.0269",
+    );
+    o += &row(
         "|curvature| [1/m]",
         ms(&c.abs_kappa_per_m, 4),
         ms(&a.abs_kappa_per_m, 4),
-        "0.0026 +/- 0.0269",
+        "",
     );
     o += &row(
         "frames stopped",
@@ -1172,6 +1184,15 @@ fn stats_text(s: &crate::dataset::stats::Stats) -> String {
         format!("{:.1}%", a.stopped_pct),
         "4.5%",
     );
+    for (cat, pct) in &c.stopped_pct_by_category {
+        let all = a.stopped_pct_by_category.get(cat).copied().unwrap_or(0.0);
+        o += &row(
+            &format!("  stopped, {cat}"),
+            format!("{pct:.1}%"),
+            format!("{all:.1}%"),
+            "",
+        );
+    }
     let (before, after) = (
         Histogram {
             counts: s.bins_before.clone(),

@@ -632,9 +632,12 @@ fn finalize(
         {
             metas.insert(m.info.attempt, (m, rel.clone()));
         }
-        for (ep, _, a, k) in shard::read_controls(path)? {
-            if ks.contains(&ep) {
-                controls.entry(ep).or_default().push((a, k));
+        for f in shard::read_controls(path)? {
+            if ks.contains(&f.episode) {
+                controls
+                    .entry(f.episode)
+                    .or_default()
+                    .push((f.accel_mps2, f.kappa_per_m));
             }
         }
     }

@@ -19,10 +19,11 @@ pub mod stats;
 use crate::sim::{EpisodeSummary, Observer, StepRecord};
 use crate::traffic::{Agent, LightState, TrafficFrame};
 
+use crate::protocol::DT_SECS;
 use crate::vehicle::{Control, EgoState};
 
-/// Bumped whenever a column is added, removed or changes meaning.
-pub const SCHEMA_VERSION: u32 = 2;
+/// Bumped whenever a column is added, removed or changes meaning (3: `achieved_accel_mps2`).
+pub const SCHEMA_VERSION: u32 = 3;
 
 /// One recorded frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -36,6 +37,9 @@ pub struct Frame {
     pub lights: Vec<LightState>,
     /// The executed control: the target action.
     pub action: Control,
+    /// What the car did with it: the change of its speed over the step, m/s^2. The plant's lags,
+    /// rolling resistance and drag make it differ from the command.
+    pub achieved_accel_mps2: f64,
 }
 
 /// What identifies an episode and where it drove: the footer and the manifest carry it.
@@ -81,6 +85,7 @@ impl Recorder {
             agents: frame.agents.clone(),
             lights: frame.lights.clone(),
             action: Control::default(),
+            achieved_accel_mps2: 0.0,
         });
     }
 }
@@ -95,6 +100,7 @@ impl Observer for Recorder {
         if let Some(f) = self.pending.take() {
             self.frames.push(Frame {
                 action: rec.control,
+                achieved_accel_mps2: (rec.ego.speed_mps - f.ego.speed_mps) / DT_SECS,
                 ..f
             });
         }

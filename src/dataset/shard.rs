@@ -128,6 +128,7 @@ pub fn schema() -> SchemaRef {
         f("progress_m", DataType::Float64),
         f("accel_mps2", DataType::Float32),
         f("kappa_per_m", DataType::Float32),
+        f("achieved_accel_mps2", DataType::Float32),
         f("agents", list_type(agent_fields())),
         f("lights", list_type(light_fields())),
     ]))
@@ -229,6 +230,7 @@ fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> 
             col_f64(&|f| f.progress_m),
             col_f32(&|f| f.action.accel_mps2),
             col_f32(&|f| f.action.kappa_per_m),
+            col_f32(&|f| f.achieved_accel_mps2),
             Arc::new(agents_list),
             Arc::new(lights_list),
         ],
@@ -292,10 +294,27 @@ pub fn footer(path: &Path) -> Result<ShardFooter, ShardError> {
     Ok(f)
 }
 
-/// The per-frame scalars the statistics need: (episode, speed, accel, kappa).
-pub fn read_controls(path: &Path) -> Result<Vec<(u64, f64, f64, f64)>, ShardError> {
+/// The per-frame scalars curation and the statistics need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameScalars {
+    pub episode: u64,
+    pub speed_mps: f64,
+    /// The commanded (target) acceleration and curvature.
+    pub accel_mps2: f64,
+    pub kappa_per_m: f64,
+    pub achieved_accel_mps2: f64,
+}
+
+/// Every frame's [`FrameScalars`], in file order.
+pub fn read_controls(path: &Path) -> Result<Vec<FrameScalars>, ShardError> {
     let b = open(path)?;
-    let names = ["episode", "ego_speed_mps", "accel_mps2", "kappa_per_m"];
+    let names = [
+        "episode",
+        "ego_speed_mps",
+        "accel_mps2",
+        "kappa_per_m",
+        "achieved_accel_mps2",
+    ];
     let idx: Vec<usize> = names
         .iter()
         .map(|n| b.schema().index_of(n).map_err(|e| format_err(path, e)))
@@ -312,13 +331,15 @@ pub fn read_controls(path: &Path) -> Result<Vec<(u64, f64, f64, f64)>, ShardErro
         let v = batch.column(1).as_primitive::<Float64Type>();
         let a = batch.column(2).as_primitive::<Float32Type>();
         let k = batch.column(3).as_primitive::<Float32Type>();
+        let done = batch.column(4).as_primitive::<Float32Type>();
         for i in 0..batch.num_rows() {
-            out.push((
-                ep.value(i),
-                v.value(i),
-                a.value(i) as f64,
-                k.value(i) as f64,
-            ));
+            out.push(FrameScalars {
+                episode: ep.value(i),
+                speed_mps: v.value(i),
+                accel_mps2: a.value(i) as f64,
+                kappa_per_m: k.value(i) as f64,
+                achieved_accel_mps2: done.value(i) as f64,
+            });
         }
     }
     Ok(out)
@@ -349,9 +370,12 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
             f64s("ego_speed_mps")?,
             f64s("progress_m")?,
         );
-        let (acc, kap) = (
+        let (acc, kap, done) = (
             c("accel_mps2")?.as_primitive::<Float32Type>().clone(),
             c("kappa_per_m")?.as_primitive::<Float32Type>().clone(),
+            c("achieved_accel_mps2")?
+                .as_primitive::<Float32Type>()
+                .clone(),
         );
         let agents = c("agents")?.as_list::<i32>().clone();
         let lights = c("lights")?.as_list::<i32>().clone();
@@ -407,6 +431,7 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
                     accel_mps2: acc.value(i) as f64,
                     kappa_per_m: kap.value(i) as f64,
                 },
+                achieved_accel_mps2: done.value(i) as f64,
             });
         }
     }

@@ -8,6 +8,7 @@ use super::STOPPED_MPS;
 use super::collect::{CollectError, Manifest};
 use super::shard;
 use crate::plot::{Series, bin_uniform, histogram_png};
+use crate::scenario::Category;
 use crate::sim::OutcomeKind;
 
 #[derive(Debug, Clone, Serialize)]
@@ -37,9 +38,16 @@ pub struct Table {
     pub roundabout_pct: f64,
     pub hours: f64,
     pub speed_mps: MeanStd,
+    /// The commanded acceleration (the label) and what the car achieved with it.
     pub accel_mps2: MeanStd,
+    pub achieved_accel_mps2: MeanStd,
+    /// Signed curvature (the paper's figure is most likely this) and its magnitude.
+    pub kappa_per_m: MeanStd,
     pub abs_kappa_per_m: MeanStd,
     pub stopped_pct: f64,
+    /// The share of each category's frames in which the ego stands (waits at lights and yield
+    /// lines), by category name.
+    pub stopped_pct_by_category: BTreeMap<String, f64>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -58,8 +66,11 @@ pub struct Stats {
     pub bins_after: Vec<u64>,
 }
 
-/// (episode, is roundabout, speed, accel, kappa)
-type Row = (u64, bool, f64, f64, f64);
+/// One frame with its episode's category.
+struct Row {
+    category: Category,
+    f: shard::FrameScalars,
+}
 
 struct Rows {
     rows: Vec<Row>,
@@ -78,50 +89,64 @@ struct PlotSpec {
 
 fn table(rows: &[&Row], episodes: usize) -> Table {
     let frames = rows.len() as u64;
-    let round = rows.iter().filter(|r| r.1).count() as u64;
-    let pct = |n: u64| {
-        if frames == 0 {
+    let round = rows
+        .iter()
+        .filter(|r| r.category == Category::Roundabout)
+        .count() as u64;
+    let pct = |n: u64, of: u64| {
+        if of == 0 {
             0.0
         } else {
-            100.0 * n as f64 / frames as f64
+            100.0 * n as f64 / of as f64
         }
     };
-    let speed: Vec<f64> = rows.iter().map(|r| r.2).collect();
-    let accel: Vec<f64> = rows.iter().map(|r| r.3).collect();
-    let kappa: Vec<f64> = rows.iter().map(|r| r.4.abs()).collect();
+    let col = |f: fn(&Row) -> f64| -> Vec<f64> { rows.iter().map(|r| f(r)).collect() };
+    let stopped = |r: &&&Row| r.f.speed_mps < STOPPED_MPS;
+    let mut by_category: BTreeMap<Category, (u64, u64)> = BTreeMap::new();
+    for r in rows {
+        let e = by_category.entry(r.category).or_default();
+        e.0 += 1;
+        e.1 += u64::from(r.f.speed_mps < STOPPED_MPS);
+    }
     Table {
         episodes,
         frames,
         urban_frames: frames - round,
         roundabout_frames: round,
-        urban_pct: pct(frames - round),
-        roundabout_pct: pct(round),
+        urban_pct: pct(frames - round, frames),
+        roundabout_pct: pct(round, frames),
         hours: frames as f64 * crate::protocol::DT_SECS / 3600.0,
-        speed_mps: mean_std(&speed),
-        accel_mps2: mean_std(&accel),
-        abs_kappa_per_m: mean_std(&kappa),
-        stopped_pct: pct(rows.iter().filter(|r| r.2 < STOPPED_MPS).count() as u64),
+        speed_mps: mean_std(&col(|r| r.f.speed_mps)),
+        accel_mps2: mean_std(&col(|r| r.f.accel_mps2)),
+        achieved_accel_mps2: mean_std(&col(|r| r.f.achieved_accel_mps2)),
+        kappa_per_m: mean_std(&col(|r| r.f.kappa_per_m)),
+        abs_kappa_per_m: mean_std(&col(|r| r.f.kappa_per_m.abs())),
+        stopped_pct: pct(rows.iter().filter(stopped).count() as u64, frames),
+        stopped_pct_by_category: by_category
+            .into_iter()
+            .map(|(c, (n, s))| (c.as_str().to_owned(), pct(s, n)))
+            .collect(),
     }
 }
 
 fn read_rows(dir: &Path, m: &Manifest) -> Result<Rows, CollectError> {
     let mut by_shard: BTreeMap<&str, BTreeSet<u64>> = BTreeMap::new();
-    let mut round: BTreeMap<u64, bool> = BTreeMap::new();
+    let mut category: BTreeMap<u64, Category> = BTreeMap::new();
     for (e, shard) in &m.episodes {
         by_shard
             .entry(shard.as_str())
             .or_default()
             .insert(e.info.attempt);
-        round.insert(
-            e.info.attempt,
-            e.info.category == crate::scenario::Category::Roundabout,
-        );
+        category.insert(e.info.attempt, e.info.category);
     }
     let mut rows = Vec::new();
     for (s, ks) in by_shard {
-        for (ep, v, a, k) in shard::read_controls(&dir.join(s))? {
-            if ks.contains(&ep) {
-                rows.push((ep, round[&ep], v, a, k));
+        for f in shard::read_controls(&dir.join(s))? {
+            if ks.contains(&f.episode) {
+                rows.push(Row {
+                    category: category[&f.episode],
+                    f,
+                });
             }
         }
     }
@@ -135,7 +160,11 @@ pub fn stats(dir: &Path, plots: Option<&Path>) -> Result<(Stats, Vec<PathBuf>), 
     let rows = read_rows(dir, &m)?;
     let kept: BTreeSet<u64> = m.curation.kept.iter().copied().collect();
     let all: Vec<&Row> = rows.rows.iter().collect();
-    let cur: Vec<&Row> = rows.rows.iter().filter(|r| kept.contains(&r.0)).collect();
+    let cur: Vec<&Row> = rows
+        .rows
+        .iter()
+        .filter(|r| kept.contains(&r.f.episode))
+        .collect();
     let stats = Stats {
         dir: dir.to_owned(),
         schema_version: m.schema_version,
@@ -162,7 +191,7 @@ pub fn stats(dir: &Path, plots: Option<&Path>) -> Result<(Stats, Vec<PathBuf>), 
                 hi: 2.0,
                 bins: 50,
                 log_y: false,
-                value: |r| r.3,
+                value: |r| r.f.accel_mps2,
             },
             PlotSpec {
                 file: "curvature.png",
@@ -172,7 +201,7 @@ pub fn stats(dir: &Path, plots: Option<&Path>) -> Result<(Stats, Vec<PathBuf>), 
                 hi: 0.2,
                 bins: 80,
                 log_y: true,
-                value: |r| r.4,
+                value: |r| r.f.kappa_per_m,
             },
             PlotSpec {
                 file: "speed.png",
@@ -182,7 +211,7 @@ pub fn stats(dir: &Path, plots: Option<&Path>) -> Result<(Stats, Vec<PathBuf>), 
                 hi: 20.0,
                 bins: 40,
                 log_y: false,
-                value: |r| r.2,
+                value: |r| r.f.speed_mps,
             },
         ];
         for sp in specs {

@@ -121,6 +121,23 @@ fn collection_killed_with_sigkill_resumes_to_the_same_dataset() {
                     .all(|(i, f)| f.step as usize == i),
                 "frames in step order"
             );
+            // The achieved acceleration is the speed change to the next frame; the car's
+            // resistances and lags make it differ from the command.
+            for w in ep.frames.windows(2) {
+                let achieved =
+                    (w[1].ego.speed_mps - w[0].ego.speed_mps) / flowsim::protocol::DT_SECS;
+                assert!(
+                    (w[0].achieved_accel_mps2 - achieved).abs() < 1e-4,
+                    "{} vs {achieved}",
+                    w[0].achieved_accel_mps2
+                );
+            }
+            assert!(
+                ep.frames
+                    .iter()
+                    .any(|f| (f.achieved_accel_mps2 - f.action.accel_mps2).abs() > 0.01),
+                "achieved is not a copy of the command"
+            );
             frames += ep.frames.len() as u64;
         }
     }
@@ -170,6 +187,15 @@ fn collection_killed_with_sigkill_resumes_to_the_same_dataset() {
             .expect("ok")
             > 1.0
     );
+    for key in [
+        "accel_mps2",
+        "achieved_accel_mps2",
+        "kappa_per_m",
+        "abs_kappa_per_m",
+    ] {
+        assert!(stats["curated"][key]["mean"].is_f64(), "{key}: {stats}");
+    }
+    assert!(stats["collected"]["stopped_pct_by_category"]["street"].is_f64());
     for f in ["accel.png", "curvature.png", "speed.png"] {
         assert!(
             std::fs::metadata(plots.join(f)).expect("ok").len() > 1000,
@@ -229,6 +255,8 @@ fn shard_round_trip_keeps_every_field() {
             accel_mps2: 0.5,
             kappa_per_m: -0.015625,
         },
+        // Exact in the f32 column.
+        achieved_accel_mps2: 0.25 - i as f64 * 0.125,
     };
     let ep = |attempt: u64| Episode {
         info: EpisodeInfo {
