@@ -13,6 +13,9 @@ use crate::vehicle::VehicleParams;
 /// clamping the speed implied by our moves.
 pub const EGO_TYPE: &str = "ego";
 const EGO: VehicleParams = VehicleParams::mid_size_suv();
+/// How far before the junction a crawling queue crawls, m.
+pub const CRAWL_M: f64 = 60.0;
+
 /// The fastest background driver's speed factor (`0.85 + 0.3 * desired`, desired at most 1):
 /// on a 130 km/h motorway it drives at 41.5 m/s.
 pub const MAX_SPEED_FACTOR: f64 = 1.15;
@@ -340,18 +343,24 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         let type_id = format!("t_q{qi}");
         types.push_str(&vtype_xml(&type_id, &CAR, t.driver_spread, &mut rng));
         for k in 0..q.vehicles {
-            // A standing queue waits 15-45 s at the line; a slow one (speed_mps > 0) only
-            // 3-8 s, then both drive on normally, so no queue blocks a route for good.
-            let wait = if q.speed_mps > 0.0 {
-                3.0 + 5.0 * rng.unit()
+            // A standing queue waits 15-45 s at the line; a slow one (speed_mps > 0) crawls
+            // at its speed over the approach's last CRAWL_M (a SUMO waypoint: a stop with a
+            // speed), then both drive on normally, so no queue blocks a route for good.
+            let wait = 15.0 + 30.0 * rng.unit();
+            let end_m = (lane.length_m - 1.0).max(1.0);
+            let stop = if q.speed_mps > 0.0 {
+                format!(
+                    "<stop lane=\"{}\" startPos=\"{:.1}\" endPos=\"{end_m:.1}\" speed=\"{:.2}\"/>",
+                    lane.sumo_id,
+                    (end_m - CRAWL_M).max(0.0),
+                    q.speed_mps
+                )
             } else {
-                15.0 + 30.0 * rng.unit()
+                format!(
+                    "<stop lane=\"{}\" endPos=\"{end_m:.1}\" duration=\"{wait:.0}\"/>",
+                    lane.sumo_id
+                )
             };
-            let stop = format!(
-                "<stop lane=\"{}\" endPos=\"{:.1}\" duration=\"{wait:.0}\"/>",
-                lane.sumo_id,
-                (lane.length_m - 1.0).max(1.0)
-            );
             items.push(Item {
                 depart_secs: 0.5 * f64::from(k),
                 xml: format!(

@@ -92,6 +92,10 @@ impl Agent {
     }
 }
 
+/// How long a background car takes to move one lane across, s (SUMO's
+/// `--lanechange.duration`).
+pub const LANE_CHANGE_SECS: &str = "3";
+
 /// SUMO's navigational angle (degrees, clockwise from north) as a heading (radians,
 /// counter-clockwise from east).
 pub fn heading_from_nav_deg(angle_deg: f64) -> f64 {
@@ -222,9 +226,19 @@ impl SumoTraffic {
         .map_err(|e| SumoError::Sumo(format!("{}: {e}", demand_file.display())))?;
         let mut config = SumoConfig::new(scenario.net_path(root), seed);
         config.route_files.push(demand_file.clone());
-        config
-            .extra_args
-            .extend(["--ignore-route-errors", "true", "--no-warnings", "true"].map(str::to_owned));
+        config.extra_args.extend(
+            [
+                "--ignore-route-errors",
+                "true",
+                "--no-warnings",
+                "true",
+                // Without it SUMO moves a car a whole lane sideways in one step: cut-ins, the
+                // paper's main failure mode, would arrive without warning.
+                "--lanechange.duration",
+                LANE_CHANGE_SECS,
+            ]
+            .map(str::to_owned),
+        );
         let sumo = Sumo::start(rt, &config)?;
         let statics = demand::roadside_obstacles(scenario, map);
         Ok(Self {

@@ -15,4 +15,5 @@ mod native_sumo;
 mod native_torch;
 mod real_osm;
 mod sumo_nets;
+mod traffic;
 mod viz;
