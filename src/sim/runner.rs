@@ -36,7 +36,23 @@ pub struct LoadedScenario {
 
 impl LoadedScenario {
     pub fn load(root: &Path, scenario: Scenario) -> Result<Self, RunError> {
-        let map = Map::load(&scenario.net_path(root))?;
+        let net = scenario.net_path(root);
+        let map = Map::load(&net)?;
+        for (i, o) in scenario.traffic.static_obstacles.iter().enumerate() {
+            if !map
+                .lane_by_name(&o.lane)
+                .is_some_and(|l| map.lane(l).for_vehicles)
+            {
+                return Err(RunError::Route {
+                    scenario: scenario.name.clone(),
+                    cause: format!(
+                        "static obstacle {i} names lane {:?}, which is no vehicle lane of {}",
+                        o.lane,
+                        net.display()
+                    ),
+                });
+            }
+        }
         let drivable = map.drivable_area();
         Ok(Self {
             root: root.to_owned(),

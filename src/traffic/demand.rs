@@ -377,19 +377,11 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         .enumerate()
         .filter(|(_, o)| o.placement == ObstaclePlacement::Lane)
     {
+        // In the lane the scenario names (`LoadedScenario::load` checked that it exists).
         let Some(named) = map.lane_by_name(&o.lane) else {
             continue;
         };
-        // Parked at the kerb: beside the edge's rightmost vehicle lane, whichever lane the
-        // scenario names (a "roadside" car between two lanes would block the one it names).
-        let edge = map.edge(map.lane(named).edge);
-        let lane = edge
-            .lanes
-            .iter()
-            .map(|l| map.lane(*l))
-            .filter(|l| l.for_vehicles)
-            .min_by_key(|l| l.index)
-            .unwrap_or(map.lane(named));
+        let lane = map.lane(named);
         let edge = &map.edge(lane.edge).sumo_id;
         let pos = o.pos_m.clamp(5.0, (lane.length_m - 1.0).max(5.0));
         items.push(Item {

@@ -151,3 +151,30 @@ fn dynamics_eval_over_zero_windows_is_refused() {
         "{err}"
     );
 }
+
+#[test]
+fn an_obstacle_on_a_lane_the_net_lacks_is_refused_with_the_lane() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("parma_roundabout_03.toml");
+    let text = scenario_text();
+    let lane = text
+        .lines()
+        .skip_while(|l| *l != "[[traffic.static_obstacles]]")
+        .find(|l| l.starts_with("lane = "))
+        .expect("an obstacle in the scenario");
+    std::fs::write(&path, text.replace(lane, "lane = \"nope_0\"")).expect("write");
+    let (code, err) = flowsim(&[
+        "run",
+        "--scenario",
+        path.to_str().expect("utf-8"),
+        "--no-rerun",
+    ]);
+    assert_ne!(code, 0);
+    let line = err.lines().last().unwrap_or_default();
+    assert!(
+        line.contains("parma_roundabout_03")
+            && line.contains("\"nope_0\"")
+            && line.contains("parma_roundabout_03.net.xml"),
+        "{err}"
+    );
+}

@@ -85,3 +85,49 @@ fn a_slow_queue_crawls_to_the_junction() {
         assert!(*top > crawl + 2.0, "{id} never drove on (top {top:.1} m/s)");
     }
 }
+
+#[test]
+fn an_obstacle_in_a_lane_stands_in_the_lane_it_names_and_sumo_drives_around_it() {
+    let mut l = loaded("parma_highway_03");
+    // The middle lane of the motorway's busiest edge: cars must change lanes to pass it.
+    let lane = l
+        .map
+        .lanes
+        .iter()
+        .filter(|x| x.for_vehicles && x.index == 1 && x.length_m > 200.0)
+        .filter(|x| l.map.edge(x.edge).lanes.len() == 3)
+        .max_by(|a, b| a.length_m.total_cmp(&b.length_m))
+        .expect("a 3-lane edge")
+        .sumo_id
+        .clone();
+    l.scenario.traffic.static_obstacles = vec![flowsim::scenario::StaticObstacleSpec {
+        lane: lane.clone(),
+        pos_m: 120.0,
+        placement: flowsim::scenario::ObstaclePlacement::Lane,
+    }];
+    let rt = Runtime::discover().expect("runtime");
+    let seed = l.scenario.initial_conditions[0].seed;
+    let mut traffic =
+        SumoTraffic::start(&rt, &common::root(), &l.scenario, &l.map, seed, 200.0).expect("SUMO");
+    let mut passed_by = 0;
+    for k in 0..2400 {
+        let frame = traffic.step(None).expect("step").clone();
+        let Some(o) = frame.agents.iter().find(|a| a.id == "static0") else {
+            assert!(k < 20, "the obstacle is gone at step {k}");
+            continue;
+        };
+        let (on, _) = l.map.nearest_lane(o.center).expect("on a lane");
+        assert_eq!(l.map.lane(on).sumo_id, lane, "step {k}");
+        // It creeps the last 0.5 m to its stop at its top speed, 0.1 m/s.
+        assert!(o.speed_mps <= 0.1 + 1e-9, "{} m/s", o.speed_mps);
+        for a in frame.agents.iter().filter(|a| a.id != "static0") {
+            assert!(
+                !a.footprint().intersects(&o.footprint()),
+                "{} drove through the obstacle at step {k}",
+                a.id
+            );
+            passed_by += usize::from((a.center - o.center).norm() < 6.0 && a.speed_mps > 3.0);
+        }
+    }
+    assert!(passed_by > 0, "no car passed the obstacle");
+}
