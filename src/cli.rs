@@ -68,9 +68,17 @@ pub struct CollectArgs {
     /// Which scenarios: id (training) or ood.
     #[arg(long, default_value = "id")]
     split: Split,
-    /// Successful episodes to collect: the first N successful attempts, whatever --jobs.
+    /// Successful episodes to collect: the first N successful attempts, whatever --jobs, all
+    /// of them curated.
+    #[arg(long, required_unless_present = "frames", conflicts_with = "frames")]
+    episodes: Option<usize>,
+    /// Or a training set of about N curated frames (the paper's: 2524298): the first
+    /// successful attempts whose curation fills N frames in the --roundabout-share mix.
     #[arg(long)]
-    episodes: usize,
+    frames: Option<u64>,
+    /// With --frames: the share of the curated frames from roundabouts (the paper's: 0.377).
+    #[arg(long, default_value_t = 0.377, requires = "frames")]
+    roundabout_share: f64,
     /// The dataset folder.
     #[arg(long)]
     out: PathBuf,
@@ -1009,7 +1017,7 @@ fn collect(args: CollectArgs) -> Result<()> {
             c::WorkerRole {
                 index: w,
                 jobs: args.jobs,
-                episodes: args.episodes,
+                episodes: args.episodes.unwrap_or(0),
             },
         )?);
     }
@@ -1028,23 +1036,24 @@ fn collect(args: CollectArgs) -> Result<()> {
         shard_episodes: args.shard_episodes,
     };
     let exe = std::env::current_exe()?;
-    let bar = progress(args.episodes, "collect");
-    let started = std::time::Instant::now();
-    let (m, p) = c::collect(
-        &root,
-        &out,
-        &settings,
-        args.episodes,
-        args.jobs,
-        &exe,
-        &mut |p| {
-            bar.set_position(p.episodes as u64);
-            bar.set_message(format!(
-                "{} attempts, {:.0} frames/s/worker, RSS {:.0} MiB",
-                p.attempts, p.frames_per_sec_per_worker, p.peak_rss_mib
-            ));
+    let target = match (args.episodes, args.frames) {
+        (Some(n), _) => c::Target::Episodes(n),
+        (None, Some(frames)) => c::Target::Frames {
+            frames,
+            roundabout_share: args.roundabout_share,
         },
-    )?;
+        (None, None) => bail!("collect needs --episodes N or --frames N"),
+    };
+    let bar = progress(args.episodes.unwrap_or(0), "collect");
+    let started = std::time::Instant::now();
+    let (m, p) = c::collect(&root, &out, &settings, target, args.jobs, &exe, &mut |p| {
+        bar.set_length(p.target_episodes as u64);
+        bar.set_position(p.episodes as u64);
+        bar.set_message(format!(
+            "{} attempts, {:.0} frames/s/worker, RSS {:.0} MiB",
+            p.attempts, p.frames_per_sec_per_worker, p.peak_rss_mib
+        ));
+    })?;
     bar.finish();
     let wall = started.elapsed().as_secs_f64();
     eprintln!(

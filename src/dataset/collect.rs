@@ -16,6 +16,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use serde::{Deserialize, Serialize};
 
+use super::curate::{Candidate, Curation, FrameBudget, curate_within};
 use super::shard::{self, Attempt, EpisodeMeta};
 use super::{Episode, EpisodeInfo, Recorder, SCHEMA_VERSION};
 use crate::rng::SplitMix64;
@@ -408,7 +409,9 @@ impl Manifest {
 /// Progress as the coordinator sees it.
 #[derive(Debug, Clone, Default)]
 pub struct Progress {
+    /// Successful episodes on disk, of the `target_episodes` this round asks for.
     pub episodes: usize,
+    pub target_episodes: usize,
     pub attempts: u64,
     pub frames: u64,
     /// Recorded frames per second of worker wall time, over the reports of this run.
@@ -417,17 +420,116 @@ pub struct Progress {
     pub peak_rss_mib: f64,
 }
 
-/// The whole collection: starts (or resumes) `jobs` workers until the first `episodes`
-/// successful attempts are on disk, then curates and writes the manifest.
+/// How big a collection is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Target {
+    /// The first N successful attempts, all of them curated.
+    Episodes(usize),
+    /// The first successful attempts whose curation, within a [`FrameBudget`] of `frames` with
+    /// `roundabout_share` of them from roundabouts, fills both budgets: a training set of about
+    /// `frames` curated frames in the paper's urban/roundabout mix.
+    Frames { frames: u64, roundabout_share: f64 },
+}
+
+/// The whole collection: starts (or resumes) `jobs` workers until the first successful attempts
+/// that `target` asks for are on disk, then curates and writes the manifest.
 pub fn collect(
     root: &Path,
     out: &Path,
     settings: &Settings,
-    episodes: usize,
+    target: Target,
     jobs: usize,
     exe: &Path,
     on_progress: &mut dyn FnMut(&Progress),
 ) -> Result<(Manifest, Progress), CollectError> {
+    if let Target::Frames {
+        frames,
+        roundabout_share,
+    } = target
+    {
+        if frames == 0 {
+            return Err(CollectError::Settings(
+                "--frames 0: nothing to collect".into(),
+            ));
+        }
+        if !(0.0..=1.0).contains(&roundabout_share) {
+            return Err(CollectError::Settings(format!(
+                "--roundabout-share {roundabout_share} is not a share in [0, 1]"
+            )));
+        }
+        let scenarios = settings.scenarios(root)?;
+        let round = scenarios.iter().any(|s| s.category == Category::Roundabout);
+        let urban = scenarios.iter().any(|s| s.category != Category::Roundabout);
+        if (roundabout_share > 0.0 && !round) || (roundabout_share < 1.0 && !urban) {
+            return Err(CollectError::Settings(format!(
+                "a roundabout share of {roundabout_share} cannot be met from the categories {:?}",
+                settings.categories
+            )));
+        }
+    }
+    prepare(root, out, settings)?;
+    let mut done = scan(out)?;
+    let mut progress = Progress::default();
+    match target {
+        Target::Episodes(episodes) => {
+            run_until(
+                out,
+                episodes,
+                jobs,
+                exe,
+                &mut done,
+                &mut progress,
+                on_progress,
+            )?;
+            let selected = selected(&done, episodes)?;
+            let manifest = finalize(out, settings, &done, &selected, None)?;
+            Ok((manifest, progress))
+        }
+        Target::Frames {
+            frames,
+            roundabout_share,
+        } => {
+            let budget = FrameBudget::new(frames, roundabout_share);
+            // Rounds of more episodes until the curation of the first k fills both budgets.
+            // k depends on the data alone, so the dataset does not depend on jobs or restarts.
+            let mut k = (frames / 600).max(10) as usize;
+            loop {
+                run_until(out, k, jobs, exe, &mut done, &mut progress, on_progress)?;
+                let sel = selected(&done, k)?;
+                let (_, kept) = curation_of(&done, &sel, Some(budget))?;
+                if kept[0] >= budget.frames[0] && kept[1] >= budget.frames[1] {
+                    let manifest = finalize(out, settings, &done, &sel, Some(budget))?;
+                    return Ok((manifest, progress));
+                }
+                // Grow by the worse-filled budget's shortfall, with a margin.
+                let fill = (0..2)
+                    .filter(|g| budget.frames[*g] > 0)
+                    .map(|g| kept[g] as f64 / budget.frames[g] as f64)
+                    .fold(f64::INFINITY, f64::min)
+                    .max(0.05);
+                k = ((k as f64 * 1.15 / fill).ceil() as usize).max(k + 10);
+            }
+        }
+    }
+}
+
+/// The first `episodes` successful attempts, or why there are not that many.
+fn selected(
+    done: &BTreeMap<u64, (Attempt, PathBuf)>,
+    episodes: usize,
+) -> Result<Vec<u64>, CollectError> {
+    selection(done, episodes).ok_or_else(|| CollectError::Exhausted {
+        found: done
+            .values()
+            .filter(|(a, _)| a.outcome == OutcomeKind::Success)
+            .count(),
+        wanted: episodes,
+        attempts: done.len() as u64,
+    })
+}
+
+/// Writes the settings on a first start; on a restart, checks that they are the same.
+fn prepare(root: &Path, out: &Path, settings: &Settings) -> Result<(), CollectError> {
     let shards = out.join("shards");
     std::fs::create_dir_all(&shards).map_err(io_err(&shards))?;
     let sp = Settings::path(out);
@@ -453,18 +555,31 @@ pub fn collect(
     }
     settings.scenarios(root)?;
     clean_temporaries(out);
-    let mut done = scan(out)?;
-    let mut progress = Progress::default();
+    Ok(())
+}
+
+/// Runs `jobs` workers until the first `episodes` successful attempts are on disk (or the
+/// attempts run out), keeping `done` and `progress` current.
+fn run_until(
+    out: &Path,
+    episodes: usize,
+    jobs: usize,
+    exe: &Path,
+    done: &mut BTreeMap<u64, (Attempt, PathBuf)>,
+    progress: &mut Progress,
+    on_progress: &mut dyn FnMut(&Progress),
+) -> Result<(), CollectError> {
     let count = |done: &BTreeMap<u64, (Attempt, PathBuf)>| {
         done.values()
             .filter(|(a, _)| a.outcome == OutcomeKind::Success)
             .count()
             .min(episodes)
     };
-    progress.episodes = count(&done);
+    progress.target_episodes = episodes;
+    progress.episodes = count(done);
     progress.attempts = done.len() as u64;
-    on_progress(&progress);
-    if selection(&done, episodes).is_none() {
+    on_progress(progress);
+    if selection(done, episodes).is_none() {
         let mut children = Vec::new();
         let (tx, rx) = std::sync::mpsc::channel::<Result<WorkerReport, (usize, String)>>();
         for w in 0..jobs {
@@ -522,14 +637,14 @@ pub fn collect(
                     frames += r.frames;
                     steps += r.steps;
                     wall += r.wall_secs;
-                    progress.episodes = count(&done);
+                    progress.episodes = count(done);
                     progress.attempts = done.len() as u64;
                     progress.frames += r.frames;
                     progress.frames_per_sec_per_worker = frames as f64 / wall.max(1e-9);
                     progress.steps_per_sec_per_worker = steps as f64 / wall.max(1e-9);
                     progress.peak_rss_mib = progress.peak_rss_mib.max(r.peak_rss_mib);
-                    on_progress(&progress);
-                    if selection(&done, episodes).is_some() {
+                    on_progress(progress);
+                    if selection(done, episodes).is_some() {
                         // Closing stdin asks the workers to flush and stop.
                         for c in children.iter_mut() {
                             drop(c.stdin.take());
@@ -566,17 +681,9 @@ pub fn collect(
         if let Some(f) = failure {
             return Err(f);
         }
-        done = scan(out)?;
+        *done = scan(out)?;
     }
-    let Some(selected) = selection(&done, episodes) else {
-        return Err(CollectError::Exhausted {
-            found: count(&done),
-            wanted: episodes,
-            attempts: done.len() as u64,
-        });
-    };
-    let manifest = finalize(out, settings, &done, &selected)?;
-    Ok((manifest, progress))
+    Ok(())
 }
 
 /// Rewrites the shards that hold attempts past `last` (workers run ahead of the selection)
@@ -604,18 +711,17 @@ fn trim(done: &BTreeMap<u64, (Attempt, PathBuf)>, last: u64) -> Result<(), Colle
     Ok(())
 }
 
-fn finalize(
-    out: &Path,
-    settings: &Settings,
+/// The selection's episodes with their shards, and their (group, controls) for curation.
+type Candidates = (
+    BTreeMap<u64, (EpisodeMeta, String)>,
+    Vec<(u64, usize, Vec<(f64, f64)>)>,
+);
+
+fn candidates(
     done: &BTreeMap<u64, (Attempt, PathBuf)>,
     selected: &[u64],
-) -> Result<Manifest, CollectError> {
-    let last = selected.last().copied().unwrap_or(0);
-    trim(done, last)?;
-    let mut outcomes = BTreeMap::new();
-    for (a, _) in done.range(..=last).map(|(_, v)| v) {
-        *outcomes.entry(a.outcome).or_insert(0) += 1;
-    }
+    out: Option<&Path>,
+) -> Result<Candidates, CollectError> {
     // Episode records and controls from the shards that hold the selection.
     let mut by_shard: BTreeMap<PathBuf, Vec<u64>> = BTreeMap::new();
     for k in selected {
@@ -624,7 +730,11 @@ fn finalize(
     let mut metas: BTreeMap<u64, (EpisodeMeta, String)> = BTreeMap::new();
     let mut controls: BTreeMap<u64, Vec<(f64, f64)>> = BTreeMap::new();
     for (path, ks) in &by_shard {
-        let rel = path.strip_prefix(out).unwrap_or(path).display().to_string();
+        let rel = out
+            .and_then(|o| path.strip_prefix(o).ok())
+            .unwrap_or(path)
+            .display()
+            .to_string();
         for m in shard::footer(path)?
             .episodes
             .into_iter()
@@ -641,11 +751,57 @@ fn finalize(
             }
         }
     }
-    let candidates: Vec<(u64, Vec<(f64, f64)>)> = selected
+    let list = selected
         .iter()
-        .map(|k| (*k, controls.remove(k).unwrap_or_default()))
+        .map(|k| {
+            let group = metas.get(k).map_or(0, |(m, _)| {
+                usize::from(m.info.category == Category::Roundabout)
+            });
+            (*k, group, controls.remove(k).unwrap_or_default())
+        })
         .collect();
-    let c = super::curate::curate(&candidates);
+    Ok((metas, list))
+}
+
+/// The curation of the selection and its kept frames per group.
+fn curation_of(
+    done: &BTreeMap<u64, (Attempt, PathBuf)>,
+    selected: &[u64],
+    budget: Option<FrameBudget>,
+) -> Result<(Curation, [u64; 2]), CollectError> {
+    let (_, list) = candidates(done, selected, None)?;
+    let view: Vec<Candidate<'_>> = list
+        .iter()
+        .map(|(k, g, c)| (*k, *g, c.as_slice()))
+        .collect();
+    Ok(curate_within(&view, budget))
+}
+
+fn finalize(
+    out: &Path,
+    settings: &Settings,
+    done: &BTreeMap<u64, (Attempt, PathBuf)>,
+    selected: &[u64],
+    budget: Option<FrameBudget>,
+) -> Result<Manifest, CollectError> {
+    let last = selected.last().copied().unwrap_or(0);
+    trim(done, last)?;
+    let mut outcomes = BTreeMap::new();
+    for (a, _) in done.range(..=last).map(|(_, v)| v) {
+        *outcomes.entry(a.outcome).or_insert(0) += 1;
+    }
+    let (mut metas, list) = candidates(done, selected, Some(out))?;
+    let view: Vec<Candidate<'_>> = list
+        .iter()
+        .map(|(k, g, c)| (*k, *g, c.as_slice()))
+        .collect();
+    let (c, _) = curate_within(&view, budget);
+    let budget_rule = budget.map_or(String::new(), |b| {
+        format!(
+            "; and only while its group's kept frames are below the budget ({} urban, {} roundabout)",
+            b.frames[0], b.frames[1]
+        )
+    });
     let manifest = Manifest {
         schema_version: SCHEMA_VERSION,
         settings: settings.clone(),
@@ -655,7 +811,7 @@ fn finalize(
         episodes: selected.iter().filter_map(|k| metas.remove(k)).collect(),
         curation: CurationSummary {
             rule: format!(
-                "visit episodes in attempt order; keep one when >= {:.0}% of its frames fall in (a, kappa) bins holding fewer than cap = ceil({} * frames / occupied bins) kept frames",
+                "visit episodes in attempt order; keep one when >= {:.0}% of its frames fall in (a, kappa) bins holding fewer than cap = ceil({} * frames / occupied bins) kept frames{budget_rule}",
                 100.0 * super::curate::MIN_NOVEL_SHARE,
                 super::curate::CAP_FACTOR
             ),

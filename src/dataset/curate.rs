@@ -10,6 +10,10 @@
 //! are not full yet, and its frames then count towards the bins. Straight cruising fills its
 //! bins first, so later episodes that add nothing but cruising are dropped, and turns, stops and
 //! hard braking keep their episodes.
+//!
+//! With a [`FrameBudget`] (`collect --frames`), episodes also count against their group's frames
+//! (urban or roundabout): a group's episodes are kept only while its kept frames are below its
+//! budget, so the bins' balance cannot invert the category mix, and the set stops at its size.
 use serde::Serialize;
 
 pub const ACCEL_EDGES: [f64; 11] = [-3.0, -2.5, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0];
@@ -82,34 +86,77 @@ pub struct Curation {
     pub after: Histogram,
 }
 
+/// Kept frames per group (0 urban, 1 roundabout) at which curation stops keeping that group's
+/// episodes.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FrameBudget {
+    pub frames: [u64; 2],
+}
+
+impl FrameBudget {
+    /// `frames` in all, `roundabout_share` of them from roundabouts.
+    pub fn new(frames: u64, roundabout_share: f64) -> Self {
+        let round = (frames as f64 * roundabout_share).round() as u64;
+        FrameBudget {
+            frames: [frames - round.min(frames), round.min(frames)],
+        }
+    }
+}
+
+/// The curation of candidate episodes without a budget (see [`curate_within`]).
 pub fn curate(episodes: &[(u64, Vec<(f64, f64)>)]) -> Curation {
+    let grouped: Vec<Candidate<'_>> = episodes
+        .iter()
+        .map(|(id, f)| (*id, 0, f.as_slice()))
+        .collect();
+    curate_within(&grouped, None).0
+}
+
+/// A candidate episode: its id, its group (0 urban, 1 roundabout) and its frames' (a, kappa).
+pub type Candidate<'a> = (u64, usize, &'a [(f64, f64)]);
+
+/// The curation of candidate episodes, each (id, group, its frames' (a, kappa)), visited in the
+/// order given, and the kept frames per group. With a budget, a group's episodes are kept only
+/// while the group is below its budget.
+pub fn curate_within(
+    episodes: &[Candidate<'_>],
+    budget: Option<FrameBudget>,
+) -> (Curation, [u64; 2]) {
     let mut before = Histogram::default();
-    for (_, frames) in episodes {
-        for (a, k) in frames {
+    for (_, _, frames) in episodes {
+        for (a, k) in frames.iter() {
             before.add(*a, *k);
         }
     }
     let cap = (CAP_FACTOR * before.total() as f64 / before.occupied().max(1) as f64).ceil() as u64;
     let mut after = Histogram::default();
     let mut kept = Vec::new();
-    for (id, frames) in episodes {
+    let mut kept_frames = [0u64; 2];
+    for (id, group, frames) in episodes {
+        if budget.is_some_and(|b| kept_frames[*group] >= b.frames[*group]) {
+            continue;
+        }
         let novel = frames
             .iter()
             .filter(|(a, k)| after.counts[bin_of(*a, *k)] < cap)
             .count();
         if !frames.is_empty() && novel as f64 >= MIN_NOVEL_SHARE * frames.len() as f64 {
             kept.push(*id);
-            for (a, k) in frames {
+            kept_frames[*group] += frames.len() as u64;
+            for (a, k) in frames.iter() {
                 after.add(*a, *k);
             }
         }
     }
-    Curation {
-        cap_frames: cap,
-        kept,
-        before,
-        after,
-    }
+    (
+        Curation {
+            cap_frames: cap,
+            kept,
+            before,
+            after,
+        },
+        kept_frames,
+    )
 }
 
 #[cfg(test)]
@@ -152,5 +199,31 @@ mod tests {
         assert!(c.kept.len() < 12, "late cruising dropped: {:?}", c.kept);
         assert!(c.after.counts[bin_of(0.1, 0.0)] < c.before.counts[bin_of(0.1, 0.0)]);
         assert_eq!(curate(&eps).kept, c.kept, "deterministic");
+    }
+
+    #[test]
+    fn a_budget_keeps_the_mix_and_stops_at_the_size() {
+        // Roundabout episodes (group 1) are all turns and would win every bin; the budget keeps
+        // 60/40 and stops at 1000 frames.
+        let turn: Vec<(f64, f64)> = (0..100)
+            .map(|j| (-2.5 + 0.05 * j as f64, 0.1 - 0.002 * j as f64))
+            .collect();
+        let straight: Vec<(f64, f64)> = (0..100).map(|j| (-2.5 + 0.05 * j as f64, 0.0)).collect();
+        let eps: Vec<Candidate<'_>> = (0..60)
+            .map(|i| {
+                if i % 2 == 0 {
+                    (i, 1, turn.as_slice())
+                } else {
+                    (i, 0, straight.as_slice())
+                }
+            })
+            .collect();
+        let budget = FrameBudget::new(1000, 0.4);
+        assert_eq!(budget.frames, [600, 400]);
+        let (c, kept) = curate_within(&eps, Some(budget));
+        assert_eq!(kept, [600, 400]);
+        assert_eq!(c.after.total(), 1000);
+        let (unbudgeted, _) = curate_within(&eps, None);
+        assert!(unbudgeted.kept.len() > c.kept.len());
     }
 }

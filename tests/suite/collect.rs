@@ -297,3 +297,78 @@ fn shard_round_trip_keeps_every_field() {
     let e = shard::footer(&p).expect_err("refused").to_string();
     assert!(e.contains("x.parquet"), "{e}");
 }
+
+#[test]
+fn a_collection_by_frames_fills_its_budget_in_the_asked_mix() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().join("f");
+    let run = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_flowsim"))
+            .args(["collect", "--jobs", "2", "--seed", "3", "--out"])
+            .arg(&out)
+            .args(extra)
+            .current_dir(root())
+            .output()
+            .expect("flowsim collect")
+    };
+    // Bad input: nothing on disk changes.
+    let zero = run(&["--frames", "0"]);
+    assert!(!zero.status.success());
+    assert!(String::from_utf8_lossy(&zero.stderr).contains("--frames 0"));
+    let unmet = run(&[
+        "--frames",
+        "3000",
+        "--category",
+        "street",
+        "--roundabout-share",
+        "0.5",
+    ]);
+    assert!(!unmet.status.success());
+    let err = String::from_utf8_lossy(&unmet.stderr);
+    assert!(
+        err.contains("roundabout share of 0.5 cannot be met"),
+        "{err}"
+    );
+    assert!(
+        !out.join("collect.json").exists(),
+        "refused before writing anything"
+    );
+
+    let ok = run(&[
+        "--frames",
+        "3000",
+        "--category",
+        "street,roundabout",
+        "--roundabout-share",
+        "0.4",
+    ]);
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let m = Manifest::load(&out).expect("manifest");
+    let kept: BTreeSet<u64> = m.curation.kept.iter().copied().collect();
+    let (mut urban, mut round) = (0u64, 0u64);
+    for (e, _) in m
+        .episodes
+        .iter()
+        .filter(|(e, _)| kept.contains(&e.info.attempt))
+    {
+        if e.info.category == flowsim::scenario::Category::Roundabout {
+            round += e.frames;
+        } else {
+            urban += e.frames;
+        }
+    }
+    assert!(
+        urban >= 1800 && round >= 1200,
+        "urban {urban}, roundabout {round}"
+    );
+    assert_eq!(urban + round, m.curation.kept_frames);
+    assert!(
+        m.curation.rule.contains("1800 urban, 1200 roundabout"),
+        "{}",
+        m.curation.rule
+    );
+}
