@@ -234,8 +234,11 @@ enum Layout {
         skew_deg: f64,
         control: Control,
     },
+    /// A ring, or an oval with `aspect` < 1: semi-axes `radius_m` (east-west) and
+    /// `aspect * radius_m` (north-south).
     Roundabout {
         radius_m: f64,
+        aspect: f64,
         lanes: u32,
         arm_angles_deg: Vec<f64>,
         arm: Road,
@@ -361,18 +364,24 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
         }
         Layout::Roundabout {
             radius_m,
+            aspect,
             lanes,
             arm_angles_deg,
             arm,
         } => {
-            let n = ((2.0 * PI * radius_m / 6.0).round() as usize).max(12);
+            // About a node every 6 m of ring (Ramanujan's perimeter for an oval).
+            let perimeter_m = if *aspect == 1.0 {
+                2.0 * PI * radius_m
+            } else {
+                let (a, b) = (*radius_m, radius_m * aspect);
+                PI * (3.0 * (a + b) - ((3.0 * a + b) * (a + 3.0 * b)).sqrt())
+            };
+            let n = ((perimeter_m / 6.0).round() as usize).max(12);
             let step = 360.0 / n as f64;
+            let at_angle = |a: f64| (radius_m * a.cos(), radius_m * aspect * a.sin());
             // Ring nodes counter-clockwise (right-hand traffic); arms attach at the nearest one.
             let ring: Vec<i64> = (0..n)
-                .map(|i| {
-                    let a = deg(step * i as f64);
-                    tile.node((radius_m * a.cos(), radius_m * a.sin()), &[])
-                })
+                .map(|i| tile.node(at_angle(deg(step * i as f64)), &[]))
                 .collect();
             let mut ids = ring.clone();
             ids.push(ring[0]);
@@ -390,7 +399,7 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
             for a in arm_angles_deg {
                 let i = ((a / step).round() as usize) % n;
                 let ang = deg(step * i as f64);
-                let at = (radius_m * ang.cos(), radius_m * ang.sin());
+                let at = at_angle(ang);
                 tile.arm(ring[i], at, ang, *arm, Some("give_way"), Some("zebra"));
             }
         }
@@ -515,6 +524,7 @@ fn catalog_layouts() -> Vec<(Category, Split, Layout, &'static str)> {
     };
     let ring = |r: f64, lanes: u32, arms: &[f64], arm: Road| L::Roundabout {
         radius_m: r,
+        aspect: 1.0,
         lanes,
         arm_angles_deg: arms.to_vec(),
         arm,
@@ -949,8 +959,14 @@ fn catalog_layouts() -> Vec<(Category, Split, Layout, &'static str)> {
         (
             C::Heldout,
             Split::Ood,
-            ring(26.0, 2, &[0.0, 72.0, 144.0, 216.0, 288.0], PRIMARY4),
-            "held-out 5-arm 2-lane roundabout on primary roads",
+            L::Roundabout {
+                radius_m: 50.0,
+                aspect: 0.55,
+                lanes: 1,
+                arm_angles_deg: vec![0.0, 100.0, 180.0, 280.0],
+                arm: TERTIARY,
+            },
+            "held-out oval roundabout (100 m x 55 m), 4 arms, two on its long sides",
         ),
         (
             C::Heldout,
