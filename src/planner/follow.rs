@@ -14,11 +14,30 @@ pub fn leader_gap(obs: &Observation<'_>, look_m: f64, half_width_m: f64) -> Opti
             continue;
         }
         let f = line.project_window(a.center, obs.progress_m, obs.progress_m + look_m);
-        // In the way when its near edge is within `half_width_m` of the route's centreline.
-        if f.s_m <= obs.progress_m || f.d_m.abs() - a.width_m / 2.0 > half_width_m {
+        if f.s_m <= obs.progress_m {
             continue;
         }
-        let gap = f.s_m - obs.progress_m - obs.params.length_m / 2.0 - a.length_m / 2.0;
+        // In the way when its near edge is within `half_width_m` of the route's centreline; or,
+        // for one at an angle to the route (cutting in, stopped half across from the next lane),
+        // when a corner is, from the nearest such corner on.
+        let gap = if f.d_m.abs() - a.width_m / 2.0 <= half_width_m {
+            f.s_m - obs.progress_m - obs.params.length_m / 2.0 - a.length_m / 2.0
+        } else {
+            let corner_s = a
+                .footprint()
+                .corners()
+                .into_iter()
+                .map(|c| {
+                    line.project_window(c, obs.progress_m - a.length_m, obs.progress_m + look_m)
+                })
+                .filter(|c| c.d_m.abs() <= half_width_m)
+                .map(|c| c.s_m)
+                .fold(f64::INFINITY, f64::min);
+            if !corner_s.is_finite() {
+                continue;
+            }
+            corner_s - obs.progress_m - obs.params.length_m / 2.0
+        };
         let along = (a.heading_rad - line.heading_at(f.s_m)).cos() * a.speed_mps;
         if best.is_none_or(|(g, _)| gap < g) {
             best = Some((gap, along.max(0.0)));
