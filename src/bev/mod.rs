@@ -175,6 +175,15 @@ pub struct StaticLayers {
     light_lines: Vec<LightLine>,
 }
 
+/// The lowest and highest y of `points`.
+fn y_range(points: &[(f64, f64)]) -> (f64, f64) {
+    points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.1), hi.max(p.1))
+        })
+}
+
 /// Fills a simple polygon given in pixel coordinates (x right, y down, pixel (i, j) centred at
 /// (j + 0.5, i + 0.5)) with the even-odd rule, calling `put(row, col_start, col_end)` per span.
 fn fill_polygon(
@@ -187,11 +196,7 @@ fn fill_polygon(
     if points.len() < 3 || rows == 0 || cols == 0 {
         return;
     }
-    let (mut ymin, mut ymax) = (f64::INFINITY, f64::NEG_INFINITY);
-    for p in points {
-        ymin = ymin.min(p.1);
-        ymax = ymax.max(p.1);
-    }
+    let (ymin, ymax) = y_range(points);
     let r0 = ((ymin - 0.5).ceil().max(0.0)) as usize;
     let r1 = ((ymax - 0.5).floor().min(rows as f64 - 1.0)) as i64;
     let mut r = r0 as i64;
@@ -257,11 +262,7 @@ fn fill_convex_touched(
     if points.len() < 3 || rows == 0 || cols == 0 {
         return;
     }
-    let (mut ymin, mut ymax) = (f64::INFINITY, f64::NEG_INFINITY);
-    for p in points {
-        ymin = ymin.min(p.1);
-        ymax = ymax.max(p.1);
-    }
+    let (ymin, ymax) = y_range(points);
     let r0 = (ymin + EPS).floor().max(0.0);
     let r1 = ((ymax - EPS).ceil()).min(rows as f64);
     if r1 <= r0 {

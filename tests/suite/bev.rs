@@ -41,6 +41,17 @@ fn car(
     }
 }
 
+/// How many links traffic light `tl` controls (the length of its state strings).
+fn link_count(map: &Map, tl: &str) -> usize {
+    map.tl_logics
+        .iter()
+        .find(|t| t.sumo_id == tl)
+        .expect("logic")
+        .phases[0]
+        .state
+        .len()
+}
+
 /// Static layers of a map with nothing on it, far from the world origin.
 fn empty_layers(spec: RasterSpec) -> StaticLayers {
     let (_, map) = load("parma_street_01");
@@ -303,14 +314,7 @@ fn a_light_state_change_shows_in_channel_4() {
         .find(|l| l.kind == LineKind::TrafficLight)
         .expect("signal line");
     let tl = line.tl.clone().expect("tl");
-    let n = map
-        .tl_logics
-        .iter()
-        .find(|t| t.sumo_id == tl)
-        .expect("logic")
-        .phases[0]
-        .state
-        .len();
+    let n = link_count(&map, &tl);
     let spec = RasterSpec::SMALL;
     let layers = StaticLayers::build(&map, &[], spec);
     let h = line.heading_rad;
@@ -518,14 +522,7 @@ fn a_light_line_shows_the_signal_of_the_link_the_route_takes() {
                 .cloned()
                 .collect();
             if let Some(b) = conns.iter().find(|b| b.link_index != conns[0].link_index) {
-                let n = map
-                    .tl_logics
-                    .iter()
-                    .find(|t| t.sumo_id == tl)
-                    .expect("logic")
-                    .phases[0]
-                    .state
-                    .len();
+                let n = link_count(&map, &tl);
                 let mut state: Vec<char> = vec!['G'; n];
                 state[conns[0].link_index.expect("index") as usize] = 'r';
                 let state: String = state.into_iter().collect();
