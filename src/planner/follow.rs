@@ -1,8 +1,11 @@
 //! What every route-following driver needs: the leader in the route corridor, pure pursuit and
 //! IDM. The lane follower and the expert share these so that they judge gaps alike.
-use crate::geom::{Pose2, Vec2};
+use crate::geom::{Pose2, Vec2, wrap_angle};
 use crate::protocol::ACCEL_MAX_MPS2;
 use crate::sim::Observation;
+
+/// An agent heading within this of the route's direction is merging into it, not crossing it.
+const MERGE_ANGLE_RAD: f64 = 0.8;
 
 /// The gap to the nearest agent ahead in the route corridor, and its speed along the route.
 pub fn leader_gap(obs: &Observation<'_>, look_m: f64, half_width_m: f64) -> Option<(f64, f64)> {
@@ -18,10 +21,14 @@ pub fn leader_gap(obs: &Observation<'_>, look_m: f64, half_width_m: f64) -> Opti
             continue;
         }
         // In the way when its near edge is within `half_width_m` of the route's centreline; or,
-        // for one at an angle to the route (cutting in, stopped half across from the next lane),
-        // when a corner is, from the nearest such corner on.
+        // for one merging at an angle (cutting in, stopped half across from the next lane), when
+        // a corner is, from the nearest such corner on.
         let gap = if f.d_m.abs() - a.width_m / 2.0 <= half_width_m {
             f.s_m - obs.progress_m - obs.params.length_m / 2.0 - a.length_m / 2.0
+        } else if wrap_angle(a.heading_rad - line.heading_at(f.s_m)).abs() > MERGE_ANGLE_RAD {
+            // Crossing traffic (a car nosing up to its yield line) is the junction logic's
+            // business: waiting for it here would deadlock with it.
+            continue;
         } else {
             let corner_s = a
                 .footprint()
