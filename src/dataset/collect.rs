@@ -482,7 +482,9 @@ pub fn collect(
                 on_progress,
             )?;
             let selected = selected(&done, episodes)?;
-            let manifest = finalize(out, settings, &done, &selected, None)?;
+            let (metas, list) = candidates(&done, &selected, out)?;
+            let (curation, _) = curate_candidates(&list, None);
+            let manifest = finalize(out, settings, &done, &selected, metas, curation, None)?;
             Ok((manifest, progress))
         }
         Target::Frames {
@@ -496,9 +498,11 @@ pub fn collect(
             loop {
                 run_until(out, k, jobs, exe, &mut done, &mut progress, on_progress)?;
                 let sel = selected(&done, k)?;
-                let (_, kept) = curation_of(&done, &sel, Some(budget))?;
+                let (metas, list) = candidates(&done, &sel, out)?;
+                let (curation, kept) = curate_candidates(&list, Some(budget));
                 if kept[0] >= budget.frames[0] && kept[1] >= budget.frames[1] {
-                    let manifest = finalize(out, settings, &done, &sel, Some(budget))?;
+                    let manifest =
+                        finalize(out, settings, &done, &sel, metas, curation, Some(budget))?;
                     return Ok((manifest, progress));
                 }
                 // Grow by the worse-filled budget's shortfall, with a margin.
@@ -711,16 +715,16 @@ fn trim(done: &BTreeMap<u64, (Attempt, PathBuf)>, last: u64) -> Result<(), Colle
     Ok(())
 }
 
-/// The selection's episodes with their shards, and their (group, controls) for curation.
-type Candidates = (
-    BTreeMap<u64, (EpisodeMeta, String)>,
-    Vec<(u64, usize, Vec<(f64, f64)>)>,
-);
+/// A selected episode's id, group (0 urban, 1 roundabout) and (a, kappa) per frame.
+type OwnedCandidate = (u64, usize, Vec<(f64, f64)>);
+
+/// The selection's episodes with their shards, and their candidates for curation.
+type Candidates = (BTreeMap<u64, (EpisodeMeta, String)>, Vec<OwnedCandidate>);
 
 fn candidates(
     done: &BTreeMap<u64, (Attempt, PathBuf)>,
     selected: &[u64],
-    out: Option<&Path>,
+    out: &Path,
 ) -> Result<Candidates, CollectError> {
     // Episode records and controls from the shards that hold the selection.
     let mut by_shard: BTreeMap<PathBuf, Vec<u64>> = BTreeMap::new();
@@ -730,11 +734,7 @@ fn candidates(
     let mut metas: BTreeMap<u64, (EpisodeMeta, String)> = BTreeMap::new();
     let mut controls: BTreeMap<u64, Vec<(f64, f64)>> = BTreeMap::new();
     for (path, ks) in &by_shard {
-        let rel = out
-            .and_then(|o| path.strip_prefix(o).ok())
-            .unwrap_or(path)
-            .display()
-            .to_string();
+        let rel = path.strip_prefix(out).unwrap_or(path).display().to_string();
         for m in shard::footer(path)?
             .episodes
             .into_iter()
@@ -763,18 +763,13 @@ fn candidates(
     Ok((metas, list))
 }
 
-/// The curation of the selection and its kept frames per group.
-fn curation_of(
-    done: &BTreeMap<u64, (Attempt, PathBuf)>,
-    selected: &[u64],
-    budget: Option<FrameBudget>,
-) -> Result<(Curation, [u64; 2]), CollectError> {
-    let (_, list) = candidates(done, selected, None)?;
+/// The curation of the candidates and its kept frames per group.
+fn curate_candidates(list: &[OwnedCandidate], budget: Option<FrameBudget>) -> (Curation, [u64; 2]) {
     let view: Vec<Candidate<'_>> = list
         .iter()
         .map(|(k, g, c)| (*k, *g, c.as_slice()))
         .collect();
-    Ok(curate_within(&view, budget))
+    curate_within(&view, budget)
 }
 
 fn finalize(
@@ -782,20 +777,17 @@ fn finalize(
     settings: &Settings,
     done: &BTreeMap<u64, (Attempt, PathBuf)>,
     selected: &[u64],
+    mut metas: BTreeMap<u64, (EpisodeMeta, String)>,
+    c: Curation,
     budget: Option<FrameBudget>,
 ) -> Result<Manifest, CollectError> {
+    // The candidates were read before the trim: it drops only attempts past the selection.
     let last = selected.last().copied().unwrap_or(0);
     trim(done, last)?;
     let mut outcomes = BTreeMap::new();
     for (a, _) in done.range(..=last).map(|(_, v)| v) {
         *outcomes.entry(a.outcome).or_insert(0) += 1;
     }
-    let (mut metas, list) = candidates(done, selected, Some(out))?;
-    let view: Vec<Candidate<'_>> = list
-        .iter()
-        .map(|(k, g, c)| (*k, *g, c.as_slice()))
-        .collect();
-    let (c, _) = curate_within(&view, budget);
     let budget_rule = budget.map_or(String::new(), |b| {
         format!(
             "; and only while its group's kept frames are below the budget ({} urban, {} roundabout)",
