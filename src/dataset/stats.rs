@@ -101,13 +101,14 @@ fn table(rows: &[&Row], episodes: usize) -> Table {
         }
     };
     let col = |f: fn(&Row) -> f64| -> Vec<f64> { rows.iter().map(|r| f(r)).collect() };
-    let stopped = |r: &&&Row| r.f.speed_mps < STOPPED_MPS;
+    // Per category: frames, and frames standing.
     let mut by_category: BTreeMap<Category, (u64, u64)> = BTreeMap::new();
     for r in rows {
         let e = by_category.entry(r.category).or_default();
         e.0 += 1;
         e.1 += u64::from(r.f.speed_mps < STOPPED_MPS);
     }
+    let stopped: u64 = by_category.values().map(|(_, s)| s).sum();
     Table {
         episodes,
         frames,
@@ -121,7 +122,7 @@ fn table(rows: &[&Row], episodes: usize) -> Table {
         achieved_accel_mps2: mean_std(&col(|r| r.f.achieved_accel_mps2)),
         kappa_per_m: mean_std(&col(|r| r.f.kappa_per_m)),
         abs_kappa_per_m: mean_std(&col(|r| r.f.kappa_per_m.abs())),
-        stopped_pct: pct(rows.iter().filter(stopped).count() as u64, frames),
+        stopped_pct: pct(stopped, frames),
         stopped_pct_by_category: by_category
             .into_iter()
             .map(|(c, (n, s))| (c.as_str().to_owned(), pct(s, n)))

@@ -23,9 +23,10 @@ pub fn leader_gap(obs: &Observation<'_>, look_m: f64, half_width_m: f64) -> Opti
         // In the way when its near edge is within `half_width_m` of the route's centreline; or,
         // for one merging at an angle (cutting in, stopped half across from the next lane), when
         // a corner is, from the nearest such corner on.
+        let route_heading = line.heading_at(f.s_m);
         let gap = if f.d_m.abs() - a.width_m / 2.0 <= half_width_m {
             f.s_m - obs.progress_m - obs.params.length_m / 2.0 - a.length_m / 2.0
-        } else if wrap_angle(a.heading_rad - line.heading_at(f.s_m)).abs() > MERGE_ANGLE_RAD {
+        } else if wrap_angle(a.heading_rad - route_heading).abs() > MERGE_ANGLE_RAD {
             // Crossing traffic (a car nosing up to its yield line) is the junction logic's
             // business: waiting for it here would deadlock with it.
             continue;
@@ -45,7 +46,7 @@ pub fn leader_gap(obs: &Observation<'_>, look_m: f64, half_width_m: f64) -> Opti
             }
             corner_s - obs.progress_m - obs.params.length_m / 2.0
         };
-        let along = (a.heading_rad - line.heading_at(f.s_m)).cos() * a.speed_mps;
+        let along = (a.heading_rad - route_heading).cos() * a.speed_mps;
         if best.is_none_or(|(g, _)| gap < g) {
             best = Some((gap, along.max(0.0)));
         }
