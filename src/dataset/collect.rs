@@ -98,6 +98,8 @@ pub struct Draw {
     pub ic: InitialCondition,
     /// The initial speed is drawn as a share of the route's first speed limit.
     pub start: StartDraw,
+    /// Seeds the lane-obstacle draw, which needs the scenario's map.
+    pub obstacle_seed: u64,
 }
 
 /// Attempt `attempt`'s scenario and initial condition. Its traffic seed never equals one of the
@@ -117,6 +119,7 @@ pub fn draw(seed: u64, attempt: u64, scenarios: &[Scenario]) -> Draw {
     {
         traffic_seed = rng.next_u64() >> 33;
     }
+    let obstacle_seed = rng.next_u64();
     Draw {
         scenario: si,
         ic: InitialCondition {
@@ -125,8 +128,23 @@ pub fn draw(seed: u64, attempt: u64, scenarios: &[Scenario]) -> Draw {
             route,
             spawn_time_secs: start.spawn_time_secs,
             initial_speed_mps: 0.0,
+            obstacle: None,
         },
         start,
+        obstacle_seed,
+    }
+}
+
+impl Draw {
+    /// The draw's obstacle in a lane of its route, if any: it needs the scenario's map.
+    pub fn obstacle(&self, ls: &LoadedScenario) -> Option<crate::scenario::StaticObstacleSpec> {
+        let route = ls.scenario.route(&self.ic.route)?;
+        crate::scenario::draw_lane_obstacle(
+            &mut SplitMix64::new(self.obstacle_seed),
+            &ls.map,
+            ls.scenario.category,
+            &route.edges,
+        )
     }
 }
 
@@ -291,6 +309,7 @@ pub fn worker(
                 Ok(route) => {
                     let ic = InitialCondition {
                         initial_speed_mps: d.start.initial_speed_mps(route.speed_limit_at(0.0)),
+                        obstacle: d.obstacle(ls),
                         ..d.ic.clone()
                     };
                     let mut expert = crate::planner::Expert::default();
@@ -340,6 +359,7 @@ pub fn worker(
                     traffic_seed: ic.seed,
                     spawn_time_secs: ic.spawn_time_secs,
                     initial_speed_mps: ic.initial_speed_mps,
+                    obstacle: ic.obstacle.clone(),
                 };
                 eps.push(Episode {
                     info,

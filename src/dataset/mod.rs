@@ -22,8 +22,9 @@ use crate::traffic::{Agent, LightState, TrafficFrame};
 use crate::protocol::DT_SECS;
 use crate::vehicle::{Control, EgoState};
 
-/// Bumped whenever a column is added, removed or changes meaning (3: `achieved_accel_mps2`).
-pub const SCHEMA_VERSION: u32 = 3;
+/// Bumped whenever a column or footer field is added, removed or changes meaning (3:
+/// `achieved_accel_mps2`; 4: the episode's lane obstacle).
+pub const SCHEMA_VERSION: u32 = 4;
 
 /// One recorded frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -57,6 +58,8 @@ pub struct EpisodeInfo {
     pub traffic_seed: u64,
     pub spawn_time_secs: f64,
     pub initial_speed_mps: f64,
+    /// The episode's own obstacle in a lane of its route, if it drew one.
+    pub obstacle: Option<crate::scenario::StaticObstacleSpec>,
 }
 
 /// One episode's frames and what identifies it.

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use super::synth::CatalogEntry;
-use super::{Category, ObstaclePlacement, StartDraw, round};
+use super::{Category, ObstaclePlacement, StartDraw, draw_lane_obstacle, round};
 use super::{
     Endpoint, EntryDensity, INITIAL_CONDITIONS, InitialCondition, QueueSpec, RouteSpec, Scenario,
     StaticObstacleSpec, TrafficSpec, VehicleMix,
@@ -169,6 +169,7 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
     for i in (1..order.len()).rev() {
         order.swap(i, rng.below(i + 1));
     }
+    let mut obstacle_rng = SplitMix64::from_name(&format!("{}/obstacles", entry.name));
     let initial_conditions = (0..INITIAL_CONDITIONS)
         .map(|k| {
             let route = &routes[order[k % order.len().max(1)]];
@@ -184,6 +185,7 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
                 route: route.id.clone(),
                 spawn_time_secs: start.spawn_time_secs,
                 initial_speed_mps: start.initial_speed_mps(first_lane_speed),
+                obstacle: draw_lane_obstacle(&mut obstacle_rng, map, entry.category, &route.edges),
             }
         })
         .collect();

@@ -175,6 +175,9 @@ pub struct InitialCondition {
     pub route: String,
     pub spawn_time_secs: f64,
     pub initial_speed_mps: f64,
+    /// An obstacle of this episode alone, standing in a lane of the route beside the ego's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacle: Option<StaticObstacleSpec>,
 }
 
 /// A scenario file's bbox: `[W, S, E, N]`, checked when it is read.
@@ -224,6 +227,56 @@ impl StartDraw {
     pub fn initial_speed_mps(&self, speed_limit_mps: f64) -> f64 {
         round(speed_limit_mps * self.speed_share, 2)
     }
+}
+
+/// The share of initial conditions (fixed ones and collection draws) given an obstacle in a lane
+/// of their route.
+pub const LANE_OBSTACLE_SHARE: f64 = 0.35;
+
+/// An obstacle standing in a lane of `edges` (a route), for one episode: a broken-down car that
+/// the ego must pass, in a lane beside its own, on a normal edge of at least two vehicle lanes.
+/// Highways get none (a stopped car in a 130 km/h lane is a scenario of its own). Drawn from its
+/// own generator, so the rest of an initial condition does not depend on it. `None` for most
+/// draws, and where the route has no such lane.
+pub fn draw_lane_obstacle(
+    rng: &mut SplitMix64,
+    map: &Map,
+    category: Category,
+    edges: &[String],
+) -> Option<StaticObstacleSpec> {
+    if category == Category::Highway || rng.unit() >= LANE_OBSTACLE_SHARE {
+        return None;
+    }
+    let first = map.edge_by_name(edges.first()?)?;
+    let last = map.edge_by_name(edges.last()?)?;
+    let ego_lanes = map.route(first, last)?.lanes;
+    let mut candidates: Vec<&crate::map::Lane> = edges
+        .iter()
+        .filter_map(|e| map.edge_by_name(e))
+        .flat_map(|e| {
+            let edge = map.edge(e);
+            let vehicle_lanes = edge.lanes.iter().filter(|l| map.lane(**l).for_vehicles);
+            let multi = vehicle_lanes.clone().count() >= 2;
+            vehicle_lanes
+                .filter(move |_| multi && edge.function == crate::map::EdgeFunction::Normal)
+                .copied()
+                .collect::<Vec<_>>()
+        })
+        .filter(|l| !ego_lanes.contains(l))
+        .map(|l| map.lane(l))
+        .filter(|l| l.length_m > 60.0)
+        .collect();
+    candidates.sort_by(|a, b| a.sumo_id.cmp(&b.sumo_id));
+    if candidates.is_empty() {
+        return None;
+    }
+    let lane = candidates[rng.below(candidates.len())];
+    // Clear of the ego's spawn point and of the junctions at both ends.
+    Some(StaticObstacleSpec {
+        lane: lane.sumo_id.clone(),
+        pos_m: round(rng.range(30.0, lane.length_m - 25.0), 1),
+        placement: ObstaclePlacement::Lane,
+    })
 }
 
 /// `v` rounded to `digits` decimals: what the scenario files store.

@@ -38,27 +38,43 @@ impl LoadedScenario {
     pub fn load(root: &Path, scenario: Scenario) -> Result<Self, RunError> {
         let net = scenario.net_path(root);
         let map = Map::load(&net)?;
-        for (i, o) in scenario.traffic.static_obstacles.iter().enumerate() {
-            if !map
-                .lane_by_name(&o.lane)
-                .is_some_and(|l| map.lane(l).for_vehicles)
-            {
-                return Err(RunError::Route {
-                    scenario: scenario.name.clone(),
-                    cause: format!(
-                        "static obstacle {i} names lane {:?}, which is no vehicle lane of {}",
-                        o.lane,
-                        net.display()
-                    ),
-                });
-            }
-        }
         let drivable = map.drivable_area();
-        Ok(Self {
+        let ls = Self {
             root: root.to_owned(),
             scenario,
             map,
             drivable,
+        };
+        for (i, o) in ls.scenario.traffic.static_obstacles.iter().enumerate() {
+            ls.check_obstacle(o, &format!("static obstacle {i}"))?;
+        }
+        for ic in &ls.scenario.initial_conditions {
+            if let Some(o) = &ic.obstacle {
+                ls.check_obstacle(o, &format!("initial condition {}'s obstacle", ic.index))?;
+            }
+        }
+        Ok(ls)
+    }
+
+    fn check_obstacle(
+        &self,
+        o: &crate::scenario::StaticObstacleSpec,
+        what: &str,
+    ) -> Result<(), RunError> {
+        if self
+            .map
+            .lane_by_name(&o.lane)
+            .is_some_and(|l| self.map.lane(l).for_vehicles)
+        {
+            return Ok(());
+        }
+        Err(RunError::Route {
+            scenario: self.scenario.name.clone(),
+            cause: format!(
+                "{what} names lane {:?}, which is no vehicle lane of {}",
+                o.lane,
+                self.scenario.net_path(&self.root).display()
+            ),
         })
     }
 
@@ -118,7 +134,18 @@ impl LoadedScenario {
         observers: &mut [&mut dyn Observer],
     ) -> Result<EpisodeSummary, RunError> {
         let root = self.root.as_path();
-        let s = &self.scenario;
+        // An initial condition's own obstacle joins the scenario's for this episode only.
+        let with_obstacle;
+        let s = match &ic.obstacle {
+            Some(o) => {
+                self.check_obstacle(o, "the initial condition's obstacle")?;
+                let mut s = self.scenario.clone();
+                s.traffic.static_obstacles.push(o.clone());
+                with_obstacle = s;
+                &with_obstacle
+            }
+            None => &self.scenario,
+        };
         let seed = ic.seed;
         let horizon = ic.spawn_time_secs + super::SPAWN_WAIT_SECS + s.max_duration_secs + 5.0;
         let mut traffic =

@@ -154,19 +154,38 @@ fn dynamics_eval_over_zero_windows_is_refused() {
 
 #[test]
 fn an_obstacle_on_a_lane_the_net_lacks_is_refused_with_the_lane() {
-    let dir = tempfile::tempdir().expect("tempdir");
-    let path = dir.path().join("parma_roundabout_03.toml");
     let text = scenario_text();
     let lane = text
         .lines()
         .skip_while(|l| *l != "[[traffic.static_obstacles]]")
         .find(|l| l.starts_with("lane = "))
         .expect("an obstacle in the scenario");
-    std::fs::write(&path, text.replace(lane, "lane = \"nope_0\"")).expect("write");
+    refused_for_lane_nope(&text.replace(lane, "lane = \"nope_0\""), "9");
+}
+
+#[test]
+fn an_initial_conditions_obstacle_on_a_lane_the_net_lacks_is_refused_with_the_lane() {
+    // A sub-table after the last `[[initial_conditions]]` belongs to that condition.
+    let text = scenario_text();
+    assert!(!text.contains("[initial_conditions.obstacle]"));
+    let text = format!(
+        "{text}\n[initial_conditions.obstacle]\nlane = \"nope_0\"\npos_m = 40.0\nplacement = \"lane\"\n"
+    );
+    refused_for_lane_nope(&text, "9");
+}
+
+/// `flowsim run` on scenario `text` (parma_roundabout_03 with a bad lane) fails with one line
+/// naming the scenario, the lane and the net.
+fn refused_for_lane_nope(text: &str, init: &str) {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("parma_roundabout_03.toml");
+    std::fs::write(&path, text).expect("write");
     let (code, err) = flowsim(&[
         "run",
         "--scenario",
         path.to_str().expect("utf-8"),
+        "--init",
+        init,
         "--no-rerun",
     ]);
     assert_ne!(code, 0);

@@ -269,6 +269,11 @@ fn shard_round_trip_keeps_every_field() {
             traffic_seed: 9,
             spawn_time_secs: 5.5,
             initial_speed_mps: 1.5,
+            obstacle: Some(flowsim::scenario::StaticObstacleSpec {
+                lane: "e1_1".into(),
+                pos_m: 42.5,
+                placement: flowsim::scenario::ObstaclePlacement::Lane,
+            }),
         },
         frames: (0..3).map(frame).collect(),
     };
@@ -370,5 +375,37 @@ fn a_collection_by_frames_fills_its_budget_in_the_asked_mix() {
         m.curation.rule.contains("1800 urban, 1200 roundabout"),
         "{}",
         m.curation.rule
+    );
+}
+
+#[test]
+fn some_collection_draws_stand_an_obstacle_in_a_lane_beside_the_egos() {
+    let (s, _) = flowsim::scenario::Scenario::resolve("parma_crossroad_02").expect("scenario");
+    let ls = flowsim::sim::runner::LoadedScenario::load(&root(), s).expect("load");
+    let scenarios = [ls.scenario.clone()];
+    let (mut eligible, mut with) = (0, 0);
+    for k in 0..400 {
+        let d = flowsim::dataset::collect::draw(7, k, &scenarios);
+        let route = ls.route(&d.ic.route).expect("route");
+        let multi_lane = route.edges.iter().any(|e| {
+            let e = ls.map.edge_by_name(e).expect("edge");
+            ls.map.edge(e).lanes.len() >= 2
+        });
+        eligible += usize::from(multi_lane);
+        let Some(o) = d.obstacle(&ls) else { continue };
+        with += 1;
+        let lane = ls.map.lane_by_name(&o.lane).expect("a lane of the net");
+        assert!(!route.lanes.lanes.contains(&lane), "attempt {k}: {o:?}");
+        assert!(
+            route
+                .edges
+                .contains(&ls.map.edge(ls.map.lane(lane).edge).sumo_id)
+        );
+        assert_eq!(d.obstacle(&ls), Some(o), "the draw is repeatable");
+    }
+    let share = with as f64 / eligible as f64;
+    assert!(
+        eligible > 100 && (0.2..0.5).contains(&share),
+        "{with} obstacles in {eligible} draws on multi-lane routes"
     );
 }

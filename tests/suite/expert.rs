@@ -365,3 +365,94 @@ fn the_expert_waits_for_a_gap_before_changing_lanes_off_an_on_ramp() {
         map.lane(to).sumo_id
     );
 }
+
+/// Where the expert's obstacle test's agent stood and where the ego was, per step.
+#[derive(Default)]
+struct ObstacleLog {
+    /// (ego progress, obstacle centre) per step where the obstacle was seen.
+    seen: Vec<(f64, flowsim::geom::Vec2)>,
+    steps: u64,
+    id: String,
+}
+
+impl Observer for ObstacleLog {
+    fn on_step(&mut self, r: &StepRecord<'_>) {
+        self.steps += 1;
+        if let Some(o) = r.traffic.agents.iter().find(|a| a.id == self.id) {
+            self.seen.push((r.progress_m, o.center));
+        }
+    }
+}
+
+#[test]
+fn a_fixed_initial_condition_with_an_obstacle_in_a_lane_of_the_route_has_the_expert_pass_it() {
+    // Some fixed initial conditions carry an obstacle of their own; it joins the scenario's for
+    // that episode only, as a SUMO vehicle standing in the lane the condition names.
+    let (s, _) = flowsim::scenario::Scenario::resolve("parma_crossroad_02").expect("scenario");
+    let ic = s
+        .initial_conditions
+        .iter()
+        .find(|ic| ic.obstacle.is_some())
+        .expect("parma_crossroad_02 has an initial condition with an obstacle")
+        .clone();
+    let o = ic.obstacle.clone().expect("obstacle");
+    let id = format!("static{}", s.traffic.static_obstacles.len());
+    let loaded = LoadedScenario::load(&root(), s).expect("load");
+    let route = loaded.route(&ic.route).expect("route");
+    let lane = loaded
+        .map
+        .lane_by_name(&o.lane)
+        .expect("the obstacle's lane");
+    assert!(
+        !route.lanes.lanes.contains(&lane),
+        "the obstacle stands beside the ego's lanes, not on them"
+    );
+    assert!(
+        route
+            .edges
+            .contains(&loaded.map.edge(loaded.map.lane(lane).edge).sumo_id),
+        "the obstacle stands on an edge of the route"
+    );
+    let rt = flowsim::runtime::Runtime::discover().expect("runtime");
+    let mut log = ObstacleLog {
+        id,
+        ..Default::default()
+    };
+    let mut vehicle = flowsim::vehicle::Kinematic::new(&VehicleParams::mid_size_suv());
+    let summary = loaded
+        .run(
+            &rt,
+            ic.index as usize,
+            None,
+            &mut Expert::default(),
+            &mut vehicle,
+            &mut [&mut log],
+        )
+        .expect("episode");
+    assert_eq!(
+        summary.outcome.kind(),
+        flowsim::sim::OutcomeKind::Success,
+        "{:?}",
+        summary.outcome
+    );
+    assert_eq!(
+        log.seen.len() as u64,
+        log.steps,
+        "the obstacle stood all along"
+    );
+    let at = log.seen[0].1;
+    let shape = &loaded.map.lane(lane).shape;
+    let f = shape.project(at);
+    assert!(
+        (f.s_m - o.pos_m).abs() < 3.0 && f.d_m.abs() < 0.3,
+        "the obstacle stands at {:.1} m, {:.2} m off the centre of {}, not at {} m",
+        f.s_m,
+        f.d_m,
+        o.pos_m,
+        o.lane
+    );
+    // The ego went by it: from behind it to beyond it along the route.
+    let along = route.centerline.project(at).s_m;
+    assert!(log.seen.first().unwrap().0 < along - 5.0);
+    assert!(log.seen.last().unwrap().0 > along + 5.0);
+}
