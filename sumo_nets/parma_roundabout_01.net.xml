@@ -79,50 +79,86 @@
     <edge id=":1250013_w1" function="walkingarea">
         <lane id=":1250013_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="105.43,138.38 109.43,138.44 109.46,136.44 105.46,136.38 105.43,138.38 109.43,138.44"/>
     </edge>
+    <edge id=":1250014_0" function="internal">
+        <lane id=":1250014_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="144.05,143.80 140.05,143.74"/>
+    </edge>
+    <edge id=":1250014_1" function="internal">
+        <lane id=":1250014_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="140.11,140.54 144.11,140.60"/>
+    </edge>
+    <edge id=":1250014_c0" function="crossing" crossingEdges="1250001#2 -1250001#2">
+        <lane id=":1250014_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="142.13,138.97 142.03,145.37" outlineShape="144.13,139.00 144.03,145.40 140.00,147.34 144.00,147.40 144.03,145.50 140.03,145.34 140.13,138.94 140.16,136.94 140.13,138.94"/>
+    </edge>
+    <edge id=":1250014_c1" function="crossing" crossingEdges="-1250001#1 1250001#1">
+        <lane id=":1250014_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="142.03,145.37 142.13,138.97" outlineShape="140.03,145.44 140.13,138.94 144.13,139.00 140.13,138.94 144.13,139.00 144.03,145.40"/>
+    </edge>
     <edge id=":1250014_w0" function="walkingarea">
-        <lane id=":1250014_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="223.67,146.68 223.64,148.68 223.80,138.28 223.77,140.28"/>
+        <lane id=":1250014_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="144.03,145.40 140.03,145.34 140.00,147.34 144.00,147.40 144.03,145.40 140.03,145.34"/>
     </edge>
-    <edge id=":1250016_0" function="internal">
-        <lane id=":1250016_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="73.33,160.93 71.27,164.36"/>
+    <edge id=":1250014_w1" function="walkingarea">
+        <lane id=":1250014_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="140.13,138.94 144.13,139.00 144.16,137.00 140.16,136.94 140.13,138.94 144.13,139.00"/>
     </edge>
-    <edge id=":1250016_1" function="internal">
-        <lane id=":1250016_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="68.53,162.71 70.59,159.28"/>
+    <edge id=":1250015_w0" function="walkingarea">
+        <lane id=":1250015_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="223.67,146.68 223.64,148.68 223.80,138.28 223.77,140.28"/>
     </edge>
-    <edge id=":1250016_c0" function="crossing" crossingEdges="-1250002#0 1250002#0">
-        <lane id=":1250016_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="68.19,160.17 73.67,163.47" outlineShape="69.22,158.46 74.70,161.75 74.36,166.21 76.42,162.79 74.70,161.75 72.64,165.18 74.70,161.75 72.64,165.18 67.16,161.89 69.22,158.46 67.50,157.43 65.44,160.86"/>
+    <edge id=":1250017_0" function="internal">
+        <lane id=":1250017_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="73.33,160.93 71.27,164.36"/>
     </edge>
-    <edge id=":1250016_c1" function="crossing" crossingEdges="1250002#1 -1250002#1">
-        <lane id=":1250016_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="73.67,163.47 68.19,160.17" outlineShape="72.64,165.18 67.16,161.89 69.22,158.46 67.50,157.43 65.44,160.86 67.07,161.83 69.22,158.46 74.70,161.75 72.64,165.18 74.36,166.21 76.42,162.79 74.70,161.75"/>
+    <edge id=":1250017_1" function="internal">
+        <lane id=":1250017_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="68.53,162.71 70.59,159.28"/>
     </edge>
-    <edge id=":1250016_w0" function="walkingarea">
-        <lane id=":1250016_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="74.70,161.75 72.64,165.18 74.36,166.21 76.42,162.79 74.70,161.75 72.64,165.18"/>
+    <edge id=":1250017_c0" function="crossing" crossingEdges="-1250002#0 1250002#0">
+        <lane id=":1250017_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="68.19,160.17 73.67,163.47" outlineShape="69.22,158.46 74.70,161.75 74.36,166.21 76.42,162.79 74.70,161.75 72.64,165.18 74.70,161.75 72.64,165.18 67.16,161.89 69.22,158.46 67.50,157.43 65.44,160.86"/>
     </edge>
-    <edge id=":1250016_w1" function="walkingarea">
-        <lane id=":1250016_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="67.16,161.89 69.22,158.46 67.50,157.43 65.44,160.86 67.16,161.89 69.22,158.46"/>
+    <edge id=":1250017_c1" function="crossing" crossingEdges="1250002#1 -1250002#1">
+        <lane id=":1250017_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="73.67,163.47 68.19,160.17" outlineShape="72.64,165.18 67.16,161.89 69.22,158.46 67.50,157.43 65.44,160.86 67.07,161.83 69.22,158.46 74.70,161.75 72.64,165.18 74.36,166.21 76.42,162.79 74.70,161.75"/>
     </edge>
     <edge id=":1250017_w0" function="walkingarea">
-        <lane id=":1250017_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="-2.74,278.23 -4.46,277.20 4.46,282.56 2.74,281.53"/>
+        <lane id=":1250017_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="74.70,161.75 72.64,165.18 74.36,166.21 76.42,162.79 74.70,161.75 72.64,165.18"/>
     </edge>
-    <edge id=":1250019_0" function="internal">
-        <lane id=":1250019_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="71.18,122.79 69.23,119.29"/>
+    <edge id=":1250017_w1" function="walkingarea">
+        <lane id=":1250017_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="67.16,161.89 69.22,158.46 67.50,157.43 65.44,160.86 67.16,161.89 69.22,158.46"/>
     </edge>
-    <edge id=":1250019_1" function="internal">
-        <lane id=":1250019_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="72.02,117.73 73.97,121.22"/>
+    <edge id=":1250018_w0" function="walkingarea">
+        <lane id=":1250018_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="-2.74,278.23 -4.46,277.20 4.46,282.56 2.74,281.53"/>
     </edge>
-    <edge id=":1250019_c0" function="crossing" crossingEdges="-1250003#0 1250003#0">
-        <lane id=":1250019_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="74.39,118.70 68.81,121.82" outlineShape="75.37,120.44 69.78,123.57 66.09,121.05 68.04,124.54 69.70,123.62 67.83,120.08 73.42,116.95 75.16,115.98 73.42,116.95"/>
+    <edge id=":1250020_0" function="internal">
+        <lane id=":1250020_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="71.18,122.79 69.23,119.29"/>
     </edge>
-    <edge id=":1250019_c1" function="crossing" crossingEdges="1250003#1 -1250003#1">
-        <lane id=":1250019_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="68.81,121.82 74.39,118.70" outlineShape="67.83,120.07 73.42,116.95 77.11,119.47 75.17,115.98 73.42,116.95 75.37,120.45 73.42,116.95 75.37,120.45 69.78,123.57 67.74,120.12 66.08,121.05 68.04,124.54"/>
+    <edge id=":1250020_1" function="internal">
+        <lane id=":1250020_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="72.02,117.73 73.97,121.22"/>
     </edge>
-    <edge id=":1250019_w0" function="walkingarea">
-        <lane id=":1250019_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="69.78,123.57 67.83,120.07 66.08,121.05 68.04,124.54 69.78,123.57 67.83,120.08"/>
+    <edge id=":1250020_c0" function="crossing" crossingEdges="-1250003#0 1250003#0">
+        <lane id=":1250020_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="74.39,118.70 68.81,121.82" outlineShape="75.37,120.44 69.78,123.57 66.09,121.05 68.04,124.54 69.70,123.62 67.83,120.08 73.42,116.95 75.16,115.98 73.42,116.95"/>
     </edge>
-    <edge id=":1250019_w1" function="walkingarea">
-        <lane id=":1250019_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="73.42,116.95 75.37,120.44 77.11,119.47 75.17,115.98 73.42,116.95 75.37,120.45"/>
+    <edge id=":1250020_c1" function="crossing" crossingEdges="1250003#1 -1250003#1">
+        <lane id=":1250020_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="68.81,121.82 74.39,118.70" outlineShape="67.83,120.07 73.42,116.95 75.37,120.45 73.42,116.95 75.37,120.45 69.78,123.57 67.83,120.07 67.74,120.12"/>
     </edge>
     <edge id=":1250020_w0" function="walkingarea">
-        <lane id=":1250020_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="7.27,-1.56 9.02,-2.53 -0.06,2.53 1.69,1.56"/>
+        <lane id=":1250020_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="69.78,123.57 67.83,120.07 66.08,121.05 68.04,124.54 69.78,123.57 67.83,120.08"/>
+    </edge>
+    <edge id=":1250020_w1" function="walkingarea">
+        <lane id=":1250020_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="73.42,116.95 75.37,120.44 77.11,119.47 75.17,115.98 73.42,116.95 75.37,120.45"/>
+    </edge>
+    <edge id=":1250021_0" function="internal">
+        <lane id=":1250021_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="41.60,69.79 39.65,66.29"/>
+    </edge>
+    <edge id=":1250021_1" function="internal">
+        <lane id=":1250021_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="42.44,64.73 44.39,68.23"/>
+    </edge>
+    <edge id=":1250021_c0" function="crossing" crossingEdges="-1250003#1 1250003#1">
+        <lane id=":1250021_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="44.81,65.70 39.23,68.82" outlineShape="45.79,67.45 40.20,70.57 38.25,67.07 40.20,70.57 38.25,67.07 43.84,63.95 45.88,67.40 47.54,66.47 45.59,62.98 43.84,63.95"/>
+    </edge>
+    <edge id=":1250021_c1" function="crossing" crossingEdges="1250003#2 -1250003#2">
+        <lane id=":1250021_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="39.23,68.82 44.81,65.70" outlineShape="38.25,67.07 43.84,63.95 47.54,66.47 45.59,62.98 43.93,63.91 45.79,67.45 40.20,70.57 38.45,71.54 40.20,70.57"/>
+    </edge>
+    <edge id=":1250021_w0" function="walkingarea">
+        <lane id=":1250021_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="40.20,70.57 38.25,67.07 36.50,68.05 38.45,71.54 40.20,70.57 38.25,67.07"/>
+    </edge>
+    <edge id=":1250021_w1" function="walkingarea">
+        <lane id=":1250021_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="43.84,63.95 45.79,67.45 47.54,66.47 45.59,62.98 43.84,63.95 45.79,67.45"/>
+    </edge>
+    <edge id=":1250022_w0" function="walkingarea">
+        <lane id=":1250022_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="7.27,-1.56 9.02,-2.53 -0.06,2.53 1.69,1.56"/>
     </edge>
 
     <edge id="-1250001#0" from="1250013" to="1250000" name="Via roundabout 01 2" priority="3" type="highway.residential" shape="107.38,141.61 99.35,141.49 93.33,141.39">
@@ -130,24 +166,32 @@
         <lane id="-1250001#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.29" shape="105.36,143.18 99.32,143.09 95.07,143.02"/>
     </edge>
     <edge id="-1250001#1" from="1250014" to="1250013" name="Via roundabout 01 2" priority="3" type="highway.residential">
-        <lane id="-1250001#1_0" index="0" allow="pedestrian" speed="8.33" length="114.36" width="2.00" shape="223.65,147.68 109.31,145.84"/>
-        <lane id="-1250001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="114.36" shape="223.69,145.08 109.35,143.24"/>
+        <lane id="-1250001#1_0" index="0" allow="pedestrian" speed="8.33" length="30.70" width="2.00" shape="140.01,146.34 109.31,145.84"/>
+        <lane id="-1250001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="30.70" shape="140.05,143.74 109.35,143.24"/>
     </edge>
-    <edge id="-1250002#0" from="1250016" to="1250004" name="Via roundabout 01 3" priority="3" type="highway.residential" shape="70.93,161.82 75.06,154.95 78.15,149.81">
+    <edge id="-1250001#2" from="1250015" to="1250014" name="Via roundabout 01 2" priority="3" type="highway.residential">
+        <lane id="-1250001#2_0" index="0" allow="pedestrian" speed="8.33" length="79.65" width="2.00" shape="223.65,147.68 144.01,146.40"/>
+        <lane id="-1250001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="79.65" shape="223.69,145.08 144.05,143.80"/>
+    </edge>
+    <edge id="-1250002#0" from="1250017" to="1250004" name="Via roundabout 01 3" priority="3" type="highway.residential" shape="70.93,161.82 75.06,154.95 78.15,149.81">
         <lane id="-1250002#0_0" index="0" allow="pedestrian" speed="8.33" length="10.24" width="2.00" shape="68.36,157.94 71.46,152.79 73.63,149.17"/>
         <lane id="-1250002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.24" shape="70.59,159.28 73.69,154.13 75.86,150.51"/>
     </edge>
-    <edge id="-1250002#1" from="1250017" to="1250016" name="Via roundabout 01 3" priority="3" type="highway.residential">
+    <edge id="-1250002#1" from="1250018" to="1250017" name="Via roundabout 01 3" priority="3" type="highway.residential">
         <lane id="-1250002#1_0" index="0" allow="pedestrian" speed="8.33" length="135.73" width="2.00" shape="-3.60,277.72 66.30,161.37"/>
         <lane id="-1250002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="135.73" shape="-1.37,279.06 68.53,162.71"/>
     </edge>
-    <edge id="-1250003#0" from="1250019" to="1250008" name="Via roundabout 01 4" priority="3" type="highway.residential" shape="71.60,120.26 75.51,127.25 78.43,132.50">
+    <edge id="-1250003#0" from="1250020" to="1250008" name="Via roundabout 01 4" priority="3" type="highway.residential" shape="71.60,120.26 75.51,127.25 78.43,132.50">
         <lane id="-1250003#0_0" index="0" allow="pedestrian" speed="8.33" length="10.24" width="2.00" shape="76.24,119.96 79.18,125.20 81.24,128.90"/>
         <lane id="-1250003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.24" shape="73.97,121.22 76.91,126.47 78.96,130.17"/>
     </edge>
-    <edge id="-1250003#1" from="1250020" to="1250019" name="Via roundabout 01 4" priority="3" type="highway.residential">
-        <lane id="-1250003#1_0" index="0" allow="pedestrian" speed="8.33" length="135.72" width="2.00" shape="8.15,-2.05 74.29,116.47"/>
-        <lane id="-1250003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="135.72" shape="5.88,-0.78 72.02,117.73"/>
+    <edge id="-1250003#1" from="1250021" to="1250020" name="Via roundabout 01 4" priority="3" type="highway.residential">
+        <lane id="-1250003#1_0" index="0" allow="pedestrian" speed="8.33" length="56.70" width="2.00" shape="46.66,66.96 74.29,116.47"/>
+        <lane id="-1250003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="56.70" shape="44.39,68.23 72.02,117.73"/>
+    </edge>
+    <edge id="-1250003#2" from="1250022" to="1250021" name="Via roundabout 01 4" priority="3" type="highway.residential">
+        <lane id="-1250003#2_0" index="0" allow="pedestrian" speed="8.33" length="75.03" width="2.00" shape="8.15,-2.05 44.71,63.47"/>
+        <lane id="-1250003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="75.03" shape="5.88,-0.78 42.44,64.73"/>
     </edge>
     <edge id="1250000#0" from="1250000" to="1250004" name="Rotatoria Via roundabout 01 1" priority="10" type="highway.tertiary" spreadType="center" shape="93.33,141.39 91.91,146.37 88.18,149.97 83.14,151.23 78.15,149.81">
         <lane id="1250000#0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="7.84" shape="90.99,147.26 88.18,149.97 84.37,150.92"/>
@@ -163,24 +207,32 @@
         <lane id="1250001#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.28" shape="95.12,139.82 99.38,139.89 105.40,139.98"/>
     </edge>
     <edge id="1250001#1" from="1250013" to="1250014" name="Via roundabout 01 2" priority="3" type="highway.residential">
-        <lane id="1250001#1_0" index="0" allow="pedestrian" speed="8.33" length="114.36" width="2.00" shape="109.45,137.44 223.79,139.28"/>
-        <lane id="1250001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="114.36" shape="109.41,140.04 223.75,141.88"/>
+        <lane id="1250001#1_0" index="0" allow="pedestrian" speed="8.33" length="30.70" width="2.00" shape="109.45,137.44 140.15,137.94"/>
+        <lane id="1250001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="30.70" shape="109.41,140.04 140.11,140.54"/>
     </edge>
-    <edge id="1250002#0" from="1250004" to="1250016" name="Via roundabout 01 3" priority="3" type="highway.residential" shape="78.15,149.81 75.06,154.95 70.93,161.82">
+    <edge id="1250001#2" from="1250014" to="1250015" name="Via roundabout 01 2" priority="3" type="highway.residential">
+        <lane id="1250001#2_0" index="0" allow="pedestrian" speed="8.33" length="79.65" width="2.00" shape="144.15,138.00 223.79,139.28"/>
+        <lane id="1250001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="79.65" shape="144.11,140.60 223.75,141.88"/>
+    </edge>
+    <edge id="1250002#0" from="1250004" to="1250017" name="Via roundabout 01 3" priority="3" type="highway.residential" shape="78.15,149.81 75.06,154.95 70.93,161.82">
         <lane id="1250002#0_0" index="0" allow="pedestrian" speed="8.33" length="10.24" width="2.00" shape="80.83,153.50 78.66,157.11 75.56,162.27"/>
         <lane id="1250002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.24" shape="78.61,152.16 76.43,155.77 73.33,160.93"/>
     </edge>
-    <edge id="1250002#1" from="1250016" to="1250017" name="Via roundabout 01 3" priority="3" type="highway.residential">
+    <edge id="1250002#1" from="1250017" to="1250018" name="Via roundabout 01 3" priority="3" type="highway.residential">
         <lane id="1250002#1_0" index="0" allow="pedestrian" speed="8.33" length="135.73" width="2.00" shape="73.50,165.70 3.60,282.04"/>
         <lane id="1250002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="135.73" shape="71.27,164.36 1.37,280.70"/>
     </edge>
-    <edge id="1250003#0" from="1250008" to="1250019" name="Via roundabout 01 4" priority="3" type="highway.residential" shape="78.43,132.50 75.51,127.25 71.60,120.26">
+    <edge id="1250003#0" from="1250008" to="1250020" name="Via roundabout 01 4" priority="3" type="highway.residential" shape="78.43,132.50 75.51,127.25 71.60,120.26">
         <lane id="1250003#0_0" index="0" allow="pedestrian" speed="8.33" length="10.23" width="2.00" shape="73.89,132.99 71.84,129.30 68.91,124.06"/>
         <lane id="1250003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.23" shape="76.17,131.72 74.11,128.03 71.18,122.79"/>
     </edge>
-    <edge id="1250003#1" from="1250019" to="1250020" name="Via roundabout 01 4" priority="3" type="highway.residential">
-        <lane id="1250003#1_0" index="0" allow="pedestrian" speed="8.33" length="135.72" width="2.00" shape="66.96,120.56 0.81,2.05"/>
-        <lane id="1250003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="135.72" shape="69.23,119.29 3.08,0.78"/>
+    <edge id="1250003#1" from="1250020" to="1250021" name="Via roundabout 01 4" priority="3" type="highway.residential">
+        <lane id="1250003#1_0" index="0" allow="pedestrian" speed="8.33" length="56.70" width="2.00" shape="66.96,120.56 39.33,71.05"/>
+        <lane id="1250003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="56.70" shape="69.23,119.29 41.60,69.79"/>
+    </edge>
+    <edge id="1250003#2" from="1250021" to="1250022" name="Via roundabout 01 4" priority="3" type="highway.residential">
+        <lane id="1250003#2_0" index="0" allow="pedestrian" speed="8.33" length="75.03" width="2.00" shape="37.38,67.56 0.81,2.05"/>
+        <lane id="1250003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="75.03" shape="39.65,66.29 3.08,0.78"/>
     </edge>
 
     <junction id="1250000" type="priority" x="93.33" y="141.39" incLanes="-1250001#0_0 -1250001#0_1 1250000#2_0 :1250000_w1_0" intLanes=":1250000_0_0 :1250000_1_0 :1250000_2_0 :1250000_c0_0" shape="95.01,146.62 95.18,136.22 94.22,136.09 93.91,135.93 93.62,135.69 93.32,135.37 92.93,134.95 89.43,135.95 90.90,137.77 91.77,139.57 92.04,141.37 91.72,143.16 90.79,144.93 89.26,146.70 92.72,147.81">
@@ -207,28 +259,42 @@
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1250014" type="dead_end" x="223.72" y="143.48" incLanes="1250001#1_0 1250001#1_1" intLanes="" shape="223.72,143.48 223.80,138.28 223.72,143.48"/>
-    <junction id="1250016" type="priority" x="70.93" y="161.82" incLanes="1250002#0_0 1250002#0_1 -1250002#1_0 -1250002#1_1 :1250016_w1_0 :1250016_w0_0" intLanes=":1250016_0_0 :1250016_1_0 :1250016_c0_0 :1250016_c1_0" shape="76.42,162.79 67.50,157.43 65.44,160.86 74.36,166.21">
+    <junction id="1250014" type="priority" x="142.08" y="142.17" incLanes="-1250001#2_0 -1250001#2_1 1250001#1_0 1250001#1_1 :1250014_w1_0 :1250014_w0_0" intLanes=":1250014_0_0 :1250014_1_0 :1250014_c0_0 :1250014_c1_0" shape="144.00,147.40 144.16,137.00 140.16,136.94 140.00,147.34">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1250017" type="dead_end" x="0.00" y="279.88" incLanes="1250002#1_0 1250002#1_1" intLanes="" shape="0.00,279.88 4.46,282.56 0.00,279.88"/>
-    <junction id="1250019" type="priority" x="71.60" y="120.26" incLanes="1250003#0_0 1250003#0_1 -1250003#1_0 -1250003#1_1 :1250019_w1_0 :1250019_w0_0" intLanes=":1250019_0_0 :1250019_1_0 :1250019_c0_0 :1250019_c1_0" shape="68.04,124.54 77.11,119.47 75.17,115.98 66.08,121.05">
+    <junction id="1250015" type="dead_end" x="223.72" y="143.48" incLanes="1250001#2_0 1250001#2_1" intLanes="" shape="223.72,143.48 223.80,138.28 223.72,143.48"/>
+    <junction id="1250017" type="priority" x="70.93" y="161.82" incLanes="1250002#0_0 1250002#0_1 -1250002#1_0 -1250002#1_1 :1250017_w1_0 :1250017_w0_0" intLanes=":1250017_0_0 :1250017_1_0 :1250017_c0_0 :1250017_c1_0" shape="76.42,162.79 67.50,157.43 65.44,160.86 74.36,166.21">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1250020" type="dead_end" x="4.48" y="0.00" incLanes="1250003#1_0 1250003#1_1" intLanes="" shape="4.48,0.00 -0.06,2.53 4.48,0.00"/>
+    <junction id="1250018" type="dead_end" x="0.00" y="279.88" incLanes="1250002#1_0 1250002#1_1" intLanes="" shape="0.00,279.88 4.46,282.56 0.00,279.88"/>
+    <junction id="1250020" type="priority" x="71.60" y="120.26" incLanes="1250003#0_0 1250003#0_1 -1250003#1_0 -1250003#1_1 :1250020_w1_0 :1250020_w0_0" intLanes=":1250020_0_0 :1250020_1_0 :1250020_c0_0 :1250020_c1_0" shape="68.04,124.54 77.11,119.47 75.17,115.98 66.08,121.05">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1250021" type="priority" x="42.02" y="67.26" incLanes="1250003#1_0 1250003#1_1 -1250003#2_0 -1250003#2_1 :1250021_w1_0 :1250021_w0_0" intLanes=":1250021_0_0 :1250021_1_0 :1250021_c0_0 :1250021_c1_0" shape="38.45,71.54 47.54,66.47 45.59,62.98 36.50,68.05">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1250022" type="dead_end" x="4.48" y="0.00" incLanes="1250003#2_0 1250003#2_1" intLanes="" shape="4.48,0.00 -0.06,2.53 4.48,0.00"/>
 
     <connection from="-1250001#0" to="1250000#0" fromLane="1" toLane="0" via=":1250000_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1250001#1" to="-1250001#0" fromLane="1" toLane="1" via=":1250013_0_0" dir="s" state="M"/>
+    <connection from="-1250001#2" to="-1250001#1" fromLane="1" toLane="1" via=":1250014_0_0" dir="s" state="M"/>
     <connection from="-1250002#0" to="1250000#1" fromLane="1" toLane="0" via=":1250004_2_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1250002#1" to="-1250002#0" fromLane="1" toLane="1" via=":1250016_1_0" dir="s" state="M"/>
+    <connection from="-1250002#1" to="-1250002#0" fromLane="1" toLane="1" via=":1250017_1_0" dir="s" state="M"/>
     <connection from="-1250003#0" to="1250000#2" fromLane="1" toLane="0" via=":1250008_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1250003#1" to="-1250003#0" fromLane="1" toLane="1" via=":1250019_1_0" dir="s" state="M"/>
+    <connection from="-1250003#1" to="-1250003#0" fromLane="1" toLane="1" via=":1250020_1_0" dir="s" state="M"/>
+    <connection from="-1250003#2" to="-1250003#1" fromLane="1" toLane="1" via=":1250021_1_0" dir="s" state="M"/>
     <connection from="1250000#0" to="1250002#0" fromLane="0" toLane="1" via=":1250004_0_0" dir="r" state="m"/>
     <connection from="1250000#0" to="1250000#1" fromLane="0" toLane="0" via=":1250004_1_0" dir="s" state="M"/>
     <connection from="1250000#1" to="1250003#0" fromLane="0" toLane="1" via=":1250008_1_0" dir="r" state="m"/>
@@ -236,8 +302,10 @@
     <connection from="1250000#2" to="1250001#0" fromLane="0" toLane="1" via=":1250000_1_0" dir="r" state="m"/>
     <connection from="1250000#2" to="1250000#0" fromLane="0" toLane="0" via=":1250000_2_0" dir="s" state="M"/>
     <connection from="1250001#0" to="1250001#1" fromLane="1" toLane="1" via=":1250013_1_0" dir="s" state="M"/>
-    <connection from="1250002#0" to="1250002#1" fromLane="1" toLane="1" via=":1250016_0_0" dir="s" state="M"/>
-    <connection from="1250003#0" to="1250003#1" fromLane="1" toLane="1" via=":1250019_0_0" dir="s" state="M"/>
+    <connection from="1250001#1" to="1250001#2" fromLane="1" toLane="1" via=":1250014_1_0" dir="s" state="M"/>
+    <connection from="1250002#0" to="1250002#1" fromLane="1" toLane="1" via=":1250017_0_0" dir="s" state="M"/>
+    <connection from="1250003#0" to="1250003#1" fromLane="1" toLane="1" via=":1250020_0_0" dir="s" state="M"/>
+    <connection from="1250003#1" to="1250003#2" fromLane="1" toLane="1" via=":1250021_0_0" dir="s" state="M"/>
 
     <connection from=":1250000_0" to="1250000#0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":1250000_1" to="1250001#0" fromLane="0" toLane="1" dir="r" state="M"/>
@@ -250,10 +318,14 @@
     <connection from=":1250008_2" to="1250000#2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1250013_0" to="-1250001#0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":1250013_1" to="1250001#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1250016_0" to="1250002#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1250016_1" to="-1250002#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1250019_0" to="1250003#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1250019_1" to="-1250003#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1250014_0" to="-1250001#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1250014_1" to="1250001#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1250017_0" to="1250002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1250017_1" to="-1250002#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1250020_0" to="1250003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1250020_1" to="-1250003#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1250021_0" to="1250003#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1250021_1" to="-1250003#1" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <connection from=":1250000_c0" to=":1250000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="-1250001#0" to=":1250000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -275,28 +347,44 @@
     <connection from=":1250013_w1" to=":1250013_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1250013_w1" to="1250001#1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="1250001#0" to=":1250013_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250014_c0" to=":1250014_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250014_c1" to=":1250014_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250014_w0" to=":1250014_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1250014_w0" to="-1250001#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1250001#1" to=":1250014_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250016_c0" to=":1250016_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250016_c1" to=":1250016_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250016_w0" to=":1250016_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1250016_w0" to="1250002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1250002#0" to=":1250016_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250016_w1" to=":1250016_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1250016_w1" to="-1250002#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1250002#1" to=":1250016_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250017_w0" to="-1250002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1250002#1" to=":1250017_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250019_c0" to=":1250019_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250019_c1" to=":1250019_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250019_w0" to=":1250019_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1250019_w0" to="1250003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1250003#0" to=":1250019_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250019_w1" to=":1250019_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1250019_w1" to="-1250003#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1250003#1" to=":1250019_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1250020_w0" to="-1250003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1250003#1" to=":1250020_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1250001#2" to=":1250014_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250014_w1" to=":1250014_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1250014_w1" to="1250001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1250001#1" to=":1250014_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250015_w0" to="-1250001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1250001#2" to=":1250015_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250017_c0" to=":1250017_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250017_c1" to=":1250017_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250017_w0" to=":1250017_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1250017_w0" to="1250002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1250002#0" to=":1250017_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250017_w1" to=":1250017_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1250017_w1" to="-1250002#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1250002#1" to=":1250017_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250018_w0" to="-1250002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1250002#1" to=":1250018_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250020_c0" to=":1250020_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250020_c1" to=":1250020_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250020_w0" to=":1250020_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1250020_w0" to="1250003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1250003#0" to=":1250020_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250020_w1" to=":1250020_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1250020_w1" to="-1250003#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1250003#1" to=":1250020_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250021_c0" to=":1250021_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250021_c1" to=":1250021_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250021_w0" to=":1250021_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1250021_w0" to="1250003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1250003#1" to=":1250021_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250021_w1" to=":1250021_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1250021_w1" to="-1250003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1250003#2" to=":1250021_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1250022_w0" to="-1250003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1250003#2" to=":1250022_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <roundabout nodes="1250000 1250004 1250008" edges="1250000#0 1250000#1 1250000#2"/>
 
 </net>

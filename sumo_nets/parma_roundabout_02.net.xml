@@ -107,7 +107,7 @@
         <lane id=":1260017_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="143.96,163.35 144.38,167.33"/>
     </edge>
     <edge id=":1260017_c0" function="crossing" crossingEdges="1260002#1 -1260002#1">
-        <lane id=":1260017_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="145.76,165.17 139.40,165.85" outlineShape="145.97,167.16 139.61,167.83 137.20,164.07 137.62,168.04 139.51,167.85 139.19,163.86 145.55,163.19 147.54,162.98 145.56,163.19"/>
+        <lane id=":1260017_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="145.76,165.17 139.40,165.85" outlineShape="145.97,167.16 139.51,167.85 137.20,164.07 137.62,168.04 139.61,167.83 139.19,163.86 145.55,163.19 145.97,167.16 147.96,166.95 147.54,162.98 145.56,163.19"/>
     </edge>
     <edge id=":1260017_c1" function="crossing" crossingEdges="-1260002#0 1260002#0">
         <lane id=":1260017_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="139.40,165.84 145.76,165.18" outlineShape="139.19,163.85 145.55,163.19 145.97,167.17 145.55,163.19 145.97,167.17 139.61,167.83"/>
@@ -118,50 +118,104 @@
     <edge id=":1260017_w1" function="walkingarea">
         <lane id=":1260017_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="145.55,163.19 145.97,167.16 147.96,166.95 147.54,162.98 145.56,163.19 145.97,167.17"/>
     </edge>
+    <edge id=":1260018_0" function="internal">
+        <lane id=":1260018_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="145.42,207.64 145.00,203.66"/>
+    </edge>
+    <edge id=":1260018_1" function="internal">
+        <lane id=":1260018_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="148.18,203.32 148.60,207.30"/>
+    </edge>
+    <edge id=":1260018_c0" function="crossing" crossingEdges="1260002#2 -1260002#2">
+        <lane id=":1260018_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="149.98,205.14 143.62,205.82" outlineShape="150.19,207.13 143.83,207.80 143.41,203.83 143.83,207.80 143.41,203.83 149.77,203.16 150.19,207.13 152.18,206.92 151.76,202.95"/>
+    </edge>
+    <edge id=":1260018_c1" function="crossing" crossingEdges="-1260002#1 1260002#1">
+        <lane id=":1260018_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="143.62,205.82 149.98,205.14" outlineShape="143.41,203.83 149.87,203.14 152.18,206.92 151.76,202.95 149.77,203.16 150.19,207.13 143.83,207.80 143.41,203.83 141.42,204.04 141.84,208.01 143.83,207.80"/>
+    </edge>
     <edge id=":1260018_w0" function="walkingarea">
-        <lane id=":1260018_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="151.47,280.22 149.48,280.43 159.82,279.33 157.83,279.54"/>
+        <lane id=":1260018_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="143.83,207.80 143.41,203.83 141.42,204.04 141.84,208.01 143.83,207.80 143.41,203.83"/>
     </edge>
-    <edge id=":1260020_0" function="internal">
-        <lane id=":1260020_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="116.16,135.09 112.30,134.07"/>
+    <edge id=":1260018_w1" function="walkingarea">
+        <lane id=":1260018_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="149.77,203.16 150.19,207.13 152.18,206.92 151.76,202.95 149.77,203.16 150.19,207.13"/>
     </edge>
-    <edge id=":1260020_1" function="internal">
-        <lane id=":1260020_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="113.11,130.97 116.98,131.99"/>
+    <edge id=":1260019_w0" function="walkingarea">
+        <lane id=":1260019_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="151.47,280.22 149.48,280.43 159.82,279.33 157.83,279.54"/>
     </edge>
-    <edge id=":1260020_c0" function="crossing" crossingEdges="-1260003#0 1260003#0">
-        <lane id=":1260020_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="115.46,129.94 113.82,136.12" outlineShape="117.39,130.45 115.76,136.63 111.39,137.55 115.24,138.57 115.76,136.64 111.89,135.61 115.76,136.63 111.89,135.61 113.52,129.42 117.39,130.45 117.90,128.51 114.04,127.49"/>
+    <edge id=":1260021_0" function="internal">
+        <lane id=":1260021_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="116.16,135.09 112.30,134.07"/>
     </edge>
-    <edge id=":1260020_c1" function="crossing" crossingEdges="1260003#1 -1260003#1">
-        <lane id=":1260020_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="113.83,136.12 115.45,129.94" outlineShape="111.89,135.62 113.52,129.43 117.39,130.45 117.90,128.51 114.03,127.49 113.54,129.33 117.39,130.45 115.76,136.63 111.89,135.62 111.38,137.55 115.24,138.57 115.76,136.64"/>
+    <edge id=":1260021_1" function="internal">
+        <lane id=":1260021_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="113.11,130.97 116.98,131.99"/>
     </edge>
-    <edge id=":1260020_w0" function="walkingarea">
-        <lane id=":1260020_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="115.76,136.63 111.89,135.62 111.38,137.55 115.24,138.57 115.76,136.64 111.89,135.61"/>
+    <edge id=":1260021_c0" function="crossing" crossingEdges="-1260003#0 1260003#0">
+        <lane id=":1260021_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="115.46,129.94 113.82,136.12" outlineShape="117.39,130.45 115.76,136.63 111.89,135.61 115.76,136.63 111.89,135.61 113.52,129.43"/>
     </edge>
-    <edge id=":1260020_w1" function="walkingarea">
-        <lane id=":1260020_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="113.52,129.42 117.39,130.45 117.90,128.51 114.03,127.49 113.52,129.43 117.39,130.44"/>
+    <edge id=":1260021_c1" function="crossing" crossingEdges="1260003#1 -1260003#1">
+        <lane id=":1260021_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="113.83,136.13 115.45,129.93" outlineShape="111.89,135.61 113.54,129.33 117.39,130.45 117.90,128.51 114.03,127.49 113.52,129.43 117.39,130.45 115.76,136.63 115.73,136.73"/>
     </edge>
     <edge id=":1260021_w0" function="walkingarea">
-        <lane id=":1260021_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="0.81,99.82 1.32,97.88 -1.32,107.94 -0.81,106.00"/>
+        <lane id=":1260021_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="115.76,136.63 111.89,135.62 111.39,137.55 115.24,138.57 115.76,136.64 111.89,135.61"/>
     </edge>
-    <edge id=":1260023_0" function="internal">
-        <lane id=":1260023_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="145.27,112.15 144.72,116.11"/>
+    <edge id=":1260021_w1" function="walkingarea">
+        <lane id=":1260021_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="113.52,129.42 117.39,130.45 117.90,128.51 114.03,127.49 113.52,129.43 117.39,130.44"/>
     </edge>
-    <edge id=":1260023_1" function="internal">
-        <lane id=":1260023_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="141.55,115.67 142.10,111.71"/>
+    <edge id=":1260022_0" function="internal">
+        <lane id=":1260022_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="39.47,114.95 35.60,113.93"/>
     </edge>
-    <edge id=":1260023_c0" function="crossing" crossingEdges="1260004#1 -1260004#1">
-        <lane id=":1260023_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="140.24,113.47 146.58,114.35" outlineShape="140.51,111.49 146.85,112.37 146.31,116.33 146.85,112.36 146.31,116.33 139.97,115.45 140.41,111.48 138.53,111.22 137.99,115.18"/>
+    <edge id=":1260022_1" function="internal">
+        <lane id=":1260022_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="36.41,110.83 40.28,111.85"/>
     </edge>
-    <edge id=":1260023_c1" function="crossing" crossingEdges="-1260004#0 1260004#0">
-        <lane id=":1260023_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="146.58,114.35 140.24,113.47" outlineShape="146.31,116.33 139.97,115.46 140.51,111.49 138.53,111.22 137.99,115.18 139.87,115.44 140.51,111.49 146.85,112.36 146.31,116.33 148.29,116.60 148.83,112.64 146.85,112.37"/>
+    <edge id=":1260022_c0" function="crossing" crossingEdges="-1260003#1 1260003#1">
+        <lane id=":1260022_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="38.75,109.79 37.13,115.99" outlineShape="40.69,110.30 39.06,116.49 35.19,115.48 34.68,117.41 38.55,118.43 39.04,116.59 35.19,115.48 36.82,109.29 37.33,107.35 36.82,109.29"/>
+    </edge>
+    <edge id=":1260022_c1" function="crossing" crossingEdges="1260003#2 -1260003#2">
+        <lane id=":1260022_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="37.13,115.98 38.75,109.80" outlineShape="35.19,115.48 36.82,109.29 40.69,110.30 36.82,109.29 40.69,110.30 39.06,116.49 35.19,115.48 35.17,115.57"/>
+    </edge>
+    <edge id=":1260022_w0" function="walkingarea">
+        <lane id=":1260022_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="39.06,116.49 35.19,115.48 34.68,117.41 38.55,118.43 39.06,116.49 35.19,115.48"/>
+    </edge>
+    <edge id=":1260022_w1" function="walkingarea">
+        <lane id=":1260022_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="36.82,109.29 40.69,110.30 41.20,108.37 37.33,107.35 36.82,109.29 40.69,110.30"/>
     </edge>
     <edge id=":1260023_w0" function="walkingarea">
-        <lane id=":1260023_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="146.85,112.36 146.31,116.33 148.29,116.60 148.83,112.64 146.85,112.37 146.31,116.33"/>
+        <lane id=":1260023_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="0.81,99.82 1.32,97.88 -1.32,107.94 -0.81,106.00"/>
     </edge>
-    <edge id=":1260023_w1" function="walkingarea">
-        <lane id=":1260023_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="139.97,115.45 140.51,111.49 138.53,111.22 137.99,115.18 139.97,115.46 140.51,111.49"/>
+    <edge id=":1260025_0" function="internal">
+        <lane id=":1260025_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="145.27,112.15 144.72,116.11"/>
     </edge>
-    <edge id=":1260024_w0" function="walkingarea">
-        <lane id=":1260024_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="162.32,0.44 164.30,0.71 154.00,-0.71 155.98,-0.44"/>
+    <edge id=":1260025_1" function="internal">
+        <lane id=":1260025_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="141.55,115.67 142.10,111.71"/>
+    </edge>
+    <edge id=":1260025_c0" function="crossing" crossingEdges="1260004#1 -1260004#1">
+        <lane id=":1260025_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="140.24,113.47 146.58,114.35" outlineShape="140.51,111.49 146.85,112.37 148.29,116.60 148.83,112.64 146.85,112.37 146.31,116.33 146.85,112.36 146.31,116.33 139.97,115.45 140.51,111.49 140.41,111.48"/>
+    </edge>
+    <edge id=":1260025_c1" function="crossing" crossingEdges="-1260004#0 1260004#0">
+        <lane id=":1260025_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="146.58,114.35 140.24,113.47" outlineShape="146.31,116.33 139.97,115.46 140.51,111.49 138.53,111.22 137.99,115.18 139.87,115.44 140.51,111.49 146.85,112.36 146.31,116.33 148.29,116.60 148.83,112.64 146.85,112.37"/>
+    </edge>
+    <edge id=":1260025_w0" function="walkingarea">
+        <lane id=":1260025_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="146.85,112.36 146.31,116.33 148.29,116.60 148.83,112.64 146.85,112.37 146.31,116.33"/>
+    </edge>
+    <edge id=":1260025_w1" function="walkingarea">
+        <lane id=":1260025_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="139.97,115.45 140.51,111.49 138.53,111.22 137.99,115.18 139.97,115.46 140.51,111.49"/>
+    </edge>
+    <edge id=":1260026_0" function="internal">
+        <lane id=":1260026_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="150.60,73.58 150.05,77.54"/>
+    </edge>
+    <edge id=":1260026_1" function="internal">
+        <lane id=":1260026_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="4.00" shape="146.88,77.10 147.43,73.14"/>
+    </edge>
+    <edge id=":1260026_c0" function="crossing" crossingEdges="1260004#2 -1260004#2">
+        <lane id=":1260026_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="145.57,74.90 151.91,75.78" outlineShape="145.84,72.92 152.18,73.80 151.64,77.76 153.62,78.03 154.16,74.07 152.28,73.81 151.64,77.76 145.30,76.88 145.84,72.92 143.86,72.65 143.32,76.61 145.30,76.88"/>
+    </edge>
+    <edge id=":1260026_c1" function="crossing" crossingEdges="-1260004#1 1260004#1">
+        <lane id=":1260026_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="151.91,75.78 145.57,74.90" outlineShape="151.64,77.76 145.30,76.88 145.74,72.91 143.86,72.65 143.32,76.61 145.30,76.88 145.84,72.92 145.30,76.88 145.84,72.92 152.18,73.80 151.64,77.76 151.74,77.77"/>
+    </edge>
+    <edge id=":1260026_w0" function="walkingarea">
+        <lane id=":1260026_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="152.18,73.80 151.64,77.76 153.62,78.03 154.16,74.07 152.18,73.80 151.64,77.76"/>
+    </edge>
+    <edge id=":1260026_w1" function="walkingarea">
+        <lane id=":1260026_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="145.30,76.88 145.84,72.92 143.86,72.65 143.32,76.61 145.30,76.88 145.84,72.92"/>
+    </edge>
+    <edge id=":1260027_w0" function="walkingarea">
+        <lane id=":1260027_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.40" width="2.00" shape="162.32,0.44 164.30,0.71 154.00,-0.71 155.98,-0.44"/>
     </edge>
 
     <edge id="-1260001#0" from="1260014" to="1260000" name="Via roundabout 02 2" priority="3" type="highway.residential" shape="165.94,140.08 157.91,139.95 151.89,139.85">
@@ -177,24 +231,36 @@
         <lane id="-1260002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.12" shape="140.78,163.69 140.16,157.73 139.73,153.62"/>
     </edge>
     <edge id="-1260002#1" from="1260018" to="1260017" name="Via roundabout 02 3" priority="3" type="highway.residential">
-        <lane id="-1260002#1_0" index="0" allow="pedestrian" speed="8.33" length="113.01" width="2.00" shape="150.47,280.32 138.61,167.94"/>
-        <lane id="-1260002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="113.01" shape="153.06,280.05 141.20,167.67"/>
+        <lane id="-1260002#1_0" index="0" allow="pedestrian" speed="8.33" length="36.19" width="2.00" shape="142.41,203.93 138.61,167.94"/>
+        <lane id="-1260002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="36.19" shape="145.00,203.66 141.20,167.67"/>
     </edge>
-    <edge id="-1260003#0" from="1260020" to="1260007" name="Via roundabout 02 4" priority="3" type="highway.residential" shape="114.64,133.03 122.39,135.08 128.22,136.60">
+    <edge id="-1260002#2" from="1260019" to="1260018" name="Via roundabout 02 3" priority="3" type="highway.residential">
+        <lane id="-1260002#2_0" index="0" allow="pedestrian" speed="8.33" length="72.81" width="2.00" shape="150.47,280.32 142.83,207.91"/>
+        <lane id="-1260002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="72.81" shape="153.06,280.05 145.42,207.64"/>
+    </edge>
+    <edge id="-1260003#0" from="1260021" to="1260007" name="Via roundabout 02 4" priority="3" type="highway.residential" shape="114.64,133.03 122.39,135.08 128.22,136.60">
         <lane id="-1260003#0_0" index="0" allow="pedestrian" speed="8.33" length="10.14" width="2.00" shape="117.65,129.48 123.46,131.02 127.45,132.06"/>
         <lane id="-1260003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.14" shape="116.98,131.99 122.80,133.53 126.80,134.58"/>
     </edge>
-    <edge id="-1260003#1" from="1260021" to="1260020" name="Via roundabout 02 4" priority="3" type="highway.residential">
-        <lane id="-1260003#1_0" index="0" allow="pedestrian" speed="8.33" length="116.53" width="2.00" shape="1.07,98.85 113.77,128.46"/>
-        <lane id="-1260003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="116.53" shape="0.41,101.36 113.11,130.97"/>
+    <edge id="-1260003#1" from="1260022" to="1260021" name="Via roundabout 02 4" priority="3" type="highway.residential">
+        <lane id="-1260003#1_0" index="0" allow="pedestrian" speed="8.33" length="75.30" width="2.00" shape="40.94,109.34 113.77,128.46"/>
+        <lane id="-1260003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="75.30" shape="40.28,111.85 113.11,130.97"/>
     </edge>
-    <edge id="-1260004#0" from="1260023" to="1260010" name="Via roundabout 02 5" priority="3" type="highway.residential" shape="143.41,113.91 142.32,121.83 141.50,127.77">
+    <edge id="-1260003#2" from="1260023" to="1260022" name="Via roundabout 02 4" priority="3" type="highway.residential">
+        <lane id="-1260003#2_0" index="0" allow="pedestrian" speed="8.33" length="37.23" width="2.00" shape="1.07,98.85 37.07,108.32"/>
+        <lane id="-1260003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="37.23" shape="0.41,101.36 36.41,110.83"/>
+    </edge>
+    <edge id="-1260004#0" from="1260025" to="1260010" name="Via roundabout 02 5" priority="3" type="highway.residential" shape="143.41,113.91 142.32,121.83 141.50,127.77">
         <lane id="-1260004#0_0" index="0" allow="pedestrian" speed="8.33" length="10.13" width="2.00" shape="147.30,116.46 146.48,122.40 145.92,126.50"/>
         <lane id="-1260004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.13" shape="144.72,116.11 143.91,122.05 143.34,126.14"/>
     </edge>
-    <edge id="-1260004#1" from="1260024" to="1260023" name="Via roundabout 02 5" priority="3" type="highway.residential">
-        <lane id="-1260004#1_0" index="0" allow="pedestrian" speed="8.33" length="112.99" width="2.00" shape="163.31,0.57 147.84,112.50"/>
-        <lane id="-1260004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="112.99" shape="160.73,0.22 145.27,112.15"/>
+    <edge id="-1260004#1" from="1260026" to="1260025" name="Via roundabout 02 5" priority="3" type="highway.residential">
+        <lane id="-1260004#1_0" index="0" allow="pedestrian" speed="8.33" length="34.94" width="2.00" shape="152.63,77.90 147.84,112.50"/>
+        <lane id="-1260004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="34.94" shape="150.05,77.54 145.27,112.15"/>
+    </edge>
+    <edge id="-1260004#2" from="1260027" to="1260026" name="Via roundabout 02 5" priority="3" type="highway.residential">
+        <lane id="-1260004#2_0" index="0" allow="pedestrian" speed="8.33" length="74.06" width="2.00" shape="163.31,0.57 153.17,73.93"/>
+        <lane id="-1260004#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="74.06" shape="160.73,0.22 150.60,73.58"/>
     </edge>
     <edge id="1260000#0" from="1260000" to="1260003" name="Rotatoria Via roundabout 02 1" priority="10" type="highway.tertiary" spreadType="center" shape="151.89,139.85 150.42,145.41 146.53,149.64 141.12,151.59">
         <lane id="1260000#0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="4.33" shape="149.94,145.93 147.01,149.12"/>
@@ -221,24 +287,36 @@
         <lane id="1260002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.13" shape="142.91,153.28 143.34,157.39 143.96,163.35"/>
     </edge>
     <edge id="1260002#1" from="1260017" to="1260018" name="Via roundabout 02 3" priority="3" type="highway.residential">
-        <lane id="1260002#1_0" index="0" allow="pedestrian" speed="8.33" length="113.01" width="2.00" shape="146.97,167.06 158.83,279.44"/>
-        <lane id="1260002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="113.01" shape="144.38,167.33 156.24,279.71"/>
+        <lane id="1260002#1_0" index="0" allow="pedestrian" speed="8.33" length="36.19" width="2.00" shape="146.97,167.06 150.77,203.05"/>
+        <lane id="1260002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="36.19" shape="144.38,167.33 148.18,203.32"/>
     </edge>
-    <edge id="1260003#0" from="1260007" to="1260020" name="Via roundabout 02 4" priority="3" type="highway.residential" shape="128.22,136.60 122.39,135.08 114.64,133.03">
+    <edge id="1260002#2" from="1260018" to="1260019" name="Via roundabout 02 3" priority="3" type="highway.residential">
+        <lane id="1260002#2_0" index="0" allow="pedestrian" speed="8.33" length="72.81" width="2.00" shape="151.19,207.03 158.83,279.44"/>
+        <lane id="1260002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="72.81" shape="148.60,207.30 156.24,279.71"/>
+    </edge>
+    <edge id="1260003#0" from="1260007" to="1260021" name="Via roundabout 02 4" priority="3" type="highway.residential" shape="128.22,136.60 122.39,135.08 114.64,133.03">
         <lane id="1260003#0_0" index="0" allow="pedestrian" speed="8.33" length="10.17" width="2.00" shape="125.33,140.19 121.32,139.14 115.50,137.60"/>
         <lane id="1260003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.17" shape="125.99,137.67 121.98,136.63 116.16,135.09"/>
     </edge>
-    <edge id="1260003#1" from="1260020" to="1260021" name="Via roundabout 02 4" priority="3" type="highway.residential">
-        <lane id="1260003#1_0" index="0" allow="pedestrian" speed="8.33" length="116.53" width="2.00" shape="111.64,136.58 -1.07,106.97"/>
-        <lane id="1260003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="116.53" shape="112.30,134.07 -0.41,104.46"/>
+    <edge id="1260003#1" from="1260021" to="1260022" name="Via roundabout 02 4" priority="3" type="highway.residential">
+        <lane id="1260003#1_0" index="0" allow="pedestrian" speed="8.33" length="75.30" width="2.00" shape="111.64,136.58 38.81,117.46"/>
+        <lane id="1260003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="75.30" shape="112.30,134.07 39.47,114.95"/>
     </edge>
-    <edge id="1260004#0" from="1260010" to="1260023" name="Via roundabout 02 5" priority="3" type="highway.residential" shape="141.50,127.77 142.32,121.83 143.41,113.91">
+    <edge id="1260003#2" from="1260022" to="1260023" name="Via roundabout 02 4" priority="3" type="highway.residential">
+        <lane id="1260003#2_0" index="0" allow="pedestrian" speed="8.33" length="37.23" width="2.00" shape="34.94,116.44 -1.07,106.97"/>
+        <lane id="1260003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="37.23" shape="35.60,113.93 -0.41,104.46"/>
+    </edge>
+    <edge id="1260004#0" from="1260010" to="1260025" name="Via roundabout 02 5" priority="3" type="highway.residential" shape="141.50,127.77 142.32,121.83 143.41,113.91">
         <lane id="1260004#0_0" index="0" allow="pedestrian" speed="8.33" length="10.12" width="2.00" shape="137.59,125.35 138.16,121.26 138.98,115.32"/>
         <lane id="1260004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="10.12" shape="140.17,125.70 140.73,121.61 141.55,115.67"/>
     </edge>
-    <edge id="1260004#1" from="1260023" to="1260024" name="Via roundabout 02 5" priority="3" type="highway.residential">
-        <lane id="1260004#1_0" index="0" allow="pedestrian" speed="8.33" length="112.99" width="2.00" shape="139.52,111.35 154.99,-0.57"/>
-        <lane id="1260004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="112.99" shape="142.10,111.71 157.57,-0.22"/>
+    <edge id="1260004#1" from="1260025" to="1260026" name="Via roundabout 02 5" priority="3" type="highway.residential">
+        <lane id="1260004#1_0" index="0" allow="pedestrian" speed="8.33" length="34.94" width="2.00" shape="139.52,111.35 144.31,76.75"/>
+        <lane id="1260004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="34.94" shape="142.10,111.71 146.88,77.10"/>
+    </edge>
+    <edge id="1260004#2" from="1260026" to="1260027" name="Via roundabout 02 5" priority="3" type="highway.residential">
+        <lane id="1260004#2_0" index="0" allow="pedestrian" speed="8.33" length="74.06" width="2.00" shape="144.85,72.78 154.99,-0.57"/>
+        <lane id="1260004#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="74.06" shape="147.43,73.14 157.57,-0.22"/>
     </edge>
 
     <junction id="1260000" type="priority" x="151.89" y="139.85" incLanes="-1260001#0_0 -1260001#0_1 1260000#3_0 :1260000_w1_0" intLanes=":1260000_0_0 :1260000_1_0 :1260000_2_0 :1260000_c0_0" shape="153.67,145.08 153.84,134.68 153.03,134.48 152.72,134.25 152.44,133.96 151.86,133.26 148.40,134.15 149.77,136.06 150.58,137.95 150.83,139.83 150.52,141.71 149.65,143.58 148.23,145.43 151.65,146.43 152.25,145.75 152.54,145.47 152.85,145.26 153.22,145.12">
@@ -278,30 +356,51 @@
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1260018" type="dead_end" x="154.65" y="279.88" incLanes="1260002#1_0 1260002#1_1" intLanes="" shape="154.65,279.88 159.82,279.33 154.65,279.88"/>
-    <junction id="1260020" type="priority" x="114.64" y="133.03" incLanes="1260003#0_0 1260003#0_1 -1260003#1_0 -1260003#1_1 :1260020_w1_0 :1260020_w0_0" intLanes=":1260020_0_0 :1260020_1_0 :1260020_c0_0 :1260020_c1_0" shape="115.24,138.57 117.90,128.51 114.03,127.49 111.38,137.55">
+    <junction id="1260018" type="priority" x="146.80" y="205.48" incLanes="-1260002#2_0 -1260002#2_1 1260002#1_0 1260002#1_1 :1260018_w1_0 :1260018_w0_0" intLanes=":1260018_0_0 :1260018_1_0 :1260018_c0_0 :1260018_c1_0" shape="141.84,208.01 152.18,206.92 151.76,202.95 141.42,204.04">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1260021" type="dead_end" x="0.00" y="102.91" incLanes="1260003#1_0 1260003#1_1" intLanes="" shape="-0.00,102.91 -1.32,107.94 -0.00,102.91"/>
-    <junction id="1260023" type="priority" x="143.41" y="113.91" incLanes="-1260004#1_0 -1260004#1_1 1260004#0_0 1260004#0_1 :1260023_w1_0 :1260023_w0_0" intLanes=":1260023_0_0 :1260023_1_0 :1260023_c0_0 :1260023_c1_0" shape="148.83,112.64 138.53,111.22 137.99,115.18 148.29,116.60">
+    <junction id="1260019" type="dead_end" x="154.65" y="279.88" incLanes="1260002#2_0 1260002#2_1" intLanes="" shape="154.65,279.88 159.82,279.33 154.65,279.88"/>
+    <junction id="1260021" type="priority" x="114.64" y="133.03" incLanes="1260003#0_0 1260003#0_1 -1260003#1_0 -1260003#1_1 :1260021_w1_0 :1260021_w0_0" intLanes=":1260021_0_0 :1260021_1_0 :1260021_c0_0 :1260021_c1_0" shape="115.24,138.57 117.90,128.51 114.03,127.49 111.39,137.55">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1260024" type="dead_end" x="159.15" y="0.00" incLanes="1260004#1_0 1260004#1_1" intLanes="" shape="159.15,-0.00 154.00,-0.71 159.15,-0.00"/>
+    <junction id="1260022" type="priority" x="37.94" y="112.89" incLanes="1260003#1_0 1260003#1_1 -1260003#2_0 -1260003#2_1 :1260022_w1_0 :1260022_w0_0" intLanes=":1260022_0_0 :1260022_1_0 :1260022_c0_0 :1260022_c1_0" shape="38.55,118.43 41.20,108.37 37.33,107.35 34.68,117.41">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1260023" type="dead_end" x="0.00" y="102.91" incLanes="1260003#2_0 1260003#2_1" intLanes="" shape="0.00,102.91 -1.32,107.94 0.00,102.91"/>
+    <junction id="1260025" type="priority" x="143.41" y="113.91" incLanes="-1260004#1_0 -1260004#1_1 1260004#0_0 1260004#0_1 :1260025_w1_0 :1260025_w0_0" intLanes=":1260025_0_0 :1260025_1_0 :1260025_c0_0 :1260025_c1_0" shape="148.83,112.64 138.53,111.22 137.99,115.18 148.29,116.60">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1260026" type="priority" x="148.74" y="75.34" incLanes="-1260004#2_0 -1260004#2_1 1260004#1_0 1260004#1_1 :1260026_w1_0 :1260026_w0_0" intLanes=":1260026_0_0 :1260026_1_0 :1260026_c0_0 :1260026_c1_0" shape="154.16,74.07 143.86,72.65 143.32,76.61 153.62,78.03">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1260027" type="dead_end" x="159.15" y="0.00" incLanes="1260004#2_0 1260004#2_1" intLanes="" shape="159.15,-0.00 154.00,-0.71 159.15,-0.00"/>
 
     <connection from="-1260001#0" to="1260000#0" fromLane="1" toLane="0" via=":1260000_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1260001#1" to="-1260001#0" fromLane="1" toLane="1" via=":1260014_0_0" dir="s" state="M"/>
     <connection from="-1260002#0" to="1260000#1" fromLane="1" toLane="0" via=":1260003_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1260002#1" to="-1260002#0" fromLane="1" toLane="1" via=":1260017_0_0" dir="s" state="M"/>
+    <connection from="-1260002#2" to="-1260002#1" fromLane="1" toLane="1" via=":1260018_0_0" dir="s" state="M"/>
     <connection from="-1260003#0" to="1260000#2" fromLane="1" toLane="0" via=":1260007_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1260003#1" to="-1260003#0" fromLane="1" toLane="1" via=":1260020_1_0" dir="s" state="M"/>
+    <connection from="-1260003#1" to="-1260003#0" fromLane="1" toLane="1" via=":1260021_1_0" dir="s" state="M"/>
+    <connection from="-1260003#2" to="-1260003#1" fromLane="1" toLane="1" via=":1260022_1_0" dir="s" state="M"/>
     <connection from="-1260004#0" to="1260000#3" fromLane="1" toLane="0" via=":1260010_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1260004#1" to="-1260004#0" fromLane="1" toLane="1" via=":1260023_0_0" dir="s" state="M"/>
+    <connection from="-1260004#1" to="-1260004#0" fromLane="1" toLane="1" via=":1260025_0_0" dir="s" state="M"/>
+    <connection from="-1260004#2" to="-1260004#1" fromLane="1" toLane="1" via=":1260026_0_0" dir="s" state="M"/>
     <connection from="1260000#0" to="1260002#0" fromLane="0" toLane="1" via=":1260003_1_0" dir="r" state="m"/>
     <connection from="1260000#0" to="1260000#1" fromLane="0" toLane="0" via=":1260003_2_0" dir="s" state="M"/>
     <connection from="1260000#1" to="1260003#0" fromLane="0" toLane="1" via=":1260007_1_0" dir="r" state="m"/>
@@ -312,8 +411,11 @@
     <connection from="1260000#3" to="1260000#0" fromLane="0" toLane="0" via=":1260000_2_0" dir="s" state="M"/>
     <connection from="1260001#0" to="1260001#1" fromLane="1" toLane="1" via=":1260014_1_0" dir="s" state="M"/>
     <connection from="1260002#0" to="1260002#1" fromLane="1" toLane="1" via=":1260017_1_0" dir="s" state="M"/>
-    <connection from="1260003#0" to="1260003#1" fromLane="1" toLane="1" via=":1260020_0_0" dir="s" state="M"/>
-    <connection from="1260004#0" to="1260004#1" fromLane="1" toLane="1" via=":1260023_1_0" dir="s" state="M"/>
+    <connection from="1260002#1" to="1260002#2" fromLane="1" toLane="1" via=":1260018_1_0" dir="s" state="M"/>
+    <connection from="1260003#0" to="1260003#1" fromLane="1" toLane="1" via=":1260021_0_0" dir="s" state="M"/>
+    <connection from="1260003#1" to="1260003#2" fromLane="1" toLane="1" via=":1260022_0_0" dir="s" state="M"/>
+    <connection from="1260004#0" to="1260004#1" fromLane="1" toLane="1" via=":1260025_1_0" dir="s" state="M"/>
+    <connection from="1260004#1" to="1260004#2" fromLane="1" toLane="1" via=":1260026_1_0" dir="s" state="M"/>
 
     <connection from=":1260000_0" to="1260000#0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":1260000_1" to="1260001#0" fromLane="0" toLane="1" dir="r" state="M"/>
@@ -331,10 +433,16 @@
     <connection from=":1260014_1" to="1260001#1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":1260017_0" to="-1260002#0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":1260017_1" to="1260002#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1260020_0" to="1260003#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1260020_1" to="-1260003#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1260023_0" to="-1260004#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1260023_1" to="1260004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260018_0" to="-1260002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260018_1" to="1260002#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260021_0" to="1260003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260021_1" to="-1260003#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260022_0" to="1260003#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260022_1" to="-1260003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260025_0" to="-1260004#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260025_1" to="1260004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260026_0" to="-1260004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1260026_1" to="1260004#2" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <connection from=":1260000_c0" to=":1260000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="-1260001#0" to=":1260000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -370,28 +478,52 @@
     <connection from=":1260017_w1" to=":1260017_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1260017_w1" to="1260002#1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="1260002#0" to=":1260017_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260018_c0" to=":1260018_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260018_c1" to=":1260018_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260018_w0" to=":1260018_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1260018_w0" to="-1260002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1260002#1" to=":1260018_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260020_c0" to=":1260020_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260020_c1" to=":1260020_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260020_w0" to=":1260020_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1260020_w0" to="1260003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1260003#0" to=":1260020_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260020_w1" to=":1260020_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1260020_w1" to="-1260003#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1260003#1" to=":1260020_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260021_w0" to="-1260003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1260003#1" to=":1260021_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260023_c0" to=":1260023_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260023_c1" to=":1260023_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260023_w0" to=":1260023_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1260023_w0" to="-1260004#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1260004#1" to=":1260023_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260023_w1" to=":1260023_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1260023_w1" to="1260004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1260004#0" to=":1260023_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1260024_w0" to="-1260004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1260004#1" to=":1260024_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1260002#2" to=":1260018_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260018_w1" to=":1260018_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1260018_w1" to="1260002#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1260002#1" to=":1260018_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260019_w0" to="-1260002#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1260002#2" to=":1260019_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260021_c0" to=":1260021_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260021_c1" to=":1260021_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260021_w0" to=":1260021_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1260021_w0" to="1260003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1260003#0" to=":1260021_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260021_w1" to=":1260021_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1260021_w1" to="-1260003#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1260003#1" to=":1260021_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260022_c0" to=":1260022_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260022_c1" to=":1260022_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260022_w0" to=":1260022_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1260022_w0" to="1260003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1260003#1" to=":1260022_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260022_w1" to=":1260022_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1260022_w1" to="-1260003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1260003#2" to=":1260022_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260023_w0" to="-1260003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1260003#2" to=":1260023_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260025_c0" to=":1260025_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260025_c1" to=":1260025_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260025_w0" to=":1260025_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1260025_w0" to="-1260004#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1260004#1" to=":1260025_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260025_w1" to=":1260025_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1260025_w1" to="1260004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1260004#0" to=":1260025_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260026_c0" to=":1260026_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260026_c1" to=":1260026_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260026_w0" to=":1260026_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1260026_w0" to="-1260004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1260004#2" to=":1260026_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260026_w1" to=":1260026_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1260026_w1" to="1260004#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1260004#1" to=":1260026_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1260027_w0" to="-1260004#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1260004#2" to=":1260027_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <roundabout nodes="1260000 1260003 1260007 1260010" edges="1260000#0 1260000#1 1260000#2 1260000#3"/>
 
 </net>

@@ -109,7 +109,7 @@
         <lane id=":1270023_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="133.69,171.64 140.05,172.28" outlineShape="133.88,169.65 140.25,170.29 139.86,174.27 142.84,174.56 143.24,170.58 140.35,170.30 139.86,174.27 133.49,173.63 133.88,169.65 130.90,169.36 130.50,173.34 133.49,173.63"/>
     </edge>
     <edge id=":1270023_c1" function="crossing" crossingEdges="1270002#1 -1270002#1">
-        <lane id=":1270023_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="140.05,172.28 133.69,171.64" outlineShape="139.96,174.28 133.49,173.63 133.78,169.64 130.90,169.36 130.50,173.34 133.49,173.63 133.88,169.65 133.49,173.63 133.88,169.65 140.25,170.29 139.86,174.27"/>
+        <lane id=":1270023_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="140.05,172.28 133.69,171.64" outlineShape="139.86,174.27 133.49,173.63 133.88,169.65 133.49,173.63 133.88,169.65 140.25,170.29"/>
     </edge>
     <edge id=":1270023_w0" function="walkingarea">
         <lane id=":1270023_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="140.25,170.29 139.86,174.27 142.84,174.56 143.24,170.58 140.25,170.29 139.86,174.27"/>
@@ -117,50 +117,86 @@
     <edge id=":1270023_w1" function="walkingarea">
         <lane id=":1270023_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="133.49,173.63 133.88,169.65 130.90,169.36 130.50,173.34 133.49,173.63 133.88,169.65"/>
     </edge>
+    <edge id=":1270024_0" function="internal">
+        <lane id=":1270024_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="133.88,218.20 133.48,222.18"/>
+    </edge>
+    <edge id=":1270024_1" function="internal">
+        <lane id=":1270024_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="130.30,221.86 130.70,217.88"/>
+    </edge>
+    <edge id=":1270024_c0" function="crossing" crossingEdges="-1270002#1 1270002#1">
+        <lane id=":1270024_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="128.91,219.71 135.27,220.35" outlineShape="129.00,217.71 135.47,218.36 135.08,222.34 135.47,218.36 135.08,222.34 128.71,221.70"/>
+    </edge>
+    <edge id=":1270024_c1" function="crossing" crossingEdges="1270002#2 -1270002#2">
+        <lane id=":1270024_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="135.27,220.35 128.91,219.71" outlineShape="135.08,222.34 128.71,221.70 129.10,217.72 126.12,217.43 125.72,221.41 128.71,221.70 129.10,217.72 135.47,218.36 135.08,222.34 138.06,222.63 138.46,218.65 135.47,218.36"/>
+    </edge>
     <edge id=":1270024_w0" function="walkingarea">
-        <lane id=":1270024_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="122.96,279.56 119.97,279.27 132.31,280.49 129.32,280.20"/>
+        <lane id=":1270024_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="135.47,218.36 135.08,222.34 138.06,222.63 138.46,218.65 135.47,218.36 135.08,222.34"/>
     </edge>
-    <edge id=":1270026_0" function="internal">
-        <lane id=":1270026_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="110.14,136.27 106.20,135.55"/>
+    <edge id=":1270024_w1" function="walkingarea">
+        <lane id=":1270024_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="128.71,221.70 129.10,217.72 126.12,217.43 125.72,221.41 128.71,221.70 129.10,217.72"/>
     </edge>
-    <edge id=":1270026_1" function="internal">
-        <lane id=":1270026_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="106.78,132.41 110.72,133.13"/>
+    <edge id=":1270025_w0" function="walkingarea">
+        <lane id=":1270025_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="122.96,279.56 119.97,279.27 132.31,280.49 129.32,280.20"/>
     </edge>
-    <edge id=":1270026_c0" function="crossing" crossingEdges="-1270003#0 1270003#0">
-        <lane id=":1270026_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="109.04,131.19 107.88,137.49" outlineShape="111.00,131.55 109.85,137.85 105.56,139.09 105.38,140.08 109.31,140.80 109.85,137.85 105.92,137.13 109.85,137.85 105.92,137.13 107.07,130.83 111.00,131.55 111.55,128.60 107.61,127.88 107.07,130.83"/>
+    <edge id=":1270027_0" function="internal">
+        <lane id=":1270027_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="110.14,136.27 106.20,135.55"/>
     </edge>
-    <edge id=":1270026_c1" function="crossing" crossingEdges="1270003#1 -1270003#1">
-        <lane id=":1270026_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="107.88,137.49 109.04,131.19" outlineShape="105.92,137.13 107.07,130.83 111.00,131.55 111.55,128.60 107.61,127.88 107.09,130.73 111.00,131.55 109.85,137.85 105.92,137.13 105.38,140.08 109.31,140.80 109.85,137.85"/>
+    <edge id=":1270027_1" function="internal">
+        <lane id=":1270027_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="106.78,132.41 110.72,133.13"/>
     </edge>
-    <edge id=":1270026_w0" function="walkingarea">
-        <lane id=":1270026_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="109.85,137.85 105.92,137.13 105.38,140.08 109.31,140.80 109.85,137.85 105.92,137.13"/>
+    <edge id=":1270027_c0" function="crossing" crossingEdges="-1270003#0 1270003#0">
+        <lane id=":1270027_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="109.04,131.19 107.88,137.49" outlineShape="111.00,131.55 109.85,137.85 105.56,139.09 105.38,140.08 109.31,140.80 109.85,137.85 105.92,137.13 109.85,137.85 105.92,137.13 107.07,130.83 111.00,131.55 111.55,128.60 107.61,127.88 107.07,130.83"/>
     </edge>
-    <edge id=":1270026_w1" function="walkingarea">
-        <lane id=":1270026_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="107.07,130.83 111.00,131.55 111.55,128.60 107.61,127.88 107.07,130.83 111.00,131.55"/>
+    <edge id=":1270027_c1" function="crossing" crossingEdges="1270003#1 -1270003#1">
+        <lane id=":1270027_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="107.88,137.49 109.04,131.19" outlineShape="105.92,137.13 107.07,130.83 111.00,131.55 111.55,128.60 107.61,127.88 107.09,130.73 111.00,131.55 109.85,137.85 105.92,137.13 105.38,140.08 109.31,140.80 109.85,137.85"/>
     </edge>
     <edge id=":1270027_w0" function="walkingarea">
-        <lane id=":1270027_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="0.58,111.36 1.12,108.41 -1.12,120.61 -0.58,117.66"/>
+        <lane id=":1270027_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="109.85,137.85 105.92,137.13 105.38,140.08 109.31,140.80 109.85,137.85 105.92,137.13"/>
     </edge>
-    <edge id=":1270029_0" function="internal">
-        <lane id=":1270029_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="136.44,110.31 136.17,106.32"/>
+    <edge id=":1270027_w1" function="walkingarea">
+        <lane id=":1270027_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="107.07,130.83 111.00,131.55 111.55,128.60 107.61,127.88 107.07,130.83 111.00,131.55"/>
     </edge>
-    <edge id=":1270029_1" function="internal">
-        <lane id=":1270029_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="139.36,106.11 139.63,110.10"/>
+    <edge id=":1270028_w0" function="walkingarea">
+        <lane id=":1270028_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="0.58,111.36 1.12,108.41 -1.12,120.61 -0.58,117.66"/>
     </edge>
-    <edge id=":1270029_c0" function="crossing" crossingEdges="-1270004#0 1270004#0">
-        <lane id=":1270029_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="141.09,108.00 134.71,108.42" outlineShape="141.23,109.99 134.84,110.42 132.58,106.56 131.58,106.63 131.85,110.62 134.84,110.42 134.57,106.43 134.84,110.42 134.57,106.43 140.96,106.00"/>
+    <edge id=":1270030_0" function="internal">
+        <lane id=":1270030_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="136.44,110.31 136.17,106.32"/>
     </edge>
-    <edge id=":1270029_c1" function="crossing" crossingEdges="1270004#1 -1270004#1">
-        <lane id=":1270029_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="134.71,108.42 141.09,108.00" outlineShape="134.57,106.43 140.96,106.00 141.23,109.99 144.22,109.79 143.95,105.80 141.06,105.99 141.23,109.99 134.84,110.42 134.57,106.43 131.58,106.63 131.85,110.62 134.84,110.42"/>
+    <edge id=":1270030_1" function="internal">
+        <lane id=":1270030_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="139.36,106.11 139.63,110.10"/>
     </edge>
-    <edge id=":1270029_w0" function="walkingarea">
-        <lane id=":1270029_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="134.84,110.42 134.57,106.43 131.58,106.63 131.85,110.62 134.84,110.42 134.57,106.43"/>
+    <edge id=":1270030_c0" function="crossing" crossingEdges="-1270004#0 1270004#0">
+        <lane id=":1270030_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="141.09,108.00 134.71,108.42" outlineShape="141.23,109.99 134.84,110.42 134.57,106.43 134.84,110.42 134.57,106.43 140.96,106.00 141.23,109.99 144.22,109.79 143.95,105.80 140.96,106.00"/>
     </edge>
-    <edge id=":1270029_w1" function="walkingarea">
-        <lane id=":1270029_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="140.96,106.00 141.23,109.99 144.22,109.79 143.95,105.80 140.96,106.00 141.23,109.99"/>
+    <edge id=":1270030_c1" function="crossing" crossingEdges="1270004#1 -1270004#1">
+        <lane id=":1270030_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="134.71,108.42 141.09,108.00" outlineShape="134.57,106.43 140.96,106.00 141.23,109.99 144.22,109.79 143.95,105.80 141.06,105.99 141.23,109.99 134.84,110.42 132.84,110.55 134.84,110.42"/>
     </edge>
     <edge id=":1270030_w0" function="walkingarea">
-        <lane id=":1270030_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="133.85,-0.21 136.85,-0.41 124.47,0.41 127.47,0.21"/>
+        <lane id=":1270030_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="134.84,110.42 134.57,106.43 131.58,106.63 131.85,110.62 134.84,110.42 134.57,106.43"/>
+    </edge>
+    <edge id=":1270030_w1" function="walkingarea">
+        <lane id=":1270030_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="140.96,106.00 141.23,109.99 144.22,109.79 143.95,105.80 140.96,106.00 141.23,109.99"/>
+    </edge>
+    <edge id=":1270031_0" function="internal">
+        <lane id=":1270031_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="133.01,59.02 132.74,55.03"/>
+    </edge>
+    <edge id=":1270031_1" function="internal">
+        <lane id=":1270031_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="135.93,54.82 136.20,58.81"/>
+    </edge>
+    <edge id=":1270031_c0" function="crossing" crossingEdges="-1270004#1 1270004#1">
+        <lane id=":1270031_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="137.66,56.71 131.28,57.13" outlineShape="137.80,58.70 131.41,59.13 129.15,55.27 128.15,55.34 128.42,59.33 131.41,59.13 131.14,55.14 131.41,59.13 131.14,55.14 137.53,54.71"/>
+    </edge>
+    <edge id=":1270031_c1" function="crossing" crossingEdges="1270004#2 -1270004#2">
+        <lane id=":1270031_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="131.28,57.13 137.66,56.71" outlineShape="131.14,55.14 137.53,54.71 137.80,58.70 140.79,58.50 140.52,54.51 137.63,54.70 137.80,58.70 131.41,59.13 131.14,55.14 128.15,55.34 128.42,59.33 131.41,59.13"/>
+    </edge>
+    <edge id=":1270031_w0" function="walkingarea">
+        <lane id=":1270031_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="131.41,59.13 131.14,55.14 128.15,55.34 128.42,59.33 131.41,59.13 131.14,55.14"/>
+    </edge>
+    <edge id=":1270031_w1" function="walkingarea">
+        <lane id=":1270031_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="137.53,54.71 137.80,58.70 140.79,58.50 140.52,54.51 137.53,54.71 137.80,58.70"/>
+    </edge>
+    <edge id=":1270032_w0" function="walkingarea">
+        <lane id=":1270032_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="133.85,-0.21 136.85,-0.41 124.47,0.41 127.47,0.21"/>
     </edge>
 
     <edge id="-1270001#0" from="1270020" to="1270000" name="Via roundabout 03 2" priority="10" type="highway.tertiary" shape="172.13,140.64 164.10,140.51 158.08,140.41">
@@ -176,24 +212,32 @@
         <lane id="-1270002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.90" shape="135.48,169.81 136.07,163.83 136.45,159.96"/>
     </edge>
     <edge id="-1270002#1" from="1270024" to="1270023" name="Via roundabout 03 3" priority="10" type="highway.tertiary">
-        <lane id="-1270002#1_0" index="0" allow="pedestrian" speed="13.89" length="106.45" width="3.00" shape="121.46,279.41 132.00,173.49"/>
-        <lane id="-1270002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="106.45" shape="124.55,279.72 135.08,173.79"/>
+        <lane id="-1270002#1_0" index="0" allow="pedestrian" speed="13.89" length="44.31" width="3.00" shape="127.61,217.57 132.00,173.49"/>
+        <lane id="-1270002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="44.31" shape="130.70,217.88 135.08,173.79"/>
     </edge>
-    <edge id="-1270003#0" from="1270026" to="1270010" name="Via roundabout 03 4" priority="10" type="highway.tertiary" shape="108.46,134.34 116.36,135.79 122.27,136.88">
+    <edge id="-1270002#2" from="1270025" to="1270024" name="Via roundabout 03 3" priority="10" type="highway.tertiary">
+        <lane id="-1270002#2_0" index="0" allow="pedestrian" speed="13.89" length="58.15" width="3.00" shape="121.46,279.42 127.22,221.56"/>
+        <lane id="-1270002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="58.15" shape="124.55,279.72 130.30,221.86"/>
+    </edge>
+    <edge id="-1270003#0" from="1270027" to="1270010" name="Via roundabout 03 4" priority="10" type="highway.tertiary" shape="108.46,134.34 116.36,135.79 122.27,136.88">
         <lane id="-1270003#0_0" index="0" allow="pedestrian" speed="13.89" length="9.95" width="3.00" shape="111.28,130.08 117.21,131.17 121.07,131.88"/>
         <lane id="-1270003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.95" shape="110.72,133.13 116.65,134.22 120.50,134.93"/>
     </edge>
-    <edge id="-1270003#1" from="1270027" to="1270026" name="Via roundabout 03 4" priority="10" type="highway.tertiary">
+    <edge id="-1270003#1" from="1270028" to="1270027" name="Via roundabout 03 4" priority="10" type="highway.tertiary">
         <lane id="-1270003#1_0" index="0" allow="pedestrian" speed="13.89" length="108.26" width="3.00" shape="0.85,109.89 107.34,129.36"/>
         <lane id="-1270003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="108.26" shape="0.29,112.94 106.78,132.41"/>
     </edge>
-    <edge id="-1270004#0" from="1270029" to="1270014" name="Via roundabout 03 5" priority="10" type="highway.tertiary" shape="137.90,108.21 138.43,116.18 138.83,122.17">
+    <edge id="-1270004#0" from="1270030" to="1270014" name="Via roundabout 03 5" priority="10" type="highway.tertiary" shape="137.90,108.21 138.43,116.18 138.83,122.17">
         <lane id="-1270004#0_0" index="0" allow="pedestrian" speed="13.89" length="9.90" width="3.00" shape="142.72,109.89 143.12,115.87 143.38,119.77"/>
         <lane id="-1270004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.90" shape="139.63,110.10 140.03,116.07 140.29,119.97"/>
     </edge>
-    <edge id="-1270004#1" from="1270030" to="1270029" name="Via roundabout 03 5" priority="10" type="highway.tertiary">
-        <lane id="-1270004#1_0" index="0" allow="pedestrian" speed="13.89" length="106.45" width="3.00" shape="135.35,-0.31 142.46,105.90"/>
-        <lane id="-1270004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="106.45" shape="132.26,-0.11 139.36,106.11"/>
+    <edge id="-1270004#1" from="1270031" to="1270030" name="Via roundabout 03 5" priority="10" type="highway.tertiary">
+        <lane id="-1270004#1_0" index="0" allow="pedestrian" speed="13.89" length="47.40" width="3.00" shape="139.29,58.60 142.46,105.90"/>
+        <lane id="-1270004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.40" shape="136.20,58.81 139.36,106.11"/>
+    </edge>
+    <edge id="-1270004#2" from="1270032" to="1270031" name="Via roundabout 03 5" priority="10" type="highway.tertiary">
+        <lane id="-1270004#2_0" index="0" allow="pedestrian" speed="13.89" length="55.05" width="3.00" shape="135.35,-0.31 139.03,54.61"/>
+        <lane id="-1270004#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="55.05" shape="132.26,-0.11 135.93,54.82"/>
     </edge>
     <edge id="1270000#0" from="1270000" to="1270005" name="Rotatoria Via roundabout 03 1" priority="10" type="highway.tertiary" spreadType="center" shape="158.08,140.41 157.02,146.24 154.10,151.40 149.66,155.34 144.18,157.63 138.25,158.02">
         <lane id="1270000#0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.63" shape="156.23,147.63 154.10,151.40 149.66,155.34 145.63,157.02"/>
@@ -220,24 +264,32 @@
         <lane id="1270002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.90" shape="139.64,160.27 139.25,164.15 138.66,170.13"/>
     </edge>
     <edge id="1270002#1" from="1270023" to="1270024" name="Via roundabout 03 3" priority="10" type="highway.tertiary">
-        <lane id="1270002#1_0" index="0" allow="pedestrian" speed="13.89" length="106.45" width="3.00" shape="141.35,174.42 130.82,280.35"/>
-        <lane id="1270002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="106.45" shape="138.26,174.11 127.73,280.04"/>
+        <lane id="1270002#1_0" index="0" allow="pedestrian" speed="13.89" length="44.31" width="3.00" shape="141.35,174.42 136.96,218.50"/>
+        <lane id="1270002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="44.31" shape="138.26,174.11 133.88,218.20"/>
     </edge>
-    <edge id="1270003#0" from="1270010" to="1270026" name="Via roundabout 03 4" priority="10" type="highway.tertiary" shape="122.27,136.88 116.36,135.79 108.46,134.34">
+    <edge id="1270002#2" from="1270024" to="1270025" name="Via roundabout 03 3" priority="10" type="highway.tertiary">
+        <lane id="1270002#2_0" index="0" allow="pedestrian" speed="13.89" length="58.15" width="3.00" shape="136.57,222.49 130.82,280.34"/>
+        <lane id="1270002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="58.15" shape="133.48,222.18 127.73,280.04"/>
+    </edge>
+    <edge id="1270003#0" from="1270010" to="1270027" name="Via roundabout 03 4" priority="10" type="highway.tertiary" shape="122.27,136.88 116.36,135.79 108.46,134.34">
         <lane id="1270003#0_0" index="0" allow="pedestrian" speed="13.89" length="9.95" width="3.00" shape="119.36,141.12 115.51,140.41 109.58,139.32"/>
         <lane id="1270003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.95" shape="119.92,138.07 116.07,137.36 110.14,136.27"/>
     </edge>
-    <edge id="1270003#1" from="1270026" to="1270027" name="Via roundabout 03 4" priority="10" type="highway.tertiary">
+    <edge id="1270003#1" from="1270027" to="1270028" name="Via roundabout 03 4" priority="10" type="highway.tertiary">
         <lane id="1270003#1_0" index="0" allow="pedestrian" speed="13.89" length="108.26" width="3.00" shape="105.65,138.60 -0.85,119.13"/>
         <lane id="1270003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="108.26" shape="106.20,135.55 -0.29,116.08"/>
     </edge>
-    <edge id="1270004#0" from="1270014" to="1270029" name="Via roundabout 03 5" priority="10" type="highway.tertiary" shape="138.83,122.17 138.43,116.18 137.90,108.21">
+    <edge id="1270004#0" from="1270014" to="1270030" name="Via roundabout 03 5" priority="10" type="highway.tertiary" shape="138.83,122.17 138.43,116.18 137.90,108.21">
         <lane id="1270004#0_0" index="0" allow="pedestrian" speed="13.89" length="9.90" width="3.00" shape="134.00,120.39 133.74,116.49 133.34,110.52"/>
         <lane id="1270004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.90" shape="137.09,120.19 136.83,116.29 136.44,110.31"/>
     </edge>
-    <edge id="1270004#1" from="1270029" to="1270030" name="Via roundabout 03 5" priority="10" type="highway.tertiary">
-        <lane id="1270004#1_0" index="0" allow="pedestrian" speed="13.89" length="106.45" width="3.00" shape="133.08,106.53 125.97,0.31"/>
-        <lane id="1270004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="106.45" shape="136.17,106.32 129.06,0.11"/>
+    <edge id="1270004#1" from="1270030" to="1270031" name="Via roundabout 03 5" priority="10" type="highway.tertiary">
+        <lane id="1270004#1_0" index="0" allow="pedestrian" speed="13.89" length="47.40" width="3.00" shape="133.08,106.53 129.91,59.23"/>
+        <lane id="1270004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.40" shape="136.17,106.32 133.01,59.02"/>
+    </edge>
+    <edge id="1270004#2" from="1270031" to="1270032" name="Via roundabout 03 5" priority="10" type="highway.tertiary">
+        <lane id="1270004#2_0" index="0" allow="pedestrian" speed="13.89" length="55.05" width="3.00" shape="129.65,55.24 125.97,0.31"/>
+        <lane id="1270004#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="55.05" shape="132.74,55.03 129.06,0.11"/>
     </edge>
 
     <junction id="1270000" type="priority" x="158.08" y="140.41" incLanes="-1270001#0_0 -1270001#0_1 1270000#3_0 :1270000_w1_0" intLanes=":1270000_0_0 :1270000_1_0 :1270000_2_0 :1270000_c0_0" shape="160.08,146.64 160.28,134.25 159.41,134.08 159.03,133.89 158.69,133.63 158.39,133.29 158.14,132.87 154.80,133.40 155.82,135.74 156.41,138.06 156.58,140.39 156.33,142.70 155.67,145.01 154.58,147.31 157.89,147.94 158.47,147.21 158.81,146.96 159.20,146.78 159.62,146.67">
@@ -277,30 +329,44 @@
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1270024" type="dead_end" x="126.14" y="279.88" incLanes="1270002#1_0 1270002#1_1" intLanes="" shape="126.14,279.88 132.31,280.49 126.14,279.88"/>
-    <junction id="1270026" type="priority" x="108.46" y="134.34" incLanes="1270003#0_0 1270003#0_1 -1270003#1_0 -1270003#1_1 :1270026_w1_0 :1270026_w0_0" intLanes=":1270026_0_0 :1270026_1_0 :1270026_c0_0 :1270026_c1_0" shape="109.31,140.80 111.55,128.60 107.61,127.88 105.38,140.08">
+    <junction id="1270024" type="priority" x="132.09" y="220.03" incLanes="1270002#1_0 1270002#1_1 -1270002#2_0 -1270002#2_1 :1270024_w1_0 :1270024_w0_0" intLanes=":1270024_0_0 :1270024_1_0 :1270024_c0_0 :1270024_c1_0" shape="138.46,218.65 126.12,217.43 125.72,221.41 138.06,222.63">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1270027" type="dead_end" x="0.00" y="114.51" incLanes="1270003#1_0 1270003#1_1" intLanes="" shape="0.00,114.51 -1.12,120.61 0.00,114.51"/>
-    <junction id="1270029" type="priority" x="137.90" y="108.21" incLanes="1270004#0_0 1270004#0_1 -1270004#1_0 -1270004#1_1 :1270029_w1_0 :1270029_w0_0" intLanes=":1270029_0_0 :1270029_1_0 :1270029_c0_0 :1270029_c1_0" shape="131.85,110.62 144.22,109.79 143.95,105.80 131.58,106.63">
+    <junction id="1270025" type="dead_end" x="126.14" y="279.88" incLanes="1270002#2_0 1270002#2_1" intLanes="" shape="126.14,279.88 132.31,280.49 126.14,279.88"/>
+    <junction id="1270027" type="priority" x="108.46" y="134.34" incLanes="1270003#0_0 1270003#0_1 -1270003#1_0 -1270003#1_1 :1270027_w1_0 :1270027_w0_0" intLanes=":1270027_0_0 :1270027_1_0 :1270027_c0_0 :1270027_c1_0" shape="109.31,140.80 111.55,128.60 107.61,127.88 105.38,140.08">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1270030" type="dead_end" x="130.66" y="0.00" incLanes="1270004#1_0 1270004#1_1" intLanes="" shape="130.66,0.00 124.47,0.41 130.66,0.00"/>
+    <junction id="1270028" type="dead_end" x="0.00" y="114.51" incLanes="1270003#1_0 1270003#1_1" intLanes="" shape="0.00,114.51 -1.12,120.61 0.00,114.51"/>
+    <junction id="1270030" type="priority" x="137.90" y="108.21" incLanes="1270004#0_0 1270004#0_1 -1270004#1_0 -1270004#1_1 :1270030_w1_0 :1270030_w0_0" intLanes=":1270030_0_0 :1270030_1_0 :1270030_c0_0 :1270030_c1_0" shape="131.85,110.62 144.22,109.79 143.95,105.80 131.58,106.63">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1270031" type="priority" x="134.47" y="56.92" incLanes="1270004#1_0 1270004#1_1 -1270004#2_0 -1270004#2_1 :1270031_w1_0 :1270031_w0_0" intLanes=":1270031_0_0 :1270031_1_0 :1270031_c0_0 :1270031_c1_0" shape="128.42,59.33 140.79,58.50 140.52,54.51 128.15,55.34">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1270032" type="dead_end" x="130.66" y="0.00" incLanes="1270004#2_0 1270004#2_1" intLanes="" shape="130.66,-0.00 124.47,0.41 130.66,-0.00"/>
 
     <connection from="-1270001#0" to="1270000#0" fromLane="1" toLane="0" via=":1270000_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1270001#1" to="-1270001#0" fromLane="1" toLane="1" via=":1270020_0_0" dir="s" state="M"/>
     <connection from="-1270002#0" to="1270000#1" fromLane="1" toLane="0" via=":1270005_2_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1270002#1" to="-1270002#0" fromLane="1" toLane="1" via=":1270023_1_0" dir="s" state="M"/>
+    <connection from="-1270002#2" to="-1270002#1" fromLane="1" toLane="1" via=":1270024_1_0" dir="s" state="M"/>
     <connection from="-1270003#0" to="1270000#2" fromLane="1" toLane="0" via=":1270010_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1270003#1" to="-1270003#0" fromLane="1" toLane="1" via=":1270026_1_0" dir="s" state="M"/>
+    <connection from="-1270003#1" to="-1270003#0" fromLane="1" toLane="1" via=":1270027_1_0" dir="s" state="M"/>
     <connection from="-1270004#0" to="1270000#3" fromLane="1" toLane="0" via=":1270014_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1270004#1" to="-1270004#0" fromLane="1" toLane="1" via=":1270029_1_0" dir="s" state="M"/>
+    <connection from="-1270004#1" to="-1270004#0" fromLane="1" toLane="1" via=":1270030_1_0" dir="s" state="M"/>
+    <connection from="-1270004#2" to="-1270004#1" fromLane="1" toLane="1" via=":1270031_1_0" dir="s" state="M"/>
     <connection from="1270000#0" to="1270002#0" fromLane="0" toLane="1" via=":1270005_0_0" dir="r" state="m"/>
     <connection from="1270000#0" to="1270000#1" fromLane="0" toLane="0" via=":1270005_1_0" dir="s" state="M"/>
     <connection from="1270000#1" to="1270003#0" fromLane="0" toLane="1" via=":1270010_1_0" dir="r" state="m"/>
@@ -311,8 +377,10 @@
     <connection from="1270000#3" to="1270000#0" fromLane="0" toLane="0" via=":1270000_2_0" dir="s" state="M"/>
     <connection from="1270001#0" to="1270001#1" fromLane="1" toLane="1" via=":1270020_1_0" dir="s" state="M"/>
     <connection from="1270002#0" to="1270002#1" fromLane="1" toLane="1" via=":1270023_0_0" dir="s" state="M"/>
-    <connection from="1270003#0" to="1270003#1" fromLane="1" toLane="1" via=":1270026_0_0" dir="s" state="M"/>
-    <connection from="1270004#0" to="1270004#1" fromLane="1" toLane="1" via=":1270029_0_0" dir="s" state="M"/>
+    <connection from="1270002#1" to="1270002#2" fromLane="1" toLane="1" via=":1270024_0_0" dir="s" state="M"/>
+    <connection from="1270003#0" to="1270003#1" fromLane="1" toLane="1" via=":1270027_0_0" dir="s" state="M"/>
+    <connection from="1270004#0" to="1270004#1" fromLane="1" toLane="1" via=":1270030_0_0" dir="s" state="M"/>
+    <connection from="1270004#1" to="1270004#2" fromLane="1" toLane="1" via=":1270031_0_0" dir="s" state="M"/>
 
     <connection from=":1270000_0" to="1270000#0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":1270000_1" to="1270001#0" fromLane="0" toLane="1" dir="r" state="M"/>
@@ -330,10 +398,14 @@
     <connection from=":1270020_1" to="1270001#1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":1270023_0" to="1270002#1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":1270023_1" to="-1270002#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1270026_0" to="1270003#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1270026_1" to="-1270003#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1270029_0" to="1270004#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1270029_1" to="-1270004#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1270024_0" to="1270002#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1270024_1" to="-1270002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1270027_0" to="1270003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1270027_1" to="-1270003#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1270030_0" to="1270004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1270030_1" to="-1270004#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1270031_0" to="1270004#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1270031_1" to="-1270004#1" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <connection from=":1270000_c0" to=":1270000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="-1270001#0" to=":1270000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -369,28 +441,44 @@
     <connection from=":1270023_w1" to=":1270023_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1270023_w1" to="-1270002#0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="-1270002#1" to=":1270023_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270024_w0" to="-1270002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270024_c0" to=":1270024_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270024_c1" to=":1270024_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270024_w0" to=":1270024_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1270024_w0" to="1270002#2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="1270002#1" to=":1270024_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270026_c0" to=":1270026_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270026_c1" to=":1270026_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270026_w0" to=":1270026_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1270026_w0" to="1270003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1270003#0" to=":1270026_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270026_w1" to=":1270026_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1270026_w1" to="-1270003#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1270003#1" to=":1270026_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270027_w0" to="-1270003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1270003#1" to=":1270027_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270029_c0" to=":1270029_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270029_c1" to=":1270029_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270029_w0" to=":1270029_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1270029_w0" to="1270004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1270004#0" to=":1270029_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270029_w1" to=":1270029_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1270029_w1" to="-1270004#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1270004#1" to=":1270029_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1270030_w0" to="-1270004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1270004#1" to=":1270030_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270024_w1" to=":1270024_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1270024_w1" to="-1270002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1270002#2" to=":1270024_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270025_w0" to="-1270002#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1270002#2" to=":1270025_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270027_c0" to=":1270027_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270027_c1" to=":1270027_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270027_w0" to=":1270027_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1270027_w0" to="1270003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1270003#0" to=":1270027_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270027_w1" to=":1270027_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1270027_w1" to="-1270003#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1270003#1" to=":1270027_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270028_w0" to="-1270003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1270003#1" to=":1270028_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270030_c0" to=":1270030_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270030_c1" to=":1270030_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270030_w0" to=":1270030_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1270030_w0" to="1270004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1270004#0" to=":1270030_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270030_w1" to=":1270030_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1270030_w1" to="-1270004#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1270004#1" to=":1270030_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270031_c0" to=":1270031_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270031_c1" to=":1270031_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270031_w0" to=":1270031_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1270031_w0" to="1270004#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1270004#1" to=":1270031_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270031_w1" to=":1270031_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1270031_w1" to="-1270004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1270004#2" to=":1270031_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1270032_w0" to="-1270004#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1270004#2" to=":1270032_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <roundabout nodes="1270000 1270005 1270010 1270014" edges="1270000#0 1270000#1 1270000#2 1270000#3"/>
 
 </net>

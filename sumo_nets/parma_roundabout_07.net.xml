@@ -85,10 +85,10 @@
         <lane id=":1310027_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="176.14,147.55 180.01,148.57"/>
     </edge>
     <edge id=":1310027_c0" function="crossing" crossingEdges="1310001#1 -1310001#1">
-        <lane id=":1310027_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="178.48,146.52 176.86,152.70" outlineShape="180.42,147.02 178.79,153.21 174.41,154.13 174.16,155.10 178.03,156.11 178.79,153.21 174.92,152.20 178.79,153.21 174.92,152.20 176.55,146.01 180.44,146.93 181.18,144.12 177.31,143.11 176.55,146.01"/>
+        <lane id=":1310027_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="178.48,146.52 176.86,152.70" outlineShape="180.44,146.93 178.79,153.21 174.41,154.13 174.16,155.10 178.03,156.11 178.79,153.21 174.92,152.20 178.79,153.21 174.92,152.20 176.55,146.01"/>
     </edge>
     <edge id=":1310027_c1" function="crossing" crossingEdges="-1310001#0 1310001#0">
-        <lane id=":1310027_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="176.86,152.70 178.48,146.52" outlineShape="174.92,152.20 176.55,146.01 180.42,147.02 181.18,144.12 177.31,143.11 176.57,145.91 180.42,147.02 178.79,153.21 174.92,152.20 174.16,155.10 178.03,156.11 178.79,153.21"/>
+        <lane id=":1310027_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="176.86,152.70 178.48,146.52" outlineShape="174.92,152.20 176.55,146.01 180.42,147.02 181.18,144.12 177.31,143.11 176.57,145.91 180.42,147.02 178.79,153.21 178.28,155.15 178.79,153.21"/>
     </edge>
     <edge id=":1310027_w0" function="walkingarea">
         <lane id=":1310027_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="178.79,153.21 174.92,152.20 174.16,155.10 178.03,156.11 178.79,153.21 174.92,152.20"/>
@@ -96,71 +96,125 @@
     <edge id=":1310027_w1" function="walkingarea">
         <lane id=":1310027_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="176.55,146.01 180.42,147.02 181.18,144.12 177.31,143.11 176.55,146.01 180.42,147.02"/>
     </edge>
+    <edge id=":1310028_0" function="internal">
+        <lane id=":1310028_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="226.61,164.14 222.74,163.12"/>
+    </edge>
+    <edge id=":1310028_1" function="internal">
+        <lane id=":1310028_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="223.55,160.02 227.42,161.04"/>
+    </edge>
+    <edge id=":1310028_c0" function="crossing" crossingEdges="1310001#2 -1310001#2">
+        <lane id=":1310028_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="225.89,158.99 224.27,165.17" outlineShape="227.83,159.49 226.20,165.68 222.31,164.76 221.57,167.57 225.44,168.58 226.20,165.68 222.33,164.67 226.20,165.68 222.33,164.67 223.96,158.48"/>
+    </edge>
+    <edge id=":1310028_c1" function="crossing" crossingEdges="-1310001#1 1310001#1">
+        <lane id=":1310028_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="224.27,165.17 225.89,158.99" outlineShape="222.33,164.67 223.96,158.48 227.83,159.49 228.59,156.59 224.72,155.58 223.99,158.38 227.83,159.49 226.20,165.68 225.69,167.62 226.20,165.68"/>
+    </edge>
     <edge id=":1310028_w0" function="walkingarea">
-        <lane id=":1310028_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="278.89,179.54 278.12,182.45 281.28,170.45 280.51,173.36"/>
+        <lane id=":1310028_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="226.20,165.68 222.33,164.67 221.57,167.57 225.44,168.58 226.20,165.68 222.33,164.67"/>
     </edge>
-    <edge id=":1310030_0" function="internal">
-        <lane id=":1310030_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="136.36,176.52 135.81,180.48"/>
+    <edge id=":1310028_w1" function="walkingarea">
+        <lane id=":1310028_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="223.96,158.48 227.83,159.49 228.59,156.59 224.72,155.58 223.96,158.48 227.83,159.49"/>
     </edge>
-    <edge id=":1310030_1" function="internal">
-        <lane id=":1310030_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="132.64,180.04 133.19,176.08"/>
+    <edge id=":1310029_w0" function="walkingarea">
+        <lane id=":1310029_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="278.89,179.54 278.12,182.45 281.28,170.45 280.51,173.36"/>
     </edge>
-    <edge id=":1310030_c0" function="crossing" crossingEdges="-1310002#0 1310002#0">
-        <lane id=":1310030_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="131.33,177.84 137.67,178.72" outlineShape="131.61,175.86 137.94,176.74 139.38,180.97 140.37,181.11 140.92,177.15 137.94,176.74 137.39,180.70 137.94,176.74 137.39,180.70 131.06,179.82 131.61,175.86 128.63,175.45 128.08,179.41 131.06,179.82"/>
+    <edge id=":1310031_0" function="internal">
+        <lane id=":1310031_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="136.36,176.52 135.81,180.48"/>
     </edge>
-    <edge id=":1310030_c1" function="crossing" crossingEdges="1310002#1 -1310002#1">
-        <lane id=":1310030_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="137.67,178.72 131.33,177.84" outlineShape="137.40,180.70 131.06,179.82 131.61,175.86 128.63,175.45 128.08,179.41 130.96,179.81 131.61,175.86 137.94,176.74 137.40,180.70 140.37,181.11 140.92,177.15 137.94,176.74"/>
+    <edge id=":1310031_1" function="internal">
+        <lane id=":1310031_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="132.64,180.04 133.19,176.08"/>
     </edge>
-    <edge id=":1310030_w0" function="walkingarea">
-        <lane id=":1310030_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="137.94,176.74 137.40,180.70 140.37,181.11 140.92,177.15 137.94,176.74 137.39,180.70"/>
+    <edge id=":1310031_c0" function="crossing" crossingEdges="-1310002#0 1310002#0">
+        <lane id=":1310031_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="131.33,177.84 137.67,178.72" outlineShape="131.61,175.86 137.94,176.74 139.38,180.97 140.37,181.11 140.92,177.15 137.94,176.74 137.39,180.70 137.94,176.74 137.39,180.70 131.06,179.82 131.61,175.86 128.63,175.45 128.08,179.41 131.06,179.82"/>
     </edge>
-    <edge id=":1310030_w1" function="walkingarea">
-        <lane id=":1310030_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="131.06,179.82 131.61,175.86 128.63,175.45 128.08,179.41 131.06,179.82 131.60,175.86"/>
+    <edge id=":1310031_c1" function="crossing" crossingEdges="1310002#1 -1310002#1">
+        <lane id=":1310031_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="137.67,178.72 131.33,177.84" outlineShape="137.40,180.70 131.06,179.82 131.61,175.86 128.63,175.45 128.08,179.41 130.96,179.81 131.61,175.86 137.94,176.74 137.40,180.70 140.37,181.11 140.92,177.15 137.94,176.74"/>
     </edge>
     <edge id=":1310031_w0" function="walkingarea">
-        <lane id=":1310031_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="117.33,278.88 114.36,278.47 126.64,280.17 123.67,279.76"/>
+        <lane id=":1310031_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="137.94,176.74 137.40,180.70 140.37,181.11 140.92,177.15 137.94,176.74 137.39,180.70"/>
     </edge>
-    <edge id=":1310033_0" function="internal">
-        <lane id=":1310033_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="103.54,131.76 99.68,130.74"/>
+    <edge id=":1310031_w1" function="walkingarea">
+        <lane id=":1310031_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="131.06,179.82 131.61,175.86 128.63,175.45 128.08,179.41 131.06,179.82 131.60,175.86"/>
     </edge>
-    <edge id=":1310033_1" function="internal">
-        <lane id=":1310033_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="100.49,127.64 104.36,128.66"/>
+    <edge id=":1310032_w0" function="walkingarea">
+        <lane id=":1310032_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="117.33,278.88 114.36,278.47 126.64,280.17 123.67,279.76"/>
     </edge>
-    <edge id=":1310033_c0" function="crossing" crossingEdges="-1310003#0 1310003#0">
-        <lane id=":1310033_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="102.84,126.61 101.20,132.79" outlineShape="104.77,127.12 103.14,133.30 99.27,132.28 103.14,133.30 99.27,132.28 100.90,126.10"/>
+    <edge id=":1310034_0" function="internal">
+        <lane id=":1310034_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="103.54,131.76 99.68,130.74"/>
     </edge>
-    <edge id=":1310033_c1" function="crossing" crossingEdges="1310003#1 -1310003#1">
-        <lane id=":1310033_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="101.21,132.79 102.83,126.61" outlineShape="99.27,132.28 100.93,126.00 104.77,127.12 105.54,124.22 101.66,123.20 100.90,126.10 104.77,127.11 103.14,133.30 102.63,135.24 103.14,133.30"/>
+    <edge id=":1310034_1" function="internal">
+        <lane id=":1310034_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="100.49,127.64 104.36,128.66"/>
     </edge>
-    <edge id=":1310033_w0" function="walkingarea">
-        <lane id=":1310033_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="103.14,133.30 99.27,132.29 98.51,135.19 102.37,136.21 103.14,133.30 99.27,132.28"/>
+    <edge id=":1310034_c0" function="crossing" crossingEdges="-1310003#0 1310003#0">
+        <lane id=":1310034_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="102.84,126.61 101.20,132.79" outlineShape="104.77,127.12 103.14,133.30 99.27,132.28 103.14,133.30 99.27,132.28 100.90,126.10"/>
     </edge>
-    <edge id=":1310033_w1" function="walkingarea">
-        <lane id=":1310033_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.34" width="4.00" shape="100.90,126.10 104.77,127.12 105.54,124.22 101.66,123.20 100.90,126.10 104.77,127.11"/>
+    <edge id=":1310034_c1" function="crossing" crossingEdges="1310003#1 -1310003#1">
+        <lane id=":1310034_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="101.21,132.79 102.83,126.61" outlineShape="99.27,132.29 100.90,126.10 104.77,127.12 105.54,124.22 101.66,123.20 100.93,126.00 104.77,127.11 103.14,133.30 102.63,135.24 103.14,133.30"/>
     </edge>
     <edge id=":1310034_w0" function="walkingarea">
-        <lane id=":1310034_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="0.81,99.77 1.58,96.86 -1.58,108.86 -0.81,105.95"/>
+        <lane id=":1310034_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="103.14,133.30 99.27,132.29 98.51,135.19 102.37,136.21 103.14,133.30 99.27,132.28"/>
     </edge>
-    <edge id=":1310036_0" function="internal">
-        <lane id=":1310036_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="147.06,99.28 146.51,103.24"/>
+    <edge id=":1310034_w1" function="walkingarea">
+        <lane id=":1310034_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.34" width="4.00" shape="100.90,126.10 104.77,127.12 105.54,124.22 101.66,123.20 100.90,126.10 104.77,127.11"/>
     </edge>
-    <edge id=":1310036_1" function="internal">
-        <lane id=":1310036_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="143.34,102.80 143.89,98.84"/>
+    <edge id=":1310035_0" function="internal">
+        <lane id=":1310035_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="64.67,121.53 60.80,120.51"/>
     </edge>
-    <edge id=":1310036_c0" function="crossing" crossingEdges="1310004#1 -1310004#1">
-        <lane id=":1310036_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="142.03,100.60 148.37,101.48" outlineShape="142.30,98.62 148.64,99.50 148.09,103.46 151.07,103.87 151.62,99.91 148.74,99.51 148.09,103.46 141.76,102.58 142.30,98.62 139.33,98.21 138.78,102.17 141.76,102.58"/>
+    <edge id=":1310035_1" function="internal">
+        <lane id=":1310035_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="61.61,117.41 65.48,118.43"/>
     </edge>
-    <edge id=":1310036_c1" function="crossing" crossingEdges="-1310004#0 1310004#0">
-        <lane id=":1310036_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="148.37,101.48 142.03,100.60" outlineShape="148.09,103.46 141.76,102.58 142.31,98.62 141.76,102.58 142.31,98.62 148.64,99.50 148.09,103.46 151.07,103.87 151.62,99.91 148.64,99.50"/>
+    <edge id=":1310035_c0" function="crossing" crossingEdges="-1310003#1 1310003#1">
+        <lane id=":1310035_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="63.95,116.38 62.33,122.56" outlineShape="65.89,116.88 64.26,123.07 60.39,122.06 64.26,123.07 60.39,122.06 62.02,115.87"/>
+    </edge>
+    <edge id=":1310035_c1" function="crossing" crossingEdges="1310003#2 -1310003#2">
+        <lane id=":1310035_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="62.33,122.56 63.95,116.38" outlineShape="60.39,122.06 62.02,115.87 65.89,116.88 66.65,113.98 62.78,112.97 62.05,115.77 65.89,116.88 64.26,123.07 60.39,122.06 59.63,124.96 63.50,125.97 64.26,123.07"/>
+    </edge>
+    <edge id=":1310035_w0" function="walkingarea">
+        <lane id=":1310035_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="64.26,123.07 60.39,122.06 59.63,124.96 63.50,125.97 64.26,123.07 60.39,122.06"/>
+    </edge>
+    <edge id=":1310035_w1" function="walkingarea">
+        <lane id=":1310035_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="62.02,115.87 65.89,116.88 66.65,113.98 62.78,112.97 62.02,115.87 65.89,116.88"/>
     </edge>
     <edge id=":1310036_w0" function="walkingarea">
-        <lane id=":1310036_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="148.64,99.50 148.09,103.46 151.07,103.87 151.62,99.91 148.64,99.50 148.10,103.46"/>
+        <lane id=":1310036_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="0.81,99.77 1.58,96.86 -1.58,108.86 -0.81,105.95"/>
     </edge>
-    <edge id=":1310036_w1" function="walkingarea">
-        <lane id=":1310036_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="141.76,102.58 142.30,98.62 139.33,98.21 138.78,102.17 141.76,102.58 142.31,98.62"/>
+    <edge id=":1310038_0" function="internal">
+        <lane id=":1310038_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="147.06,99.28 146.51,103.24"/>
     </edge>
-    <edge id=":1310037_w0" function="walkingarea">
-        <lane id=":1310037_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="162.37,0.44 165.34,0.85 153.06,-0.85 156.03,-0.44"/>
+    <edge id=":1310038_1" function="internal">
+        <lane id=":1310038_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="143.34,102.80 143.89,98.84"/>
+    </edge>
+    <edge id=":1310038_c0" function="crossing" crossingEdges="1310004#1 -1310004#1">
+        <lane id=":1310038_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="142.03,100.60 148.37,101.48" outlineShape="142.31,98.62 148.64,99.50 148.09,103.46 151.07,103.87 151.62,99.91 148.64,99.50 148.09,103.46 141.76,102.58 142.30,98.62 139.33,98.21 138.78,102.17 141.76,102.58"/>
+    </edge>
+    <edge id=":1310038_c1" function="crossing" crossingEdges="-1310004#0 1310004#0">
+        <lane id=":1310038_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="148.37,101.48 142.03,100.60" outlineShape="148.09,103.46 141.76,102.58 142.31,98.62 141.76,102.58 142.31,98.62 148.64,99.50 148.09,103.46 151.07,103.87 151.62,99.91 148.64,99.50"/>
+    </edge>
+    <edge id=":1310038_w0" function="walkingarea">
+        <lane id=":1310038_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="148.64,99.50 148.09,103.46 151.07,103.87 151.62,99.91 148.64,99.50 148.10,103.46"/>
+    </edge>
+    <edge id=":1310038_w1" function="walkingarea">
+        <lane id=":1310038_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="141.76,102.58 142.30,98.62 139.33,98.21 138.78,102.17 141.76,102.58 142.31,98.62"/>
+    </edge>
+    <edge id=":1310039_0" function="internal">
+        <lane id=":1310039_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="154.81,43.29 154.26,47.25"/>
+    </edge>
+    <edge id=":1310039_1" function="internal">
+        <lane id=":1310039_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="151.09,46.81 151.64,42.85"/>
+    </edge>
+    <edge id=":1310039_c0" function="crossing" crossingEdges="1310004#2 -1310004#2">
+        <lane id=":1310039_c0_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="149.78,44.61 156.12,45.49" outlineShape="150.06,42.63 156.39,43.51 155.94,47.48 158.82,47.88 159.37,43.92 156.39,43.51 155.84,47.47 156.39,43.51 155.84,47.47 149.51,46.59 150.06,42.63"/>
+    </edge>
+    <edge id=":1310039_c1" function="crossing" crossingEdges="-1310004#1 1310004#1">
+        <lane id=":1310039_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.40" width="4.00" shape="156.12,45.49 149.78,44.61" outlineShape="155.85,47.47 149.51,46.59 150.06,42.63 147.08,42.22 146.53,46.18 149.41,46.58 150.06,42.63 156.39,43.51 155.85,47.47 158.82,47.88 159.37,43.92 156.39,43.51"/>
+    </edge>
+    <edge id=":1310039_w0" function="walkingarea">
+        <lane id=":1310039_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="156.39,43.51 155.85,47.47 158.82,47.88 159.37,43.92 156.39,43.51 155.84,47.47"/>
+    </edge>
+    <edge id=":1310039_w1" function="walkingarea">
+        <lane id=":1310039_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="149.51,46.59 150.06,42.63 147.08,42.22 146.53,46.18 149.51,46.59 150.05,42.63"/>
+    </edge>
+    <edge id=":1310040_w0" function="walkingarea">
+        <lane id=":1310040_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.40" width="3.00" shape="162.37,0.44 165.34,0.85 153.06,-0.85 156.03,-0.44"/>
     </edge>
 
     <edge id="-1310001#0" from="1310027" to="1310001" name="Via roundabout 07 2" priority="10" type="highway.tertiary" shape="177.67,149.61 169.91,147.57 164.09,146.04">
@@ -168,32 +222,44 @@
         <lane id="-1310001#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.67" shape="175.33,150.65 169.50,149.12 165.97,148.19"/>
     </edge>
     <edge id="-1310001#1" from="1310028" to="1310027" name="Via roundabout 07 2" priority="10" type="highway.tertiary">
-        <lane id="-1310001#1_0" index="0" allow="pedestrian" speed="13.89" length="103.50" width="3.00" shape="278.50,181.00 178.41,154.66"/>
-        <lane id="-1310001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="103.50" shape="279.29,178.00 179.20,151.67"/>
+        <lane id="-1310001#1_0" index="0" allow="pedestrian" speed="13.89" length="45.02" width="3.00" shape="221.95,166.12 178.41,154.66"/>
+        <lane id="-1310001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="45.02" shape="222.74,163.12 179.20,151.67"/>
     </edge>
-    <edge id="-1310002#0" from="1310030" to="1310007" name="Via roundabout 07 3" priority="10" type="highway.tertiary" shape="134.50,178.28 135.60,170.35 136.42,164.41">
+    <edge id="-1310001#2" from="1310029" to="1310028" name="Via roundabout 07 2" priority="10" type="highway.tertiary">
+        <lane id="-1310001#2_0" index="0" allow="pedestrian" speed="13.89" length="54.48" width="3.00" shape="278.50,181.00 225.82,167.13"/>
+        <lane id="-1310001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="54.48" shape="279.29,178.00 226.61,164.14"/>
+    </edge>
+    <edge id="-1310002#0" from="1310031" to="1310007" name="Via roundabout 07 3" priority="10" type="highway.tertiary" shape="134.50,178.28 135.60,170.35 136.42,164.41">
         <lane id="-1310002#0_0" index="0" allow="pedestrian" speed="13.89" length="9.63" width="3.00" shape="130.12,175.65 130.94,169.71 131.44,166.11"/>
         <lane id="-1310002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.63" shape="133.19,176.08 134.02,170.13 134.51,166.54"/>
     </edge>
-    <edge id="-1310002#1" from="1310031" to="1310030" name="Via roundabout 07 3" priority="10" type="highway.tertiary">
+    <edge id="-1310002#1" from="1310032" to="1310031" name="Via roundabout 07 3" priority="10" type="highway.tertiary">
         <lane id="-1310002#1_0" index="0" allow="pedestrian" speed="13.89" length="100.01" width="3.00" shape="115.84,278.67 129.57,179.62"/>
         <lane id="-1310002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="100.01" shape="118.92,279.10 132.64,180.04"/>
     </edge>
-    <edge id="-1310003#0" from="1310033" to="1310014" name="Via roundabout 07 4" priority="10" type="highway.tertiary" shape="102.02,129.70 109.78,131.75 115.60,133.28">
+    <edge id="-1310003#0" from="1310034" to="1310014" name="Via roundabout 07 4" priority="10" type="highway.tertiary" shape="102.02,129.70 109.78,131.75 115.60,133.28">
         <lane id="-1310003#0_0" index="0" allow="pedestrian" speed="13.89" length="9.67" width="3.00" shape="105.15,125.67 110.98,127.21 114.50,128.13"/>
         <lane id="-1310003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.67" shape="104.36,128.66 110.19,130.20 113.71,131.13"/>
     </edge>
-    <edge id="-1310003#1" from="1310034" to="1310033" name="Via roundabout 07 4" priority="10" type="highway.tertiary">
-        <lane id="-1310003#1_0" index="0" allow="pedestrian" speed="13.89" length="103.49" width="3.00" shape="1.20,98.31 101.28,124.65"/>
-        <lane id="-1310003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="103.49" shape="0.41,101.31 100.49,127.64"/>
+    <edge id="-1310003#1" from="1310035" to="1310034" name="Via roundabout 07 4" priority="10" type="highway.tertiary">
+        <lane id="-1310003#1_0" index="0" allow="pedestrian" speed="13.89" length="36.20" width="3.00" shape="66.27,115.43 101.28,124.65"/>
+        <lane id="-1310003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="36.20" shape="65.48,118.43 100.49,127.64"/>
     </edge>
-    <edge id="-1310004#0" from="1310036" to="1310020" name="Via roundabout 07 5" priority="10" type="highway.tertiary" shape="145.20,101.04 144.10,108.95 143.28,114.90">
+    <edge id="-1310003#2" from="1310036" to="1310035" name="Via roundabout 07 4" priority="10" type="highway.tertiary">
+        <lane id="-1310003#2_0" index="0" allow="pedestrian" speed="13.89" length="63.29" width="3.00" shape="1.20,98.31 62.40,114.42"/>
+        <lane id="-1310003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="63.29" shape="0.41,101.31 61.61,117.41"/>
+    </edge>
+    <edge id="-1310004#0" from="1310038" to="1310020" name="Via roundabout 07 5" priority="10" type="highway.tertiary" shape="145.20,101.04 144.10,108.95 143.28,114.90">
         <lane id="-1310004#0_0" index="0" allow="pedestrian" speed="13.89" length="9.63" width="3.00" shape="149.58,103.67 148.76,109.59 148.26,113.20"/>
         <lane id="-1310004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.63" shape="146.51,103.24 145.68,109.17 145.19,112.78"/>
     </edge>
-    <edge id="-1310004#1" from="1310037" to="1310036" name="Via roundabout 07 5" priority="10" type="highway.tertiary">
-        <lane id="-1310004#1_0" index="0" allow="pedestrian" speed="13.89" length="100.01" width="3.00" shape="163.86,0.65 150.13,99.70"/>
-        <lane id="-1310004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="100.01" shape="160.78,0.22 147.06,99.28"/>
+    <edge id="-1310004#1" from="1310039" to="1310038" name="Via roundabout 07 5" priority="10" type="highway.tertiary">
+        <lane id="-1310004#1_0" index="0" allow="pedestrian" speed="13.89" length="52.52" width="3.00" shape="157.33,47.68 150.13,99.70"/>
+        <lane id="-1310004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="52.52" shape="154.26,47.25 147.06,99.28"/>
+    </edge>
+    <edge id="-1310004#2" from="1310040" to="1310039" name="Via roundabout 07 5" priority="10" type="highway.tertiary">
+        <lane id="-1310004#2_0" index="0" allow="pedestrian" speed="13.89" length="43.48" width="3.00" shape="163.86,0.65 157.88,43.71"/>
+        <lane id="-1310004#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="43.48" shape="160.78,0.22 154.81,43.29"/>
     </edge>
     <edge id="1310000#1" from="1310001" to="1310007" name="Rotatoria Via roundabout 07 1" priority="10" type="highway.tertiary" spreadType="center" shape="164.09,146.04 161.86,151.64 158.34,156.53 153.75,160.46 148.35,163.17 142.46,164.51 136.42,164.41">
         <lane id="1310000#1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="21.12" shape="160.97,152.88 158.34,156.53 153.75,160.46 148.35,163.17 143.93,164.17"/>
@@ -212,32 +278,44 @@
         <lane id="1310001#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.67" shape="166.79,145.09 170.32,146.02 176.14,147.55"/>
     </edge>
     <edge id="1310001#1" from="1310027" to="1310028" name="Via roundabout 07 2" priority="10" type="highway.tertiary">
-        <lane id="1310001#1_0" index="0" allow="pedestrian" speed="13.89" length="103.50" width="3.00" shape="180.80,145.57 280.90,171.90"/>
-        <lane id="1310001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="103.50" shape="180.01,148.57 280.11,174.90"/>
+        <lane id="1310001#1_0" index="0" allow="pedestrian" speed="13.89" length="45.02" width="3.00" shape="180.80,145.57 224.34,157.03"/>
+        <lane id="1310001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="45.02" shape="180.01,148.57 223.55,160.02"/>
     </edge>
-    <edge id="1310002#0" from="1310007" to="1310030" name="Via roundabout 07 3" priority="10" type="highway.tertiary" shape="136.42,164.41 135.60,170.35 134.50,178.28">
+    <edge id="1310001#2" from="1310028" to="1310029" name="Via roundabout 07 2" priority="10" type="highway.tertiary">
+        <lane id="1310001#2_0" index="0" allow="pedestrian" speed="13.89" length="54.48" width="3.00" shape="228.21,158.04 280.90,171.90"/>
+        <lane id="1310001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="54.48" shape="227.42,161.04 280.11,174.90"/>
+    </edge>
+    <edge id="1310002#0" from="1310007" to="1310031" name="Via roundabout 07 3" priority="10" type="highway.tertiary" shape="136.42,164.41 135.60,170.35 134.50,178.28">
         <lane id="1310002#0_0" index="0" allow="pedestrian" speed="13.89" length="9.63" width="3.00" shape="140.75,167.40 140.26,170.99 139.43,176.94"/>
         <lane id="1310002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.63" shape="137.68,166.98 137.18,170.57 136.36,176.52"/>
     </edge>
-    <edge id="1310002#1" from="1310030" to="1310031" name="Via roundabout 07 3" priority="10" type="highway.tertiary">
+    <edge id="1310002#1" from="1310031" to="1310032" name="Via roundabout 07 3" priority="10" type="highway.tertiary">
         <lane id="1310002#1_0" index="0" allow="pedestrian" speed="13.89" length="100.01" width="3.00" shape="138.88,180.91 125.16,279.97"/>
         <lane id="1310002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="100.01" shape="135.81,180.48 122.08,279.54"/>
     </edge>
-    <edge id="1310003#0" from="1310014" to="1310033" name="Via roundabout 07 4" priority="10" type="highway.tertiary" shape="115.60,133.28 109.78,131.75 102.02,129.70">
+    <edge id="1310003#0" from="1310014" to="1310034" name="Via roundabout 07 4" priority="10" type="highway.tertiary" shape="115.60,133.28 109.78,131.75 102.02,129.70">
         <lane id="1310003#0_0" index="0" allow="pedestrian" speed="13.89" length="9.68" width="3.00" shape="112.11,137.22 108.58,136.29 102.75,134.75"/>
         <lane id="1310003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.68" shape="112.90,134.22 109.37,133.30 103.54,131.76"/>
     </edge>
-    <edge id="1310003#1" from="1310033" to="1310034" name="Via roundabout 07 4" priority="10" type="highway.tertiary">
-        <lane id="1310003#1_0" index="0" allow="pedestrian" speed="13.89" length="103.49" width="3.00" shape="98.89,133.74 -1.20,107.41"/>
-        <lane id="1310003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="103.49" shape="99.68,130.74 -0.41,104.41"/>
+    <edge id="1310003#1" from="1310034" to="1310035" name="Via roundabout 07 4" priority="10" type="highway.tertiary">
+        <lane id="1310003#1_0" index="0" allow="pedestrian" speed="13.89" length="36.20" width="3.00" shape="98.89,133.74 63.88,124.52"/>
+        <lane id="1310003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="36.20" shape="99.68,130.74 64.67,121.53"/>
     </edge>
-    <edge id="1310004#0" from="1310020" to="1310036" name="Via roundabout 07 5" priority="10" type="highway.tertiary" shape="143.28,114.90 144.10,108.95 145.20,101.04">
+    <edge id="1310003#2" from="1310035" to="1310036" name="Via roundabout 07 4" priority="10" type="highway.tertiary">
+        <lane id="1310003#2_0" index="0" allow="pedestrian" speed="13.89" length="63.29" width="3.00" shape="60.01,123.51 -1.20,107.41"/>
+        <lane id="1310003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="63.29" shape="60.80,120.51 -0.41,104.41"/>
+    </edge>
+    <edge id="1310004#0" from="1310020" to="1310038" name="Via roundabout 07 5" priority="10" type="highway.tertiary" shape="143.28,114.90 144.10,108.95 145.20,101.04">
         <lane id="1310004#0_0" index="0" allow="pedestrian" speed="13.89" length="9.63" width="3.00" shape="138.95,111.92 139.44,108.31 140.27,102.37"/>
         <lane id="1310004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.63" shape="142.02,112.34 142.52,108.73 143.34,102.80"/>
     </edge>
-    <edge id="1310004#1" from="1310036" to="1310037" name="Via roundabout 07 5" priority="10" type="highway.tertiary">
-        <lane id="1310004#1_0" index="0" allow="pedestrian" speed="13.89" length="100.01" width="3.00" shape="140.82,98.41 154.54,-0.65"/>
-        <lane id="1310004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="100.01" shape="143.89,98.84 157.62,-0.22"/>
+    <edge id="1310004#1" from="1310038" to="1310039" name="Via roundabout 07 5" priority="10" type="highway.tertiary">
+        <lane id="1310004#1_0" index="0" allow="pedestrian" speed="13.89" length="52.52" width="3.00" shape="140.82,98.41 148.02,46.39"/>
+        <lane id="1310004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="52.52" shape="143.89,98.84 151.09,46.81"/>
+    </edge>
+    <edge id="1310004#2" from="1310039" to="1310040" name="Via roundabout 07 5" priority="10" type="highway.tertiary">
+        <lane id="1310004#2_0" index="0" allow="pedestrian" speed="13.89" length="43.48" width="3.00" shape="148.57,42.42 154.54,-0.65"/>
+        <lane id="1310004#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="43.48" shape="151.64,42.85 157.62,-0.22"/>
     </edge>
 
     <junction id="1310001" type="priority" x="164.09" y="146.04" incLanes="-1310001#0_0 -1310001#0_1 1310000#4_0 :1310001_w1_0" intLanes=":1310001_0_0 :1310001_1_0 :1310001_2_0 :1310001_c0_0" shape="164.80,152.64 167.96,140.65 167.16,140.27 166.86,139.99 166.64,139.65 166.48,139.24 166.39,138.77 163.13,138.33 163.41,141.45 163.44,143.83 163.15,145.79 162.44,147.64 161.23,149.70 159.44,152.26 162.50,153.49 163.15,152.85 163.52,152.66 163.92,152.57 164.35,152.56">
@@ -270,37 +348,58 @@
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1310028" type="dead_end" x="279.70" y="176.45" incLanes="1310001#1_0 1310001#1_1" intLanes="" shape="279.70,176.45 281.28,170.45 279.70,176.45"/>
-    <junction id="1310030" type="priority" x="134.50" y="178.28" incLanes="1310002#0_0 1310002#0_1 -1310002#1_0 -1310002#1_1 :1310030_w1_0 :1310030_w0_0" intLanes=":1310030_0_0 :1310030_1_0 :1310030_c0_0 :1310030_c1_0" shape="140.92,177.15 128.63,175.45 128.08,179.41 140.37,181.11">
+    <junction id="1310028" type="priority" x="225.08" y="162.08" incLanes="-1310001#2_0 -1310001#2_1 1310001#1_0 1310001#1_1 :1310028_w1_0 :1310028_w0_0" intLanes=":1310028_0_0 :1310028_1_0 :1310028_c0_0 :1310028_c1_0" shape="225.44,168.58 228.59,156.59 224.72,155.58 221.57,167.57">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1310031" type="dead_end" x="120.50" y="279.32" incLanes="1310002#1_0 1310002#1_1" intLanes="" shape="120.50,279.32 126.64,280.17 120.50,279.32"/>
-    <junction id="1310033" type="priority" x="102.02" y="129.70" incLanes="1310003#0_0 1310003#0_1 -1310003#1_0 -1310003#1_1 :1310033_w1_0 :1310033_w0_0" intLanes=":1310033_0_0 :1310033_1_0 :1310033_c0_0 :1310033_c1_0" shape="102.37,136.21 105.54,124.22 101.66,123.20 98.51,135.19">
+    <junction id="1310029" type="dead_end" x="279.70" y="176.45" incLanes="1310001#2_0 1310001#2_1" intLanes="" shape="279.70,176.45 281.28,170.45 279.70,176.45"/>
+    <junction id="1310031" type="priority" x="134.50" y="178.28" incLanes="1310002#0_0 1310002#0_1 -1310002#1_0 -1310002#1_1 :1310031_w1_0 :1310031_w0_0" intLanes=":1310031_0_0 :1310031_1_0 :1310031_c0_0 :1310031_c1_0" shape="140.92,177.15 128.63,175.45 128.08,179.41 140.37,181.11">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1310034" type="dead_end" x="0.00" y="102.86" incLanes="1310003#1_0 1310003#1_1" intLanes="" shape="0.00,102.86 -1.58,108.86 0.00,102.86"/>
-    <junction id="1310036" type="priority" x="145.20" y="101.04" incLanes="-1310004#1_0 -1310004#1_1 1310004#0_0 1310004#0_1 :1310036_w1_0 :1310036_w0_0" intLanes=":1310036_0_0 :1310036_1_0 :1310036_c0_0 :1310036_c1_0" shape="151.62,99.91 139.33,98.21 138.78,102.17 151.07,103.87">
+    <junction id="1310032" type="dead_end" x="120.50" y="279.32" incLanes="1310002#1_0 1310002#1_1" intLanes="" shape="120.50,279.32 126.64,280.17 120.50,279.32"/>
+    <junction id="1310034" type="priority" x="102.02" y="129.70" incLanes="1310003#0_0 1310003#0_1 -1310003#1_0 -1310003#1_1 :1310034_w1_0 :1310034_w0_0" intLanes=":1310034_0_0 :1310034_1_0 :1310034_c0_0 :1310034_c1_0" shape="102.37,136.21 105.54,124.22 101.66,123.20 98.51,135.19">
         <request index="0" response="0000" foes="1100" cont="0"/>
         <request index="1" response="0000" foes="1100" cont="0"/>
         <request index="2" response="0011" foes="0011" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="1310037" type="dead_end" x="159.20" y="0.00" incLanes="1310004#1_0 1310004#1_1" intLanes="" shape="159.20,0.00 153.06,-0.85 159.20,0.00"/>
+    <junction id="1310035" type="priority" x="63.14" y="119.47" incLanes="1310003#1_0 1310003#1_1 -1310003#2_0 -1310003#2_1 :1310035_w1_0 :1310035_w0_0" intLanes=":1310035_0_0 :1310035_1_0 :1310035_c0_0 :1310035_c1_0" shape="63.50,125.97 66.65,113.98 62.78,112.97 59.63,124.96">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1310036" type="dead_end" x="0.00" y="102.86" incLanes="1310003#2_0 1310003#2_1" intLanes="" shape="-0.00,102.86 -1.58,108.86 -0.00,102.86"/>
+    <junction id="1310038" type="priority" x="145.20" y="101.04" incLanes="-1310004#1_0 -1310004#1_1 1310004#0_0 1310004#0_1 :1310038_w1_0 :1310038_w0_0" intLanes=":1310038_0_0 :1310038_1_0 :1310038_c0_0 :1310038_c1_0" shape="151.62,99.91 139.33,98.21 138.78,102.17 151.07,103.87">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1310039" type="priority" x="152.95" y="45.05" incLanes="-1310004#2_0 -1310004#2_1 1310004#1_0 1310004#1_1 :1310039_w1_0 :1310039_w0_0" intLanes=":1310039_0_0 :1310039_1_0 :1310039_c0_0 :1310039_c1_0" shape="159.37,43.92 147.08,42.22 146.53,46.18 158.82,47.88">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1100" cont="0"/>
+        <request index="2" response="0011" foes="0011" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="1310040" type="dead_end" x="159.20" y="0.00" incLanes="1310004#2_0 1310004#2_1" intLanes="" shape="159.20,0.00 153.06,-0.85 159.20,0.00"/>
 
     <connection from="-1310001#0" to="1310000#1" fromLane="1" toLane="0" via=":1310001_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1310001#1" to="-1310001#0" fromLane="1" toLane="1" via=":1310027_0_0" dir="s" state="M"/>
+    <connection from="-1310001#2" to="-1310001#1" fromLane="1" toLane="1" via=":1310028_0_0" dir="s" state="M"/>
     <connection from="-1310002#0" to="1310000#2" fromLane="1" toLane="0" via=":1310007_2_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1310002#1" to="-1310002#0" fromLane="1" toLane="1" via=":1310030_1_0" dir="s" state="M"/>
+    <connection from="-1310002#1" to="-1310002#0" fromLane="1" toLane="1" via=":1310031_1_0" dir="s" state="M"/>
     <connection from="-1310003#0" to="1310000#3" fromLane="1" toLane="0" via=":1310014_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1310003#1" to="-1310003#0" fromLane="1" toLane="1" via=":1310033_1_0" dir="s" state="M"/>
+    <connection from="-1310003#1" to="-1310003#0" fromLane="1" toLane="1" via=":1310034_1_0" dir="s" state="M"/>
+    <connection from="-1310003#2" to="-1310003#1" fromLane="1" toLane="1" via=":1310035_1_0" dir="s" state="M"/>
     <connection from="-1310004#0" to="1310000#4" fromLane="1" toLane="0" via=":1310020_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1310004#1" to="-1310004#0" fromLane="1" toLane="1" via=":1310036_0_0" dir="s" state="M"/>
+    <connection from="-1310004#1" to="-1310004#0" fromLane="1" toLane="1" via=":1310038_0_0" dir="s" state="M"/>
+    <connection from="-1310004#2" to="-1310004#1" fromLane="1" toLane="1" via=":1310039_0_0" dir="s" state="M"/>
     <connection from="1310000#1" to="1310002#0" fromLane="0" toLane="1" via=":1310007_0_0" dir="r" state="m"/>
     <connection from="1310000#1" to="1310000#2" fromLane="0" toLane="0" via=":1310007_1_0" dir="s" state="M"/>
     <connection from="1310000#2" to="1310003#0" fromLane="0" toLane="1" via=":1310014_1_0" dir="r" state="m"/>
@@ -310,9 +409,12 @@
     <connection from="1310000#4" to="1310001#0" fromLane="0" toLane="1" via=":1310001_1_0" dir="r" state="m"/>
     <connection from="1310000#4" to="1310000#1" fromLane="0" toLane="0" via=":1310001_2_0" dir="s" state="M"/>
     <connection from="1310001#0" to="1310001#1" fromLane="1" toLane="1" via=":1310027_1_0" dir="s" state="M"/>
-    <connection from="1310002#0" to="1310002#1" fromLane="1" toLane="1" via=":1310030_0_0" dir="s" state="M"/>
-    <connection from="1310003#0" to="1310003#1" fromLane="1" toLane="1" via=":1310033_0_0" dir="s" state="M"/>
-    <connection from="1310004#0" to="1310004#1" fromLane="1" toLane="1" via=":1310036_1_0" dir="s" state="M"/>
+    <connection from="1310001#1" to="1310001#2" fromLane="1" toLane="1" via=":1310028_1_0" dir="s" state="M"/>
+    <connection from="1310002#0" to="1310002#1" fromLane="1" toLane="1" via=":1310031_0_0" dir="s" state="M"/>
+    <connection from="1310003#0" to="1310003#1" fromLane="1" toLane="1" via=":1310034_0_0" dir="s" state="M"/>
+    <connection from="1310003#1" to="1310003#2" fromLane="1" toLane="1" via=":1310035_0_0" dir="s" state="M"/>
+    <connection from="1310004#0" to="1310004#1" fromLane="1" toLane="1" via=":1310038_1_0" dir="s" state="M"/>
+    <connection from="1310004#1" to="1310004#2" fromLane="1" toLane="1" via=":1310039_1_0" dir="s" state="M"/>
 
     <connection from=":1310001_0" to="1310000#1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":1310001_1" to="1310001#0" fromLane="0" toLane="1" dir="r" state="M"/>
@@ -328,12 +430,18 @@
     <connection from=":1310020_2" to="1310000#4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1310027_0" to="-1310001#0" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":1310027_1" to="1310001#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1310030_0" to="1310002#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1310030_1" to="-1310002#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1310033_0" to="1310003#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1310033_1" to="-1310003#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1310036_0" to="-1310004#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1310036_1" to="1310004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310028_0" to="-1310001#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310028_1" to="1310001#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310031_0" to="1310002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310031_1" to="-1310002#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310034_0" to="1310003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310034_1" to="-1310003#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310035_0" to="1310003#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310035_1" to="-1310003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310038_0" to="-1310004#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310038_1" to="1310004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310039_0" to="-1310004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1310039_1" to="1310004#2" fromLane="0" toLane="1" dir="s" state="M"/>
 
     <connection from=":1310001_c0" to=":1310001_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="-1310001#0" to=":1310001_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -359,38 +467,62 @@
     <connection from=":1310027_w1" to=":1310027_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1310027_w1" to="1310001#1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="1310001#0" to=":1310027_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310028_c0" to=":1310028_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310028_c1" to=":1310028_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310028_w0" to=":1310028_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1310028_w0" to="-1310001#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1310001#1" to=":1310028_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310030_c0" to=":1310030_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310030_c1" to=":1310030_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310030_w0" to=":1310030_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1310030_w0" to="1310002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1310002#0" to=":1310030_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310030_w1" to=":1310030_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1310030_w1" to="-1310002#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1310002#1" to=":1310030_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310031_w0" to="-1310002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1310002#1" to=":1310031_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310033_c0" to=":1310033_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310033_c1" to=":1310033_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310033_w0" to=":1310033_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1310033_w0" to="1310003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1310003#0" to=":1310033_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310033_w1" to=":1310033_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1310033_w1" to="-1310003#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1310003#1" to=":1310033_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310034_w0" to="-1310003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1310003#1" to=":1310034_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310036_c0" to=":1310036_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310036_c1" to=":1310036_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310036_w0" to=":1310036_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1310036_w0" to="-1310004#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1310004#1" to=":1310036_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310036_w1" to=":1310036_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1310036_w1" to="1310004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1310004#0" to=":1310036_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1310037_w0" to="-1310004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1310004#1" to=":1310037_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1310001#2" to=":1310028_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310028_w1" to=":1310028_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310028_w1" to="1310001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310001#1" to=":1310028_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310029_w0" to="-1310001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310001#2" to=":1310029_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310031_c0" to=":1310031_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310031_c1" to=":1310031_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310031_w0" to=":1310031_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310031_w0" to="1310002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310002#0" to=":1310031_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310031_w1" to=":1310031_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310031_w1" to="-1310002#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1310002#1" to=":1310031_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310032_w0" to="-1310002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310002#1" to=":1310032_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310034_c0" to=":1310034_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310034_c1" to=":1310034_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310034_w0" to=":1310034_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310034_w0" to="1310003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310003#0" to=":1310034_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310034_w1" to=":1310034_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310034_w1" to="-1310003#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1310003#1" to=":1310034_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310035_c0" to=":1310035_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310035_c1" to=":1310035_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310035_w0" to=":1310035_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310035_w0" to="1310003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310003#1" to=":1310035_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310035_w1" to=":1310035_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310035_w1" to="-1310003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1310003#2" to=":1310035_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310036_w0" to="-1310003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310003#2" to=":1310036_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310038_c0" to=":1310038_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310038_c1" to=":1310038_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310038_w0" to=":1310038_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310038_w0" to="-1310004#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1310004#1" to=":1310038_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310038_w1" to=":1310038_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310038_w1" to="1310004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310004#0" to=":1310038_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310039_c0" to=":1310039_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310039_c1" to=":1310039_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310039_w0" to=":1310039_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310039_w0" to="-1310004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1310004#2" to=":1310039_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310039_w1" to=":1310039_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1310039_w1" to="1310004#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310004#1" to=":1310039_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1310040_w0" to="-1310004#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1310004#2" to=":1310040_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <roundabout nodes="1310001 1310007 1310014 1310020" edges="1310000#1 1310000#2 1310000#3 1310000#4"/>
 
 </net>

@@ -78,7 +78,7 @@
         <lane id=":1320030_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="137.59,140.50 141.59,140.56"/>
     </edge>
     <edge id=":1320030_c0" function="crossing" crossingEdges="1320001#1 -1320001#1">
-        <lane id=":1320030_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="139.66,135.73 139.46,148.53" outlineShape="141.66,135.76 141.46,148.56 137.46,148.50 137.41,151.50 141.41,151.56 141.46,148.66 137.46,148.50 137.66,135.70 137.67,135.60"/>
+        <lane id=":1320030_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="139.66,135.73 139.46,148.53" outlineShape="141.66,135.76 141.46,148.66 137.46,148.50 137.41,151.50 141.41,151.56 141.46,148.56 137.46,148.50 137.66,135.70 137.70,133.70 137.66,135.70"/>
     </edge>
     <edge id=":1320030_c1" function="crossing" crossingEdges="-1320001#0 1320001#0">
         <lane id=":1320030_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="139.46,148.53 139.66,135.73" outlineShape="137.46,148.50 137.66,135.70 141.69,133.76 141.71,132.76 137.71,132.70 137.66,135.70 141.66,135.76 137.66,135.70 141.66,135.76 141.46,148.56 137.46,148.50 137.41,151.50 141.41,151.56 141.46,148.56"/>
@@ -89,54 +89,94 @@
     <edge id=":1320030_w1" function="walkingarea">
         <lane id=":1320030_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="137.66,135.70 141.66,135.76 141.71,132.76 137.71,132.70 137.66,135.70 141.66,135.76"/>
     </edge>
+    <edge id=":1320031_0" function="internal">
+        <lane id=":1320031_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="181.18,147.59 177.18,147.53"/>
+        <lane id=":1320031_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="181.23,144.39 177.23,144.33"/>
+    </edge>
+    <edge id=":1320031_2" function="internal">
+        <lane id=":1320031_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="177.34,137.93 181.34,137.99"/>
+        <lane id=":1320031_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="177.29,141.13 181.29,141.19"/>
+    </edge>
+    <edge id=":1320031_c0" function="crossing" crossingEdges="1320001#2 -1320001#2">
+        <lane id=":1320031_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="179.36,136.36 179.16,149.16" outlineShape="181.36,136.29 181.16,149.19 177.13,151.13 177.11,152.13 181.11,152.19 181.16,149.19 177.16,149.13 181.16,149.19 177.16,149.13 177.36,136.33 181.36,136.39 181.41,133.39 177.41,133.33 177.36,136.33"/>
+    </edge>
+    <edge id=":1320031_c1" function="crossing" crossingEdges="-1320001#1 1320001#1">
+        <lane id=":1320031_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="179.16,149.16 179.36,136.36" outlineShape="177.16,149.13 177.36,136.23 181.36,136.39 181.41,133.39 177.41,133.33 177.36,136.33 181.36,136.39 181.16,149.19 181.12,151.19 181.16,149.19"/>
+    </edge>
     <edge id=":1320031_w0" function="walkingarea">
-        <lane id=":1320031_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="237.75,150.10 237.70,153.10 238.00,134.30 237.95,137.30"/>
+        <lane id=":1320031_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="181.16,149.19 177.16,149.13 177.11,152.13 181.11,152.19 181.16,149.19 177.16,149.13"/>
     </edge>
-    <edge id=":1320033_0" function="internal">
-        <lane id=":1320033_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="78.32,176.96 76.01,180.23"/>
-        <lane id=":1320033_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="75.70,175.12 73.40,178.39"/>
+    <edge id=":1320031_w1" function="walkingarea">
+        <lane id=":1320031_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="177.36,136.33 181.36,136.39 181.41,133.39 177.41,133.33 177.36,136.33 181.36,136.39"/>
     </edge>
-    <edge id=":1320033_2" function="internal">
-        <lane id=":1320033_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="68.16,174.70 70.47,171.43"/>
-        <lane id=":1320033_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="70.78,176.54 73.08,173.27"/>
+    <edge id=":1320032_w0" function="walkingarea">
+        <lane id=":1320032_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="237.75,150.10 237.70,153.10 238.00,134.30 237.95,137.30"/>
     </edge>
-    <edge id=":1320033_c0" function="crossing" crossingEdges="-1320002#0 1320002#0">
-        <lane id=":1320033_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="68.01,172.15 78.47,179.51" outlineShape="69.16,170.51 79.62,177.88 77.32,181.15 79.78,182.88 82.08,179.60 79.71,177.94 77.32,181.15 66.86,173.78 69.16,170.51 66.70,168.78 64.40,172.05 66.86,173.78"/>
+    <edge id=":1320034_0" function="internal">
+        <lane id=":1320034_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="78.32,176.96 76.01,180.23"/>
+        <lane id=":1320034_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="75.70,175.12 73.40,178.39"/>
     </edge>
-    <edge id=":1320033_c1" function="crossing" crossingEdges="1320002#1 -1320002#1">
-        <lane id=":1320033_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="78.47,179.51 68.01,172.15" outlineShape="77.40,181.21 66.86,173.78 69.16,170.51 66.86,173.78 69.16,170.51 79.62,177.88"/>
+    <edge id=":1320034_2" function="internal">
+        <lane id=":1320034_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="68.16,174.70 70.47,171.43"/>
+        <lane id=":1320034_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="70.78,176.54 73.08,173.27"/>
     </edge>
-    <edge id=":1320033_w0" function="walkingarea">
-        <lane id=":1320033_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="79.62,177.88 77.32,181.15 79.78,182.88 82.08,179.60 79.62,177.88 77.32,181.15"/>
+    <edge id=":1320034_c0" function="crossing" crossingEdges="-1320002#0 1320002#0">
+        <lane id=":1320034_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="68.01,172.15 78.47,179.51" outlineShape="69.16,170.51 79.62,177.88 77.32,181.15 79.78,182.88 82.08,179.60 79.71,177.94 77.32,181.15 66.86,173.78 69.16,170.51 66.70,168.78 64.40,172.05 66.86,173.78"/>
     </edge>
-    <edge id=":1320033_w1" function="walkingarea">
-        <lane id=":1320033_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="66.86,173.78 69.16,170.51 66.70,168.78 64.40,172.05 66.86,173.78 69.16,170.51"/>
+    <edge id=":1320034_c1" function="crossing" crossingEdges="1320002#1 -1320002#1">
+        <lane id=":1320034_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="78.47,179.51 68.01,172.15" outlineShape="77.32,181.15 66.86,173.78 67.52,169.36 66.70,168.78 64.40,172.05 66.86,173.78 69.16,170.51 66.86,173.78 69.16,170.51 79.62,177.88"/>
     </edge>
     <edge id=":1320034_w0" function="walkingarea">
-        <lane id=":1320034_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="-5.23,276.20 -7.69,274.47 7.69,285.29 5.23,283.56"/>
+        <lane id=":1320034_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="79.62,177.88 77.32,181.15 79.78,182.88 82.08,179.60 79.62,177.88 77.32,181.15"/>
     </edge>
-    <edge id=":1320036_0" function="internal">
-        <lane id=":1320036_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="71.44,110.65 69.24,107.30"/>
-        <lane id=":1320036_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="74.11,108.89 71.91,105.55"/>
+    <edge id=":1320034_w1" function="walkingarea">
+        <lane id=":1320034_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="66.86,173.78 69.16,170.51 66.70,168.78 64.40,172.05 66.86,173.78 69.16,170.51"/>
     </edge>
-    <edge id=":1320036_2" function="internal">
-        <lane id=":1320036_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="77.26,102.03 79.46,105.37"/>
-        <lane id=":1320036_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="74.59,103.79 76.79,107.13"/>
+    <edge id=":1320035_0" function="internal">
+        <lane id=":1320035_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="47.51,220.73 45.20,224.00"/>
+        <lane id=":1320035_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="44.89,218.89 42.59,222.16"/>
     </edge>
-    <edge id=":1320036_c0" function="crossing" crossingEdges="-1320003#0 1320003#0">
-        <lane id=":1320036_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="79.69,102.82 69.01,109.86" outlineShape="80.79,104.49 70.11,111.53 67.91,108.19 65.40,109.83 67.60,113.18 70.02,111.59 67.91,108.19 78.59,101.15 78.68,101.10"/>
+    <edge id=":1320035_2" function="internal">
+        <lane id=":1320035_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="37.35,218.47 39.66,215.20"/>
+        <lane id=":1320035_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="39.97,220.31 42.27,217.04"/>
     </edge>
-    <edge id=":1320036_c1" function="crossing" crossingEdges="1320003#1 -1320003#1">
-        <lane id=":1320036_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="69.00,109.86 79.70,102.82" outlineShape="67.90,108.18 78.60,101.15 82.46,103.39 83.30,102.84 81.11,99.51 78.60,101.15 80.80,104.50 78.59,101.15 80.80,104.50 70.10,111.53"/>
+    <edge id=":1320035_c0" function="crossing" crossingEdges="-1320002#1 1320002#1">
+        <lane id=":1320035_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="37.20,215.92 47.66,223.28" outlineShape="38.35,214.28 48.81,221.65 46.51,224.92 48.81,221.65 46.51,224.92 36.05,217.55 38.35,214.28"/>
+    </edge>
+    <edge id=":1320035_c1" function="crossing" crossingEdges="1320002#2 -1320002#2">
+        <lane id=":1320035_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="47.66,223.28 37.20,215.92" outlineShape="46.51,224.92 36.05,217.55 38.35,214.28 35.89,212.55 33.59,215.82 35.96,217.49 38.35,214.28 48.81,221.65 46.51,224.92 48.97,226.65 51.27,223.38 48.81,221.65"/>
+    </edge>
+    <edge id=":1320035_w0" function="walkingarea">
+        <lane id=":1320035_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="48.81,221.65 46.51,224.92 48.97,226.65 51.27,223.38 48.81,221.65 46.51,224.92"/>
+    </edge>
+    <edge id=":1320035_w1" function="walkingarea">
+        <lane id=":1320035_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="36.05,217.55 38.35,214.28 35.89,212.55 33.59,215.82 36.05,217.55 38.35,214.28"/>
     </edge>
     <edge id=":1320036_w0" function="walkingarea">
-        <lane id=":1320036_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.34" width="4.00" shape="70.10,111.53 67.90,108.18 65.40,109.83 67.60,113.18 70.11,111.53 67.91,108.19"/>
+        <lane id=":1320036_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="-5.23,276.20 -7.69,274.47 7.69,285.29 5.23,283.56"/>
     </edge>
-    <edge id=":1320036_w1" function="walkingarea">
-        <lane id=":1320036_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="78.59,101.15 80.79,104.49 83.30,102.84 81.11,99.51 78.60,101.15 80.80,104.50"/>
+    <edge id=":1320038_0" function="internal">
+        <lane id=":1320038_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="71.44,110.65 69.24,107.30"/>
+        <lane id=":1320038_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="74.11,108.89 71.91,105.55"/>
     </edge>
-    <edge id=":1320037_w0" function="walkingarea">
-        <lane id=":1320037_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="9.81,-3.52 12.32,-5.16 -3.40,5.16 -0.89,3.52"/>
+    <edge id=":1320038_2" function="internal">
+        <lane id=":1320038_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="77.26,102.03 79.46,105.37"/>
+        <lane id=":1320038_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="74.59,103.79 76.79,107.13"/>
+    </edge>
+    <edge id=":1320038_c0" function="crossing" crossingEdges="-1320003#0 1320003#0">
+        <lane id=":1320038_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="79.69,102.82 69.01,109.86" outlineShape="80.79,104.49 70.11,111.53 67.91,108.19 65.40,109.83 67.60,113.18 70.02,111.59 67.91,108.19 78.59,101.15 78.68,101.10"/>
+    </edge>
+    <edge id=":1320038_c1" function="crossing" crossingEdges="1320003#1 -1320003#1">
+        <lane id=":1320038_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="69.00,109.86 79.70,102.82" outlineShape="67.90,108.18 78.60,101.15 82.46,103.39 83.30,102.84 81.11,99.51 78.60,101.15 80.80,104.50 78.59,101.15 80.80,104.50 70.10,111.53"/>
+    </edge>
+    <edge id=":1320038_w0" function="walkingarea">
+        <lane id=":1320038_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.34" width="4.00" shape="70.10,111.53 67.90,108.18 65.40,109.83 67.60,113.18 70.11,111.53 67.91,108.19"/>
+    </edge>
+    <edge id=":1320038_w1" function="walkingarea">
+        <lane id=":1320038_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="78.59,101.15 80.79,104.49 83.30,102.84 81.11,99.51 78.60,101.15 80.80,104.50"/>
+    </edge>
+    <edge id=":1320039_w0" function="walkingarea">
+        <lane id=":1320039_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="9.81,-3.52 12.32,-5.16 -3.40,5.16 -0.89,3.52"/>
     </edge>
 
     <edge id="-1320001#0" from="1320030" to="1320000" name="Via roundabout 08 2" priority="11" type="highway.secondary" shape="139.56,142.13 131.53,142.00 125.52,141.91">
@@ -145,26 +185,36 @@
         <lane id="-1320001#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.95" shape="137.53,143.70 131.50,143.60 128.58,143.56"/>
     </edge>
     <edge id="-1320001#1" from="1320031" to="1320030" name="Via roundabout 08 2" priority="11" type="highway.secondary">
-        <lane id="-1320001#1_0" index="0" allow="pedestrian" speed="13.89" length="96.30" width="3.00" shape="237.72,151.60 141.43,150.06"/>
-        <lane id="-1320001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="96.30" shape="237.77,148.50 141.48,146.96"/>
-        <lane id="-1320001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="96.30" shape="237.82,145.30 141.53,143.76"/>
+        <lane id="-1320001#1_0" index="0" allow="pedestrian" speed="13.89" length="35.71" width="3.00" shape="177.13,150.63 141.43,150.06"/>
+        <lane id="-1320001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="35.71" shape="177.18,147.53 141.48,146.96"/>
+        <lane id="-1320001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="35.71" shape="177.23,144.33 141.53,143.76"/>
     </edge>
-    <edge id="-1320002#0" from="1320033" to="1320010" name="Via roundabout 08 3" priority="11" type="highway.secondary" shape="73.24,175.83 77.85,169.28 81.30,164.37">
+    <edge id="-1320001#2" from="1320032" to="1320031" name="Via roundabout 08 2" priority="11" type="highway.secondary">
+        <lane id="-1320001#2_0" index="0" allow="pedestrian" speed="13.89" length="56.60" width="3.00" shape="237.72,151.60 181.13,150.69"/>
+        <lane id="-1320001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="56.60" shape="237.77,148.50 181.18,147.59"/>
+        <lane id="-1320001#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="56.60" shape="237.82,145.30 181.23,144.39"/>
+    </edge>
+    <edge id="-1320002#0" from="1320034" to="1320010" name="Via roundabout 08 3" priority="11" type="highway.secondary" shape="73.24,175.83 77.85,169.28 81.30,164.37">
         <lane id="-1320002#0_0" index="0" allow="pedestrian" speed="13.89" length="8.91" width="3.00" shape="67.93,169.65 71.39,164.74 73.05,162.37"/>
         <lane id="-1320002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.91" shape="70.47,171.43 73.92,166.52 75.59,164.15"/>
         <lane id="-1320002#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.91" shape="73.08,173.27 76.54,168.36 78.21,165.99"/>
     </edge>
-    <edge id="-1320002#1" from="1320034" to="1320033" name="Via roundabout 08 3" priority="11" type="highway.secondary">
-        <lane id="-1320002#1_0" index="0" allow="pedestrian" speed="13.89" length="125.24" width="3.00" shape="-6.46,275.33 65.63,172.92"/>
-        <lane id="-1320002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="125.24" shape="-3.93,277.12 68.16,174.70"/>
-        <lane id="-1320002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="125.24" shape="-1.31,278.96 70.78,176.54"/>
+    <edge id="-1320002#1" from="1320035" to="1320034" name="Via roundabout 08 3" priority="11" type="highway.secondary">
+        <lane id="-1320002#1_0" index="0" allow="pedestrian" speed="13.89" length="49.53" width="3.00" shape="37.12,213.42 65.63,172.92"/>
+        <lane id="-1320002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="49.53" shape="39.66,215.20 68.16,174.70"/>
+        <lane id="-1320002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="49.53" shape="42.27,217.04 70.78,176.54"/>
     </edge>
-    <edge id="-1320003#0" from="1320036" to="1320019" name="Via roundabout 08 4" priority="11" type="highway.secondary" shape="74.35,106.34 78.75,113.02 82.04,118.04">
+    <edge id="-1320002#2" from="1320036" to="1320035" name="Via roundabout 08 3" priority="11" type="highway.secondary">
+        <lane id="-1320002#2_0" index="0" allow="pedestrian" speed="13.89" length="71.72" width="3.00" shape="-6.46,275.33 34.82,216.69"/>
+        <lane id="-1320002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="71.72" shape="-3.93,277.12 37.35,218.47"/>
+        <lane id="-1320002#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="71.72" shape="-1.31,278.96 39.97,220.31"/>
+    </edge>
+    <edge id="-1320003#0" from="1320038" to="1320019" name="Via roundabout 08 4" priority="11" type="highway.secondary" shape="74.35,106.34 78.75,113.02 82.04,118.04">
         <lane id="-1320003#0_0" index="0" allow="pedestrian" speed="13.89" length="8.91" width="3.00" shape="82.05,103.66 85.35,108.68 86.95,111.12"/>
         <lane id="-1320003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.91" shape="79.46,105.37 82.76,110.38 84.35,112.82"/>
         <lane id="-1320003#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.91" shape="76.79,107.13 80.09,112.14 81.68,114.57"/>
     </edge>
-    <edge id="-1320003#1" from="1320037" to="1320036" name="Via roundabout 08 4" priority="11" type="highway.secondary">
+    <edge id="-1320003#1" from="1320039" to="1320038" name="Via roundabout 08 4" priority="11" type="highway.secondary">
         <lane id="-1320003#1_0" index="0" allow="pedestrian" speed="13.89" length="125.25" width="3.00" shape="11.06,-4.34 79.85,100.33"/>
         <lane id="-1320003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="125.25" shape="8.47,-2.64 77.26,102.03"/>
         <lane id="-1320003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="125.25" shape="5.80,-0.88 74.59,103.79"/>
@@ -187,26 +237,36 @@
         <lane id="1320001#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.96" shape="128.63,140.36 131.56,140.40 137.59,140.50"/>
     </edge>
     <edge id="1320001#1" from="1320030" to="1320031" name="Via roundabout 08 2" priority="11" type="highway.secondary">
-        <lane id="1320001#1_0" index="0" allow="pedestrian" speed="13.89" length="96.30" width="3.00" shape="141.69,134.26 237.98,135.80"/>
-        <lane id="1320001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="96.30" shape="141.64,137.36 237.93,138.90"/>
-        <lane id="1320001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="96.30" shape="141.59,140.56 237.88,142.10"/>
+        <lane id="1320001#1_0" index="0" allow="pedestrian" speed="13.89" length="35.71" width="3.00" shape="141.69,134.26 177.39,134.83"/>
+        <lane id="1320001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="35.71" shape="141.64,137.36 177.34,137.93"/>
+        <lane id="1320001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="35.71" shape="141.59,140.56 177.29,141.13"/>
     </edge>
-    <edge id="1320002#0" from="1320010" to="1320033" name="Via roundabout 08 3" priority="11" type="highway.secondary" shape="81.30,164.37 77.85,169.28 73.24,175.83">
+    <edge id="1320001#2" from="1320031" to="1320032" name="Via roundabout 08 2" priority="11" type="highway.secondary">
+        <lane id="1320001#2_0" index="0" allow="pedestrian" speed="13.89" length="56.60" width="3.00" shape="181.39,134.89 237.98,135.80"/>
+        <lane id="1320001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="56.60" shape="181.34,137.99 237.93,138.90"/>
+        <lane id="1320001#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="56.60" shape="181.29,141.19 237.88,142.10"/>
+    </edge>
+    <edge id="1320002#0" from="1320010" to="1320034" name="Via roundabout 08 3" priority="11" type="highway.secondary" shape="81.30,164.37 77.85,169.28 73.24,175.83">
         <lane id="1320002#0_0" index="0" allow="pedestrian" speed="13.89" length="8.91" width="3.00" shape="85.98,171.45 84.31,173.82 80.85,178.74"/>
         <lane id="1320002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.91" shape="83.44,169.67 81.78,172.04 78.32,176.96"/>
         <lane id="1320002#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.91" shape="80.83,167.83 79.16,170.20 75.70,175.12"/>
     </edge>
-    <edge id="1320002#1" from="1320033" to="1320034" name="Via roundabout 08 3" priority="11" type="highway.secondary">
-        <lane id="1320002#1_0" index="0" allow="pedestrian" speed="13.89" length="125.24" width="3.00" shape="78.55,182.01 6.46,284.43"/>
-        <lane id="1320002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="125.24" shape="76.01,180.23 3.93,282.64"/>
-        <lane id="1320002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="125.24" shape="73.40,178.39 1.31,280.80"/>
+    <edge id="1320002#1" from="1320034" to="1320035" name="Via roundabout 08 3" priority="11" type="highway.secondary">
+        <lane id="1320002#1_0" index="0" allow="pedestrian" speed="13.89" length="49.53" width="3.00" shape="78.55,182.01 50.04,222.51"/>
+        <lane id="1320002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="49.53" shape="76.01,180.23 47.51,220.73"/>
+        <lane id="1320002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="49.53" shape="73.40,178.39 44.89,218.89"/>
     </edge>
-    <edge id="1320003#0" from="1320019" to="1320036" name="Via roundabout 08 4" priority="11" type="highway.secondary" shape="82.04,118.04 78.75,113.02 74.35,106.34">
+    <edge id="1320002#2" from="1320035" to="1320036" name="Via roundabout 08 3" priority="11" type="highway.secondary">
+        <lane id="1320002#2_0" index="0" allow="pedestrian" speed="13.89" length="71.72" width="3.00" shape="47.74,225.78 6.46,284.43"/>
+        <lane id="1320002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="71.72" shape="45.20,224.00 3.93,282.64"/>
+        <lane id="1320002#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="71.72" shape="42.59,222.16 1.31,280.80"/>
+    </edge>
+    <edge id="1320003#0" from="1320019" to="1320038" name="Via roundabout 08 4" priority="11" type="highway.secondary" shape="82.04,118.04 78.75,113.02 74.35,106.34">
         <lane id="1320003#0_0" index="0" allow="pedestrian" speed="13.89" length="8.89" width="3.00" shape="73.73,119.78 72.15,117.36 68.85,112.36"/>
         <lane id="1320003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.89" shape="76.33,118.08 74.74,115.66 71.44,110.65"/>
         <lane id="1320003#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.89" shape="79.00,116.32 77.41,113.90 74.11,108.89"/>
     </edge>
-    <edge id="1320003#1" from="1320036" to="1320037" name="Via roundabout 08 4" priority="11" type="highway.secondary">
+    <edge id="1320003#1" from="1320038" to="1320039" name="Via roundabout 08 4" priority="11" type="highway.secondary">
         <lane id="1320003#1_0" index="0" allow="pedestrian" speed="13.89" length="125.25" width="3.00" shape="66.65,109.01 -2.14,4.34"/>
         <lane id="1320003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="125.25" shape="69.24,107.30 0.45,2.64"/>
         <lane id="1320003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="125.25" shape="71.91,105.55 3.12,0.88"/>
@@ -247,8 +307,7 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1320031" type="dead_end" x="237.85" y="143.70" incLanes="1320001#1_0 1320001#1_1 1320001#1_2" intLanes="" shape="237.85,143.70 238.00,134.30 237.85,143.70"/>
-    <junction id="1320033" type="priority" x="73.24" y="175.83" incLanes="1320002#0_0 1320002#0_1 1320002#0_2 -1320002#1_0 -1320002#1_1 -1320002#1_2 :1320033_w1_0 :1320033_w0_0" intLanes=":1320033_0_0 :1320033_0_1 :1320033_2_0 :1320033_2_1 :1320033_c0_0 :1320033_c1_0" shape="82.08,179.60 66.70,168.78 64.40,172.05 79.78,182.88">
+    <junction id="1320031" type="priority" x="179.26" y="142.76" incLanes="-1320001#2_0 -1320001#2_1 -1320001#2_2 1320001#1_0 1320001#1_1 1320001#1_2 :1320031_w1_0 :1320031_w0_0" intLanes=":1320031_0_0 :1320031_0_1 :1320031_2_0 :1320031_2_1 :1320031_c0_0 :1320031_c1_0" shape="181.11,152.19 181.41,133.39 177.41,133.33 177.11,152.13">
         <request index="0" response="000000" foes="110000" cont="0"/>
         <request index="1" response="000000" foes="110000" cont="0"/>
         <request index="2" response="000000" foes="110000" cont="0"/>
@@ -256,8 +315,8 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1320034" type="dead_end" x="0.00" y="279.88" incLanes="1320002#1_0 1320002#1_1 1320002#1_2" intLanes="" shape="0.00,279.88 7.69,285.29 0.00,279.88"/>
-    <junction id="1320036" type="priority" x="74.35" y="106.34" incLanes="1320003#0_0 1320003#0_1 1320003#0_2 -1320003#1_0 -1320003#1_1 -1320003#1_2 :1320036_w1_0 :1320036_w0_0" intLanes=":1320036_0_0 :1320036_0_1 :1320036_2_0 :1320036_2_1 :1320036_c0_0 :1320036_c1_0" shape="67.60,113.18 83.30,102.84 81.11,99.51 65.40,109.83">
+    <junction id="1320032" type="dead_end" x="237.85" y="143.70" incLanes="1320001#2_0 1320001#2_1 1320001#2_2" intLanes="" shape="237.85,143.70 238.00,134.30 237.85,143.70"/>
+    <junction id="1320034" type="priority" x="73.24" y="175.83" incLanes="1320002#0_0 1320002#0_1 1320002#0_2 -1320002#1_0 -1320002#1_1 -1320002#1_2 :1320034_w1_0 :1320034_w0_0" intLanes=":1320034_0_0 :1320034_0_1 :1320034_2_0 :1320034_2_1 :1320034_c0_0 :1320034_c1_0" shape="82.08,179.60 66.70,168.78 64.40,172.05 79.78,182.88">
         <request index="0" response="000000" foes="110000" cont="0"/>
         <request index="1" response="000000" foes="110000" cont="0"/>
         <request index="2" response="000000" foes="110000" cont="0"/>
@@ -265,20 +324,41 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1320037" type="dead_end" x="4.46" y="0.00" incLanes="1320003#1_0 1320003#1_1 1320003#1_2" intLanes="" shape="4.46,0.00 -3.40,5.16 4.46,0.00"/>
+    <junction id="1320035" type="priority" x="42.43" y="219.60" incLanes="1320002#1_0 1320002#1_1 1320002#1_2 -1320002#2_0 -1320002#2_1 -1320002#2_2 :1320035_w1_0 :1320035_w0_0" intLanes=":1320035_0_0 :1320035_0_1 :1320035_2_0 :1320035_2_1 :1320035_c0_0 :1320035_c1_0" shape="51.27,223.38 35.89,212.55 33.59,215.82 48.97,226.65">
+        <request index="0" response="000000" foes="110000" cont="0"/>
+        <request index="1" response="000000" foes="110000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000000" foes="110000" cont="0"/>
+        <request index="4" response="001111" foes="001111" cont="0"/>
+        <request index="5" response="001111" foes="001111" cont="0"/>
+    </junction>
+    <junction id="1320036" type="dead_end" x="0.00" y="279.88" incLanes="1320002#2_0 1320002#2_1 1320002#2_2" intLanes="" shape="0.00,279.88 7.69,285.29 -0.00,279.88"/>
+    <junction id="1320038" type="priority" x="74.35" y="106.34" incLanes="1320003#0_0 1320003#0_1 1320003#0_2 -1320003#1_0 -1320003#1_1 -1320003#1_2 :1320038_w1_0 :1320038_w0_0" intLanes=":1320038_0_0 :1320038_0_1 :1320038_2_0 :1320038_2_1 :1320038_c0_0 :1320038_c1_0" shape="67.60,113.18 83.30,102.84 81.11,99.51 65.40,109.83">
+        <request index="0" response="000000" foes="110000" cont="0"/>
+        <request index="1" response="000000" foes="110000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000000" foes="110000" cont="0"/>
+        <request index="4" response="001111" foes="001111" cont="0"/>
+        <request index="5" response="001111" foes="001111" cont="0"/>
+    </junction>
+    <junction id="1320039" type="dead_end" x="4.46" y="0.00" incLanes="1320003#1_0 1320003#1_1 1320003#1_2" intLanes="" shape="4.46,0.00 -3.40,5.16 4.46,0.00"/>
 
     <connection from="-1320001#0" to="1320000#0" fromLane="1" toLane="0" via=":1320000_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1320001#0" to="1320000#0" fromLane="2" toLane="1" via=":1320000_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="-1320001#1" to="-1320001#0" fromLane="1" toLane="1" via=":1320030_0_0" dir="s" state="M"/>
     <connection from="-1320001#1" to="-1320001#0" fromLane="2" toLane="2" via=":1320030_0_1" dir="s" state="M"/>
+    <connection from="-1320001#2" to="-1320001#1" fromLane="1" toLane="1" via=":1320031_0_0" dir="s" state="M"/>
+    <connection from="-1320001#2" to="-1320001#1" fromLane="2" toLane="2" via=":1320031_0_1" dir="s" state="M"/>
     <connection from="-1320002#0" to="1320000#1" fromLane="1" toLane="0" via=":1320010_4_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1320002#0" to="1320000#1" fromLane="2" toLane="1" via=":1320010_4_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1320002#1" to="-1320002#0" fromLane="1" toLane="1" via=":1320033_2_0" dir="s" state="M"/>
-    <connection from="-1320002#1" to="-1320002#0" fromLane="2" toLane="2" via=":1320033_2_1" dir="s" state="M"/>
+    <connection from="-1320002#1" to="-1320002#0" fromLane="1" toLane="1" via=":1320034_2_0" dir="s" state="M"/>
+    <connection from="-1320002#1" to="-1320002#0" fromLane="2" toLane="2" via=":1320034_2_1" dir="s" state="M"/>
+    <connection from="-1320002#2" to="-1320002#1" fromLane="1" toLane="1" via=":1320035_2_0" dir="s" state="M"/>
+    <connection from="-1320002#2" to="-1320002#1" fromLane="2" toLane="2" via=":1320035_2_1" dir="s" state="M"/>
     <connection from="-1320003#0" to="1320000#2" fromLane="1" toLane="0" via=":1320019_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1320003#0" to="1320000#2" fromLane="2" toLane="1" via=":1320019_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1320003#1" to="-1320003#0" fromLane="1" toLane="1" via=":1320036_2_0" dir="s" state="M"/>
-    <connection from="-1320003#1" to="-1320003#0" fromLane="2" toLane="2" via=":1320036_2_1" dir="s" state="M"/>
+    <connection from="-1320003#1" to="-1320003#0" fromLane="1" toLane="1" via=":1320038_2_0" dir="s" state="M"/>
+    <connection from="-1320003#1" to="-1320003#0" fromLane="2" toLane="2" via=":1320038_2_1" dir="s" state="M"/>
     <connection from="1320000#0" to="1320002#0" fromLane="0" toLane="1" via=":1320010_0_0" dir="r" state="m"/>
     <connection from="1320000#0" to="1320002#0" fromLane="0" toLane="2" via=":1320010_0_1" dir="r" state="m"/>
     <connection from="1320000#0" to="1320000#1" fromLane="0" toLane="0" via=":1320010_2_0" dir="s" state="M"/>
@@ -293,10 +373,14 @@
     <connection from="1320000#2" to="1320000#0" fromLane="1" toLane="1" via=":1320000_4_1" dir="s" state="M"/>
     <connection from="1320001#0" to="1320001#1" fromLane="1" toLane="1" via=":1320030_2_0" dir="s" state="M"/>
     <connection from="1320001#0" to="1320001#1" fromLane="2" toLane="2" via=":1320030_2_1" dir="s" state="M"/>
-    <connection from="1320002#0" to="1320002#1" fromLane="1" toLane="1" via=":1320033_0_0" dir="s" state="M"/>
-    <connection from="1320002#0" to="1320002#1" fromLane="2" toLane="2" via=":1320033_0_1" dir="s" state="M"/>
-    <connection from="1320003#0" to="1320003#1" fromLane="1" toLane="1" via=":1320036_0_0" dir="s" state="M"/>
-    <connection from="1320003#0" to="1320003#1" fromLane="2" toLane="2" via=":1320036_0_1" dir="s" state="M"/>
+    <connection from="1320001#1" to="1320001#2" fromLane="1" toLane="1" via=":1320031_2_0" dir="s" state="M"/>
+    <connection from="1320001#1" to="1320001#2" fromLane="2" toLane="2" via=":1320031_2_1" dir="s" state="M"/>
+    <connection from="1320002#0" to="1320002#1" fromLane="1" toLane="1" via=":1320034_0_0" dir="s" state="M"/>
+    <connection from="1320002#0" to="1320002#1" fromLane="2" toLane="2" via=":1320034_0_1" dir="s" state="M"/>
+    <connection from="1320002#1" to="1320002#2" fromLane="1" toLane="1" via=":1320035_0_0" dir="s" state="M"/>
+    <connection from="1320002#1" to="1320002#2" fromLane="2" toLane="2" via=":1320035_0_1" dir="s" state="M"/>
+    <connection from="1320003#0" to="1320003#1" fromLane="1" toLane="1" via=":1320038_0_0" dir="s" state="M"/>
+    <connection from="1320003#0" to="1320003#1" fromLane="2" toLane="2" via=":1320038_0_1" dir="s" state="M"/>
 
     <connection from=":1320000_0" to="1320000#0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":1320000_0" to="1320000#0" fromLane="1" toLane="1" dir="r" state="M"/>
@@ -320,14 +404,22 @@
     <connection from=":1320030_0" to="-1320001#0" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":1320030_2" to="1320001#1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":1320030_2" to="1320001#1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1320033_0" to="1320002#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1320033_0" to="1320002#1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1320033_2" to="-1320002#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1320033_2" to="-1320002#0" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1320036_0" to="1320003#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1320036_0" to="1320003#1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1320036_2" to="-1320003#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1320036_2" to="-1320003#0" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1320031_0" to="-1320001#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1320031_0" to="-1320001#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1320031_2" to="1320001#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1320031_2" to="1320001#2" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1320034_0" to="1320002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1320034_0" to="1320002#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1320034_2" to="-1320002#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1320034_2" to="-1320002#0" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1320035_0" to="1320002#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1320035_0" to="1320002#2" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1320035_2" to="-1320002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1320035_2" to="-1320002#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1320038_0" to="1320003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1320038_0" to="1320003#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1320038_2" to="-1320003#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1320038_2" to="-1320003#0" fromLane="1" toLane="2" dir="s" state="M"/>
 
     <connection from=":1320000_c0" to=":1320000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="-1320001#0" to=":1320000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -349,28 +441,44 @@
     <connection from=":1320030_w1" to=":1320030_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1320030_w1" to="1320001#1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="1320001#0" to=":1320030_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320031_c0" to=":1320031_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320031_c1" to=":1320031_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320031_w0" to=":1320031_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1320031_w0" to="-1320001#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1320001#1" to=":1320031_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320033_c0" to=":1320033_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320033_c1" to=":1320033_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320033_w0" to=":1320033_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1320033_w0" to="1320002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1320002#0" to=":1320033_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320033_w1" to=":1320033_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1320033_w1" to="-1320002#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1320002#1" to=":1320033_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320034_w0" to="-1320002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1320002#1" to=":1320034_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320036_c0" to=":1320036_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320036_c1" to=":1320036_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320036_w0" to=":1320036_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1320036_w0" to="1320003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1320003#0" to=":1320036_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320036_w1" to=":1320036_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1320036_w1" to="-1320003#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1320003#1" to=":1320036_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1320037_w0" to="-1320003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1320003#1" to=":1320037_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1320001#2" to=":1320031_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320031_w1" to=":1320031_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1320031_w1" to="1320001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1320001#1" to=":1320031_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320032_w0" to="-1320001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1320001#2" to=":1320032_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320034_c0" to=":1320034_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320034_c1" to=":1320034_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320034_w0" to=":1320034_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1320034_w0" to="1320002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1320002#0" to=":1320034_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320034_w1" to=":1320034_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1320034_w1" to="-1320002#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1320002#1" to=":1320034_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320035_c0" to=":1320035_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320035_c1" to=":1320035_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320035_w0" to=":1320035_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1320035_w0" to="1320002#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1320002#1" to=":1320035_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320035_w1" to=":1320035_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1320035_w1" to="-1320002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1320002#2" to=":1320035_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320036_w0" to="-1320002#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1320002#2" to=":1320036_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320038_c0" to=":1320038_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320038_c1" to=":1320038_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320038_w0" to=":1320038_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1320038_w0" to="1320003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1320003#0" to=":1320038_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320038_w1" to=":1320038_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1320038_w1" to="-1320003#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1320003#1" to=":1320038_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1320039_w0" to="-1320003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1320003#1" to=":1320039_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <roundabout nodes="1320000 1320010 1320019" edges="1320000#0 1320000#1 1320000#2"/>
 
 </net>

@@ -99,7 +99,7 @@
         <lane id=":1350038_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="187.39,139.01 191.39,139.07"/>
     </edge>
     <edge id=":1350038_c0" function="crossing" crossingEdges="1350001#1 -1350001#1">
-        <lane id=":1350038_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="189.46,134.24 189.26,147.04" outlineShape="191.46,134.27 191.26,147.17 187.26,147.01 187.21,150.01 191.21,150.07 191.26,147.07 187.26,147.01 187.46,134.21 187.50,132.21 187.46,134.21"/>
+        <lane id=":1350038_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="189.46,134.24 189.26,147.04" outlineShape="191.46,134.27 191.26,147.07 187.26,147.01 187.21,150.01 191.21,150.07 191.25,147.17 187.26,147.01 187.46,134.21 191.46,134.27 191.51,131.27 187.51,131.21 187.46,134.21"/>
     </edge>
     <edge id=":1350038_c1" function="crossing" crossingEdges="-1350001#0 1350001#0">
         <lane id=":1350038_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="189.26,147.04 189.46,134.24" outlineShape="187.26,147.01 187.46,134.21 191.46,134.27 187.46,134.21 191.46,134.27 191.26,147.07"/>
@@ -110,77 +110,137 @@
     <edge id=":1350038_w1" function="walkingarea">
         <lane id=":1350038_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="187.46,134.21 191.46,134.27 191.51,131.27 187.51,131.21 187.46,134.21 191.46,134.27"/>
     </edge>
+    <edge id=":1350039_0" function="internal">
+        <lane id=":1350039_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="243.11,146.31 239.11,146.25"/>
+        <lane id=":1350039_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="243.16,143.11 239.16,143.05"/>
+    </edge>
+    <edge id=":1350039_2" function="internal">
+        <lane id=":1350039_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="239.27,136.65 243.27,136.71"/>
+        <lane id=":1350039_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="239.22,139.85 243.22,139.91"/>
+    </edge>
+    <edge id=":1350039_c0" function="crossing" crossingEdges="1350001#2 -1350001#2">
+        <lane id=":1350039_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="241.29,135.08 241.09,147.88" outlineShape="243.29,135.11 243.09,147.91 239.09,147.85 239.04,150.85 243.04,150.91 243.09,148.01 239.09,147.85 239.29,135.05 239.30,134.95"/>
+    </edge>
+    <edge id=":1350039_c1" function="crossing" crossingEdges="-1350001#1 1350001#1">
+        <lane id=":1350039_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="241.09,147.88 241.29,135.08" outlineShape="239.08,147.95 239.29,135.05 243.29,135.11 239.29,135.05 243.29,135.11 243.09,147.91 239.09,147.85 239.04,150.85 243.04,150.91 243.09,147.91"/>
+    </edge>
     <edge id=":1350039_w0" function="walkingarea">
-        <lane id=":1350039_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="280.54,148.51 280.49,151.51 280.79,132.71 280.74,135.71"/>
+        <lane id=":1350039_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="243.09,147.91 239.09,147.85 239.04,150.85 243.04,150.91 243.09,147.91 239.09,147.85"/>
     </edge>
-    <edge id=":1350041_0" function="internal">
-        <lane id=":1350041_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="136.76,190.94 136.66,186.94"/>
-        <lane id=":1350041_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="139.96,190.85 139.86,186.85"/>
+    <edge id=":1350039_w1" function="walkingarea">
+        <lane id=":1350039_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="239.29,135.05 243.29,135.11 243.34,132.11 239.34,132.05 239.29,135.05 243.29,135.11"/>
     </edge>
-    <edge id=":1350041_2" function="internal">
-        <lane id=":1350041_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="146.26,186.68 146.36,190.68"/>
-        <lane id=":1350041_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="143.06,186.77 143.16,190.77"/>
+    <edge id=":1350040_w0" function="walkingarea">
+        <lane id=":1350040_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="280.54,148.51 280.49,151.51 280.79,132.71 280.74,135.71"/>
     </edge>
-    <edge id=":1350041_c0" function="crossing" crossingEdges="1350002#1 -1350002#1">
-        <lane id=":1350041_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="147.91,188.64 135.11,188.98" outlineShape="147.96,190.64 135.17,190.98 135.06,186.98 132.06,187.06 132.17,191.06 135.07,190.98 135.06,186.98 147.85,186.64 147.95,186.64"/>
+    <edge id=":1350042_0" function="internal">
+        <lane id=":1350042_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="136.76,190.94 136.66,186.94"/>
+        <lane id=":1350042_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="139.96,190.85 139.86,186.85"/>
     </edge>
-    <edge id=":1350041_c1" function="crossing" crossingEdges="-1350002#0 1350002#0">
-        <lane id=":1350041_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="135.11,188.98 147.91,188.64" outlineShape="135.06,186.98 147.85,186.64 147.96,190.64 147.85,186.64 147.96,190.64 135.17,190.98"/>
+    <edge id=":1350042_2" function="internal">
+        <lane id=":1350042_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="146.26,186.68 146.36,190.68"/>
+        <lane id=":1350042_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="143.06,186.77 143.16,190.77"/>
     </edge>
-    <edge id=":1350041_w0" function="walkingarea">
-        <lane id=":1350041_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="135.16,190.98 135.06,186.98 132.06,187.06 132.17,191.06 135.17,190.98 135.06,186.98"/>
+    <edge id=":1350042_c0" function="crossing" crossingEdges="1350002#1 -1350002#1">
+        <lane id=":1350042_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="147.91,188.64 135.11,188.98" outlineShape="147.96,190.64 135.17,190.98 135.06,186.98 132.06,187.06 132.17,191.06 135.07,190.98 135.06,186.98 147.85,186.64 147.96,190.64 150.96,190.56 150.85,186.56 147.86,186.64"/>
     </edge>
-    <edge id=":1350041_w1" function="walkingarea">
-        <lane id=":1350041_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="147.85,186.64 147.96,190.64 150.96,190.56 150.85,186.56 147.86,186.64 147.96,190.64"/>
+    <edge id=":1350042_c1" function="crossing" crossingEdges="-1350002#0 1350002#0">
+        <lane id=":1350042_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="135.11,188.98 147.91,188.64" outlineShape="135.06,186.98 147.85,186.64 147.96,190.64 147.85,186.64 147.96,190.64 135.17,190.98 135.06,186.98 132.06,187.06 132.17,191.06 135.17,190.98"/>
     </edge>
     <edge id=":1350042_w0" function="walkingarea">
-        <lane id=":1350042_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="137.53,280.05 134.53,280.13 153.33,279.63 150.33,279.71"/>
+        <lane id=":1350042_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="135.16,190.98 135.06,186.98 132.06,187.06 132.17,191.06 135.17,190.98 135.06,186.98"/>
     </edge>
-    <edge id=":1350044_0" function="internal">
-        <lane id=":1350044_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="92.83,139.88 88.85,139.47"/>
-        <lane id=":1350044_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="93.15,136.69 89.17,136.29"/>
+    <edge id=":1350042_w1" function="walkingarea">
+        <lane id=":1350042_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="147.85,186.64 147.96,190.64 150.96,190.56 150.85,186.56 147.86,186.64 147.96,190.64"/>
     </edge>
-    <edge id=":1350044_2" function="internal">
-        <lane id=":1350044_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="89.81,129.92 93.79,130.33"/>
-        <lane id=":1350044_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="89.49,133.11 93.47,133.51"/>
+    <edge id=":1350043_0" function="internal">
+        <lane id=":1350043_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="138.20,245.02 138.10,241.02"/>
+        <lane id=":1350043_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="141.40,244.93 141.30,240.93"/>
     </edge>
-    <edge id=":1350044_c0" function="crossing" crossingEdges="-1350003#0 1350003#0">
-        <lane id=":1350044_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="91.97,128.53 90.67,141.27" outlineShape="93.96,128.73 92.66,141.47 88.68,141.07 92.67,141.47 88.68,141.07 89.98,128.33"/>
+    <edge id=":1350043_2" function="internal">
+        <lane id=":1350043_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="147.70,240.76 147.80,244.76"/>
+        <lane id=":1350043_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="144.50,240.85 144.60,244.85"/>
     </edge>
-    <edge id=":1350044_c1" function="crossing" crossingEdges="1350003#1 -1350003#1">
-        <lane id=":1350044_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="90.68,141.27 91.96,128.53" outlineShape="88.69,141.07 89.98,128.23 93.95,128.73 94.26,125.75 90.28,125.35 89.97,128.33 93.95,128.73 92.67,141.47 92.46,143.46 92.66,141.47"/>
+    <edge id=":1350043_c0" function="crossing" crossingEdges="1350002#2 -1350002#2">
+        <lane id=":1350043_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="149.35,242.72 136.55,243.06" outlineShape="149.40,244.72 136.61,245.06 136.50,241.06 136.61,245.06 136.50,241.06 149.29,240.72"/>
+    </edge>
+    <edge id=":1350043_c1" function="crossing" crossingEdges="-1350002#1 1350002#1">
+        <lane id=":1350043_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="136.55,243.06 149.35,242.72" outlineShape="136.50,241.06 149.29,240.72 149.40,244.72 152.40,244.64 152.29,240.64 149.39,240.72 149.40,244.72 136.61,245.06 136.50,241.06 133.50,241.14 133.61,245.14 136.61,245.06"/>
+    </edge>
+    <edge id=":1350043_w0" function="walkingarea">
+        <lane id=":1350043_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="136.61,245.06 136.50,241.06 133.50,241.14 133.61,245.14 136.61,245.06 136.50,241.06"/>
+    </edge>
+    <edge id=":1350043_w1" function="walkingarea">
+        <lane id=":1350043_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="149.29,240.72 149.40,244.72 152.40,244.64 152.29,240.64 149.29,240.72 149.40,244.72"/>
     </edge>
     <edge id=":1350044_w0" function="walkingarea">
-        <lane id=":1350044_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="92.67,141.47 88.69,141.07 88.38,144.05 92.36,144.45 92.66,141.47 88.68,141.07"/>
+        <lane id=":1350044_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="137.53,280.05 134.53,280.13 153.33,279.63 150.33,279.71"/>
     </edge>
-    <edge id=":1350044_w1" function="walkingarea">
-        <lane id=":1350044_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.34" width="4.00" shape="89.98,128.33 93.96,128.73 94.26,125.75 90.28,125.35 89.97,128.33 93.95,128.73"/>
+    <edge id=":1350046_0" function="internal">
+        <lane id=":1350046_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="92.83,139.88 88.85,139.47"/>
+        <lane id=":1350046_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="93.15,136.69 89.17,136.29"/>
     </edge>
-    <edge id=":1350045_w0" function="walkingarea">
-        <lane id=":1350045_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="0.64,119.30 0.95,116.32 -0.95,135.02 -0.64,132.04"/>
+    <edge id=":1350046_2" function="internal">
+        <lane id=":1350046_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="89.81,129.92 93.79,130.33"/>
+        <lane id=":1350046_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="89.49,133.11 93.47,133.51"/>
+    </edge>
+    <edge id=":1350046_c0" function="crossing" crossingEdges="-1350003#0 1350003#0">
+        <lane id=":1350046_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="91.97,128.53 90.67,141.27" outlineShape="93.96,128.73 92.66,141.47 88.68,141.07 92.67,141.47 88.68,141.07 89.98,128.33"/>
+    </edge>
+    <edge id=":1350046_c1" function="crossing" crossingEdges="1350003#1 -1350003#1">
+        <lane id=":1350046_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="90.68,141.27 91.96,128.53" outlineShape="88.69,141.07 89.98,128.23 93.95,128.73 94.26,125.75 90.28,125.35 89.97,128.33 93.95,128.73 92.67,141.47 88.69,141.07 88.39,144.05 92.36,144.45 92.66,141.47"/>
+    </edge>
+    <edge id=":1350046_w0" function="walkingarea">
+        <lane id=":1350046_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="92.67,141.47 88.69,141.07 88.39,144.05 92.36,144.45 92.66,141.47 88.68,141.07"/>
+    </edge>
+    <edge id=":1350046_w1" function="walkingarea">
+        <lane id=":1350046_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.34" width="4.00" shape="89.98,128.33 93.96,128.73 94.26,125.75 90.28,125.35 89.97,128.33 93.95,128.73"/>
     </edge>
     <edge id=":1350047_0" function="internal">
-        <lane id=":1350047_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="148.00,89.24 147.76,93.23"/>
-        <lane id=":1350047_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="144.80,89.05 144.57,93.04"/>
+        <lane id=":1350047_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="61.16,136.68 57.18,136.27"/>
+        <lane id=":1350047_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="61.48,133.49 57.50,133.09"/>
     </edge>
     <edge id=":1350047_2" function="internal">
-        <lane id=":1350047_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="138.18,92.66 138.42,88.67"/>
-        <lane id=":1350047_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="141.38,92.85 141.61,88.86"/>
+        <lane id=":1350047_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="58.14,126.72 62.12,127.13"/>
+        <lane id=":1350047_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="57.82,129.91 61.80,130.31"/>
     </edge>
-    <edge id=":1350047_c0" function="crossing" crossingEdges="1350004#1 -1350004#1">
-        <lane id=":1350047_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="136.70,90.57 149.48,91.33" outlineShape="136.82,88.58 149.70,89.34 149.36,93.32 152.36,93.50 152.59,89.51 149.60,89.33 149.36,93.32 136.58,92.57 136.82,88.58 133.82,88.40 133.59,92.39 136.58,92.57"/>
+    <edge id=":1350047_c0" function="crossing" crossingEdges="-1350003#1 1350003#1">
+        <lane id=":1350047_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="60.29,125.33 59.01,138.07" outlineShape="62.28,125.53 61.00,138.27 57.02,137.87 56.71,140.85 60.69,141.25 60.99,138.37 57.02,137.87 58.30,125.13 58.31,125.03"/>
     </edge>
-    <edge id=":1350047_c1" function="crossing" crossingEdges="-1350004#0 1350004#0">
-        <lane id=":1350047_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="149.48,91.33 136.70,90.57" outlineShape="149.36,93.32 136.58,92.57 136.82,88.58 136.58,92.57 136.82,88.58 149.60,89.33"/>
+    <edge id=":1350047_c1" function="crossing" crossingEdges="1350003#2 -1350003#2">
+        <lane id=":1350047_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="59.01,138.07 60.29,125.33" outlineShape="57.02,137.87 58.30,125.13 62.48,123.54 62.58,122.55 58.61,122.15 58.30,125.13 62.28,125.53 58.30,125.13 62.28,125.53 61.00,138.27 57.01,137.97 56.71,140.85 60.69,141.25 61.00,138.27"/>
     </edge>
     <edge id=":1350047_w0" function="walkingarea">
-        <lane id=":1350047_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="149.60,89.33 149.36,93.32 152.36,93.50 152.59,89.51 149.60,89.33 149.36,93.32"/>
+        <lane id=":1350047_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="61.00,138.27 57.02,137.87 56.71,140.85 60.69,141.25 61.00,138.27 57.02,137.87"/>
     </edge>
     <edge id=":1350047_w1" function="walkingarea">
-        <lane id=":1350047_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="136.58,92.57 136.82,88.58 133.82,88.40 133.59,92.39 136.58,92.57 136.82,88.58"/>
+        <lane id=":1350047_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="58.30,125.13 62.28,125.53 62.58,122.55 58.61,122.15 58.30,125.13 62.28,125.53"/>
     </edge>
     <edge id=":1350048_w0" function="walkingarea">
-        <lane id=":1350048_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="154.83,0.38 157.82,0.55 139.06,-0.55 142.05,-0.38"/>
+        <lane id=":1350048_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="0.64,119.30 0.95,116.32 -0.95,135.02 -0.64,132.04"/>
+    </edge>
+    <edge id=":1350050_0" function="internal">
+        <lane id=":1350050_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="148.00,89.24 147.76,93.23"/>
+        <lane id=":1350050_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="144.80,89.05 144.57,93.04"/>
+    </edge>
+    <edge id=":1350050_2" function="internal">
+        <lane id=":1350050_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="138.18,92.66 138.42,88.67"/>
+        <lane id=":1350050_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="141.38,92.85 141.61,88.86"/>
+    </edge>
+    <edge id=":1350050_c0" function="crossing" crossingEdges="1350004#1 -1350004#1">
+        <lane id=":1350050_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="136.70,90.57 149.48,91.33" outlineShape="136.82,88.58 149.70,89.34 149.36,93.32 152.36,93.50 152.59,89.51 149.60,89.33 149.36,93.32 136.58,92.57 136.82,88.58 133.82,88.40 133.59,92.39 136.58,92.57"/>
+    </edge>
+    <edge id=":1350050_c1" function="crossing" crossingEdges="-1350004#0 1350004#0">
+        <lane id=":1350050_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="149.48,91.33 136.70,90.57" outlineShape="149.36,93.32 136.58,92.57 136.82,88.58 136.58,92.57 136.82,88.58 149.60,89.33"/>
+    </edge>
+    <edge id=":1350050_w0" function="walkingarea">
+        <lane id=":1350050_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="149.60,89.33 149.36,93.32 152.36,93.50 152.59,89.51 149.60,89.33 149.36,93.32"/>
+    </edge>
+    <edge id=":1350050_w1" function="walkingarea">
+        <lane id=":1350050_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="136.58,92.57 136.82,88.58 133.82,88.40 133.59,92.39 136.58,92.57 136.82,88.58"/>
+    </edge>
+    <edge id=":1350051_w0" function="walkingarea">
+        <lane id=":1350051_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="154.83,0.38 157.82,0.55 139.06,-0.55 142.05,-0.38"/>
     </edge>
 
     <edge id="-1350001#0" from="1350038" to="1350000" name="Via roundabout 11 2" priority="11" type="highway.secondary" shape="189.36,140.64 181.34,140.51 175.32,140.41">
@@ -189,36 +249,51 @@
         <lane id="-1350001#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.65" shape="187.33,142.21 181.31,142.11 178.69,142.07"/>
     </edge>
     <edge id="-1350001#1" from="1350039" to="1350038" name="Via roundabout 11 2" priority="11" type="highway.secondary">
-        <lane id="-1350001#1_0" index="0" allow="pedestrian" speed="13.89" length="89.29" width="3.00" shape="280.51,150.01 191.23,148.57"/>
-        <lane id="-1350001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.29" shape="280.56,146.91 191.28,145.47"/>
-        <lane id="-1350001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.29" shape="280.61,143.71 191.33,142.27"/>
+        <lane id="-1350001#1_0" index="0" allow="pedestrian" speed="13.89" length="47.84" width="3.00" shape="239.06,149.35 191.23,148.57"/>
+        <lane id="-1350001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.84" shape="239.11,146.25 191.28,145.47"/>
+        <lane id="-1350001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.84" shape="239.16,143.05 191.33,142.27"/>
     </edge>
-    <edge id="-1350002#0" from="1350041" to="1350009" name="Via roundabout 11 3" priority="11" type="highway.secondary" shape="141.51,188.81 141.30,180.82 141.15,174.82">
+    <edge id="-1350001#2" from="1350040" to="1350039" name="Via roundabout 11 2" priority="11" type="highway.secondary">
+        <lane id="-1350001#2_0" index="0" allow="pedestrian" speed="13.89" length="37.46" width="3.00" shape="280.51,150.01 243.06,149.41"/>
+        <lane id="-1350001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.46" shape="280.56,146.91 243.11,146.31"/>
+        <lane id="-1350001#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.46" shape="280.61,143.71 243.16,143.11"/>
+    </edge>
+    <edge id="-1350002#0" from="1350042" to="1350009" name="Via roundabout 11 3" priority="11" type="highway.secondary" shape="141.51,188.81 141.30,180.82 141.15,174.82">
         <lane id="-1350002#0_0" index="0" allow="pedestrian" speed="13.89" length="8.58" width="3.00" shape="133.56,187.02 133.40,181.02 133.34,178.44"/>
         <lane id="-1350002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.58" shape="136.66,186.94 136.50,180.94 136.44,178.36"/>
         <lane id="-1350002#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.58" shape="139.86,186.85 139.70,180.86 139.64,178.28"/>
     </edge>
-    <edge id="-1350002#1" from="1350042" to="1350041" name="Via roundabout 11 3" priority="11" type="highway.secondary">
-        <lane id="-1350002#1_0" index="0" allow="pedestrian" speed="13.89" length="89.10" width="3.00" shape="136.03,280.09 133.67,191.02"/>
-        <lane id="-1350002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.10" shape="139.13,280.01 136.76,190.94"/>
-        <lane id="-1350002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.10" shape="142.33,279.92 139.96,190.85"/>
+    <edge id="-1350002#1" from="1350043" to="1350042" name="Via roundabout 11 3" priority="11" type="highway.secondary">
+        <lane id="-1350002#1_0" index="0" allow="pedestrian" speed="13.89" length="50.10" width="3.00" shape="135.00,241.10 133.67,191.02"/>
+        <lane id="-1350002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.10" shape="138.10,241.02 136.76,190.94"/>
+        <lane id="-1350002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.10" shape="141.30,240.93 139.96,190.85"/>
     </edge>
-    <edge id="-1350003#0" from="1350044" to="1350019" name="Via roundabout 11 4" priority="11" type="highway.secondary" shape="91.32,134.90 99.30,135.71 105.30,136.32">
+    <edge id="-1350002#2" from="1350044" to="1350043" name="Via roundabout 11 3" priority="11" type="highway.secondary">
+        <lane id="-1350002#2_0" index="0" allow="pedestrian" speed="13.89" length="35.00" width="3.00" shape="136.03,280.09 135.11,245.10"/>
+        <lane id="-1350002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="35.00" shape="139.13,280.01 138.20,245.02"/>
+        <lane id="-1350002#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="35.00" shape="142.33,279.92 141.40,244.93"/>
+    </edge>
+    <edge id="-1350003#0" from="1350046" to="1350019" name="Via roundabout 11 4" priority="11" type="highway.secondary" shape="91.32,134.90 99.30,135.71 105.30,136.32">
         <lane id="-1350003#0_0" index="0" allow="pedestrian" speed="13.89" length="8.65" width="3.00" shape="94.11,127.24 100.10,127.85 102.71,128.12"/>
         <lane id="-1350003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.65" shape="93.79,130.33 99.79,130.93 102.40,131.20"/>
         <lane id="-1350003#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.65" shape="93.47,133.51 99.46,134.12 102.08,134.38"/>
     </edge>
-    <edge id="-1350003#1" from="1350045" to="1350044" name="Via roundabout 11 4" priority="11" type="highway.secondary">
-        <lane id="-1350003#1_0" index="0" allow="pedestrian" speed="13.89" length="89.79" width="3.00" shape="0.79,117.81 90.12,126.84"/>
-        <lane id="-1350003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.79" shape="0.48,120.89 89.81,129.92"/>
-        <lane id="-1350003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.79" shape="0.16,124.08 89.49,133.11"/>
+    <edge id="-1350003#1" from="1350047" to="1350046" name="Via roundabout 11 4" priority="11" type="highway.secondary">
+        <lane id="-1350003#1_0" index="0" allow="pedestrian" speed="13.89" length="27.83" width="3.00" shape="62.43,124.04 90.12,126.84"/>
+        <lane id="-1350003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="27.83" shape="62.12,127.13 89.81,129.92"/>
+        <lane id="-1350003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="27.83" shape="61.80,130.31 89.49,133.11"/>
     </edge>
-    <edge id="-1350004#0" from="1350047" to="1350028" name="Via roundabout 11 5" priority="11" type="highway.secondary" shape="143.09,90.95 142.62,98.93 142.27,104.91">
+    <edge id="-1350003#2" from="1350048" to="1350047" name="Via roundabout 11 4" priority="11" type="highway.secondary">
+        <lane id="-1350003#2_0" index="0" allow="pedestrian" speed="13.89" length="57.95" width="3.00" shape="0.79,117.81 58.45,123.64"/>
+        <lane id="-1350003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="57.95" shape="0.48,120.89 58.14,126.72"/>
+        <lane id="-1350003#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="57.95" shape="0.16,124.08 57.82,129.91"/>
+    </edge>
+    <edge id="-1350004#0" from="1350050" to="1350028" name="Via roundabout 11 5" priority="11" type="highway.secondary" shape="143.09,90.95 142.62,98.93 142.27,104.91">
         <lane id="-1350004#0_0" index="0" allow="pedestrian" speed="13.89" length="8.58" width="3.00" shape="150.86,93.41 150.51,99.39 150.36,101.97"/>
         <lane id="-1350004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.58" shape="147.76,93.23 147.41,99.21 147.26,101.79"/>
         <lane id="-1350004#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.58" shape="144.57,93.04 144.22,99.02 144.07,101.60"/>
     </edge>
-    <edge id="-1350004#1" from="1350048" to="1350047" name="Via roundabout 11 5" priority="11" type="highway.secondary">
+    <edge id="-1350004#1" from="1350051" to="1350050" name="Via roundabout 11 5" priority="11" type="highway.secondary">
         <lane id="-1350004#1_0" index="0" allow="pedestrian" speed="13.89" length="89.11" width="3.00" shape="156.33,0.46 151.09,89.42"/>
         <lane id="-1350004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.11" shape="153.23,0.28 148.00,89.24"/>
         <lane id="-1350004#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.11" shape="150.04,0.09 144.80,89.05"/>
@@ -245,36 +320,51 @@
         <lane id="1350001#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.64" shape="178.74,138.87 181.37,138.91 187.39,139.01"/>
     </edge>
     <edge id="1350001#1" from="1350038" to="1350039" name="Via roundabout 11 2" priority="11" type="highway.secondary">
-        <lane id="1350001#1_0" index="0" allow="pedestrian" speed="13.89" length="89.29" width="3.00" shape="191.49,132.77 280.77,134.21"/>
-        <lane id="1350001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.29" shape="191.44,135.87 280.72,137.31"/>
-        <lane id="1350001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.29" shape="191.39,139.07 280.67,140.51"/>
+        <lane id="1350001#1_0" index="0" allow="pedestrian" speed="13.89" length="47.84" width="3.00" shape="191.49,132.77 239.32,133.55"/>
+        <lane id="1350001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.84" shape="191.44,135.87 239.27,136.65"/>
+        <lane id="1350001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.84" shape="191.39,139.07 239.22,139.85"/>
     </edge>
-    <edge id="1350002#0" from="1350009" to="1350041" name="Via roundabout 11 3" priority="11" type="highway.secondary" shape="141.15,174.82 141.30,180.82 141.51,188.81">
+    <edge id="1350001#2" from="1350039" to="1350040" name="Via roundabout 11 2" priority="11" type="highway.secondary">
+        <lane id="1350001#2_0" index="0" allow="pedestrian" speed="13.89" length="37.46" width="3.00" shape="243.32,133.61 280.77,134.21"/>
+        <lane id="1350001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.46" shape="243.27,136.71 280.72,137.31"/>
+        <lane id="1350001#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.46" shape="243.22,139.91 280.67,140.51"/>
+    </edge>
+    <edge id="1350002#0" from="1350009" to="1350042" name="Via roundabout 11 3" priority="11" type="highway.secondary" shape="141.15,174.82 141.30,180.82 141.51,188.81">
         <lane id="1350002#0_0" index="0" allow="pedestrian" speed="13.89" length="8.57" width="3.00" shape="149.13,178.04 149.20,180.62 149.35,186.60"/>
         <lane id="1350002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.57" shape="146.03,178.12 146.10,180.70 146.26,186.68"/>
         <lane id="1350002#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.57" shape="142.83,178.20 142.90,180.78 143.06,186.77"/>
     </edge>
-    <edge id="1350002#1" from="1350041" to="1350042" name="Via roundabout 11 3" priority="11" type="highway.secondary">
-        <lane id="1350002#1_0" index="0" allow="pedestrian" speed="13.89" length="89.10" width="3.00" shape="149.46,190.60 151.83,279.67"/>
-        <lane id="1350002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.10" shape="146.36,190.68 148.73,279.75"/>
-        <lane id="1350002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.10" shape="143.16,190.77 145.53,279.84"/>
+    <edge id="1350002#1" from="1350042" to="1350043" name="Via roundabout 11 3" priority="11" type="highway.secondary">
+        <lane id="1350002#1_0" index="0" allow="pedestrian" speed="13.89" length="50.10" width="3.00" shape="149.46,190.60 150.79,240.68"/>
+        <lane id="1350002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.10" shape="146.36,190.68 147.70,240.76"/>
+        <lane id="1350002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.10" shape="143.16,190.77 144.50,240.85"/>
     </edge>
-    <edge id="1350003#0" from="1350019" to="1350044" name="Via roundabout 11 4" priority="11" type="highway.secondary" shape="105.30,136.32 99.30,135.71 91.32,134.90">
+    <edge id="1350002#2" from="1350043" to="1350044" name="Via roundabout 11 3" priority="11" type="highway.secondary">
+        <lane id="1350002#2_0" index="0" allow="pedestrian" speed="13.89" length="35.00" width="3.00" shape="150.90,244.68 151.83,279.67"/>
+        <lane id="1350002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="35.00" shape="147.80,244.76 148.73,279.75"/>
+        <lane id="1350002#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="35.00" shape="144.60,244.85 145.53,279.84"/>
+    </edge>
+    <edge id="1350003#0" from="1350019" to="1350046" name="Via roundabout 11 4" priority="11" type="highway.secondary" shape="105.30,136.32 99.30,135.71 91.32,134.90">
         <lane id="1350003#0_0" index="0" allow="pedestrian" speed="13.89" length="8.65" width="3.00" shape="101.12,143.84 98.50,143.57 92.51,142.96"/>
         <lane id="1350003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.65" shape="101.43,140.75 98.81,140.49 92.83,139.88"/>
         <lane id="1350003#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.65" shape="101.75,137.57 99.14,137.30 93.15,136.69"/>
     </edge>
-    <edge id="1350003#1" from="1350044" to="1350045" name="Via roundabout 11 4" priority="11" type="highway.secondary">
-        <lane id="1350003#1_0" index="0" allow="pedestrian" speed="13.89" length="89.79" width="3.00" shape="88.54,142.56 -0.79,133.53"/>
-        <lane id="1350003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.79" shape="88.85,139.47 -0.48,130.45"/>
-        <lane id="1350003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.79" shape="89.17,136.29 -0.16,127.26"/>
+    <edge id="1350003#1" from="1350046" to="1350047" name="Via roundabout 11 4" priority="11" type="highway.secondary">
+        <lane id="1350003#1_0" index="0" allow="pedestrian" speed="13.89" length="27.83" width="3.00" shape="88.54,142.56 60.85,139.76"/>
+        <lane id="1350003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="27.83" shape="88.85,139.47 61.16,136.68"/>
+        <lane id="1350003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="27.83" shape="89.17,136.29 61.48,133.49"/>
     </edge>
-    <edge id="1350004#0" from="1350028" to="1350047" name="Via roundabout 11 5" priority="11" type="highway.secondary" shape="142.27,104.91 142.62,98.93 143.09,90.95">
+    <edge id="1350003#2" from="1350047" to="1350048" name="Via roundabout 11 4" priority="11" type="highway.secondary">
+        <lane id="1350003#2_0" index="0" allow="pedestrian" speed="13.89" length="57.95" width="3.00" shape="56.87,139.36 -0.79,133.53"/>
+        <lane id="1350003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="57.95" shape="57.18,136.27 -0.48,130.45"/>
+        <lane id="1350003#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="57.95" shape="57.50,133.09 -0.16,127.26"/>
+    </edge>
+    <edge id="1350004#0" from="1350028" to="1350050" name="Via roundabout 11 5" priority="11" type="highway.secondary" shape="142.27,104.91 142.62,98.93 143.09,90.95">
         <lane id="1350004#0_0" index="0" allow="pedestrian" speed="13.89" length="8.58" width="3.00" shape="134.58,101.05 134.73,98.47 135.09,92.48"/>
         <lane id="1350004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.58" shape="137.68,101.23 137.83,98.65 138.18,92.66"/>
         <lane id="1350004#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.58" shape="140.87,101.42 141.02,98.84 141.38,92.85"/>
     </edge>
-    <edge id="1350004#1" from="1350047" to="1350048" name="Via roundabout 11 5" priority="11" type="highway.secondary">
+    <edge id="1350004#1" from="1350050" to="1350051" name="Via roundabout 11 5" priority="11" type="highway.secondary">
         <lane id="1350004#1_0" index="0" allow="pedestrian" speed="13.89" length="89.11" width="3.00" shape="135.32,88.49 140.55,-0.46"/>
         <lane id="1350004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.11" shape="138.42,88.67 143.65,-0.28"/>
         <lane id="1350004#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="89.11" shape="141.61,88.86 146.84,-0.09"/>
@@ -324,8 +414,7 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1350039" type="dead_end" x="280.64" y="142.11" incLanes="1350001#1_0 1350001#1_1 1350001#1_2" intLanes="" shape="280.64,142.11 280.79,132.71 280.64,142.11"/>
-    <junction id="1350041" type="priority" x="141.51" y="188.81" incLanes="-1350002#1_0 -1350002#1_1 -1350002#1_2 1350002#0_0 1350002#0_1 1350002#0_2 :1350041_w1_0 :1350041_w0_0" intLanes=":1350041_0_0 :1350041_0_1 :1350041_2_0 :1350041_2_1 :1350041_c0_0 :1350041_c1_0" shape="132.17,191.06 150.96,190.56 150.85,186.56 132.06,187.06">
+    <junction id="1350039" type="priority" x="241.19" y="141.48" incLanes="-1350001#2_0 -1350001#2_1 -1350001#2_2 1350001#1_0 1350001#1_1 1350001#1_2 :1350039_w1_0 :1350039_w0_0" intLanes=":1350039_0_0 :1350039_0_1 :1350039_2_0 :1350039_2_1 :1350039_c0_0 :1350039_c1_0" shape="243.04,150.91 243.34,132.11 239.34,132.05 239.04,150.85">
         <request index="0" response="000000" foes="110000" cont="0"/>
         <request index="1" response="000000" foes="110000" cont="0"/>
         <request index="2" response="000000" foes="110000" cont="0"/>
@@ -333,8 +422,8 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1350042" type="dead_end" x="143.93" y="279.88" incLanes="1350002#1_0 1350002#1_1 1350002#1_2" intLanes="" shape="143.93,279.88 153.33,279.63 143.93,279.88"/>
-    <junction id="1350044" type="priority" x="91.32" y="134.90" incLanes="1350003#0_0 1350003#0_1 1350003#0_2 -1350003#1_0 -1350003#1_1 -1350003#1_2 :1350044_w1_0 :1350044_w0_0" intLanes=":1350044_0_0 :1350044_0_1 :1350044_2_0 :1350044_2_1 :1350044_c0_0 :1350044_c1_0" shape="92.36,144.45 94.26,125.75 90.28,125.35 88.38,144.05">
+    <junction id="1350040" type="dead_end" x="280.64" y="142.11" incLanes="1350001#2_0 1350001#2_1 1350001#2_2" intLanes="" shape="280.64,142.11 280.79,132.71 280.64,142.11"/>
+    <junction id="1350042" type="priority" x="141.51" y="188.81" incLanes="-1350002#1_0 -1350002#1_1 -1350002#1_2 1350002#0_0 1350002#0_1 1350002#0_2 :1350042_w1_0 :1350042_w0_0" intLanes=":1350042_0_0 :1350042_0_1 :1350042_2_0 :1350042_2_1 :1350042_c0_0 :1350042_c1_0" shape="132.17,191.06 150.96,190.56 150.85,186.56 132.06,187.06">
         <request index="0" response="000000" foes="110000" cont="0"/>
         <request index="1" response="000000" foes="110000" cont="0"/>
         <request index="2" response="000000" foes="110000" cont="0"/>
@@ -342,8 +431,7 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1350045" type="dead_end" x="0.00" y="125.67" incLanes="1350003#1_0 1350003#1_1 1350003#1_2" intLanes="" shape="0.00,125.67 -0.95,135.02 0.00,125.67"/>
-    <junction id="1350047" type="priority" x="143.09" y="90.95" incLanes="-1350004#1_0 -1350004#1_1 -1350004#1_2 1350004#0_0 1350004#0_1 1350004#0_2 :1350047_w1_0 :1350047_w0_0" intLanes=":1350047_0_0 :1350047_0_1 :1350047_2_0 :1350047_2_1 :1350047_c0_0 :1350047_c1_0" shape="152.59,89.51 133.82,88.40 133.59,92.39 152.36,93.50">
+    <junction id="1350043" type="priority" x="142.95" y="242.89" incLanes="-1350002#2_0 -1350002#2_1 -1350002#2_2 1350002#1_0 1350002#1_1 1350002#1_2 :1350043_w1_0 :1350043_w0_0" intLanes=":1350043_0_0 :1350043_0_1 :1350043_2_0 :1350043_2_1 :1350043_c0_0 :1350043_c1_0" shape="133.61,245.14 152.40,244.64 152.29,240.64 133.50,241.14">
         <request index="0" response="000000" foes="110000" cont="0"/>
         <request index="1" response="000000" foes="110000" cont="0"/>
         <request index="2" response="000000" foes="110000" cont="0"/>
@@ -351,24 +439,56 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1350048" type="dead_end" x="148.44" y="0.00" incLanes="1350004#1_0 1350004#1_1 1350004#1_2" intLanes="" shape="148.44,0.00 139.06,-0.55 148.44,0.00"/>
+    <junction id="1350044" type="dead_end" x="143.93" y="279.88" incLanes="1350002#2_0 1350002#2_1 1350002#2_2" intLanes="" shape="143.93,279.88 153.33,279.63 143.93,279.88"/>
+    <junction id="1350046" type="priority" x="91.32" y="134.90" incLanes="1350003#0_0 1350003#0_1 1350003#0_2 -1350003#1_0 -1350003#1_1 -1350003#1_2 :1350046_w1_0 :1350046_w0_0" intLanes=":1350046_0_0 :1350046_0_1 :1350046_2_0 :1350046_2_1 :1350046_c0_0 :1350046_c1_0" shape="92.36,144.45 94.26,125.75 90.28,125.35 88.39,144.05">
+        <request index="0" response="000000" foes="110000" cont="0"/>
+        <request index="1" response="000000" foes="110000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000000" foes="110000" cont="0"/>
+        <request index="4" response="001111" foes="001111" cont="0"/>
+        <request index="5" response="001111" foes="001111" cont="0"/>
+    </junction>
+    <junction id="1350047" type="priority" x="59.65" y="131.70" incLanes="1350003#1_0 1350003#1_1 1350003#1_2 -1350003#2_0 -1350003#2_1 -1350003#2_2 :1350047_w1_0 :1350047_w0_0" intLanes=":1350047_0_0 :1350047_0_1 :1350047_2_0 :1350047_2_1 :1350047_c0_0 :1350047_c1_0" shape="60.69,141.25 62.58,122.55 58.61,122.15 56.71,140.85">
+        <request index="0" response="000000" foes="110000" cont="0"/>
+        <request index="1" response="000000" foes="110000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000000" foes="110000" cont="0"/>
+        <request index="4" response="001111" foes="001111" cont="0"/>
+        <request index="5" response="001111" foes="001111" cont="0"/>
+    </junction>
+    <junction id="1350048" type="dead_end" x="0.00" y="125.67" incLanes="1350003#2_0 1350003#2_1 1350003#2_2" intLanes="" shape="0.00,125.67 -0.95,135.02 0.00,125.67"/>
+    <junction id="1350050" type="priority" x="143.09" y="90.95" incLanes="-1350004#1_0 -1350004#1_1 -1350004#1_2 1350004#0_0 1350004#0_1 1350004#0_2 :1350050_w1_0 :1350050_w0_0" intLanes=":1350050_0_0 :1350050_0_1 :1350050_2_0 :1350050_2_1 :1350050_c0_0 :1350050_c1_0" shape="152.59,89.51 133.82,88.40 133.59,92.39 152.36,93.50">
+        <request index="0" response="000000" foes="110000" cont="0"/>
+        <request index="1" response="000000" foes="110000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000000" foes="110000" cont="0"/>
+        <request index="4" response="001111" foes="001111" cont="0"/>
+        <request index="5" response="001111" foes="001111" cont="0"/>
+    </junction>
+    <junction id="1350051" type="dead_end" x="148.44" y="0.00" incLanes="1350004#1_0 1350004#1_1 1350004#1_2" intLanes="" shape="148.44,0.00 139.06,-0.55 148.44,0.00"/>
 
     <connection from="-1350001#0" to="1350000#0" fromLane="1" toLane="0" via=":1350000_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1350001#0" to="1350000#0" fromLane="2" toLane="1" via=":1350000_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="-1350001#1" to="-1350001#0" fromLane="1" toLane="1" via=":1350038_0_0" dir="s" state="M"/>
     <connection from="-1350001#1" to="-1350001#0" fromLane="2" toLane="2" via=":1350038_0_1" dir="s" state="M"/>
+    <connection from="-1350001#2" to="-1350001#1" fromLane="1" toLane="1" via=":1350039_0_0" dir="s" state="M"/>
+    <connection from="-1350001#2" to="-1350001#1" fromLane="2" toLane="2" via=":1350039_0_1" dir="s" state="M"/>
     <connection from="-1350002#0" to="1350000#1" fromLane="1" toLane="0" via=":1350009_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1350002#0" to="1350000#1" fromLane="2" toLane="1" via=":1350009_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1350002#1" to="-1350002#0" fromLane="1" toLane="1" via=":1350041_0_0" dir="s" state="M"/>
-    <connection from="-1350002#1" to="-1350002#0" fromLane="2" toLane="2" via=":1350041_0_1" dir="s" state="M"/>
+    <connection from="-1350002#1" to="-1350002#0" fromLane="1" toLane="1" via=":1350042_0_0" dir="s" state="M"/>
+    <connection from="-1350002#1" to="-1350002#0" fromLane="2" toLane="2" via=":1350042_0_1" dir="s" state="M"/>
+    <connection from="-1350002#2" to="-1350002#1" fromLane="1" toLane="1" via=":1350043_0_0" dir="s" state="M"/>
+    <connection from="-1350002#2" to="-1350002#1" fromLane="2" toLane="2" via=":1350043_0_1" dir="s" state="M"/>
     <connection from="-1350003#0" to="1350000#2" fromLane="1" toLane="0" via=":1350019_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1350003#0" to="1350000#2" fromLane="2" toLane="1" via=":1350019_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1350003#1" to="-1350003#0" fromLane="1" toLane="1" via=":1350044_2_0" dir="s" state="M"/>
-    <connection from="-1350003#1" to="-1350003#0" fromLane="2" toLane="2" via=":1350044_2_1" dir="s" state="M"/>
+    <connection from="-1350003#1" to="-1350003#0" fromLane="1" toLane="1" via=":1350046_2_0" dir="s" state="M"/>
+    <connection from="-1350003#1" to="-1350003#0" fromLane="2" toLane="2" via=":1350046_2_1" dir="s" state="M"/>
+    <connection from="-1350003#2" to="-1350003#1" fromLane="1" toLane="1" via=":1350047_2_0" dir="s" state="M"/>
+    <connection from="-1350003#2" to="-1350003#1" fromLane="2" toLane="2" via=":1350047_2_1" dir="s" state="M"/>
     <connection from="-1350004#0" to="1350000#3" fromLane="1" toLane="0" via=":1350028_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1350004#0" to="1350000#3" fromLane="2" toLane="1" via=":1350028_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1350004#1" to="-1350004#0" fromLane="1" toLane="1" via=":1350047_0_0" dir="s" state="M"/>
-    <connection from="-1350004#1" to="-1350004#0" fromLane="2" toLane="2" via=":1350047_0_1" dir="s" state="M"/>
+    <connection from="-1350004#1" to="-1350004#0" fromLane="1" toLane="1" via=":1350050_0_0" dir="s" state="M"/>
+    <connection from="-1350004#1" to="-1350004#0" fromLane="2" toLane="2" via=":1350050_0_1" dir="s" state="M"/>
     <connection from="1350000#0" to="1350002#0" fromLane="0" toLane="1" via=":1350009_2_0" dir="r" state="m"/>
     <connection from="1350000#0" to="1350002#0" fromLane="0" toLane="2" via=":1350009_2_1" dir="r" state="m"/>
     <connection from="1350000#0" to="1350000#1" fromLane="0" toLane="0" via=":1350009_4_0" dir="s" state="M"/>
@@ -387,12 +507,18 @@
     <connection from="1350000#3" to="1350000#0" fromLane="1" toLane="1" via=":1350000_4_1" dir="s" state="M"/>
     <connection from="1350001#0" to="1350001#1" fromLane="1" toLane="1" via=":1350038_2_0" dir="s" state="M"/>
     <connection from="1350001#0" to="1350001#1" fromLane="2" toLane="2" via=":1350038_2_1" dir="s" state="M"/>
-    <connection from="1350002#0" to="1350002#1" fromLane="1" toLane="1" via=":1350041_2_0" dir="s" state="M"/>
-    <connection from="1350002#0" to="1350002#1" fromLane="2" toLane="2" via=":1350041_2_1" dir="s" state="M"/>
-    <connection from="1350003#0" to="1350003#1" fromLane="1" toLane="1" via=":1350044_0_0" dir="s" state="M"/>
-    <connection from="1350003#0" to="1350003#1" fromLane="2" toLane="2" via=":1350044_0_1" dir="s" state="M"/>
-    <connection from="1350004#0" to="1350004#1" fromLane="1" toLane="1" via=":1350047_2_0" dir="s" state="M"/>
-    <connection from="1350004#0" to="1350004#1" fromLane="2" toLane="2" via=":1350047_2_1" dir="s" state="M"/>
+    <connection from="1350001#1" to="1350001#2" fromLane="1" toLane="1" via=":1350039_2_0" dir="s" state="M"/>
+    <connection from="1350001#1" to="1350001#2" fromLane="2" toLane="2" via=":1350039_2_1" dir="s" state="M"/>
+    <connection from="1350002#0" to="1350002#1" fromLane="1" toLane="1" via=":1350042_2_0" dir="s" state="M"/>
+    <connection from="1350002#0" to="1350002#1" fromLane="2" toLane="2" via=":1350042_2_1" dir="s" state="M"/>
+    <connection from="1350002#1" to="1350002#2" fromLane="1" toLane="1" via=":1350043_2_0" dir="s" state="M"/>
+    <connection from="1350002#1" to="1350002#2" fromLane="2" toLane="2" via=":1350043_2_1" dir="s" state="M"/>
+    <connection from="1350003#0" to="1350003#1" fromLane="1" toLane="1" via=":1350046_0_0" dir="s" state="M"/>
+    <connection from="1350003#0" to="1350003#1" fromLane="2" toLane="2" via=":1350046_0_1" dir="s" state="M"/>
+    <connection from="1350003#1" to="1350003#2" fromLane="1" toLane="1" via=":1350047_0_0" dir="s" state="M"/>
+    <connection from="1350003#1" to="1350003#2" fromLane="2" toLane="2" via=":1350047_0_1" dir="s" state="M"/>
+    <connection from="1350004#0" to="1350004#1" fromLane="1" toLane="1" via=":1350050_2_0" dir="s" state="M"/>
+    <connection from="1350004#0" to="1350004#1" fromLane="2" toLane="2" via=":1350050_2_1" dir="s" state="M"/>
 
     <connection from=":1350000_0" to="1350000#0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":1350000_0" to="1350000#0" fromLane="1" toLane="1" dir="r" state="M"/>
@@ -422,18 +548,30 @@
     <connection from=":1350038_0" to="-1350001#0" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":1350038_2" to="1350001#1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":1350038_2" to="1350001#1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1350041_0" to="-1350002#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1350041_0" to="-1350002#0" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1350041_2" to="1350002#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1350041_2" to="1350002#1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1350044_0" to="1350003#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1350044_0" to="1350003#1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1350044_2" to="-1350003#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1350044_2" to="-1350003#0" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1350047_0" to="-1350004#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1350047_0" to="-1350004#0" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1350047_2" to="1350004#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1350047_2" to="1350004#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350039_0" to="-1350001#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350039_0" to="-1350001#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350039_2" to="1350001#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350039_2" to="1350001#2" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350042_0" to="-1350002#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350042_0" to="-1350002#0" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350042_2" to="1350002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350042_2" to="1350002#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350043_0" to="-1350002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350043_0" to="-1350002#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350043_2" to="1350002#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350043_2" to="1350002#2" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350046_0" to="1350003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350046_0" to="1350003#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350046_2" to="-1350003#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350046_2" to="-1350003#0" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350047_0" to="1350003#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350047_0" to="1350003#2" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350047_2" to="-1350003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350047_2" to="-1350003#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350050_0" to="-1350004#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350050_0" to="-1350004#0" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1350050_2" to="1350004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1350050_2" to="1350004#1" fromLane="1" toLane="2" dir="s" state="M"/>
 
     <connection from=":1350000_c0" to=":1350000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="-1350001#0" to=":1350000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -459,38 +597,62 @@
     <connection from=":1350038_w1" to=":1350038_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1350038_w1" to="1350001#1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="1350001#0" to=":1350038_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350039_c0" to=":1350039_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350039_c1" to=":1350039_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350039_w0" to=":1350039_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1350039_w0" to="-1350001#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1350001#1" to=":1350039_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350041_c0" to=":1350041_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350041_c1" to=":1350041_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350041_w0" to=":1350041_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1350041_w0" to="-1350002#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1350002#1" to=":1350041_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350041_w1" to=":1350041_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1350041_w1" to="1350002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1350002#0" to=":1350041_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350042_w0" to="-1350002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1350002#1" to=":1350042_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350044_c0" to=":1350044_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350044_c1" to=":1350044_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350044_w0" to=":1350044_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1350044_w0" to="1350003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1350003#0" to=":1350044_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350044_w1" to=":1350044_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1350044_w1" to="-1350003#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1350003#1" to=":1350044_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350045_w0" to="-1350003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1350003#1" to=":1350045_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1350001#2" to=":1350039_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350039_w1" to=":1350039_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1350039_w1" to="1350001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350001#1" to=":1350039_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350040_w0" to="-1350001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350001#2" to=":1350040_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350042_c0" to=":1350042_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350042_c1" to=":1350042_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350042_w0" to=":1350042_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1350042_w0" to="-1350002#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1350002#1" to=":1350042_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350042_w1" to=":1350042_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1350042_w1" to="1350002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350002#0" to=":1350042_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350043_c0" to=":1350043_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350043_c1" to=":1350043_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350043_w0" to=":1350043_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1350043_w0" to="-1350002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1350002#2" to=":1350043_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350043_w1" to=":1350043_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1350043_w1" to="1350002#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350002#1" to=":1350043_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350044_w0" to="-1350002#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350002#2" to=":1350044_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350046_c0" to=":1350046_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350046_c1" to=":1350046_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350046_w0" to=":1350046_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1350046_w0" to="1350003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350003#0" to=":1350046_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350046_w1" to=":1350046_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1350046_w1" to="-1350003#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1350003#1" to=":1350046_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1350047_c0" to=":1350047_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1350047_c1" to=":1350047_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1350047_w0" to=":1350047_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1350047_w0" to="-1350004#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1350004#1" to=":1350047_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350047_w0" to="1350003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350003#1" to=":1350047_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1350047_w1" to=":1350047_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1350047_w1" to="1350004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1350004#0" to=":1350047_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1350048_w0" to="-1350004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1350004#1" to=":1350048_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350047_w1" to="-1350003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1350003#2" to=":1350047_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350048_w0" to="-1350003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350003#2" to=":1350048_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350050_c0" to=":1350050_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350050_c1" to=":1350050_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350050_w0" to=":1350050_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1350050_w0" to="-1350004#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1350004#1" to=":1350050_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350050_w1" to=":1350050_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1350050_w1" to="1350004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350004#0" to=":1350050_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1350051_w0" to="-1350004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1350004#1" to=":1350051_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <roundabout nodes="1350000 1350009 1350019 1350028" edges="1350000#0 1350000#1 1350000#2 1350000#3"/>
 
 </net>

@@ -100,7 +100,7 @@
         <lane id=":1360043_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="192.61,139.02 196.61,139.08"/>
     </edge>
     <edge id=":1360043_c0" function="crossing" crossingEdges="1360001#1 -1360001#1">
-        <lane id=":1360043_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="194.68,134.25 194.48,147.05" outlineShape="196.68,134.28 196.48,147.08 192.48,147.02 196.48,147.08 192.48,147.02 192.68,134.22 196.68,134.28 196.69,134.18"/>
+        <lane id=":1360043_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="194.68,134.25 194.48,147.05" outlineShape="196.68,134.28 196.48,147.08 192.44,149.02 192.43,150.02 196.43,150.08 196.48,147.08 192.48,147.02 196.48,147.08 192.48,147.02 192.68,134.22 196.68,134.28 196.73,131.28 192.73,131.22 192.68,134.22"/>
     </edge>
     <edge id=":1360043_c1" function="crossing" crossingEdges="-1360001#0 1360001#0">
         <lane id=":1360043_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="194.48,147.05 194.68,134.25" outlineShape="192.48,147.02 192.68,134.22 196.68,134.28 196.73,131.28 192.73,131.22 192.69,134.12 196.68,134.28 196.48,147.08 196.44,149.08 196.48,147.08"/>
@@ -111,77 +111,157 @@
     <edge id=":1360043_w1" function="walkingarea">
         <lane id=":1360043_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="192.68,134.22 196.68,134.28 196.73,131.28 192.73,131.22 192.68,134.22 196.68,134.28"/>
     </edge>
+    <edge id=":1360044_0" function="internal">
+        <lane id=":1360044_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="251.16,146.37 247.16,146.31"/>
+        <lane id=":1360044_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="251.21,143.17 247.21,143.11"/>
+    </edge>
+    <edge id=":1360044_2" function="internal">
+        <lane id=":1360044_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="247.32,136.71 251.32,136.77"/>
+        <lane id=":1360044_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="247.27,139.91 251.27,139.97"/>
+    </edge>
+    <edge id=":1360044_c0" function="crossing" crossingEdges="1360001#2 -1360001#2">
+        <lane id=":1360044_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="249.34,135.14 249.14,147.94" outlineShape="251.34,135.17 251.14,147.97 247.14,147.91 247.09,150.91 251.09,150.97 251.13,148.07 247.14,147.91 247.34,135.11 247.38,133.11 247.34,135.11"/>
+    </edge>
+    <edge id=":1360044_c1" function="crossing" crossingEdges="-1360001#1 1360001#1">
+        <lane id=":1360044_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="249.14,147.94 249.34,135.14" outlineShape="247.14,147.91 247.34,135.11 251.38,133.17 251.39,132.17 247.39,132.11 247.34,135.11 251.34,135.17 247.34,135.11 251.34,135.17 251.14,147.97 247.14,147.91 247.09,150.91 251.09,150.97 251.14,147.97"/>
+    </edge>
     <edge id=":1360044_w0" function="walkingarea">
-        <lane id=":1360044_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="280.73,148.45 280.68,151.45 280.98,132.65 280.93,135.65"/>
+        <lane id=":1360044_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="251.14,147.97 247.14,147.91 247.09,150.91 251.09,150.97 251.14,147.97 247.14,147.91"/>
     </edge>
-    <edge id=":1360046_0" function="internal">
-        <lane id=":1360046_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="140.45,191.98 140.09,195.96"/>
-        <lane id=":1360046_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="137.27,191.68 136.90,195.67"/>
+    <edge id=":1360044_w1" function="walkingarea">
+        <lane id=":1360044_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="247.34,135.11 251.34,135.17 251.39,132.17 247.39,132.11 247.34,135.11 251.34,135.17"/>
     </edge>
-    <edge id=":1360046_2" function="internal">
-        <lane id=":1360046_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="130.53,195.08 130.89,191.10"/>
-        <lane id=":1360046_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="133.71,195.38 134.08,191.39"/>
+    <edge id=":1360045_w0" function="walkingarea">
+        <lane id=":1360045_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="280.73,148.45 280.68,151.45 280.98,132.65 280.93,135.65"/>
     </edge>
-    <edge id=":1360046_c0" function="crossing" crossingEdges="-1360002#0 1360002#0">
-        <lane id=":1360046_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="129.12,192.95 141.86,194.11" outlineShape="129.30,190.95 142.05,192.12 141.68,196.11 142.05,192.12 141.68,196.11 128.93,194.94 129.30,190.95 126.31,190.68 125.95,194.67 128.93,194.94"/>
+    <edge id=":1360047_0" function="internal">
+        <lane id=":1360047_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="140.45,191.98 140.09,195.96"/>
+        <lane id=":1360047_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="137.27,191.68 136.90,195.67"/>
     </edge>
-    <edge id=":1360046_c1" function="crossing" crossingEdges="1360002#1 -1360002#1">
-        <lane id=":1360046_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="141.86,194.11 129.12,192.95" outlineShape="141.68,196.10 128.93,194.94 129.30,190.96 126.31,190.68 125.95,194.67 128.93,194.94 129.30,190.96 142.05,192.12 141.68,196.10 144.67,196.38 145.03,192.40 142.05,192.12"/>
+    <edge id=":1360047_2" function="internal">
+        <lane id=":1360047_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="130.53,195.08 130.89,191.10"/>
+        <lane id=":1360047_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="133.71,195.38 134.08,191.39"/>
     </edge>
-    <edge id=":1360046_w0" function="walkingarea">
-        <lane id=":1360046_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="142.05,192.12 141.68,196.10 144.67,196.38 145.03,192.40 142.05,192.12 141.68,196.11"/>
+    <edge id=":1360047_c0" function="crossing" crossingEdges="-1360002#0 1360002#0">
+        <lane id=":1360047_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="129.12,192.95 141.86,194.11" outlineShape="129.30,190.95 142.05,192.12 143.67,196.29 144.67,196.38 145.03,192.40 142.05,192.12 141.68,196.11 142.05,192.12 141.68,196.11 128.93,194.94"/>
     </edge>
-    <edge id=":1360046_w1" function="walkingarea">
-        <lane id=":1360046_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="128.93,194.94 129.30,190.95 126.31,190.68 125.95,194.67 128.93,194.94 129.30,190.96"/>
+    <edge id=":1360047_c1" function="crossing" crossingEdges="1360002#1 -1360002#1">
+        <lane id=":1360047_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="141.86,194.11 129.12,192.95" outlineShape="141.68,196.10 128.83,194.93 129.30,190.96 126.31,190.68 125.95,194.67 128.93,194.94 129.30,190.96 142.05,192.12 144.04,192.30 142.05,192.12"/>
     </edge>
     <edge id=":1360047_w0" function="walkingarea">
-        <lane id=":1360047_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="121.26,278.95 118.27,278.67 136.99,280.39 134.00,280.11"/>
+        <lane id=":1360047_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="142.05,192.12 141.68,196.10 144.67,196.38 145.03,192.40 142.05,192.12 141.68,196.11"/>
     </edge>
-    <edge id=":1360049_0" function="internal">
-        <lane id=":1360049_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="88.18,143.73 84.18,143.67"/>
-        <lane id=":1360049_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="88.23,140.53 84.23,140.47"/>
+    <edge id=":1360047_w1" function="walkingarea">
+        <lane id=":1360047_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="128.93,194.94 129.30,190.95 126.31,190.68 125.95,194.67 128.93,194.94 129.30,190.96"/>
     </edge>
-    <edge id=":1360049_2" function="internal">
-        <lane id=":1360049_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="84.34,134.07 88.34,134.13"/>
-        <lane id=":1360049_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="84.29,137.27 88.29,137.33"/>
+    <edge id=":1360048_0" function="internal">
+        <lane id=":1360048_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="135.74,243.49 135.38,247.47"/>
+        <lane id=":1360048_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="132.56,243.19 132.19,247.18"/>
     </edge>
-    <edge id=":1360049_c0" function="crossing" crossingEdges="-1360003#0 1360003#0">
-        <lane id=":1360049_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="86.36,132.50 86.16,145.30" outlineShape="88.36,132.53 88.16,145.33 84.16,145.27 84.11,148.27 88.11,148.33 88.15,145.43 84.16,145.27 84.36,132.47 84.37,132.37"/>
+    <edge id=":1360048_2" function="internal">
+        <lane id=":1360048_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="125.82,246.60 126.18,242.61"/>
+        <lane id=":1360048_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="129.00,246.89 129.37,242.90"/>
     </edge>
-    <edge id=":1360049_c1" function="crossing" crossingEdges="1360003#1 -1360003#1">
-        <lane id=":1360049_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="86.16,145.30 86.36,132.50" outlineShape="84.15,145.37 84.36,132.47 88.36,132.53 84.36,132.47 88.36,132.53 88.16,145.33"/>
+    <edge id=":1360048_c0" function="crossing" crossingEdges="-1360002#1 1360002#1">
+        <lane id=":1360048_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="124.41,244.46 137.15,245.62" outlineShape="124.49,242.46 137.34,243.63 138.96,247.80 139.96,247.89 140.32,243.90 137.34,243.63 136.97,247.61 137.34,243.63 136.97,247.61 124.22,246.45 124.59,242.47 121.60,242.19 121.24,246.18 124.22,246.45"/>
+    </edge>
+    <edge id=":1360048_c1" function="crossing" crossingEdges="1360002#2 -1360002#2">
+        <lane id=":1360048_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="137.15,245.62 124.41,244.46" outlineShape="136.97,247.61 124.22,246.45 124.59,242.47 121.60,242.19 121.24,246.18 124.13,246.44 124.59,242.47 137.34,243.63 136.97,247.61 139.96,247.89 140.32,243.90 137.34,243.63"/>
+    </edge>
+    <edge id=":1360048_w0" function="walkingarea">
+        <lane id=":1360048_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="137.34,243.63 136.97,247.61 139.96,247.89 140.32,243.90 137.34,243.63 136.97,247.61"/>
+    </edge>
+    <edge id=":1360048_w1" function="walkingarea">
+        <lane id=":1360048_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="124.22,246.45 124.59,242.47 121.60,242.19 121.24,246.18 124.22,246.45 124.59,242.47"/>
     </edge>
     <edge id=":1360049_w0" function="walkingarea">
-        <lane id=":1360049_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="88.16,145.33 84.16,145.27 84.11,148.27 88.11,148.33 88.16,145.33 84.16,145.27"/>
+        <lane id=":1360049_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="121.26,278.95 118.27,278.68 136.99,280.38 134.00,280.11"/>
     </edge>
-    <edge id=":1360049_w1" function="walkingarea">
-        <lane id=":1360049_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="84.36,132.47 88.36,132.53 88.41,129.53 84.41,129.47 84.36,132.47 88.36,132.53"/>
+    <edge id=":1360051_0" function="internal">
+        <lane id=":1360051_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="88.18,143.73 84.18,143.67"/>
+        <lane id=":1360051_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="88.23,140.53 84.23,140.47"/>
     </edge>
-    <edge id=":1360050_w0" function="walkingarea">
-        <lane id=":1360050_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="0.10,131.10 0.15,128.10 -0.15,146.90 -0.10,143.90"/>
+    <edge id=":1360051_2" function="internal">
+        <lane id=":1360051_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="84.34,134.07 88.34,134.13"/>
+        <lane id=":1360051_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="84.29,137.27 88.29,137.33"/>
+    </edge>
+    <edge id=":1360051_c0" function="crossing" crossingEdges="-1360003#0 1360003#0">
+        <lane id=":1360051_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="86.36,132.50 86.16,145.30" outlineShape="88.36,132.53 88.16,145.33 84.12,147.27 84.11,148.27 88.11,148.33 88.16,145.33 84.16,145.27 88.16,145.33 84.16,145.27 84.36,132.47"/>
+    </edge>
+    <edge id=":1360051_c1" function="crossing" crossingEdges="1360003#1 -1360003#1">
+        <lane id=":1360051_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="86.16,145.30 86.36,132.50" outlineShape="84.16,145.27 84.37,132.37 88.36,132.53 88.41,129.53 84.41,129.47 84.36,132.47 88.36,132.53 88.16,145.33 88.12,147.33 88.16,145.33"/>
+    </edge>
+    <edge id=":1360051_w0" function="walkingarea">
+        <lane id=":1360051_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="88.16,145.33 84.16,145.27 84.11,148.27 88.11,148.33 88.16,145.33 84.16,145.27"/>
+    </edge>
+    <edge id=":1360051_w1" function="walkingarea">
+        <lane id=":1360051_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="84.36,132.47 88.36,132.53 88.41,129.53 84.41,129.47 84.36,132.47 88.36,132.53"/>
     </edge>
     <edge id=":1360052_0" function="internal">
-        <lane id=":1360052_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="150.30,84.46 149.94,88.44"/>
-        <lane id=":1360052_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="147.12,84.16 146.75,88.15"/>
+        <lane id=":1360052_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="35.65,142.88 31.65,142.82"/>
+        <lane id=":1360052_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="35.70,139.68 31.70,139.62"/>
     </edge>
     <edge id=":1360052_2" function="internal">
-        <lane id=":1360052_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="140.38,87.56 140.74,83.58"/>
-        <lane id=":1360052_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="143.56,87.86 143.93,83.87"/>
+        <lane id=":1360052_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="31.81,133.22 35.81,133.28"/>
+        <lane id=":1360052_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="31.76,136.42 35.76,136.48"/>
     </edge>
-    <edge id=":1360052_c0" function="crossing" crossingEdges="1360004#1 -1360004#1">
-        <lane id=":1360052_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="138.97,85.43 151.71,86.59" outlineShape="139.15,83.44 151.90,84.60 151.53,88.58 154.52,88.86 154.88,84.87 151.90,84.60 151.53,88.58 138.78,87.42 139.15,83.44 136.16,83.16 135.80,87.14 138.78,87.42"/>
+    <edge id=":1360052_c0" function="crossing" crossingEdges="-1360003#1 1360003#1">
+        <lane id=":1360052_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="33.83,131.65 33.63,144.45" outlineShape="35.83,131.68 35.62,144.58 31.63,144.42 31.58,147.42 35.58,147.48 35.63,144.48 31.63,144.42 31.83,131.62 31.87,129.62 31.83,131.62"/>
     </edge>
-    <edge id=":1360052_c1" function="crossing" crossingEdges="-1360004#0 1360004#0">
-        <lane id=":1360052_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="151.71,86.59 138.97,85.43" outlineShape="151.53,88.59 138.78,87.42 139.15,83.43 138.78,87.42 139.15,83.43 151.90,84.60"/>
+    <edge id=":1360052_c1" function="crossing" crossingEdges="1360003#2 -1360003#2">
+        <lane id=":1360052_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="33.63,144.45 33.83,131.65" outlineShape="31.63,144.42 31.83,131.62 35.83,131.58 35.88,128.68 31.88,128.62 31.83,131.62 35.83,131.68 31.83,131.62 35.83,131.68 35.63,144.48 31.63,144.42 31.58,147.42 35.58,147.48 35.63,144.48"/>
     </edge>
     <edge id=":1360052_w0" function="walkingarea">
-        <lane id=":1360052_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="151.90,84.60 151.53,88.59 154.52,88.86 154.88,84.87 151.90,84.60 151.53,88.58"/>
+        <lane id=":1360052_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="35.63,144.48 31.63,144.42 31.58,147.42 35.58,147.48 35.63,144.48 31.63,144.42"/>
     </edge>
     <edge id=":1360052_w1" function="walkingarea">
-        <lane id=":1360052_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="138.78,87.42 139.15,83.44 136.16,83.16 135.80,87.14 138.78,87.42 139.15,83.43"/>
+        <lane id=":1360052_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="31.83,131.62 35.83,131.68 35.88,128.68 31.88,128.62 31.83,131.62 35.83,131.68"/>
     </edge>
     <edge id=":1360053_w0" function="walkingarea">
-        <lane id=":1360053_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="159.57,0.58 162.56,0.86 143.84,-0.86 146.83,-0.58"/>
+        <lane id=":1360053_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="0.10,131.10 0.15,128.10 -0.15,146.90 -0.10,143.90"/>
+    </edge>
+    <edge id=":1360055_0" function="internal">
+        <lane id=":1360055_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="150.30,84.46 149.94,88.44"/>
+        <lane id=":1360055_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="147.12,84.16 146.75,88.15"/>
+    </edge>
+    <edge id=":1360055_2" function="internal">
+        <lane id=":1360055_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="140.38,87.56 140.74,83.58"/>
+        <lane id=":1360055_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="143.56,87.86 143.93,83.87"/>
+    </edge>
+    <edge id=":1360055_c0" function="crossing" crossingEdges="1360004#1 -1360004#1">
+        <lane id=":1360055_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="138.97,85.43 151.71,86.59" outlineShape="139.15,83.44 152.00,84.61 151.53,88.58 154.52,88.86 154.88,84.87 151.90,84.60 151.53,88.58 138.78,87.42 139.15,83.44 136.16,83.16 135.80,87.14 138.78,87.42"/>
+    </edge>
+    <edge id=":1360055_c1" function="crossing" crossingEdges="-1360004#0 1360004#0">
+        <lane id=":1360055_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="151.71,86.59 138.97,85.43" outlineShape="151.53,88.59 138.78,87.42 139.15,83.43 138.78,87.42 139.15,83.43 151.90,84.60"/>
+    </edge>
+    <edge id=":1360055_w0" function="walkingarea">
+        <lane id=":1360055_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="151.90,84.60 151.53,88.59 154.52,88.86 154.88,84.87 151.90,84.60 151.53,88.58"/>
+    </edge>
+    <edge id=":1360055_w1" function="walkingarea">
+        <lane id=":1360055_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="138.78,87.42 139.15,83.44 136.16,83.16 135.80,87.14 138.78,87.42 139.15,83.43"/>
+    </edge>
+    <edge id=":1360056_0" function="internal">
+        <lane id=":1360056_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="154.81,35.13 154.45,39.12"/>
+        <lane id=":1360056_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="151.63,34.84 151.26,38.83"/>
+    </edge>
+    <edge id=":1360056_2" function="internal">
+        <lane id=":1360056_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="144.89,38.24 145.25,34.26"/>
+        <lane id=":1360056_2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" shape="148.07,38.54 148.44,34.55"/>
+    </edge>
+    <edge id=":1360056_c0" function="crossing" crossingEdges="1360004#2 -1360004#2">
+        <lane id=":1360056_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="143.48,36.11 156.22,37.27" outlineShape="143.66,34.12 156.41,35.28 156.04,39.26 159.03,39.54 159.39,35.55 156.41,35.28 156.04,39.26 143.29,38.10 143.66,34.12 140.67,33.84 140.31,37.83 143.29,38.10"/>
+    </edge>
+    <edge id=":1360056_c1" function="crossing" crossingEdges="-1360004#1 1360004#1">
+        <lane id=":1360056_c1_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="156.22,37.27 143.48,36.11" outlineShape="156.04,39.26 143.29,38.10 141.67,33.93 140.67,33.84 140.31,37.83 143.29,38.10 143.66,34.12 143.29,38.10 143.66,34.12 156.41,35.28 156.04,39.26 159.03,39.54 159.39,35.55 156.41,35.28"/>
+    </edge>
+    <edge id=":1360056_w0" function="walkingarea">
+        <lane id=":1360056_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="156.41,35.28 156.04,39.26 159.03,39.54 159.39,35.55 156.41,35.28 156.04,39.26"/>
+    </edge>
+    <edge id=":1360056_w1" function="walkingarea">
+        <lane id=":1360056_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.33" width="4.00" shape="143.29,38.10 143.66,34.12 140.67,33.84 140.31,37.83 143.29,38.10 143.66,34.12"/>
+    </edge>
+    <edge id=":1360057_w0" function="walkingarea">
+        <lane id=":1360057_w0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="3.00" shape="159.57,0.58 162.56,0.85 143.84,-0.85 146.83,-0.58"/>
     </edge>
 
     <edge id="-1360001#0" from="1360043" to="1360000" name="Via roundabout 12 2" priority="12" type="highway.primary" shape="194.58,140.65 186.55,140.52 180.53,140.42">
@@ -190,39 +270,59 @@
         <lane id="-1360001#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.50" shape="192.55,142.22 186.52,142.12 184.06,142.08"/>
     </edge>
     <edge id="-1360001#1" from="1360044" to="1360043" name="Via roundabout 12 2" priority="12" type="highway.primary">
-        <lane id="-1360001#1_0" index="0" allow="pedestrian" speed="13.89" length="84.26" width="3.00" shape="280.70,149.95 196.45,148.58"/>
-        <lane id="-1360001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.26" shape="280.75,146.85 196.50,145.48"/>
-        <lane id="-1360001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.26" shape="280.80,143.65 196.55,142.28"/>
+        <lane id="-1360001#1_0" index="0" allow="pedestrian" speed="13.89" length="50.67" width="3.00" shape="247.11,149.41 196.45,148.58"/>
+        <lane id="-1360001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.67" shape="247.16,146.31 196.50,145.48"/>
+        <lane id="-1360001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.67" shape="247.21,143.11 196.55,142.28"/>
     </edge>
-    <edge id="-1360002#0" from="1360046" to="1360011" name="Via roundabout 12 3" priority="12" type="highway.primary" shape="135.49,193.53 136.22,185.56 136.77,179.59">
+    <edge id="-1360001#2" from="1360045" to="1360044" name="Via roundabout 12 2" priority="12" type="highway.primary">
+        <lane id="-1360001#2_0" index="0" allow="pedestrian" speed="13.89" length="29.59" width="3.00" shape="280.70,149.95 251.11,149.47"/>
+        <lane id="-1360001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.59" shape="280.75,146.85 251.16,146.37"/>
+        <lane id="-1360001#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.59" shape="280.80,143.65 251.21,143.17"/>
+    </edge>
+    <edge id="-1360002#0" from="1360047" to="1360011" name="Via roundabout 12 3" priority="12" type="highway.primary" shape="135.49,193.53 136.22,185.56 136.77,179.59">
         <lane id="-1360002#0_0" index="0" allow="pedestrian" speed="13.89" length="8.43" width="3.00" shape="127.81,190.82 128.35,184.84 128.58,182.42"/>
         <lane id="-1360002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.43" shape="130.89,191.10 131.44,185.12 131.66,182.71"/>
         <lane id="-1360002#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.43" shape="134.08,191.39 134.63,185.41 134.85,183.00"/>
     </edge>
-    <edge id="-1360002#1" from="1360047" to="1360046" name="Via roundabout 12 3" priority="12" type="highway.primary">
-        <lane id="-1360002#1_0" index="0" allow="pedestrian" speed="13.89" length="84.36" width="3.00" shape="119.76,278.81 127.44,194.80"/>
-        <lane id="-1360002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.36" shape="122.85,279.09 130.53,195.08"/>
-        <lane id="-1360002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.36" shape="126.04,279.38 133.71,195.38"/>
+    <edge id="-1360002#1" from="1360048" to="1360047" name="Via roundabout 12 3" priority="12" type="highway.primary">
+        <lane id="-1360002#1_0" index="0" allow="pedestrian" speed="13.89" length="47.72" width="3.00" shape="123.09,242.33 127.44,194.80"/>
+        <lane id="-1360002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.72" shape="126.18,242.61 130.53,195.08"/>
+        <lane id="-1360002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.72" shape="129.37,242.90 133.71,195.38"/>
     </edge>
-    <edge id="-1360003#0" from="1360049" to="1360021" name="Via roundabout 12 4" priority="12" type="highway.primary" shape="86.26,138.90 94.28,139.03 100.30,139.12">
+    <edge id="-1360002#2" from="1360049" to="1360048" name="Via roundabout 12 3" priority="12" type="highway.primary">
+        <lane id="-1360002#2_0" index="0" allow="pedestrian" speed="13.89" length="32.63" width="3.00" shape="119.76,278.81 122.73,246.31"/>
+        <lane id="-1360002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="32.63" shape="122.85,279.09 125.82,246.60"/>
+        <lane id="-1360002#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="32.63" shape="126.04,279.38 129.00,246.89"/>
+    </edge>
+    <edge id="-1360003#0" from="1360051" to="1360021" name="Via roundabout 12 4" priority="12" type="highway.primary" shape="86.26,138.90 94.28,139.03 100.30,139.12">
         <lane id="-1360003#0_0" index="0" allow="pedestrian" speed="13.89" length="8.47" width="3.00" shape="88.39,131.03 94.40,131.13 96.85,131.17"/>
         <lane id="-1360003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.47" shape="88.34,134.13 94.36,134.23 96.81,134.27"/>
         <lane id="-1360003#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.47" shape="88.29,137.33 94.31,137.43 96.76,137.47"/>
     </edge>
-    <edge id="-1360003#1" from="1360050" to="1360049" name="Via roundabout 12 4" priority="12" type="highway.primary">
-        <lane id="-1360003#1_0" index="0" allow="pedestrian" speed="13.89" length="84.27" width="3.00" shape="0.13,129.60 84.39,130.97"/>
-        <lane id="-1360003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.27" shape="0.08,132.70 84.34,134.07"/>
-        <lane id="-1360003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.27" shape="0.03,135.90 84.29,137.27"/>
+    <edge id="-1360003#1" from="1360052" to="1360051" name="Via roundabout 12 4" priority="12" type="highway.primary">
+        <lane id="-1360003#1_0" index="0" allow="pedestrian" speed="13.89" length="48.54" width="3.00" shape="35.86,130.18 84.39,130.97"/>
+        <lane id="-1360003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="48.54" shape="35.81,133.28 84.34,134.07"/>
+        <lane id="-1360003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="48.54" shape="35.76,136.48 84.29,137.27"/>
     </edge>
-    <edge id="-1360004#0" from="1360052" to="1360032" name="Via roundabout 12 5" priority="12" type="highway.primary" shape="145.34,86.01 144.61,93.97 144.06,99.94">
+    <edge id="-1360003#2" from="1360053" to="1360052" name="Via roundabout 12 4" priority="12" type="highway.primary">
+        <lane id="-1360003#2_0" index="0" allow="pedestrian" speed="13.89" length="31.73" width="3.00" shape="0.13,129.60 31.86,130.12"/>
+        <lane id="-1360003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="31.73" shape="0.08,132.70 31.81,133.22"/>
+        <lane id="-1360003#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="31.73" shape="0.03,135.90 31.76,136.42"/>
+    </edge>
+    <edge id="-1360004#0" from="1360055" to="1360032" name="Via roundabout 12 5" priority="12" type="highway.primary" shape="145.34,86.01 144.61,93.97 144.06,99.94">
         <lane id="-1360004#0_0" index="0" allow="pedestrian" speed="13.89" length="8.43" width="3.00" shape="153.02,88.72 152.48,94.69 152.25,97.12"/>
         <lane id="-1360004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.43" shape="149.94,88.44 149.39,94.41 149.17,96.84"/>
         <lane id="-1360004#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.43" shape="146.75,88.15 146.20,94.12 145.98,96.55"/>
     </edge>
-    <edge id="-1360004#1" from="1360053" to="1360052" name="Via roundabout 12 5" priority="12" type="highway.primary">
-        <lane id="-1360004#1_0" index="0" allow="pedestrian" speed="13.89" length="84.37" width="3.00" shape="161.07,0.72 153.39,84.74"/>
-        <lane id="-1360004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.37" shape="157.98,0.44 150.30,84.46"/>
-        <lane id="-1360004#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.37" shape="154.79,0.15 147.12,84.16"/>
+    <edge id="-1360004#1" from="1360056" to="1360055" name="Via roundabout 12 5" priority="12" type="highway.primary">
+        <lane id="-1360004#1_0" index="0" allow="pedestrian" speed="13.89" length="45.53" width="3.00" shape="157.54,39.40 153.39,84.74"/>
+        <lane id="-1360004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="45.53" shape="154.45,39.12 150.30,84.46"/>
+        <lane id="-1360004#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="45.53" shape="151.26,38.83 147.12,84.16"/>
+    </edge>
+    <edge id="-1360004#2" from="1360057" to="1360056" name="Via roundabout 12 5" priority="12" type="highway.primary">
+        <lane id="-1360004#2_0" index="0" allow="pedestrian" speed="13.89" length="34.84" width="3.00" shape="161.07,0.72 157.90,35.42"/>
+        <lane id="-1360004#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="34.84" shape="157.98,0.44 154.81,35.13"/>
+        <lane id="-1360004#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="34.84" shape="154.79,0.15 151.63,34.84"/>
     </edge>
     <edge id="1360000#0" from="1360000" to="1360011" name="Rotatoria Via roundabout 12 1" priority="11" type="highway.secondary" spreadType="center" shape="180.53,140.42 179.99,146.37 178.56,152.18 176.28,157.70 173.20,162.83 169.38,167.44 164.92,171.44 159.91,174.72 154.47,177.22 148.71,178.90 142.77,179.69 136.77,179.59">
         <lane id="1360000#0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="44.35" shape="180.46,151.16 180.08,152.68 177.71,158.42 174.51,163.76 170.54,168.55 165.90,172.71 160.69,176.12 155.03,178.72 149.04,180.47 147.45,180.68"/>
@@ -246,39 +346,59 @@
         <lane id="1360001#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.50" shape="184.11,138.88 186.58,138.92 192.61,139.02"/>
     </edge>
     <edge id="1360001#1" from="1360043" to="1360044" name="Via roundabout 12 2" priority="12" type="highway.primary">
-        <lane id="1360001#1_0" index="0" allow="pedestrian" speed="13.89" length="84.26" width="3.00" shape="196.71,132.78 280.96,134.15"/>
-        <lane id="1360001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.26" shape="196.66,135.88 280.91,137.25"/>
-        <lane id="1360001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.26" shape="196.61,139.08 280.86,140.45"/>
+        <lane id="1360001#1_0" index="0" allow="pedestrian" speed="13.89" length="50.67" width="3.00" shape="196.71,132.78 247.37,133.61"/>
+        <lane id="1360001#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.67" shape="196.66,135.88 247.32,136.71"/>
+        <lane id="1360001#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.67" shape="196.61,139.08 247.27,139.91"/>
     </edge>
-    <edge id="1360002#0" from="1360011" to="1360046" name="Via roundabout 12 3" priority="12" type="highway.primary" shape="136.77,179.59 136.22,185.56 135.49,193.53">
+    <edge id="1360001#2" from="1360044" to="1360045" name="Via roundabout 12 2" priority="12" type="highway.primary">
+        <lane id="1360001#2_0" index="0" allow="pedestrian" speed="13.89" length="29.59" width="3.00" shape="251.37,133.67 280.96,134.15"/>
+        <lane id="1360001#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.59" shape="251.32,136.77 280.91,137.25"/>
+        <lane id="1360001#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.59" shape="251.27,139.97 280.86,140.45"/>
+    </edge>
+    <edge id="1360002#0" from="1360011" to="1360047" name="Via roundabout 12 3" priority="12" type="highway.primary" shape="136.77,179.59 136.22,185.56 135.49,193.53">
         <lane id="1360002#0_0" index="0" allow="pedestrian" speed="13.89" length="8.43" width="3.00" shape="144.31,183.87 144.09,186.28 143.54,192.26"/>
         <lane id="1360002#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.43" shape="141.22,183.59 141.00,186.00 140.45,191.98"/>
         <lane id="1360002#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.43" shape="138.04,183.29 137.81,185.71 137.27,191.68"/>
     </edge>
-    <edge id="1360002#1" from="1360046" to="1360047" name="Via roundabout 12 3" priority="12" type="highway.primary">
-        <lane id="1360002#1_0" index="0" allow="pedestrian" speed="13.89" length="84.36" width="3.00" shape="143.18,196.24 135.50,280.25"/>
-        <lane id="1360002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.36" shape="140.09,195.96 132.41,279.97"/>
-        <lane id="1360002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.36" shape="136.90,195.67 129.22,279.68"/>
+    <edge id="1360002#1" from="1360047" to="1360048" name="Via roundabout 12 3" priority="12" type="highway.primary">
+        <lane id="1360002#1_0" index="0" allow="pedestrian" speed="13.89" length="47.72" width="3.00" shape="143.18,196.24 138.83,243.77"/>
+        <lane id="1360002#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.72" shape="140.09,195.96 135.74,243.49"/>
+        <lane id="1360002#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="47.72" shape="136.90,195.67 132.56,243.19"/>
     </edge>
-    <edge id="1360003#0" from="1360021" to="1360049" name="Via roundabout 12 4" priority="12" type="highway.primary" shape="100.30,139.12 94.28,139.03 86.26,138.90">
+    <edge id="1360002#2" from="1360048" to="1360049" name="Via roundabout 12 3" priority="12" type="highway.primary">
+        <lane id="1360002#2_0" index="0" allow="pedestrian" speed="13.89" length="32.63" width="3.00" shape="138.47,247.75 135.50,280.25"/>
+        <lane id="1360002#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="32.63" shape="135.38,247.47 132.41,279.97"/>
+        <lane id="1360002#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="32.63" shape="132.19,247.18 129.22,279.68"/>
+    </edge>
+    <edge id="1360003#0" from="1360021" to="1360051" name="Via roundabout 12 4" priority="12" type="highway.primary" shape="100.30,139.12 94.28,139.03 86.26,138.90">
         <lane id="1360003#0_0" index="0" allow="pedestrian" speed="13.89" length="8.48" width="3.00" shape="96.62,146.97 94.16,146.93 88.13,146.83"/>
         <lane id="1360003#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.48" shape="96.66,143.87 94.20,143.83 88.18,143.73"/>
         <lane id="1360003#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.48" shape="96.71,140.67 94.25,140.63 88.23,140.53"/>
     </edge>
-    <edge id="1360003#1" from="1360049" to="1360050" name="Via roundabout 12 4" priority="12" type="highway.primary">
-        <lane id="1360003#1_0" index="0" allow="pedestrian" speed="13.89" length="84.27" width="3.00" shape="84.13,146.77 -0.13,145.40"/>
-        <lane id="1360003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.27" shape="84.18,143.67 -0.08,142.30"/>
-        <lane id="1360003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.27" shape="84.23,140.47 -0.03,139.10"/>
+    <edge id="1360003#1" from="1360051" to="1360052" name="Via roundabout 12 4" priority="12" type="highway.primary">
+        <lane id="1360003#1_0" index="0" allow="pedestrian" speed="13.89" length="48.54" width="3.00" shape="84.13,146.77 35.60,145.98"/>
+        <lane id="1360003#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="48.54" shape="84.18,143.67 35.65,142.88"/>
+        <lane id="1360003#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="48.54" shape="84.23,140.47 35.70,139.68"/>
     </edge>
-    <edge id="1360004#0" from="1360032" to="1360052" name="Via roundabout 12 5" priority="12" type="highway.primary" shape="144.06,99.94 144.61,93.97 145.34,86.01">
+    <edge id="1360003#2" from="1360052" to="1360053" name="Via roundabout 12 4" priority="12" type="highway.primary">
+        <lane id="1360003#2_0" index="0" allow="pedestrian" speed="13.89" length="31.73" width="3.00" shape="31.60,145.92 -0.13,145.40"/>
+        <lane id="1360003#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="31.73" shape="31.65,142.82 -0.08,142.30"/>
+        <lane id="1360003#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="31.73" shape="31.70,139.62 -0.03,139.10"/>
+    </edge>
+    <edge id="1360004#0" from="1360032" to="1360055" name="Via roundabout 12 5" priority="12" type="highway.primary" shape="144.06,99.94 144.61,93.97 145.34,86.01">
         <lane id="1360004#0_0" index="0" allow="pedestrian" speed="13.89" length="8.43" width="3.00" shape="136.52,95.67 136.74,93.25 137.29,87.28"/>
         <lane id="1360004#0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.43" shape="139.61,95.96 139.83,93.53 140.38,87.56"/>
         <lane id="1360004#0_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.43" shape="142.79,96.25 143.02,93.82 143.56,87.86"/>
     </edge>
-    <edge id="1360004#1" from="1360052" to="1360053" name="Via roundabout 12 5" priority="12" type="highway.primary">
-        <lane id="1360004#1_0" index="0" allow="pedestrian" speed="13.89" length="84.37" width="3.00" shape="137.65,83.30 145.33,-0.72"/>
-        <lane id="1360004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.37" shape="140.74,83.58 148.42,-0.44"/>
-        <lane id="1360004#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="84.37" shape="143.93,83.87 151.61,-0.15"/>
+    <edge id="1360004#1" from="1360055" to="1360056" name="Via roundabout 12 5" priority="12" type="highway.primary">
+        <lane id="1360004#1_0" index="0" allow="pedestrian" speed="13.89" length="45.53" width="3.00" shape="137.65,83.30 141.80,37.96"/>
+        <lane id="1360004#1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="45.53" shape="140.74,83.58 144.89,38.24"/>
+        <lane id="1360004#1_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="45.53" shape="143.93,83.87 148.07,38.54"/>
+    </edge>
+    <edge id="1360004#2" from="1360056" to="1360057" name="Via roundabout 12 5" priority="12" type="highway.primary">
+        <lane id="1360004#2_0" index="0" allow="pedestrian" speed="13.89" length="34.84" width="3.00" shape="142.16,33.98 145.33,-0.72"/>
+        <lane id="1360004#2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="34.84" shape="145.25,34.26 148.42,-0.44"/>
+        <lane id="1360004#2_2" index="2" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="34.84" shape="148.44,34.55 151.61,-0.15"/>
     </edge>
 
     <junction id="1360000" type="priority" x="180.53" y="140.42" incLanes="-1360001#0_0 -1360001#0_1 -1360001#0_2 1360000#3_0 1360000#3_1 :1360000_w1_0" intLanes=":1360000_0_0 :1360000_0_1 :1360000_2_0 :1360000_2_1 :1360000_4_0 :1360000_4_1 :1360000_c0_0" shape="183.93,149.88 184.24,131.08 183.37,130.90 183.03,130.69 182.76,130.41 182.56,130.04 182.42,129.59 175.96,129.97 176.85,134.33 177.38,137.62 177.53,140.37 177.29,143.12 176.66,146.39 175.62,150.72 182.07,151.31 182.44,150.50 182.71,150.22 183.06,150.03 183.46,149.91">
@@ -325,8 +445,7 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1360044" type="dead_end" x="280.83" y="142.05" incLanes="1360001#1_0 1360001#1_1 1360001#1_2" intLanes="" shape="280.83,142.05 280.98,132.65 280.83,142.05"/>
-    <junction id="1360046" type="priority" x="135.49" y="193.53" incLanes="1360002#0_0 1360002#0_1 1360002#0_2 -1360002#1_0 -1360002#1_1 -1360002#1_2 :1360046_w1_0 :1360046_w0_0" intLanes=":1360046_0_0 :1360046_0_1 :1360046_2_0 :1360046_2_1 :1360046_c0_0 :1360046_c1_0" shape="145.03,192.40 126.31,190.68 125.95,194.67 144.67,196.38">
+    <junction id="1360044" type="priority" x="249.24" y="141.54" incLanes="-1360001#2_0 -1360001#2_1 -1360001#2_2 1360001#1_0 1360001#1_1 1360001#1_2 :1360044_w1_0 :1360044_w0_0" intLanes=":1360044_0_0 :1360044_0_1 :1360044_2_0 :1360044_2_1 :1360044_c0_0 :1360044_c1_0" shape="251.09,150.97 251.39,132.17 247.39,132.11 247.09,150.91">
         <request index="0" response="000000" foes="110000" cont="0"/>
         <request index="1" response="000000" foes="110000" cont="0"/>
         <request index="2" response="000000" foes="110000" cont="0"/>
@@ -334,8 +453,8 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1360047" type="dead_end" x="127.63" y="279.53" incLanes="1360002#1_0 1360002#1_1 1360002#1_2" intLanes="" shape="127.63,279.53 136.99,280.39 127.63,279.53"/>
-    <junction id="1360049" type="priority" x="86.26" y="138.90" incLanes="1360003#0_0 1360003#0_1 1360003#0_2 -1360003#1_0 -1360003#1_1 -1360003#1_2 :1360049_w1_0 :1360049_w0_0" intLanes=":1360049_0_0 :1360049_0_1 :1360049_2_0 :1360049_2_1 :1360049_c0_0 :1360049_c1_0" shape="88.11,148.33 88.41,129.53 84.41,129.47 84.11,148.27">
+    <junction id="1360045" type="dead_end" x="280.83" y="142.05" incLanes="1360001#2_0 1360001#2_1 1360001#2_2" intLanes="" shape="280.83,142.05 280.98,132.65 280.83,142.05"/>
+    <junction id="1360047" type="priority" x="135.49" y="193.53" incLanes="1360002#0_0 1360002#0_1 1360002#0_2 -1360002#1_0 -1360002#1_1 -1360002#1_2 :1360047_w1_0 :1360047_w0_0" intLanes=":1360047_0_0 :1360047_0_1 :1360047_2_0 :1360047_2_1 :1360047_c0_0 :1360047_c1_0" shape="145.03,192.40 126.31,190.68 125.95,194.67 144.67,196.38">
         <request index="0" response="000000" foes="110000" cont="0"/>
         <request index="1" response="000000" foes="110000" cont="0"/>
         <request index="2" response="000000" foes="110000" cont="0"/>
@@ -343,8 +462,7 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1360050" type="dead_end" x="0.00" y="137.50" incLanes="1360003#1_0 1360003#1_1 1360003#1_2" intLanes="" shape="0.00,137.50 -0.15,146.90 0.00,137.50"/>
-    <junction id="1360052" type="priority" x="145.34" y="86.01" incLanes="-1360004#1_0 -1360004#1_1 -1360004#1_2 1360004#0_0 1360004#0_1 1360004#0_2 :1360052_w1_0 :1360052_w0_0" intLanes=":1360052_0_0 :1360052_0_1 :1360052_2_0 :1360052_2_1 :1360052_c0_0 :1360052_c1_0" shape="154.88,84.87 136.16,83.16 135.80,87.14 154.52,88.86">
+    <junction id="1360048" type="priority" x="130.78" y="245.04" incLanes="1360002#1_0 1360002#1_1 1360002#1_2 -1360002#2_0 -1360002#2_1 -1360002#2_2 :1360048_w1_0 :1360048_w0_0" intLanes=":1360048_0_0 :1360048_0_1 :1360048_2_0 :1360048_2_1 :1360048_c0_0 :1360048_c1_0" shape="140.32,243.90 121.60,242.19 121.24,246.18 139.96,247.89">
         <request index="0" response="000000" foes="110000" cont="0"/>
         <request index="1" response="000000" foes="110000" cont="0"/>
         <request index="2" response="000000" foes="110000" cont="0"/>
@@ -352,24 +470,66 @@
         <request index="4" response="001111" foes="001111" cont="0"/>
         <request index="5" response="001111" foes="001111" cont="0"/>
     </junction>
-    <junction id="1360053" type="dead_end" x="153.20" y="0.00" incLanes="1360004#1_0 1360004#1_1 1360004#1_2" intLanes="" shape="153.20,-0.00 143.84,-0.86 153.20,-0.00"/>
+    <junction id="1360049" type="dead_end" x="127.63" y="279.53" incLanes="1360002#2_0 1360002#2_1 1360002#2_2" intLanes="" shape="127.63,279.53 136.99,280.38 127.63,279.53"/>
+    <junction id="1360051" type="priority" x="86.26" y="138.90" incLanes="1360003#0_0 1360003#0_1 1360003#0_2 -1360003#1_0 -1360003#1_1 -1360003#1_2 :1360051_w1_0 :1360051_w0_0" intLanes=":1360051_0_0 :1360051_0_1 :1360051_2_0 :1360051_2_1 :1360051_c0_0 :1360051_c1_0" shape="88.11,148.33 88.41,129.53 84.41,129.47 84.11,148.27">
+        <request index="0" response="000000" foes="110000" cont="0"/>
+        <request index="1" response="000000" foes="110000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000000" foes="110000" cont="0"/>
+        <request index="4" response="001111" foes="001111" cont="0"/>
+        <request index="5" response="001111" foes="001111" cont="0"/>
+    </junction>
+    <junction id="1360052" type="priority" x="33.73" y="138.05" incLanes="1360003#1_0 1360003#1_1 1360003#1_2 -1360003#2_0 -1360003#2_1 -1360003#2_2 :1360052_w1_0 :1360052_w0_0" intLanes=":1360052_0_0 :1360052_0_1 :1360052_2_0 :1360052_2_1 :1360052_c0_0 :1360052_c1_0" shape="35.58,147.48 35.88,128.68 31.88,128.62 31.58,147.42">
+        <request index="0" response="000000" foes="110000" cont="0"/>
+        <request index="1" response="000000" foes="110000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000000" foes="110000" cont="0"/>
+        <request index="4" response="001111" foes="001111" cont="0"/>
+        <request index="5" response="001111" foes="001111" cont="0"/>
+    </junction>
+    <junction id="1360053" type="dead_end" x="0.00" y="137.50" incLanes="1360003#2_0 1360003#2_1 1360003#2_2" intLanes="" shape="-0.00,137.50 -0.15,146.90 -0.00,137.50"/>
+    <junction id="1360055" type="priority" x="145.34" y="86.01" incLanes="-1360004#1_0 -1360004#1_1 -1360004#1_2 1360004#0_0 1360004#0_1 1360004#0_2 :1360055_w1_0 :1360055_w0_0" intLanes=":1360055_0_0 :1360055_0_1 :1360055_2_0 :1360055_2_1 :1360055_c0_0 :1360055_c1_0" shape="154.88,84.87 136.16,83.16 135.80,87.14 154.52,88.86">
+        <request index="0" response="000000" foes="110000" cont="0"/>
+        <request index="1" response="000000" foes="110000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000000" foes="110000" cont="0"/>
+        <request index="4" response="001111" foes="001111" cont="0"/>
+        <request index="5" response="001111" foes="001111" cont="0"/>
+    </junction>
+    <junction id="1360056" type="priority" x="149.85" y="36.69" incLanes="-1360004#2_0 -1360004#2_1 -1360004#2_2 1360004#1_0 1360004#1_1 1360004#1_2 :1360056_w1_0 :1360056_w0_0" intLanes=":1360056_0_0 :1360056_0_1 :1360056_2_0 :1360056_2_1 :1360056_c0_0 :1360056_c1_0" shape="159.39,35.55 140.67,33.84 140.31,37.83 159.03,39.54">
+        <request index="0" response="000000" foes="110000" cont="0"/>
+        <request index="1" response="000000" foes="110000" cont="0"/>
+        <request index="2" response="000000" foes="110000" cont="0"/>
+        <request index="3" response="000000" foes="110000" cont="0"/>
+        <request index="4" response="001111" foes="001111" cont="0"/>
+        <request index="5" response="001111" foes="001111" cont="0"/>
+    </junction>
+    <junction id="1360057" type="dead_end" x="153.20" y="0.00" incLanes="1360004#2_0 1360004#2_1 1360004#2_2" intLanes="" shape="153.20,0.00 143.84,-0.85 153.20,0.00"/>
 
     <connection from="-1360001#0" to="1360000#0" fromLane="1" toLane="0" via=":1360000_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1360001#0" to="1360000#0" fromLane="2" toLane="1" via=":1360000_0_1" dir="r" state="m" visibility="9.00"/>
     <connection from="-1360001#1" to="-1360001#0" fromLane="1" toLane="1" via=":1360043_0_0" dir="s" state="M"/>
     <connection from="-1360001#1" to="-1360001#0" fromLane="2" toLane="2" via=":1360043_0_1" dir="s" state="M"/>
+    <connection from="-1360001#2" to="-1360001#1" fromLane="1" toLane="1" via=":1360044_0_0" dir="s" state="M"/>
+    <connection from="-1360001#2" to="-1360001#1" fromLane="2" toLane="2" via=":1360044_0_1" dir="s" state="M"/>
     <connection from="-1360002#0" to="1360000#1" fromLane="1" toLane="0" via=":1360011_4_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1360002#0" to="1360000#1" fromLane="2" toLane="1" via=":1360011_4_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1360002#1" to="-1360002#0" fromLane="1" toLane="1" via=":1360046_2_0" dir="s" state="M"/>
-    <connection from="-1360002#1" to="-1360002#0" fromLane="2" toLane="2" via=":1360046_2_1" dir="s" state="M"/>
+    <connection from="-1360002#1" to="-1360002#0" fromLane="1" toLane="1" via=":1360047_2_0" dir="s" state="M"/>
+    <connection from="-1360002#1" to="-1360002#0" fromLane="2" toLane="2" via=":1360047_2_1" dir="s" state="M"/>
+    <connection from="-1360002#2" to="-1360002#1" fromLane="1" toLane="1" via=":1360048_2_0" dir="s" state="M"/>
+    <connection from="-1360002#2" to="-1360002#1" fromLane="2" toLane="2" via=":1360048_2_1" dir="s" state="M"/>
     <connection from="-1360003#0" to="1360000#2" fromLane="1" toLane="0" via=":1360021_4_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1360003#0" to="1360000#2" fromLane="2" toLane="1" via=":1360021_4_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1360003#1" to="-1360003#0" fromLane="1" toLane="1" via=":1360049_2_0" dir="s" state="M"/>
-    <connection from="-1360003#1" to="-1360003#0" fromLane="2" toLane="2" via=":1360049_2_1" dir="s" state="M"/>
+    <connection from="-1360003#1" to="-1360003#0" fromLane="1" toLane="1" via=":1360051_2_0" dir="s" state="M"/>
+    <connection from="-1360003#1" to="-1360003#0" fromLane="2" toLane="2" via=":1360051_2_1" dir="s" state="M"/>
+    <connection from="-1360003#2" to="-1360003#1" fromLane="1" toLane="1" via=":1360052_2_0" dir="s" state="M"/>
+    <connection from="-1360003#2" to="-1360003#1" fromLane="2" toLane="2" via=":1360052_2_1" dir="s" state="M"/>
     <connection from="-1360004#0" to="1360000#3" fromLane="1" toLane="0" via=":1360032_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="-1360004#0" to="1360000#3" fromLane="2" toLane="1" via=":1360032_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="-1360004#1" to="-1360004#0" fromLane="1" toLane="1" via=":1360052_0_0" dir="s" state="M"/>
-    <connection from="-1360004#1" to="-1360004#0" fromLane="2" toLane="2" via=":1360052_0_1" dir="s" state="M"/>
+    <connection from="-1360004#1" to="-1360004#0" fromLane="1" toLane="1" via=":1360055_0_0" dir="s" state="M"/>
+    <connection from="-1360004#1" to="-1360004#0" fromLane="2" toLane="2" via=":1360055_0_1" dir="s" state="M"/>
+    <connection from="-1360004#2" to="-1360004#1" fromLane="1" toLane="1" via=":1360056_0_0" dir="s" state="M"/>
+    <connection from="-1360004#2" to="-1360004#1" fromLane="2" toLane="2" via=":1360056_0_1" dir="s" state="M"/>
     <connection from="1360000#0" to="1360002#0" fromLane="0" toLane="1" via=":1360011_0_0" dir="r" state="m"/>
     <connection from="1360000#0" to="1360002#0" fromLane="0" toLane="2" via=":1360011_0_1" dir="r" state="m"/>
     <connection from="1360000#0" to="1360000#1" fromLane="0" toLane="0" via=":1360011_2_0" dir="s" state="M"/>
@@ -388,12 +548,20 @@
     <connection from="1360000#3" to="1360000#0" fromLane="1" toLane="1" via=":1360000_4_1" dir="s" state="M"/>
     <connection from="1360001#0" to="1360001#1" fromLane="1" toLane="1" via=":1360043_2_0" dir="s" state="M"/>
     <connection from="1360001#0" to="1360001#1" fromLane="2" toLane="2" via=":1360043_2_1" dir="s" state="M"/>
-    <connection from="1360002#0" to="1360002#1" fromLane="1" toLane="1" via=":1360046_0_0" dir="s" state="M"/>
-    <connection from="1360002#0" to="1360002#1" fromLane="2" toLane="2" via=":1360046_0_1" dir="s" state="M"/>
-    <connection from="1360003#0" to="1360003#1" fromLane="1" toLane="1" via=":1360049_0_0" dir="s" state="M"/>
-    <connection from="1360003#0" to="1360003#1" fromLane="2" toLane="2" via=":1360049_0_1" dir="s" state="M"/>
-    <connection from="1360004#0" to="1360004#1" fromLane="1" toLane="1" via=":1360052_2_0" dir="s" state="M"/>
-    <connection from="1360004#0" to="1360004#1" fromLane="2" toLane="2" via=":1360052_2_1" dir="s" state="M"/>
+    <connection from="1360001#1" to="1360001#2" fromLane="1" toLane="1" via=":1360044_2_0" dir="s" state="M"/>
+    <connection from="1360001#1" to="1360001#2" fromLane="2" toLane="2" via=":1360044_2_1" dir="s" state="M"/>
+    <connection from="1360002#0" to="1360002#1" fromLane="1" toLane="1" via=":1360047_0_0" dir="s" state="M"/>
+    <connection from="1360002#0" to="1360002#1" fromLane="2" toLane="2" via=":1360047_0_1" dir="s" state="M"/>
+    <connection from="1360002#1" to="1360002#2" fromLane="1" toLane="1" via=":1360048_0_0" dir="s" state="M"/>
+    <connection from="1360002#1" to="1360002#2" fromLane="2" toLane="2" via=":1360048_0_1" dir="s" state="M"/>
+    <connection from="1360003#0" to="1360003#1" fromLane="1" toLane="1" via=":1360051_0_0" dir="s" state="M"/>
+    <connection from="1360003#0" to="1360003#1" fromLane="2" toLane="2" via=":1360051_0_1" dir="s" state="M"/>
+    <connection from="1360003#1" to="1360003#2" fromLane="1" toLane="1" via=":1360052_0_0" dir="s" state="M"/>
+    <connection from="1360003#1" to="1360003#2" fromLane="2" toLane="2" via=":1360052_0_1" dir="s" state="M"/>
+    <connection from="1360004#0" to="1360004#1" fromLane="1" toLane="1" via=":1360055_2_0" dir="s" state="M"/>
+    <connection from="1360004#0" to="1360004#1" fromLane="2" toLane="2" via=":1360055_2_1" dir="s" state="M"/>
+    <connection from="1360004#1" to="1360004#2" fromLane="1" toLane="1" via=":1360056_2_0" dir="s" state="M"/>
+    <connection from="1360004#1" to="1360004#2" fromLane="2" toLane="2" via=":1360056_2_1" dir="s" state="M"/>
 
     <connection from=":1360000_0" to="1360000#0" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":1360000_0" to="1360000#0" fromLane="1" toLane="1" dir="r" state="M"/>
@@ -423,18 +591,34 @@
     <connection from=":1360043_0" to="-1360001#0" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":1360043_2" to="1360001#1" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":1360043_2" to="1360001#1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1360046_0" to="1360002#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1360046_0" to="1360002#1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1360046_2" to="-1360002#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1360046_2" to="-1360002#0" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1360049_0" to="1360003#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1360049_0" to="1360003#1" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1360049_2" to="-1360003#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1360049_2" to="-1360003#0" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1360052_0" to="-1360004#0" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1360052_0" to="-1360004#0" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":1360052_2" to="1360004#1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":1360052_2" to="1360004#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360044_0" to="-1360001#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360044_0" to="-1360001#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360044_2" to="1360001#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360044_2" to="1360001#2" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360047_0" to="1360002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360047_0" to="1360002#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360047_2" to="-1360002#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360047_2" to="-1360002#0" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360048_0" to="1360002#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360048_0" to="1360002#2" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360048_2" to="-1360002#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360048_2" to="-1360002#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360051_0" to="1360003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360051_0" to="1360003#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360051_2" to="-1360003#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360051_2" to="-1360003#0" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360052_0" to="1360003#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360052_0" to="1360003#2" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360052_2" to="-1360003#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360052_2" to="-1360003#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360055_0" to="-1360004#0" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360055_0" to="-1360004#0" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360055_2" to="1360004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360055_2" to="1360004#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360056_0" to="-1360004#1" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360056_0" to="-1360004#1" fromLane="1" toLane="2" dir="s" state="M"/>
+    <connection from=":1360056_2" to="1360004#2" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":1360056_2" to="1360004#2" fromLane="1" toLane="2" dir="s" state="M"/>
 
     <connection from=":1360000_c0" to=":1360000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="-1360001#0" to=":1360000_w0" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -460,38 +644,70 @@
     <connection from=":1360043_w1" to=":1360043_c0" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1360043_w1" to="1360001#1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="1360001#0" to=":1360043_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360044_c0" to=":1360044_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360044_c1" to=":1360044_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360044_w0" to=":1360044_c1" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":1360044_w0" to="-1360001#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1360001#1" to=":1360044_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360046_c0" to=":1360046_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360046_c1" to=":1360046_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360046_w0" to=":1360046_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1360046_w0" to="1360002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1360002#0" to=":1360046_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360046_w1" to=":1360046_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1360046_w1" to="-1360002#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1360002#1" to=":1360046_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360047_w0" to="-1360002#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1360002#1" to=":1360047_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360049_c0" to=":1360049_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360049_c1" to=":1360049_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360049_w0" to=":1360049_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1360049_w0" to="1360003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1360003#0" to=":1360049_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360049_w1" to=":1360049_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1360049_w1" to="-1360003#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1360003#1" to=":1360049_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360050_w0" to="-1360003#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1360003#1" to=":1360050_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1360001#2" to=":1360044_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360044_w1" to=":1360044_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360044_w1" to="1360001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360001#1" to=":1360044_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360045_w0" to="-1360001#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360001#2" to=":1360045_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360047_c0" to=":1360047_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360047_c1" to=":1360047_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360047_w0" to=":1360047_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360047_w0" to="1360002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360002#0" to=":1360047_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360047_w1" to=":1360047_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360047_w1" to="-1360002#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1360002#1" to=":1360047_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360048_c0" to=":1360048_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360048_c1" to=":1360048_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360048_w0" to=":1360048_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360048_w0" to="1360002#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360002#1" to=":1360048_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360048_w1" to=":1360048_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360048_w1" to="-1360002#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1360002#2" to=":1360048_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360049_w0" to="-1360002#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360002#2" to=":1360049_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360051_c0" to=":1360051_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360051_c1" to=":1360051_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360051_w0" to=":1360051_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360051_w0" to="1360003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360003#0" to=":1360051_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360051_w1" to=":1360051_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360051_w1" to="-1360003#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1360003#1" to=":1360051_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1360052_c0" to=":1360052_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1360052_c1" to=":1360052_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1360052_w0" to=":1360052_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1360052_w0" to="-1360004#0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="-1360004#1" to=":1360052_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360052_w0" to="1360003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360003#1" to=":1360052_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":1360052_w1" to=":1360052_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":1360052_w1" to="1360004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1360004#0" to=":1360052_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":1360053_w0" to="-1360004#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="1360004#1" to=":1360053_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360052_w1" to="-1360003#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1360003#2" to=":1360052_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360053_w0" to="-1360003#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360003#2" to=":1360053_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360055_c0" to=":1360055_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360055_c1" to=":1360055_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360055_w0" to=":1360055_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360055_w0" to="-1360004#0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1360004#1" to=":1360055_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360055_w1" to=":1360055_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360055_w1" to="1360004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360004#0" to=":1360055_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360056_c0" to=":1360056_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360056_c1" to=":1360056_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360056_w0" to=":1360056_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360056_w0" to="-1360004#1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="-1360004#2" to=":1360056_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360056_w1" to=":1360056_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":1360056_w1" to="1360004#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360004#1" to=":1360056_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":1360057_w0" to="-1360004#2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="1360004#2" to=":1360057_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <roundabout nodes="1360000 1360011 1360021 1360032" edges="1360000#0 1360000#1 1360000#2 1360000#3"/>
 
 </net>

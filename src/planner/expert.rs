@@ -636,6 +636,7 @@ impl Expert {
             obs,
             p.leader_look_m,
             obs.params.width_m / 2.0 + p.leader_corridor_pad_m,
+            true,
         ) {
             out.leaders.push(l);
         }

@@ -8,7 +8,15 @@ use crate::sim::Observation;
 const MERGE_ANGLE_RAD: f64 = 0.8;
 
 /// The gap to the nearest agent ahead in the route corridor, and its speed along the route.
-pub fn leader_gap(obs: &Observation<'_>, look_m: f64, half_width_m: f64) -> Option<(f64, f64)> {
+/// With `pass_static`, a static obstacle that only pokes a corner into the corridor (a car parked
+/// half on the kerb, on a bend) is no leader: the caller's footprint check steers past it, or
+/// stops short of it where nothing gets past.
+pub fn leader_gap(
+    obs: &Observation<'_>,
+    look_m: f64,
+    half_width_m: f64,
+    pass_static: bool,
+) -> Option<(f64, f64)> {
     let line = &obs.route.centerline;
     let ego = obs.ego.position();
     let mut best: Option<(f64, f64)> = None;
@@ -26,6 +34,8 @@ pub fn leader_gap(obs: &Observation<'_>, look_m: f64, half_width_m: f64) -> Opti
         let route_heading = line.heading_at(f.s_m);
         let gap = if f.d_m.abs() - a.width_m / 2.0 <= half_width_m {
             f.s_m - obs.progress_m - obs.params.length_m / 2.0 - a.length_m / 2.0
+        } else if pass_static && a.class == crate::traffic::AgentClass::Static {
+            continue;
         } else if wrap_angle(a.heading_rad - route_heading).abs() > MERGE_ANGLE_RAD {
             // Crossing traffic (a car nosing up to its yield line) is the junction logic's
             // business: waiting for it here would deadlock with it.

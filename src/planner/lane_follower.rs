@@ -69,7 +69,7 @@ impl Driver for LaneFollower {
             min_gap_m: self.min_gap_m,
             comfortable_decel_mps2: 2.0,
         };
-        let accel = match leader_gap(obs, 60.0, self.corridor_half_width_m) {
+        let accel = match leader_gap(obs, 60.0, self.corridor_half_width_m, false) {
             Some((gap_m, lead_mps)) => idm.accel_mps2(v, v0, gap_m, lead_mps),
             None => Idm::free_road_accel_mps2(v, v0),
         };

@@ -16,6 +16,9 @@ use crate::osm::{BBox, M_PER_DEG_LAT, Node, OsmData, Tags, Way};
 /// Half the side of a scenario tile, metres. Roads stay 10 m inside it.
 pub const TILE_HALF_M: f64 = 150.0;
 const ARM_M: f64 = 140.0;
+/// An unmarked mid-block crossing keeps this far from a street's ends, junctions and tagged
+/// nodes, m.
+const UNMARKED_CLEAR_M: f64 = 30.0;
 const TILE_PITCH_M: f64 = 420.0;
 const PARMA_ID_ORIGIN: (f64, f64) = (44.812, 10.296); // lat, lon of the first ID tile
 const PARMA_OOD_ORIGIN: (f64, f64) = (44.770, 10.372);
@@ -133,11 +136,16 @@ impl Tile<'_> {
         road: Road,
         extra: &[(&str, &str)],
     ) -> Vec<i64> {
+        let name = self.street_name();
+        let points = if road.sidewalk {
+            self.with_unmarked_crossing(points, &name)
+        } else {
+            points.to_vec()
+        };
         let ids: Vec<i64> = points
             .iter()
             .map(|(p, id)| id.unwrap_or_else(|| self.node(*p, &[])))
             .collect();
-        let name = self.street_name();
         let mut tags = road.tags(&name);
         tags.extend(
             extra
@@ -146,6 +154,50 @@ impl Tile<'_> {
         );
         self.way(ids.clone(), tags);
         ids
+    }
+
+    /// `points` with an unmarked crossing node (`crossing=unmarked`) inserted mid-block, where
+    /// pedestrians cross with no marking and no priority: they wait for a gap, and drivers see
+    /// them step out away from any crosswalk. Its place along the street is drawn from the street's
+    /// name, at least `UNMARKED_CLEAR_M` from either end and from every node the caller gave (junctions,
+    /// signs, crossings). Streets too
+    /// short for that get none.
+    fn with_unmarked_crossing(
+        &mut self,
+        points: &[(P, Option<i64>)],
+        name: &str,
+    ) -> Vec<(P, Option<i64>)> {
+        let mut arc = vec![0.0];
+        for w in points.windows(2) {
+            let d = ((w[1].0.0 - w[0].0.0).powi(2) + (w[1].0.1 - w[0].0.1).powi(2)).sqrt();
+            arc.push(arc.last().copied().unwrap_or(0.0) + d);
+        }
+        let total = arc.last().copied().unwrap_or(0.0);
+        let keep_clear: Vec<f64> = points
+            .iter()
+            .zip(&arc)
+            .filter(|((_, id), _)| id.is_some())
+            .map(|(_, s)| *s)
+            .collect();
+        let mut rng = crate::rng::SplitMix64::from_name(&format!("{}/{name}", self.prefix));
+        let (lo, hi) = (UNMARKED_CLEAR_M, total - UNMARKED_CLEAR_M);
+        if hi <= lo {
+            return points.to_vec();
+        }
+        let at = rng.range(lo, hi);
+        if keep_clear.iter().any(|s| (s - at).abs() < UNMARKED_CLEAR_M) {
+            return points.to_vec();
+        }
+        let Some(i) = arc.windows(2).position(|w| w[0] < at && at < w[1]) else {
+            return points.to_vec();
+        };
+        let f = (at - arc[i]) / (arc[i + 1] - arc[i]);
+        let (a, b) = (points[i].0, points[i + 1].0);
+        let p = (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1));
+        let id = self.node(p, &[("highway", "crossing"), ("crossing", "unmarked")]);
+        let mut out = points.to_vec();
+        out.insert(i + 1, (p, Some(id)));
+        out
     }
 
     /// A straight arm from junction node `from` (at `origin`) out to `ARM_M` at `angle_rad`, with

@@ -194,19 +194,22 @@ fn a_car_on_the_minor_arm_yields_to_the_ego_on_the_priority_road() {
 #[test]
 fn driving_into_a_stopped_car_is_a_collision_at_the_right_step() {
     let loaded = quiet("parma_street_01");
-    let route = common::route(&loaded, "r00");
+    let route = common::route(&loaded, "r01");
     let first = route.edges[0].clone();
     let map = &loaded.map;
-    let lane_index = map
+    let lane = map
         .edge(map.edge_by_name(&first).expect("edge"))
         .lanes
         .iter()
         .map(|l| map.lane(*l))
         .find(|l| l.for_vehicles)
-        .expect("vehicle lane")
-        .index;
-    // A car standing in the lane with its front 120 m along; the ego's centre starts at 20 m
-    // and it cruises at 10 m/s (0.5 m a step) without braking.
+        .expect("vehicle lane");
+    let lane_index = lane.index;
+    // A car standing in the lane with its front 120 m along the route's first edge (the one
+    // the street's mid-block crossing leaves long); the ego's centre starts at 20 m and it
+    // cruises at 10 m/s (0.5 m a step) without braking.
+    let front_m = (lane.length_m - 2.0).floor().min(120.0);
+    assert!(front_m > 60.0, "{first} is {} m long", lane.length_m);
     let mut trace = Trace::default();
     let outcome = drive(
         &loaded,
@@ -223,7 +226,7 @@ fn driving_into_a_stopped_car_is_a_collision_at_the_right_step() {
                     .add_route("block", std::slice::from_ref(&first))
                     .expect("route");
                 t.sumo()
-                    .add_stopped_vehicle("blocker", "block", &first, lane_index, 120.0)
+                    .add_stopped_vehicle("blocker", "block", &first, lane_index, front_m)
                     .expect("add");
             }
         },
@@ -232,10 +235,10 @@ fn driving_into_a_stopped_car_is_a_collision_at_the_right_step() {
         panic!("expected a collision, got {outcome:?}")
     };
     assert_eq!(with, "blocker");
-    // DEFAULT_VEHTYPE is 5 m long, so the blocker's rear is at 115 m: contact when the ego's front
-    // (its centre plus half its length, 0.5 m further each step) reaches it; 186 for the SUV.
+    // DEFAULT_VEHTYPE is 5 m long, so the blocker's rear is 5 m behind its front: contact when the
+    // ego's front (its centre plus half its length, 0.5 m further each step) reaches it.
     let half_m = VehicleParams::mid_size_suv().length_m / 2.0;
-    let contact = ((115.0 - 20.0 - half_m) / 0.5).ceil() as u64;
+    let contact = ((front_m - 5.0 - 20.0 - half_m) / 0.5).ceil() as u64;
     let (last_step, _, _) = trace.steps.last().expect("steps");
     assert!(
         (contact - 1..=contact + 1).contains(last_step),

@@ -453,6 +453,9 @@ fn a_fixed_initial_condition_with_an_obstacle_in_a_lane_of_the_route_has_the_exp
     );
     // The ego went by it: from behind it to beyond it along the route.
     let along = route.centerline.project(at).s_m;
-    assert!(log.seen.first().unwrap().0 < along - 5.0);
-    assert!(log.seen.last().unwrap().0 > along + 5.0);
+    let (first, last) = (log.seen[0].0, log.seen[log.seen.len() - 1].0);
+    assert!(
+        first < along - 5.0 && last > along + 5.0,
+        "the ego went from {first:.1} m to {last:.1} m, the obstacle stands at {along:.1} m"
+    );
 }

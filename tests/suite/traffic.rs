@@ -131,3 +131,106 @@ fn an_obstacle_in_a_lane_stands_in_the_lane_it_names_and_sumo_drives_around_it()
     }
     assert!(passed_by > 0, "no car passed the obstacle");
 }
+
+#[test]
+fn pedestrians_cross_mid_block_where_nothing_is_marked_in_both_directions() {
+    // The extract's streets have unmarked crossings (`crossing=unmarked`) mid-block: SUMO keeps
+    // their junction ids, and pedestrians there have no priority (they wait for a gap).
+    let osm = flowsim::osm::OsmData::read_xml(&common::root().join("osm/parma.osm")).expect("osm");
+    let unmarked: std::collections::BTreeSet<String> = osm
+        .nodes
+        .iter()
+        .filter(|(_, n)| n.tags.get("crossing").is_some_and(|v| v == "unmarked"))
+        .map(|(id, _)| id.to_string())
+        .collect();
+    let mut l = loaded("parma_street_01");
+    l.scenario.traffic.pedestrians_per_hour = 3000.0;
+    let crossings: Vec<flowsim::map::LaneId> = l
+        .map
+        .edges
+        .iter()
+        .filter(|e| e.function == flowsim::map::EdgeFunction::Crossing)
+        .filter(|e| {
+            let junction = e.sumo_id[1..].rsplit_once("_c").map(|(j, _)| j);
+            junction.is_some_and(|j| unmarked.contains(j))
+        })
+        .flat_map(|e| e.lanes.iter().copied())
+        .collect();
+    assert!(
+        !crossings.is_empty(),
+        "parma_street_01 has no unmarked crossing"
+    );
+    let rt = Runtime::discover().expect("runtime");
+    let mut traffic =
+        SumoTraffic::start(&rt, &common::root(), &l.scenario, &l.map, 11, 400.0).expect("SUMO");
+    // Per (pedestrian, crossing lane): the first and last arc length seen on it.
+    let mut walked: BTreeMap<(String, usize), (f64, f64)> = BTreeMap::new();
+    for _ in 0..6000 {
+        let frame = traffic.step(None).expect("step");
+        for a in frame
+            .agents
+            .iter()
+            .filter(|a| a.class == flowsim::traffic::AgentClass::Pedestrian)
+        {
+            for (i, c) in crossings.iter().enumerate() {
+                let lane = l.map.lane(*c);
+                let f = lane.shape.project(a.center);
+                if f.d_m.abs() < lane.width_m / 2.0 && f.s_m > 0.5 && f.s_m < lane.length_m - 0.5 {
+                    let e = walked.entry((a.id.clone(), i)).or_insert((f.s_m, f.s_m));
+                    e.1 = f.s_m;
+                }
+            }
+        }
+    }
+    let forward = walked.values().filter(|(a, b)| b - a > 2.0).count();
+    let backward = walked.values().filter(|(a, b)| a - b > 2.0).count();
+    assert!(
+        forward >= 2 && backward >= 2,
+        "{forward} crossed one way, {backward} the other: {walked:?}"
+    );
+}
+
+#[test]
+fn no_background_vehicle_drives_through_a_roadside_obstacle() {
+    // A roadside obstacle stands half on the kerb, 0.3 m into the rightmost lane. SUMO does not
+    // know it; its vehicles keep to their lane centres, which leaves room beside it (a truck,
+    // 2.55 m wide in a 3.2 m lane, keeps 0.03 m). Pedestrians on the 3 m sidewalk may still
+    // walk through its kerb half: SUMO's pedestrians have no static obstacles.
+    let mut hits = BTreeMap::new();
+    let mut near = 0;
+    for name in [
+        "parma_crossroad_02",
+        "parma_roundabout_03",
+        "parma_tjunction_02",
+    ] {
+        let mut l = loaded(name);
+        for d in &mut l.scenario.traffic.density {
+            d.vehicles_per_hour *= 2.0;
+        }
+        let rt = Runtime::discover().expect("runtime");
+        let mut traffic =
+            SumoTraffic::start(&rt, &common::root(), &l.scenario, &l.map, 5, 300.0).expect("SUMO");
+        for k in 0..5000 {
+            let frame = traffic.step(None).expect("step");
+            let (statics, moving): (Vec<_>, Vec<_>) = frame
+                .agents
+                .iter()
+                .partition(|a| a.class == flowsim::traffic::AgentClass::Static);
+            assert!(!statics.is_empty(), "{name}: no roadside obstacle");
+            for o in &statics {
+                for a in moving
+                    .iter()
+                    .filter(|a| !matches!(a.class, flowsim::traffic::AgentClass::Pedestrian))
+                {
+                    near += usize::from((a.center - o.center).norm() < 6.0);
+                    if a.footprint().intersects(&o.footprint()) {
+                        hits.entry(format!("{name} {:?}", a.class))
+                            .or_insert((k, a.id.clone()));
+                    }
+                }
+            }
+        }
+    }
+    assert!(near > 100, "only {near} vehicle steps beside the obstacles");
+    assert!(hits.is_empty(), "{hits:?}");
+}
