@@ -61,6 +61,94 @@ pub enum Command {
     /// Datasets made by `collect`.
     #[command(subcommand)]
     Dataset(DatasetCommand),
+    /// Train the flow-matching planner on a dataset made by `collect` (rasters drawn on the fly
+    /// on worker threads). Writes OUT/config.json + OUT/model.safetensors (the latest weights),
+    /// OUT/loss.csv, OUT/loss.png and OUT/checkpoints/. Killed, `--resume` continues from the
+    /// last checkpoint with the same loss curve.
+    Train(TrainArgs),
+    /// The planner model's presets.
+    #[command(subcommand)]
+    Model(ModelCommand),
+}
+
+#[derive(Debug, Args)]
+pub struct TrainArgs {
+    /// The dataset folder (made by `collect`; its curated episodes are trained on).
+    #[arg(long)]
+    data: PathBuf,
+    /// Model preset: paper (768 px, ~15M parameters, for a GPU), small (the CPU model) or tiny.
+    #[arg(long, default_value = "small")]
+    preset: crate::model::ModelPreset,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+    /// Total optimizer steps of the run [default: 10000, or the resumed run's own]; the cosine
+    /// schedule spans them.
+    #[arg(long)]
+    steps: Option<u64>,
+    /// Samples per step.
+    #[arg(long, default_value_t = 32)]
+    batch: usize,
+    /// auto (CUDA where present), cpu or cuda.
+    #[arg(long, default_value = "auto")]
+    device: DeviceArg,
+    /// Seed of the initialization, the batches, t and eps.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Continue the run in --out from its last checkpoint.
+    #[arg(long)]
+    resume: bool,
+    /// libtorch threads [default: all cores less the loader's workers, at least 1].
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Threads that draw rasters.
+    #[arg(long, default_value_t = 1)]
+    workers: usize,
+    /// bf16 autocast (CUDA only).
+    #[arg(long)]
+    bf16: bool,
+    /// A checkpoint (and a validation loss) every N steps: what a kill can cost at most.
+    #[arg(long, default_value_t = 250)]
+    checkpoint_every: u64,
+    /// Print one JSON report on stdout at the end.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Where tensors live.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DeviceArg {
+    Auto,
+    Cpu,
+    Cuda,
+}
+
+impl DeviceArg {
+    fn device(self) -> Result<tch::Device> {
+        Ok(match self {
+            DeviceArg::Auto => crate::model::auto_device(),
+            DeviceArg::Cpu => tch::Device::Cpu,
+            DeviceArg::Cuda => {
+                if !tch::Cuda::is_available() {
+                    bail!("--device cuda: libtorch finds no CUDA device (run `flowsim doctor`)");
+                }
+                tch::Device::Cuda(0)
+            }
+        })
+    }
+}
+
+#[derive(Debug, Subcommand)]
+pub enum ModelCommand {
+    /// A preset's raster, architecture and parameter counts (encoder, U-Net, total).
+    Info {
+        /// paper, small or tiny.
+        #[arg(long)]
+        preset: crate::model::ModelPreset,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 #[derive(Debug, Args)]
@@ -376,6 +464,8 @@ pub fn main() -> ExitCode {
         Command::Dynamics(cmd) => dynamics(cmd),
         Command::Collect(args) => collect(args),
         Command::Dataset(cmd) => dataset(cmd),
+        Command::Train(args) => train(args),
+        Command::Model(cmd) => model(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -1244,4 +1334,126 @@ fn stats_text(s: &crate::dataset::stats::Stats) -> String {
         );
     }
     o
+}
+
+fn train(a: TrainArgs) -> Result<()> {
+    let workers = a.workers.max(1);
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let opts = crate::training::TrainOptions {
+        data: a.data,
+        out: a.out,
+        preset: a.preset,
+        steps: a.steps,
+        batch: a.batch,
+        device: a.device.device()?,
+        seed: a.seed,
+        resume: a.resume,
+        threads: a.threads.unwrap_or(cores.saturating_sub(workers).max(1)),
+        workers,
+        bf16: a.bf16,
+        checkpoint_every: a.checkpoint_every,
+    };
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let bar = progress(0, "train");
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{prefix:>12} [{bar:30}] {pos}/{len} {elapsed} eta {eta} {wide_msg}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    let mut loading = true;
+    let report =
+        crate::training::train(&scenario::project_root(), &opts, &stop, &mut |e| match e {
+            crate::training::TrainEvent::Loading {
+                shards_read,
+                shards,
+            } => {
+                bar.set_length(shards as u64);
+                bar.set_position(shards_read as u64);
+                bar.set_message("reading shards");
+            }
+            crate::training::TrainEvent::Step(p) => {
+                if loading {
+                    loading = false;
+                    bar.reset();
+                    bar.set_length(p.steps);
+                }
+                bar.set_position(p.step);
+                bar.set_message(format!(
+                    "loss {:.4}  {:.0} samples/s  data wait {:.0}%",
+                    p.loss,
+                    p.samples_per_sec,
+                    100.0 * p.data_wait_share
+                ));
+            }
+        })?;
+    bar.finish_and_clear();
+    eprintln!(
+        "trained to step {} ({} samples, {:.0} s, {:.1} samples/s, {:.1}% of step time waiting for data); train loss {}, validation loss {}; {} training and {} validation frames; wrote {}",
+        report.steps_done,
+        report.samples_seen,
+        report.train_secs,
+        report.samples_per_sec,
+        100.0 * report.data_wait_share,
+        report
+            .last_train_loss
+            .map_or("-".to_owned(), |v| format!("{v:.4}")),
+        report
+            .last_val_loss
+            .map_or("-".to_owned(), |v| format!("{v:.4}")),
+        report.train_frames,
+        report.val_frames,
+        report.out.display()
+    );
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    }
+    Ok(())
+}
+
+fn model(cmd: ModelCommand) -> Result<()> {
+    match cmd {
+        ModelCommand::Info { preset, json } => {
+            let cfg = crate::model::ModelConfig::preset(preset);
+            let vs = tch::nn::VarStore::new(tch::Device::Cpu);
+            let _m = crate::model::FlowModel::new(&vs.root(), cfg.clone());
+            let c = crate::model::param_count(&vs);
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&serde_json::json!({
+                        "preset": preset.as_str(),
+                        "config": cfg,
+                        "tokens": cfg.token_side() * cfg.token_side(),
+                        "params": c,
+                    }))?
+                );
+            } else {
+                eprintln!(
+                    "{} preset: raster {} px at {} m/px ({} m square), {} tokens of {}\n  encoder {:>10} parameters ({:.1}%): stem {}x{} stride {} -> {} channels, stages {:?}\n  U-Net   {:>10} parameters ({:.1}%): channels {:?}, time embedding {}, {} heads\n  total   {:>10} parameters",
+                    preset.as_str(),
+                    cfg.raster_px,
+                    cfg.m_per_px,
+                    cfg.raster_px as f64 * cfg.m_per_px,
+                    cfg.token_side() * cfg.token_side(),
+                    cfg.encoder.token_dim,
+                    c.encoder,
+                    100.0 * c.encoder as f64 / c.total as f64,
+                    cfg.encoder.stem_stride.max(3),
+                    cfg.encoder.stem_stride.max(3),
+                    cfg.encoder.stem_stride,
+                    cfg.encoder.stem_channels,
+                    cfg.encoder.stages,
+                    c.field,
+                    100.0 * c.field as f64 / c.total as f64,
+                    cfg.field.channels,
+                    cfg.field.time_dim,
+                    cfg.field.heads,
+                    c.total
+                );
+            }
+        }
+    }
+    Ok(())
 }

@@ -226,3 +226,135 @@ mod tests {
         assert_eq!(&bytes[1..4], b"PNG");
     }
 }
+
+/// One line series: a label, its (x, y) points in x order and a colour.
+#[derive(Debug)]
+pub struct Line<'a> {
+    pub label: &'a str,
+    pub points: &'a [(f64, f64)],
+    pub color: [u8; 3],
+}
+
+/// Writes a line chart of `lines` (a loss curve, a latency sweep). `log_y` plots log10 of y
+/// (values <= 0 are left out).
+pub fn line_png(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    lines: &[Line<'_>],
+    log_y: bool,
+) -> std::io::Result<()> {
+    let mut c = Canvas::new();
+    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let fy = |y: f64| if log_y { y.log10() } else { y };
+    let pts: Vec<(f64, f64)> = lines
+        .iter()
+        .flat_map(|l| l.points.iter().copied())
+        .filter(|(x, y)| x.is_finite() && y.is_finite() && (!log_y || *y > 0.0))
+        .collect();
+    let (x_lo, x_hi) = pts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (x, _)| {
+            (a.min(*x), b.max(*x))
+        });
+    let (y_lo, y_hi) = pts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (_, y)| {
+            (a.min(fy(*y)), b.max(fy(*y)))
+        });
+    let (x_lo, x_hi) = if x_lo < x_hi {
+        (x_lo, x_hi)
+    } else {
+        (x_lo - 1.0, x_lo + 1.0)
+    };
+    let (y_lo, y_hi) = if y_lo < y_hi {
+        let pad = 0.05 * (y_hi - y_lo);
+        (y_lo - pad, y_hi + pad)
+    } else {
+        (y_lo - 1.0, y_lo + 1.0)
+    };
+    let to_px = |x: f64, y: f64| {
+        (
+            LEFT as f64 + 2.0 + (x - x_lo) / (x_hi - x_lo) * (pw as f64 - 2.0),
+            (TOP + ph) as f64 - (fy(y) - y_lo) / (y_hi - y_lo) * ph as f64,
+        )
+    };
+    c.text((W - Canvas::text_width(title, 2)) / 2, 18, title, 2);
+    c.rect(LEFT, TOP, LEFT + 2, TOP + ph, [0, 0, 0]);
+    c.rect(LEFT, TOP + ph, LEFT + pw, TOP + ph + 2, [0, 0, 0]);
+    for l in lines {
+        let usable: Vec<(f64, f64)> = l
+            .points
+            .iter()
+            .copied()
+            .filter(|(x, y)| x.is_finite() && y.is_finite() && (!log_y || *y > 0.0))
+            .collect();
+        for w in usable.windows(2) {
+            let (a, b) = (to_px(w[0].0, w[0].1), to_px(w[1].0, w[1].1));
+            let n = ((b.0 - a.0).abs().max((b.1 - a.1).abs()).ceil() as usize).max(1);
+            for i in 0..=n {
+                let f = i as f64 / n as f64;
+                let (x, y) = (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1));
+                c.rect(
+                    x as usize,
+                    y as usize,
+                    x as usize + 2,
+                    y as usize + 2,
+                    l.color,
+                );
+            }
+        }
+        for p in &usable {
+            let (x, y) = to_px(p.0, p.1);
+            c.rect(
+                (x as usize).saturating_sub(2),
+                (y as usize).saturating_sub(2),
+                x as usize + 3,
+                y as usize + 3,
+                l.color,
+            );
+        }
+    }
+    for t in 0..=5 {
+        let v = x_lo + (x_hi - x_lo) * t as f64 / 5.0;
+        let x = LEFT + (pw as f64 * t as f64 / 5.0) as usize;
+        c.rect(x, TOP + ph, x + 2, TOP + ph + 8, [0, 0, 0]);
+        let s = tick(v);
+        c.text(
+            x.saturating_sub(Canvas::text_width(&s, 1) / 2),
+            TOP + ph + 12,
+            &s,
+            1,
+        );
+    }
+    c.text(
+        (W - Canvas::text_width(x_label, 1)) / 2,
+        TOP + ph + 34,
+        x_label,
+        1,
+    );
+    for t in 0..=4 {
+        let yv = y_lo + (y_hi - y_lo) * t as f64 / 4.0;
+        let v = if log_y { 10f64.powf(yv) } else { yv };
+        let y = TOP + ph - (ph as f64 * t as f64 / 4.0) as usize;
+        c.rect(LEFT - 8, y, LEFT, y + 2, [0, 0, 0]);
+        let s = tick(v);
+        c.text(
+            LEFT.saturating_sub(12 + Canvas::text_width(&s, 1)),
+            y.saturating_sub(4),
+            &s,
+            1,
+        );
+    }
+    c.text(8, TOP - 22, y_label, 1);
+    let mut lx = LEFT + 20;
+    for l in lines {
+        c.rect(lx, H - 24, lx + 14, H - 10, l.color);
+        c.text(lx + 20, H - 21, l.label, 1);
+        lx += 40 + Canvas::text_width(l.label, 1);
+    }
+    let bytes = crate::fsutil::encode_png(W, H, png::ColorType::Rgb, &c.rgb)
+        .map_err(std::io::Error::other)?;
+    crate::fsutil::write_atomic(path, &bytes)
+}

@@ -13,6 +13,7 @@
 //! past the episode's last frame it repeats the last executed control ([`label`]).
 pub mod collect;
 pub mod curate;
+pub mod loader;
 pub mod shard;
 pub mod stats;
 

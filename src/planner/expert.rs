@@ -26,7 +26,7 @@ use crate::geom::{OrientedBox, Polyline, Vec2, heading_vec, wrap_angle};
 use crate::map::{EdgeFunction, LaneId, LinkState, Map, NearDrivable};
 
 use crate::protocol::{DT_SECS, HORIZON, KAPPA_MAX_PER_M};
-use crate::sim::{Driver, DriverError, EgoRoute, Observation, Plan};
+use crate::sim::{Driver, DriverError, EgoRoute, EpisodeStart, Observation, Plan};
 use crate::traffic::{AgentClass, SignalState};
 use crate::vehicle::Control;
 use crate::vehicle::plant::PlantParams;
@@ -137,7 +137,6 @@ struct RouteLink {
 pub struct Expert {
     pub params: ExpertParams,
     links: Vec<RouteLink>,
-    links_for: Option<(usize, f64)>,
     last_headings: HashMap<String, (f64, f64)>,
     stopped_at: Vec<usize>,
     /// Per route link with a light: its last state and when it took it, s.
@@ -561,20 +560,6 @@ struct Constraints {
 
 impl Expert {
     /// A new route (a new episode): forget everything about the previous one.
-    fn start_route_if_new(&mut self, obs: &Observation<'_>) {
-        let key = (obs.route.lanes.lanes.len(), obs.route.length_m());
-        if self.links_for != Some(key) {
-            self.links = Self::route_links(obs.map, obs.route);
-            self.links_for = Some(key);
-            self.stopped_at.clear();
-            self.light_since.clear();
-            self.last_headings.clear();
-            self.steer = SteerModel::default();
-            self.offset = Offset::default();
-            self.last_pose = None;
-        }
-    }
-
     /// Every agent's yaw rate from its heading in the previous frame.
     fn yaw_rates(&mut self, obs: &Observation<'_>) -> HashMap<String, f64> {
         let mut yaw_rates = HashMap::new();
@@ -907,8 +892,18 @@ impl Driver for Expert {
         "expert"
     }
 
+    fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
+        self.links = Self::route_links(start.map, start.route);
+        self.stopped_at.clear();
+        self.light_since.clear();
+        self.last_headings.clear();
+        self.steer = SteerModel::default();
+        self.offset = Offset::default();
+        self.last_pose = None;
+        Ok(())
+    }
+
     fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
-        self.start_route_if_new(obs);
         let yaw_rates = self.yaw_rates(obs);
         self.sync_steering(obs);
         let v = obs.ego.speed_mps;

@@ -4,7 +4,7 @@
 use super::follow::{Idm, leader_gap, pursuit_kappa};
 use crate::geom::wrap_angle;
 use crate::protocol::HORIZON;
-use crate::sim::{Driver, DriverError, Observation, Plan};
+use crate::sim::{Driver, DriverError, EpisodeStart, Observation, Plan};
 use crate::vehicle::Control;
 
 #[derive(Debug, Clone)]
@@ -56,6 +56,11 @@ impl LaneFollower {
 impl Driver for LaneFollower {
     fn name(&self) -> &str {
         "lane"
+    }
+
+    /// Nothing carries over between steps.
+    fn begin_episode(&mut self, _start: &EpisodeStart<'_>) -> Result<(), DriverError> {
+        Ok(())
     }
 
     fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {

@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use crate::fsutil::one_line;
 use crate::map::Map;
 use crate::osm::BBox;
 use crate::rng::SplitMix64;
@@ -493,10 +494,6 @@ impl Scenario {
         }
         Ok(())
     }
-}
-
-fn one_line(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// Every scenario under `root/scenarios`, sorted by name.

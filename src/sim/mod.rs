@@ -48,9 +48,20 @@ pub struct DriverError {
     pub cause: String,
 }
 
+/// What a driver learns when an episode starts, before its first plan.
+#[derive(Debug, Clone, Copy)]
+pub struct EpisodeStart<'a> {
+    pub map: &'a Map,
+    pub route: &'a EgoRoute,
+    pub params: &'a VehicleParams,
+}
+
 /// Anything that turns an observation into a plan of 64 x (a, kappa).
 pub trait Driver {
     fn name(&self) -> &str;
+    /// A new episode starts: forget the last one, prepare for this map and route. An error
+    /// ends the episode as `error` before any step.
+    fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError>;
     fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError>;
 }
 
@@ -491,6 +502,15 @@ pub fn run_episode(
         }
         state.spawn_time_secs = traffic.frame().time_secs;
         if let Err(e) = traffic.spawn_ego(&ctx.route.edges, &placement(&state.ego, &ctx.params)) {
+            return Outcome::Error {
+                cause: e.to_string(),
+            };
+        }
+        if let Err(e) = driver.begin_episode(&EpisodeStart {
+            map: ctx.map,
+            route: ctx.route,
+            params: &ctx.params,
+        }) {
             return Outcome::Error {
                 cause: e.to_string(),
             };

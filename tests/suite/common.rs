@@ -110,6 +110,13 @@ pub fn drive(
         params,
         drivable: &loaded.drivable,
     };
+    driver
+        .begin_episode(&flowsim::sim::EpisodeStart {
+            map: ctx.map,
+            route,
+            params: &ctx.params,
+        })
+        .expect("begin episode");
     for k in spawn.pre_steps..spawn.pre_steps + spawn.steps {
         each(&mut traffic, k);
         if let Some(o) = flowsim::sim::step(

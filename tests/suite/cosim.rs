@@ -11,7 +11,9 @@ use flowsim::protocol::HORIZON;
 use flowsim::runtime::Runtime;
 use flowsim::scenario::Scenario;
 use flowsim::sim::runner::LoadedScenario;
-use flowsim::sim::{Driver, DriverError, Observation, Observer, Outcome, Plan, StepRecord};
+use flowsim::sim::{
+    Driver, DriverError, EpisodeStart, Observation, Observer, Outcome, Plan, StepRecord,
+};
 use flowsim::traffic::{EgoPlacement, SumoTraffic, TrafficBackend};
 use flowsim::vehicle::{Control, VehicleParams};
 
@@ -24,6 +26,9 @@ struct Cruise {
 impl Driver for Cruise {
     fn name(&self) -> &str {
         "cruise"
+    }
+    fn begin_episode(&mut self, _start: &EpisodeStart<'_>) -> Result<(), DriverError> {
+        Ok(())
     }
     fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
         let target = obs.route.centerline.point_at(obs.progress_m + 8.0);

@@ -1,0 +1,411 @@
+//! The training data loader: the curated episodes of a dataset made by `collect`, rasterized on
+//! the fly on worker threads.
+//!
+//! Each sample is one recorded frame: its raster is drawn from the frame's ego pose, agents and
+//! lights over the static layers of the episode's scenario net and route (the same
+//! [`StaticLayers`] and [`bev::render`](crate::bev::render) that the planner uses live, so that
+//! train and serve see the same bytes), and its label is the next 64 executed controls
+//! ([`super::label`]), normalized. Other agents are perturbed by [`Augment`] with a seed of the
+//! step and the sample. Batch k's samples depend only on the seed and k, so resumed training
+//! sees the same batches. Episodes whose attempt id hashes into 1 of `VAL_EVERY` are held out
+//! for the validation loss.
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+
+use tch::Tensor;
+
+use super::collect::Manifest;
+use super::{Frame, shard};
+use crate::bev::augment::Augment;
+use crate::bev::{Bev, FrameInput, RasterSpec, StaticLayers};
+use crate::map::Map;
+use crate::model::ControlNorm;
+use crate::model::train::{Batch, BatchSource};
+use crate::protocol::HORIZON;
+use crate::rng::SplitMix64;
+use crate::vehicle::{Control, VehicleParams};
+
+/// One episode in 50 goes to validation.
+pub const VAL_EVERY: u64 = 50;
+/// Validation batches in the validation loss.
+pub const VAL_BATCHES: usize = 8;
+
+#[derive(Debug, thiserror::Error)]
+pub enum LoaderError {
+    #[error("{0}")]
+    Collect(#[from] super::collect::CollectError),
+    #[error(transparent)]
+    Shard(#[from] shard::ShardError),
+    #[error(transparent)]
+    Map(#[from] crate::map::MapError),
+    #[error("{dir}: {cause}", dir = dir.display())]
+    Data { dir: PathBuf, cause: String },
+}
+
+/// One curated episode, with only what rendering and labels need.
+#[derive(Debug)]
+struct EpisodeData {
+    layers: usize,
+    frames: Vec<Frame>,
+    actions: Vec<Control>,
+}
+
+/// Everything the workers share.
+#[derive(Debug)]
+struct Shared {
+    episodes: Vec<EpisodeData>,
+    layers: Vec<StaticLayers>,
+    train: Vec<(u32, u32)>,
+    val: Vec<(u32, u32)>,
+    spec: RasterSpec,
+    norm: ControlNorm,
+    augment: Augment,
+    seed: u64,
+}
+
+/// Raw bytes of one batch, before they become tensors.
+#[derive(Debug)]
+struct RawBatch {
+    rasters: Vec<u8>,
+    controls: Vec<f32>,
+    n: usize,
+}
+
+impl Shared {
+    /// Renders sample `(e, f)` into `bev`, augmented with `augment_seed` when given, and appends
+    /// its normalized label to `controls`.
+    fn sample(
+        &self,
+        (e, f): (u32, u32),
+        augment_seed: Option<u64>,
+        bev: &mut Bev,
+        controls: &mut Vec<f32>,
+    ) {
+        let ep = &self.episodes[e as usize];
+        let frame = &ep.frames[f as usize];
+        let mut agents = frame.agents.clone();
+        if let Some(seed) = augment_seed {
+            self.augment.apply(&mut agents, seed);
+        }
+        render_frame(&self.layers[ep.layers], frame, &agents, bev);
+        let label = super::label(&ep.actions, f as usize).expect("an episode has frames");
+        for c in label {
+            controls.extend(self.norm.normalize(c.accel_mps2, c.kappa_per_m));
+        }
+    }
+
+    fn batch(&self, picks: &[((u32, u32), Option<u64>)]) -> RawBatch {
+        let mut bev = Bev::new(self.spec);
+        let mut rasters = Vec::with_capacity(picks.len() * bev.data.len());
+        let mut controls = Vec::with_capacity(picks.len() * HORIZON * 2);
+        for (idx, seed) in picks {
+            self.sample(*idx, *seed, &mut bev, &mut controls);
+            rasters.extend_from_slice(&bev.data);
+        }
+        RawBatch {
+            rasters,
+            controls,
+            n: picks.len(),
+        }
+    }
+
+    /// Batch `step`'s samples: uniform over the training frames, each with its augmentation seed.
+    fn picks(&self, step: u64, batch: usize) -> Vec<((u32, u32), Option<u64>)> {
+        let mut rng = SplitMix64::new(self.seed ^ step.wrapping_mul(0xD1B5_4A32_D192_ED03));
+        (0..batch)
+            .map(|_| {
+                let i = rng.below(self.train.len());
+                (self.train[i], Some(rng.next_u64()))
+            })
+            .collect()
+    }
+}
+
+/// The raster of a recorded frame with `agents` (the frame's own, or perturbed ones): what the
+/// planner saw at that step.
+pub fn render_frame(
+    layers: &StaticLayers,
+    frame: &Frame,
+    agents: &[crate::traffic::Agent],
+    out: &mut Bev,
+) {
+    let params = VehicleParams::mid_size_suv();
+    crate::bev::render(
+        layers,
+        &FrameInput {
+            ego: frame.ego.pose(),
+            ego_speed_mps: frame.ego.speed_mps,
+            ego_length_m: params.length_m,
+            ego_width_m: params.width_m,
+            agents,
+            lights: &frame.lights,
+        },
+        out,
+    );
+}
+
+/// A dataset ready to train on.
+#[derive(Debug)]
+pub struct Loader {
+    dir: PathBuf,
+    shared: Arc<Shared>,
+    workers: usize,
+    /// Started on the first training batch, from that step on.
+    prefetch: Option<Prefetch>,
+}
+
+#[derive(Debug)]
+struct Prefetch {
+    next: u64,
+    batch: usize,
+    rx: Receiver<(u64, RawBatch)>,
+    ahead: BTreeMap<u64, RawBatch>,
+    stop: Arc<std::sync::atomic::AtomicBool>,
+    handles: Vec<std::thread::JoinHandle<()>>,
+}
+
+impl Drop for Prefetch {
+    fn drop(&mut self) {
+        self.stop.store(true, std::sync::atomic::Ordering::SeqCst);
+        // Unblock senders waiting on a full channel.
+        while self.rx.try_recv().is_ok() {}
+        for h in self.handles.drain(..) {
+            while !h.is_finished() {
+                while self.rx.try_recv().is_ok() {}
+                std::thread::yield_now();
+            }
+            let _ = h.join();
+        }
+    }
+}
+
+impl Loader {
+    /// Reads the curated episodes of the dataset in `dir` for rasters of `spec`. `progress`
+    /// gets (shards read, shards).
+    pub fn open(
+        dir: &Path,
+        root: &Path,
+        spec: RasterSpec,
+        norm: ControlNorm,
+        seed: u64,
+        workers: usize,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<Self, LoaderError> {
+        let manifest = Manifest::load(dir)?;
+        let kept: std::collections::BTreeSet<u64> =
+            manifest.curation.kept.iter().copied().collect();
+        let mut shards: Vec<String> = manifest
+            .episodes
+            .iter()
+            .filter(|(e, _)| kept.contains(&e.info.attempt))
+            .map(|(_, s)| s.clone())
+            .collect();
+        shards.sort();
+        shards.dedup();
+        let mut maps: HashMap<String, Map> = HashMap::new();
+        let mut layer_keys: HashMap<(String, Vec<String>), usize> = HashMap::new();
+        let mut layers = Vec::new();
+        let mut episodes = Vec::new();
+        let reach = spec.extent_m() * std::f64::consts::FRAC_1_SQRT_2 + 20.0;
+        for (i, s) in shards.iter().enumerate() {
+            progress(i, shards.len());
+            for ep in shard::read_episodes(&dir.join(s))? {
+                if !kept.contains(&ep.info.attempt) || ep.frames.is_empty() {
+                    continue;
+                }
+                let key = (ep.info.scenario.clone(), ep.info.route_lanes.clone());
+                let li = match layer_keys.get(&key) {
+                    Some(li) => *li,
+                    None => {
+                        if !maps.contains_key(&ep.info.scenario) {
+                            let (sc, _) = crate::scenario::Scenario::resolve(&ep.info.scenario)
+                                .map_err(|e| LoaderError::Data {
+                                    dir: dir.to_owned(),
+                                    cause: e.to_string(),
+                                })?;
+                            maps.insert(ep.info.scenario.clone(), Map::load(&sc.net_path(root))?);
+                        }
+                        let map = &maps[&ep.info.scenario];
+                        let lanes = route_lanes(map, &ep.info.route_lanes).map_err(|cause| {
+                            LoaderError::Data {
+                                dir: dir.to_owned(),
+                                cause: format!("episode {}: {cause}", ep.info.attempt),
+                            }
+                        })?;
+                        layers.push(StaticLayers::build(map, &lanes, spec));
+                        layer_keys.insert(key, layers.len() - 1);
+                        layers.len() - 1
+                    }
+                };
+                let actions = ep.frames.iter().map(|f| f.action).collect();
+                // Agents beyond the raster's corners never show: drop them (and their ids) to
+                // keep the set in memory.
+                let frames = ep
+                    .frames
+                    .into_iter()
+                    .map(|mut f| {
+                        let at = f.ego.position();
+                        f.agents.retain(|a| (a.center - at).norm() < reach);
+                        for a in &mut f.agents {
+                            a.id = String::new();
+                        }
+                        f
+                    })
+                    .collect();
+                episodes.push((
+                    ep.info.attempt,
+                    EpisodeData {
+                        layers: li,
+                        frames,
+                        actions,
+                    },
+                ));
+            }
+        }
+        progress(shards.len(), shards.len());
+        episodes.sort_by_key(|(a, _)| *a);
+        let (mut train, mut val) = (Vec::new(), Vec::new());
+        for (i, (attempt, ep)) in episodes.iter().enumerate() {
+            let to = if SplitMix64::new(*attempt ^ 0x05ee_d0f7_a1a1)
+                .next_u64()
+                .is_multiple_of(VAL_EVERY)
+            {
+                &mut val
+            } else {
+                &mut train
+            };
+            to.extend((0..ep.frames.len() as u32).map(|f| (i as u32, f)));
+        }
+        if train.is_empty() {
+            return Err(LoaderError::Data {
+                dir: dir.to_owned(),
+                cause: "no curated frames to train on".to_owned(),
+            });
+        }
+        if val.is_empty() {
+            // A tiny dataset: validate on its first episode rather than on nothing.
+            val.extend((0..episodes[0].1.frames.len() as u32).map(|f| (0, f)));
+        }
+        Ok(Self {
+            dir: dir.to_owned(),
+            shared: Arc::new(Shared {
+                episodes: episodes.into_iter().map(|(_, e)| e).collect(),
+                layers,
+                train,
+                val,
+                spec,
+                norm,
+                augment: Augment::default(),
+                seed,
+            }),
+            workers: workers.max(1),
+            prefetch: None,
+        })
+    }
+
+    /// The raster of training frame `i` (episode order, then frame order) without augmentation,
+    /// and its recorded frame: for the train/serve equality check.
+    pub fn raster_of(&self, episode: usize, frame: usize) -> Option<Vec<u8>> {
+        let s = &self.shared;
+        let ep = s.episodes.get(episode)?;
+        let f = ep.frames.get(frame)?;
+        let mut bev = Bev::new(s.spec);
+        render_frame(&s.layers[ep.layers], f, &f.agents, &mut bev);
+        Some(bev.data)
+    }
+
+    fn start(&mut self, from: u64, batch: usize) {
+        let (tx, rx): (SyncSender<(u64, RawBatch)>, _) = sync_channel(2 * self.workers);
+        let stop = Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let handles = (0..self.workers)
+            .map(|w| {
+                let (tx, stop, shared) = (tx.clone(), stop.clone(), self.shared.clone());
+                let workers = self.workers as u64;
+                std::thread::spawn(move || {
+                    let mut step = from + w as u64;
+                    while !stop.load(std::sync::atomic::Ordering::SeqCst) {
+                        let raw = shared.batch(&shared.picks(step, batch));
+                        if tx.send((step, raw)).is_err() {
+                            return;
+                        }
+                        step += workers;
+                    }
+                })
+            })
+            .collect();
+        self.prefetch = Some(Prefetch {
+            next: from,
+            batch,
+            rx,
+            ahead: BTreeMap::new(),
+            stop,
+            handles,
+        });
+    }
+
+    fn to_batch(&self, raw: RawBatch) -> Batch {
+        let px = self.shared.spec.size_px as i64;
+        Batch {
+            raster_u8: Tensor::from_slice(&raw.rasters).view([raw.n as i64, 4, px, px]),
+            controls: Tensor::from_slice(&raw.controls).view([raw.n as i64, HORIZON as i64, 2]),
+        }
+    }
+}
+
+/// The map's lanes for the recorded SUMO lane ids of a route.
+fn route_lanes(map: &Map, ids: &[String]) -> Result<Vec<crate::map::LaneId>, String> {
+    ids.iter()
+        .map(|id| {
+            map.lane_by_name(id)
+                .ok_or_else(|| format!("route lane {id} is not in {}", map.path.display()))
+        })
+        .collect()
+}
+
+impl BatchSource for Loader {
+    fn train_batch(&mut self, step: u64, batch: usize) -> Result<Batch, String> {
+        let restart = self
+            .prefetch
+            .as_ref()
+            .is_none_or(|p| p.next != step || p.batch != batch);
+        if restart {
+            self.prefetch = None;
+            self.start(step, batch);
+        }
+        let p = self.prefetch.as_mut().expect("started");
+        loop {
+            if let Some(raw) = p.ahead.remove(&step) {
+                p.next = step + 1;
+                return Ok(self.to_batch(raw));
+            }
+            let (s, raw) =
+                p.rx.recv()
+                    .map_err(|_| "the loader's workers stopped".to_owned())?;
+            p.ahead.insert(s, raw);
+        }
+    }
+
+    fn validation(&mut self, batch: usize) -> Result<Vec<Batch>, String> {
+        let s = self.shared.clone();
+        let mut rng = SplitMix64::new(s.seed ^ 0x0a11_da7a);
+        let n = (s.val.len() / batch).clamp(1, VAL_BATCHES);
+        Ok((0..n)
+            .map(|_| {
+                let picks: Vec<_> = (0..batch)
+                    .map(|_| (s.val[rng.below(s.val.len())], None))
+                    .collect();
+                self.to_batch(s.batch(&picks))
+            })
+            .collect())
+    }
+
+    fn describe(&self) -> String {
+        self.dir.display().to_string()
+    }
+
+    fn frames(&self) -> (u64, u64) {
+        (self.shared.train.len() as u64, self.shared.val.len() as u64)
+    }
+}

@@ -1,0 +1,237 @@
+//! The vector field u(x_t, t | c): a 1D U-Net over the control sequence `[B, 2, 64]`.
+//!
+//! in conv -> down1 (64 steps, c0) -> down2 (32 steps, c1) -> mid (16 steps, c1) -> up2 (32)
+//! -> up1 (64) -> out conv. Each level is one residual block with the time embedding added
+//! between its two convolutions. The skips (after cross-attention to the BEV tokens) join the up
+//! path by concatenation, and the mid-block attends to the tokens too. It runs NFE times per
+//! plan, so it is kept to few operations: the tokens' keys and values for every attention site
+//! are computed once per plan ([`VectorField::context`]), and one linear layer gives every
+//! block's time shift.
+use tch::{Tensor, nn, nn::Module};
+
+use super::ModelConfig;
+use super::encoder::groups;
+
+/// The sinusoidal embedding of each t in [0, 1], `[B, dim]` (sin half, then cos half).
+pub fn time_embedding(t: &[f32], dim: i64) -> Vec<f32> {
+    let half = (dim / 2) as usize;
+    let mut out = Vec::with_capacity(t.len() * dim as usize);
+    for &ti in t {
+        let row: Vec<f32> = (0..half)
+            .map(|i| {
+                let freq = (-(10_000f64.ln()) * i as f64 / half as f64).exp();
+                (1000.0 * f64::from(ti) * freq) as f32
+            })
+            .collect();
+        out.extend(row.iter().map(|a| a.sin()));
+        out.extend(row.iter().map(|a| a.cos()));
+    }
+    out
+}
+
+#[derive(Debug)]
+struct ResBlock {
+    norm1: nn::GroupNorm,
+    conv1: nn::Conv1D,
+    norm2: nn::GroupNorm,
+    conv2: nn::Conv1D,
+    skip: Option<nn::Conv1D>,
+    /// Where this block's time shift sits in the shared projection.
+    t_at: i64,
+    c_out: i64,
+}
+
+impl ResBlock {
+    fn new(p: &nn::Path, c_in: i64, c_out: i64, t_at: i64) -> Self {
+        let k3 = nn::ConvConfig {
+            padding: 1,
+            ..Default::default()
+        };
+        Self {
+            norm1: nn::group_norm(p / "norm1", groups(c_in), c_in, Default::default()),
+            conv1: nn::conv1d(p / "conv1", c_in, c_out, 3, k3),
+            norm2: nn::group_norm(p / "norm2", groups(c_out), c_out, Default::default()),
+            conv2: nn::conv1d(p / "conv2", c_out, c_out, 3, k3),
+            skip: (c_in != c_out)
+                .then(|| nn::conv1d(p / "skip", c_in, c_out, 1, Default::default())),
+            t_at,
+            c_out,
+        }
+    }
+
+    fn forward(&self, x: &Tensor, t_shift: &Tensor) -> Tensor {
+        let h = self.conv1.forward(&self.norm1.forward(x).silu());
+        let h = h + t_shift.narrow(1, self.t_at, self.c_out).unsqueeze(-1);
+        let h = self.conv2.forward(&self.norm2.forward(&h).silu());
+        match &self.skip {
+            Some(s) => h + s.forward(x),
+            None => h + x,
+        }
+    }
+}
+
+/// Cross-attention from the sequence to the BEV tokens, residual.
+#[derive(Debug)]
+struct CrossAttention {
+    norm: nn::GroupNorm,
+    q: nn::Linear,
+    kv: nn::Linear,
+    out: nn::Linear,
+    heads: i64,
+    c: i64,
+}
+
+impl CrossAttention {
+    fn new(p: &nn::Path, c: i64, token_dim: i64, heads: i64) -> Self {
+        Self {
+            norm: nn::group_norm(p / "norm", groups(c), c, Default::default()),
+            q: nn::linear(p / "q", c, c, Default::default()),
+            kv: nn::linear(p / "kv", token_dim, 2 * c, Default::default()),
+            out: nn::linear(p / "out", c, c, Default::default()),
+            heads,
+            c,
+        }
+    }
+
+    /// Keys and values `[B, heads, N, c / heads]` of tokens `[B, N, D]`.
+    fn keys_values(&self, tokens: &Tensor) -> (Tensor, Tensor) {
+        let (b, n) = (tokens.size()[0], tokens.size()[1]);
+        let kv = self
+            .kv
+            .forward(tokens)
+            .view([b, n, 2, self.heads, self.c / self.heads])
+            .permute([2, 0, 3, 1, 4]);
+        (kv.get(0), kv.get(1))
+    }
+
+    /// `x` `[B, c, L]` attends to (k, v).
+    fn forward(&self, x: &Tensor, kv: &(Tensor, Tensor)) -> Tensor {
+        let (b, l) = (x.size()[0], x.size()[2]);
+        let q = self
+            .q
+            .forward(&self.norm.forward(x).transpose(1, 2))
+            .view([b, l, self.heads, self.c / self.heads])
+            .transpose(1, 2);
+        let a = Tensor::scaled_dot_product_attention::<Tensor>(
+            &q, &kv.0, &kv.1, None, 0.0, false, None, false,
+        );
+        let a = a.transpose(1, 2).reshape([b, l, self.c]);
+        x + self.out.forward(&a).transpose(1, 2)
+    }
+}
+
+/// The conditioning of one batch: each attention site's keys and values.
+#[derive(Debug)]
+pub struct Context {
+    skip1: (Tensor, Tensor),
+    skip2: (Tensor, Tensor),
+    mid: (Tensor, Tensor),
+}
+
+#[derive(Debug)]
+pub struct VectorField {
+    time_dim: i64,
+    time1: nn::Linear,
+    time2: nn::Linear,
+    /// Every residual block's time shift, concatenated.
+    time_shift: nn::Linear,
+    inp: nn::Conv1D,
+    down1: ResBlock,
+    attn1: CrossAttention,
+    ds1: nn::Conv1D,
+    down2: ResBlock,
+    attn2: CrossAttention,
+    ds2: nn::Conv1D,
+    mid1: ResBlock,
+    attn_mid: CrossAttention,
+    mid2: ResBlock,
+    up2: ResBlock,
+    up1: ResBlock,
+    out_norm: nn::GroupNorm,
+    out: nn::Conv1D,
+}
+
+impl VectorField {
+    pub fn new(p: &nn::Path, cfg: &ModelConfig) -> Self {
+        let f = &cfg.field;
+        let [c0, c1] = f.channels;
+        let d = cfg.encoder.token_dim;
+        let k3 = nn::ConvConfig {
+            padding: 1,
+            ..Default::default()
+        };
+        let k3s2 = nn::ConvConfig {
+            padding: 1,
+            stride: 2,
+            ..Default::default()
+        };
+        // Time shifts: down1 c0, down2 c1, mid1 c1, mid2 c1, up2 c1, up1 c0.
+        let widths = [c0, c1, c1, c1, c1, c0];
+        let at: Vec<i64> = widths
+            .iter()
+            .scan(0, |s, w| {
+                let a = *s;
+                *s += w;
+                Some(a)
+            })
+            .collect();
+        let t_total: i64 = widths.iter().sum();
+        Self {
+            time_dim: f.time_dim,
+            time1: nn::linear(p / "time1", f.time_dim, 2 * f.time_dim, Default::default()),
+            time2: nn::linear(p / "time2", 2 * f.time_dim, f.time_dim, Default::default()),
+            time_shift: nn::linear(p / "time_shift", f.time_dim, t_total, Default::default()),
+            inp: nn::conv1d(p / "inp", 2, c0, 3, k3),
+            down1: ResBlock::new(&(p / "down1"), c0, c0, at[0]),
+            attn1: CrossAttention::new(&(p / "attn1"), c0, d, f.heads),
+            ds1: nn::conv1d(p / "ds1", c0, c1, 3, k3s2),
+            down2: ResBlock::new(&(p / "down2"), c1, c1, at[1]),
+            attn2: CrossAttention::new(&(p / "attn2"), c1, d, f.heads),
+            ds2: nn::conv1d(p / "ds2", c1, c1, 3, k3s2),
+            mid1: ResBlock::new(&(p / "mid1"), c1, c1, at[2]),
+            attn_mid: CrossAttention::new(&(p / "attn_mid"), c1, d, f.heads),
+            mid2: ResBlock::new(&(p / "mid2"), c1, c1, at[3]),
+            up2: ResBlock::new(&(p / "up2"), 2 * c1, c1, at[4]),
+            up1: ResBlock::new(&(p / "up1"), c1 + c0, c0, at[5]),
+            out_norm: nn::group_norm(p / "out_norm", groups(c0), c0, Default::default()),
+            out: nn::conv1d(p / "out", c0, 2, 3, k3),
+        }
+    }
+
+    /// Keys and values of `tokens` `[B, N, D]` for every attention site.
+    pub fn context(&self, tokens: &Tensor) -> Context {
+        Context {
+            skip1: self.attn1.keys_values(tokens),
+            skip2: self.attn2.keys_values(tokens),
+            mid: self.attn_mid.keys_values(tokens),
+        }
+    }
+
+    /// u(x, t | c) for `x` `[B, 2, L]` (L = 64) and one t per sample.
+    pub fn forward(&self, x: &Tensor, t_host: &[f32], ctx: &Context) -> Tensor {
+        let (b, l) = (x.size()[0], x.size()[2]);
+        let temb = Tensor::from_slice(&time_embedding(t_host, self.time_dim))
+            .view([b, self.time_dim])
+            .to_device(x.device());
+        let temb = self.time2.forward(&self.time1.forward(&temb).silu());
+        let shift = self.time_shift.forward(&temb.silu());
+
+        let h = self.inp.forward(x);
+        let s1 = self
+            .attn1
+            .forward(&self.down1.forward(&h, &shift), &ctx.skip1);
+        let h = self.ds1.forward(&s1);
+        let s2 = self
+            .attn2
+            .forward(&self.down2.forward(&h, &shift), &ctx.skip2);
+        let h = self.ds2.forward(&s2);
+        let h = self.mid1.forward(&h, &shift);
+        let h = self.attn_mid.forward(&h, &ctx.mid);
+        let h = self.mid2.forward(&h, &shift);
+        let h = h.upsample_nearest1d([l / 2], None::<f64>);
+        let h = self.up2.forward(&Tensor::cat(&[h, s2], 1), &shift);
+        let h = h.upsample_nearest1d([l], None::<f64>);
+        let h = self.up1.forward(&Tensor::cat(&[h, s1], 1), &shift);
+        self.out.forward(&self.out_norm.forward(&h).silu())
+    }
+}

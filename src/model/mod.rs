@@ -1,0 +1,731 @@
+//! The paper's planner: a conditional flow-matching model that turns the 4-channel BEV raster into
+//! 64 controls (acceleration, curvature) at 20 Hz.
+//!
+//! - [`encoder::BevEncoder`]: a CNN from the raster to a grid of spatial tokens with learned
+//!   positional embeddings. It runs once per plan.
+//! - [`field::VectorField`]: a 1D U-Net over the 2 x 64 control sequence (2 down-blocks, a
+//!   mid-block, 2 up-blocks), conditioned on t by a sinusoidal embedding and on the tokens by
+//!   cross-attention at the skip connections and in the mid-block. It runs NFE times per plan.
+//! - [`solver`]: Euler, Heun and RK4 from X0 = 0 (deterministic, as in the paper).
+//! - [`train`]: the CFM objective, AdamW with warmup and cosine decay, checkpoints that resume
+//!   exactly.
+//!
+//! A model directory holds `config.json` ([`ModelConfig`]: architecture, raster, control
+//! normalization, provenance) beside `model.safetensors`. Nothing here knows the simulator: the
+//! raster arrives as bytes, the plan leaves as numbers.
+pub mod encoder;
+pub mod field;
+pub mod solver;
+pub mod train;
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+use tch::{Device, Kind, Tensor, nn};
+
+use crate::protocol::{ACCEL_MAX_MPS2, ACCEL_MIN_MPS2, HORIZON, KAPPA_MAX_PER_M};
+
+pub use solver::Solver;
+
+pub const FORMAT: &str = "flowsim-flow-v1";
+
+/// The model presets by name. `paper`: 768 px at 0.25 m/px, about 15M parameters, 85% of them in
+/// the CNN (meant for a GPU). `small`: the CPU model, 192 px at 1 m/px. `tiny`: for tests.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum, PartialOrd, Ord,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum ModelPreset {
+    Paper,
+    Small,
+    Tiny,
+}
+
+impl ModelPreset {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ModelPreset::Paper => "paper",
+            ModelPreset::Small => "small",
+            ModelPreset::Tiny => "tiny",
+        }
+    }
+}
+
+/// Maps controls between physical units and the model's [-1, 1]: a in [-3, 2] m/s^2 and kappa
+/// in [-0.2, 0.2] 1/m by default. Stored in the checkpoint's config.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlNorm {
+    pub accel_min_mps2: f64,
+    pub accel_max_mps2: f64,
+    pub kappa_max_per_m: f64,
+}
+
+impl Default for ControlNorm {
+    fn default() -> Self {
+        Self {
+            accel_min_mps2: ACCEL_MIN_MPS2,
+            accel_max_mps2: ACCEL_MAX_MPS2,
+            kappa_max_per_m: KAPPA_MAX_PER_M,
+        }
+    }
+}
+
+impl ControlNorm {
+    /// (a, kappa) in physical units -> the model's [-1, 1] (values outside the bounds map
+    /// outside it).
+    pub fn normalize(&self, accel_mps2: f64, kappa_per_m: f64) -> [f32; 2] {
+        let mid = 0.5 * (self.accel_max_mps2 + self.accel_min_mps2);
+        let half = 0.5 * (self.accel_max_mps2 - self.accel_min_mps2);
+        [
+            ((accel_mps2 - mid) / half) as f32,
+            (kappa_per_m / self.kappa_max_per_m) as f32,
+        ]
+    }
+
+    /// The inverse of [`ControlNorm::normalize`].
+    pub fn denormalize(&self, z: [f32; 2]) -> (f64, f64) {
+        let mid = 0.5 * (self.accel_max_mps2 + self.accel_min_mps2);
+        let half = 0.5 * (self.accel_max_mps2 - self.accel_min_mps2);
+        (
+            mid + half * f64::from(z[0]),
+            self.kappa_max_per_m * f64::from(z[1]),
+        )
+    }
+}
+
+/// What the encoder looks like: a stem, then stride-2 stages.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EncoderConfig {
+    /// The stem's kernel and stride (a patchify convolution when > 2).
+    pub stem_stride: i64,
+    pub stem_channels: i64,
+    /// Output channels of each stride-2 stage (a strided conv and a residual conv).
+    pub stages: Vec<i64>,
+    /// Token width: the stages' output is projected to it, and the U-Net attends to it.
+    pub token_dim: i64,
+}
+
+/// What the U-Net looks like.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FieldConfig {
+    /// Channels at full length (64) and at the two coarser levels (32, 16 steps).
+    pub channels: [i64; 2],
+    /// Width of the time embedding.
+    pub time_dim: i64,
+    /// Attention heads of every cross-attention.
+    pub heads: i64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelConfig {
+    pub format: String,
+    pub preset: ModelPreset,
+    /// The raster the model reads: `raster_px` square at `m_per_px`, 4 channels.
+    pub raster_px: i64,
+    pub m_per_px: f64,
+    pub channels: i64,
+    /// Controls per plan (64 at 20 Hz).
+    pub horizon: i64,
+    pub encoder: EncoderConfig,
+    pub field: FieldConfig,
+    pub norm: ControlNorm,
+    /// How the weights were trained; `None` for an untrained model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub train: Option<train::TrainInfo>,
+}
+
+impl ModelConfig {
+    pub fn preset(p: ModelPreset) -> Self {
+        let (raster_px, m_per_px, encoder, field) = match p {
+            // 768 -> 384 -> ... -> 6: 36 tokens.
+            ModelPreset::Paper => (
+                768,
+                0.25,
+                EncoderConfig {
+                    stem_stride: 2,
+                    stem_channels: 32,
+                    stages: vec![64, 128, 256, 384, 512, 512],
+                    token_dim: 256,
+                },
+                FieldConfig {
+                    channels: [96, 192],
+                    time_dim: 128,
+                    heads: 4,
+                },
+            ),
+            // 192 -> 48 (patchify) -> 24 -> 12 -> 6: 36 tokens.
+            ModelPreset::Small => (
+                192,
+                1.0,
+                EncoderConfig {
+                    stem_stride: 4,
+                    stem_channels: 24,
+                    stages: vec![48, 64, 96],
+                    token_dim: 96,
+                },
+                FieldConfig {
+                    channels: [48, 96],
+                    time_dim: 64,
+                    heads: 4,
+                },
+            ),
+            // 64 -> 16 -> 8 -> 4: 16 tokens.
+            ModelPreset::Tiny => (
+                64,
+                2.0,
+                EncoderConfig {
+                    stem_stride: 4,
+                    stem_channels: 8,
+                    stages: vec![16, 16],
+                    token_dim: 16,
+                },
+                FieldConfig {
+                    channels: [16, 32],
+                    time_dim: 16,
+                    heads: 2,
+                },
+            ),
+        };
+        Self {
+            format: FORMAT.to_owned(),
+            preset: p,
+            raster_px,
+            m_per_px,
+            channels: 4,
+            horizon: HORIZON as i64,
+            encoder,
+            field,
+            norm: ControlNorm::default(),
+            train: None,
+        }
+    }
+
+    /// The token grid's side: the raster after the stem and every stage.
+    pub fn token_side(&self) -> i64 {
+        let mut s = self.raster_px / self.encoder.stem_stride;
+        for _ in &self.encoder.stages {
+            s = (s + 1) / 2;
+        }
+        s
+    }
+
+    fn check(&self, path: &Path) -> Result<(), ModelError> {
+        let bad = |cause: String| ModelError::Config {
+            path: path.to_owned(),
+            cause,
+        };
+        if self.format != FORMAT {
+            return Err(bad(format!(
+                "format {:?}, this flowsim reads {FORMAT:?}",
+                self.format
+            )));
+        }
+        if self.horizon != HORIZON as i64 {
+            return Err(bad(format!(
+                "horizon {} (flowsim plans {HORIZON})",
+                self.horizon
+            )));
+        }
+        if self.raster_px < 16 || self.raster_px % self.encoder.stem_stride != 0 {
+            return Err(bad(format!(
+                "raster_px {} does not divide by stem_stride {}",
+                self.raster_px, self.encoder.stem_stride
+            )));
+        }
+        let f = &self.field;
+        for c in f.channels {
+            if c <= 0 || c % f.heads != 0 || c % 8 != 0 {
+                return Err(bad(format!(
+                    "U-Net width {c} must be a positive multiple of 8 and of {} heads",
+                    f.heads
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ModelError {
+    #[error("{path}: {source}", path = path.display())]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{path}: {cause}", path = path.display())]
+    Config { path: PathBuf, cause: String },
+    #[error("{path}: {cause}", path = path.display())]
+    Weights { path: PathBuf, cause: String },
+    #[error("{0}")]
+    Torch(String),
+    #[error("the plan has a non-finite value ({what}) at step {step}")]
+    NonFinite { what: &'static str, step: usize },
+}
+
+impl From<tch::TchError> for ModelError {
+    fn from(e: tch::TchError) -> Self {
+        ModelError::Torch(crate::fsutil::one_line(&e.to_string()))
+    }
+}
+
+/// The whole model: encoder and vector field, built under one `nn::Path`.
+#[derive(Debug)]
+pub struct FlowModel {
+    pub config: ModelConfig,
+    pub encoder: encoder::BevEncoder,
+    pub field: field::VectorField,
+}
+
+impl FlowModel {
+    pub fn new(p: &nn::Path, config: ModelConfig) -> Self {
+        let encoder = encoder::BevEncoder::new(&(p / "encoder"), &config);
+        let field = field::VectorField::new(&(p / "field"), &config);
+        Self {
+            config,
+            encoder,
+            field,
+        }
+    }
+
+    /// The conditioning of a batch of rasters `[B, 4, H, W]` (u8): tokens and each attention
+    /// site's keys and values, computed once per plan.
+    pub fn condition(&self, raster_u8: &Tensor, train: bool) -> field::Context {
+        let tokens = self.encoder.forward_t(raster_u8, train);
+        self.field.context(&tokens)
+    }
+
+    /// The velocity at `x` `[B, 2, 64]` and times `t_host` (one per sample).
+    pub fn velocity(&self, x: &Tensor, t_host: &[f32], ctx: &field::Context) -> Tensor {
+        self.field.forward(x, t_host, ctx)
+    }
+
+    /// Plans for a batch of rasters: integrates from X0 = 0 with `solver` in `nfe` network
+    /// evaluations and returns `[B, 64, 2]` normalized controls. Records no gradients.
+    pub fn sample(
+        &self,
+        raster_u8: &Tensor,
+        solver: Solver,
+        nfe: usize,
+    ) -> Result<Tensor, ModelError> {
+        let steps = solver.steps_for(nfe)?;
+        Ok(tch::no_grad(|| {
+            let ctx = self.condition(raster_u8, false);
+            let b = raster_u8.size()[0];
+            let x0 = Tensor::zeros(
+                [b, 2, self.config.horizon],
+                (Kind::Float, raster_u8.device()),
+            );
+            let x1 = solver.integrate(x0, steps, |x, t| {
+                self.velocity(x, &vec![t as f32; b as usize], &ctx)
+            });
+            x1.transpose(1, 2).contiguous()
+        }))
+    }
+
+    /// One plan in physical units, (a m/s^2, kappa 1/m) per step, from one raster (u8,
+    /// channel-major, `4 * raster_px^2` bytes). A non-finite value is an error.
+    pub fn plan(
+        &self,
+        raster: &[u8],
+        solver: Solver,
+        nfe: usize,
+        device: Device,
+    ) -> Result<Vec<(f64, f64)>, ModelError> {
+        let n = self.config.raster_px;
+        let x = Tensor::from_slice(raster)
+            .view([1, self.config.channels, n, n])
+            .to_device(device);
+        let z = self.sample(&x, solver, nfe)?.to_device(Device::Cpu);
+        let flat: Vec<f32> = Vec::<f32>::try_from(z.view([-1]))?;
+        let mut out = Vec::with_capacity(flat.len() / 2);
+        for (i, c) in flat.chunks_exact(2).enumerate() {
+            if !c[0].is_finite() {
+                return Err(ModelError::NonFinite {
+                    what: "acceleration",
+                    step: i,
+                });
+            }
+            if !c[1].is_finite() {
+                return Err(ModelError::NonFinite {
+                    what: "curvature",
+                    step: i,
+                });
+            }
+            out.push(self.config.norm.denormalize([c[0], c[1]]));
+        }
+        Ok(out)
+    }
+}
+
+/// Parameter counts: the encoder's, the U-Net's and the total.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct ParamCount {
+    pub encoder: i64,
+    pub field: i64,
+    pub total: i64,
+}
+
+pub fn param_count(vs: &nn::VarStore) -> ParamCount {
+    let mut c = ParamCount {
+        encoder: 0,
+        field: 0,
+        total: 0,
+    };
+    for (name, t) in vs.variables() {
+        let n = t.numel() as i64;
+        c.total += n;
+        if name.starts_with("encoder.") {
+            c.encoder += n;
+        } else {
+            c.field += n;
+        }
+    }
+    c
+}
+
+/// A trained (or freshly built) model and its weights, ready to plan.
+#[derive(Debug)]
+pub struct LoadedModel {
+    pub dir: PathBuf,
+    pub vs: nn::VarStore,
+    pub model: FlowModel,
+    /// SHA-256 of `model.safetensors`, hex: which weights produced a result.
+    pub weights_sha256: String,
+}
+
+impl LoadedModel {
+    /// Loads `dir/config.json` and `dir/model.safetensors` onto `device`. Only JSON and
+    /// safetensors are read: nothing in the directory can run code. A tensor the config does not
+    /// expect, one it expects that is missing, or one of the wrong shape is a one-line error
+    /// naming the tensor.
+    pub fn load(dir: &Path, device: Device) -> Result<Self, ModelError> {
+        let config = read_config(dir)?;
+        let mut vs = nn::VarStore::new(device);
+        let model = FlowModel::new(&vs.root(), config);
+        let weights = dir.join("model.safetensors");
+        load_weights(&mut vs, &weights)?;
+        let bytes = std::fs::read(&weights).map_err(|source| ModelError::Io {
+            path: weights.clone(),
+            source,
+        })?;
+        Ok(Self {
+            dir: dir.to_owned(),
+            vs,
+            model,
+            weights_sha256: crate::fsutil::sha256_hex(&bytes),
+        })
+    }
+}
+
+pub fn read_config(dir: &Path) -> Result<ModelConfig, ModelError> {
+    let path = dir.join("config.json");
+    let text = std::fs::read_to_string(&path).map_err(|source| ModelError::Io {
+        path: path.clone(),
+        source,
+    })?;
+    let config: ModelConfig = serde_json::from_str(&text).map_err(|e| ModelError::Config {
+        path: path.clone(),
+        cause: crate::fsutil::one_line(&e.to_string()),
+    })?;
+    config.check(&path)?;
+    Ok(config)
+}
+
+/// Copies the tensors of a safetensors file into `vs`, checking names and shapes first.
+pub fn load_weights(vs: &mut nn::VarStore, path: &Path) -> Result<(), ModelError> {
+    let bad = |cause: String| ModelError::Weights {
+        path: path.to_owned(),
+        cause,
+    };
+    if !path.is_file() {
+        return Err(bad("no such file".to_owned()));
+    }
+    let stored =
+        Tensor::read_safetensors(path).map_err(|e| bad(crate::fsutil::one_line(&e.to_string())))?;
+    let mut vars = vs.variables();
+    let mut seen = std::collections::BTreeSet::new();
+    for (name, t) in &stored {
+        let Some(v) = vars.get_mut(name) else {
+            return Err(bad(format!(
+                "tensor {name:?} is not part of a {} model",
+                "this config's"
+            )));
+        };
+        if v.size() != t.size() {
+            return Err(bad(format!(
+                "tensor {name:?} has shape {:?}, the config makes {:?}",
+                t.size(),
+                v.size()
+            )));
+        }
+        seen.insert(name.clone());
+    }
+    let mut missing: Vec<&String> = vars.keys().filter(|k| !seen.contains(*k)).collect();
+    missing.sort();
+    if let Some(m) = missing.first() {
+        return Err(bad(format!("tensor {m:?} is missing")));
+    }
+    tch::no_grad(|| {
+        for (name, t) in &stored {
+            if let Some(v) = vars.get_mut(name) {
+                v.copy_(&t.to_kind(v.kind()).to_device(v.device()));
+            }
+        }
+    });
+    Ok(())
+}
+
+/// Writes `config.json` and `model.safetensors` into `dir` atomically (each a temp file, then
+/// a rename), weights first.
+pub fn save(dir: &Path, vs: &nn::VarStore, config: &ModelConfig) -> Result<(), ModelError> {
+    std::fs::create_dir_all(dir).map_err(|source| ModelError::Io {
+        path: dir.to_owned(),
+        source,
+    })?;
+    save_tensors(&dir.join("model.safetensors"), &sorted_variables(vs))?;
+    let json = serde_json::to_string_pretty(config).expect("config serializes");
+    crate::fsutil::write_atomic(&dir.join("config.json"), format!("{json}\n").as_bytes()).map_err(
+        |source| ModelError::Io {
+            path: dir.join("config.json"),
+            source,
+        },
+    )
+}
+
+/// The variables by name, so files list them in one order.
+pub fn sorted_variables(vs: &nn::VarStore) -> Vec<(String, Tensor)> {
+    let mut v: Vec<(String, Tensor)> = vs
+        .variables()
+        .into_iter()
+        .map(|(k, t)| (k, t.to_device(Device::Cpu)))
+        .collect();
+    v.sort_by(|a, b| a.0.cmp(&b.0));
+    v
+}
+
+/// Writes named tensors as safetensors, atomically.
+pub fn save_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(), ModelError> {
+    let tmp = path.with_extension("safetensors.tmp");
+    Tensor::write_safetensors(tensors, &tmp).map_err(|e| ModelError::Weights {
+        path: tmp.clone(),
+        cause: crate::fsutil::one_line(&e.to_string()),
+    })?;
+    std::fs::rename(&tmp, path).map_err(|source| ModelError::Io {
+        path: path.to_owned(),
+        source,
+    })
+}
+
+/// The device `auto` picks: CUDA where present, else the CPU.
+pub fn auto_device() -> Device {
+    if tch::Cuda::is_available() {
+        Device::Cuda(0)
+    } else {
+        Device::Cpu
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::train::{Batch, BatchSource, TrainConfig, Trainer};
+    use super::*;
+
+    /// A handful of fixed samples: random rasters, smooth control sequences.
+    struct Fixed {
+        rasters: Vec<u8>,
+        controls: Vec<f32>,
+        n: usize,
+        px: i64,
+    }
+
+    impl Fixed {
+        fn new(cfg: &ModelConfig, n: usize) -> Self {
+            let mut rng = crate::rng::SplitMix64::new(5);
+            let px = cfg.raster_px;
+            let rasters = (0..n * 4 * (px * px) as usize)
+                .map(|_| if rng.unit() < 0.1 { 200 } else { 0 })
+                .collect();
+            let mut controls = Vec::new();
+            for i in 0..n {
+                for k in 0..HORIZON {
+                    let s = (k as f32 / 64.0 + i as f32).sin();
+                    controls.extend([0.5 * s, -0.3 * s]);
+                }
+            }
+            Self {
+                rasters,
+                controls,
+                n,
+                px,
+            }
+        }
+    }
+
+    impl BatchSource for Fixed {
+        fn train_batch(&mut self, step: u64, batch: usize) -> Result<Batch, String> {
+            let idx: Vec<i64> = (0..batch as i64)
+                .map(|i| (i + step as i64) % self.n as i64)
+                .collect();
+            let idx = Tensor::from_slice(&idx);
+            let r = Tensor::from_slice(&self.rasters)
+                .view([self.n as i64, 4, self.px, self.px])
+                .index_select(0, &idx);
+            let c = Tensor::from_slice(&self.controls)
+                .view([self.n as i64, HORIZON as i64, 2])
+                .index_select(0, &idx);
+            Ok(Batch {
+                raster_u8: r,
+                controls: c,
+            })
+        }
+        fn validation(&mut self, batch: usize) -> Result<Vec<Batch>, String> {
+            Ok(vec![self.train_batch(0, batch)?])
+        }
+        fn describe(&self) -> String {
+            "fixed".to_owned()
+        }
+        fn frames(&self) -> (u64, u64) {
+            (self.n as u64, 0)
+        }
+    }
+
+    fn quick(steps: u64) -> TrainConfig {
+        TrainConfig {
+            steps,
+            batch: 4,
+            peak_lr: 3e-3,
+            val_every: 1_000,
+            checkpoint_every: 1_000,
+            seed: 3,
+            ..Default::default()
+        }
+    }
+
+    fn never() -> std::sync::atomic::AtomicBool {
+        std::sync::atomic::AtomicBool::new(false)
+    }
+
+    #[test]
+    fn the_tiny_preset_overfits_a_handful_of_samples() {
+        tch::set_num_threads(1);
+        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let mut src = Fixed::new(&cfg, 4);
+        let dir = tempfile::tempdir().expect("tempdir");
+        let mut t = Trainer::new(dir.path(), cfg, quick(400), Device::Cpu).expect("trainer");
+        let mut losses = Vec::new();
+        t.run(&mut src, &never(), &mut |p| losses.push(p.loss))
+            .expect("train");
+        let first: f64 = losses[..20].iter().sum::<f64>() / 20.0;
+        let last: f64 = losses[losses.len() - 20..].iter().sum::<f64>() / 20.0;
+        assert!(first / last >= 10.0, "loss {first:.4} -> {last:.4}");
+    }
+
+    #[test]
+    fn the_same_raster_gives_bit_identical_plans_and_a_checkpoint_round_trip_keeps_them() {
+        tch::set_num_threads(1);
+        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let mut src = Fixed::new(&cfg, 2);
+        let dir = tempfile::tempdir().expect("tempdir");
+        let mut t = Trainer::new(dir.path(), cfg.clone(), quick(5), Device::Cpu).expect("trainer");
+        t.run(&mut src, &never(), &mut |_| {}).expect("train");
+        let n = (4 * cfg.raster_px * cfg.raster_px) as usize;
+        let raster = &src.rasters[..n];
+        let a = t
+            .model
+            .plan(raster, Solver::Euler, 10, Device::Cpu)
+            .expect("plan");
+        let b = t
+            .model
+            .plan(raster, Solver::Euler, 10, Device::Cpu)
+            .expect("plan");
+        assert_eq!(a, b);
+        assert_eq!(a.len(), HORIZON);
+        let loaded = LoadedModel::load(dir.path(), Device::Cpu).expect("load");
+        let c = loaded
+            .model
+            .plan(raster, Solver::Euler, 10, Device::Cpu)
+            .expect("plan");
+        assert_eq!(a, c, "the saved model plans what the trained one did");
+        for s in [Solver::Heun, Solver::Rk4] {
+            assert!(loaded.model.plan(raster, s, 4, Device::Cpu).is_ok());
+        }
+    }
+
+    #[test]
+    fn a_resumed_run_continues_the_same_loss_curve() {
+        tch::set_num_threads(1);
+        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let whole = tempfile::tempdir().expect("tempdir");
+        let mut src = Fixed::new(&cfg, 3);
+        let mut straight = Vec::new();
+        let mut t = Trainer::new(whole.path(), cfg.clone(), quick(8), Device::Cpu).expect("t");
+        t.run(&mut src, &never(), &mut |p| straight.push(p.loss))
+            .expect("train");
+
+        let split = tempfile::tempdir().expect("tempdir");
+        let mut resumed = Vec::new();
+        let mut t = Trainer::new(split.path(), cfg, quick(8), Device::Cpu).expect("t");
+        let stop = never();
+        t.run(&mut src, &stop, &mut |p| {
+            resumed.push(p.loss);
+            if p.step == 3 {
+                stop.store(true, std::sync::atomic::Ordering::SeqCst);
+            }
+        })
+        .expect("first half");
+        assert_eq!(resumed.len(), 3);
+        drop(t);
+        let mut t = Trainer::resume(split.path(), Device::Cpu, None).expect("resume");
+        assert_eq!(t.state.step, 3);
+        t.run(&mut src, &never(), &mut |p| resumed.push(p.loss))
+            .expect("second half");
+        assert_eq!(straight, resumed);
+    }
+
+    #[test]
+    fn a_checkpoint_whose_tensors_do_not_match_its_config_names_the_tensor() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let vs = nn::VarStore::new(Device::Cpu);
+        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let _m = FlowModel::new(&vs.root(), cfg.clone());
+        save(dir.path(), &vs, &cfg).expect("save");
+        // The same weights under a config with a wider U-Net.
+        let mut wider = cfg.clone();
+        wider.field.channels = [16, 48];
+        let json = serde_json::to_string(&wider).expect("json");
+        std::fs::write(dir.path().join("config.json"), json).expect("write");
+        let e = LoadedModel::load(dir.path(), Device::Cpu)
+            .expect_err("refused")
+            .to_string();
+        assert!(
+            e.contains("model.safetensors") && e.contains("tensor \"field."),
+            "{e}"
+        );
+        assert_eq!(e.lines().count(), 1);
+    }
+
+    #[test]
+    fn the_presets_have_the_papers_shape() {
+        for (p, lo, hi) in [
+            (ModelPreset::Paper, 13_500_000, 16_500_000),
+            (ModelPreset::Small, 200_000, 3_000_000),
+        ] {
+            let vs = nn::VarStore::new(Device::Cpu);
+            let cfg = ModelConfig::preset(p);
+            let _m = FlowModel::new(&vs.root(), cfg);
+            let c = param_count(&vs);
+            assert!((lo..=hi).contains(&c.total), "{p:?}: {c:?}");
+            if p == ModelPreset::Paper {
+                let share = c.encoder as f64 / c.total as f64;
+                assert!(
+                    (0.80..=0.90).contains(&share),
+                    "{c:?}: CNN share {share:.3}"
+                );
+            }
+        }
+    }
+}

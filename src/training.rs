@@ -1,0 +1,169 @@
+//! `flowsim train`: a dataset made by `collect`, the loader, the trainer and the loss curve
+//! (`loss.csv` and `loss.png` in the output directory).
+use std::path::{Path, PathBuf};
+
+use crate::bev::RasterSpec;
+use crate::dataset::loader::Loader;
+use crate::model::train::{Progress, TrainConfig, Trainer};
+use crate::model::{ModelConfig, ModelPreset};
+
+#[derive(Debug, Clone)]
+pub struct TrainOptions {
+    pub data: PathBuf,
+    pub out: PathBuf,
+    pub preset: ModelPreset,
+    /// The run's total steps (`None`: the default, or the resumed run's own).
+    pub steps: Option<u64>,
+    pub batch: usize,
+    pub device: tch::Device,
+    pub seed: u64,
+    pub resume: bool,
+    /// libtorch's threads (the process is the trainer's alone).
+    pub threads: usize,
+    /// Rasterizing worker threads.
+    pub workers: usize,
+    pub bf16: bool,
+    pub checkpoint_every: u64,
+}
+
+/// What a finished (or stopped) run reports.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct TrainReport {
+    pub out: PathBuf,
+    pub steps_done: u64,
+    pub samples_seen: u64,
+    pub train_secs: f64,
+    pub samples_per_sec: f64,
+    pub data_wait_share: f64,
+    pub last_train_loss: Option<f64>,
+    pub last_val_loss: Option<f64>,
+    pub train_frames: u64,
+    pub val_frames: u64,
+}
+
+/// What the progress callback hears.
+#[derive(Debug, Clone, Copy)]
+pub enum TrainEvent {
+    Loading { shards_read: usize, shards: usize },
+    Step(Progress),
+}
+
+pub fn train(
+    root: &Path,
+    o: &TrainOptions,
+    stop: &std::sync::atomic::AtomicBool,
+    on: &mut dyn FnMut(TrainEvent),
+) -> anyhow::Result<TrainReport> {
+    use anyhow::{Context, bail};
+    if o.steps == Some(0) {
+        bail!("--steps 0: nothing to train");
+    }
+    if o.batch == 0 {
+        bail!("--batch 0: a batch needs at least one sample");
+    }
+    tch::set_num_threads(o.threads.max(1) as i32);
+    let existing = Trainer::latest_checkpoint(&o.out);
+    let mut trainer = match (&existing, o.resume) {
+        (Some(_), true) => {
+            let t = Trainer::resume(&o.out, o.device, o.steps)?;
+            if t.model.config.preset != o.preset {
+                bail!(
+                    "{}: the run there trains the {} preset, not {}",
+                    o.out.display(),
+                    t.model.config.preset.as_str(),
+                    o.preset.as_str()
+                );
+            }
+            t
+        }
+        (Some(c), false) => bail!(
+            "{} holds a run ({}): pass --resume to continue it, or choose another --out",
+            o.out.display(),
+            c.display()
+        ),
+        (None, _) => {
+            let mut cfg = TrainConfig {
+                batch: o.batch,
+                seed: o.seed,
+                bf16: o.bf16,
+                checkpoint_every: o.checkpoint_every,
+                val_every: o.checkpoint_every,
+                ..TrainConfig::default()
+            };
+            if let Some(s) = o.steps {
+                cfg.steps = s;
+            }
+            Trainer::new(&o.out, ModelConfig::preset(o.preset), cfg, o.device)?
+        }
+    };
+    let mc = &trainer.model.config;
+    let spec = RasterSpec {
+        size_px: mc.raster_px as usize,
+        m_per_px: mc.m_per_px,
+    };
+    let mut loader = Loader::open(
+        &o.data,
+        root,
+        spec,
+        mc.norm,
+        trainer.state.config.seed,
+        o.workers,
+        &mut |shards_read, shards| {
+            on(TrainEvent::Loading {
+                shards_read,
+                shards,
+            })
+        },
+    )
+    .with_context(|| format!("reading the training set in {}", o.data.display()))?;
+    trainer.run(&mut loader, stop, &mut |p| on(TrainEvent::Step(p)))?;
+    write_loss_png(&o.out, &trainer.state.log)?;
+    let log = &trainer.state.log;
+    let secs: f64 = log.iter().map(|r| r.secs).sum();
+    let wait: f64 = log.iter().map(|r| r.secs * r.data_wait_share).sum();
+    let (train_frames, val_frames) = crate::model::train::BatchSource::frames(&loader);
+    Ok(TrainReport {
+        out: o.out.clone(),
+        steps_done: trainer.state.step,
+        samples_seen: trainer.state.samples_seen,
+        train_secs: trainer.state.train_secs,
+        samples_per_sec: trainer.state.samples_seen as f64 / trainer.state.train_secs.max(1e-9),
+        data_wait_share: wait / secs.max(1e-9),
+        last_train_loss: log.last().map(|r| r.train_loss),
+        last_val_loss: log.iter().rev().find_map(|r| r.val_loss),
+        train_frames,
+        val_frames,
+    })
+}
+
+/// `loss.png`: train and validation loss against samples seen.
+pub fn write_loss_png(out: &Path, log: &[crate::model::train::LossRow]) -> anyhow::Result<()> {
+    let train: Vec<(f64, f64)> = log
+        .iter()
+        .map(|r| (r.samples as f64, r.train_loss))
+        .collect();
+    let val: Vec<(f64, f64)> = log
+        .iter()
+        .filter_map(|r| r.val_loss.map(|v| (r.samples as f64, v)))
+        .collect();
+    crate::plot::line_png(
+        &out.join("loss.png"),
+        "CFM loss",
+        "training samples seen",
+        "loss (log)",
+        &[
+            crate::plot::Line {
+                label: "train",
+                points: &train,
+                color: [31, 119, 180],
+            },
+            crate::plot::Line {
+                label: "validation",
+                points: &val,
+                color: [255, 127, 14],
+            },
+        ],
+        true,
+    )?;
+    Ok(())
+}
