@@ -98,7 +98,7 @@ pub struct TrainArgs {
     /// Continue the run in --out from its last checkpoint.
     #[arg(long)]
     resume: bool,
-    /// libtorch threads [default: all cores less the loader's workers, at least 1].
+    /// libtorch threads [default: all cores; the loader's workers mostly wait on a full queue].
     #[arg(long)]
     threads: Option<usize>,
     /// Threads that draw rasters.
@@ -331,9 +331,51 @@ pub enum BenchCommand {
 #[derive(Debug, Args, Clone)]
 pub struct DriverArgs {
     /// Who drives the ego: `expert` (privileged rules: IDM, lights, stop signs, yielding by
-    /// predicted conflicts) or `lane` (pure pursuit + IDM along the route, no lights or yielding).
+    /// predicted conflicts), `model` (the learned flow-matching planner in --model) or `lane`
+    /// (pure pursuit + IDM along the route, no lights or yielding).
     #[arg(long, default_value = "expert")]
     driver: crate::planner::DriverKind,
+    /// With --driver model: the model's folder (config.json + model.safetensors) [default:
+    /// models/flow_small in the project root].
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// With --driver model: network evaluations per plan (Euler 1 per step, Heun 2, RK4 4).
+    #[arg(long, default_value_t = 10)]
+    nfe: usize,
+    /// With --driver model: the ODE solver, euler, heun or rk4.
+    #[arg(long, default_value = "euler")]
+    solver: crate::model::Solver,
+    /// With --driver model: auto (CUDA where present), cpu or cuda.
+    #[arg(long, default_value = "cpu")]
+    device: DeviceArg,
+    /// libtorch threads of this process.
+    #[arg(long, default_value_t = 1)]
+    threads: usize,
+}
+
+impl DriverArgs {
+    fn build(&self) -> Result<Box<dyn crate::sim::Driver>> {
+        use crate::planner::DriverKind;
+        Ok(match self.driver {
+            DriverKind::Model => {
+                let dir = in_project(
+                    self.model.as_deref(),
+                    crate::planner::flow::DEFAULT_MODEL_DIR,
+                );
+                Box::new(
+                    crate::planner::flow::FlowPlanner::load(
+                        &dir,
+                        self.device.device()?,
+                        self.solver,
+                        self.nfe,
+                    )
+                    .with_context(|| format!("loading the planner in {}", dir.display()))?,
+                )
+            }
+            DriverKind::Expert => Box::new(crate::planner::Expert::default()),
+            DriverKind::Lane => Box::new(crate::planner::LaneFollower::default()),
+        })
+    }
 }
 
 #[derive(Debug, Args)]
@@ -453,6 +495,19 @@ pub enum ScenariosCommand {
 
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
+    // libtorch's thread pool belongs to the process: set here once, never by a component. Episodes
+    // run small models one sample at a time, where idle OpenMP threads spin-wait between steps
+    // (they took 90% of a collect worker's CPU with two workers on two cores): one thread, unless
+    // the command trains or asks for more.
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let threads = match &cli.command {
+        Command::Train(a) => a.threads.unwrap_or(cores),
+        Command::Dynamics(DynamicsCommand::Train { .. }) => cores,
+        Command::Run(a) => a.driver.threads,
+        Command::Bev(BevCommand::Render { driver, .. }) => driver.threads,
+        _ => 1,
+    };
+    tch::set_num_threads(threads.max(1) as i32);
     let result = match cli.command {
         Command::Doctor { json } => return doctor(json),
         Command::Osm(cmd) => osm(cmd),
@@ -768,7 +823,7 @@ fn run(args: RunArgs) -> Result<()> {
     let root = scenario::project_root();
     let (s, _) = Scenario::resolve(&args.scenario)?;
     let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
-    let mut driver = args.driver.driver.build();
+    let mut driver = args.driver.build()?;
     let mut vehicle = vehicle_model(&args.vehicle)?;
     let sink = if args.no_rerun {
         None
@@ -970,7 +1025,7 @@ fn bev(cmd: BevCommand) -> Result<()> {
                 crate::vehicle::VehicleParams::mid_size_suv(),
                 at_step,
             );
-            let mut driver = driver_args.driver.build();
+            let mut driver = driver_args.build()?;
             let mut vehicle = vehicle_model(&vehicle)?;
             let summary = loaded.run(
                 &rt,
@@ -1338,7 +1393,6 @@ fn stats_text(s: &crate::dataset::stats::Stats) -> String {
 
 fn train(a: TrainArgs) -> Result<()> {
     let workers = a.workers.max(1);
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let opts = crate::training::TrainOptions {
         data: a.data,
         out: a.out,
@@ -1348,7 +1402,6 @@ fn train(a: TrainArgs) -> Result<()> {
         device: a.device.device()?,
         seed: a.seed,
         resume: a.resume,
-        threads: a.threads.unwrap_or(cores.saturating_sub(workers).max(1)),
         workers,
         bf16: a.bf16,
         checkpoint_every: a.checkpoint_every,

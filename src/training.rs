@@ -18,8 +18,6 @@ pub struct TrainOptions {
     pub device: tch::Device,
     pub seed: u64,
     pub resume: bool,
-    /// libtorch's threads (the process is the trainer's alone).
-    pub threads: usize,
     /// Rasterizing worker threads.
     pub workers: usize,
     pub bf16: bool,
@@ -61,7 +59,6 @@ pub fn train(
     if o.batch == 0 {
         bail!("--batch 0: a batch needs at least one sample");
     }
-    tch::set_num_threads(o.threads.max(1) as i32);
     let existing = Trainer::latest_checkpoint(&o.out);
     let mut trainer = match (&existing, o.resume) {
         (Some(_), true) => {

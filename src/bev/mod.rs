@@ -123,7 +123,7 @@ pub fn light_value(signal: SignalState) -> u8 {
 }
 
 /// A 4-channel raster, channel-major, with the scratch space rendering reuses.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Bev {
     pub spec: RasterSpec,
     pub data: Vec<u8>,

@@ -709,6 +709,21 @@ mod tests {
     }
 
     #[test]
+    fn the_paper_preset_runs_a_few_training_steps_on_the_cpu() {
+        let cfg = ModelConfig::preset(ModelPreset::Paper);
+        let mut src = Fixed::new(&cfg, 2);
+        let dir = tempfile::tempdir().expect("tempdir");
+        let mut run = quick(2);
+        run.batch = 2;
+        let mut t = Trainer::new(dir.path(), cfg, run, Device::Cpu).expect("trainer");
+        let mut losses = Vec::new();
+        t.run(&mut src, &never(), &mut |p| losses.push(p.loss))
+            .expect("train");
+        assert_eq!(losses.len(), 2);
+        assert!(losses.iter().all(|l| l.is_finite()), "{losses:?}");
+    }
+
+    #[test]
     fn the_presets_have_the_papers_shape() {
         for (p, lo, hi) in [
             (ModelPreset::Paper, 13_500_000, 16_500_000),

@@ -938,6 +938,6 @@ impl Driver for Expert {
             obs.ego.heading_rad,
             v,
         );
-        Ok(Plan { controls })
+        Ok(Plan::new(controls))
     }
 }

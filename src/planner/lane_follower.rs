@@ -83,8 +83,6 @@ impl Driver for LaneFollower {
             kappa_per_m: kappa,
         }
         .clamped();
-        Ok(Plan {
-            controls: vec![c; HORIZON],
-        })
+        Ok(Plan::new(vec![c; HORIZON]))
     }
 }

@@ -1,5 +1,6 @@
 //! Drivers: anything that turns an observation into 64 controls.
 pub mod expert;
+pub mod flow;
 pub mod follow;
 pub mod lane_follower;
 
@@ -11,15 +12,8 @@ pub use lane_follower::LaneFollower;
 pub enum DriverKind {
     /// The privileged rule-based expert.
     Expert,
+    /// The learned flow-matching planner (built from its model folder: [`flow::FlowPlanner`]).
+    Model,
     /// Pure pursuit and IDM along the route, no lights or yielding.
     Lane,
-}
-
-impl DriverKind {
-    pub fn build(self) -> Box<dyn crate::sim::Driver> {
-        match self {
-            DriverKind::Expert => Box::new(Expert::default()),
-            DriverKind::Lane => Box::new(LaneFollower::default()),
-        }
-    }
 }

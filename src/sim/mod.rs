@@ -39,6 +39,18 @@ pub struct Observation<'a> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
     pub controls: Vec<Control>,
+    /// The raster a learned planner planned from, for observers to log (rerun shows what the
+    /// planner saw, not a second render).
+    pub raster: Option<std::sync::Arc<crate::bev::Bev>>,
+}
+
+impl Plan {
+    pub fn new(controls: Vec<Control>) -> Self {
+        Self {
+            controls,
+            raster: None,
+        }
+    }
 }
 
 #[derive(Debug, thiserror::Error)]

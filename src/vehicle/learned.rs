@@ -123,11 +123,9 @@ pub enum DynamicsError {
 }
 
 impl LearnedDynamics {
-    /// Loads `dir/config.json` and `dir/model.safetensors`, and sets libtorch to one thread: a
-    /// step's inference is a few small matrix products, and idle OpenMP threads spin-wait between
-    /// steps, which took 90% of a collect worker's CPU with two workers on two cores.
+    /// Loads `dir/config.json` and `dir/model.safetensors`. libtorch's threads are left as the
+    /// process's entry point set them (`cli::main`: one, for stepping episodes).
     pub fn load(dir: &Path) -> Result<Self, DynamicsError> {
-        tch::set_num_threads(1);
         let cfg_path = dir.join("config.json");
         let bad = |path: &Path, cause: String| DynamicsError::Load {
             path: path.display().to_string(),

@@ -330,7 +330,11 @@ impl RerunLogger {
             )
             .map_err(err)?;
         }
-        if (r.step - 1).is_multiple_of(self.bev_every) {
+        // A learned planner's own raster, every step: what it saw. Otherwise a render at the
+        // logger's preset every `bev_every` steps.
+        if let Some(seen) = &r.plan.raster {
+            log_bev(rec, seen).map_err(err)?;
+        } else if (r.step - 1).is_multiple_of(self.bev_every) {
             let frame = FrameInput {
                 ego: Pose2 {
                     x_m: r.ego.x_m,
@@ -344,34 +348,7 @@ impl RerunLogger {
                 lights: &r.traffic.lights,
             };
             render(&self.layers, &frame, &mut self.bev);
-            // PNG-encoded: a raster of mostly flat regions compresses ~50x.
-            let size = self.bev.spec.size_px;
-            let composite = crate::fsutil::encode_png(
-                size,
-                size,
-                png::ColorType::Rgb,
-                &crate::bev::png::composite(&self.bev),
-            )
-            .map_err(err)?;
-            rec.log(
-                "bev/composite",
-                &rerun::EncodedImage::from_file_contents(composite),
-            )
-            .map_err(err)?;
-            for (c, name) in crate::bev::png::CHANNEL_NAMES.iter().enumerate() {
-                let bytes = crate::fsutil::encode_png(
-                    size,
-                    size,
-                    png::ColorType::Grayscale,
-                    self.bev.channel(c),
-                )
-                .map_err(err)?;
-                rec.log(
-                    format!("bev/{name}"),
-                    &rerun::EncodedImage::from_file_contents(bytes),
-                )
-                .map_err(err)?;
-            }
+            log_bev(rec, &self.bev).map_err(err)?;
         }
         self.steps_logged += 1;
         Ok(())
@@ -424,4 +401,29 @@ impl Observer for RerunLogger {
         };
         let _ = rec.log("events", &rerun::TextLog::new(text).with_level(level));
     }
+}
+
+/// Logs a raster's composite and channels, PNG-encoded (a raster of mostly flat regions
+/// compresses ~50x).
+fn log_bev(rec: &rerun::RecordingStream, bev: &Bev) -> Result<(), Box<dyn std::error::Error>> {
+    let size = bev.spec.size_px;
+    let composite = crate::fsutil::encode_png(
+        size,
+        size,
+        png::ColorType::Rgb,
+        &crate::bev::png::composite(bev),
+    )?;
+    rec.log(
+        "bev/composite",
+        &rerun::EncodedImage::from_file_contents(composite),
+    )?;
+    for (c, name) in crate::bev::png::CHANNEL_NAMES.iter().enumerate() {
+        let bytes =
+            crate::fsutil::encode_png(size, size, png::ColorType::Grayscale, bev.channel(c))?;
+        rec.log(
+            format!("bev/{name}"),
+            &rerun::EncodedImage::from_file_contents(bytes),
+        )?;
+    }
+    Ok(())
 }

@@ -39,15 +39,13 @@ impl Driver for Cruise {
         };
         let kappa = pursuit + self.kappa_bias;
         let accel = (self.speed_mps - obs.ego.speed_mps) * 2.0;
-        Ok(Plan {
-            controls: vec![
-                Control {
-                    accel_mps2: accel,
-                    kappa_per_m: kappa
-                };
-                HORIZON
-            ],
-        })
+        Ok(Plan::new(vec![
+            Control {
+                accel_mps2: accel,
+                kappa_per_m: kappa
+            };
+            HORIZON
+        ]))
     }
 }
 

@@ -13,6 +13,7 @@ mod map_pipeline;
 mod native_rerun;
 mod native_sumo;
 mod native_torch;
+mod planner;
 mod real_osm;
 mod sumo_nets;
 mod traffic;

@@ -1,0 +1,115 @@
+//! The learned planner as a driver: each step it draws the raster the model was trained on
+//! (the episode's static layers once, at the model's own preset; agents and lights per step),
+//! samples 64 controls from X0 = 0 in `nfe` network evaluations, and returns them. A plan with a
+//! NaN or an infinity is an error (the episode ends as `error`, nothing is applied).
+//!
+//! It never changes libtorch's thread settings: the process's entry point owns them.
+use std::path::Path;
+use std::sync::Arc;
+
+use crate::bev::{Bev, FrameInput, RasterSpec, StaticLayers};
+use crate::model::{LoadedModel, ModelError, Solver};
+use crate::sim::{Driver, DriverError, EpisodeStart, Observation, Plan};
+use crate::vehicle::{Control, VehicleParams};
+
+/// Where the shipped model lives under the project root.
+pub const DEFAULT_MODEL_DIR: &str = "models/flow_small";
+
+#[derive(Debug)]
+pub struct FlowPlanner {
+    pub model: LoadedModel,
+    pub solver: Solver,
+    pub nfe: usize,
+    device: tch::Device,
+    spec: RasterSpec,
+    layers: Option<StaticLayers>,
+    params: VehicleParams,
+    bev: Bev,
+}
+
+impl FlowPlanner {
+    /// Loads the model in `dir` on `device`; `nfe` must suit `solver`.
+    pub fn load(
+        dir: &Path,
+        device: tch::Device,
+        solver: Solver,
+        nfe: usize,
+    ) -> Result<Self, ModelError> {
+        solver.steps_for(nfe)?;
+        let model = LoadedModel::load(dir, device)?;
+        let spec = RasterSpec {
+            size_px: model.model.config.raster_px as usize,
+            m_per_px: model.model.config.m_per_px,
+        };
+        Ok(Self {
+            model,
+            solver,
+            nfe,
+            device,
+            spec,
+            layers: None,
+            params: VehicleParams::mid_size_suv(),
+            bev: Bev::new(spec),
+        })
+    }
+
+    /// The raster of this observation, as the model sees it.
+    pub fn raster(&mut self, obs: &Observation<'_>) -> Result<&Bev, DriverError> {
+        let layers = self.layers.as_ref().ok_or_else(|| DriverError {
+            driver: "model".to_owned(),
+            cause: "plan before begin_episode".to_owned(),
+        })?;
+        crate::bev::render(
+            layers,
+            &FrameInput {
+                ego: obs.ego.pose(),
+                ego_speed_mps: obs.ego.speed_mps,
+                ego_length_m: self.params.length_m,
+                ego_width_m: self.params.width_m,
+                agents: &obs.traffic.agents,
+                lights: &obs.traffic.lights,
+            },
+            &mut self.bev,
+        );
+        Ok(&self.bev)
+    }
+}
+
+impl Driver for FlowPlanner {
+    fn name(&self) -> &str {
+        "model"
+    }
+
+    fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
+        self.layers = Some(StaticLayers::build(
+            start.map,
+            &start.route.lanes.lanes,
+            self.spec,
+        ));
+        self.params = *start.params;
+        Ok(())
+    }
+
+    fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
+        self.raster(obs)?;
+        let err = |e: ModelError| DriverError {
+            driver: "model".to_owned(),
+            cause: e.to_string(),
+        };
+        let controls = self
+            .model
+            .model
+            .plan(&self.bev.data, self.solver, self.nfe, self.device)
+            .map_err(err)?
+            .into_iter()
+            .map(|(a, k)| Control {
+                accel_mps2: a,
+                kappa_per_m: k,
+            })
+            .collect();
+        Ok(Plan {
+            controls,
+            raster: Some(Arc::new(self.bev.clone())),
+        })
+    }
+}

@@ -1,0 +1,271 @@
+//! The learned planner in the loop, through real SUMO and libtorch: train and serve see the same
+//! raster, a NaN plan ends the episode as `error`, the planner leaves libtorch's threads alone,
+//! and `flowsim train` killed with SIGKILL resumes the same loss curve.
+use crate::common::root;
+
+use std::os::unix::process::CommandExt;
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+use flowsim::dataset::collect::Manifest;
+use flowsim::dataset::loader::Loader;
+use flowsim::model::{ControlNorm, FlowModel, ModelConfig, ModelPreset, Solver};
+use flowsim::planner::Expert;
+use flowsim::planner::flow::FlowPlanner;
+use flowsim::runtime::Runtime;
+use flowsim::scenario::InitialCondition;
+use flowsim::sim::runner::LoadedScenario;
+use flowsim::sim::{Driver, DriverError, EpisodeStart, Observation, OutcomeKind, Plan};
+
+/// An untrained model of `preset` saved in `dir`.
+fn untrained(dir: &Path, preset: ModelPreset) {
+    let vs = tch::nn::VarStore::new(tch::Device::Cpu);
+    let cfg = ModelConfig::preset(preset);
+    let _m = FlowModel::new(&vs.root(), cfg.clone());
+    flowsim::model::save(dir, &vs, &cfg).expect("save");
+}
+
+/// One small collected dataset (one roundabout episode) in `out`.
+fn collect_one(out: &Path) {
+    let status = Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args([
+            "collect",
+            "--episodes",
+            "1",
+            "--jobs",
+            "1",
+            "--category",
+            "roundabout",
+            "--seed",
+            "11",
+            "--out",
+        ])
+        .arg(out)
+        .current_dir(root())
+        .stderr(Stdio::null())
+        .status()
+        .expect("flowsim collect");
+    assert!(status.success());
+}
+
+/// The expert drives; the planner only draws its raster each step.
+struct Probe {
+    expert: Expert,
+    planner: FlowPlanner,
+    rasters: Vec<Vec<u8>>,
+}
+
+impl Driver for Probe {
+    fn name(&self) -> &str {
+        "expert"
+    }
+    fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
+        self.planner.begin_episode(start)?;
+        self.expert.begin_episode(start)
+    }
+    fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
+        self.rasters.push(self.planner.raster(obs)?.data.clone());
+        self.expert.plan(obs)
+    }
+}
+
+#[test]
+fn the_loader_draws_a_recorded_frame_byte_for_byte_as_the_planner_saw_it_live() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let data = tmp.path().join("data");
+    collect_one(&data);
+    let m = Manifest::load(&data).expect("manifest");
+    let info = m.episodes[0].0.info.clone();
+    let model = tmp.path().join("model");
+    untrained(&model, ModelPreset::Small);
+    let cfg = flowsim::model::read_config(&model).expect("config");
+    let spec = flowsim::bev::RasterSpec {
+        size_px: cfg.raster_px as usize,
+        m_per_px: cfg.m_per_px,
+    };
+    let loader = Loader::open(
+        &data,
+        &root(),
+        spec,
+        ControlNorm::default(),
+        0,
+        1,
+        &mut |_, _| {},
+    )
+    .expect("loader");
+
+    // The same episode again, live: the recorded initial condition, the expert at the wheel,
+    // the learned dynamics (as `collect` drives).
+    let (s, _) = flowsim::scenario::Scenario::resolve(&info.scenario).expect("scenario");
+    let ls = LoadedScenario::load(&root(), s).expect("load");
+    let route = ls.route(&info.route).expect("route");
+    let ic = InitialCondition {
+        index: 0,
+        seed: info.traffic_seed,
+        route: info.route.clone(),
+        spawn_time_secs: info.spawn_time_secs,
+        initial_speed_mps: info.initial_speed_mps,
+        obstacle: info.obstacle.clone(),
+    };
+    let mut probe = Probe {
+        expert: Expert::default(),
+        planner: FlowPlanner::load(&model, tch::Device::Cpu, Solver::Euler, 1).expect("planner"),
+        rasters: Vec::new(),
+    };
+    let mut vehicle = flowsim::vehicle::by_kind(
+        flowsim::vehicle::VehicleKind::Learned,
+        &root().join("models/dynamics"),
+    )
+    .expect("dynamics");
+    let rt = Runtime::discover().expect("runtime");
+    let summary = ls
+        .run_ic(&rt, &ic, &route, &mut probe, vehicle.as_mut(), &mut [])
+        .expect("episode");
+    assert_eq!(summary.outcome.kind(), OutcomeKind::Success);
+    let frames = m.episodes[0].0.frames as usize;
+    assert_eq!(probe.rasters.len(), frames, "one plan per recorded frame");
+    for (k, live) in probe.rasters.iter().enumerate() {
+        let served = loader.raster_of(0, k).expect("frame");
+        assert!(
+            served == *live,
+            "frame {k}: {} of {} bytes differ",
+            served.iter().zip(live).filter(|(a, b)| a != b).count(),
+            live.len()
+        );
+    }
+}
+
+#[test]
+fn a_plan_with_a_nan_ends_the_episode_as_an_error() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let dir = tmp.path();
+    let vs = tch::nn::VarStore::new(tch::Device::Cpu);
+    let cfg = ModelConfig::preset(ModelPreset::Tiny);
+    let _m = FlowModel::new(&vs.root(), cfg.clone());
+    tch::no_grad(|| {
+        let mut vars = vs.variables();
+        let w = vars.get_mut("field.out.bias").expect("the output bias");
+        let _ = w.fill_(f64::NAN);
+    });
+    flowsim::model::save(dir, &vs, &cfg).expect("save");
+    let mut planner = FlowPlanner::load(dir, tch::Device::Cpu, Solver::Euler, 2).expect("load");
+    let (s, _) = flowsim::scenario::Scenario::resolve("parma_roundabout_03").expect("scenario");
+    let ls = LoadedScenario::load(&root(), s).expect("load");
+    let mut vehicle =
+        flowsim::vehicle::Kinematic::new(&flowsim::vehicle::VehicleParams::mid_size_suv());
+    let rt = Runtime::discover().expect("runtime");
+    let summary = ls
+        .run(&rt, 0, None, &mut planner, &mut vehicle, &mut [])
+        .expect("episode");
+    assert_eq!(summary.steps, 0, "nothing was applied");
+    let flowsim::sim::Outcome::Error { cause } = &summary.outcome else {
+        panic!("expected an error, got {:?}", summary.outcome)
+    };
+    assert!(cause.contains("non-finite"), "{cause}");
+}
+
+#[test]
+fn loading_and_running_the_planner_and_the_dynamics_leave_libtorchs_threads_alone() {
+    tch::set_num_threads(2);
+    let tmp = tempfile::tempdir().expect("tempdir");
+    untrained(tmp.path(), ModelPreset::Tiny);
+    let mut planner =
+        FlowPlanner::load(tmp.path(), tch::Device::Cpu, Solver::Heun, 4).expect("planner");
+    let _dyn = flowsim::vehicle::by_kind(
+        flowsim::vehicle::VehicleKind::Learned,
+        &root().join("models/dynamics"),
+    )
+    .expect("dynamics");
+    let (s, _) = flowsim::scenario::Scenario::resolve("parma_street_01").expect("scenario");
+    let ls = LoadedScenario::load(&root(), s).expect("load");
+    let mut vehicle =
+        flowsim::vehicle::Kinematic::new(&flowsim::vehicle::VehicleParams::mid_size_suv());
+    let rt = Runtime::discover().expect("runtime");
+    let mut ls = ls;
+    ls.scenario.max_duration_secs = 2.0;
+    let summary = ls
+        .run(&rt, 0, None, &mut planner, &mut vehicle, &mut [])
+        .expect("episode");
+    assert!(summary.steps > 0);
+    assert_eq!(tch::get_num_threads(), 2);
+}
+
+fn train_cmd(data: &Path, out: &Path, extra: &[&str]) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_flowsim"));
+    c.args([
+        "train",
+        "--preset",
+        "tiny",
+        "--batch",
+        "4",
+        "--threads",
+        "1",
+        "--data",
+    ])
+    .arg(data)
+    .arg("--out")
+    .arg(out)
+    .args(extra)
+    .current_dir(root())
+    .stderr(Stdio::null());
+    c
+}
+
+#[test]
+fn training_killed_with_sigkill_resumes_to_the_same_loss_curve() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let data = tmp.path().join("data");
+    collect_one(&data);
+    let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
+    let args = ["--steps", "600", "--checkpoint-every", "20"];
+    assert!(
+        train_cmd(&data, &a, &args)
+            .status()
+            .expect("train")
+            .success()
+    );
+
+    let mut child = train_cmd(&data, &b, &args)
+        .process_group(0)
+        .spawn()
+        .expect("train");
+    let first = b.join("checkpoints/step-0000020/trainer.json");
+    let started = std::time::Instant::now();
+    while !first.exists() {
+        assert!(started.elapsed().as_secs() < 50, "no checkpoint in 50 s");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    Command::new("kill")
+        .args(["-9", "--", &format!("-{}", child.id())])
+        .status()
+        .expect("kill");
+    let _ = child.wait();
+    let cut = flowsim::model::train::Trainer::latest_checkpoint(&b).expect("a checkpoint");
+    assert!(
+        cut < b.join("checkpoints/step-0000600"),
+        "killed at {}, after the end",
+        cut.display()
+    );
+    let refused = train_cmd(&data, &b, &args).output().expect("train");
+    assert!(
+        !refused.status.success(),
+        "a second run over a first needs --resume"
+    );
+    let mut resume_args = args.to_vec();
+    resume_args.push("--resume");
+    assert!(
+        train_cmd(&data, &b, &resume_args)
+            .status()
+            .expect("resume")
+            .success()
+    );
+    let curve = |d: &Path| std::fs::read_to_string(d.join("loss.csv")).expect("loss.csv");
+    let strip = |s: String| -> Vec<String> {
+        // Wall-clock columns differ between runs; the rest is the curve.
+        s.lines()
+            .map(|l| l.split(',').take(6).collect::<Vec<_>>().join(","))
+            .collect()
+    };
+    assert_eq!(strip(curve(&a)), strip(curve(&b)));
+    assert!(a.join("loss.png").is_file() && b.join("model.safetensors").is_file());
+}
