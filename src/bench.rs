@@ -259,3 +259,223 @@ pub fn raster(
     }
     Ok(rows)
 }
+
+/// One (solver, NFE) row of `bench planner`: latencies of one plan, milliseconds.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct PlannerBenchRow {
+    pub solver: crate::model::Solver,
+    pub nfe: usize,
+    pub encoder_ms: Percentiles,
+    pub ode_ms: Percentiles,
+    pub total_ms: Percentiles,
+    /// Median ODE time over median total time.
+    pub ode_share: f64,
+    /// Plans per second when `batch` rasters are planned in one call.
+    pub batched_plans_per_sec: f64,
+}
+
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct Percentiles {
+    pub median: f64,
+    pub p95: f64,
+}
+
+fn percentiles(mut v: Vec<f64>) -> Percentiles {
+    v.sort_by(f64::total_cmp);
+    let at = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
+    Percentiles {
+        median: at(0.5),
+        p95: at(0.95),
+    }
+}
+
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct PlannerBench {
+    pub preset: crate::model::ModelPreset,
+    pub device: String,
+    pub threads: i32,
+    pub params: crate::model::ParamCount,
+    pub plans: usize,
+    pub batch: usize,
+    pub rows: Vec<PlannerBenchRow>,
+}
+
+/// Plan latency of `model` (encoder once, then the ODE), `plans` timed plans per (solver, NFE)
+/// after 3 warm-up plans, on rasters of random bytes (latency does not depend on the content).
+/// Also plans `batch` rasters at once for the throughput.
+pub fn planner(
+    model: &crate::model::FlowModel,
+    params: crate::model::ParamCount,
+    device: tch::Device,
+    solvers: &[crate::model::Solver],
+    nfes: &[usize],
+    plans: usize,
+    batch: usize,
+) -> Result<PlannerBench, crate::model::ModelError> {
+    use tch::{Kind, Tensor};
+    let cfg = &model.config;
+    let n = cfg.raster_px;
+    let mut rng = crate::rng::SplitMix64::new(1);
+    let bytes: Vec<u8> = (0..(4 * n * n * batch.max(1) as i64))
+        .map(|_| if rng.unit() < 0.1 { 200 } else { 0 })
+        .collect();
+    let all = Tensor::from_slice(&bytes)
+        .view([batch.max(1) as i64, 4, n, n])
+        .to_device(device);
+    let one = all.narrow(0, 0, 1);
+    let sync = || {
+        if let tch::Device::Cuda(i) = device {
+            tch::Cuda::synchronize(i as i64);
+        }
+    };
+    let mut rows = Vec::new();
+    for &solver in solvers {
+        for &nfe in nfes {
+            let Ok(steps) = solver.steps_for(nfe) else {
+                continue;
+            };
+            let (mut enc, mut ode, mut total) = (Vec::new(), Vec::new(), Vec::new());
+            for k in 0..plans + 3 {
+                let t0 = Instant::now();
+                let (t_enc, z) = tch::no_grad(|| {
+                    let ctx = model.condition(&one, false);
+                    sync();
+                    let t_enc = t0.elapsed().as_secs_f64();
+                    let x0 = Tensor::zeros([1, 2, cfg.horizon], (Kind::Float, device));
+                    let z =
+                        solver.integrate(x0, steps, |x, t| model.velocity(x, &[t as f32], &ctx));
+                    (t_enc, z.to_device(tch::Device::Cpu))
+                });
+                let _: Vec<f32> = Vec::<f32>::try_from(z.view([-1]))?;
+                let t = t0.elapsed().as_secs_f64();
+                if k >= 3 {
+                    enc.push(1e3 * t_enc);
+                    ode.push(1e3 * (t - t_enc));
+                    total.push(1e3 * t);
+                }
+            }
+            let t0 = Instant::now();
+            let z = model.sample(&all, solver, nfe)?;
+            let _ = z.to_device(tch::Device::Cpu);
+            let batched_plans_per_sec = batch.max(1) as f64 / t0.elapsed().as_secs_f64();
+            let (e, o, t) = (percentiles(enc), percentiles(ode), percentiles(total));
+            rows.push(PlannerBenchRow {
+                solver,
+                nfe,
+                encoder_ms: e,
+                ode_ms: o,
+                ode_share: o.median / t.median,
+                total_ms: t,
+                batched_plans_per_sec,
+            });
+        }
+    }
+    Ok(PlannerBench {
+        preset: cfg.preset,
+        device: format!("{device:?}"),
+        threads: tch::get_num_threads(),
+        params,
+        plans,
+        batch,
+        rows,
+    })
+}
+
+/// Random rasters and smooth controls: a data source that costs nothing, so a training step is
+/// timed alone.
+#[derive(Debug)]
+struct Synthetic {
+    rasters: tch::Tensor,
+    controls: tch::Tensor,
+}
+
+impl crate::model::train::BatchSource for Synthetic {
+    fn train_batch(
+        &mut self,
+        _step: u64,
+        _batch: usize,
+    ) -> Result<crate::model::train::Batch, String> {
+        Ok(crate::model::train::Batch {
+            raster_u8: self.rasters.shallow_clone(),
+            controls: self.controls.shallow_clone(),
+        })
+    }
+    fn validation(&mut self, batch: usize) -> Result<Vec<crate::model::train::Batch>, String> {
+        Ok(vec![self.train_batch(0, batch)?])
+    }
+    fn describe(&self) -> String {
+        "synthetic".to_owned()
+    }
+    fn frames(&self) -> (u64, u64) {
+        (0, 0)
+    }
+}
+
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct TrainStepBench {
+    pub preset: crate::model::ModelPreset,
+    pub batch: usize,
+    pub threads: i32,
+    pub steps: usize,
+    /// Median time of one optimizer step (forward, backward, clipping, AdamW), ms.
+    pub step_ms: Percentiles,
+    pub samples_per_sec: f64,
+}
+
+/// The time of one training step of `preset` at `batch` on the CPU, on synthetic data, over
+/// `steps` steps after 3 warm-up steps.
+pub fn train_step(
+    preset: crate::model::ModelPreset,
+    batch: usize,
+    steps: usize,
+) -> Result<TrainStepBench, crate::model::ModelError> {
+    use crate::model::train::{TrainConfig, Trainer};
+    let cfg = crate::model::ModelConfig::preset(preset);
+    let n = cfg.raster_px;
+    let mut rng = crate::rng::SplitMix64::new(2);
+    let bytes: Vec<u8> = (0..(4 * n * n * batch as i64))
+        .map(|_| if rng.unit() < 0.1 { 200 } else { 0 })
+        .collect();
+    let controls: Vec<f32> = (0..batch * crate::protocol::HORIZON * 2)
+        .map(|i| (i as f32 * 0.01).sin() * 0.5)
+        .collect();
+    let mut src = Synthetic {
+        rasters: tch::Tensor::from_slice(&bytes).view([batch as i64, 4, n, n]),
+        controls: tch::Tensor::from_slice(&controls).view([
+            batch as i64,
+            crate::protocol::HORIZON as i64,
+            2,
+        ]),
+    };
+    let dir = tempfile::tempdir().map_err(|source| crate::model::ModelError::Io {
+        path: std::env::temp_dir(),
+        source,
+    })?;
+    let run = TrainConfig {
+        steps: (steps + 3) as u64,
+        batch,
+        val_every: u64::MAX,
+        checkpoint_every: u64::MAX,
+        ..TrainConfig::default()
+    };
+    let mut t = Trainer::new(dir.path(), cfg, run, tch::Device::Cpu)?;
+    let mut times = Vec::new();
+    let mut last = Instant::now();
+    let never = std::sync::atomic::AtomicBool::new(false);
+    t.run(&mut src, &never, &mut |p| {
+        let now = Instant::now();
+        if p.step > 3 {
+            times.push(1e3 * (now - last).as_secs_f64());
+        }
+        last = now;
+    })?;
+    let step_ms = percentiles(times);
+    Ok(TrainStepBench {
+        preset,
+        batch,
+        threads: tch::get_num_threads(),
+        steps,
+        samples_per_sec: batch as f64 / (step_ms.median / 1e3),
+        step_ms,
+    })
+}

@@ -307,6 +307,58 @@ pub enum BenchCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Plan latency of the flow-matching planner: the encoder (once per plan), the ODE (NFE
+    /// U-Net calls) and the total, median and p95, for each solver and NFE, and the throughput
+    /// of batched plans. On one libtorch thread unless --threads says otherwise.
+    Planner {
+        /// Model preset (an untrained model: latency does not depend on the weights).
+        #[arg(long, default_value = "small")]
+        preset: crate::model::ModelPreset,
+        /// Or a trained model's folder (its preset is used).
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// NFE values, comma-separated (a value a solver cannot divide is skipped for it).
+        #[arg(long, value_delimiter = ',', default_value = "1,2,4,8,10")]
+        nfe: Vec<usize>,
+        /// Solvers, comma-separated.
+        #[arg(long, value_delimiter = ',', default_value = "euler,heun,rk4")]
+        solver: Vec<crate::model::Solver>,
+        /// cpu, cuda or auto.
+        #[arg(long, default_value = "cpu")]
+        device: DeviceArg,
+        /// Rasters per batched plan, for the throughput.
+        #[arg(long, default_value_t = 8)]
+        batch: usize,
+        /// Timed plans per (solver, NFE).
+        #[arg(long, default_value_t = 50)]
+        plans: usize,
+        /// libtorch threads.
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The time of one training step (forward, backward, gradient clipping, AdamW) on synthetic
+    /// data on the CPU: the tch side of `tools/bench-train-step`, which runs the same model in
+    /// PyTorch eager beside it.
+    TrainStep {
+        /// Model preset.
+        #[arg(long, default_value = "small")]
+        preset: crate::model::ModelPreset,
+        /// Samples per step.
+        #[arg(long, default_value_t = 32)]
+        batch: usize,
+        /// Timed steps (after 3 warm-up steps).
+        #[arg(long, default_value_t = 20)]
+        steps: usize,
+        /// libtorch threads.
+        #[arg(long, default_value_t = 2)]
+        threads: usize,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Bare SUMO stepping against the full flowsim step without a model (traffic, observation,
     /// lane-following driver, ego update, outcome checks), same scenario, demand and seed.
     Sim {
@@ -505,6 +557,8 @@ pub fn main() -> ExitCode {
         Command::Dynamics(DynamicsCommand::Train { .. }) => cores,
         Command::Run(a) => a.driver.threads,
         Command::Bev(BevCommand::Render { driver, .. }) => driver.threads,
+        Command::Bench(BenchCommand::Planner { threads, .. })
+        | Command::Bench(BenchCommand::TrainStep { threads, .. }) => *threads,
         _ => 1,
     };
     tch::set_num_threads(threads.max(1) as i32);
@@ -935,6 +989,88 @@ fn run(args: RunArgs) -> Result<()> {
 
 fn bench(cmd: BenchCommand) -> Result<()> {
     match cmd {
+        BenchCommand::TrainStep {
+            preset,
+            batch,
+            steps,
+            threads: _,
+            json,
+        } => {
+            let b = crate::bench::train_step(preset, batch.max(1), steps.max(1))?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&b)?);
+            } else {
+                eprintln!(
+                    "bench train-step: {} preset, batch {}, {} libtorch thread(s): {:.1} ms per step (p95 {:.1}), {:.1} samples/s",
+                    b.preset.as_str(),
+                    b.batch,
+                    b.threads,
+                    b.step_ms.median,
+                    b.step_ms.p95,
+                    b.samples_per_sec
+                );
+            }
+        }
+        BenchCommand::Planner {
+            preset,
+            model,
+            nfe,
+            solver,
+            device,
+            batch,
+            plans,
+            threads: _,
+            json,
+        } => {
+            let device = device.device()?;
+            let (vs, m) = match &model {
+                Some(dir) => {
+                    let l = crate::model::LoadedModel::load(dir, device)?;
+                    (l.vs, l.model)
+                }
+                None => {
+                    let vs = tch::nn::VarStore::new(device);
+                    let m = crate::model::FlowModel::new(
+                        &vs.root(),
+                        crate::model::ModelConfig::preset(preset),
+                    );
+                    (vs, m)
+                }
+            };
+            let params = crate::model::param_count(&vs);
+            let b = crate::bench::planner(&m, params, device, &solver, &nfe, plans.max(1), batch)?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&b)?);
+            } else {
+                eprintln!(
+                    "bench planner: {} preset ({} parameters), {}, {} libtorch thread(s), {} plans per row",
+                    b.preset.as_str(),
+                    b.params.total,
+                    b.device,
+                    b.threads,
+                    b.plans
+                );
+                eprintln!(
+                    "  solver  NFE   encoder med/p95 ms     ODE med/p95 ms   total med/p95 ms  ODE share  plans/s at batch {}",
+                    b.batch
+                );
+                for r in &b.rows {
+                    eprintln!(
+                        "  {:<6} {:>4}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.1}%  {:>10.1}",
+                        r.solver.as_str(),
+                        r.nfe,
+                        r.encoder_ms.median,
+                        r.encoder_ms.p95,
+                        r.ode_ms.median,
+                        r.ode_ms.p95,
+                        r.total_ms.median,
+                        r.total_ms.p95,
+                        100.0 * r.ode_share,
+                        r.batched_plans_per_sec
+                    );
+                }
+            }
+        }
         BenchCommand::Raster {
             scenario,
             agents,
