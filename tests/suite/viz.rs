@@ -107,3 +107,72 @@ fn an_episode_saved_to_rrd_reads_back_with_its_entities_and_steps() {
         "BEV decimated to every {bev_every} steps"
     );
 }
+
+#[test]
+fn with_the_learned_planner_rerun_logs_the_raster_it_planned_from_every_step() {
+    let rt = Runtime::discover().expect("venv");
+    let root = common::root();
+    let (s, _) = Scenario::resolve("parma_street_01").expect("scenario");
+    let mut loaded = LoadedScenario::load(&root, s).expect("load");
+    loaded.scenario.max_duration_secs = 1.5;
+    let (_, route) = loaded.initial(0).expect("route");
+    let model = tempfile::tempdir().expect("tempdir");
+    let vs = tch::nn::VarStore::new(tch::Device::Cpu);
+    let cfg = flowsim::model::ModelConfig::preset(flowsim::model::ModelPreset::Tiny);
+    let _m = flowsim::model::FlowModel::new(&vs.root(), cfg.clone());
+    flowsim::model::save(model.path(), &vs, &cfg).expect("save");
+    let mut planner = flowsim::planner::flow::FlowPlanner::load(
+        model.path(),
+        tch::Device::Cpu,
+        flowsim::model::Solver::Euler,
+        1,
+    )
+    .expect("planner");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("episode.rrd");
+    // The logger's own layers (small preset, every 20 steps) go unused: the plans carry rasters.
+    let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, RasterSpec::SMALL);
+    let mut logger = RerunLogger::new(
+        &rt,
+        &Sink::Save(path.clone()),
+        &loaded.map,
+        &route,
+        layers,
+        20,
+        VehicleParams::mid_size_suv(),
+    )
+    .expect("logger");
+    let summary = loaded
+        .run(
+            &rt,
+            0,
+            None,
+            &mut planner,
+            &mut flowsim::vehicle::Kinematic::new(&VehicleParams::mid_size_suv()),
+            &mut [&mut logger],
+        )
+        .expect("episode");
+    logger.flush().expect("flush");
+    drop(logger);
+    let out = std::process::Command::new(rt.venv_bin("rerun"))
+        .args(["rrd", "print"])
+        .arg(&path)
+        .env("RERUN_ANALYTICS", "0")
+        .output()
+        .expect("rerun rrd print");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let bev_rows: u64 = text
+        .lines()
+        .filter(|l| l.starts_with("Chunk(") && l.contains(" - /bev/composite"))
+        .filter_map(|l| {
+            l.split(" with ")
+                .nth(1)?
+                .split(' ')
+                .next()?
+                .parse::<u64>()
+                .ok()
+        })
+        .sum();
+    assert!(summary.steps >= 20, "{summary:?}");
+    assert_eq!(bev_rows, summary.steps, "one planner raster per step");
+}
