@@ -24,6 +24,7 @@ pub mod doctor;
 pub mod fsutil;
 pub mod geom;
 pub mod map;
+pub mod metrics;
 pub mod model;
 pub mod osm;
 pub mod planner;

@@ -1,0 +1,375 @@
+//! The paper's closed-loop metrics, computed by an [`Observer`] from what each step records:
+//! nothing in the step function accumulates them.
+//!
+//! Per episode ([`EpisodeMetrics`]):
+//! - **collision** (CR) and whether the ego was **at fault** ([`at_fault`]);
+//! - **DAC**: no corner of the ego box ever left the drivable area;
+//! - **RP**: the fraction of the route completed, from the spawn point to the success line
+//!   (3 m before the route's end), so a successful episode scores 1;
+//! - **J_seq**: |a_{i+1} - a_i| * 20 Hz over every predicted sequence (for the expert, its
+//!   64-step plan), and **J_exec**: the same over the executed first controls; both kept as sums
+//!   and counts, so a sweep can pool them over all timesteps as the paper does;
+//! - **plan consistency**: how far each plan departs from the previous plan's remaining
+//!   controls, |da| and |dkappa| averaged over the 63 shared steps;
+//! - **comfort**: nuPlan's thresholds on longitudinal acceleration, lateral acceleration, yaw
+//!   rate and acceleration, and longitudinal jerk, on the ego's states smoothed over 0.25 s.
+//!
+//! [`Summary::of`] turns episodes into the paper's table: CR, at-fault CR, DAC, RP, J_seq,
+//! J_exec (pooled, and the mean of per-episode values), outcome shares.
+use serde::{Deserialize, Serialize};
+
+use crate::geom::{heading_vec, v2};
+use crate::protocol::STEP_HZ;
+use crate::sim::{EpisodeSummary, Observer, Outcome, OutcomeKind, SUCCESS_MARGIN_M, StepRecord};
+use crate::traffic::{Agent, AgentClass, TrafficFrame};
+use crate::vehicle::{Control, EgoState, VehicleParams};
+
+/// A mean kept as its sum and count, so that means pool across episodes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Pooled {
+    pub sum: f64,
+    pub count: u64,
+}
+
+impl Pooled {
+    pub fn add(&mut self, v: f64) {
+        self.sum += v;
+        self.count += 1;
+    }
+    pub fn merge(&mut self, o: &Pooled) {
+        self.sum += o.sum;
+        self.count += o.count;
+    }
+    /// `None` when nothing was added.
+    pub fn mean(&self) -> Option<f64> {
+        (self.count > 0).then(|| self.sum / self.count as f64)
+    }
+}
+
+/// nuPlan's comfort thresholds (its `ego_is_comfortable` metric).
+pub mod comfort {
+    pub const MIN_LON_ACCEL_MPS2: f64 = -4.05;
+    pub const MAX_LON_ACCEL_MPS2: f64 = 2.40;
+    pub const MAX_ABS_LAT_ACCEL_MPS2: f64 = 4.89;
+    pub const MAX_ABS_YAW_RATE_RADPS: f64 = 0.95;
+    pub const MAX_ABS_YAW_ACCEL_RADPS2: f64 = 1.93;
+    pub const MAX_ABS_LON_JERK_MPS3: f64 = 4.13;
+    /// The centred moving average applied to the ego's speed and heading rate first, steps.
+    pub const SMOOTH_STEPS: usize = 5;
+}
+
+/// The extremes of the ego's motion and whether they stay within nuPlan's thresholds.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Comfort {
+    pub min_lon_accel_mps2: f64,
+    pub max_lon_accel_mps2: f64,
+    pub max_abs_lat_accel_mps2: f64,
+    pub max_abs_yaw_rate_radps: f64,
+    pub max_abs_yaw_accel_radps2: f64,
+    pub max_abs_lon_jerk_mps3: f64,
+    pub comfortable: bool,
+}
+
+/// What an episode scored.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeMetrics {
+    pub outcome: OutcomeKind,
+    /// The colliding agent, or the error's cause.
+    pub cause: Option<String>,
+    pub collision: bool,
+    /// For a collision: whether the ego caused it ([`at_fault`]).
+    pub at_fault: Option<bool>,
+    pub dac_ok: bool,
+    pub route_progress: f64,
+    pub j_seq: Pooled,
+    pub j_exec: Pooled,
+    /// |da| (m/s^2) and |dkappa| (1/m) between consecutive plans' shared steps.
+    pub consistency_accel: Pooled,
+    pub consistency_kappa: Pooled,
+    pub comfort: Comfort,
+    pub steps: u64,
+}
+
+/// Whether the ego caused a collision with `other`, from the states at contact. The rules
+/// (after nuPlan's at-fault collisions):
+/// 1. A stationary ego (under 0.5 m/s) is never at fault.
+/// 2. An ego hit from behind is not at fault: the other's centre lies behind the ego's rear axle
+///    line, within the ego's width plus a metre, and it closes in faster than the ego moves.
+/// 3. A static obstacle hit is the ego's fault.
+/// 4. Otherwise the one who closes in faster along the line between the centres is at fault.
+pub fn at_fault(ego: &EgoState, params: &VehicleParams, other: &Agent) -> bool {
+    if ego.speed_mps < 0.5 {
+        return false;
+    }
+    let fwd = heading_vec(ego.heading_rad);
+    let d = other.center - ego.position();
+    let (along, across) = (d.dot(&fwd), d.x * -fwd.y + d.y * fwd.x);
+    let other_v = heading_vec(other.heading_rad) * other.speed_mps;
+    let ego_v = fwd * ego.speed_mps;
+    if along < -params.length_m / 4.0
+        && across.abs() < params.width_m / 2.0 + 1.0
+        && other_v.dot(&fwd) > ego.speed_mps
+    {
+        return false;
+    }
+    if other.class == AgentClass::Static {
+        return true;
+    }
+    let n = d.norm();
+    if n < 1e-9 {
+        return true;
+    }
+    let u = d / n;
+    ego_v.dot(&u) >= -other_v.dot(&u)
+}
+
+/// The observer: one per episode (or reset by `on_start`).
+#[derive(Debug, Default)]
+pub struct MetricsObserver {
+    params: Option<VehicleParams>,
+    start_progress_m: Option<f64>,
+    last_progress_m: f64,
+    dac_ok: bool,
+    j_seq: Pooled,
+    j_exec: Pooled,
+    consistency_accel: Pooled,
+    consistency_kappa: Pooled,
+    last_control: Option<Control>,
+    last_plan: Option<Vec<Control>>,
+    /// The ego and the other agents at the last step: a collision's states.
+    last_ego: Option<EgoState>,
+    last_agents: Vec<Agent>,
+    speeds: Vec<f64>,
+    headings: Vec<f64>,
+    steps: u64,
+    /// Filled by `on_end`.
+    pub result: Option<EpisodeMetrics>,
+}
+
+impl MetricsObserver {
+    pub fn new(params: VehicleParams) -> Self {
+        Self {
+            params: Some(params),
+            ..Default::default()
+        }
+    }
+}
+
+impl Observer for MetricsObserver {
+    fn on_start(&mut self, ego: &EgoState, frame: &TrafficFrame) {
+        *self = Self {
+            params: self.params,
+            dac_ok: true,
+            last_ego: Some(*ego),
+            last_agents: frame.agents.clone(),
+            speeds: vec![ego.speed_mps],
+            headings: vec![ego.heading_rad],
+            ..Default::default()
+        };
+    }
+
+    fn on_step(&mut self, r: &StepRecord<'_>) {
+        self.steps += 1;
+        if self.start_progress_m.is_none() {
+            self.start_progress_m = Some(r.progress_m);
+        }
+        self.last_progress_m = r.progress_m;
+        self.dac_ok &= !r.off_drivable;
+        for w in r.plan.controls.windows(2) {
+            self.j_seq
+                .add((w[1].accel_mps2 - w[0].accel_mps2).abs() * STEP_HZ);
+        }
+        if let Some(prev) = self.last_control {
+            self.j_exec
+                .add((r.control.accel_mps2 - prev.accel_mps2).abs() * STEP_HZ);
+        }
+        self.last_control = Some(r.control);
+        if let Some(prev) = &self.last_plan {
+            for (a, b) in prev.iter().skip(1).zip(&r.plan.controls) {
+                self.consistency_accel
+                    .add((a.accel_mps2 - b.accel_mps2).abs());
+                self.consistency_kappa
+                    .add((a.kappa_per_m - b.kappa_per_m).abs());
+            }
+        }
+        self.last_plan = Some(r.plan.controls.clone());
+        self.last_ego = Some(*r.ego);
+        self.last_agents = r.traffic.agents.clone();
+        self.speeds.push(r.ego.speed_mps);
+        self.headings.push(r.ego.heading_rad);
+    }
+
+    fn on_end(&mut self, s: &EpisodeSummary) {
+        let params = self.params.unwrap_or_else(VehicleParams::mid_size_suv);
+        let kind = s.outcome.kind();
+        let (cause, at_fault) = match &s.outcome {
+            Outcome::Collision { with } => {
+                let fault = self
+                    .last_agents
+                    .iter()
+                    .find(|a| &a.id == with)
+                    .zip(self.last_ego.as_ref())
+                    .map(|(a, e)| at_fault(e, &params, a));
+                (Some(with.clone()), fault.or(Some(true)))
+            }
+            Outcome::Error { cause } => (Some(cause.clone()), None),
+            _ => (None, None),
+        };
+        let start = self.start_progress_m.unwrap_or(self.last_progress_m);
+        let goal = (s.route_length_m - SUCCESS_MARGIN_M).max(start + 1e-9);
+        let route_progress = if kind == OutcomeKind::Success {
+            1.0
+        } else {
+            ((self.last_progress_m - start) / (goal - start)).clamp(0.0, 1.0)
+        };
+        self.result = Some(EpisodeMetrics {
+            outcome: kind,
+            cause,
+            collision: kind == OutcomeKind::Collision,
+            at_fault,
+            dac_ok: self.dac_ok,
+            route_progress,
+            j_seq: self.j_seq,
+            j_exec: self.j_exec,
+            consistency_accel: self.consistency_accel,
+            consistency_kappa: self.consistency_kappa,
+            comfort: comfort_of(&self.speeds, &self.headings),
+            steps: self.steps,
+        });
+    }
+}
+
+fn smooth(v: &[f64], k: usize) -> Vec<f64> {
+    let h = k / 2;
+    (0..v.len())
+        .map(|i| {
+            let (lo, hi) = (i.saturating_sub(h), (i + h + 1).min(v.len()));
+            v[lo..hi].iter().sum::<f64>() / (hi - lo) as f64
+        })
+        .collect()
+}
+
+fn diff(v: &[f64]) -> Vec<f64> {
+    v.windows(2).map(|w| (w[1] - w[0]) * STEP_HZ).collect()
+}
+
+/// The ego's comfort from its speeds and headings at 20 Hz.
+pub fn comfort_of(speeds: &[f64], headings: &[f64]) -> Comfort {
+    use comfort::*;
+    let unwrapped: Vec<f64> = headings
+        .iter()
+        .scan(None::<f64>, |prev, h| {
+            let h = match *prev {
+                Some(p) => p + crate::geom::wrap_angle(h - p),
+                None => *h,
+            };
+            *prev = Some(h);
+            Some(h)
+        })
+        .collect();
+    let v = smooth(speeds, SMOOTH_STEPS);
+    let lon = diff(&v);
+    let jerk = diff(&lon);
+    let yaw_rate = smooth(&diff(&unwrapped), SMOOTH_STEPS);
+    let yaw_accel = diff(&yaw_rate);
+    let lat: Vec<f64> = yaw_rate.iter().zip(&v).map(|(w, s)| w * s).collect();
+    let max_abs = |x: &[f64]| x.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    let c = Comfort {
+        min_lon_accel_mps2: lon.iter().copied().fold(0.0, f64::min),
+        max_lon_accel_mps2: lon.iter().copied().fold(0.0, f64::max),
+        max_abs_lat_accel_mps2: max_abs(&lat),
+        max_abs_yaw_rate_radps: max_abs(&yaw_rate),
+        max_abs_yaw_accel_radps2: max_abs(&yaw_accel),
+        max_abs_lon_jerk_mps3: max_abs(&jerk),
+        comfortable: false,
+    };
+    Comfort {
+        comfortable: c.min_lon_accel_mps2 >= MIN_LON_ACCEL_MPS2
+            && c.max_lon_accel_mps2 <= MAX_LON_ACCEL_MPS2
+            && c.max_abs_lat_accel_mps2 <= MAX_ABS_LAT_ACCEL_MPS2
+            && c.max_abs_yaw_rate_radps <= MAX_ABS_YAW_RATE_RADPS
+            && c.max_abs_yaw_accel_radps2 <= MAX_ABS_YAW_ACCEL_RADPS2
+            && c.max_abs_lon_jerk_mps3 <= MAX_ABS_LON_JERK_MPS3,
+        ..c
+    }
+}
+
+/// The paper's table over a set of episodes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    pub episodes: u64,
+    /// Shares in [0, 1].
+    pub success: f64,
+    pub collision_rate: f64,
+    pub at_fault_collision_rate: f64,
+    pub out_of_route: f64,
+    pub timeout: f64,
+    pub error: f64,
+    pub dac: f64,
+    pub route_progress: f64,
+    /// Pooled over every predicted sequence / executed step of every episode.
+    pub j_seq: Option<f64>,
+    pub j_exec: Option<f64>,
+    /// The mean of the episodes' own J_exec.
+    pub j_exec_per_episode: Option<f64>,
+    pub comfortable: f64,
+    pub consistency_accel_mps2: Option<f64>,
+    pub consistency_kappa_per_m: Option<f64>,
+}
+
+impl Summary {
+    pub fn of(eps: &[EpisodeMetrics]) -> Summary {
+        let n = eps.len().max(1) as f64;
+        let share =
+            |f: &dyn Fn(&EpisodeMetrics) -> bool| eps.iter().filter(|e| f(e)).count() as f64 / n;
+        let pooled = |f: &dyn Fn(&EpisodeMetrics) -> Pooled| {
+            let mut p = Pooled::default();
+            for e in eps {
+                p.merge(&f(e));
+            }
+            p.mean()
+        };
+        let per_ep: Vec<f64> = eps.iter().filter_map(|e| e.j_exec.mean()).collect();
+        Summary {
+            episodes: eps.len() as u64,
+            success: share(&|e| e.outcome == OutcomeKind::Success),
+            collision_rate: share(&|e| e.collision),
+            at_fault_collision_rate: share(&|e| e.collision && e.at_fault == Some(true)),
+            out_of_route: share(&|e| e.outcome == OutcomeKind::OutOfRoute),
+            timeout: share(&|e| e.outcome == OutcomeKind::Timeout),
+            error: share(&|e| e.outcome == OutcomeKind::Error),
+            dac: share(&|e| e.dac_ok),
+            route_progress: eps.iter().map(|e| e.route_progress).sum::<f64>() / n,
+            j_seq: pooled(&|e| e.j_seq),
+            j_exec: pooled(&|e| e.j_exec),
+            j_exec_per_episode: (!per_ep.is_empty())
+                .then(|| per_ep.iter().sum::<f64>() / per_ep.len() as f64),
+            comfortable: share(&|e| e.comfort.comfortable),
+            consistency_accel_mps2: pooled(&|e| e.consistency_accel),
+            consistency_kappa_per_m: pooled(&|e| e.consistency_kappa),
+        }
+    }
+}
+
+/// An agent at `(x, y)` heading `heading_rad` at `speed_mps`: for tests and hand-built scenes.
+pub fn agent(
+    id: &str,
+    class: AgentClass,
+    x: f64,
+    y: f64,
+    heading_rad: f64,
+    speed_mps: f64,
+) -> Agent {
+    Agent {
+        id: id.to_owned(),
+        class,
+        center: v2(x, y),
+        heading_rad,
+        speed_mps,
+        length_m: 4.5,
+        width_m: 1.8,
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,265 @@
+//! Hand-built episodes with known answers.
+use super::*;
+use crate::sim::Plan;
+
+fn summary(outcome: Outcome, route_length_m: f64) -> EpisodeSummary {
+    EpisodeSummary {
+        scenario: "s".into(),
+        init: 0,
+        seed: 0,
+        driver: "test".into(),
+        vehicle: "kinematic".into(),
+        outcome,
+        duration_secs: 0.0,
+        steps: 0,
+        route_length_m,
+        route_progress: 0.0,
+        off_drivable_steps: 0,
+        dac_ok: true,
+        first_off_drivable: None,
+        collision: None,
+        sumo_ego_collisions: 0,
+        j_exec: 0.0,
+        trace_sha256: String::new(),
+        max_agents: 0,
+    }
+}
+
+fn ego(x: f64, speed_mps: f64) -> EgoState {
+    EgoState {
+        x_m: x,
+        y_m: 0.0,
+        heading_rad: 0.0,
+        speed_mps,
+    }
+}
+
+fn c(a: f64) -> Control {
+    Control {
+        accel_mps2: a,
+        kappa_per_m: 0.0,
+    }
+}
+
+/// Steps `n` records: executed accel `exec(k)`, plan `plan(k)`, progress `progress(k)`, ego
+/// speed 5 m/s, off the drivable area at the steps `off` lists.
+fn drive(
+    m: &mut MetricsObserver,
+    n: u64,
+    exec: impl Fn(u64) -> f64,
+    plan: impl Fn(u64) -> Vec<Control>,
+    progress: impl Fn(u64) -> f64,
+    off: &[u64],
+    agents: Vec<Agent>,
+) {
+    let frame = TrafficFrame {
+        agents,
+        ..Default::default()
+    };
+    m.on_start(&ego(0.0, 5.0), &frame);
+    for k in 1..=n {
+        let e = ego(k as f64 * 0.25, 5.0);
+        let p = Plan::new(plan(k));
+        m.on_step(&StepRecord {
+            step: k,
+            time_secs: k as f64 * 0.05,
+            ego: &e,
+            control: c(exec(k)),
+            plan: &p,
+            traffic: &frame,
+            progress_m: progress(k),
+            off_drivable: off.contains(&k),
+        });
+    }
+}
+
+#[test]
+fn j_seq_and_j_exec_are_the_mean_absolute_change_of_acceleration_times_20_hz() {
+    let mut m = MetricsObserver::new(VehicleParams::mid_size_suv());
+    // Plans alternate 0, 1, 0, 1, ...: every change is 1 m/s^2, so J_seq = 20.
+    // Executed: 0, 0.5, 1.0, 1.5: every change 0.5, so J_exec = 10.
+    drive(
+        &mut m,
+        4,
+        |k| 0.5 * (k - 1) as f64,
+        |_| (0..64).map(|i| c((i % 2) as f64)).collect(),
+        |k| 3.4 + k as f64,
+        &[],
+        vec![],
+    );
+    m.on_end(&summary(Outcome::Timeout, 100.0));
+    let r = m.result.expect("result");
+    assert_eq!(r.j_seq.count, 4 * 63);
+    assert_eq!(r.j_seq.mean(), Some(20.0));
+    assert_eq!(r.j_exec.count, 3);
+    assert_eq!(r.j_exec.mean(), Some(10.0));
+}
+
+#[test]
+fn route_progress_runs_from_the_spawn_to_the_success_line_and_success_scores_one() {
+    let mut m = MetricsObserver::new(VehicleParams::mid_size_suv());
+    // Spawned at 3.4 m on a 103.4 m route: the success line is at 100.4 m, 97 m on.
+    drive(
+        &mut m,
+        2,
+        |_| 0.0,
+        |_| vec![c(0.0); 64],
+        |k| if k == 1 { 3.4 } else { 3.4 + 48.5 },
+        &[],
+        vec![],
+    );
+    m.on_end(&summary(Outcome::Timeout, 103.4));
+    let r = m.result.expect("result");
+    assert!(
+        (r.route_progress - 0.5).abs() < 1e-12,
+        "{}",
+        r.route_progress
+    );
+    assert!(r.dac_ok);
+
+    let mut m = MetricsObserver::new(VehicleParams::mid_size_suv());
+    drive(
+        &mut m,
+        2,
+        |_| 0.0,
+        |_| vec![c(0.0); 64],
+        |k| 90.0 + k as f64,
+        &[2],
+        vec![],
+    );
+    m.on_end(&summary(Outcome::Success, 103.4));
+    let r = m.result.expect("result");
+    assert_eq!(r.route_progress, 1.0);
+    assert!(!r.dac_ok, "one corner off the road at step 2");
+}
+
+#[test]
+fn a_plan_that_keeps_to_the_previous_one_is_fully_consistent() {
+    let mut m = MetricsObserver::new(VehicleParams::mid_size_suv());
+    // Plan k is a ramp starting at k: plan k+1 is plan k shifted by one step.
+    drive(
+        &mut m,
+        3,
+        |_| 0.0,
+        |k| (0..64).map(|i| c(0.01 * (k + i) as f64)).collect(),
+        |k| k as f64,
+        &[],
+        vec![],
+    );
+    m.on_end(&summary(Outcome::Timeout, 100.0));
+    let r = m.result.expect("result");
+    assert_eq!(r.consistency_accel.count, 2 * 63);
+    assert!(r.consistency_accel.mean().expect("mean") < 1e-12);
+}
+
+#[test]
+fn at_fault_follows_the_documented_rules() {
+    let p = VehicleParams::mid_size_suv();
+    // 1. Stationary ego: never.
+    let car = agent("a", AgentClass::Car, 4.0, 0.0, std::f64::consts::PI, 8.0);
+    assert!(!at_fault(&ego(0.0, 0.2), &p, &car));
+    // 2. Rear-ended: the other behind, faster, same way.
+    let behind = agent("b", AgentClass::Car, -4.5, 0.3, 0.0, 9.0);
+    assert!(!at_fault(&ego(0.0, 4.0), &p, &behind));
+    // 3. Into a static obstacle ahead.
+    let box_ = agent("static0", AgentClass::Static, 4.5, 0.0, 0.0, 0.0);
+    assert!(at_fault(&ego(0.0, 4.0), &p, &box_));
+    // 4. Side: a car cutting across into a slow ego is at fault; an ego driving into a slow
+    //    car's side is.
+    let cutting = agent(
+        "c",
+        AgentClass::Car,
+        0.5,
+        2.0,
+        -std::f64::consts::FRAC_PI_2,
+        6.0,
+    );
+    assert!(!at_fault(&ego(0.0, 1.0), &p, &cutting));
+    let crossing = agent(
+        "d",
+        AgentClass::Car,
+        4.0,
+        0.0,
+        std::f64::consts::FRAC_PI_2,
+        1.0,
+    );
+    assert!(at_fault(&ego(0.0, 6.0), &p, &crossing));
+}
+
+#[test]
+fn a_collision_is_classified_with_the_states_of_its_last_step() {
+    let mut m = MetricsObserver::new(VehicleParams::mid_size_suv());
+    let behind = agent("v1", AgentClass::Car, -4.0, 0.0, 0.0, 12.0);
+    drive(
+        &mut m,
+        2,
+        |_| 0.0,
+        |_| vec![c(0.0); 64],
+        |k| k as f64,
+        &[],
+        vec![behind],
+    );
+    m.on_end(&summary(
+        Outcome::Collision {
+            with: "v1".to_owned(),
+        },
+        100.0,
+    ));
+    let r = m.result.expect("result");
+    assert!(r.collision);
+    assert_eq!(r.at_fault, Some(false), "rear-ended");
+    assert_eq!(r.cause.as_deref(), Some("v1"));
+}
+
+#[test]
+fn comfort_flags_a_hard_brake_and_passes_a_steady_cruise() {
+    let steady = comfort_of(&vec![10.0; 100], &vec![0.3; 100]);
+    assert!(steady.comfortable, "{steady:?}");
+    // 10 m/s down to 0 at 6 m/s^2.
+    let speeds: Vec<f64> = (0..100)
+        .map(|k| (10.0 - 6.0 * k as f64 * 0.05).max(0.0))
+        .collect();
+    let brake = comfort_of(&speeds, &vec![0.0; 100]);
+    assert!(!brake.comfortable);
+    assert!(
+        brake.min_lon_accel_mps2 < comfort::MIN_LON_ACCEL_MPS2,
+        "{brake:?}"
+    );
+}
+
+#[test]
+fn the_summary_pools_j_exec_over_all_steps_and_also_averages_per_episode() {
+    let ep = |sum: f64, count: u64, outcome: OutcomeKind| EpisodeMetrics {
+        outcome,
+        cause: None,
+        collision: outcome == OutcomeKind::Collision,
+        at_fault: (outcome == OutcomeKind::Collision).then_some(false),
+        dac_ok: outcome == OutcomeKind::Success,
+        route_progress: if outcome == OutcomeKind::Success {
+            1.0
+        } else {
+            0.5
+        },
+        j_seq: Pooled { sum, count },
+        j_exec: Pooled { sum, count },
+        consistency_accel: Pooled::default(),
+        consistency_kappa: Pooled::default(),
+        comfort: Comfort {
+            comfortable: true,
+            ..Default::default()
+        },
+        steps: count,
+    };
+    // 3 steps of mean 1 and 1 step of mean 5: pooled (3 + 5) / 4 = 2, per episode (1 + 5) / 2 = 3.
+    let s = Summary::of(&[
+        ep(3.0, 3, OutcomeKind::Success),
+        ep(5.0, 1, OutcomeKind::Collision),
+    ]);
+    assert_eq!(s.j_exec, Some(2.0));
+    assert_eq!(s.j_exec_per_episode, Some(3.0));
+    assert_eq!(s.collision_rate, 0.5);
+    assert_eq!(s.at_fault_collision_rate, 0.0);
+    assert_eq!(s.dac, 0.5);
+    assert_eq!(s.route_progress, 0.75);
+    assert_eq!(s.success, 0.5);
+}
