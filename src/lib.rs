@@ -29,6 +29,7 @@ pub mod model;
 pub mod osm;
 pub mod planner;
 pub mod plot;
+pub mod pool;
 pub mod protocol;
 pub mod rng;
 pub mod runtime;

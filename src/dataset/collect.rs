@@ -9,9 +9,9 @@
 //! Workers stop (after flushing) when their stdin closes: when the coordinator asks, and when it
 //! dies.
 use std::collections::{BTreeMap, HashMap};
-use std::io::{BufRead, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
+
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use serde::{Deserialize, Serialize};
@@ -604,57 +604,32 @@ fn run_until(
     progress.attempts = done.len() as u64;
     on_progress(progress);
     if selection(done, episodes).is_none() {
-        let mut children = Vec::new();
-        let (tx, rx) = std::sync::mpsc::channel::<Result<WorkerReport, (usize, String)>>();
-        for w in 0..jobs {
-            let mut child = std::process::Command::new(exe)
-                .args([
-                    "collect",
-                    "--worker",
-                    &w.to_string(),
-                    "--jobs",
-                    &jobs.to_string(),
-                    "--episodes",
-                    &episodes.to_string(),
-                    "--out",
-                ])
-                .arg(out)
-                .stdin(std::process::Stdio::piped())
-                .stdout(std::process::Stdio::piped())
-                .stderr(std::process::Stdio::piped())
-                .spawn()
-                .map_err(|e| CollectError::Worker {
-                    worker: w,
-                    cause: format!("cannot start {}: {e}", exe.display()),
-                })?;
-            let stdout = child.stdout.take().expect("piped");
-            let stderr = child.stderr.take().expect("piped");
-            let tx = tx.clone();
-            std::thread::spawn(move || {
-                for line in std::io::BufReader::new(stdout)
-                    .lines()
-                    .map_while(Result::ok)
-                {
-                    let _ = tx.send(
-                        serde_json::from_str(&line)
-                            .map_err(|e| (w, format!("bad report {line:?}: {e}"))),
-                    );
-                }
-                let mut err = String::new();
-                let _ =
-                    std::io::Read::read_to_string(&mut std::io::BufReader::new(stderr), &mut err);
-                let _ = tx.send(Err((w, err)));
-            });
-            children.push(child);
-        }
-        drop(tx);
+        let mut pool: crate::pool::Pool<WorkerReport> = crate::pool::Pool::spawn(exe, jobs, |w| {
+            let mut a: Vec<std::ffi::OsString> = [
+                "collect",
+                "--worker",
+                &w.to_string(),
+                "--jobs",
+                &jobs.to_string(),
+                "--episodes",
+                &episodes.to_string(),
+                "--out",
+            ]
+            .iter()
+            .map(Into::into)
+            .collect();
+            a.push(out.as_os_str().to_owned());
+            a
+        })
+        .map_err(|e| CollectError::Worker {
+            worker: e.worker,
+            cause: e.cause,
+        })?;
         let (mut frames, mut steps, mut wall) = (0u64, 0u64, 0f64);
         let mut failure: Option<CollectError> = None;
-        let mut exited = 0;
-        while exited < jobs {
-            let Ok(msg) = rx.recv() else { break };
-            match msg {
-                Ok(r) => {
+        while let Some(event) = pool.next_event() {
+            match event {
+                crate::pool::Event::Report { report: r, .. } => {
                     for a in shard::footer(&r.shard)?.attempts {
                         done.insert(a.attempt, (a, r.shard.clone()));
                     }
@@ -670,38 +645,34 @@ fn run_until(
                     on_progress(progress);
                     if selection(done, episodes).is_some() {
                         // Closing stdin asks the workers to flush and stop.
-                        for c in children.iter_mut() {
-                            drop(c.stdin.take());
-                        }
+                        pool.stop();
                     }
                 }
-                Err((w, stderr)) => {
-                    exited += 1;
-                    let status = children[w].wait().map_err(|e| CollectError::Worker {
-                        worker: w,
-                        cause: e.to_string(),
-                    })?;
-                    if !status.success() && failure.is_none() {
-                        let last = stderr
-                            .lines()
-                            .rev()
-                            .find(|l| !l.trim().is_empty())
-                            .unwrap_or("no message")
-                            .to_owned();
+                crate::pool::Event::BadReport { worker, line } => {
+                    if failure.is_none() {
                         failure = Some(CollectError::Worker {
-                            worker: w,
-                            cause: format!("{status}: {last}"),
+                            worker,
+                            cause: format!("bad report {line:?}"),
                         });
-                        for c in children.iter_mut() {
-                            drop(c.stdin.take());
-                        }
+                        pool.stop();
+                    }
+                }
+                crate::pool::Event::Exited {
+                    worker,
+                    status,
+                    last_stderr,
+                } => {
+                    if !status.success() && failure.is_none() {
+                        failure = Some(CollectError::Worker {
+                            worker,
+                            cause: format!("{status}: {last_stderr}"),
+                        });
+                        pool.stop();
                     }
                 }
             }
         }
-        for c in children.iter_mut() {
-            let _ = c.wait();
-        }
+        drop(pool);
         if let Some(f) = failure {
             return Err(f);
         }
@@ -852,13 +823,7 @@ pub fn worker_main(
     out: &Path,
     role: WorkerRole,
 ) -> Result<(), CollectError> {
-    let stop = Arc::new(AtomicBool::new(false));
-    let flag = stop.clone();
-    std::thread::spawn(move || {
-        let mut sink = String::new();
-        let _ = std::io::stdin().read_line(&mut sink);
-        flag.store(true, Ordering::SeqCst);
-    });
+    let stop = crate::pool::stop_on_stdin_close();
     let mut stdout = std::io::stdout();
     worker(rt, root, out, role, &stop, &mut stdout)
 }

@@ -1,0 +1,154 @@
+//! Worker processes. libsumo runs one simulation per process, so collection and evaluation run J
+//! copies of the binary. A worker reports one JSON document per line on its stdout; the
+//! coordinator closing a worker's stdin asks it to finish what it holds and stop (the worker
+//! watches for that with [`stop_on_stdin_close`]).
+use std::ffi::OsString;
+use std::io::BufRead;
+use std::path::Path;
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, channel};
+
+#[derive(Debug, thiserror::Error)]
+#[error("worker {worker}: {cause}")]
+pub struct PoolError {
+    pub worker: usize,
+    pub cause: String,
+}
+
+/// What the coordinator hears from its workers.
+#[derive(Debug)]
+pub enum Event<R> {
+    Report {
+        worker: usize,
+        report: R,
+    },
+    /// A line that is not a report.
+    BadReport {
+        worker: usize,
+        line: String,
+    },
+    /// A worker is gone: its exit status and the last line it wrote on stderr.
+    Exited {
+        worker: usize,
+        status: ExitStatus,
+        last_stderr: String,
+    },
+}
+
+enum Msg<R> {
+    Report(usize, R),
+    Bad(usize, String),
+    Closed(usize, String),
+}
+
+/// J running workers.
+#[derive(Debug)]
+pub struct Pool<R> {
+    children: Vec<Child>,
+    rx: Receiver<Msg<R>>,
+    running: usize,
+}
+
+impl<R: serde::de::DeserializeOwned + Send + 'static> Pool<R> {
+    /// Starts `jobs` copies of `exe`, worker w with `args(w)`.
+    pub fn spawn(
+        exe: &Path,
+        jobs: usize,
+        args: impl Fn(usize) -> Vec<OsString>,
+    ) -> Result<Self, PoolError> {
+        let (tx, rx) = channel();
+        let mut children = Vec::new();
+        for w in 0..jobs {
+            let mut child = Command::new(exe)
+                .args(args(w))
+                .stdin(Stdio::piped())
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped())
+                .spawn()
+                .map_err(|e| PoolError {
+                    worker: w,
+                    cause: format!("cannot start {}: {e}", exe.display()),
+                })?;
+            let stdout = child.stdout.take().expect("piped");
+            let stderr = child.stderr.take().expect("piped");
+            let tx = tx.clone();
+            std::thread::spawn(move || {
+                for line in std::io::BufReader::new(stdout)
+                    .lines()
+                    .map_while(Result::ok)
+                {
+                    let _ = tx.send(match serde_json::from_str(&line) {
+                        Ok(r) => Msg::Report(w, r),
+                        Err(_) => Msg::Bad(w, line),
+                    });
+                }
+                let mut err = String::new();
+                let _ =
+                    std::io::Read::read_to_string(&mut std::io::BufReader::new(stderr), &mut err);
+                let _ = tx.send(Msg::Closed(w, err));
+            });
+            children.push(child);
+        }
+        Ok(Self {
+            running: children.len(),
+            children,
+            rx,
+        })
+    }
+
+    /// The next event; `None` once every worker has exited.
+    pub fn next_event(&mut self) -> Option<Event<R>> {
+        if self.running == 0 {
+            return None;
+        }
+        match self.rx.recv().ok()? {
+            Msg::Report(worker, report) => Some(Event::Report { worker, report }),
+            Msg::Bad(worker, line) => Some(Event::BadReport { worker, line }),
+            Msg::Closed(worker, stderr) => {
+                self.running -= 1;
+                let status = self.children[worker].wait().ok()?;
+                let last_stderr = stderr
+                    .lines()
+                    .rev()
+                    .find(|l| !l.trim().is_empty())
+                    .unwrap_or("no message")
+                    .to_owned();
+                Some(Event::Exited {
+                    worker,
+                    status,
+                    last_stderr,
+                })
+            }
+        }
+    }
+
+    /// Asks every worker to stop (closes their stdin).
+    pub fn stop(&mut self) {
+        for c in &mut self.children {
+            drop(c.stdin.take());
+        }
+    }
+}
+
+impl<R> Drop for Pool<R> {
+    fn drop(&mut self) {
+        for c in &mut self.children {
+            drop(c.stdin.take());
+            let _ = c.wait();
+        }
+    }
+}
+
+/// The worker's side: a flag that is set once the coordinator closes this process's stdin.
+pub fn stop_on_stdin_close() -> Arc<AtomicBool> {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    std::thread::spawn(move || {
+        let mut sink = String::new();
+        let _ = std::io::stdin().read_line(&mut sink);
+        flag.store(true, Ordering::SeqCst);
+    });
+    stop
+}
