@@ -447,9 +447,9 @@ pub fn train_step(
             2,
         ]),
     };
-    let dir = tempfile::tempdir().map_err(|source| crate::model::ModelError::Io {
+    let dir = tempfile::tempdir().map_err(|err| crate::model::ModelError::Io {
         path: std::env::temp_dir(),
-        source,
+        err,
     })?;
     let run = TrainConfig {
         steps: (steps + 3) as u64,

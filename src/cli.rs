@@ -69,6 +69,64 @@ pub enum Command {
     /// The planner model's presets.
     #[command(subcommand)]
     Model(ModelCommand),
+    /// Closed-loop evaluation: the driver on every fixed initial condition of the selection,
+    /// for each configuration (the expert, or the model at each solver x NFE), in J worker
+    /// processes. Writes OUT/episodes/<config>/*.json as episodes end (a rerun resumes),
+    /// OUT/episodes.jsonl and OUT/summary.json (CR, at-fault CR, DAC, RP, J_seq, J_exec,
+    /// outcome shares, comfort, plan consistency per configuration and split).
+    Eval(EvalArgs),
+}
+
+/// Which split `eval` runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SplitArg {
+    Id,
+    Ood,
+    All,
+}
+
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// id (in-distribution), ood (out-of-distribution) or all.
+    #[arg(long, default_value = "all")]
+    split: SplitArg,
+    /// Only these categories (comma-separated: street, tjunction, crossroad, roundabout,
+    /// highway, heldout); default: all of the split.
+    #[arg(long, value_delimiter = ',')]
+    category: Vec<crate::scenario::Category>,
+    /// expert or model.
+    #[arg(long, default_value = "model")]
+    driver: crate::eval::EvalDriver,
+    /// The model's folder [default: models/flow_small in the project root].
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// NFE values, comma-separated (model only).
+    #[arg(long, value_delimiter = ',', default_value = "10")]
+    nfe: Vec<usize>,
+    /// Solvers, comma-separated (model only).
+    #[arg(long, value_delimiter = ',', default_value = "euler")]
+    solver: Vec<crate::model::Solver>,
+    /// Worker processes.
+    #[arg(long, default_value_t = 2)]
+    jobs: usize,
+    /// Run only shard I of N (every N-th episode); default: from SLURM_ARRAY_TASK_ID and
+    /// SLURM_ARRAY_TASK_COUNT, or JOB_COMPLETION_INDEX with --shard-count, or all.
+    #[arg(long)]
+    shard: Option<crate::eval::Shard>,
+    /// The shard count that goes with Kubernetes' JOB_COMPLETION_INDEX.
+    #[arg(long)]
+    shard_count: Option<usize>,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Print the summary as one JSON document on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Internal: run as worker I of --jobs (started by the coordinator).
+    #[arg(long, hide = true)]
+    worker: Option<usize>,
 }
 
 #[derive(Debug, Args)]
@@ -575,6 +633,7 @@ pub fn main() -> ExitCode {
         Command::Dataset(cmd) => dataset(cmd),
         Command::Train(args) => train(args),
         Command::Model(cmd) => model(cmd),
+        Command::Eval(args) => eval(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -1643,6 +1702,124 @@ fn model(cmd: ModelCommand) -> Result<()> {
                 );
             }
         }
+    }
+    Ok(())
+}
+
+fn eval(a: EvalArgs) -> Result<()> {
+    let root = scenario::project_root();
+    if let Some(w) = a.worker {
+        let rt = Runtime::discover()?;
+        let stop = crate::pool::stop_on_stdin_close();
+        let mut stdout = std::io::stdout();
+        crate::eval::worker(&rt, &root, &a.out, w, a.jobs.max(1), &stop, &mut stdout)?;
+        return Ok(());
+    }
+    let shard = match a.shard {
+        Some(s) => s,
+        None => crate::eval::Shard::from_env(a.shard_count)
+            .map_err(anyhow::Error::msg)?
+            .unwrap_or(crate::eval::Shard::ALL),
+    };
+    // Every solver must divide every NFE before anything loads or runs.
+    if a.driver == crate::eval::EvalDriver::Model {
+        for s in &a.solver {
+            for n in &a.nfe {
+                s.steps_for(*n)?;
+            }
+        }
+    }
+    let model = match a.driver {
+        crate::eval::EvalDriver::Model => Some(
+            std::path::absolute(in_project(
+                a.model.as_deref(),
+                crate::planner::flow::DEFAULT_MODEL_DIR,
+            ))
+            .context("the model folder")?,
+        ),
+        crate::eval::EvalDriver::Expert => None,
+    };
+    let model_sha256 = match &model {
+        Some(dir) => Some(
+            crate::model::LoadedModel::load(dir, tch::Device::Cpu)
+                .with_context(|| format!("loading the planner in {}", dir.display()))?
+                .weights_sha256,
+        ),
+        None => None,
+    };
+    let settings = crate::eval::EvalSettings {
+        split: match a.split {
+            SplitArg::Id => Some(Split::Id),
+            SplitArg::Ood => Some(Split::Ood),
+            SplitArg::All => None,
+        },
+        categories: a.category.clone(),
+        driver: a.driver,
+        model,
+        model_sha256,
+        nfes: a.nfe.clone(),
+        solvers: a.solver.clone(),
+        vehicle: a.vehicle.vehicle,
+        dynamics: std::path::absolute(in_project(a.vehicle.dynamics.as_deref(), "models/dynamics"))
+            .context("the dynamics folder")?,
+        shard,
+    };
+    let exe = std::env::current_exe().context("locating this binary")?;
+    let bar = progress(0, "eval");
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{prefix:>12} [{bar:30}] {pos}/{len} episodes {elapsed} eta {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    let report = crate::eval::eval(&root, &a.out, &settings, a.jobs, &exe, &mut |p| {
+        bar.set_length(p.total as u64);
+        bar.set_position(p.done as u64);
+    })?;
+    bar.finish_and_clear();
+    eprintln!(
+        "eval: {} episodes (shard {}/{}) in {}",
+        report.episodes,
+        shard.index,
+        shard.count,
+        report.out.display()
+    );
+    eprintln!(
+        "  {:<22} {:>5} {:>5} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7} {:>7}",
+        "configuration",
+        "split",
+        "n",
+        "success",
+        "CR",
+        "CR fault",
+        "DAC",
+        "RP",
+        "J_seq",
+        "J_exec",
+        "comfort"
+    );
+    let opt = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.2}"));
+    for (label, by) in &report.summary {
+        for (split, s) in by {
+            eprintln!(
+                "  {:<22} {:>5} {:>5} {:>7.1}% {:>7.1}% {:>7.1}% {:>7.1}% {:>7.1}% {:>7} {:>7} {:>6.1}%",
+                label,
+                split,
+                s.episodes,
+                100.0 * s.success,
+                100.0 * s.collision_rate,
+                100.0 * s.at_fault_collision_rate,
+                100.0 * s.dac,
+                100.0 * s.route_progress,
+                opt(s.j_seq),
+                opt(s.j_exec),
+                100.0 * s.comfortable
+            );
+        }
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report.summary)?);
     }
     Ok(())
 }

@@ -21,6 +21,7 @@ pub mod bev;
 pub mod cli;
 pub mod dataset;
 pub mod doctor;
+pub mod eval;
 pub mod fsutil;
 pub mod geom;
 pub mod map;

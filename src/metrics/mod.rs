@@ -12,7 +12,7 @@
 //! - **plan consistency**: how far each plan departs from the previous plan's remaining
 //!   controls, |da| and |dkappa| averaged over the 63 shared steps;
 //! - **comfort**: nuPlan's thresholds on longitudinal acceleration, lateral acceleration, yaw
-//!   rate and acceleration, and longitudinal jerk, on the ego's states smoothed over 0.25 s.
+//!   rate and acceleration, and longitudinal jerk, on the ego's states smoothed over 0.75 s.
 //!
 //! [`Summary::of`] turns episodes into the paper's table: CR, at-fault CR, DAC, RP, J_seq,
 //! J_exec (pooled, and the mean of per-episode values), outcome shares.
@@ -54,8 +54,9 @@ pub mod comfort {
     pub const MAX_ABS_YAW_RATE_RADPS: f64 = 0.95;
     pub const MAX_ABS_YAW_ACCEL_RADPS2: f64 = 1.93;
     pub const MAX_ABS_LON_JERK_MPS3: f64 = 4.13;
-    /// The centred moving average applied to the ego's speed and heading rate first, steps.
-    pub const SMOOTH_STEPS: usize = 5;
+    /// The centred moving average applied to the ego's speed, acceleration and yaw rate before
+    /// each difference, steps (0.75 s: nuPlan filters over a window of the same length).
+    pub const SMOOTH_STEPS: usize = 15;
 }
 
 /// The extremes of the ego's motion and whether they stay within nuPlan's thresholds.
@@ -268,7 +269,7 @@ pub fn comfort_of(speeds: &[f64], headings: &[f64]) -> Comfort {
         })
         .collect();
     let v = smooth(speeds, SMOOTH_STEPS);
-    let lon = diff(&v);
+    let lon = smooth(&diff(&v), SMOOTH_STEPS);
     let jerk = diff(&lon);
     let yaw_rate = smooth(&diff(&unwrapped), SMOOTH_STEPS);
     let yaw_accel = diff(&yaw_rate);

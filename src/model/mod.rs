@@ -251,11 +251,8 @@ impl ModelConfig {
 
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {
-    #[error("{path}: {source}", path = path.display())]
-    Io {
-        path: PathBuf,
-        source: std::io::Error,
-    },
+    #[error("{path}: {err}", path = path.display())]
+    Io { path: PathBuf, err: std::io::Error },
     #[error("{path}: {cause}", path = path.display())]
     Config { path: PathBuf, cause: String },
     #[error("{path}: {cause}", path = path.display())]
@@ -408,9 +405,9 @@ impl LoadedModel {
         let model = FlowModel::new(&vs.root(), config);
         let weights = dir.join("model.safetensors");
         load_weights(&mut vs, &weights)?;
-        let bytes = std::fs::read(&weights).map_err(|source| ModelError::Io {
+        let bytes = std::fs::read(&weights).map_err(|err| ModelError::Io {
             path: weights.clone(),
-            source,
+            err,
         })?;
         Ok(Self {
             dir: dir.to_owned(),
@@ -423,9 +420,9 @@ impl LoadedModel {
 
 pub fn read_config(dir: &Path) -> Result<ModelConfig, ModelError> {
     let path = dir.join("config.json");
-    let text = std::fs::read_to_string(&path).map_err(|source| ModelError::Io {
+    let text = std::fs::read_to_string(&path).map_err(|err| ModelError::Io {
         path: path.clone(),
-        source,
+        err,
     })?;
     let config: ModelConfig = serde_json::from_str(&text).map_err(|e| ModelError::Config {
         path: path.clone(),
@@ -482,16 +479,16 @@ pub fn load_weights(vs: &mut nn::VarStore, path: &Path) -> Result<(), ModelError
 /// Writes `config.json` and `model.safetensors` into `dir` atomically (each a temp file, then
 /// a rename), weights first.
 pub fn save(dir: &Path, vs: &nn::VarStore, config: &ModelConfig) -> Result<(), ModelError> {
-    std::fs::create_dir_all(dir).map_err(|source| ModelError::Io {
+    std::fs::create_dir_all(dir).map_err(|err| ModelError::Io {
         path: dir.to_owned(),
-        source,
+        err,
     })?;
     save_tensors(&dir.join("model.safetensors"), &sorted_variables(vs))?;
     let json = serde_json::to_string_pretty(config).expect("config serializes");
     crate::fsutil::write_atomic(&dir.join("config.json"), format!("{json}\n").as_bytes()).map_err(
-        |source| ModelError::Io {
+        |err| ModelError::Io {
             path: dir.join("config.json"),
-            source,
+            err,
         },
     )
 }
@@ -514,9 +511,9 @@ pub fn save_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(), Mod
         path: tmp.clone(),
         cause: crate::fsutil::one_line(&e.to_string()),
     })?;
-    std::fs::rename(&tmp, path).map_err(|source| ModelError::Io {
+    std::fs::rename(&tmp, path).map_err(|err| ModelError::Io {
         path: path.to_owned(),
-        source,
+        err,
     })
 }
 

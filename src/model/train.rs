@@ -369,9 +369,9 @@ impl Trainer {
         })?;
         let model_cfg = super::read_config(&ckpt)?;
         let state_path = ckpt.join("trainer.json");
-        let text = std::fs::read_to_string(&state_path).map_err(|source| ModelError::Io {
+        let text = std::fs::read_to_string(&state_path).map_err(|err| ModelError::Io {
             path: state_path.clone(),
-            source,
+            err,
         })?;
         let mut state: TrainerState =
             serde_json::from_str(&text).map_err(|e| ModelError::Config {
@@ -499,7 +499,7 @@ impl Trainer {
     pub fn checkpoint(&mut self, source: &dyn BatchSource) -> Result<(), ModelError> {
         let io = |path: &Path| {
             let path = path.to_owned();
-            move |source| ModelError::Io { path, source }
+            move |err| ModelError::Io { path, err }
         };
         let dir = self.out.join("checkpoints");
         let name = format!("step-{:07}", self.state.step);

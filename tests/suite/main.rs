@@ -8,6 +8,7 @@ mod bev;
 mod collect;
 mod cosim;
 mod dynamics;
+mod eval;
 mod expert;
 mod map_pipeline;
 mod native_rerun;

@@ -1,0 +1,604 @@
+//! `flowsim eval`: a driver in closed loop on every fixed initial condition of a selection, for
+//! each configuration (the expert, or the model at each solver x NFE), in J worker processes.
+//!
+//! Layout of OUT:
+//! - `eval.json`: the settings. A rerun must ask for the same ones (it resumes), or fails.
+//! - `episodes/<config>/<scenario>-init<K>.json`: one episode's record, written atomically when it
+//!   ends. A rerun skips the episodes that have one, so kill -9 loses the episodes in flight only.
+//! - `episodes.jsonl`: every record of this shard, sorted by configuration, scenario and initial
+//!   condition, rewritten at the end. It holds no wall-clock time, so rerunning a shard gives the
+//!   same bytes.
+//! - `summary.json`: the metrics table ([`crate::metrics::Summary`]) per configuration and split.
+//!
+//! `--shard I/N` runs the items whose index is I modulo N; it also comes from Slurm's
+//! `SLURM_ARRAY_TASK_ID` and `SLURM_ARRAY_TASK_COUNT`, or from Kubernetes'
+//! `JOB_COMPLETION_INDEX` with `--shard-count`.
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use serde::{Deserialize, Serialize};
+
+use crate::metrics::{EpisodeMetrics, MetricsObserver, Summary};
+use crate::model::Solver;
+use crate::runtime::Runtime;
+use crate::scenario::{Category, Scenario, Split};
+use crate::sim::runner::LoadedScenario;
+
+#[derive(Debug, thiserror::Error)]
+pub enum EvalError {
+    #[error("{0}")]
+    Settings(String),
+    #[error("{path}: {cause}")]
+    Io { path: String, cause: String },
+    #[error("worker {worker}: {cause}")]
+    Worker { worker: usize, cause: String },
+}
+
+fn io(path: &Path) -> impl Fn(std::io::Error) -> EvalError + '_ {
+    move |e| EvalError::Io {
+        path: path.display().to_string(),
+        cause: e.to_string(),
+    }
+}
+
+/// Which driver an evaluation runs.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize, clap::ValueEnum,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum EvalDriver {
+    Expert,
+    Model,
+}
+
+/// One shard's part of a 1-in-N split of the items.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl std::str::FromStr for Shard {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let (i, n) = s
+            .split_once('/')
+            .ok_or_else(|| format!("--shard {s}: expected I/N, e.g. 0/4"))?;
+        let parse = |v: &str| {
+            v.trim()
+                .parse::<usize>()
+                .map_err(|_| format!("--shard {s}: {v:?} is not a whole number"))
+        };
+        Shard::new(parse(i)?, parse(n)?).map_err(|e| format!("--shard {s}: {e}"))
+    }
+}
+
+impl Shard {
+    pub const ALL: Shard = Shard { index: 0, count: 1 };
+
+    pub fn new(index: usize, count: usize) -> Result<Self, String> {
+        if count == 0 || index >= count {
+            return Err(format!(
+                "shard {index} of {count} does not exist (0 <= I < N)"
+            ));
+        }
+        Ok(Shard { index, count })
+    }
+
+    /// The shard the environment names: Slurm's array task, or Kubernetes' completion index with
+    /// `k8s_count`.
+    pub fn from_env(k8s_count: Option<usize>) -> Result<Option<Self>, String> {
+        let var = |k: &str| std::env::var(k).ok().filter(|v| !v.is_empty());
+        let num = |k: &str, v: String| {
+            v.parse::<usize>()
+                .map_err(|_| format!("{k}={v:?} is not a whole number"))
+        };
+        if let (Some(i), Some(n)) = (var("SLURM_ARRAY_TASK_ID"), var("SLURM_ARRAY_TASK_COUNT")) {
+            let (i, n) = (
+                num("SLURM_ARRAY_TASK_ID", i)?,
+                num("SLURM_ARRAY_TASK_COUNT", n)?,
+            );
+            // Arrays may start at 1 (--array=1-4): take the id relative to the first.
+            let first = var("SLURM_ARRAY_TASK_MIN")
+                .map(|v| num("SLURM_ARRAY_TASK_MIN", v))
+                .transpose()?
+                .unwrap_or(0);
+            return Shard::new(i.saturating_sub(first), n).map(Some);
+        }
+        if let Some(i) = var("JOB_COMPLETION_INDEX") {
+            let n = k8s_count.ok_or("JOB_COMPLETION_INDEX is set: give --shard-count N")?;
+            return Shard::new(num("JOB_COMPLETION_INDEX", i)?, n).map(Some);
+        }
+        Ok(None)
+    }
+}
+
+/// What an evaluation runs; `eval.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvalSettings {
+    /// `None`: both splits.
+    pub split: Option<Split>,
+    /// Empty: every category of the split.
+    pub categories: Vec<Category>,
+    pub driver: EvalDriver,
+    /// The model's folder (driver model).
+    pub model: Option<PathBuf>,
+    /// The model's weights, SHA-256: a result names what produced it.
+    pub model_sha256: Option<String>,
+    pub nfes: Vec<usize>,
+    pub solvers: Vec<Solver>,
+    pub vehicle: crate::vehicle::VehicleKind,
+    pub dynamics: PathBuf,
+    pub shard: Shard,
+}
+
+/// One configuration: the expert, or the model with one solver and NFE.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct Config {
+    pub driver: EvalDriver,
+    pub solver: Option<Solver>,
+    pub nfe: Option<usize>,
+}
+
+impl Config {
+    /// The folder name: `expert` or `model-euler-nfe10`.
+    pub fn label(&self) -> String {
+        match (self.driver, self.solver, self.nfe) {
+            (EvalDriver::Model, Some(s), Some(n)) => format!("model-{}-nfe{n}", s.as_str()),
+            _ => "expert".to_owned(),
+        }
+    }
+}
+
+impl EvalSettings {
+    pub fn path(out: &Path) -> PathBuf {
+        out.join("eval.json")
+    }
+
+    /// The configurations, sorted; an NFE a solver cannot divide is an error.
+    pub fn configs(&self) -> Result<Vec<Config>, EvalError> {
+        if self.driver == EvalDriver::Expert {
+            return Ok(vec![Config {
+                driver: EvalDriver::Expert,
+                solver: None,
+                nfe: None,
+            }]);
+        }
+        let mut out = Vec::new();
+        for s in &self.solvers {
+            for n in &self.nfes {
+                s.steps_for(*n)
+                    .map_err(|e| EvalError::Settings(e.to_string()))?;
+                out.push(Config {
+                    driver: EvalDriver::Model,
+                    solver: Some(*s),
+                    nfe: Some(*n),
+                });
+            }
+        }
+        out.sort();
+        out.dedup();
+        if out.is_empty() {
+            return Err(EvalError::Settings("no --nfe or no --solver".to_owned()));
+        }
+        Ok(out)
+    }
+
+    /// The scenarios of the selection, by name.
+    pub fn scenarios(&self, root: &Path) -> Result<Vec<Scenario>, EvalError> {
+        let all: Vec<Scenario> = crate::scenario::list(root)
+            .map_err(|e| EvalError::Settings(e.to_string()))?
+            .into_iter()
+            .filter(|s| {
+                self.split.is_none_or(|sp| s.split == sp)
+                    && (self.categories.is_empty() || self.categories.contains(&s.category))
+            })
+            .collect();
+        if all.is_empty() {
+            return Err(EvalError::Settings(format!(
+                "no scenarios in split {:?} and categories {:?}",
+                self.split, self.categories
+            )));
+        }
+        Ok(all)
+    }
+
+    /// This shard's items: (configuration, scenario, initial condition), in one fixed order.
+    pub fn items(&self, scenarios: &[Scenario]) -> Result<Vec<Item>, EvalError> {
+        let mut items = Vec::new();
+        for c in self.configs()? {
+            for s in scenarios {
+                for k in 0..s.initial_conditions.len() {
+                    items.push(Item {
+                        config: c.clone(),
+                        scenario: s.name.clone(),
+                        init: k,
+                    });
+                }
+            }
+        }
+        items.sort();
+        Ok(items
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| i % self.shard.count == self.shard.index)
+            .map(|(_, it)| it)
+            .collect())
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct Item {
+    pub config: Config,
+    pub scenario: String,
+    pub init: usize,
+}
+
+impl Item {
+    pub fn record_path(&self, out: &Path) -> PathBuf {
+        out.join("episodes")
+            .join(self.config.label())
+            .join(format!("{}-init{}.json", self.scenario, self.init))
+    }
+}
+
+/// One episode's result: what `episodes.jsonl` holds per line.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeRecord {
+    pub config: Config,
+    pub scenario: String,
+    pub split: Split,
+    pub category: Category,
+    pub init: usize,
+    pub seed: u64,
+    /// Simulated time from the spawn to the end.
+    pub duration_secs: f64,
+    pub metrics: EpisodeMetrics,
+    pub trace_sha256: String,
+    pub flowsim_version: String,
+    pub model_sha256: Option<String>,
+}
+
+/// What a worker reports per episode.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct WorkerReport {
+    pub worker: usize,
+    pub item: usize,
+    pub outcome: crate::sim::OutcomeKind,
+}
+
+/// Runs one item: the episode with a metrics observer, and its record.
+fn run_item(
+    rt: &Runtime,
+    ls: &LoadedScenario,
+    item: &Item,
+    driver: &mut dyn crate::sim::Driver,
+    vehicle: &mut dyn crate::vehicle::VehicleModel,
+    model_sha256: Option<String>,
+) -> EpisodeRecord {
+    let mut m = MetricsObserver::new(crate::vehicle::VehicleParams::mid_size_suv());
+    let seed = ls.scenario.initial_conditions[item.init].seed;
+    let summary = ls.run(rt, item.init, None, driver, vehicle, &mut [&mut m]);
+    let (duration_secs, trace_sha256, metrics) = match summary {
+        Ok(s) => (
+            s.duration_secs,
+            s.trace_sha256.clone(),
+            m.result
+                .unwrap_or_else(|| error_metrics("no metrics".to_owned())),
+        ),
+        Err(e) => (0.0, String::new(), error_metrics(e.to_string())),
+    };
+    EpisodeRecord {
+        config: item.config.clone(),
+        scenario: ls.scenario.name.clone(),
+        split: ls.scenario.split,
+        category: ls.scenario.category,
+        init: item.init,
+        seed,
+        duration_secs,
+        metrics,
+        trace_sha256,
+        flowsim_version: env!("CARGO_PKG_VERSION").to_owned(),
+        model_sha256,
+    }
+}
+
+/// The metrics of an episode that could not run.
+fn error_metrics(cause: String) -> EpisodeMetrics {
+    EpisodeMetrics {
+        outcome: crate::sim::OutcomeKind::Error,
+        cause: Some(cause),
+        collision: false,
+        at_fault: None,
+        dac_ok: false,
+        route_progress: 0.0,
+        j_seq: Default::default(),
+        j_exec: Default::default(),
+        consistency_accel: Default::default(),
+        consistency_kappa: Default::default(),
+        comfort: Default::default(),
+        steps: 0,
+    }
+}
+
+/// A worker: runs items `worker`, `worker + jobs`, ... that have no record yet, until done or
+/// told to stop.
+pub fn worker(
+    rt: &Runtime,
+    root: &Path,
+    out: &Path,
+    worker: usize,
+    jobs: usize,
+    stop: &AtomicBool,
+    report: &mut dyn std::io::Write,
+) -> Result<(), EvalError> {
+    let settings = read_settings(out)?
+        .ok_or_else(|| EvalError::Settings(format!("{}: no eval.json", out.display())))?;
+    let scenarios = settings.scenarios(root)?;
+    let items = settings.items(&scenarios)?;
+    let mut vehicle = crate::vehicle::by_kind(settings.vehicle, &settings.dynamics)
+        .map_err(|e| EvalError::Settings(e.to_string()))?;
+    let mut loaded: HashMap<String, LoadedScenario> = HashMap::new();
+    let mut planners: BTreeMap<String, Box<dyn crate::sim::Driver>> = BTreeMap::new();
+    for (i, item) in items.iter().enumerate() {
+        if i % jobs != worker || item.record_path(out).is_file() {
+            continue;
+        }
+        if stop.load(Ordering::SeqCst) {
+            break;
+        }
+        if !loaded.contains_key(&item.scenario) {
+            let s = scenarios
+                .iter()
+                .find(|s| s.name == item.scenario)
+                .expect("items come from these scenarios")
+                .clone();
+            let ls =
+                LoadedScenario::load(root, s).map_err(|e| EvalError::Settings(e.to_string()))?;
+            loaded.insert(item.scenario.clone(), ls);
+        }
+        let label = item.config.label();
+        if !planners.contains_key(&label) {
+            planners.insert(label.clone(), build_driver(&settings, &item.config)?);
+        }
+        let driver = planners.get_mut(&label).expect("inserted");
+        let rec = run_item(
+            rt,
+            &loaded[&item.scenario],
+            item,
+            driver.as_mut(),
+            vehicle.as_mut(),
+            settings.model_sha256.clone(),
+        );
+        let path = item.record_path(out);
+        let json = serde_json::to_string(&rec).expect("record serializes");
+        crate::fsutil::write_atomic(&path, json.as_bytes()).map_err(io(&path))?;
+        let line = serde_json::to_string(&WorkerReport {
+            worker,
+            item: i,
+            outcome: rec.metrics.outcome,
+        })
+        .expect("report serializes");
+        if writeln!(report, "{line}")
+            .and_then(|_| report.flush())
+            .is_err()
+        {
+            break;
+        }
+    }
+    Ok(())
+}
+
+fn build_driver(
+    settings: &EvalSettings,
+    config: &Config,
+) -> Result<Box<dyn crate::sim::Driver>, EvalError> {
+    Ok(match (config.driver, config.solver, config.nfe) {
+        (EvalDriver::Model, Some(solver), Some(nfe)) => {
+            let dir = settings
+                .model
+                .as_ref()
+                .ok_or_else(|| EvalError::Settings("--driver model needs --model".to_owned()))?;
+            Box::new(
+                crate::planner::flow::FlowPlanner::load(dir, tch::Device::Cpu, solver, nfe)
+                    .map_err(|e| EvalError::Settings(format!("{}: {e}", dir.display())))?,
+            )
+        }
+        _ => Box::new(crate::planner::Expert::default()),
+    })
+}
+
+pub fn read_settings(out: &Path) -> Result<Option<EvalSettings>, EvalError> {
+    let p = EvalSettings::path(out);
+    if !p.is_file() {
+        return Ok(None);
+    }
+    let text = std::fs::read_to_string(&p).map_err(io(&p))?;
+    serde_json::from_str(&text)
+        .map(Some)
+        .map_err(|e| EvalError::Settings(format!("{}: {e}", p.display())))
+}
+
+/// Progress for a bar.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Progress {
+    pub done: usize,
+    pub total: usize,
+}
+
+/// What a finished evaluation wrote.
+#[derive(Debug, Clone, Serialize)]
+pub struct EvalReport {
+    pub out: PathBuf,
+    pub episodes: usize,
+    /// Per configuration label, per split (`id`, `ood`, `all`).
+    pub summary: BTreeMap<String, BTreeMap<String, Summary>>,
+}
+
+/// The coordinator: checks the settings (the model loads, every NFE suits its solver), writes or
+/// checks `eval.json`, runs the missing items in `jobs` workers, then writes `episodes.jsonl` and
+/// `summary.json`.
+pub fn eval(
+    root: &Path,
+    out: &Path,
+    settings: &EvalSettings,
+    jobs: usize,
+    exe: &Path,
+    on_progress: &mut dyn FnMut(Progress),
+) -> Result<EvalReport, EvalError> {
+    let scenarios = settings.scenarios(root)?;
+    let configs = settings.configs()?;
+    if settings.driver == EvalDriver::Model {
+        let c = &configs[0];
+        build_driver(settings, c)?;
+    }
+    let items = settings.items(&scenarios)?;
+    match read_settings(out)? {
+        Some(old) if &old != settings => {
+            return Err(EvalError::Settings(format!(
+                "{} holds an evaluation with other settings ({}): use another --out",
+                out.display(),
+                EvalSettings::path(out).display()
+            )));
+        }
+        Some(_) => {}
+        None => {
+            let json = serde_json::to_string_pretty(settings).expect("settings serialize");
+            crate::fsutil::write_atomic(&EvalSettings::path(out), json.as_bytes())
+                .map_err(io(out))?;
+        }
+    }
+    let mut progress = Progress {
+        done: items
+            .iter()
+            .filter(|i| i.record_path(out).is_file())
+            .count(),
+        total: items.len(),
+    };
+    on_progress(progress);
+    if progress.done < progress.total {
+        let jobs = jobs.clamp(1, progress.total - progress.done);
+        let mut pool: crate::pool::Pool<WorkerReport> = crate::pool::Pool::spawn(exe, jobs, |w| {
+            let mut a: Vec<std::ffi::OsString> = [
+                "eval",
+                "--worker",
+                &w.to_string(),
+                "--jobs",
+                &jobs.to_string(),
+                "--out",
+            ]
+            .iter()
+            .map(Into::into)
+            .collect();
+            a.push(out.as_os_str().to_owned());
+            a
+        })
+        .map_err(|e| EvalError::Worker {
+            worker: e.worker,
+            cause: e.cause,
+        })?;
+        let mut failure = None;
+        while let Some(e) = pool.next_event() {
+            match e {
+                crate::pool::Event::Report { .. } => {
+                    progress.done += 1;
+                    on_progress(progress);
+                }
+                crate::pool::Event::BadReport { worker, line } => {
+                    failure.get_or_insert(EvalError::Worker {
+                        worker,
+                        cause: format!("bad report {line:?}"),
+                    });
+                    pool.stop();
+                }
+                crate::pool::Event::Exited {
+                    worker,
+                    status,
+                    last_stderr,
+                } => {
+                    if !status.success() {
+                        failure.get_or_insert(EvalError::Worker {
+                            worker,
+                            cause: format!("{status}: {last_stderr}"),
+                        });
+                        pool.stop();
+                    }
+                }
+            }
+        }
+        drop(pool);
+        if let Some(f) = failure {
+            return Err(f);
+        }
+    }
+    finish(out, &items)
+}
+
+/// Reads every record of `items` (in their order) and writes `episodes.jsonl` and
+/// `summary.json`.
+pub fn finish(out: &Path, items: &[Item]) -> Result<EvalReport, EvalError> {
+    let mut lines = String::new();
+    let mut records = Vec::new();
+    for it in items {
+        let p = it.record_path(out);
+        let text = std::fs::read_to_string(&p).map_err(io(&p))?;
+        let rec: EpisodeRecord = serde_json::from_str(&text)
+            .map_err(|e| EvalError::Settings(format!("{}: {e}", p.display())))?;
+        lines.push_str(text.trim_end());
+        lines.push('\n');
+        records.push(rec);
+    }
+    let jsonl = out.join("episodes.jsonl");
+    crate::fsutil::write_atomic(&jsonl, lines.as_bytes()).map_err(io(&jsonl))?;
+    let summary = summarize(&records);
+    let json = serde_json::to_string_pretty(&summary).expect("summary serializes");
+    let sp = out.join("summary.json");
+    crate::fsutil::write_atomic(&sp, json.as_bytes()).map_err(io(&sp))?;
+    Ok(EvalReport {
+        out: out.to_owned(),
+        episodes: records.len(),
+        summary,
+    })
+}
+
+/// The table per configuration label and split (`id`, `ood`, `all`).
+pub fn summarize(records: &[EpisodeRecord]) -> BTreeMap<String, BTreeMap<String, Summary>> {
+    let mut groups: BTreeMap<String, BTreeMap<String, Vec<EpisodeMetrics>>> = BTreeMap::new();
+    for r in records {
+        let g = groups.entry(r.config.label()).or_default();
+        let split = match r.split {
+            Split::Id => "id",
+            Split::Ood => "ood",
+        };
+        g.entry(split.to_owned())
+            .or_default()
+            .push(r.metrics.clone());
+        g.entry("all".to_owned())
+            .or_default()
+            .push(r.metrics.clone());
+    }
+    groups
+        .into_iter()
+        .map(|(label, by)| {
+            (
+                label,
+                by.into_iter().map(|(k, v)| (k, Summary::of(&v))).collect(),
+            )
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_are_checked_and_split_the_items_one_in_n() {
+        assert!("3/2".parse::<Shard>().is_err());
+        assert!("1/0".parse::<Shard>().is_err());
+        assert!("a/2".parse::<Shard>().is_err());
+        assert_eq!("1/3".parse::<Shard>(), Ok(Shard { index: 1, count: 3 }));
+    }
+}

@@ -1,0 +1,75 @@
+//! `flowsim eval` through real SUMO: a shard run twice gives the same JSONL bytes, a rerun
+//! resumes, and bad settings are refused before any episode runs.
+use crate::common::root;
+
+use std::path::Path;
+use std::process::Command;
+
+fn eval(out: &Path, extra: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args(["eval", "--split", "id", "--category", "street", "--out"])
+        .arg(out)
+        .args(extra)
+        .current_dir(root())
+        .output()
+        .expect("flowsim eval")
+}
+
+#[test]
+fn a_shard_run_twice_gives_byte_identical_jsonl_and_a_rerun_resumes() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
+    let args = ["--driver", "expert", "--shard", "1/40", "--jobs", "2"];
+    for dir in [&a, &b] {
+        let o = eval(dir, &args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let jsonl = |d: &Path| std::fs::read(d.join("episodes.jsonl")).expect("episodes.jsonl");
+    assert_eq!(jsonl(&a), jsonl(&b));
+    let lines = String::from_utf8(jsonl(&a)).expect("utf-8");
+    assert_eq!(lines.lines().count(), 2, "80 street episodes, every 40th");
+    // A rerun finds every record and runs nothing; the same settings are required.
+    let before = std::fs::metadata(a.join("episodes/expert"))
+        .and_then(|m| m.modified())
+        .expect("mtime");
+    let o = eval(&a, &args);
+    assert!(o.status.success());
+    assert_eq!(jsonl(&a), jsonl(&b));
+    assert_eq!(
+        std::fs::metadata(a.join("episodes/expert"))
+            .and_then(|m| m.modified())
+            .expect("mtime"),
+        before
+    );
+    let other = eval(&a, &["--driver", "expert", "--shard", "2/40"]);
+    assert!(!other.status.success(), "other settings in the same folder");
+}
+
+#[test]
+fn bad_settings_are_refused_in_one_line_before_any_episode() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    for (extra, needle) in [
+        (vec!["--driver", "expert", "--shard", "3/2"], "3/2"),
+        (
+            vec!["--driver", "model", "--solver", "heun", "--nfe", "3"],
+            "--nfe 3",
+        ),
+        (
+            vec!["--driver", "model", "--model", "/nonexistent/model"],
+            "/nonexistent/model",
+        ),
+    ] {
+        let out = tmp.path().join("x");
+        let o = eval(&out, &extra);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{extra:?}");
+        assert!(err.contains(needle), "{extra:?}: {err}");
+        // clap adds its "--help" hint after the one line of cause.
+        let cause: Vec<&str> = err
+            .lines()
+            .filter(|l| !l.trim().is_empty() && !l.starts_with("For more information"))
+            .collect();
+        assert_eq!(cause.len(), 1, "{extra:?}: {err}");
+        assert!(!out.join("episodes").exists(), "{extra:?} ran episodes");
+    }
+}
