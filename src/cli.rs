@@ -241,6 +241,11 @@ pub struct CollectArgs {
     /// Successful episodes per shard: what an interruption can cost at most, per worker.
     #[arg(long, default_value_t = 8)]
     shard_episodes: usize,
+    /// Explore (DART): execute the expert's control plus Ornstein-Uhlenbeck noise (0.3 m/s^2 and
+    /// 0.01 1/m, 1 s correlation) and record the expert's own control as the action, so the data
+    /// show recoveries from drifts. Recorded in `executed_*`.
+    #[arg(long)]
+    explore: bool,
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Internal: run as worker I of --jobs (started by the coordinator).
@@ -1374,6 +1379,9 @@ fn collect(args: CollectArgs) -> Result<()> {
         vehicle: args.vehicle.vehicle,
         dynamics: in_project(args.vehicle.dynamics.as_deref(), "models/dynamics"),
         shard_episodes: args.shard_episodes,
+        exploration: args
+            .explore
+            .then(crate::planner::explore::Exploration::default),
     };
     let exe = std::env::current_exe()?;
     let target = match (args.episodes, args.frames) {

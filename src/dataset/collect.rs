@@ -63,6 +63,9 @@ pub struct Settings {
     pub dynamics: PathBuf,
     /// Successful episodes per shard.
     pub shard_episodes: usize,
+    /// Exploration noise on the executed controls (the expert's own stay the labels).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub exploration: Option<crate::planner::explore::Exploration>,
 }
 
 impl Settings {
@@ -312,12 +315,19 @@ pub fn worker(
                         obstacle: d.obstacle(ls),
                         ..d.ic.clone()
                     };
-                    let mut expert = crate::planner::Expert::default();
+                    let mut expert: Box<dyn crate::sim::Driver> = match settings.exploration {
+                        Some(e) => Box::new(crate::planner::explore::Exploring::new(
+                            crate::planner::Expert::default(),
+                            e,
+                            d.obstacle_seed ^ 0xE5_97_10_8E,
+                        )),
+                        None => Box::new(crate::planner::Expert::default()),
+                    };
                     let summary = ls.run_ic(
                         rt,
                         &ic,
                         &route,
-                        &mut expert,
+                        expert.as_mut(),
                         vehicle.as_mut(),
                         &mut [&mut recorder],
                     );

@@ -24,8 +24,9 @@ use crate::protocol::DT_SECS;
 use crate::vehicle::{Control, EgoState};
 
 /// Bumped whenever a column or footer field is added, removed or changes meaning (3:
-/// `achieved_accel_mps2`; 4: the episode's lane obstacle).
-pub const SCHEMA_VERSION: u32 = 4;
+/// `achieved_accel_mps2`; 4: the episode's lane obstacle; 5: `executed_*`, the action being the
+/// demonstrator's intended control).
+pub const SCHEMA_VERSION: u32 = 5;
 
 /// One recorded frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,8 +38,11 @@ pub struct Frame {
     pub progress_m: f64,
     pub agents: Vec<Agent>,
     pub lights: Vec<LightState>,
-    /// The executed control: the target action.
+    /// The target action: the control the demonstrator chose from this state (its plan's
+    /// first). It is also what was executed, unless collection explored.
     pub action: Control,
+    /// What was executed: the action plus the exploration noise, if any (clamped to the bounds).
+    pub executed: Control,
     /// What the car did with it: the change of its speed over the step, m/s^2. The plant's lags,
     /// rolling resistance and drag make it differ from the command.
     pub achieved_accel_mps2: f64,
@@ -89,6 +93,7 @@ impl Recorder {
             agents: frame.agents.clone(),
             lights: frame.lights.clone(),
             action: Control::default(),
+            executed: Control::default(),
             achieved_accel_mps2: 0.0,
         });
     }
@@ -103,7 +108,8 @@ impl Observer for Recorder {
     fn on_step(&mut self, rec: &StepRecord<'_>) {
         if let Some(f) = self.pending.take() {
             self.frames.push(Frame {
-                action: rec.control,
+                action: rec.plan.intended.unwrap_or(rec.control),
+                executed: rec.control,
                 achieved_accel_mps2: (rec.ego.speed_mps - f.ego.speed_mps) / DT_SECS,
                 ..f
             });

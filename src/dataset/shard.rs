@@ -129,6 +129,8 @@ pub fn schema() -> SchemaRef {
         f("accel_mps2", DataType::Float32),
         f("kappa_per_m", DataType::Float32),
         f("achieved_accel_mps2", DataType::Float32),
+        f("executed_accel_mps2", DataType::Float32),
+        f("executed_kappa_per_m", DataType::Float32),
         f("agents", list_type(agent_fields())),
         f("lights", list_type(light_fields())),
     ]))
@@ -231,6 +233,8 @@ fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> 
             col_f32(&|f| f.action.accel_mps2),
             col_f32(&|f| f.action.kappa_per_m),
             col_f32(&|f| f.achieved_accel_mps2),
+            col_f32(&|f| f.executed.accel_mps2),
+            col_f32(&|f| f.executed.kappa_per_m),
             Arc::new(agents_list),
             Arc::new(lights_list),
         ],
@@ -377,6 +381,14 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
                 .as_primitive::<Float32Type>()
                 .clone(),
         );
+        let (ex_acc, ex_kap) = (
+            c("executed_accel_mps2")?
+                .as_primitive::<Float32Type>()
+                .clone(),
+            c("executed_kappa_per_m")?
+                .as_primitive::<Float32Type>()
+                .clone(),
+        );
         let agents = c("agents")?.as_list::<i32>().clone();
         let lights = c("lights")?.as_list::<i32>().clone();
         for i in 0..batch.num_rows() {
@@ -430,6 +442,10 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
                 action: Control {
                     accel_mps2: acc.value(i) as f64,
                     kappa_per_m: kap.value(i) as f64,
+                },
+                executed: Control {
+                    accel_mps2: ex_acc.value(i) as f64,
+                    kappa_per_m: ex_kap.value(i) as f64,
                 },
                 achieved_accel_mps2: done.value(i) as f64,
             });

@@ -110,6 +110,7 @@ impl Driver for FlowPlanner {
         Ok(Plan {
             controls,
             raster: Some(Arc::new(self.bev.clone())),
+            intended: None,
         })
     }
 }

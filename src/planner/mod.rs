@@ -1,5 +1,6 @@
 //! Drivers: anything that turns an observation into 64 controls.
 pub mod expert;
+pub mod explore;
 pub mod flow;
 pub mod follow;
 pub mod lane_follower;

@@ -42,6 +42,9 @@ pub struct Plan {
     /// The raster a learned planner planned from, for observers to log (rerun shows what the
     /// planner saw, not a second render).
     pub raster: Option<std::sync::Arc<crate::bev::Bev>>,
+    /// The control the driver meant, where `controls[0]` carries exploration noise on top of it
+    /// (data collection records this one as the action).
+    pub intended: Option<Control>,
 }
 
 impl Plan {
@@ -49,6 +52,7 @@ impl Plan {
         Self {
             controls,
             raster: None,
+            intended: None,
         }
     }
 }

@@ -256,6 +256,10 @@ fn shard_round_trip_keeps_every_field() {
             kappa_per_m: -0.015625,
         },
         // Exact in the f32 column.
+        executed: Control {
+            accel_mps2: 0.75,
+            kappa_per_m: 0.03125,
+        },
         achieved_accel_mps2: 0.25 - i as f64 * 0.125,
     };
     let ep = |attempt: u64| Episode {

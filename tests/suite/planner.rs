@@ -269,3 +269,49 @@ fn training_killed_with_sigkill_resumes_to_the_same_loss_curve() {
     assert_eq!(strip(curve(&a)), strip(curve(&b)));
     assert!(a.join("loss.png").is_file() && b.join("model.safetensors").is_file());
 }
+
+#[test]
+fn an_exploring_collection_executes_noisy_controls_and_records_the_experts_own() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().join("data");
+    let status = Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args([
+            "collect",
+            "--episodes",
+            "1",
+            "--jobs",
+            "1",
+            "--category",
+            "street",
+            "--explore",
+            "--seed",
+            "4",
+            "--out",
+        ])
+        .arg(&out)
+        .current_dir(root())
+        .stderr(Stdio::null())
+        .status()
+        .expect("flowsim collect");
+    assert!(status.success());
+    let m = Manifest::load(&out).expect("manifest");
+    let shard = out.join(&m.episodes[0].1);
+    let ep = &flowsim::dataset::shard::read_episodes(&shard).expect("shard")[0];
+    let differ = ep
+        .frames
+        .iter()
+        .filter(|f| (f.executed.kappa_per_m - f.action.kappa_per_m).abs() > 1e-6)
+        .count();
+    assert!(
+        differ * 10 > ep.frames.len() * 9,
+        "{differ} of {} frames executed other than the action",
+        ep.frames.len()
+    );
+    let worst = ep
+        .frames
+        .iter()
+        .map(|f| (f.executed.kappa_per_m - f.action.kappa_per_m).abs())
+        .fold(0.0, f64::max);
+    // 0.01 1/m stationary: beyond 5 sigma (or the clamp) would be a wrong noise.
+    assert!(worst < 0.05, "{worst}");
+}
