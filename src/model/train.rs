@@ -176,22 +176,20 @@ impl AdamW {
     }
 
     /// Clips the global gradient norm to `clip`, takes one step at `lr`, zeroes the gradients,
-    /// and returns the norm before clipping.
+    /// and returns the norm before clipping. Written in few in-place operations per tensor (9):
+    /// on the CPU each operation's overhead, not its arithmetic, sets a small model's step time.
     pub fn step(&mut self, cfg: &TrainConfig, lr: f64) -> f64 {
         tch::no_grad(|| {
             let grads: Vec<Tensor> = self.params.iter().map(|p| p.grad()).collect();
-            let sq: Vec<Tensor> = grads
+            let norms: Vec<Tensor> = grads
                 .iter()
                 .filter(|g| g.defined())
-                .map(|g| g.to_kind(Kind::Float).square().sum(Kind::Float))
+                .map(|g| g.norm())
                 .collect();
-            let norm = if sq.is_empty() {
+            let norm = if norms.is_empty() {
                 0.0
             } else {
-                Tensor::stack(&sq, 0)
-                    .sum(Kind::Float)
-                    .sqrt()
-                    .double_value(&[])
+                Tensor::stack(&norms, 0).norm().double_value(&[])
             };
             let scale = if norm > cfg.clip_norm && norm.is_finite() {
                 cfg.clip_norm / norm
@@ -201,19 +199,21 @@ impl AdamW {
             self.t += 1;
             let bc1 = 1.0 - cfg.beta1.powi(self.t as i32);
             let bc2 = 1.0 - cfg.beta2.powi(self.t as i32);
+            // p -= lr * (m / bc1) / (sqrt(v / bc2) + eps)
+            //    = p + (m * -lr sqrt(bc2) / bc1) / (sqrt(v) + eps sqrt(bc2))
+            let step = -lr * bc2.sqrt() / bc1;
+            let eps = cfg.adam_eps * bc2.sqrt();
             for (i, (p, g)) in self.params.iter_mut().zip(&grads).enumerate() {
                 if !g.defined() {
                     continue;
                 }
-                let g = g * scale;
+                let g = if scale < 1.0 { g * scale } else { g.shallow_clone() };
+                let _ = self.m[i].lerp_(&g, 1.0 - cfg.beta1);
+                let _ = self.v[i].lerp_(&g.square(), 1.0 - cfg.beta2);
+                let mut denom = self.v[i].sqrt();
+                let _ = denom.g_add_scalar_(eps);
                 let _ = p.g_mul_scalar_(1.0 - lr * cfg.weight_decay);
-                let _ = self.m[i].g_mul_scalar_(cfg.beta1);
-                let _ = self.m[i].g_add_(&(&g * (1.0 - cfg.beta1)));
-                let _ = self.v[i].g_mul_scalar_(cfg.beta2);
-                let _ = self.v[i].g_add_(&(g.square() * (1.0 - cfg.beta2)));
-                let denom = (&self.v[i] / bc2).sqrt() + cfg.adam_eps;
-                let upd = (&self.m[i] / bc1) / denom * lr;
-                let _ = p.g_sub_(&upd);
+                let _ = p.addcdiv_(&(&self.m[i] * step), &denom);
             }
             for p in &mut self.params {
                 let mut g = p.grad();
