@@ -150,22 +150,10 @@ fn list_of(
     )
 }
 
-fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> {
-    let frames: Vec<(&EpisodeInfo, &Frame)> = episodes
-        .iter()
-        .flat_map(|e| e.frames.iter().map(move |f| (&e.info, f)))
-        .collect();
-    let col_f64 = |g: &dyn Fn(&Frame) -> f64| {
-        Arc::new(Float64Array::from(
-            frames.iter().map(|(_, f)| g(f)).collect::<Vec<_>>(),
-        )) as ArrayRef
-    };
-    let col_f32 = |g: &dyn Fn(&Frame) -> f64| {
-        Arc::new(Float32Array::from(
-            frames.iter().map(|(_, f)| g(f) as f32).collect::<Vec<_>>(),
-        )) as ArrayRef
-    };
-    let agents: Vec<&Agent> = frames.iter().flat_map(|(_, f)| f.agents.iter()).collect();
+/// A list-of-agents column (id, class, pose, speed, size), one list per row: the shards' and the
+/// evaluation traces' layout.
+pub(crate) fn agents_column(rows: &[&[Agent]]) -> Result<ListArray, arrow_schema::ArrowError> {
+    let agents: Vec<&Agent> = rows.iter().flat_map(|r| r.iter()).collect();
     let a_f64 = |g: &dyn Fn(&Agent) -> f64| {
         Arc::new(Float64Array::from(
             agents.iter().map(|a| g(a)).collect::<Vec<_>>(),
@@ -189,10 +177,29 @@ fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> 
         ],
         None,
     )?;
-    let agents_list = list_of(
-        agent_fields(),
-        frames.iter().map(|(_, f)| f.agents.len()),
-        agent_struct,
+    list_of(agent_fields(), rows.iter().map(|r| r.len()), agent_struct)
+}
+
+fn batch(episodes: &[Episode]) -> Result<RecordBatch, arrow_schema::ArrowError> {
+    let frames: Vec<(&EpisodeInfo, &Frame)> = episodes
+        .iter()
+        .flat_map(|e| e.frames.iter().map(move |f| (&e.info, f)))
+        .collect();
+    let col_f64 = |g: &dyn Fn(&Frame) -> f64| {
+        Arc::new(Float64Array::from(
+            frames.iter().map(|(_, f)| g(f)).collect::<Vec<_>>(),
+        )) as ArrayRef
+    };
+    let col_f32 = |g: &dyn Fn(&Frame) -> f64| {
+        Arc::new(Float32Array::from(
+            frames.iter().map(|(_, f)| g(f) as f32).collect::<Vec<_>>(),
+        )) as ArrayRef
+    };
+    let agents_list = agents_column(
+        &frames
+            .iter()
+            .map(|(_, f)| f.agents.as_slice())
+            .collect::<Vec<_>>(),
     )?;
     let lights: Vec<&LightState> = frames.iter().flat_map(|(_, f)| f.lights.iter()).collect();
     let light_struct = StructArray::try_new(

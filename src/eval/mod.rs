@@ -5,6 +5,8 @@
 //! - `eval.json`: the settings. A rerun must ask for the same ones (it resumes), or fails.
 //! - `episodes/<config>/<scenario>-init<K>.json`: one episode's record, written atomically when it
 //!   ends. A rerun skips the episodes that have one, so kill -9 loses the episodes in flight only.
+//! - `traces/<config>/<scenario>-init<K>.parquet`: the episode's per-step trace ([`trace`]),
+//!   written before its record.
 //! - `episodes.jsonl`: every record of this shard, sorted by configuration, scenario and initial
 //!   condition, rewritten at the end. It holds no wall-clock time, so rerunning a shard gives the
 //!   same bytes.
@@ -18,6 +20,8 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use serde::{Deserialize, Serialize};
+
+pub mod trace;
 
 use crate::metrics::{EpisodeMetrics, MetricsObserver, Summary};
 use crate::model::Solver;
@@ -242,6 +246,12 @@ impl Item {
             .join(self.config.label())
             .join(format!("{}-init{}.json", self.scenario, self.init))
     }
+
+    pub fn trace_path(&self, out: &Path) -> PathBuf {
+        out.join("traces")
+            .join(self.config.label())
+            .join(format!("{}-init{}.parquet", self.scenario, self.init))
+    }
 }
 
 /// One episode's result: what `episodes.jsonl` holds per line.
@@ -277,10 +287,11 @@ fn run_item(
     driver: &mut dyn crate::sim::Driver,
     vehicle: &mut dyn crate::vehicle::VehicleModel,
     model_sha256: Option<String>,
+    trace: &mut trace::TraceRecorder,
 ) -> EpisodeRecord {
     let mut m = MetricsObserver::new(crate::vehicle::VehicleParams::mid_size_suv());
     let seed = ls.scenario.initial_conditions[item.init].seed;
-    let summary = ls.run(rt, item.init, None, driver, vehicle, &mut [&mut m]);
+    let summary = ls.run(rt, item.init, None, driver, vehicle, &mut [&mut m, trace]);
     let (duration_secs, trace_sha256, metrics) = match summary {
         Ok(s) => (
             s.duration_secs,
@@ -364,6 +375,7 @@ pub fn worker(
             planners.insert(label.clone(), build_driver(&settings, &item.config)?);
         }
         let driver = planners.get_mut(&label).expect("inserted");
+        let mut tr = trace::TraceRecorder::default();
         let rec = run_item(
             rt,
             &loaded[&item.scenario],
@@ -371,7 +383,13 @@ pub fn worker(
             driver.as_mut(),
             vehicle.as_mut(),
             settings.model_sha256.clone(),
+            &mut tr,
         );
+        tr.write(&item.trace_path(out))
+            .map_err(|cause| EvalError::Io {
+                path: item.trace_path(out).display().to_string(),
+                cause,
+            })?;
         let path = item.record_path(out);
         let json = serde_json::to_string(&rec).expect("record serializes");
         crate::fsutil::write_atomic(&path, json.as_bytes()).map_err(io(&path))?;

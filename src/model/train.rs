@@ -207,7 +207,11 @@ impl AdamW {
                 if !g.defined() {
                     continue;
                 }
-                let g = if scale < 1.0 { g * scale } else { g.shallow_clone() };
+                let g = if scale < 1.0 {
+                    g * scale
+                } else {
+                    g.shallow_clone()
+                };
                 let _ = self.m[i].lerp_(&g, 1.0 - cfg.beta1);
                 let _ = self.v[i].lerp_(&g.square(), 1.0 - cfg.beta2);
                 let mut denom = self.v[i].sqrt();

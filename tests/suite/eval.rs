@@ -73,3 +73,57 @@ fn bad_settings_are_refused_in_one_line_before_any_episode() {
         assert!(!out.join("episodes").exists(), "{extra:?} ran episodes");
     }
 }
+
+#[test]
+fn an_episodes_trace_recomputes_its_metrics() {
+    use arrow_array::cast::AsArray;
+    use arrow_array::types::Float32Type;
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().join("e");
+    let o = eval(
+        &out,
+        &["--driver", "expert", "--shard", "7/40", "--jobs", "1"],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(out.join("episodes.jsonl")).expect("jsonl");
+    for line in text.lines() {
+        let rec: flowsim::eval::EpisodeRecord = serde_json::from_str(line).expect("record");
+        let item = flowsim::eval::Item {
+            config: rec.config.clone(),
+            scenario: rec.scenario.clone(),
+            init: rec.init,
+        };
+        let file = std::fs::File::open(item.trace_path(&out)).expect("trace");
+        let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file)
+            .expect("parquet")
+            .build()
+            .expect("reader");
+        let (mut accel, mut off) = (Vec::new(), false);
+        for b in reader {
+            let b = b.expect("batch");
+            let a = b
+                .column_by_name("accel_mps2")
+                .expect("accel")
+                .as_primitive::<Float32Type>();
+            accel.extend(a.values().iter().map(|v| f64::from(*v)));
+            off |= b
+                .column_by_name("off_drivable")
+                .expect("off")
+                .as_boolean()
+                .true_count()
+                > 0;
+        }
+        assert_eq!(accel.len() as u64, rec.metrics.steps);
+        let jerk: Vec<f64> = accel
+            .windows(2)
+            .map(|w| (w[1] - w[0]).abs() * 20.0)
+            .collect();
+        let mean = jerk.iter().sum::<f64>() / jerk.len() as f64;
+        let want = rec.metrics.j_exec.mean().expect("j_exec");
+        assert!(
+            (mean - want).abs() < 1e-3 * want.max(1.0),
+            "{mean} vs {want}"
+        );
+        assert_eq!(off, !rec.metrics.dac_ok);
+    }
+}
