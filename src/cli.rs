@@ -75,6 +75,21 @@ pub enum Command {
     /// OUT/episodes.jsonl and OUT/summary.json (CR, at-fault CR, DAC, RP, J_seq, J_exec,
     /// outcome shares, comfort, plan consistency per configuration and split).
     Eval(EvalArgs),
+    /// Merge evaluation folders (the shards of one `eval`, or evaluations of several
+    /// configurations) into the paper's Table 3 layout (metrics x configuration x split, the
+    /// paper's columns beside them), with breakdowns by category and by failure cause. Prints
+    /// Markdown; with --out writes report.md, report.csv and report.json there.
+    Report {
+        /// Folders written by `flowsim eval`.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Also write the report files here.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print the report as one JSON document on stdout instead of Markdown.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 /// Which split `eval` runs.
@@ -94,6 +109,9 @@ pub struct EvalArgs {
     /// highway, heldout); default: all of the split.
     #[arg(long, value_delimiter = ',')]
     category: Vec<crate::scenario::Category>,
+    /// Only these scenarios (comma-separated names).
+    #[arg(long, value_delimiter = ',')]
+    scenario: Vec<String>,
     /// expert or model.
     #[arg(long, default_value = "model")]
     driver: crate::eval::EvalDriver,
@@ -639,6 +657,7 @@ pub fn main() -> ExitCode {
         Command::Train(args) => train(args),
         Command::Model(cmd) => model(cmd),
         Command::Eval(args) => eval(args),
+        Command::Report { dirs, out, json } => report(&dirs, out.as_deref(), json),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -1762,6 +1781,12 @@ fn eval(a: EvalArgs) -> Result<()> {
             SplitArg::All => None,
         },
         categories: a.category.clone(),
+        scenarios: {
+            let mut v = a.scenario.clone();
+            v.sort();
+            v.dedup();
+            v
+        },
         driver: a.driver,
         model,
         model_sha256,
@@ -1828,6 +1853,20 @@ fn eval(a: EvalArgs) -> Result<()> {
     }
     if a.json {
         println!("{}", serde_json::to_string_pretty(&report.summary)?);
+    }
+    Ok(())
+}
+
+fn report(dirs: &[PathBuf], out: Option<&Path>, json: bool) -> Result<()> {
+    let r = crate::report::read(dirs)?;
+    if let Some(dir) = out {
+        r.write(dir)
+            .with_context(|| format!("writing the report into {}", dir.display()))?;
+    }
+    if json {
+        println!("{}", serde_json::to_string_pretty(&r)?);
+    } else {
+        print!("{}", r.markdown());
     }
     Ok(())
 }

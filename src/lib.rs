@@ -32,6 +32,7 @@ pub mod planner;
 pub mod plot;
 pub mod pool;
 pub mod protocol;
+pub mod report;
 pub mod rng;
 pub mod runtime;
 pub mod scenario;

@@ -126,6 +126,9 @@ pub struct EvalSettings {
     pub split: Option<Split>,
     /// Empty: every category of the split.
     pub categories: Vec<Category>,
+    /// Only these scenarios (empty: all of the selection).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub scenarios: Vec<String>,
     pub driver: EvalDriver,
     /// The model's folder (driver model).
     pub model: Option<PathBuf>,
@@ -198,8 +201,19 @@ impl EvalSettings {
             .filter(|s| {
                 self.split.is_none_or(|sp| s.split == sp)
                     && (self.categories.is_empty() || self.categories.contains(&s.category))
+                    && (self.scenarios.is_empty() || self.scenarios.contains(&s.name))
             })
             .collect();
+        if let Some(missing) = self
+            .scenarios
+            .iter()
+            .find(|n| !all.iter().any(|s| &s.name == *n))
+        {
+            return Err(EvalError::Settings(format!(
+                "scenario {missing:?} is not in split {:?} and categories {:?}",
+                self.split, self.categories
+            )));
+        }
         if all.is_empty() {
             return Err(EvalError::Settings(format!(
                 "no scenarios in split {:?} and categories {:?}",

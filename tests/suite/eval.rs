@@ -127,3 +127,55 @@ fn an_episodes_trace_recomputes_its_metrics() {
         assert_eq!(off, !rec.metrics.dac_ok);
     }
 }
+
+#[test]
+fn a_report_over_two_shards_equals_the_unsharded_run() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let only = [
+        "--scenario",
+        "parma_street_01,parma_street_03",
+        "--driver",
+        "expert",
+    ];
+    let whole = tmp.path().join("whole");
+    let o = eval(&whole, &[&only[..], &["--jobs", "2"]].concat());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut shards = Vec::new();
+    for i in 0..2 {
+        let d = tmp.path().join(format!("shard{i}"));
+        let shard = format!("{i}/2");
+        let o = eval(
+            &d,
+            &[&only[..], &["--shard", &shard, "--jobs", "1"]].concat(),
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        shards.push(d);
+    }
+    let merged = flowsim::report::read(&shards).expect("report");
+    let unsharded = flowsim::report::read(std::slice::from_ref(&whole)).expect("report");
+    assert_eq!(merged.episodes, 20);
+    assert_eq!(merged.summary, unsharded.summary);
+    assert_eq!(merged.markdown(), unsharded.markdown());
+    assert!(merged.markdown().contains("paper NFE=10 ID"));
+    // Nothing to report, and one configuration under two settings, are refused.
+    let empty = tmp.path().join("empty");
+    std::fs::create_dir_all(&empty).expect("mkdir");
+    assert!(flowsim::report::read(std::slice::from_ref(&empty)).is_err());
+    let other = tmp.path().join("other");
+    let o = eval(
+        &other,
+        &[
+            "--scenario",
+            "parma_street_05",
+            "--driver",
+            "expert",
+            "--shard",
+            "0/10",
+        ],
+    );
+    assert!(o.status.success());
+    let e = flowsim::report::read(&[whole, other])
+        .expect_err("same configuration, other settings")
+        .to_string();
+    assert!(e.contains("different settings"), "{e}");
+}
