@@ -216,6 +216,41 @@ impl DeviceArg {
 
 #[derive(Debug, Subcommand)]
 pub enum ModelCommand {
+    /// How a trained planner steers back to its route: the ego placed on a route's centreline,
+    /// shifted sideways, with no other agents; prints the plan's mean curvature and acceleration
+    /// over its first 0.5 s per offset. A planner that keeps its lane steers right from a left
+    /// offset (negative curvature) and left from a right one.
+    Probe {
+        /// The model's folder [default: models/flow_small in the project root].
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// The scenario.
+        #[arg(long, default_value = "parma_street_01")]
+        scenario: String,
+        /// One of its routes.
+        #[arg(long, default_value = "r00")]
+        route: String,
+        /// Arc lengths along the route, m.
+        #[arg(long, value_delimiter = ',', default_value = "40,80")]
+        at: Vec<f64>,
+        /// Ego speeds, m/s.
+        #[arg(long, value_delimiter = ',', default_value = "3,8")]
+        speed: Vec<f64>,
+        /// Lateral offsets, m (positive left).
+        #[arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            default_value = "-2,-1,0,1,2"
+        )]
+        offset: Vec<f64>,
+        /// Network evaluations per plan (Euler).
+        #[arg(long, default_value_t = 10)]
+        nfe: usize,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// A preset's raster, architecture and parameter counts (encoder, U-Net, total).
     Info {
         /// paper, small or tiny.
@@ -1689,6 +1724,50 @@ fn train(a: TrainArgs) -> Result<()> {
 
 fn model(cmd: ModelCommand) -> Result<()> {
     match cmd {
+        ModelCommand::Probe {
+            model,
+            scenario: name,
+            route,
+            at,
+            speed,
+            offset,
+            nfe,
+            json,
+        } => {
+            let dir = in_project(model.as_deref(), crate::planner::flow::DEFAULT_MODEL_DIR);
+            let planner = crate::planner::flow::FlowPlanner::load(
+                &dir,
+                tch::Device::Cpu,
+                crate::model::Solver::Euler,
+                nfe,
+            )
+            .with_context(|| format!("loading the planner in {}", dir.display()))?;
+            let (s, _) = Scenario::resolve(&name)?;
+            let loaded = crate::sim::runner::LoadedScenario::load(&scenario::project_root(), s)?;
+            let r = loaded.route(&route)?;
+            let rows = crate::planner::flow::lateral_probe(
+                &planner,
+                &loaded.map,
+                &r,
+                &at,
+                &speed,
+                &offset,
+            )?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&rows)?);
+            } else {
+                eprintln!(
+                    "model probe {}: {name} {route}, mean of the first 10 controls",
+                    dir.display()
+                );
+                for row in &rows {
+                    eprintln!(
+                        "  s {:>6.1} m  v {:>4.1} m/s  offset {:>+5.1} m: kappa {:>+8.4} 1/m  a {:>+6.2} m/s^2",
+                        row.s_m, row.speed_mps, row.offset_m, row.kappa_per_m, row.accel_mps2
+                    );
+                }
+            }
+        }
         ModelCommand::Info { preset, json } => {
             let cfg = crate::model::ModelConfig::preset(preset);
             let vs = tch::nn::VarStore::new(tch::Device::Cpu);

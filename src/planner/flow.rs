@@ -114,3 +114,70 @@ impl Driver for FlowPlanner {
         })
     }
 }
+
+/// One row of [`lateral_probe`]: the plan's mean curvature and acceleration over its first 0.5 s
+/// with the ego shifted sideways by `offset_m` (positive left) from the route centreline.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct ProbeRow {
+    pub s_m: f64,
+    pub speed_mps: f64,
+    pub offset_m: f64,
+    pub kappa_per_m: f64,
+    pub accel_mps2: f64,
+}
+
+/// How the model steers back to the route: the ego placed on the centreline of `route` at each
+/// arc length, shifted sideways by each offset, at each speed, with no other agents. A planner
+/// that keeps its lane answers a left offset with a negative curvature and a right one with a
+/// positive curvature.
+pub fn lateral_probe(
+    planner: &FlowPlanner,
+    map: &crate::map::Map,
+    route: &crate::sim::EgoRoute,
+    at_m: &[f64],
+    speeds_mps: &[f64],
+    offsets_m: &[f64],
+) -> Result<Vec<ProbeRow>, ModelError> {
+    let layers = StaticLayers::build(map, &route.lanes.lanes, planner.spec);
+    let mut bev = Bev::new(planner.spec);
+    let mut out = Vec::new();
+    for &s_m in at_m {
+        let h = route.centerline.heading_at(s_m);
+        for &speed_mps in speeds_mps {
+            for &offset_m in offsets_m {
+                let c = route.centerline.point_at(s_m) + crate::geom::left_vec(h) * offset_m;
+                crate::bev::render(
+                    &layers,
+                    &FrameInput {
+                        ego: crate::geom::Pose2 {
+                            x_m: c.x,
+                            y_m: c.y,
+                            heading_rad: h,
+                        },
+                        ego_speed_mps: speed_mps,
+                        ego_length_m: planner.params.length_m,
+                        ego_width_m: planner.params.width_m,
+                        agents: &[],
+                        lights: &[],
+                    },
+                    &mut bev,
+                );
+                let plan = planner.model.model.plan(
+                    &bev.data,
+                    planner.solver,
+                    planner.nfe,
+                    planner.device,
+                )?;
+                let n = 10.min(plan.len()).max(1);
+                out.push(ProbeRow {
+                    s_m,
+                    speed_mps,
+                    offset_m,
+                    kappa_per_m: plan[..n].iter().map(|p| p.1).sum::<f64>() / n as f64,
+                    accel_mps2: plan[..n].iter().map(|p| p.0).sum::<f64>() / n as f64,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
