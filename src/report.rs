@@ -155,7 +155,7 @@ fn rows(cols: &[(String, &Summary)]) -> Vec<(&'static str, Vec<String>)> {
         ("J_exec per episode", m(&|s| opt(s.j_exec_per_episode))),
         ("comfortable (%)", m(&|s| pct(s.comfortable))),
         (
-            "plan consistency |da|",
+            "plan consistency, mean abs da",
             m(&|s| opt(s.consistency_accel_mps2)),
         ),
         ("episodes", m(&|s| s.episodes.to_string())),
