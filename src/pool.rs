@@ -124,6 +124,48 @@ impl<R: serde::de::DeserializeOwned + Send + 'static> Pool<R> {
         }
     }
 
+    /// Runs the pool to its end: `on_report` hears each report and returns whether the workers
+    /// should stop. A bad report or a worker that exits with a failure stops them all; the first
+    /// such failure is the result, once every worker is gone.
+    pub fn drive<E: From<PoolError>>(
+        &mut self,
+        mut on_report: impl FnMut(R) -> Result<bool, E>,
+    ) -> Result<(), E> {
+        let mut failure: Option<E> = None;
+        while let Some(event) = self.next_event() {
+            let failed = match event {
+                Event::Report { report, .. } => match on_report(report) {
+                    Ok(stop) => {
+                        if stop {
+                            self.stop();
+                        }
+                        None
+                    }
+                    Err(e) => Some(e),
+                },
+                Event::BadReport { worker, line } => Some(E::from(PoolError {
+                    worker,
+                    cause: format!("bad report {line:?}"),
+                })),
+                Event::Exited {
+                    worker,
+                    status,
+                    last_stderr,
+                } => (!status.success()).then(|| {
+                    E::from(PoolError {
+                        worker,
+                        cause: format!("{status}: {last_stderr}"),
+                    })
+                }),
+            };
+            if let Some(f) = failed {
+                self.stop();
+                failure.get_or_insert(f);
+            }
+        }
+        failure.map_or(Ok(()), Err)
+    }
+
     /// Asks every worker to stop (closes their stdin).
     pub fn stop(&mut self) {
         for c in &mut self.children {
@@ -139,6 +181,30 @@ impl<R> Drop for Pool<R> {
             let _ = c.wait();
         }
     }
+}
+
+/// Worker w's arguments: `SUBCOMMAND --worker w --jobs J --out OUT` and `extra`.
+pub fn worker_args(
+    subcommand: &str,
+    w: usize,
+    jobs: usize,
+    out: &Path,
+    extra: &[String],
+) -> Vec<OsString> {
+    let mut a: Vec<OsString> = [
+        subcommand,
+        "--worker",
+        &w.to_string(),
+        "--jobs",
+        &jobs.to_string(),
+    ]
+    .iter()
+    .map(Into::into)
+    .collect();
+    a.extend(extra.iter().map(Into::into));
+    a.push("--out".into());
+    a.push(out.as_os_str().to_owned());
+    a
 }
 
 /// The worker's side: a flag that is set once the coordinator closes this process's stdin.

@@ -24,21 +24,14 @@ impl Default for Augment {
     }
 }
 
-fn gaussian(rng: &mut SplitMix64) -> f64 {
-    // Box-Muller; 1 - u keeps the logarithm finite.
-    let (u1, u2) = (1.0 - rng.unit(), rng.unit());
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-}
-
 impl Augment {
     /// Perturbs `agents` in place; the same seed gives the same perturbation.
     pub fn apply(&self, agents: &mut [Agent], seed: u64) {
         let mut rng = SplitMix64::new(seed);
         for a in agents {
-            a.center += v2(gaussian(&mut rng), gaussian(&mut rng)) * self.position_sigma_m;
-            a.heading_rad += gaussian(&mut rng) * self.heading_sigma_rad;
-            a.speed_mps =
-                (a.speed_mps * (1.0 + gaussian(&mut rng) * self.speed_sigma_frac)).max(0.0);
+            a.center += v2(rng.gaussian(), rng.gaussian()) * self.position_sigma_m;
+            a.heading_rad += rng.gaussian() * self.heading_sigma_rad;
+            a.speed_mps = (a.speed_mps * (1.0 + rng.gaussian() * self.speed_sigma_frac)).max(0.0);
         }
     }
 }

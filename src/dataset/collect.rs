@@ -68,6 +68,15 @@ pub struct Settings {
     pub exploration: Option<crate::planner::explore::Exploration>,
 }
 
+impl From<crate::pool::PoolError> for CollectError {
+    fn from(e: crate::pool::PoolError) -> Self {
+        CollectError::Worker {
+            worker: e.worker,
+            cause: e.cause,
+        }
+    }
+}
+
 impl Settings {
     fn path(out: &Path) -> PathBuf {
         out.join("collect.json")
@@ -615,77 +624,33 @@ fn run_until(
     on_progress(progress);
     if selection(done, episodes).is_none() {
         let mut pool: crate::pool::Pool<WorkerReport> = crate::pool::Pool::spawn(exe, jobs, |w| {
-            let mut a: Vec<std::ffi::OsString> = [
+            crate::pool::worker_args(
                 "collect",
-                "--worker",
-                &w.to_string(),
-                "--jobs",
-                &jobs.to_string(),
-                "--episodes",
-                &episodes.to_string(),
-                "--out",
-            ]
-            .iter()
-            .map(Into::into)
-            .collect();
-            a.push(out.as_os_str().to_owned());
-            a
-        })
-        .map_err(|e| CollectError::Worker {
-            worker: e.worker,
-            cause: e.cause,
+                w,
+                jobs,
+                out,
+                &["--episodes".to_owned(), episodes.to_string()],
+            )
         })?;
         let (mut frames, mut steps, mut wall) = (0u64, 0u64, 0f64);
-        let mut failure: Option<CollectError> = None;
-        while let Some(event) = pool.next_event() {
-            match event {
-                crate::pool::Event::Report { report: r, .. } => {
-                    for a in shard::footer(&r.shard)?.attempts {
-                        done.insert(a.attempt, (a, r.shard.clone()));
-                    }
-                    frames += r.frames;
-                    steps += r.steps;
-                    wall += r.wall_secs;
-                    progress.episodes = count(done);
-                    progress.attempts = done.len() as u64;
-                    progress.frames += r.frames;
-                    progress.frames_per_sec_per_worker = frames as f64 / wall.max(1e-9);
-                    progress.steps_per_sec_per_worker = steps as f64 / wall.max(1e-9);
-                    progress.peak_rss_mib = progress.peak_rss_mib.max(r.peak_rss_mib);
-                    on_progress(progress);
-                    if selection(done, episodes).is_some() {
-                        // Closing stdin asks the workers to flush and stop.
-                        pool.stop();
-                    }
-                }
-                crate::pool::Event::BadReport { worker, line } => {
-                    if failure.is_none() {
-                        failure = Some(CollectError::Worker {
-                            worker,
-                            cause: format!("bad report {line:?}"),
-                        });
-                        pool.stop();
-                    }
-                }
-                crate::pool::Event::Exited {
-                    worker,
-                    status,
-                    last_stderr,
-                } => {
-                    if !status.success() && failure.is_none() {
-                        failure = Some(CollectError::Worker {
-                            worker,
-                            cause: format!("{status}: {last_stderr}"),
-                        });
-                        pool.stop();
-                    }
-                }
+        pool.drive(|r: WorkerReport| -> Result<bool, CollectError> {
+            for a in shard::footer(&r.shard)?.attempts {
+                done.insert(a.attempt, (a, r.shard.clone()));
             }
-        }
+            frames += r.frames;
+            steps += r.steps;
+            wall += r.wall_secs;
+            progress.episodes = count(done);
+            progress.attempts = done.len() as u64;
+            progress.frames += r.frames;
+            progress.frames_per_sec_per_worker = frames as f64 / wall.max(1e-9);
+            progress.steps_per_sec_per_worker = steps as f64 / wall.max(1e-9);
+            progress.peak_rss_mib = progress.peak_rss_mib.max(r.peak_rss_mib);
+            on_progress(progress);
+            // Closing stdin asks the workers to flush and stop.
+            Ok(selection(done, episodes).is_some())
+        })?;
         drop(pool);
-        if let Some(f) = failure {
-            return Err(f);
-        }
         *done = scan(out)?;
     }
     Ok(())

@@ -35,8 +35,8 @@ pub enum EvalError {
     Settings(String),
     #[error("{path}: {cause}")]
     Io { path: String, cause: String },
-    #[error("worker {worker}: {cause}")]
-    Worker { worker: usize, cause: String },
+    #[error(transparent)]
+    Worker(#[from] crate::pool::PoolError),
 }
 
 fn io(path: &Path) -> impl Fn(std::io::Error) -> EvalError + '_ {
@@ -513,57 +513,13 @@ pub fn eval(
     if progress.done < progress.total {
         let jobs = jobs.clamp(1, progress.total - progress.done);
         let mut pool: crate::pool::Pool<WorkerReport> = crate::pool::Pool::spawn(exe, jobs, |w| {
-            let mut a: Vec<std::ffi::OsString> = [
-                "eval",
-                "--worker",
-                &w.to_string(),
-                "--jobs",
-                &jobs.to_string(),
-                "--out",
-            ]
-            .iter()
-            .map(Into::into)
-            .collect();
-            a.push(out.as_os_str().to_owned());
-            a
-        })
-        .map_err(|e| EvalError::Worker {
-            worker: e.worker,
-            cause: e.cause,
+            crate::pool::worker_args("eval", w, jobs, out, &[])
         })?;
-        let mut failure = None;
-        while let Some(e) = pool.next_event() {
-            match e {
-                crate::pool::Event::Report { .. } => {
-                    progress.done += 1;
-                    on_progress(progress);
-                }
-                crate::pool::Event::BadReport { worker, line } => {
-                    failure.get_or_insert(EvalError::Worker {
-                        worker,
-                        cause: format!("bad report {line:?}"),
-                    });
-                    pool.stop();
-                }
-                crate::pool::Event::Exited {
-                    worker,
-                    status,
-                    last_stderr,
-                } => {
-                    if !status.success() {
-                        failure.get_or_insert(EvalError::Worker {
-                            worker,
-                            cause: format!("{status}: {last_stderr}"),
-                        });
-                        pool.stop();
-                    }
-                }
-            }
-        }
-        drop(pool);
-        if let Some(f) = failure {
-            return Err(f);
-        }
+        pool.drive(|_: WorkerReport| -> Result<bool, EvalError> {
+            progress.done += 1;
+            on_progress(progress);
+            Ok(false)
+        })?;
     }
     finish(out, &items)
 }

@@ -427,7 +427,6 @@ impl Trainer {
         let val = source.validation(cfg.batch).map_err(data_err)?;
         let (mut window_secs, mut window_wait, mut window_loss, mut window_n) =
             (0.0f64, 0.0f64, 0.0f64, 0u64);
-        let mut last_norm = 0.0;
         while self.state.step < cfg.steps {
             if stop.load(std::sync::atomic::Ordering::SeqCst) {
                 break;
@@ -454,7 +453,7 @@ impl Trainer {
                     step: step as usize,
                 });
             }
-            last_norm = self.opt.step(&cfg, cfg.lr_at(step));
+            let last_norm = self.opt.step(&cfg, cfg.lr_at(step));
             self.state.step += 1;
             self.state.samples_seen += cfg.batch as u64;
             let secs = started.elapsed().as_secs_f64();
@@ -494,7 +493,6 @@ impl Trainer {
         if self.state.step < cfg.steps {
             self.checkpoint(source)?;
         }
-        let _ = last_norm;
         Ok(())
     }
 

@@ -31,11 +31,6 @@ impl Default for Exploration {
     }
 }
 
-fn gaussian(rng: &mut SplitMix64) -> f64 {
-    let (u1, u2) = (1.0 - rng.unit(), rng.unit());
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-}
-
 /// `inner` with exploration noise on what it executes.
 #[derive(Debug)]
 pub struct Exploring<D> {
@@ -75,9 +70,9 @@ impl<D: Driver> Driver for Exploring<D> {
         let decay = (-DT_SECS / self.cfg.tau_secs.max(1e-6)).exp();
         let kick = (1.0 - decay * decay).sqrt();
         self.noise.0 =
-            decay * self.noise.0 + kick * self.cfg.accel_sigma_mps2 * gaussian(&mut self.rng);
+            decay * self.noise.0 + kick * self.cfg.accel_sigma_mps2 * self.rng.gaussian();
         self.noise.1 =
-            decay * self.noise.1 + kick * self.cfg.kappa_sigma_per_m * gaussian(&mut self.rng);
+            decay * self.noise.1 + kick * self.cfg.kappa_sigma_per_m * self.rng.gaussian();
         if let Some(first) = p.controls.first_mut() {
             p.intended = Some(*first);
             first.accel_mps2 += self.noise.0;
