@@ -29,6 +29,9 @@ pub use solver::Solver;
 
 pub const FORMAT: &str = "flowsim-flow-v1";
 
+/// Held while libtorch's process-wide generator seeds and initialises a model.
+pub(crate) static INIT: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// The model presets by name. `paper`: 768 px at 0.25 m/px, about 15M parameters, 85% of them in
 /// the CNN (meant for a GPU). `small`: the CPU model, 192 px at 1 m/px. `tiny`: for tests.
 #[derive(
@@ -686,6 +689,9 @@ mod tests {
     #[test]
     fn a_checkpoint_whose_tensors_do_not_match_its_config_names_the_tensor() {
         let dir = tempfile::tempdir().expect("tempdir");
+        let _held = INIT
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
         let vs = nn::VarStore::new(Device::Cpu);
         let cfg = ModelConfig::preset(ModelPreset::Tiny);
         let _m = FlowModel::new(&vs.root(), cfg.clone());
@@ -726,6 +732,9 @@ mod tests {
             (ModelPreset::Paper, 13_500_000, 16_500_000),
             (ModelPreset::Small, 200_000, 3_000_000),
         ] {
+            let _held = INIT
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
             let vs = nn::VarStore::new(Device::Cpu);
             let cfg = ModelConfig::preset(p);
             let _m = FlowModel::new(&vs.root(), cfg);

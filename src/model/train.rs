@@ -327,9 +327,17 @@ impl Trainer {
         cfg: TrainConfig,
         device: Device,
     ) -> Result<Self, ModelError> {
-        tch::manual_seed(cfg.seed as i64);
-        let vs = nn::VarStore::new(device);
-        let model = FlowModel::new(&vs.root(), model_cfg);
+        // libtorch's generator is the process's: hold it while seeding and initialising, so that
+        // another thread building a model at the same time cannot draw from it in between.
+        let (vs, model) = {
+            let _held = super::INIT
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            tch::manual_seed(cfg.seed as i64);
+            let vs = nn::VarStore::new(device);
+            let model = FlowModel::new(&vs.root(), model_cfg);
+            (vs, model)
+        };
         let opt = AdamW::new(&vs);
         Ok(Self {
             out: out.to_owned(),
