@@ -78,12 +78,14 @@ pub enum Command {
     /// Merge evaluation folders (the shards of one `eval`, or evaluations of several
     /// configurations) into the paper's Table 3 layout (metrics x configuration x split, the
     /// paper's columns beside them), with breakdowns by category and by failure cause. Prints
-    /// Markdown; with --out writes report.md, report.csv and report.json there.
+    /// Markdown; with --out writes report.md, report.csv, report.json and the plots there
+    /// (outcome shares per category for each configuration; CR, DAC, RP, J_seq and J_exec
+    /// against NFE per solver and split when models were evaluated).
     Report {
         /// Folders written by `flowsim eval`.
         #[arg(required = true)]
         dirs: Vec<PathBuf>,
-        /// Also write the report files here.
+        /// Also write the report files and PNG plots here.
         #[arg(long)]
         out: Option<PathBuf>,
         /// Print the report as one JSON document on stdout instead of Markdown.
@@ -174,6 +176,10 @@ pub struct TrainArgs {
     /// Continue the run in --out from its last checkpoint.
     #[arg(long)]
     resume: bool,
+    /// Stop with a checkpoint after step N, the schedule still spanning --steps: a run in
+    /// pieces (resume it with --resume).
+    #[arg(long, value_name = "N")]
+    stop_at: Option<u64>,
     /// libtorch threads [default: all cores; the loader's workers mostly wait on a full queue].
     #[arg(long)]
     threads: Option<usize>,
@@ -1032,6 +1038,8 @@ fn run(args: RunArgs) -> Result<()> {
         None => None,
     };
     let started = std::time::Instant::now();
+    let mut metrics =
+        crate::metrics::MetricsObserver::new(crate::vehicle::VehicleParams::mid_size_suv());
     let summary = match logger.as_mut() {
         Some(l) => loaded.run(
             &rt,
@@ -1039,7 +1047,7 @@ fn run(args: RunArgs) -> Result<()> {
             args.seed,
             driver.as_mut(),
             vehicle.as_mut(),
-            &mut [l],
+            &mut [l, &mut metrics],
         )?,
         None => loaded.run(
             &rt,
@@ -1047,7 +1055,7 @@ fn run(args: RunArgs) -> Result<()> {
             args.seed,
             driver.as_mut(),
             vehicle.as_mut(),
-            &mut [],
+            &mut [&mut metrics],
         )?,
     };
     let wall = started.elapsed().as_secs_f64();
@@ -1057,16 +1065,28 @@ fn run(args: RunArgs) -> Result<()> {
             eprintln!("flowsim: rerun logging failed part-way: {e}");
         }
     }
+    let m = metrics
+        .result
+        .as_ref()
+        .context("the metrics observer saw no end of the episode")?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&summary)?);
+        let v = serde_json::json!({ "summary": &summary, "metrics": m });
+        println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         let with = match &summary.outcome {
             crate::sim::Outcome::Collision { with } => format!(" with {with}"),
             crate::sim::Outcome::Error { cause } => format!(": {cause}"),
             _ => String::new(),
         };
+        let dac = match metrics.first_off_drivable() {
+            None => "ok".to_owned(),
+            Some(o) => format!(
+                "violated from step {} ({} corner {:.2} m beyond the lane)",
+                o.step, o.corner, o.beyond_lane_m
+            ),
+        };
         eprintln!(
-            "{} init {} seed {} driver {} vehicle {}: {}{with}\n  {:.1} s simulated in {:.1} s wall ({} steps), route progress {:.1}% of {:.0} m, DAC {}, off-drivable steps {}, J_exec {:.2} m/s3, up to {} agents, SUMO ego collisions {}",
+            "{} init {} seed {} driver {} vehicle {}: {}{with}\n  {:.1} s simulated in {:.1} s wall ({} steps), route progress {:.1}% of {:.0} m, DAC {dac}, J_exec {:.2} m/s3, up to {} agents, SUMO ego collisions {}",
             summary.scenario,
             summary.init,
             summary.seed,
@@ -1076,11 +1096,9 @@ fn run(args: RunArgs) -> Result<()> {
             summary.duration_secs,
             wall,
             summary.steps,
-            100.0 * summary.route_progress,
+            100.0 * m.route_progress,
             summary.route_length_m,
-            if summary.dac_ok { "ok" } else { "violated" },
-            summary.off_drivable_steps,
-            summary.j_exec,
+            m.j_exec.mean().unwrap_or(0.0),
             summary.max_agents,
             summary.sumo_ego_collisions
         );
@@ -1662,6 +1680,7 @@ fn train(a: TrainArgs) -> Result<()> {
         workers,
         bf16: a.bf16,
         checkpoint_every: a.checkpoint_every,
+        stop_at: a.stop_at,
     };
     let stop = std::sync::atomic::AtomicBool::new(false);
     let bar = progress(0, "train");
@@ -1939,8 +1958,14 @@ fn eval(a: EvalArgs) -> Result<()> {
 fn report(dirs: &[PathBuf], out: Option<&Path>, json: bool) -> Result<()> {
     let r = crate::report::read(dirs)?;
     if let Some(dir) = out {
-        r.write(dir)
+        let plots = r
+            .write(dir)
             .with_context(|| format!("writing the report into {}", dir.display()))?;
+        eprintln!(
+            "wrote report.md, report.csv, report.json and {} plots into {}",
+            plots.len(),
+            dir.display()
+        );
     }
     if json {
         println!("{}", serde_json::to_string_pretty(&r)?);

@@ -1,58 +1,62 @@
-//! Small PNG charts (histograms) with an 8x8 bitmap font: enough for the dataset's plots without
-//! a plotting stack.
+//! PNG charts on plotters: histograms (the dataset's Table 2 plots), line charts (loss curves,
+//! metrics against NFE) and stacked bars (outcome shares per category). They are drawn into a
+//! memory buffer and written with `fsutil`'s encoder and atomic write, so a chart is never half
+//! on disk. The font (DejaVu Sans, `assets/fonts`) is compiled in: a chart looks the same on
+//! every machine and needs no fontconfig.
 use std::path::Path;
 
-const W: usize = 900;
-const H: usize = 520;
-const LEFT: usize = 90;
-const RIGHT: usize = 30;
-const TOP: usize = 60;
-const BOTTOM: usize = 80;
+use plotters::coord::Shift;
+use plotters::prelude::*;
 
-struct Canvas {
-    rgb: Vec<u8>,
+const W: u32 = 900;
+const H: u32 = 520;
+const FONT: &str = "sans-serif";
+
+static DEJAVU_SANS: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+
+fn register_font() -> std::io::Result<()> {
+    static DONE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let ok = *DONE.get_or_init(|| {
+        plotters::style::register_font(FONT, FontStyle::Normal, DEJAVU_SANS).is_ok()
+    });
+    if ok {
+        Ok(())
+    } else {
+        Err(std::io::Error::other(
+            "the compiled-in font assets/fonts/DejaVuSans.ttf does not parse",
+        ))
+    }
 }
 
-impl Canvas {
-    fn new() -> Self {
-        Canvas {
-            rgb: vec![255; W * H * 3],
-        }
+fn draw_err<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> std::io::Error {
+    std::io::Error::other(format!("drawing a chart: {e}"))
+}
+
+/// Draws with `draw` on a white W x H canvas, then writes it as an RGB PNG at `path`.
+fn render(
+    path: &Path,
+    draw: impl for<'b> FnOnce(
+        &DrawingArea<BitMapBackend<'b>, Shift>,
+    ) -> Result<
+        (),
+        DrawingAreaErrorKind<<BitMapBackend<'b> as DrawingBackend>::ErrorType>,
+    >,
+) -> std::io::Result<()> {
+    register_font()?;
+    let mut rgb = vec![255u8; (W * H * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, (W, H)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_err)?;
+        draw(&root).map_err(draw_err)?;
+        root.present().map_err(draw_err)?;
     }
-    fn px(&mut self, x: usize, y: usize, c: [u8; 3]) {
-        if x < W && y < H {
-            self.rgb[(y * W + x) * 3..(y * W + x) * 3 + 3].copy_from_slice(&c);
-        }
-    }
-    fn rect(&mut self, x0: usize, y0: usize, x1: usize, y1: usize, c: [u8; 3]) {
-        for y in y0..y1.min(H) {
-            for x in x0..x1.min(W) {
-                self.px(x, y, c);
-            }
-        }
-    }
-    /// Text with its top-left corner at (x, y), `scale` pixels per font pixel.
-    fn text(&mut self, x: usize, y: usize, s: &str, scale: usize) {
-        for (i, ch) in s.chars().enumerate() {
-            let glyph = font8x8::legacy::BASIC_LEGACY[(ch as usize).min(127)];
-            for (row, bits) in glyph.iter().enumerate() {
-                for col in 0..8 {
-                    if bits >> col & 1 == 1 {
-                        self.rect(
-                            x + (i * 8 + col) * scale,
-                            y + row * scale,
-                            x + (i * 8 + col + 1) * scale,
-                            y + (row + 1) * scale,
-                            [30, 30, 30],
-                        );
-                    }
-                }
-            }
-        }
-    }
-    fn text_width(s: &str, scale: usize) -> usize {
-        s.chars().count() * 8 * scale
-    }
+    let bytes = crate::fsutil::encode_png(W as usize, H as usize, png::ColorType::Rgb, &rgb)
+        .map_err(std::io::Error::other)?;
+    crate::fsutil::write_atomic(path, &bytes)
+}
+
+fn rgb(c: [u8; 3]) -> RGBColor {
+    RGBColor(c[0], c[1], c[2])
 }
 
 /// One histogram series: a label, its bin counts and a colour.
@@ -63,23 +67,11 @@ pub struct Series<'a> {
     pub color: [u8; 3],
 }
 
-fn tick(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 {
-        "0".to_owned()
-    } else if a >= 10.0 {
-        format!("{v:.0}")
-    } else if a >= 1.0 {
-        format!("{v:.1}")
-    } else if a >= 0.01 {
-        format!("{v:.2}")
-    } else {
-        format!("{v:.3}")
-    }
-}
+/// The floor of a log-scale share axis (%): empty bins sit on it.
+const LOG_FLOOR_PCT: f64 = 1e-3;
 
 /// Writes a histogram over uniform bins from `lo` to `hi` of each series as the share of its
-/// frames (%), the series side by side in each bin. `log_y` plots log10 of the share.
+/// frames (%), the series side by side in each bin. `log_y` uses a log axis.
 pub fn histogram_png(
     path: &Path,
     title: &str,
@@ -89,8 +81,6 @@ pub fn histogram_png(
     series: &[Series<'_>],
     log_y: bool,
 ) -> std::io::Result<()> {
-    let mut c = Canvas::new();
-    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
     let bins = series.first().map_or(0, |s| s.counts.len()).max(1);
     let shares: Vec<Vec<f64>> = series
         .iter()
@@ -99,91 +89,79 @@ pub fn histogram_png(
             s.counts.iter().map(|n| 100.0 * *n as f64 / total).collect()
         })
         .collect();
-    let floor = 1e-3;
-    let y_of = |v: f64| {
-        if log_y {
-            (v.max(floor) / floor).log10()
-        } else {
-            v
-        }
+    let y_max = shares.iter().flatten().copied().fold(0.0f64, f64::max);
+    let bin_w = (hi - lo) / bins as f64;
+    let n = series.len().max(1) as f64;
+    let shares = &shares;
+    let bars = |k: usize, floor: f64| -> Vec<Rectangle<(f64, f64)>> {
+        (0..bins)
+            .filter(|i| shares[k][*i] > 0.0)
+            .map(|i| {
+                let x0 = lo + i as f64 * bin_w + k as f64 * bin_w / n;
+                Rectangle::new(
+                    [(x0, floor), (x0 + bin_w / n, shares[k][i].max(floor))],
+                    rgb(series[k].color).filled(),
+                )
+            })
+            .collect()
     };
-    let y_max = shares
-        .iter()
-        .flatten()
-        .map(|v| y_of(*v))
-        .fold(0.0f64, f64::max)
-        .max(1e-9)
-        * 1.05;
-    c.text((W - Canvas::text_width(title, 2)) / 2, 18, title, 2);
-    // Axes.
-    c.rect(LEFT, TOP, LEFT + 2, TOP + ph, [0, 0, 0]);
-    c.rect(LEFT, TOP + ph, LEFT + pw, TOP + ph + 2, [0, 0, 0]);
-    for (i, vals) in shares.iter().enumerate() {
-        let bw = pw as f64 / bins as f64;
-        let sub = bw / series.len() as f64;
-        for (b, v) in vals.iter().enumerate() {
-            if *v <= 0.0 {
-                continue;
-            }
-            let hpx = (y_of(*v) / y_max * ph as f64).round() as usize;
-            let x0 = LEFT + 2 + (b as f64 * bw + i as f64 * sub) as usize;
-            let x1 = (LEFT + 2 + (b as f64 * bw + (i + 1) as f64 * sub) as usize).max(x0 + 1);
-            c.rect(x0, TOP + ph - hpx.min(ph), x1, TOP + ph, series[i].color);
-        }
-    }
-    // x ticks: 5 intervals.
-    for t in 0..=5 {
-        let v = lo + (hi - lo) * t as f64 / 5.0;
-        let x = LEFT + (pw as f64 * t as f64 / 5.0) as usize;
-        c.rect(x, TOP + ph, x + 2, TOP + ph + 8, [0, 0, 0]);
-        let s = tick(v);
-        c.text(
-            x.saturating_sub(Canvas::text_width(&s, 1) / 2),
-            TOP + ph + 12,
-            &s,
-            1,
-        );
-    }
-    c.text(
-        (W - Canvas::text_width(x_label, 1)) / 2,
-        TOP + ph + 34,
-        x_label,
-        1,
-    );
-    // y ticks.
-    for t in 0..=4 {
-        let yv = y_max * t as f64 / 4.0;
-        let v = if log_y { floor * 10f64.powf(yv) } else { yv };
-        let y = TOP + ph - (ph as f64 * t as f64 / 4.0) as usize;
-        c.rect(LEFT - 8, y, LEFT, y + 2, [0, 0, 0]);
-        let s = tick(v);
-        c.text(
-            LEFT.saturating_sub(12 + Canvas::text_width(&s, 1)),
-            y.saturating_sub(4),
-            &s,
-            1,
-        );
-    }
-    c.text(
-        8,
-        TOP - 22,
+    render(path, |root| {
+        let mut b = ChartBuilder::on(root);
+        b.caption(title, (FONT, 24))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(72);
         if log_y {
-            "% of frames (log)"
+            let mut chart = b.build_cartesian_2d(
+                lo..hi,
+                (LOG_FLOOR_PCT..(y_max * 2.0).max(LOG_FLOOR_PCT * 10.0)).log_scale(),
+            )?;
+            chart
+                .configure_mesh()
+                .x_desc(x_label)
+                .y_desc("share of frames [%] (log)")
+                .label_style((FONT, 14))
+                .draw()?;
+            for (k, s) in series.iter().enumerate() {
+                chart
+                    .draw_series(bars(k, LOG_FLOOR_PCT))?
+                    .label(s.label)
+                    .legend(legend_box(s.color));
+            }
+            legend(&mut chart)
         } else {
-            "% of frames"
-        },
-        1,
-    );
-    // Legend.
-    let mut lx = LEFT + 20;
-    for s in series {
-        c.rect(lx, H - 24, lx + 14, H - 10, s.color);
-        c.text(lx + 20, H - 21, s.label, 1);
-        lx += 40 + Canvas::text_width(s.label, 1);
-    }
-    let bytes = crate::fsutil::encode_png(W, H, png::ColorType::Rgb, &c.rgb)
-        .map_err(std::io::Error::other)?;
-    crate::fsutil::write_atomic(path, &bytes)
+            let mut chart = b.build_cartesian_2d(lo..hi, 0.0..(y_max * 1.05).max(1e-9))?;
+            chart
+                .configure_mesh()
+                .x_desc(x_label)
+                .y_desc("share of frames [%]")
+                .label_style((FONT, 14))
+                .draw()?;
+            for (k, s) in series.iter().enumerate() {
+                chart
+                    .draw_series(bars(k, 0.0))?
+                    .label(s.label)
+                    .legend(legend_box(s.color));
+            }
+            legend(&mut chart)
+        }
+    })
+}
+
+fn legend_box(c: [u8; 3]) -> impl Fn((i32, i32)) -> Rectangle<(i32, i32)> {
+    move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], rgb(c).filled())
+}
+
+fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    chart
+        .configure_series_labels()
+        .label_font((FONT, 14))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
 }
 
 /// Counts of `values` in `bins` uniform bins over [lo, hi]; values outside go to the edge bins.
@@ -198,35 +176,6 @@ pub fn bin_uniform(values: impl Iterator<Item = f64>, lo: f64, hi: f64, bins: us
     out
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn histogram_writes_a_png() {
-        let dir = tempfile::tempdir().expect("tempdir");
-        let p = dir.path().join("h.png");
-        let counts = bin_uniform([0.0, 0.5, 0.5, 0.9, 2.0].into_iter(), 0.0, 1.0, 4);
-        assert_eq!(counts, vec![1, 0, 2, 2]);
-        histogram_png(
-            &p,
-            "test",
-            "x [m]",
-            0.0,
-            1.0,
-            &[Series {
-                label: "a",
-                counts: &counts,
-                color: [40, 90, 200],
-            }],
-            false,
-        )
-        .expect("write");
-        let bytes = std::fs::read(&p).expect("read");
-        assert_eq!(&bytes[1..4], b"PNG");
-    }
-}
-
 /// One line series: a label, its (x, y) points in x order and a colour.
 #[derive(Debug)]
 pub struct Line<'a> {
@@ -235,8 +184,23 @@ pub struct Line<'a> {
     pub color: [u8; 3],
 }
 
-/// Writes a line chart of `lines` (a loss curve, a latency sweep). `log_y` plots log10 of y
-/// (values <= 0 are left out).
+/// The x or y range of `values`, padded by 5% (or by 1 when they are all equal).
+fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    if !lo.is_finite() {
+        (0.0, 1.0)
+    } else if lo < hi {
+        let pad = 0.05 * (hi - lo);
+        (lo - pad, hi + pad)
+    } else {
+        (lo - 1.0, lo + 1.0)
+    }
+}
+
+/// Writes a line chart of `lines` with a marker on every point (a loss curve, a metric against
+/// NFE). `log_y` uses a log axis (values <= 0 are left out).
 pub fn line_png(
     path: &Path,
     title: &str,
@@ -245,116 +209,254 @@ pub fn line_png(
     lines: &[Line<'_>],
     log_y: bool,
 ) -> std::io::Result<()> {
-    let mut c = Canvas::new();
-    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
-    let fy = |y: f64| if log_y { y.log10() } else { y };
-    let pts: Vec<(f64, f64)> = lines
+    let usable: Vec<Vec<(f64, f64)>> = lines
         .iter()
-        .flat_map(|l| l.points.iter().copied())
-        .filter(|(x, y)| x.is_finite() && y.is_finite() && (!log_y || *y > 0.0))
+        .map(|l| {
+            l.points
+                .iter()
+                .copied()
+                .filter(|(x, y)| x.is_finite() && y.is_finite() && (!log_y || *y > 0.0))
+                .collect()
+        })
         .collect();
-    let (x_lo, x_hi) = pts
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (x, _)| {
-            (a.min(*x), b.max(*x))
-        });
-    let (y_lo, y_hi) = pts
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (_, y)| {
-            (a.min(fy(*y)), b.max(fy(*y)))
-        });
-    let (x_lo, x_hi) = if x_lo < x_hi {
-        (x_lo, x_hi)
-    } else {
-        (x_lo - 1.0, x_lo + 1.0)
-    };
-    let (y_lo, y_hi) = if y_lo < y_hi {
-        let pad = 0.05 * (y_hi - y_lo);
-        (y_lo - pad, y_hi + pad)
-    } else {
-        (y_lo - 1.0, y_lo + 1.0)
-    };
-    let to_px = |x: f64, y: f64| {
-        (
-            LEFT as f64 + 2.0 + (x - x_lo) / (x_hi - x_lo) * (pw as f64 - 2.0),
-            (TOP + ph) as f64 - (fy(y) - y_lo) / (y_hi - y_lo) * ph as f64,
-        )
-    };
-    c.text((W - Canvas::text_width(title, 2)) / 2, 18, title, 2);
-    c.rect(LEFT, TOP, LEFT + 2, TOP + ph, [0, 0, 0]);
-    c.rect(LEFT, TOP + ph, LEFT + pw, TOP + ph + 2, [0, 0, 0]);
-    for l in lines {
-        let usable: Vec<(f64, f64)> = l
-            .points
-            .iter()
-            .copied()
-            .filter(|(x, y)| x.is_finite() && y.is_finite() && (!log_y || *y > 0.0))
-            .collect();
-        for w in usable.windows(2) {
-            let (a, b) = (to_px(w[0].0, w[0].1), to_px(w[1].0, w[1].1));
-            let n = ((b.0 - a.0).abs().max((b.1 - a.1).abs()).ceil() as usize).max(1);
-            for i in 0..=n {
-                let f = i as f64 / n as f64;
-                let (x, y) = (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1));
-                c.rect(
-                    x as usize,
-                    y as usize,
-                    x as usize + 2,
-                    y as usize + 2,
-                    l.color,
-                );
-            }
+    let all = || usable.iter().flatten();
+    let (x_lo, x_hi) = padded_range(all().map(|p| p.0));
+    // Dense curves (a loss curve) get no markers, which would hide the line.
+    let markers = usable.iter().map(Vec::len).max().unwrap_or(0) <= 50;
+    render(path, |root| {
+        let mut b = ChartBuilder::on(root);
+        b.caption(title, (FONT, 24))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(80);
+        macro_rules! draw_lines {
+            ($chart:expr) => {{
+                let chart = &mut $chart;
+                chart
+                    .configure_mesh()
+                    .x_desc(x_label)
+                    .y_desc(y_label)
+                    .label_style((FONT, 14))
+                    .draw()?;
+                for (l, pts) in lines.iter().zip(&usable) {
+                    let c = rgb(l.color);
+                    chart
+                        .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))?
+                        .label(l.label)
+                        .legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                        });
+                    if markers {
+                        chart.draw_series(pts.iter().map(|p| Circle::new(*p, 4, c.filled())))?;
+                    }
+                }
+                legend(chart)
+            }};
         }
-        for p in &usable {
-            let (x, y) = to_px(p.0, p.1);
-            c.rect(
-                (x as usize).saturating_sub(2),
-                (y as usize).saturating_sub(2),
-                x as usize + 3,
-                y as usize + 3,
-                l.color,
+        if log_y {
+            let (lo, hi) = all().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                (a.min(p.1), b.max(p.1))
+            });
+            let (lo, hi) = if lo.is_finite() && lo < hi {
+                (lo / 1.2, hi * 1.2)
+            } else if lo.is_finite() {
+                (lo / 2.0, lo * 2.0)
+            } else {
+                (0.1, 1.0)
+            };
+            let mut chart = b.build_cartesian_2d(x_lo..x_hi, (lo..hi).log_scale())?;
+            draw_lines!(chart)
+        } else {
+            let (y_lo, y_hi) = padded_range(all().map(|p| p.1));
+            let mut chart = b.build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)?;
+            draw_lines!(chart)
+        }
+    })
+}
+
+/// One layer of a stacked bar chart: a label, its value in each group and a colour.
+#[derive(Debug)]
+pub struct Stack<'a> {
+    pub label: &'a str,
+    pub values: &'a [f64],
+    pub color: [u8; 3],
+}
+
+/// Writes one stacked bar per group (an outcome's share per scenario category): the layers in
+/// order from the bottom, each group's bar summing its layers, the legend beside the plot.
+pub fn stacked_bars_png(
+    path: &Path,
+    title: &str,
+    y_label: &str,
+    groups: &[String],
+    layers: &[Stack<'_>],
+) -> std::io::Result<()> {
+    let totals: Vec<f64> = (0..groups.len())
+        .map(|g| layers.iter().map(|l| l.values[g]).sum())
+        .collect();
+    let y_max = totals.iter().copied().fold(0.0f64, f64::max).max(1e-9) * 1.05;
+    // plotters' integer ranges include their end: 0..n-1 holds n segments.
+    let n = groups.len().max(1) as i32;
+    const LEGEND_W: u32 = 150;
+    render(path, |root| {
+        let (plot_area, legend_area) = root.split_horizontally(W - LEGEND_W);
+        let mut chart = ChartBuilder::on(&plot_area)
+            .caption(title, (FONT, 24))
+            .margin(16)
+            .x_label_area_size(48)
+            .y_label_area_size(72)
+            .build_cartesian_2d((0..n - 1).into_segmented(), 0.0..y_max)?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(groups.len())
+            .x_label_formatter(&|v| match v {
+                SegmentValue::CenterOf(g) => groups.get(*g as usize).cloned().unwrap_or_default(),
+                _ => String::new(),
+            })
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .y_desc(y_label)
+            .label_style((FONT, 14))
+            .draw()?;
+        let mut base = vec![0.0; groups.len()];
+        for l in layers {
+            let c = rgb(l.color);
+            let rects: Vec<_> = (0..groups.len())
+                .map(|g| {
+                    let mut r = Rectangle::new(
+                        [
+                            (SegmentValue::Exact(g as i32), base[g]),
+                            (SegmentValue::Exact(g as i32 + 1), base[g] + l.values[g]),
+                        ],
+                        c.filled(),
+                    );
+                    r.set_margin(0, 0, 10, 10);
+                    base[g] += l.values[g];
+                    r
+                })
+                .collect();
+            chart.draw_series(rects)?;
+        }
+        // The legend, top to bottom as the layers stack from the top.
+        for (i, l) in layers.iter().rev().enumerate() {
+            let y = 70 + 26 * i as i32;
+            legend_area.draw(&Rectangle::new(
+                [(8, y), (24, y + 14)],
+                rgb(l.color).filled(),
+            ))?;
+            legend_area.draw(&Text::new(l.label, (32, y), (FONT, 15)))?;
+        }
+        Ok(())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn read_png(p: &Path) -> (u32, u32, Vec<u8>) {
+        let decoder = png::Decoder::new(std::io::BufReader::new(
+            std::fs::File::open(p).expect("open"),
+        ));
+        let mut reader = decoder.read_info().expect("png header");
+        let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+        let info = reader.next_frame(&mut buf).expect("png frame");
+        buf.truncate(info.buffer_size());
+        (info.width, info.height, buf)
+    }
+
+    /// Pixels of exactly this colour: a chart draws its series in their colours.
+    fn count_color(rgb: &[u8], c: [u8; 3]) -> usize {
+        rgb.chunks_exact(3).filter(|p| *p == c).count()
+    }
+
+    #[test]
+    fn histogram_draws_each_series_in_its_colour() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let p = dir.path().join("h.png");
+        let counts = bin_uniform([0.0, 0.5, 0.5, 0.9, 2.0].into_iter(), 0.0, 1.0, 4);
+        assert_eq!(counts, vec![1, 0, 2, 2]);
+        for log_y in [false, true] {
+            histogram_png(
+                &p,
+                "test",
+                "x [m]",
+                0.0,
+                1.0,
+                &[
+                    Series {
+                        label: "a",
+                        counts: &counts,
+                        color: [40, 90, 200],
+                    },
+                    Series {
+                        label: "b",
+                        counts: &[0, 1, 0, 0],
+                        color: [200, 60, 40],
+                    },
+                ],
+                log_y,
+            )
+            .expect("write");
+            let (w, h, rgb) = read_png(&p);
+            assert_eq!((w, h), (W, H));
+            assert!(count_color(&rgb, [40, 90, 200]) > 1000, "log_y {log_y}");
+            assert!(count_color(&rgb, [200, 60, 40]) > 200, "log_y {log_y}");
+            // Text was drawn: dark pixels beyond the axes.
+            assert!(
+                rgb.chunks_exact(3)
+                    .filter(|p| p[0] < 60 && p[1] < 60)
+                    .count()
+                    > 500
             );
         }
     }
-    for t in 0..=5 {
-        let v = x_lo + (x_hi - x_lo) * t as f64 / 5.0;
-        let x = LEFT + (pw as f64 * t as f64 / 5.0) as usize;
-        c.rect(x, TOP + ph, x + 2, TOP + ph + 8, [0, 0, 0]);
-        let s = tick(v);
-        c.text(
-            x.saturating_sub(Canvas::text_width(&s, 1) / 2),
-            TOP + ph + 12,
-            &s,
-            1,
+
+    #[test]
+    fn lines_and_stacked_bars_draw_their_colours() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let p = dir.path().join("l.png");
+        line_png(
+            &p,
+            "loss",
+            "samples",
+            "loss",
+            &[Line {
+                label: "train",
+                points: &[(0.0, 1.0), (1.0, 0.5), (2.0, 0.25), (3.0, f64::NAN)],
+                color: [31, 119, 180],
+            }],
+            true,
+        )
+        .expect("line");
+        assert!(count_color(&read_png(&p).2, [31, 119, 180]) > 300);
+        let q = dir.path().join("s.png");
+        stacked_bars_png(
+            &q,
+            "outcomes",
+            "share [%]",
+            &["street".to_owned(), "roundabout".to_owned()],
+            &[
+                Stack {
+                    label: "success",
+                    values: &[90.0, 60.0],
+                    color: [44, 160, 44],
+                },
+                Stack {
+                    label: "collision",
+                    values: &[10.0, 40.0],
+                    color: [214, 39, 40],
+                },
+            ],
+        )
+        .expect("bars");
+        let rgb = read_png(&q).2;
+        let (green, red) = (
+            count_color(&rgb, [44, 160, 44]),
+            count_color(&rgb, [214, 39, 40]),
         );
+        // 150 of 200 points are success: the green area is about 3x the red.
+        let ratio = green as f64 / red as f64;
+        assert!((2.5..3.5).contains(&ratio), "green {green} red {red}");
     }
-    c.text(
-        (W - Canvas::text_width(x_label, 1)) / 2,
-        TOP + ph + 34,
-        x_label,
-        1,
-    );
-    for t in 0..=4 {
-        let yv = y_lo + (y_hi - y_lo) * t as f64 / 4.0;
-        let v = if log_y { 10f64.powf(yv) } else { yv };
-        let y = TOP + ph - (ph as f64 * t as f64 / 4.0) as usize;
-        c.rect(LEFT - 8, y, LEFT, y + 2, [0, 0, 0]);
-        let s = tick(v);
-        c.text(
-            LEFT.saturating_sub(12 + Canvas::text_width(&s, 1)),
-            y.saturating_sub(4),
-            &s,
-            1,
-        );
-    }
-    c.text(8, TOP - 22, y_label, 1);
-    let mut lx = LEFT + 20;
-    for l in lines {
-        c.rect(lx, H - 24, lx + 14, H - 10, l.color);
-        c.text(lx + 20, H - 21, l.label, 1);
-        lx += 40 + Canvas::text_width(l.label, 1);
-    }
-    let bytes = crate::fsutil::encode_png(W, H, png::ColorType::Rgb, &c.rgb)
-        .map_err(std::io::Error::other)?;
-    crate::fsutil::write_atomic(path, &bytes)
 }

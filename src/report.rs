@@ -34,6 +34,9 @@ pub struct Report {
     pub by_category: BTreeMap<String, BTreeMap<String, Summary>>,
     /// Configuration label -> cause (`collision car`, `timeout`, ...) -> episodes.
     pub failures: BTreeMap<String, BTreeMap<String, u64>>,
+    /// Configuration label -> configuration (driver, solver, NFE), for the plots.
+    #[serde(skip)]
+    pub configs: BTreeMap<String, crate::eval::Config>,
 }
 
 /// Reads `episodes.jsonl` of every folder. Shards of one evaluation merge; folders whose
@@ -91,7 +94,9 @@ pub fn read(dirs: &[PathBuf]) -> Result<Report, ReportError> {
     let mut by_cat: BTreeMap<String, BTreeMap<String, Vec<crate::metrics::EpisodeMetrics>>> =
         BTreeMap::new();
     let mut failures: BTreeMap<String, BTreeMap<String, u64>> = BTreeMap::new();
+    let mut configs = BTreeMap::new();
     for r in &recs {
+        configs.insert(r.config.label(), r.config.clone());
         by_cat
             .entry(r.config.label())
             .or_default()
@@ -127,6 +132,7 @@ pub fn read(dirs: &[PathBuf]) -> Result<Report, ReportError> {
             })
             .collect(),
         failures,
+        configs,
     })
 }
 
@@ -240,11 +246,232 @@ impl Report {
         out
     }
 
-    /// Writes `report.md`, `report.csv` and `report.json` into `dir`.
-    pub fn write(&self, dir: &Path) -> std::io::Result<()> {
+    /// Writes `report.md`, `report.csv`, `report.json` and the plots ([`Report::write_plots`])
+    /// into `dir`.
+    pub fn write(&self, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
         crate::fsutil::write_atomic(&dir.join("report.md"), self.markdown().as_bytes())?;
         crate::fsutil::write_atomic(&dir.join("report.csv"), self.csv().as_bytes())?;
         let json = serde_json::to_string_pretty(self).expect("report serializes");
-        crate::fsutil::write_atomic(&dir.join("report.json"), json.as_bytes())
+        crate::fsutil::write_atomic(&dir.join("report.json"), json.as_bytes())?;
+        self.write_plots(dir)
+    }
+
+    /// The PNGs: `outcomes_<configuration>.png`, the outcome shares per scenario category of
+    /// each configuration; and where models were evaluated, `<metric>_vs_nfe.png` for CR, DAC,
+    /// RP, J_seq and J_exec, one line per solver and split (the expert has no NFE, so it is
+    /// left out of them). Returns the paths written.
+    pub fn write_plots(&self, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+        use crate::plot::{Line, Stack, line_png, stacked_bars_png};
+        let mut written = Vec::new();
+        for (label, by) in &self.by_category {
+            let groups: Vec<String> = by.keys().cloned().collect();
+            let layer = |f: &dyn Fn(&Summary) -> f64| -> Vec<f64> {
+                by.values().map(|s| 100.0 * f(s)).collect()
+            };
+            let collision = layer(&|s| s.collision_rate);
+            let (success, oor, timeout, error) = (
+                layer(&|s| s.success),
+                layer(&|s| s.out_of_route),
+                layer(&|s| s.timeout),
+                layer(&|s| s.error),
+            );
+            let p = dir.join(format!("outcomes_{label}.png"));
+            stacked_bars_png(
+                &p,
+                &format!("{label}: outcomes by category"),
+                "share of episodes [%]",
+                &groups,
+                &[
+                    Stack {
+                        label: "success",
+                        values: &success,
+                        color: [44, 160, 44],
+                    },
+                    Stack {
+                        label: "collision",
+                        values: &collision,
+                        color: [214, 39, 40],
+                    },
+                    Stack {
+                        label: "out of route",
+                        values: &oor,
+                        color: [255, 127, 14],
+                    },
+                    Stack {
+                        label: "timeout",
+                        values: &timeout,
+                        color: [148, 103, 189],
+                    },
+                    Stack {
+                        label: "error",
+                        values: &error,
+                        color: [127, 127, 127],
+                    },
+                ],
+            )?;
+            written.push(p);
+        }
+        // (solver, split) -> [(nfe, summary)], in NFE order.
+        let mut curves: BTreeMap<(String, String), Vec<(usize, &Summary)>> = BTreeMap::new();
+        for (label, by) in &self.summary {
+            let Some(c) = self.configs.get(label) else {
+                continue;
+            };
+            let (Some(solver), Some(nfe)) = (c.solver, c.nfe) else {
+                continue;
+            };
+            for split in ["id", "ood"] {
+                if let Some(s) = by.get(split) {
+                    curves
+                        .entry((solver.as_str().to_owned(), split.to_uppercase()))
+                        .or_default()
+                        .push((nfe, s));
+                }
+            }
+        }
+        if curves.is_empty() {
+            return Ok(written);
+        }
+        const COLORS: [[u8; 3]; 6] = [
+            [31, 119, 180],
+            [255, 127, 14],
+            [44, 160, 44],
+            [214, 39, 40],
+            [148, 103, 189],
+            [140, 86, 75],
+        ];
+        type Metric = (&'static str, &'static str, fn(&Summary) -> Option<f64>);
+        let metrics: [Metric; 5] = [
+            ("cr", "CR [%]", |s| Some(100.0 * s.collision_rate)),
+            ("dac", "DAC [%]", |s| Some(100.0 * s.dac)),
+            ("rp", "RP [%]", |s| Some(100.0 * s.route_progress)),
+            ("jseq", "J_seq [m/s^3]", |s| s.j_seq),
+            ("jexec", "J_exec [m/s^3]", |s| s.j_exec),
+        ];
+        for (file, name, f) in metrics {
+            let labels: Vec<String> = curves.keys().map(|(s, sp)| format!("{s} {sp}")).collect();
+            let points: Vec<Vec<(f64, f64)>> = curves
+                .values()
+                .map(|c| {
+                    let mut c: Vec<(f64, f64)> = c
+                        .iter()
+                        .filter_map(|(n, s)| f(s).map(|v| (*n as f64, v)))
+                        .collect();
+                    c.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    c
+                })
+                .collect();
+            let lines: Vec<Line<'_>> = labels
+                .iter()
+                .zip(&points)
+                .enumerate()
+                .map(|(i, (l, p))| Line {
+                    label: l,
+                    points: p,
+                    color: COLORS[i % COLORS.len()],
+                })
+                .collect();
+            let p = dir.join(format!("{file}_vs_nfe.png"));
+            line_png(
+                &p,
+                &format!("{name} against NFE"),
+                "NFE",
+                name,
+                &lines,
+                false,
+            )?;
+            written.push(p);
+        }
+        Ok(written)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::eval::{Config, EvalDriver};
+    use crate::metrics::EpisodeMetrics;
+    use crate::model::Solver;
+    use crate::sim::OutcomeKind;
+
+    fn episode(outcome: OutcomeKind) -> EpisodeMetrics {
+        EpisodeMetrics {
+            outcome,
+            cause: None,
+            collision: outcome == OutcomeKind::Collision,
+            at_fault: None,
+            dac_ok: true,
+            route_progress: 0.5,
+            j_seq: Default::default(),
+            j_exec: Default::default(),
+            consistency_accel: Default::default(),
+            consistency_kappa: Default::default(),
+            comfort: Default::default(),
+            steps: 10,
+        }
+    }
+
+    #[test]
+    fn plots_show_each_configurations_outcomes_and_each_metric_against_nfe() {
+        let mut r = Report {
+            dirs: vec![],
+            episodes: 0,
+            summary: BTreeMap::new(),
+            by_category: BTreeMap::new(),
+            failures: BTreeMap::new(),
+            configs: BTreeMap::new(),
+        };
+        let configs = [
+            (None, None, EvalDriver::Expert),
+            (Some(Solver::Euler), Some(1), EvalDriver::Model),
+            (Some(Solver::Euler), Some(10), EvalDriver::Model),
+            (Some(Solver::Heun), Some(10), EvalDriver::Model),
+        ];
+        for (solver, nfe, driver) in configs {
+            let c = Config {
+                driver,
+                solver,
+                nfe,
+            };
+            let eps = [
+                episode(OutcomeKind::Success),
+                episode(OutcomeKind::Collision),
+                episode(OutcomeKind::Timeout),
+            ];
+            let s = Summary::of(&eps);
+            r.episodes += eps.len();
+            r.summary.insert(
+                c.label(),
+                [("id".to_owned(), s.clone()), ("ood".to_owned(), s.clone())].into(),
+            );
+            r.by_category.insert(
+                c.label(),
+                [("street".to_owned(), s.clone()), ("highway".to_owned(), s)].into(),
+            );
+            r.configs.insert(c.label(), c);
+        }
+        let dir = tempfile::tempdir().expect("tempdir");
+        let written = r.write_plots(dir.path()).expect("plots");
+        let names: Vec<String> = written
+            .iter()
+            .map(|p| p.file_name().expect("name").to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "outcomes_expert.png",
+                "outcomes_model-euler-nfe1.png",
+                "outcomes_model-euler-nfe10.png",
+                "outcomes_model-heun-nfe10.png",
+                "cr_vs_nfe.png",
+                "dac_vs_nfe.png",
+                "rp_vs_nfe.png",
+                "jseq_vs_nfe.png",
+                "jexec_vs_nfe.png",
+            ]
+        );
+        for p in &written {
+            assert_eq!(&std::fs::read(p).expect("png")[1..4], b"PNG");
+        }
     }
 }

@@ -22,6 +22,8 @@ pub struct TrainOptions {
     pub workers: usize,
     pub bf16: bool,
     pub checkpoint_every: u64,
+    /// Stop with a checkpoint after this step, on the schedule of all `steps`.
+    pub stop_at: Option<u64>,
 }
 
 /// What a finished (or stopped) run reports.
@@ -113,7 +115,9 @@ pub fn train(
         },
     )
     .with_context(|| format!("reading the training set in {}", o.data.display()))?;
-    trainer.run(&mut loader, stop, &mut |p| on(TrainEvent::Step(p)))?;
+    trainer.run_until(&mut loader, stop, o.stop_at, &mut |p| {
+        on(TrainEvent::Step(p))
+    })?;
     write_loss_png(&o.out, &trainer.state.log)?;
     let log = &trainer.state.log;
     let secs: f64 = log.iter().map(|r| r.secs).sum();

@@ -65,7 +65,7 @@ impl Observer for TraceRecorder {
                 .iter()
                 .map(|c| c.kappa_per_m as f32)
                 .collect(),
-            off_drivable: r.off_drivable,
+            off_drivable: r.off_drivable.is_some(),
             progress_m: r.progress_m,
             agents: r
                 .traffic

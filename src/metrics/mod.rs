@@ -20,7 +20,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::geom::{heading_vec, v2};
 use crate::protocol::STEP_HZ;
-use crate::sim::{EpisodeSummary, Observer, Outcome, OutcomeKind, SUCCESS_MARGIN_M, StepRecord};
+use crate::sim::{
+    EpisodeSummary, Observer, OffDrivable, Outcome, OutcomeKind, SUCCESS_MARGIN_M, StepRecord,
+};
 use crate::traffic::{Agent, AgentClass, TrafficFrame};
 use crate::vehicle::{Control, EgoState, VehicleParams};
 
@@ -131,6 +133,7 @@ pub struct MetricsObserver {
     start_progress_m: Option<f64>,
     last_progress_m: f64,
     dac_ok: bool,
+    first_off_drivable: Option<OffDrivable>,
     j_seq: Pooled,
     j_exec: Pooled,
     consistency_accel: Pooled,
@@ -154,6 +157,11 @@ impl MetricsObserver {
             ..Default::default()
         }
     }
+
+    /// Where the ego first left the drivable area (for a failure's diagnosis), if it did.
+    pub fn first_off_drivable(&self) -> Option<&OffDrivable> {
+        self.first_off_drivable.as_ref()
+    }
 }
 
 impl Observer for MetricsObserver {
@@ -175,7 +183,10 @@ impl Observer for MetricsObserver {
             self.start_progress_m = Some(r.progress_m);
         }
         self.last_progress_m = r.progress_m;
-        self.dac_ok &= !r.off_drivable;
+        if let (Some(off), None) = (r.off_drivable, self.first_off_drivable) {
+            self.first_off_drivable = Some(off);
+        }
+        self.dac_ok &= r.off_drivable.is_none();
         for w in r.plan.controls.windows(2) {
             self.j_seq
                 .add((w[1].accel_mps2 - w[0].accel_mps2).abs() * STEP_HZ);

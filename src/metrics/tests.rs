@@ -13,13 +13,9 @@ fn summary(outcome: Outcome, route_length_m: f64) -> EpisodeSummary {
         duration_secs: 0.0,
         steps: 0,
         route_length_m,
-        route_progress: 0.0,
-        off_drivable_steps: 0,
-        dac_ok: true,
-        first_off_drivable: None,
+        progress_m: 0.0,
         collision: None,
         sumo_ego_collisions: 0,
-        j_exec: 0.0,
         trace_sha256: String::new(),
         max_agents: 0,
     }
@@ -68,7 +64,16 @@ fn drive(
             plan: &p,
             traffic: &frame,
             progress_m: progress(k),
-            off_drivable: off.contains(&k),
+            off_drivable: off.contains(&k).then_some(OffDrivable {
+                step: k,
+                x_m: e.x_m,
+                y_m: 1.0,
+                beyond_lane_m: 0.2,
+                corner: "front_left",
+                ego_speed_mps: e.speed_mps,
+                ego_kappa_per_m: 0.0,
+                route_kappa_per_m: 0.0,
+            }),
         });
     }
 }
@@ -128,6 +133,7 @@ fn route_progress_runs_from_the_spawn_to_the_success_line_and_success_scores_one
         vec![],
     );
     m.on_end(&summary(Outcome::Success, 103.4));
+    assert_eq!(m.first_off_drivable().map(|o| o.step), Some(2));
     let r = m.result.expect("result");
     assert_eq!(r.route_progress, 1.0);
     assert!(!r.dac_ok, "one corner off the road at step 2");

@@ -666,6 +666,20 @@ mod tests {
         t.run(&mut src, &never(), &mut |p| straight.push(p.loss))
             .expect("train");
 
+        // In budgeted pieces: stopped after step 5 (run_until), resumed to the end.
+        let pieces = tempfile::tempdir().expect("tempdir");
+        let mut pieced = Vec::new();
+        let mut t = Trainer::new(pieces.path(), cfg.clone(), quick(8), Device::Cpu).expect("t");
+        t.run_until(&mut src, &never(), Some(5), &mut |p| pieced.push(p.loss))
+            .expect("to step 5");
+        assert_eq!(pieced.len(), 5);
+        drop(t);
+        let mut t = Trainer::resume(pieces.path(), Device::Cpu, None).expect("resume");
+        assert_eq!(t.state.step, 5);
+        t.run(&mut src, &never(), &mut |p| pieced.push(p.loss))
+            .expect("the rest");
+        assert_eq!(straight, pieced);
+
         let split = tempfile::tempdir().expect("tempdir");
         let mut resumed = Vec::new();
         let mut t = Trainer::new(split.path(), cfg, quick(8), Device::Cpu).expect("t");

@@ -430,12 +430,25 @@ impl Trainer {
         stop: &std::sync::atomic::AtomicBool,
         progress: &mut dyn FnMut(Progress),
     ) -> Result<(), ModelError> {
+        self.run_until(source, stop, None, progress)
+    }
+
+    /// [`Trainer::run`], stopping with a checkpoint after step `until` if it comes first: a
+    /// run in budgeted pieces, each resumed on the same schedule and loss curve.
+    pub fn run_until(
+        &mut self,
+        source: &mut dyn BatchSource,
+        stop: &std::sync::atomic::AtomicBool,
+        until: Option<u64>,
+        progress: &mut dyn FnMut(Progress),
+    ) -> Result<(), ModelError> {
         let cfg = self.state.config.clone();
+        let last = until.map_or(cfg.steps, |u| u.min(cfg.steps));
         let data_err = |cause: String| ModelError::Torch(format!("data: {cause}"));
         let val = source.validation(cfg.batch).map_err(data_err)?;
         let (mut window_secs, mut window_wait, mut window_loss, mut window_n) =
             (0.0f64, 0.0f64, 0.0f64, 0u64);
-        while self.state.step < cfg.steps {
+        while self.state.step < last {
             if stop.load(std::sync::atomic::Ordering::SeqCst) {
                 break;
             }
@@ -494,11 +507,12 @@ impl Trainer {
                 });
                 (window_secs, window_wait, window_loss, window_n) = (0.0, 0.0, 0.0, 0);
             }
-            if s.is_multiple_of(cfg.checkpoint_every.max(1)) || at_end {
+            if s.is_multiple_of(cfg.checkpoint_every.max(1)) || at_end || s == last {
                 self.checkpoint(source)?;
             }
         }
-        if self.state.step < cfg.steps {
+        // Stopped by the flag between checkpoints.
+        if self.state.step < last {
             self.checkpoint(source)?;
         }
         Ok(())

@@ -149,8 +149,8 @@ pub struct StepRecord<'a> {
     pub plan: &'a Plan,
     pub traffic: &'a TrafficFrame,
     pub progress_m: f64,
-    /// Some ego corner lies outside the drivable area.
-    pub off_drivable: bool,
+    /// The first ego corner outside the drivable area this step, if one is.
+    pub off_drivable: Option<OffDrivable>,
 }
 
 #[derive(Debug, Clone, serde::Serialize)]
@@ -165,25 +165,18 @@ pub struct EpisodeSummary {
     pub duration_secs: f64,
     pub steps: u64,
     pub route_length_m: f64,
-    /// Fraction of the route completed, in [0, 1].
-    pub route_progress: f64,
-    pub off_drivable_steps: u64,
-    /// Every ego corner stayed inside the drivable area.
-    pub dac_ok: bool,
-    /// Where the drivable area was first left, if it was.
-    pub first_off_drivable: Option<OffDrivable>,
+    /// How far along the route's centreline the ego got.
+    pub progress_m: f64,
     /// How the collision happened, if the episode ended in one.
     pub collision: Option<CollisionInfo>,
     /// Collisions SUMO recorded involving the ego (for reference; ours decide the outcome).
     pub sumo_ego_collisions: u64,
-    /// Mean |jerk| of the executed first controls, m/s^3.
-    pub j_exec: f64,
     /// SHA-256 over every step's ego state and agents: equal for equal runs.
     pub trace_sha256: String,
     pub max_agents: usize,
 }
 
-/// The first step an ego corner left the drivable area.
+/// An ego corner outside the drivable area at one step.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct OffDrivable {
     pub step: u64,
@@ -228,11 +221,6 @@ pub struct SimState {
     pub ego: EgoState,
     pub progress_m: f64,
     pub spawn_time_secs: f64,
-    pub last_control: Option<Control>,
-    pub jerk_sum: f64,
-    pub jerk_count: u64,
-    pub off_drivable_steps: u64,
-    pub first_off_drivable: Option<OffDrivable>,
     pub collision: Option<CollisionInfo>,
     pub sumo_ego_collisions: u64,
     pub max_agents: usize,
@@ -247,11 +235,6 @@ impl SimState {
             ego,
             progress_m,
             spawn_time_secs,
-            last_control: None,
-            jerk_sum: 0.0,
-            jerk_count: 0,
-            off_drivable_steps: 0,
-            first_off_drivable: None,
             collision: None,
             sumo_ego_collisions: 0,
             max_agents: 0,
@@ -355,11 +338,6 @@ pub fn step(
         }
     };
     let control = plan.controls[0].clamped();
-    if let Some(prev) = state.last_control {
-        state.jerk_sum += ((control.accel_mps2 - prev.accel_mps2) / DT_SECS).abs();
-        state.jerk_count += 1;
-    }
-    state.last_control = Some(control);
     state.ego = match vehicle.step(control, DT_SECS) {
         Ok(s) => s,
         Err(e) => {
@@ -391,21 +369,16 @@ pub fn step(
         .into_iter()
         .zip(CORNER_NAMES)
         .find(|(c, _)| !ctx.drivable.contains(*c));
-    let off_drivable = outside.is_some();
-    state.off_drivable_steps += u64::from(off_drivable);
-    if let (Some((c, corner)), None) = (outside, state.first_off_drivable) {
-        let route_kappa_per_m = ctx.route.centerline.curvature_at(state.progress_m, 2.5);
-        state.first_off_drivable = Some(OffDrivable {
-            step: state.step,
-            x_m: c.x,
-            y_m: c.y,
-            beyond_lane_m: ctx.drivable.beyond_lane_m(c),
-            corner,
-            ego_speed_mps: state.ego.speed_mps,
-            ego_kappa_per_m: control.kappa_per_m,
-            route_kappa_per_m,
-        });
-    }
+    let off_drivable = outside.map(|(c, corner)| OffDrivable {
+        step: state.step,
+        x_m: c.x,
+        y_m: c.y,
+        beyond_lane_m: ctx.drivable.beyond_lane_m(c),
+        corner,
+        ego_speed_mps: state.ego.speed_mps,
+        ego_kappa_per_m: control.kappa_per_m,
+        route_kappa_per_m: ctx.route.centerline.curvature_at(state.progress_m, 2.5),
+    });
     state.sumo_ego_collisions += frame
         .sumo_collisions
         .iter()
@@ -550,17 +523,9 @@ pub fn run_episode(
         duration_secs: state.step as f64 * DT_SECS,
         steps: state.step,
         route_length_m: ctx.route.length_m(),
-        route_progress: (state.progress_m / ctx.route.length_m()).clamp(0.0, 1.0),
-        off_drivable_steps: state.off_drivable_steps,
-        dac_ok: state.off_drivable_steps == 0,
-        first_off_drivable: state.first_off_drivable,
+        progress_m: state.progress_m,
         collision: state.collision.clone(),
         sumo_ego_collisions: state.sumo_ego_collisions,
-        j_exec: if state.jerk_count > 0 {
-            state.jerk_sum / state.jerk_count as f64
-        } else {
-            0.0
-        },
         trace_sha256: format!("{:x}", state.hasher.clone().finalize()),
         max_agents: state.max_agents,
     };

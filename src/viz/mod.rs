@@ -84,6 +84,8 @@ pub struct RerunLogger {
     params: VehicleParams,
     path: Vec<[f32; 2]>,
     prev_accel: Option<f64>,
+    /// The first step an ego corner was outside the drivable area.
+    left_drivable_at: Option<u64>,
     pub steps_logged: u64,
     first_error: Option<String>,
 }
@@ -134,6 +136,7 @@ impl RerunLogger {
             params,
             path: Vec::new(),
             prev_accel: None,
+            left_drivable_at: None,
             steps_logged: 0,
             first_error: None,
         };
@@ -319,7 +322,8 @@ impl RerunLogger {
             rec.log(format!("scalars/{name}"), &rerun::Scalars::new([v]))
                 .map_err(err)?;
         }
-        if r.off_drivable {
+        if r.off_drivable.is_some() {
+            self.left_drivable_at.get_or_insert(r.step);
             rec.log(
                 "events",
                 &rerun::TextLog::new(format!(
@@ -382,7 +386,7 @@ impl Observer for RerunLogger {
                 .with_radii([0.1]),
         );
         let text = format!(
-            "{} init {}: {} after {:.1} s, route progress {:.1}%, DAC {}",
+            "{} init {}: {} after {:.1} s, {:.0} of {:.0} m along the route, {}",
             s.scenario,
             s.init,
             match &s.outcome {
@@ -391,8 +395,12 @@ impl Observer for RerunLogger {
                 o => o.label().to_owned(),
             },
             s.duration_secs,
-            100.0 * s.route_progress,
-            if s.dac_ok { "ok" } else { "violated" }
+            s.progress_m,
+            s.route_length_m,
+            self.left_drivable_at
+                .map_or("always inside the drivable area".to_owned(), |k| format!(
+                    "outside the drivable area from step {k}"
+                ))
         );
         let level = if matches!(s.outcome, crate::sim::Outcome::Success) {
             rerun::TextLogLevel::INFO

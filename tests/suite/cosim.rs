@@ -68,7 +68,7 @@ impl Observer for Trace {
             .map(|a| (a.id.clone(), a.center.x, a.center.y, a.speed_mps))
             .collect();
         self.steps.push((rec.step, rec.progress_m, agents));
-        self.off_drivable += u64::from(rec.off_drivable);
+        self.off_drivable += u64::from(rec.off_drivable.is_some());
     }
 }
 

@@ -237,6 +237,8 @@ fn the_expert_keeps_every_corner_on_the_road_through_tight_roundabout_entries() 
             &root().join("models/dynamics"),
         )
         .expect("dynamics model");
+        let mut metrics =
+            flowsim::metrics::MetricsObserver::new(flowsim::vehicle::VehicleParams::mid_size_suv());
         let summary = loaded
             .run(
                 &rt,
@@ -244,14 +246,14 @@ fn the_expert_keeps_every_corner_on_the_road_through_tight_roundabout_entries() 
                 None,
                 &mut Expert::default(),
                 vehicle.as_mut(),
-                &mut [],
+                &mut [&mut metrics],
             )
             .expect("episode");
         assert_eq!(summary.outcome, Outcome::Success, "{name} init {init}");
         assert!(
-            summary.dac_ok,
+            metrics.result.as_ref().expect("metrics").dac_ok,
             "{name} init {init}: off the road at {:?}",
-            summary.first_off_drivable
+            metrics.first_off_drivable()
         );
     }
 }

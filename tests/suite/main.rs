@@ -16,6 +16,7 @@ mod native_sumo;
 mod native_torch;
 mod planner;
 mod real_osm;
+mod slurm;
 mod sumo_nets;
 mod traffic;
 mod viz;
