@@ -55,6 +55,22 @@ fn render(
     crate::fsutil::write_atomic(path, &bytes)
 }
 
+/// An axis label: as few digits as the value's size needs (plotters' own prints 0.7000000001).
+fn tick(v: &f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        "0".to_owned()
+    } else if a >= 10.0 {
+        format!("{v:.0}")
+    } else if a >= 1.0 {
+        format!("{v:.1}")
+    } else if a >= 0.01 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    }
+}
+
 fn rgb(c: [u8; 3]) -> RGBColor {
     RGBColor(c[0], c[1], c[2])
 }
@@ -120,6 +136,9 @@ pub fn histogram_png(
                 .configure_mesh()
                 .x_desc(x_label)
                 .y_desc("share of frames [%] (log)")
+                .x_label_formatter(&tick)
+                .y_label_formatter(&tick)
+                .y_labels(8)
                 .label_style((FONT, 14))
                 .draw()?;
             for (k, s) in series.iter().enumerate() {
@@ -135,6 +154,9 @@ pub fn histogram_png(
                 .configure_mesh()
                 .x_desc(x_label)
                 .y_desc("share of frames [%]")
+                .x_label_formatter(&tick)
+                .y_label_formatter(&tick)
+                .y_labels(8)
                 .label_style((FONT, 14))
                 .draw()?;
             for (k, s) in series.iter().enumerate() {
@@ -236,6 +258,9 @@ pub fn line_png(
                     .configure_mesh()
                     .x_desc(x_label)
                     .y_desc(y_label)
+                    .x_label_formatter(&tick)
+                    .y_label_formatter(&tick)
+                    .y_labels(8)
                     .label_style((FONT, 14))
                     .draw()?;
                 for (l, pts) in lines.iter().zip(&usable) {
