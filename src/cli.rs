@@ -1040,24 +1040,19 @@ fn run(args: RunArgs) -> Result<()> {
     let started = std::time::Instant::now();
     let mut metrics =
         crate::metrics::MetricsObserver::new(crate::vehicle::VehicleParams::mid_size_suv());
-    let summary = match logger.as_mut() {
-        Some(l) => loaded.run(
-            &rt,
-            args.init,
-            args.seed,
-            driver.as_mut(),
-            vehicle.as_mut(),
-            &mut [l, &mut metrics],
-        )?,
-        None => loaded.run(
-            &rt,
-            args.init,
-            args.seed,
-            driver.as_mut(),
-            vehicle.as_mut(),
-            &mut [&mut metrics],
-        )?,
-    };
+    let mut observers: Vec<&mut dyn crate::sim::Observer> = vec![&mut metrics];
+    if let Some(l) = logger.as_mut() {
+        observers.push(l);
+    }
+    let summary = loaded.run(
+        &rt,
+        args.init,
+        args.seed,
+        driver.as_mut(),
+        vehicle.as_mut(),
+        &mut observers,
+    )?;
+    drop(observers);
     let wall = started.elapsed().as_secs_f64();
     if let Some(l) = &logger {
         l.flush()?;

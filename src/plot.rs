@@ -127,45 +127,37 @@ pub fn histogram_png(
             .margin(16)
             .x_label_area_size(48)
             .y_label_area_size(72);
+        // The two axes have different coordinate types, so one body serves both as a macro.
+        macro_rules! draw_bars {
+            ($chart:expr, $y_desc:expr, $floor:expr) => {{
+                let chart = &mut $chart;
+                chart
+                    .configure_mesh()
+                    .x_desc(x_label)
+                    .y_desc($y_desc)
+                    .x_label_formatter(&tick)
+                    .y_label_formatter(&tick)
+                    .y_labels(8)
+                    .label_style((FONT, 14))
+                    .draw()?;
+                for (k, s) in series.iter().enumerate() {
+                    chart
+                        .draw_series(bars(k, $floor))?
+                        .label(s.label)
+                        .legend(legend_box(s.color));
+                }
+                legend(chart)
+            }};
+        }
         if log_y {
             let mut chart = b.build_cartesian_2d(
                 lo..hi,
                 (LOG_FLOOR_PCT..(y_max * 2.0).max(LOG_FLOOR_PCT * 10.0)).log_scale(),
             )?;
-            chart
-                .configure_mesh()
-                .x_desc(x_label)
-                .y_desc("share of frames [%] (log)")
-                .x_label_formatter(&tick)
-                .y_label_formatter(&tick)
-                .y_labels(8)
-                .label_style((FONT, 14))
-                .draw()?;
-            for (k, s) in series.iter().enumerate() {
-                chart
-                    .draw_series(bars(k, LOG_FLOOR_PCT))?
-                    .label(s.label)
-                    .legend(legend_box(s.color));
-            }
-            legend(&mut chart)
+            draw_bars!(chart, "share of frames [%] (log)", LOG_FLOOR_PCT)
         } else {
             let mut chart = b.build_cartesian_2d(lo..hi, 0.0..(y_max * 1.05).max(1e-9))?;
-            chart
-                .configure_mesh()
-                .x_desc(x_label)
-                .y_desc("share of frames [%]")
-                .x_label_formatter(&tick)
-                .y_label_formatter(&tick)
-                .y_labels(8)
-                .label_style((FONT, 14))
-                .draw()?;
-            for (k, s) in series.iter().enumerate() {
-                chart
-                    .draw_series(bars(k, 0.0))?
-                    .label(s.label)
-                    .legend(legend_box(s.color));
-            }
-            legend(&mut chart)
+            draw_bars!(chart, "share of frames [%]", 0.0)
         }
     })
 }

@@ -136,6 +136,16 @@ pub fn read(dirs: &[PathBuf]) -> Result<Report, ReportError> {
     })
 }
 
+/// The outcome shares of `outcomes_<configuration>.png`, bottom to top, with their colours.
+type OutcomeLayer = (&'static str, fn(&Summary) -> f64, [u8; 3]);
+const OUTCOME_LAYERS: [OutcomeLayer; 5] = [
+    ("success", |s| s.success, [44, 160, 44]),
+    ("collision", |s| s.collision_rate, [214, 39, 40]),
+    ("out of route", |s| s.out_of_route, [255, 127, 14]),
+    ("timeout", |s| s.timeout, [148, 103, 189]),
+    ("error", |s| s.error, [127, 127, 127]),
+];
+
 fn pct(v: f64) -> String {
     format!("{:.2}", 100.0 * v)
 }
@@ -265,49 +275,26 @@ impl Report {
         let mut written = Vec::new();
         for (label, by) in &self.by_category {
             let groups: Vec<String> = by.keys().cloned().collect();
-            let layer = |f: &dyn Fn(&Summary) -> f64| -> Vec<f64> {
-                by.values().map(|s| 100.0 * f(s)).collect()
-            };
-            let collision = layer(&|s| s.collision_rate);
-            let (success, oor, timeout, error) = (
-                layer(&|s| s.success),
-                layer(&|s| s.out_of_route),
-                layer(&|s| s.timeout),
-                layer(&|s| s.error),
-            );
+            let values: Vec<Vec<f64>> = OUTCOME_LAYERS
+                .iter()
+                .map(|(_, f, _)| by.values().map(|s| 100.0 * f(s)).collect())
+                .collect();
+            let layers: Vec<Stack<'_>> = OUTCOME_LAYERS
+                .iter()
+                .zip(&values)
+                .map(|((label, _, color), values)| Stack {
+                    label,
+                    values,
+                    color: *color,
+                })
+                .collect();
             let p = dir.join(format!("outcomes_{label}.png"));
             stacked_bars_png(
                 &p,
                 &format!("{label}: outcomes by category"),
                 "share of episodes [%]",
                 &groups,
-                &[
-                    Stack {
-                        label: "success",
-                        values: &success,
-                        color: [44, 160, 44],
-                    },
-                    Stack {
-                        label: "collision",
-                        values: &collision,
-                        color: [214, 39, 40],
-                    },
-                    Stack {
-                        label: "out of route",
-                        values: &oor,
-                        color: [255, 127, 14],
-                    },
-                    Stack {
-                        label: "timeout",
-                        values: &timeout,
-                        color: [148, 103, 189],
-                    },
-                    Stack {
-                        label: "error",
-                        values: &error,
-                        color: [127, 127, 127],
-                    },
-                ],
+                &layers,
             )?;
             written.push(p);
         }
