@@ -151,9 +151,14 @@ pub struct EvalArgs {
 
 #[derive(Debug, Args)]
 pub struct TrainArgs {
-    /// The dataset folder (made by `collect`; its curated episodes are trained on).
-    #[arg(long)]
-    data: PathBuf,
+    /// The dataset folder (made by `collect`; its curated episodes are trained on), or several,
+    /// comma-separated, trained on as one set (e.g. expert data and a supervised collection).
+    #[arg(long, value_delimiter = ',', required = true)]
+    data: Vec<PathBuf>,
+    /// With several --data: the share of the training samples drawn from each, comma-separated
+    /// (e.g. 0.5,0.5) [default: uniform over all frames].
+    #[arg(long, value_delimiter = ',')]
+    data_shares: Vec<f64>,
     /// Model preset: paper (768 px, ~15M parameters, for a GPU), small (the CPU model) or tiny.
     #[arg(long, default_value = "small")]
     preset: crate::model::ModelPreset,
@@ -189,6 +194,13 @@ pub struct TrainArgs {
     /// bf16 autocast (CUDA only).
     #[arg(long)]
     bf16: bool,
+    /// Fine-tune: start this new run from the weights of the model in this folder (same
+    /// preset) instead of a seeded initialization; a fresh optimizer and schedule.
+    #[arg(long, value_name = "MODEL_DIR", conflicts_with = "resume")]
+    init_from: Option<PathBuf>,
+    /// The schedule's peak learning rate [default: the paper's 5e-4].
+    #[arg(long, conflicts_with = "resume")]
+    peak_lr: Option<f64>,
     /// A checkpoint (and a validation loss) every N steps: what a kill can cost at most.
     #[arg(long, default_value_t = 250)]
     checkpoint_every: u64,
@@ -303,8 +315,18 @@ pub struct CollectArgs {
     /// Explore (DART): execute the expert's control plus Ornstein-Uhlenbeck noise (0.3 m/s^2 and
     /// 0.01 1/m, 1 s correlation) and record the expert's own control as the action, so the data
     /// show recoveries from drifts. Recorded in `executed_*`.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "supervise")]
     explore: bool,
+    /// Supervised (HG-DAgger): the learned planner in this model folder drives, the expert
+    /// plans alongside and is recorded as the action, and it takes the wheel for 1 s whenever
+    /// the planner brakes more than 1 m/s^2 less than it would or steers more than 0.03 1/m
+    /// apart. The data show the planner's own mistakes with the expert's recoveries. Recorded
+    /// in `executed_*`.
+    #[arg(long, value_name = "MODEL_DIR")]
+    supervise: Option<PathBuf>,
+    /// With --supervise: Euler steps per plan of the learner.
+    #[arg(long, default_value_t = 1, requires = "supervise")]
+    supervise_nfe: usize,
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Internal: run as worker I of --jobs (started by the coordinator).
@@ -1449,6 +1471,21 @@ fn collect(args: CollectArgs) -> Result<()> {
         exploration: args
             .explore
             .then(crate::planner::explore::Exploration::default),
+        supervision: match &args.supervise {
+            Some(dir) => {
+                let model = std::path::absolute(dir).context("the --supervise folder")?;
+                let loaded = crate::model::LoadedModel::load(&model, tch::Device::Cpu)
+                    .with_context(|| format!("loading the planner in {}", model.display()))?;
+                crate::model::Solver::Euler.steps_for(args.supervise_nfe)?;
+                Some(c::Supervision {
+                    model,
+                    model_sha256: loaded.weights_sha256,
+                    nfe: args.supervise_nfe,
+                    takeover: crate::planner::supervise::Takeover::default(),
+                })
+            }
+            None => None,
+        },
     };
     let exe = std::env::current_exe()?;
     let target = match (args.episodes, args.frames) {
@@ -1676,6 +1713,9 @@ fn train(a: TrainArgs) -> Result<()> {
         bf16: a.bf16,
         checkpoint_every: a.checkpoint_every,
         stop_at: a.stop_at,
+        init_from: a.init_from,
+        peak_lr: a.peak_lr,
+        data_shares: a.data_shares,
     };
     let stop = std::sync::atomic::AtomicBool::new(false);
     let bar = progress(0, "train");

@@ -9,7 +9,8 @@ use crate::model::{ModelConfig, ModelPreset};
 
 #[derive(Debug, Clone)]
 pub struct TrainOptions {
-    pub data: PathBuf,
+    /// One or more datasets made by `collect`, trained on as one set.
+    pub data: Vec<PathBuf>,
     pub out: PathBuf,
     pub preset: ModelPreset,
     /// The run's total steps (`None`: the default, or the resumed run's own).
@@ -24,6 +25,12 @@ pub struct TrainOptions {
     pub checkpoint_every: u64,
     /// Stop with a checkpoint after this step, on the schedule of all `steps`.
     pub stop_at: Option<u64>,
+    /// The share of each dataset in the training samples (empty: uniform over all frames).
+    pub data_shares: Vec<f64>,
+    /// Fine-tune: start a new run from this model's weights (same preset).
+    pub init_from: Option<PathBuf>,
+    /// The schedule's peak learning rate (`None`: the paper's 5e-4).
+    pub peak_lr: Option<f64>,
 }
 
 /// What a finished (or stopped) run reports.
@@ -92,9 +99,53 @@ pub fn train(
             if let Some(s) = o.steps {
                 cfg.steps = s;
             }
-            Trainer::new(&o.out, ModelConfig::preset(o.preset), cfg, o.device)?
+            cfg.data_shares = o.data_shares.clone();
+            if let Some(lr) = o.peak_lr {
+                if !(lr.is_finite() && lr > 0.0) {
+                    bail!("--peak-lr {lr}: a learning rate is a positive number");
+                }
+                cfg.peak_lr = lr;
+            }
+            let init = match &o.init_from {
+                Some(dir) => {
+                    let loaded = crate::model::LoadedModel::load(dir, tch::Device::Cpu)
+                        .with_context(|| format!("--init-from {}", dir.display()))?;
+                    if loaded.model.config.preset != o.preset {
+                        bail!(
+                            "--init-from {}: that model is the {} preset, not {}",
+                            dir.display(),
+                            loaded.model.config.preset.as_str(),
+                            o.preset.as_str()
+                        );
+                    }
+                    cfg.init_from = Some(crate::model::train::InitFrom {
+                        model: dir.display().to_string(),
+                        weights_sha256: loaded.weights_sha256,
+                    });
+                    Some(dir.join("model.safetensors"))
+                }
+                None => None,
+            };
+            let mut t = Trainer::new(&o.out, ModelConfig::preset(o.preset), cfg, o.device)?;
+            if let Some(weights) = init {
+                crate::model::load_weights(&mut t.vs, &weights)?;
+            }
+            t
         }
     };
+    if o.resume && existing.is_some() {
+        if o.init_from.is_some() || o.peak_lr.is_some() {
+            bail!("--init-from and --peak-lr start a run; a resumed run keeps its own");
+        }
+        if trainer.state.config.data_shares != o.data_shares {
+            bail!(
+                "--data-shares {:?}: the run in {} draws {:?}; resume it with the same shares",
+                o.data_shares,
+                o.out.display(),
+                trainer.state.config.data_shares
+            );
+        }
+    }
     let mc = &trainer.model.config;
     let spec = RasterSpec {
         size_px: mc.raster_px as usize,
@@ -102,6 +153,7 @@ pub fn train(
     };
     let mut loader = Loader::open(
         &o.data,
+        &o.data_shares,
         root,
         spec,
         mc.norm,
@@ -114,7 +166,10 @@ pub fn train(
             })
         },
     )
-    .with_context(|| format!("reading the training set in {}", o.data.display()))?;
+    .with_context(|| {
+        let dirs: Vec<String> = o.data.iter().map(|d| d.display().to_string()).collect();
+        format!("reading the training set in {}", dirs.join(","))
+    })?;
     trainer.run_until(&mut loader, stop, o.stop_at, &mut |p| {
         on(TrainEvent::Step(p))
     })?;

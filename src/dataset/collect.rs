@@ -66,6 +66,23 @@ pub struct Settings {
     /// Exploration noise on the executed controls (the expert's own stay the labels).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub exploration: Option<crate::planner::explore::Exploration>,
+    /// A learned planner drives under the expert's supervision (HG-DAgger); the expert's
+    /// controls stay the labels.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub supervision: Option<Supervision>,
+}
+
+/// The learner of a supervised collection.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Supervision {
+    /// The model folder (config.json + model.safetensors).
+    pub model: PathBuf,
+    /// Its SHA-256, so that a resumed collection cannot switch learners halfway.
+    pub model_sha256: String,
+    /// Euler steps per plan.
+    pub nfe: usize,
+    pub takeover: crate::planner::supervise::Takeover,
 }
 
 impl From<crate::pool::PoolError> for CollectError {
@@ -267,6 +284,21 @@ pub fn worker(
     let done = scan(out)?;
     let mut vehicle = crate::vehicle::by_kind(settings.vehicle, &settings.dynamics)
         .map_err(|e| CollectError::Settings(e.to_string()))?;
+    // The learner loads once per worker; `begin_episode` resets it for each attempt.
+    let mut supervised = match &settings.supervision {
+        Some(s) => Some(crate::planner::supervise::Supervised::new(
+            crate::planner::flow::FlowPlanner::load(
+                &s.model,
+                tch::Device::Cpu,
+                crate::model::Solver::Euler,
+                s.nfe,
+            )
+            .map_err(|e| CollectError::Settings(format!("{}: {e}", s.model.display())))?,
+            crate::planner::Expert::default(),
+            s.takeover,
+        )),
+        None => None,
+    };
     let mut loaded: HashMap<usize, LoadedScenario> = HashMap::new();
     let (mut eps, mut atts): (Vec<Episode>, Vec<Attempt>) = (Vec::new(), Vec::new());
     let (mut steps, mut started) = (0u64, std::time::Instant::now());
@@ -324,19 +356,28 @@ pub fn worker(
                         obstacle: d.obstacle(ls),
                         ..d.ic.clone()
                     };
-                    let mut expert: Box<dyn crate::sim::Driver> = match settings.exploration {
-                        Some(e) => Box::new(crate::planner::explore::Exploring::new(
-                            crate::planner::Expert::default(),
-                            e,
-                            d.obstacle_seed ^ 0xE5_97_10_8E,
-                        )),
-                        None => Box::new(crate::planner::Expert::default()),
-                    };
+                    let mut owned: Box<dyn crate::sim::Driver>;
+                    let driver: &mut dyn crate::sim::Driver =
+                        match (settings.exploration, supervised.as_mut()) {
+                            (_, Some(s)) => s,
+                            (Some(e), None) => {
+                                owned = Box::new(crate::planner::explore::Exploring::new(
+                                    crate::planner::Expert::default(),
+                                    e,
+                                    d.obstacle_seed ^ 0xE5_97_10_8E,
+                                ));
+                                owned.as_mut()
+                            }
+                            (None, None) => {
+                                owned = Box::new(crate::planner::Expert::default());
+                                owned.as_mut()
+                            }
+                        };
                     let summary = ls.run_ic(
                         rt,
                         &ic,
                         &route,
-                        expert.as_mut(),
+                        driver,
                         vehicle.as_mut(),
                         &mut [&mut recorder],
                     );

@@ -58,6 +58,9 @@ struct Shared {
     episodes: Vec<EpisodeData>,
     layers: Vec<StaticLayers>,
     train: Vec<(u32, u32)>,
+    /// With dataset shares: each dataset's run of `train` (they are contiguous) and the
+    /// cumulative share up to it. Without, samples are uniform over all training frames.
+    mix: Option<Vec<(std::ops::Range<usize>, f64)>>,
     val: Vec<(u32, u32)>,
     spec: RasterSpec,
     norm: ControlNorm,
@@ -116,7 +119,17 @@ impl Shared {
         let mut rng = SplitMix64::new(self.seed ^ step.wrapping_mul(0xD1B5_4A32_D192_ED03));
         (0..batch)
             .map(|_| {
-                let i = rng.below(self.train.len());
+                let i = match &self.mix {
+                    None => rng.below(self.train.len()),
+                    Some(mix) => {
+                        let u = rng.unit();
+                        let (run, _) = mix
+                            .iter()
+                            .find(|(_, cum)| u < *cum)
+                            .unwrap_or(&mix[mix.len() - 1]);
+                        run.start + rng.below(run.len())
+                    }
+                };
                 (self.train[i], Some(rng.next_u64()))
             })
             .collect()
@@ -149,7 +162,7 @@ pub fn render_frame(
 /// A dataset ready to train on.
 #[derive(Debug)]
 pub struct Loader {
-    dir: PathBuf,
+    dirs: Vec<PathBuf>,
     shared: Arc<Shared>,
     workers: usize,
     /// Started on the first training batch, from that step on.
@@ -182,10 +195,14 @@ impl Drop for Prefetch {
 }
 
 impl Loader {
-    /// Reads the curated episodes of the dataset in `dir` for rasters of `spec`. `progress`
-    /// gets (shards read, shards).
+    /// Reads the curated episodes of the datasets in `dirs` (one or more `collect` folders,
+    /// trained on as one set) for rasters of `spec`. Training samples are uniform over all
+    /// frames, or, with `shares` (one per dataset), drawn from each dataset in that share.
+    /// `progress` gets (shards read, shards).
+    #[allow(clippy::too_many_arguments)]
     pub fn open(
-        dir: &Path,
+        dirs: &[PathBuf],
+        shares: &[f64],
         root: &Path,
         spec: RasterSpec,
         norm: ControlNorm,
@@ -193,24 +210,35 @@ impl Loader {
         workers: usize,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Self, LoaderError> {
-        let manifest = Manifest::load(dir)?;
-        let kept: std::collections::BTreeSet<u64> =
-            manifest.curation.kept.iter().copied().collect();
-        let mut shards: Vec<String> = manifest
-            .episodes
-            .iter()
-            .filter(|(e, _)| kept.contains(&e.info.attempt))
-            .map(|(_, s)| s.clone())
-            .collect();
-        shards.sort();
-        shards.dedup();
+        let Some(first_dir) = dirs.first() else {
+            return Err(LoaderError::Data {
+                dir: PathBuf::new(),
+                cause: "no dataset folder given".to_owned(),
+            });
+        };
+        let mut listed = Vec::new();
+        for (di, dir) in dirs.iter().enumerate() {
+            let manifest = Manifest::load(dir)?;
+            let kept: std::collections::BTreeSet<u64> =
+                manifest.curation.kept.iter().copied().collect();
+            let mut shards: Vec<String> = manifest
+                .episodes
+                .iter()
+                .filter(|(e, _)| kept.contains(&e.info.attempt))
+                .map(|(_, s)| s.clone())
+                .collect();
+            shards.sort();
+            shards.dedup();
+            listed.extend(shards.into_iter().map(|s| (di, s, kept.clone())));
+        }
         let mut maps: HashMap<String, Map> = HashMap::new();
         let mut layer_keys: HashMap<(String, Vec<String>), usize> = HashMap::new();
         let mut layers = Vec::new();
         let mut episodes = Vec::new();
         let reach = spec.extent_m() * std::f64::consts::FRAC_1_SQRT_2 + 20.0;
-        for (i, s) in shards.iter().enumerate() {
-            progress(i, shards.len());
+        for (i, (di, s, kept)) in listed.iter().enumerate() {
+            progress(i, listed.len());
+            let dir = &dirs[*di];
             for ep in shard::read_episodes(&dir.join(s))? {
                 if !kept.contains(&ep.info.attempt) || ep.frames.is_empty() {
                     continue;
@@ -255,7 +283,7 @@ impl Loader {
                     })
                     .collect();
                 episodes.push((
-                    ep.info.attempt,
+                    (*di, ep.info.attempt),
                     EpisodeData {
                         layers: li,
                         frames,
@@ -264,11 +292,18 @@ impl Loader {
                 ));
             }
         }
-        progress(shards.len(), shards.len());
+        progress(listed.len(), listed.len());
         episodes.sort_by_key(|(a, _)| *a);
         let (mut train, mut val) = (Vec::new(), Vec::new());
-        for (i, (attempt, ep)) in episodes.iter().enumerate() {
-            let to = if SplitMix64::new(*attempt ^ 0x05ee_d0f7_a1a1)
+        let mut runs = vec![0..0; dirs.len()];
+        for (i, ((di, attempt), ep)) in episodes.iter().enumerate() {
+            if runs[*di].is_empty() {
+                runs[*di] = train.len()..train.len();
+            }
+            // The first dataset's split is the one it has alone; the others' attempts are
+            // mixed with their position so that equal attempt numbers split independently.
+            let key = attempt ^ (*di as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+            let to = if SplitMix64::new(key ^ 0x05ee_d0f7_a1a1)
                 .next_u64()
                 .is_multiple_of(VAL_EVERY)
             {
@@ -277,10 +312,44 @@ impl Loader {
                 &mut train
             };
             to.extend((0..ep.frames.len() as u32).map(|f| (i as u32, f)));
+            runs[*di].end = train.len();
         }
+        let mix = if shares.is_empty() {
+            None
+        } else {
+            if shares.len() != dirs.len()
+                || shares.iter().any(|w| !(w.is_finite() && *w >= 0.0))
+                || shares.iter().sum::<f64>() <= 0.0
+            {
+                return Err(LoaderError::Data {
+                    dir: first_dir.to_owned(),
+                    cause: format!(
+                        "dataset shares {shares:?}: give one non-negative share per dataset ({}), not all 0",
+                        dirs.len()
+                    ),
+                });
+            }
+            let total: f64 = shares.iter().sum();
+            let mut cum = 0.0;
+            let mut mix = Vec::new();
+            for (di, (run, w)) in runs.iter().zip(shares).enumerate() {
+                if *w == 0.0 {
+                    continue;
+                }
+                if run.is_empty() {
+                    return Err(LoaderError::Data {
+                        dir: dirs[di].clone(),
+                        cause: format!("share {w} but no curated training frames"),
+                    });
+                }
+                cum += w / total;
+                mix.push((run.clone(), cum));
+            }
+            Some(mix)
+        };
         if train.is_empty() {
             return Err(LoaderError::Data {
-                dir: dir.to_owned(),
+                dir: first_dir.to_owned(),
                 cause: "no curated frames to train on".to_owned(),
             });
         }
@@ -289,11 +358,12 @@ impl Loader {
             val.extend((0..episodes[0].1.frames.len() as u32).map(|f| (0, f)));
         }
         Ok(Self {
-            dir: dir.to_owned(),
+            dirs: dirs.to_vec(),
             shared: Arc::new(Shared {
                 episodes: episodes.into_iter().map(|(_, e)| e).collect(),
                 layers,
                 train,
+                mix,
                 val,
                 spec,
                 norm,
@@ -402,7 +472,8 @@ impl BatchSource for Loader {
     }
 
     fn describe(&self) -> String {
-        self.dir.display().to_string()
+        let dirs: Vec<String> = self.dirs.iter().map(|d| d.display().to_string()).collect();
+        dirs.join(",")
     }
 
     fn frames(&self) -> (u64, u64) {

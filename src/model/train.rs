@@ -41,6 +41,21 @@ pub struct TrainConfig {
     pub keep_every: u64,
     /// bf16 autocast (CUDA only).
     pub bf16: bool,
+    /// Fine-tuning: the run started from these weights, not from the seeded initialization.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub init_from: Option<InitFrom>,
+    /// The share of each dataset in the samples, in `--data` order (empty: uniform over all
+    /// frames).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub data_shares: Vec<f64>,
+}
+
+/// The model a fine-tuning run started from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitFrom {
+    pub model: String,
+    pub weights_sha256: String,
 }
 
 impl Default for TrainConfig {
@@ -60,6 +75,8 @@ impl Default for TrainConfig {
             checkpoint_every: 500,
             keep_every: 2_500,
             bf16: false,
+            init_from: None,
+            data_shares: Vec::new(),
         }
     }
 }

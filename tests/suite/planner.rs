@@ -84,7 +84,8 @@ fn the_loader_draws_a_recorded_frame_byte_for_byte_as_the_planner_saw_it_live() 
         m_per_px: cfg.m_per_px,
     };
     let loader = Loader::open(
-        &data,
+        std::slice::from_ref(&data),
+        &[],
         &root(),
         spec,
         ControlNorm::default(),
@@ -314,4 +315,131 @@ fn an_exploring_collection_executes_noisy_controls_and_records_the_experts_own()
         .fold(0.0, f64::max);
     // 0.01 1/m stationary: beyond 5 sigma (or the clamp) would be a wrong noise.
     assert!(worst < 0.05, "{worst}");
+}
+
+#[test]
+fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_expert_data() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let supervised = tmp.path().join("supervised");
+    let status = Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args([
+            "collect",
+            "--episodes",
+            "1",
+            "--jobs",
+            "1",
+            "--category",
+            "street",
+            "--supervise",
+            "models/flow_small",
+            "--seed",
+            "4",
+            "--out",
+        ])
+        .arg(&supervised)
+        .current_dir(root())
+        .stderr(Stdio::null())
+        .status()
+        .expect("flowsim collect");
+    assert!(status.success());
+    let settings: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(supervised.join("collect.json")).expect("collect.json"),
+    )
+    .expect("json");
+    let shipped =
+        flowsim::model::LoadedModel::load(&root().join("models/flow_small"), tch::Device::Cpu)
+            .expect("the shipped model");
+    assert_eq!(
+        settings["supervision"]["model_sha256"],
+        shipped.weights_sha256.as_str()
+    );
+    let m = Manifest::load(&supervised).expect("manifest");
+    let ep = &flowsim::dataset::shard::read_episodes(&supervised.join(&m.episodes[0].1))
+        .expect("shard")[0];
+    // The planner drives wherever it agrees with the expert: there its control, not the
+    // expert's label, is executed.
+    let learner_driven = ep.frames.iter().filter(|f| f.executed != f.action).count();
+    assert!(
+        learner_driven * 2 > ep.frames.len(),
+        "the planner drove {learner_driven} of {} frames",
+        ep.frames.len()
+    );
+
+    let expert = tmp.path().join("expert");
+    collect_one(&expert);
+    let init = tmp.path().join("init");
+    untrained(&init, ModelPreset::Tiny);
+    let out = tmp.path().join("tuned");
+    let data = format!("{},{}", expert.display(), supervised.display());
+    let tune = |out: &Path, extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_flowsim"))
+            .args([
+                "train",
+                "--preset",
+                "tiny",
+                "--batch",
+                "4",
+                "--threads",
+                "1",
+            ])
+            .args(["--data", &data, "--steps", "2", "--out"])
+            .arg(out)
+            .args(extra)
+            .current_dir(root())
+            .output()
+            .expect("flowsim train")
+    };
+    let init_arg = init.display().to_string();
+    let ok = tune(
+        &out,
+        &[
+            "--init-from",
+            &init_arg,
+            "--peak-lr",
+            "1e-12",
+            "--data-shares",
+            "0.25,0.75",
+        ],
+    );
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let cfg: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("config.json")).expect("config.json"),
+    )
+    .expect("json");
+    let from = flowsim::model::LoadedModel::load(&init, tch::Device::Cpu).expect("init");
+    let train = &cfg["train"]["config"];
+    assert_eq!(
+        train["init_from"]["weights_sha256"],
+        from.weights_sha256.as_str()
+    );
+    assert_eq!(train["data_shares"], serde_json::json!([0.25, 0.75]));
+    assert_eq!(cfg["train"]["data"], data.as_str());
+    // At a learning rate of 1e-12 the weights are still the initial model's.
+    let tuned = flowsim::model::LoadedModel::load(&out, tch::Device::Cpu).expect("tuned");
+    let (a, b) = (from.vs.variables(), tuned.vs.variables());
+    assert_eq!(a.len(), b.len());
+    for (name, t) in &a {
+        let d = (t - &b[name]).abs().max().double_value(&[]);
+        assert!(d < 1e-6, "{name} moved by {d}");
+    }
+
+    let bad = tune(&tmp.path().join("bad"), &["--data-shares", "1"]);
+    assert!(!bad.status.success());
+    assert!(
+        String::from_utf8_lossy(&bad.stderr).contains("dataset shares [1.0]"),
+        "{}",
+        String::from_utf8_lossy(&bad.stderr)
+    );
+    let small = root().join("models/flow_small").display().to_string();
+    let wrong = tune(&tmp.path().join("wrong"), &["--init-from", &small]);
+    assert!(!wrong.status.success());
+    assert!(
+        String::from_utf8_lossy(&wrong.stderr).contains("small preset, not tiny"),
+        "{}",
+        String::from_utf8_lossy(&wrong.stderr)
+    );
 }
