@@ -1,7 +1,7 @@
 //! Where the native parts live at run time: the project venv, its site-packages, SUMO_HOME and
 //! the SUMO command-line tools. Nothing here needs an exported variable: the venv is found from
 //! `FLOWSIM_VENV`, else the repository that holds the running binary, else the checkout the
-//! binary was built from.
+//! current directory is in, else the checkout the binary was built from.
 use std::path::{Path, PathBuf};
 
 /// The fix every "missing part" message names.
@@ -89,6 +89,15 @@ fn venv_candidate() -> PathBuf {
     {
         return root.join(".venv");
     }
+    // A binary in a target directory shared between checkouts (tools/env.sh's cache) may have
+    // been built from another checkout: the one the user runs it in comes first.
+    if let Some(root) = std::env::current_dir()
+        .ok()
+        .as_deref()
+        .and_then(repo_root_at_or_above)
+    {
+        return root.join(".venv");
+    }
     repo_root().join(".venv")
 }
 
@@ -99,8 +108,12 @@ pub fn repo_root() -> PathBuf {
 
 /// The nearest folder above `path` that holds flowsim's Cargo.toml and a `tools/setup`.
 fn repo_root_above(path: &Path) -> Option<PathBuf> {
+    path.parent().and_then(repo_root_at_or_above)
+}
+
+/// `path` itself or the nearest folder above it that is a flowsim checkout.
+fn repo_root_at_or_above(path: &Path) -> Option<PathBuf> {
     path.ancestors()
-        .skip(1)
         .find(|dir| dir.join("Cargo.toml").is_file() && dir.join("tools").join("setup").is_file())
         .map(Path::to_path_buf)
 }
@@ -116,4 +129,29 @@ pub fn peak_rss_mib() -> f64 {
                 .and_then(|kb| kb.parse::<f64>().ok())
         })
         .map_or(0.0, |kb| kb / 1024.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_checkout_is_found_from_inside_it_and_nothing_outside_one() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let repo = tmp.path().join("clone");
+        std::fs::create_dir_all(repo.join("tools")).expect("mkdir");
+        std::fs::create_dir_all(repo.join("src/model")).expect("mkdir");
+        std::fs::write(repo.join("Cargo.toml"), "").expect("write");
+        std::fs::write(repo.join("tools/setup"), "").expect("write");
+        assert_eq!(repo_root_at_or_above(&repo), Some(repo.clone()));
+        assert_eq!(
+            repo_root_at_or_above(&repo.join("src/model")),
+            Some(repo.clone())
+        );
+        assert_eq!(
+            repo_root_above(&repo.join("tools/setup")),
+            Some(repo.clone())
+        );
+        assert_eq!(repo_root_at_or_above(tmp.path()), None);
+    }
 }
