@@ -216,7 +216,7 @@ impl Loader {
                 cause: "no dataset folder given".to_owned(),
             });
         };
-        let mut listed = Vec::new();
+        let (mut listed, mut kept_by_dir) = (Vec::new(), Vec::new());
         for (di, dir) in dirs.iter().enumerate() {
             let manifest = Manifest::load(dir)?;
             let kept: std::collections::BTreeSet<u64> =
@@ -229,16 +229,17 @@ impl Loader {
                 .collect();
             shards.sort();
             shards.dedup();
-            listed.extend(shards.into_iter().map(|s| (di, s, kept.clone())));
+            listed.extend(shards.into_iter().map(|s| (di, s)));
+            kept_by_dir.push(kept);
         }
         let mut maps: HashMap<String, Map> = HashMap::new();
         let mut layer_keys: HashMap<(String, Vec<String>), usize> = HashMap::new();
         let mut layers = Vec::new();
         let mut episodes = Vec::new();
         let reach = spec.extent_m() * std::f64::consts::FRAC_1_SQRT_2 + 20.0;
-        for (i, (di, s, kept)) in listed.iter().enumerate() {
+        for (i, (di, s)) in listed.iter().enumerate() {
             progress(i, listed.len());
-            let dir = &dirs[*di];
+            let (dir, kept) = (&dirs[*di], &kept_by_dir[*di]);
             for ep in shard::read_episodes(&dir.join(s))? {
                 if !kept.contains(&ep.info.attempt) || ep.frames.is_empty() {
                     continue;

@@ -44,9 +44,6 @@ pub struct Supervised<L, E> {
     pub expert: E,
     pub cfg: Takeover,
     hold_left: u32,
-    /// Steps the expert drove and steps in all, this episode.
-    pub expert_steps: u64,
-    pub steps: u64,
 }
 
 impl<L: Driver, E: Driver> Supervised<L, E> {
@@ -56,8 +53,6 @@ impl<L: Driver, E: Driver> Supervised<L, E> {
             expert,
             cfg,
             hold_left: 0,
-            expert_steps: 0,
-            steps: 0,
         }
     }
 
@@ -68,12 +63,10 @@ impl<L: Driver, E: Driver> Supervised<L, E> {
         if disagrees {
             self.hold_left = self.cfg.hold_steps.max(1);
         }
-        self.steps += 1;
         if self.hold_left == 0 {
             return false;
         }
         self.hold_left -= 1;
-        self.expert_steps += 1;
         true
     }
 }
@@ -85,8 +78,6 @@ impl<L: Driver, E: Driver> Driver for Supervised<L, E> {
 
     fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
         self.hold_left = 0;
-        self.expert_steps = 0;
-        self.steps = 0;
         self.expert.begin_episode(start)?;
         self.learner.begin_episode(start)
     }
@@ -158,7 +149,6 @@ mod tests {
             })
             .collect();
         assert_eq!(drives, [false, true, true, true, false, false, false]);
-        assert_eq!((s.expert_steps, s.steps), (3, 7));
         // A new disagreement while the expert holds restarts the hold.
         let mut s = Supervised::new(Unused, Unused, cfg);
         let drives: Vec<bool> = [0.0, -2.5, 0.0, -2.5, -2.5, -2.5, -2.5]

@@ -25,27 +25,32 @@ fn untrained(dir: &Path, preset: ModelPreset) {
     flowsim::model::save(dir, &vs, &cfg).expect("save");
 }
 
-/// One small collected dataset (one roundabout episode) in `out`.
-fn collect_one(out: &Path) {
+/// `flowsim collect --episodes 1 --jobs 1` into `out` with `extra`, which must succeed.
+fn collect(out: &Path, extra: &[&str]) {
     let status = Command::new(env!("CARGO_BIN_EXE_flowsim"))
-        .args([
-            "collect",
-            "--episodes",
-            "1",
-            "--jobs",
-            "1",
-            "--category",
-            "roundabout",
-            "--seed",
-            "11",
-            "--out",
-        ])
+        .args(["collect", "--episodes", "1", "--jobs", "1"])
+        .args(extra)
+        .arg("--out")
         .arg(out)
         .current_dir(root())
         .stderr(Stdio::null())
         .status()
         .expect("flowsim collect");
     assert!(status.success());
+}
+
+/// One small collected dataset (one roundabout episode) in `out`.
+fn collect_one(out: &Path) {
+    collect(out, &["--category", "roundabout", "--seed", "11"]);
+}
+
+/// The one episode of a dataset collected by [`collect`].
+fn first_episode(out: &Path) -> flowsim::dataset::Episode {
+    let m = Manifest::load(out).expect("manifest");
+    let shard = out.join(&m.episodes[0].1);
+    flowsim::dataset::shard::read_episodes(&shard)
+        .expect("shard")
+        .swap_remove(0)
 }
 
 /// The expert drives; the planner only draws its raster each step.
@@ -275,29 +280,8 @@ fn training_killed_with_sigkill_resumes_to_the_same_loss_curve() {
 fn an_exploring_collection_executes_noisy_controls_and_records_the_experts_own() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let out = tmp.path().join("data");
-    let status = Command::new(env!("CARGO_BIN_EXE_flowsim"))
-        .args([
-            "collect",
-            "--episodes",
-            "1",
-            "--jobs",
-            "1",
-            "--category",
-            "street",
-            "--explore",
-            "--seed",
-            "4",
-            "--out",
-        ])
-        .arg(&out)
-        .current_dir(root())
-        .stderr(Stdio::null())
-        .status()
-        .expect("flowsim collect");
-    assert!(status.success());
-    let m = Manifest::load(&out).expect("manifest");
-    let shard = out.join(&m.episodes[0].1);
-    let ep = &flowsim::dataset::shard::read_episodes(&shard).expect("shard")[0];
+    collect(&out, &["--category", "street", "--explore", "--seed", "4"]);
+    let ep = &first_episode(&out);
     let differ = ep
         .frames
         .iter()
@@ -321,27 +305,17 @@ fn an_exploring_collection_executes_noisy_controls_and_records_the_experts_own()
 fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_expert_data() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let supervised = tmp.path().join("supervised");
-    let status = Command::new(env!("CARGO_BIN_EXE_flowsim"))
-        .args([
-            "collect",
-            "--episodes",
-            "1",
-            "--jobs",
-            "1",
+    collect(
+        &supervised,
+        &[
             "--category",
             "street",
             "--supervise",
             "models/flow_small",
             "--seed",
             "4",
-            "--out",
-        ])
-        .arg(&supervised)
-        .current_dir(root())
-        .stderr(Stdio::null())
-        .status()
-        .expect("flowsim collect");
-    assert!(status.success());
+        ],
+    );
     let settings: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(supervised.join("collect.json")).expect("collect.json"),
     )
@@ -353,9 +327,7 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
         settings["supervision"]["model_sha256"],
         shipped.weights_sha256.as_str()
     );
-    let m = Manifest::load(&supervised).expect("manifest");
-    let ep = &flowsim::dataset::shard::read_episodes(&supervised.join(&m.episodes[0].1))
-        .expect("shard")[0];
+    let ep = &first_episode(&supervised);
     // The planner drives wherever it agrees with the expert: there its control, not the
     // expert's label, is executed.
     let learner_driven = ep.frames.iter().filter(|f| f.executed != f.action).count();
@@ -372,20 +344,8 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
     let out = tmp.path().join("tuned");
     let data = format!("{},{}", expert.display(), supervised.display());
     let tune = |out: &Path, extra: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_flowsim"))
-            .args([
-                "train",
-                "--preset",
-                "tiny",
-                "--batch",
-                "4",
-                "--threads",
-                "1",
-            ])
-            .args(["--data", &data, "--steps", "2", "--out"])
-            .arg(out)
-            .args(extra)
-            .current_dir(root())
+        train_cmd(Path::new(&data), out, &[&["--steps", "2"], extra].concat())
+            .stderr(Stdio::piped())
             .output()
             .expect("flowsim train")
     };
