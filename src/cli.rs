@@ -201,6 +201,11 @@ pub struct TrainArgs {
     /// The schedule's peak learning rate [default: the paper's 5e-4].
     #[arg(long, conflicts_with = "resume")]
     peak_lr: Option<f64>,
+    /// The share of the training samples drawn from the frames in which the ego closes on a
+    /// leader ahead in its lane (within 40 m, more than 1 m/s faster, or nearer than a 1.5 s
+    /// gap), which are a few percent of an expert's frames. 0: uniform.
+    #[arg(long, default_value_t = 0.0)]
+    leader_share: f64,
     /// A checkpoint (and a validation loss) every N steps: what a kill can cost at most.
     #[arg(long, default_value_t = 250)]
     checkpoint_every: u64,
@@ -262,6 +267,34 @@ pub enum ModelCommand {
             default_value = "-2,-1,0,1,2"
         )]
         offset: Vec<f64>,
+        /// Leader gaps, m centre to centre along the route: each probe is repeated with one car
+        /// that far ahead on the centreline (none: the empty road only).
+        #[arg(long, value_delimiter = ',')]
+        leader_gap: Vec<f64>,
+        /// The leader's speed, m/s.
+        #[arg(long, default_value_t = 0.0)]
+        leader_speed: f64,
+        /// Network evaluations per plan (Euler).
+        #[arg(long, default_value_t = 10)]
+        nfe: usize,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Does the model brake for the traffic ahead? On frames of a dataset in which the ego
+    /// closes on a leader (an agent ahead on its route, slower or near), the plan's first
+    /// 0.5 s of acceleration with the frame as recorded and with those leaders taken out, beside
+    /// the demonstrator's.
+    Leaders {
+        /// The model's folder [default: models/flow_small in the project root].
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// A dataset made by `collect` (its curated episodes, held-out and training alike).
+        #[arg(long)]
+        data: PathBuf,
+        /// At most this many frames, spread over the flagged ones.
+        #[arg(long, default_value_t = 200)]
+        frames: usize,
         /// Network evaluations per plan (Euler).
         #[arg(long, default_value_t = 10)]
         nfe: usize,
@@ -1716,6 +1749,7 @@ fn train(a: TrainArgs) -> Result<()> {
         init_from: a.init_from,
         peak_lr: a.peak_lr,
         data_shares: a.data_shares,
+        leader_share: a.leader_share,
     };
     let stop = std::sync::atomic::AtomicBool::new(false);
     let bar = progress(0, "train");
@@ -1736,6 +1770,19 @@ fn train(a: TrainArgs) -> Result<()> {
                 bar.set_length(shards as u64);
                 bar.set_position(shards_read as u64);
                 bar.set_message("reading shards");
+            }
+            crate::training::TrainEvent::Loaded {
+                train_frames,
+                leader_frames,
+            } => {
+                if let Some(n) = leader_frames {
+                    bar.suspend(|| {
+                        eprintln!(
+                            "{n} of {train_frames} training frames ({:.2}%) close on a leader",
+                            100.0 * n as f64 / train_frames.max(1) as f64
+                        )
+                    });
+                }
             }
             crate::training::TrainEvent::Step(p) => {
                 if loading {
@@ -1778,6 +1825,85 @@ fn train(a: TrainArgs) -> Result<()> {
 
 fn model(cmd: ModelCommand) -> Result<()> {
     match cmd {
+        ModelCommand::Leaders {
+            model,
+            data,
+            frames,
+            nfe,
+            json,
+        } => {
+            let dir = in_project(model.as_deref(), crate::planner::flow::DEFAULT_MODEL_DIR);
+            let loaded = crate::model::LoadedModel::load(&dir, tch::Device::Cpu)
+                .with_context(|| format!("loading the planner in {}", dir.display()))?;
+            let mc = &loaded.model.config;
+            let spec = crate::bev::RasterSpec {
+                size_px: mc.raster_px as usize,
+                m_per_px: mc.m_per_px,
+            };
+            let loader = crate::dataset::loader::Loader::open(
+                std::slice::from_ref(&data),
+                &[],
+                0.0,
+                &scenario::project_root(),
+                spec,
+                mc.norm,
+                0,
+                1,
+                &mut |_, _| {},
+            )
+            .with_context(|| format!("reading {}", data.display()))?;
+            let mean10 = |plan: &[(f64, f64)]| plan[..10].iter().map(|p| p.0).sum::<f64>() / 10.0;
+            let mut rows = Vec::new();
+            for ab in loader.leader_ablations(frames) {
+                let with = loaded.model.plan(
+                    &ab.with_leader,
+                    crate::model::Solver::Euler,
+                    nfe,
+                    tch::Device::Cpu,
+                )?;
+                let without = loaded.model.plan(
+                    &ab.without_leader,
+                    crate::model::Solver::Euler,
+                    nfe,
+                    tch::Device::Cpu,
+                )?;
+                rows.push(serde_json::json!({
+                    "speed_mps": ab.speed_mps,
+                    "label_accel_mps2": ab.label_accel_mps2,
+                    "with_leader_accel_mps2": mean10(&with),
+                    "without_leader_accel_mps2": mean10(&without),
+                }));
+            }
+            let n = rows.len().max(1) as f64;
+            let mean = |k: &str| {
+                rows.iter()
+                    .map(|r| r[k].as_f64().unwrap_or(0.0))
+                    .sum::<f64>()
+                    / n
+            };
+            let summary = serde_json::json!({
+                "model": dir.display().to_string(),
+                "data": data.display().to_string(),
+                "frames": rows.len(),
+                "label_accel_mps2": mean("label_accel_mps2"),
+                "with_leader_accel_mps2": mean("with_leader_accel_mps2"),
+                "without_leader_accel_mps2": mean("without_leader_accel_mps2"),
+                "rows": rows,
+            });
+            if json {
+                println!("{}", serde_json::to_string_pretty(&summary)?);
+            } else {
+                eprintln!(
+                    "model leaders {}: {} frames of {} closing on a leader, mean acceleration over the first 0.5 s: demonstrator {:+.2} m/s^2, model {:+.2} with the leaders, {:+.2} without them",
+                    dir.display(),
+                    summary["frames"],
+                    data.display(),
+                    summary["label_accel_mps2"].as_f64().unwrap_or(0.0),
+                    summary["with_leader_accel_mps2"].as_f64().unwrap_or(0.0),
+                    summary["without_leader_accel_mps2"].as_f64().unwrap_or(0.0),
+                );
+            }
+        }
         ModelCommand::Probe {
             model,
             scenario: name,
@@ -1785,6 +1911,8 @@ fn model(cmd: ModelCommand) -> Result<()> {
             at,
             speed,
             offset,
+            leader_gap,
+            leader_speed,
             nfe,
             json,
         } => {
@@ -1799,13 +1927,17 @@ fn model(cmd: ModelCommand) -> Result<()> {
             let (s, _) = Scenario::resolve(&name)?;
             let loaded = crate::sim::runner::LoadedScenario::load(&scenario::project_root(), s)?;
             let r = loaded.route(&route)?;
-            let rows = crate::planner::flow::lateral_probe(
+            let rows = crate::planner::flow::probe(
                 &planner,
                 &loaded.map,
                 &r,
-                &at,
-                &speed,
-                &offset,
+                &crate::planner::flow::ProbeGrid {
+                    at_m: &at,
+                    speeds_mps: &speed,
+                    offsets_m: &offset,
+                    leader_gaps_m: &leader_gap,
+                    leader_speed_mps: leader_speed,
+                },
             )?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&rows)?);
@@ -1815,8 +1947,11 @@ fn model(cmd: ModelCommand) -> Result<()> {
                     dir.display()
                 );
                 for row in &rows {
+                    let leader = row.leader_gap_m.map_or(String::new(), |g| {
+                        format!("  leader {g:>5.1} m at {:>4.1} m/s", row.leader_speed_mps)
+                    });
                     eprintln!(
-                        "  s {:>6.1} m  v {:>4.1} m/s  offset {:>+5.1} m: kappa {:>+8.4} 1/m  a {:>+6.2} m/s^2",
+                        "  s {:>6.1} m  v {:>4.1} m/s  offset {:>+5.1} m{leader}: kappa {:>+8.4} 1/m  a {:>+6.2} m/s^2",
                         row.s_m, row.speed_mps, row.offset_m, row.kappa_per_m, row.accel_mps2
                     );
                 }

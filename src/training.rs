@@ -31,6 +31,9 @@ pub struct TrainOptions {
     pub init_from: Option<PathBuf>,
     /// The schedule's peak learning rate (`None`: the paper's 5e-4).
     pub peak_lr: Option<f64>,
+    /// The share of the samples drawn from the frames that close on a leader
+    /// ([`crate::dataset::loader::closes_on_leader`]); 0: uniform.
+    pub leader_share: f64,
 }
 
 /// What a finished (or stopped) run reports.
@@ -51,7 +54,16 @@ pub struct TrainReport {
 /// What the progress callback hears.
 #[derive(Debug, Clone, Copy)]
 pub enum TrainEvent {
-    Loading { shards_read: usize, shards: usize },
+    Loading {
+        shards_read: usize,
+        shards: usize,
+    },
+    /// The training set is in memory: its frames, and those that close on a leader (counted
+    /// only with a leader share).
+    Loaded {
+        train_frames: u64,
+        leader_frames: Option<usize>,
+    },
     Step(Progress),
 }
 
@@ -100,6 +112,13 @@ pub fn train(
                 cfg.steps = s;
             }
             cfg.data_shares = o.data_shares.clone();
+            if !(0.0..1.0).contains(&o.leader_share) {
+                bail!(
+                    "--leader-share {}: a share in [0, 1), of the samples drawn from frames closing on a leader",
+                    o.leader_share
+                );
+            }
+            cfg.leader_share = o.leader_share;
             if let Some(lr) = o.peak_lr {
                 if !(lr.is_finite() && lr > 0.0) {
                     bail!("--peak-lr {lr}: a learning rate is a positive number");
@@ -145,6 +164,14 @@ pub fn train(
                 trainer.state.config.data_shares
             );
         }
+        if trainer.state.config.leader_share != o.leader_share {
+            bail!(
+                "--leader-share {}: the run in {} draws {}; resume it with the same share",
+                o.leader_share,
+                o.out.display(),
+                trainer.state.config.leader_share
+            );
+        }
     }
     let mc = &trainer.model.config;
     let spec = RasterSpec {
@@ -154,6 +181,7 @@ pub fn train(
     let mut loader = Loader::open(
         &o.data,
         &o.data_shares,
+        trainer.state.config.leader_share,
         root,
         spec,
         mc.norm,
@@ -170,6 +198,10 @@ pub fn train(
         let dirs: Vec<String> = o.data.iter().map(|d| d.display().to_string()).collect();
         format!("reading the training set in {}", dirs.join(","))
     })?;
+    on(TrainEvent::Loaded {
+        train_frames: crate::model::train::BatchSource::frames(&loader).0,
+        leader_frames: loader.leader_frames(),
+    });
     trainer.run_until(&mut loader, stop, o.stop_at, &mut |p| {
         on(TrainEvent::Step(p))
     })?;

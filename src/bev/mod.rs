@@ -175,6 +175,18 @@ pub struct StaticLayers {
     light_lines: Vec<LightLine>,
 }
 
+impl StaticLayers {
+    /// Whether world point `p` falls in a cell of the route mask (the route channel's lanes).
+    pub fn on_route(&self, p: Vec2) -> bool {
+        let gx = ((p.x - self.origin.x) / self.spec.m_per_px).floor();
+        let gy = ((p.y - self.origin.y) / self.spec.m_per_px).floor();
+        if gx < 0.0 || gy < 0.0 || gx >= self.cols as f64 || gy >= self.rows as f64 {
+            return false;
+        }
+        self.cells[tiled_index(gy as usize, gx as usize, self.cols)][1] != 0
+    }
+}
+
 /// The lowest and highest y of `points`.
 fn y_range(points: &[(f64, f64)]) -> (f64, f64) {
     points

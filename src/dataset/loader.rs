@@ -61,6 +61,9 @@ struct Shared {
     /// With dataset shares: each dataset's run of `train` (they are contiguous) and the
     /// cumulative share up to it. Without, samples are uniform over all training frames.
     mix: Option<Vec<(std::ops::Range<usize>, f64)>>,
+    /// With a leader share: the positions in `train` of the frames that close on a leader, and
+    /// the share of samples drawn from them.
+    leader: Option<(Vec<u32>, f64)>,
     val: Vec<(u32, u32)>,
     spec: RasterSpec,
     norm: ControlNorm,
@@ -119,6 +122,12 @@ impl Shared {
         let mut rng = SplitMix64::new(self.seed ^ step.wrapping_mul(0xD1B5_4A32_D192_ED03));
         (0..batch)
             .map(|_| {
+                if let Some((frames, share)) = &self.leader
+                    && rng.unit() < *share
+                {
+                    let i = frames[rng.below(frames.len())] as usize;
+                    return (self.train[i], Some(rng.next_u64()));
+                }
                 let i = match &self.mix {
                     None => rng.below(self.train.len()),
                     Some(mix) => {
@@ -134,6 +143,51 @@ impl Shared {
             })
             .collect()
     }
+}
+
+/// Whether the ego, moving, closes on an agent ahead on its route: one whose centre is on the
+/// route (`on_route`, the route channel's lanes), within 40 m ahead and heading the same way
+/// (within 45 degrees), that is more than 1 m/s slower than the ego or nearer (bumper to bumper)
+/// than 4 m plus a 1.5 s gap. These frames teach braking for traffic, and an expert that brakes
+/// early makes few of them. The broken-down cars that the ego passes stand beside its route, so
+/// they do not count.
+pub fn closes_on_leader(frame: &Frame, on_route: impl Fn(crate::geom::Vec2) -> bool) -> bool {
+    frame
+        .agents
+        .iter()
+        .any(|a| is_closed_on(frame, a, &on_route))
+}
+
+/// Whether the ego of `frame` closes on `a` ([`closes_on_leader`]).
+fn is_closed_on(
+    frame: &Frame,
+    a: &crate::traffic::Agent,
+    on_route: &impl Fn(crate::geom::Vec2) -> bool,
+) -> bool {
+    const AHEAD_M: f64 = 40.0;
+    let ego = frame.ego.pose();
+    let speed = frame.ego.speed_mps;
+    if speed < 1.0 {
+        return false;
+    }
+    let p = ego.ego_from_world(a.center);
+    let aligned = (a.heading_rad - ego.heading_rad).cos() > std::f64::consts::FRAC_1_SQRT_2;
+    if !(p.x > 0.0 && p.x < AHEAD_M && aligned && on_route(a.center)) {
+        return false;
+    }
+    let gap_m = p.x - 0.5 * (VehicleParams::mid_size_suv().length_m + a.length_m);
+    speed - a.speed_mps > 1.0 || gap_m < 4.0 + 1.5 * speed
+}
+
+/// One frame that closes on a leader, for [`Loader::leader_ablations`].
+#[derive(Debug)]
+pub struct LeaderAblation {
+    /// The frame's raster as recorded, and with the agents it closes on taken out.
+    pub with_leader: Vec<u8>,
+    pub without_leader: Vec<u8>,
+    pub speed_mps: f64,
+    /// The label's mean acceleration over its first 10 controls (0.5 s).
+    pub label_accel_mps2: f64,
 }
 
 /// The raster of a recorded frame with `agents` (the frame's own, or perturbed ones): what the
@@ -197,12 +251,14 @@ impl Drop for Prefetch {
 impl Loader {
     /// Reads the curated episodes of the datasets in `dirs` (one or more `collect` folders,
     /// trained on as one set) for rasters of `spec`. Training samples are uniform over all
-    /// frames, or, with `shares` (one per dataset), drawn from each dataset in that share.
+    /// frames, or, with `shares` (one per dataset), drawn from each dataset in that share. A
+    /// `leader_share` of the samples comes from the frames that [`closes_on_leader`].
     /// `progress` gets (shards read, shards).
     #[allow(clippy::too_many_arguments)]
     pub fn open(
         dirs: &[PathBuf],
         shares: &[f64],
+        leader_share: f64,
         root: &Path,
         spec: RasterSpec,
         norm: ControlNorm,
@@ -354,6 +410,29 @@ impl Loader {
                 cause: "no curated frames to train on".to_owned(),
             });
         }
+        let leader = if leader_share > 0.0 {
+            let frames: Vec<u32> = train
+                .iter()
+                .enumerate()
+                .filter(|(_, (e, f))| {
+                    let ep = &episodes[*e as usize].1;
+                    let route = &layers[ep.layers];
+                    closes_on_leader(&ep.frames[*f as usize], |p| route.on_route(p))
+                })
+                .map(|(i, _)| i as u32)
+                .collect();
+            if frames.is_empty() {
+                return Err(LoaderError::Data {
+                    dir: first_dir.to_owned(),
+                    cause: format!(
+                        "leader share {leader_share} but no training frame closes on a leader"
+                    ),
+                });
+            }
+            Some((frames, leader_share))
+        } else {
+            None
+        };
         if val.is_empty() {
             // A tiny dataset: validate on its first episode rather than on nothing.
             val.extend((0..episodes[0].1.frames.len() as u32).map(|f| (0, f)));
@@ -365,6 +444,7 @@ impl Loader {
                 layers,
                 train,
                 mix,
+                leader,
                 val,
                 spec,
                 norm,
@@ -374,6 +454,55 @@ impl Loader {
             workers: workers.max(1),
             prefetch: None,
         })
+    }
+
+    /// Up to `max` frames that close on a leader, spread evenly over all of them (held-out and
+    /// training episodes alike: an expert's held-out episodes hold few), each rendered with and
+    /// without the agents it closes on: does a model brake for them?
+    pub fn leader_ablations(&self, max: usize) -> Vec<LeaderAblation> {
+        let s = &self.shared;
+        let mut all: Vec<(u32, u32)> = s.val.iter().chain(&s.train).copied().collect();
+        all.sort_unstable();
+        let flagged: Vec<(u32, u32)> = all
+            .into_iter()
+            .filter(|(e, f)| {
+                let ep = &s.episodes[*e as usize];
+                let route = &s.layers[ep.layers];
+                closes_on_leader(&ep.frames[*f as usize], |p| route.on_route(p))
+            })
+            .collect();
+        let stride = flagged.len().div_ceil(max.max(1)).max(1);
+        let mut bev = Bev::new(s.spec);
+        flagged
+            .iter()
+            .step_by(stride)
+            .map(|(e, f)| {
+                let ep = &s.episodes[*e as usize];
+                let (layers, frame) = (&s.layers[ep.layers], &ep.frames[*f as usize]);
+                render_frame(layers, frame, &frame.agents, &mut bev);
+                let with_leader = bev.data.clone();
+                let on_route = |p| layers.on_route(p);
+                let others: Vec<_> = frame
+                    .agents
+                    .iter()
+                    .filter(|a| !is_closed_on(frame, a, &on_route))
+                    .cloned()
+                    .collect();
+                render_frame(layers, frame, &others, &mut bev);
+                let label = super::label(&ep.actions, *f as usize).expect("an episode has frames");
+                LeaderAblation {
+                    with_leader,
+                    without_leader: bev.data.clone(),
+                    speed_mps: frame.ego.speed_mps,
+                    label_accel_mps2: label[..10].iter().map(|c| c.accel_mps2).sum::<f64>() / 10.0,
+                }
+            })
+            .collect()
+    }
+
+    /// With a leader share: how many training frames close on a leader.
+    pub fn leader_frames(&self) -> Option<usize> {
+        self.shared.leader.as_ref().map(|(f, _)| f.len())
     }
 
     /// The raster of training frame `i` (episode order, then frame order) without augmentation,
@@ -479,5 +608,87 @@ impl BatchSource for Loader {
 
     fn frames(&self) -> (u64, u64) {
         (self.shared.train.len() as u64, self.shared.val.len() as u64)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::v2;
+    use crate::traffic::{Agent, AgentClass};
+    use crate::vehicle::EgoState;
+
+    fn frame(speed_mps: f64, agents: Vec<Agent>) -> Frame {
+        let still = Control {
+            accel_mps2: 0.0,
+            kappa_per_m: 0.0,
+        };
+        Frame {
+            step: 0,
+            time_secs: 0.0,
+            // Heading north: ahead is +y, the ego's left is -x.
+            ego: EgoState {
+                x_m: 10.0,
+                y_m: 20.0,
+                heading_rad: std::f64::consts::FRAC_PI_2,
+                speed_mps,
+            },
+            progress_m: 0.0,
+            agents,
+            lights: Vec::new(),
+            action: still,
+            executed: still,
+            achieved_accel_mps2: 0.0,
+        }
+    }
+
+    fn car(ahead_m: f64, left_m: f64, heading_rad: f64, speed_mps: f64) -> Agent {
+        Agent {
+            id: "v".to_owned(),
+            class: AgentClass::Car,
+            center: v2(10.0 - left_m, 20.0 + ahead_m),
+            heading_rad,
+            speed_mps,
+            length_m: 4.5,
+            width_m: 1.8,
+        }
+    }
+
+    #[test]
+    fn closing_on_a_leader_needs_a_slower_or_near_car_ahead_on_the_route() {
+        let north = std::f64::consts::FRAC_PI_2;
+        // The route: the ego's lane, 3.2 m wide, along x = 10.
+        let on_route = |p: crate::geom::Vec2| (p.x - 10.0).abs() < 1.6;
+        let closes_on_leader = |f: &Frame| closes_on_leader(f, on_route);
+        // A stopped car 30 m ahead at 8 m/s: closing.
+        assert!(closes_on_leader(&frame(
+            8.0,
+            vec![car(30.0, 0.0, north, 0.0)]
+        )));
+        // The same car at the ego's speed, 30 m ahead (bumper gap 25.3 m > 4 + 12 m): not.
+        assert!(!closes_on_leader(&frame(
+            8.0,
+            vec![car(30.0, 0.0, north, 8.0)]
+        )));
+        // At the ego's speed but 12 m ahead (bumper gap 7.3 m < 16 m): too near.
+        assert!(closes_on_leader(&frame(
+            8.0,
+            vec![car(12.0, 0.0, north, 8.0)]
+        )));
+        // Behind, beside (the next lane, off the route), beyond 40 m, or oncoming: none of them
+        // is a leader.
+        for a in [
+            car(-10.0, 0.0, north, 0.0),
+            car(15.0, 3.5, north, 0.0),
+            car(45.0, 0.0, north, 0.0),
+            car(15.0, 0.0, -north, 0.0),
+        ] {
+            assert!(!closes_on_leader(&frame(8.0, vec![a])));
+        }
+        // A standing ego closes on nothing.
+        assert!(!closes_on_leader(&frame(
+            0.5,
+            vec![car(8.0, 0.0, north, 0.0)]
+        )));
     }
 }

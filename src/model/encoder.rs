@@ -47,6 +47,19 @@ impl Stage {
     }
 }
 
+/// Raster bytes -> the network's input in [0, 1]: v / 255, with the obstacle channel's lit pixels
+/// lifted to at least `agent_floor` ([`super::EncoderConfig::agent_floor`]).
+pub(crate) fn network_input(raster: &Tensor, agent_floor: f64) -> Tensor {
+    let x = raster.to_kind(Kind::Float) / 255.0;
+    if agent_floor <= 0.0 {
+        return x;
+    }
+    let obstacles = x.narrow(1, 0, 1);
+    let lifted =
+        (&obstacles * (1.0 - agent_floor) + agent_floor) * obstacles.gt(0.0).to_kind(Kind::Float);
+    Tensor::cat(&[lifted, x.narrow(1, 1, x.size()[1] - 1)], 1)
+}
+
 #[derive(Debug)]
 pub struct BevEncoder {
     stem: nn::Conv2D,
@@ -55,6 +68,7 @@ pub struct BevEncoder {
     proj: nn::Linear,
     /// `[N, D]`: one embedding per grid cell.
     pos: Tensor,
+    agent_floor: f64,
 }
 
 impl BevEncoder {
@@ -96,12 +110,13 @@ impl BevEncoder {
             stages,
             proj,
             pos,
+            agent_floor: e.agent_floor,
         }
     }
 
     /// Raster `[B, C, H, W]` u8 (or float in [0, 255]) -> tokens `[B, N, D]`.
     pub fn forward_t(&self, raster: &Tensor, _train: bool) -> Tensor {
-        let x = raster.to_kind(Kind::Float) / 255.0;
+        let x = network_input(raster, self.agent_floor);
         let mut x = self.stem_norm.forward(&self.stem.forward(&x)).silu();
         for s in &self.stages {
             x = s.forward(&x);
@@ -109,5 +124,37 @@ impl BevEncoder {
         // [B, C, h, w] -> [B, h*w, C] -> [B, N, D]
         let x = x.flatten(2, 3).transpose(1, 2);
         self.proj.forward(&x) + &self.pos
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(got: &[f32], want: &[f64]) -> bool {
+        got.len() == want.len()
+            && got
+                .iter()
+                .zip(want)
+                .all(|(g, w)| (f64::from(*g) - w).abs() < 1e-6)
+    }
+
+    #[test]
+    fn the_agent_floor_lifts_lit_obstacle_pixels_and_nothing_else() {
+        // [1, 4, 1, 3]: per channel the values 0, 26 (a standing car) and 255 (the ego).
+        let bytes: Vec<u8> = [0u8, 26, 255].repeat(4);
+        let raster = Tensor::from_slice(&bytes).reshape([1, 4, 1, 3]);
+        let got: Vec<f32> = Vec::try_from(network_input(&raster, 0.5).flatten(0, -1)).expect("f32");
+        let (car, plain_car) = (0.5 + 0.5 * 26.0 / 255.0, 26.0 / 255.0);
+        assert!(close(&got[..3], &[0.0, car, 1.0]), "{got:?}");
+        for c in 1..4 {
+            assert!(
+                close(&got[3 * c..3 * c + 3], &[0.0, plain_car, 1.0]),
+                "{got:?}"
+            );
+        }
+        let plain: Vec<f32> =
+            Vec::try_from(network_input(&raster, 0.0).flatten(0, -1)).expect("f32");
+        assert!(close(&plain[..3], &[0.0, plain_car, 1.0]), "{plain:?}");
     }
 }

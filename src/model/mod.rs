@@ -108,7 +108,21 @@ pub struct EncoderConfig {
     pub stages: Vec<i64>,
     /// Token width: the stages' output is projected to it, and the U-Net attends to it.
     pub token_dim: i64,
+    /// The obstacle channel's lowest lit value: a pixel of value v > 0 enters the network as
+    /// `agent_floor + (1 - agent_floor) * v / 255`, so that a standing car (v = 26) is not a
+    /// tenth of the ego's box. 0: v / 255, as in the models trained before it existed.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub agent_floor: f64,
 }
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
+/// What the presets lift the obstacle channel to (see [`EncoderConfig::agent_floor`]). A model
+/// trained on v / 255 ignored the cars ahead of it: a standing car 8 m ahead of the ego at 8 m/s
+/// changed its planned acceleration by less than 0.02 m/s^2.
+pub const AGENT_FLOOR: f64 = 0.5;
 
 /// What the U-Net looks like.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -153,6 +167,7 @@ impl ModelConfig {
                     stem_channels: 32,
                     stages: vec![64, 128, 256, 384, 512, 512],
                     token_dim: 256,
+                    agent_floor: AGENT_FLOOR,
                 },
                 FieldConfig {
                     channels: [96, 192],
@@ -169,6 +184,7 @@ impl ModelConfig {
                     stem_channels: 24,
                     stages: vec![48, 64, 96],
                     token_dim: 96,
+                    agent_floor: AGENT_FLOOR,
                 },
                 FieldConfig {
                     channels: [48, 96],
@@ -185,6 +201,7 @@ impl ModelConfig {
                     stem_channels: 8,
                     stages: vec![16, 16],
                     token_dim: 16,
+                    agent_floor: AGENT_FLOOR,
                 },
                 FieldConfig {
                     channels: [16, 32],

@@ -48,6 +48,14 @@ pub struct TrainConfig {
     /// frames).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub data_shares: Vec<f64>,
+    /// The share of the samples drawn from the frames that close on a leader (0: none singled
+    /// out).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub leader_share: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// The model a fine-tuning run started from.
@@ -77,6 +85,7 @@ impl Default for TrainConfig {
             bf16: false,
             init_from: None,
             data_shares: Vec::new(),
+            leader_share: 0.0,
         }
     }
 }

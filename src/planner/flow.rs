@@ -115,67 +115,102 @@ impl Driver for FlowPlanner {
     }
 }
 
-/// One row of [`lateral_probe`]: the plan's mean curvature and acceleration over its first 0.5 s
-/// with the ego shifted sideways by `offset_m` (positive left) from the route centreline.
+/// One row of [`probe`]: the plan's mean curvature and acceleration over its first 0.5 s
+/// with the ego shifted sideways by `offset_m` (positive left) from the route centreline and, when
+/// `leader_gap_m` is set, a car that far ahead (centre to centre, along the route) at
+/// `leader_speed_mps`.
 #[derive(Debug, Clone, Copy, serde::Serialize)]
 pub struct ProbeRow {
     pub s_m: f64,
     pub speed_mps: f64,
     pub offset_m: f64,
+    pub leader_gap_m: Option<f64>,
+    pub leader_speed_mps: f64,
     pub kappa_per_m: f64,
     pub accel_mps2: f64,
 }
 
-/// How the model steers back to the route: the ego placed on the centreline of `route` at each
-/// arc length, shifted sideways by each offset, at each speed, with no other agents. A planner
-/// that keeps its lane answers a left offset with a negative curvature and a right one with a
-/// positive curvature.
-pub fn lateral_probe(
+/// The probe's grid: every combination of arc length, ego speed, lateral offset and leader gap.
+/// An empty `leader_gaps_m` probes the empty road.
+#[derive(Debug)]
+pub struct ProbeGrid<'a> {
+    pub at_m: &'a [f64],
+    pub speeds_mps: &'a [f64],
+    pub offsets_m: &'a [f64],
+    pub leader_gaps_m: &'a [f64],
+    pub leader_speed_mps: f64,
+}
+
+/// How the model steers back to the route and brakes for a leader: the ego placed on the
+/// centreline of `route` at each arc length, shifted sideways by each offset, at each speed, with
+/// no other agent or one car ahead on the centreline. A planner that keeps its lane answers a left
+/// offset with a negative curvature and a right one with a positive curvature; one that keeps its
+/// distance brakes harder the closer a slow leader is.
+pub fn probe(
     planner: &FlowPlanner,
     map: &crate::map::Map,
     route: &crate::sim::EgoRoute,
-    at_m: &[f64],
-    speeds_mps: &[f64],
-    offsets_m: &[f64],
+    grid: &ProbeGrid,
 ) -> Result<Vec<ProbeRow>, ModelError> {
     let layers = StaticLayers::build(map, &route.lanes.lanes, planner.spec);
     let mut bev = Bev::new(planner.spec);
+    let gaps: Vec<Option<f64>> = if grid.leader_gaps_m.is_empty() {
+        vec![None]
+    } else {
+        grid.leader_gaps_m.iter().map(|&g| Some(g)).collect()
+    };
     let mut out = Vec::new();
-    for &s_m in at_m {
+    for &s_m in grid.at_m {
         let h = route.centerline.heading_at(s_m);
-        for &speed_mps in speeds_mps {
-            for &offset_m in offsets_m {
-                let c = route.centerline.point_at(s_m) + crate::geom::left_vec(h) * offset_m;
-                crate::bev::render(
-                    &layers,
-                    &FrameInput {
-                        ego: crate::geom::Pose2 {
-                            x_m: c.x,
-                            y_m: c.y,
-                            heading_rad: h,
+        for &speed_mps in grid.speeds_mps {
+            for &offset_m in grid.offsets_m {
+                for &gap in &gaps {
+                    let c = route.centerline.point_at(s_m) + crate::geom::left_vec(h) * offset_m;
+                    let agents: Vec<crate::traffic::Agent> = gap
+                        .map(|g| crate::traffic::Agent {
+                            id: "leader".to_owned(),
+                            class: crate::traffic::AgentClass::Car,
+                            center: route.centerline.point_at(s_m + g),
+                            heading_rad: route.centerline.heading_at(s_m + g),
+                            speed_mps: grid.leader_speed_mps,
+                            length_m: planner.params.length_m,
+                            width_m: planner.params.width_m,
+                        })
+                        .into_iter()
+                        .collect();
+                    crate::bev::render(
+                        &layers,
+                        &FrameInput {
+                            ego: crate::geom::Pose2 {
+                                x_m: c.x,
+                                y_m: c.y,
+                                heading_rad: h,
+                            },
+                            ego_speed_mps: speed_mps,
+                            ego_length_m: planner.params.length_m,
+                            ego_width_m: planner.params.width_m,
+                            agents: &agents,
+                            lights: &[],
                         },
-                        ego_speed_mps: speed_mps,
-                        ego_length_m: planner.params.length_m,
-                        ego_width_m: planner.params.width_m,
-                        agents: &[],
-                        lights: &[],
-                    },
-                    &mut bev,
-                );
-                let plan = planner.model.model.plan(
-                    &bev.data,
-                    planner.solver,
-                    planner.nfe,
-                    planner.device,
-                )?;
-                let n = 10.min(plan.len()).max(1);
-                out.push(ProbeRow {
-                    s_m,
-                    speed_mps,
-                    offset_m,
-                    kappa_per_m: plan[..n].iter().map(|p| p.1).sum::<f64>() / n as f64,
-                    accel_mps2: plan[..n].iter().map(|p| p.0).sum::<f64>() / n as f64,
-                });
+                        &mut bev,
+                    );
+                    let plan = planner.model.model.plan(
+                        &bev.data,
+                        planner.solver,
+                        planner.nfe,
+                        planner.device,
+                    )?;
+                    let n = 10.min(plan.len()).max(1);
+                    out.push(ProbeRow {
+                        s_m,
+                        speed_mps,
+                        offset_m,
+                        leader_gap_m: gap,
+                        leader_speed_mps: grid.leader_speed_mps,
+                        kappa_per_m: plan[..n].iter().map(|p| p.1).sum::<f64>() / n as f64,
+                        accel_mps2: plan[..n].iter().map(|p| p.0).sum::<f64>() / n as f64,
+                    });
+                }
             }
         }
     }

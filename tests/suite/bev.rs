@@ -284,7 +284,7 @@ fn the_route_channel_lights_up_only_the_route_lanes() {
     // off-route vehicle lane that lies well inside the raster and clear of the route lanes.
     let to_px = flowsim::bev::PixelFromWorld::new(ego, spec);
     let inside = |q: (f64, f64)| (16.0..240.0).contains(&q.0) && (16.0..240.0).contains(&q.1);
-    let (off, q) = map
+    let (off, w_off) = map
         .lanes
         .iter()
         .enumerate()
@@ -293,9 +293,10 @@ fn the_route_channel_lights_up_only_the_route_lanes() {
             (0..l.shape.length_m() as usize)
                 .map(|s| l.shape.point_at(s as f64))
                 .find(|w| inside(to_px.apply(*w)) && polys.iter().all(|p| !p.contains(*w)))
-                .map(|w| (l, to_px.apply(w)))
+                .map(|w| (l, w))
         })
         .expect("a point of an off-route lane inside the raster, clear of the route");
+    let q = to_px.apply(w_off);
     let (r, col) = (q.1 as usize, q.0 as usize);
     assert_eq!(out.at(bev::CH_ROUTE, r, col), 0, "{} is lit", off.sumo_id);
     assert!(
@@ -303,6 +304,12 @@ fn the_route_channel_lights_up_only_the_route_lanes() {
         "but {} is drivable",
         off.sumo_id
     );
+    // `on_route` (what the loader's leader frames use) reads the same mask: the route's
+    // centreline is on it, the off-route lane's point is not.
+    for s_m in [20.0, 60.0, 100.0, 140.0] {
+        assert!(layers.on_route(route.centerline.point_at(s_m)), "{s_m} m");
+    }
+    assert!(!layers.on_route(w_off), "{} is on the route", off.sumo_id);
 }
 
 #[test]

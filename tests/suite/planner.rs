@@ -91,6 +91,7 @@ fn the_loader_draws_a_recorded_frame_byte_for_byte_as_the_planner_saw_it_live() 
     let loader = Loader::open(
         std::slice::from_ref(&data),
         &[],
+        0.0,
         &root(),
         spec,
         ControlNorm::default(),
