@@ -395,6 +395,13 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
         "{}",
         String::from_utf8_lossy(&bad.stderr)
     );
+    let share = tune(&tmp.path().join("share"), &["--leader-share", "1.5"]);
+    assert!(!share.status.success());
+    assert!(
+        String::from_utf8_lossy(&share.stderr).contains("--leader-share 1.5: a share in [0, 1)"),
+        "{}",
+        String::from_utf8_lossy(&share.stderr)
+    );
     let small = root().join("models/flow_small").display().to_string();
     let wrong = tune(&tmp.path().join("wrong"), &["--init-from", &small]);
     assert!(!wrong.status.success());
