@@ -202,10 +202,18 @@ pub struct TrainArgs {
     #[arg(long, conflicts_with = "resume")]
     peak_lr: Option<f64>,
     /// The share of the training samples drawn from the frames in which the ego closes on a
-    /// leader ahead in its lane (within 40 m, more than 1 m/s faster, or nearer than a 1.5 s
-    /// gap), which are a few percent of an expert's frames. 0: uniform.
+    /// leader ahead on its route, or waits close behind one (within 40 m, more than 1 m/s
+    /// faster, or nearer than 4 m plus a 1.5 s gap), a few percent of an expert's frames.
+    /// 0: uniform.
     #[arg(long, default_value_t = 0.0)]
     leader_share: f64,
+    /// The share of the training samples drawn from the frames in which the ego pulls away from
+    /// a standstill (slower than 0.5 m/s, the label's first second accelerating by more than
+    /// 0.3 m/s^2 on average), about 2% of an expert's frames: an expert waits at yield lines and
+    /// lights far more often than it starts, and a model taught that learns to stay stopped.
+    /// 0: uniform. With --leader-share, below 1 together.
+    #[arg(long, default_value_t = 0.0)]
+    start_share: f64,
     /// A checkpoint (and a validation loss) every N steps: what a kill can cost at most.
     #[arg(long, default_value_t = 250)]
     checkpoint_every: u64,
@@ -1750,6 +1758,7 @@ fn train(a: TrainArgs) -> Result<()> {
         peak_lr: a.peak_lr,
         data_shares: a.data_shares,
         leader_share: a.leader_share,
+        start_share: a.start_share,
     };
     let stop = std::sync::atomic::AtomicBool::new(false);
     let bar = progress(0, "train");
@@ -1773,13 +1782,14 @@ fn train(a: TrainArgs) -> Result<()> {
             }
             crate::training::TrainEvent::Loaded {
                 train_frames,
-                leader_frames,
+                focus_frames,
             } => {
-                if let Some(n) = leader_frames {
+                for (kind, n) in focus_frames {
                     bar.suspend(|| {
                         eprintln!(
-                            "{n} of {train_frames} training frames ({:.2}%) close on a leader",
-                            100.0 * n as f64 / train_frames.max(1) as f64
+                            "{n} of {train_frames} training frames ({:.2}%) {}",
+                            100.0 * n as f64 / train_frames.max(1) as f64,
+                            kind.name()
                         )
                     });
                 }
@@ -1843,7 +1853,7 @@ fn model(cmd: ModelCommand) -> Result<()> {
             let loader = crate::dataset::loader::Loader::open(
                 std::slice::from_ref(&data),
                 &[],
-                0.0,
+                Default::default(),
                 &scenario::project_root(),
                 spec,
                 mc.norm,
@@ -1852,55 +1862,25 @@ fn model(cmd: ModelCommand) -> Result<()> {
                 &mut |_, _| {},
             )
             .with_context(|| format!("reading {}", data.display()))?;
-            let mean10 = |plan: &[(f64, f64)]| plan[..10].iter().map(|p| p.0).sum::<f64>() / 10.0;
-            let mut rows = Vec::new();
-            for ab in loader.leader_ablations(frames) {
-                let with = loaded.model.plan(
-                    &ab.with_leader,
-                    crate::model::Solver::Euler,
-                    nfe,
-                    tch::Device::Cpu,
-                )?;
-                let without = loaded.model.plan(
-                    &ab.without_leader,
-                    crate::model::Solver::Euler,
-                    nfe,
-                    tch::Device::Cpu,
-                )?;
-                rows.push(serde_json::json!({
-                    "speed_mps": ab.speed_mps,
-                    "label_accel_mps2": ab.label_accel_mps2,
-                    "with_leader_accel_mps2": mean10(&with),
-                    "without_leader_accel_mps2": mean10(&without),
-                }));
-            }
-            let n = rows.len().max(1) as f64;
-            let mean = |k: &str| {
-                rows.iter()
-                    .map(|r| r[k].as_f64().unwrap_or(0.0))
-                    .sum::<f64>()
-                    / n
-            };
-            let summary = serde_json::json!({
-                "model": dir.display().to_string(),
-                "data": data.display().to_string(),
-                "frames": rows.len(),
-                "label_accel_mps2": mean("label_accel_mps2"),
-                "with_leader_accel_mps2": mean("with_leader_accel_mps2"),
-                "without_leader_accel_mps2": mean("without_leader_accel_mps2"),
-                "rows": rows,
-            });
+            let report = crate::dataset::loader::LeaderReport::measure(
+                &loaded.model,
+                &loader.leader_ablations(frames),
+                nfe,
+            )?;
             if json {
-                println!("{}", serde_json::to_string_pretty(&summary)?);
+                let mut doc = serde_json::to_value(&report)?;
+                doc["model"] = dir.display().to_string().into();
+                doc["data"] = data.display().to_string().into();
+                println!("{}", serde_json::to_string_pretty(&doc)?);
             } else {
                 eprintln!(
                     "model leaders {}: {} frames of {} closing on a leader, mean acceleration over the first 0.5 s: demonstrator {:+.2} m/s^2, model {:+.2} with the leaders, {:+.2} without them",
                     dir.display(),
-                    summary["frames"],
+                    report.frames,
                     data.display(),
-                    summary["label_accel_mps2"].as_f64().unwrap_or(0.0),
-                    summary["with_leader_accel_mps2"].as_f64().unwrap_or(0.0),
-                    summary["without_leader_accel_mps2"].as_f64().unwrap_or(0.0),
+                    report.label_accel_mps2,
+                    report.with_leader_accel_mps2,
+                    report.without_leader_accel_mps2,
                 );
             }
         }

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::bev::RasterSpec;
-use crate::dataset::loader::Loader;
+use crate::dataset::loader::{Focus, FocusShares, Loader};
 use crate::model::train::{Progress, TrainConfig, Trainer};
 use crate::model::{ModelConfig, ModelPreset};
 
@@ -34,6 +34,9 @@ pub struct TrainOptions {
     /// The share of the samples drawn from the frames that close on a leader
     /// ([`crate::dataset::loader::closes_on_leader`]); 0: uniform.
     pub leader_share: f64,
+    /// The share of the samples drawn from the frames that start from a standstill
+    /// ([`crate::dataset::loader::starts_from_standstill`]); 0: uniform.
+    pub start_share: f64,
 }
 
 /// What a finished (or stopped) run reports.
@@ -52,17 +55,16 @@ pub struct TrainReport {
 }
 
 /// What the progress callback hears.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub enum TrainEvent {
     Loading {
         shards_read: usize,
         shards: usize,
     },
-    /// The training set is in memory: its frames, and those that close on a leader (counted
-    /// only with a leader share).
+    /// The training set is in memory: its frames, and those of each [`Focus`] with a share.
     Loaded {
         train_frames: u64,
-        leader_frames: Option<usize>,
+        focus_frames: Vec<(Focus, usize)>,
     },
     Step(Progress),
 }
@@ -112,13 +114,25 @@ pub fn train(
                 cfg.steps = s;
             }
             cfg.data_shares = o.data_shares.clone();
-            if !(0.0..1.0).contains(&o.leader_share) {
+            for (flag, share, what) in [
+                ("--leader-share", o.leader_share, "closing on a leader"),
+                ("--start-share", o.start_share, "starting from a standstill"),
+            ] {
+                if !(0.0..1.0).contains(&share) {
+                    bail!(
+                        "{flag} {share}: a share in [0, 1), of the samples drawn from frames {what}"
+                    );
+                }
+            }
+            if o.leader_share + o.start_share >= 1.0 {
                 bail!(
-                    "--leader-share {}: a share in [0, 1), of the samples drawn from frames closing on a leader",
-                    o.leader_share
+                    "--leader-share {} and --start-share {} add up to 1 or more: leave a share for the other frames",
+                    o.leader_share,
+                    o.start_share
                 );
             }
             cfg.leader_share = o.leader_share;
+            cfg.start_share = o.start_share;
             if let Some(lr) = o.peak_lr {
                 if !(lr.is_finite() && lr > 0.0) {
                     bail!("--peak-lr {lr}: a learning rate is a positive number");
@@ -156,21 +170,31 @@ pub fn train(
         if o.init_from.is_some() || o.peak_lr.is_some() {
             bail!("--init-from and --peak-lr start a run; a resumed run keeps its own");
         }
-        if trainer.state.config.data_shares != o.data_shares {
-            bail!(
-                "--data-shares {:?}: the run in {} draws {:?}; resume it with the same shares",
-                o.data_shares,
-                o.out.display(),
-                trainer.state.config.data_shares
-            );
-        }
-        if trainer.state.config.leader_share != o.leader_share {
-            bail!(
-                "--leader-share {}: the run in {} draws {}; resume it with the same share",
-                o.leader_share,
-                o.out.display(),
-                trainer.state.config.leader_share
-            );
+        // A resumed run draws its batches from its own shares; others would change the curve.
+        let c = &trainer.state.config;
+        for (flag, run, given) in [
+            (
+                "--data-shares",
+                format!("{:?}", c.data_shares),
+                format!("{:?}", o.data_shares),
+            ),
+            (
+                "--leader-share",
+                c.leader_share.to_string(),
+                o.leader_share.to_string(),
+            ),
+            (
+                "--start-share",
+                c.start_share.to_string(),
+                o.start_share.to_string(),
+            ),
+        ] {
+            if run != given {
+                bail!(
+                    "{flag} {given}: the run in {} draws {run}; resume it with the same",
+                    o.out.display()
+                );
+            }
         }
     }
     let mc = &trainer.model.config;
@@ -181,7 +205,10 @@ pub fn train(
     let mut loader = Loader::open(
         &o.data,
         &o.data_shares,
-        trainer.state.config.leader_share,
+        FocusShares {
+            leader: trainer.state.config.leader_share,
+            start: trainer.state.config.start_share,
+        },
         root,
         spec,
         mc.norm,
@@ -200,7 +227,7 @@ pub fn train(
     })?;
     on(TrainEvent::Loaded {
         train_frames: crate::model::train::BatchSource::frames(&loader).0,
-        leader_frames: loader.leader_frames(),
+        focus_frames: loader.focus_frames(),
     });
     trainer.run_until(&mut loader, stop, o.stop_at, &mut |p| {
         on(TrainEvent::Step(p))

@@ -61,9 +61,9 @@ struct Shared {
     /// With dataset shares: each dataset's run of `train` (they are contiguous) and the
     /// cumulative share up to it. Without, samples are uniform over all training frames.
     mix: Option<Vec<(std::ops::Range<usize>, f64)>>,
-    /// With a leader share: the positions in `train` of the frames that close on a leader, and
-    /// the share of samples drawn from them.
-    leader: Option<(Vec<u32>, f64)>,
+    /// For each [`Focus`] with a share: the positions in `train` of its frames, and the
+    /// cumulative share of samples up to and including it.
+    focus: Vec<(Focus, Vec<u32>, f64)>,
     val: Vec<(u32, u32)>,
     spec: RasterSpec,
     norm: ControlNorm,
@@ -122,11 +122,14 @@ impl Shared {
         let mut rng = SplitMix64::new(self.seed ^ step.wrapping_mul(0xD1B5_4A32_D192_ED03));
         (0..batch)
             .map(|_| {
-                if let Some((frames, share)) = &self.leader
-                    && rng.unit() < *share
-                {
-                    let i = frames[rng.below(frames.len())] as usize;
-                    return (self.train[i], Some(rng.next_u64()));
+                // One draw decides the focus, so that a run with only a leader share sees the
+                // batches it saw before start shares existed.
+                if !self.focus.is_empty() {
+                    let u = rng.unit();
+                    if let Some((_, frames, _)) = self.focus.iter().find(|(_, _, cum)| u < *cum) {
+                        let i = frames[rng.below(frames.len())] as usize;
+                        return (self.train[i], Some(rng.next_u64()));
+                    }
                 }
                 let i = match &self.mix {
                     None => rng.below(self.train.len()),
@@ -145,12 +148,64 @@ impl Shared {
     }
 }
 
-/// Whether the ego, moving, closes on an agent ahead on its route: one whose centre is on the
-/// route (`on_route`, the route channel's lanes), within 40 m ahead and heading the same way
-/// (within 45 degrees), that is more than 1 m/s slower than the ego or nearer (bumper to bumper)
-/// than 4 m plus a 1.5 s gap. These frames teach braking for traffic, and an expert that brakes
-/// early makes few of them. The broken-down cars that the ego passes stand beside its route, so
-/// they do not count.
+/// A kind of frame that training can draw more often than its share of the data.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Focus {
+    /// The ego closes on a leader ahead on its route ([`closes_on_leader`]).
+    Leader,
+    /// The ego starts from a standstill ([`starts_from_standstill`]).
+    Start,
+}
+
+impl Focus {
+    pub fn name(self) -> &'static str {
+        match self {
+            Focus::Leader => "close on a leader",
+            Focus::Start => "start from a standstill",
+        }
+    }
+}
+
+/// The share of the samples drawn from each [`Focus`]'s frames; the rest are uniform (or in
+/// the datasets' shares).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct FocusShares {
+    pub leader: f64,
+    pub start: f64,
+}
+
+impl FocusShares {
+    fn each(self) -> [(Focus, f64); 2] {
+        [(Focus::Leader, self.leader), (Focus::Start, self.start)]
+    }
+}
+
+/// Below this speed a frame can be a start from a standstill.
+pub const START_BELOW_MPS: f64 = 0.5;
+/// A start's label accelerates by more than this over its first second, on average.
+pub const START_ACCEL_MPS2: f64 = 0.3;
+
+/// Whether the ego of a frame at `speed_mps` with `label` (its next controls) pulls away from
+/// a standstill: slower than [`START_BELOW_MPS`], with a mean acceleration above
+/// [`START_ACCEL_MPS2`] over the label's first second. An expert that stops at a yield line or
+/// a light waits there for most of its frames (about 88% of the stopped frames in an expert's
+/// data), so a model that sees a standstill learns to stay in it, even with the way clear.
+pub fn starts_from_standstill(speed_mps: f64, label: &[Control]) -> bool {
+    let first_s = label.len().min(crate::protocol::STEP_HZ as usize);
+    speed_mps < START_BELOW_MPS
+        && first_s > 0
+        && label[..first_s].iter().map(|c| c.accel_mps2).sum::<f64>() / first_s as f64
+            > START_ACCEL_MPS2
+}
+
+/// Whether the ego closes on an agent ahead on its route, or waits close behind it: one whose
+/// centre is on the route (`on_route`, the route channel's lanes), within 40 m ahead and heading
+/// the same way (within 45 degrees), that is more than 1 m/s slower than the ego or nearer
+/// (bumper to bumper) than 4 m plus a 1.5 s gap. These frames teach braking for traffic, and an
+/// expert that brakes early makes few of them. Standing and crawling frames count too: a model
+/// that learns to pull away from a standstill must also learn to stay behind a car standing
+/// close ahead. The broken-down cars that the ego passes stand beside its route, so they do
+/// not count.
 pub fn closes_on_leader(frame: &Frame, on_route: impl Fn(crate::geom::Vec2) -> bool) -> bool {
     frame
         .agents
@@ -167,9 +222,6 @@ fn is_closed_on(
     const AHEAD_M: f64 = 40.0;
     let ego = frame.ego.pose();
     let speed = frame.ego.speed_mps;
-    if speed < 1.0 {
-        return false;
-    }
     let p = ego.ego_from_world(a.center);
     let aligned = (a.heading_rad - ego.heading_rad).cos() > std::f64::consts::FRAC_1_SQRT_2;
     if !(p.x > 0.0 && p.x < AHEAD_M && aligned && on_route(a.center)) {
@@ -179,6 +231,18 @@ fn is_closed_on(
     speed - a.speed_mps > 1.0 || gap_m < 4.0 + 1.5 * speed
 }
 
+/// Whether frame `f` of `ep` is one of `kind`'s.
+fn is_focus(kind: Focus, ep: &EpisodeData, layers: &StaticLayers, f: usize) -> bool {
+    let frame = &ep.frames[f];
+    match kind {
+        Focus::Leader => closes_on_leader(frame, |p| layers.on_route(p)),
+        Focus::Start => {
+            let label = super::label(&ep.actions, f).expect("an episode has frames");
+            starts_from_standstill(frame.ego.speed_mps, &label)
+        }
+    }
+}
+
 /// One frame that closes on a leader, for [`Loader::leader_ablations`].
 #[derive(Debug)]
 pub struct LeaderAblation {
@@ -186,8 +250,62 @@ pub struct LeaderAblation {
     pub with_leader: Vec<u8>,
     pub without_leader: Vec<u8>,
     pub speed_mps: f64,
-    /// The label's mean acceleration over its first 10 controls (0.5 s).
+    /// The label's mean acceleration over its short term ([`crate::protocol::short_term_mean`]).
     pub label_accel_mps2: f64,
+}
+
+/// One row of [`LeaderReport`]: a frame's speed, and the short-term mean acceleration of its
+/// label and of the model's plans with and without the leaders.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct LeaderRow {
+    pub speed_mps: f64,
+    pub label_accel_mps2: f64,
+    pub with_leader_accel_mps2: f64,
+    pub without_leader_accel_mps2: f64,
+}
+
+/// `model leaders`: does a model brake for the leaders that its demonstrator braked for?
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct LeaderReport {
+    pub frames: usize,
+    pub label_accel_mps2: f64,
+    pub with_leader_accel_mps2: f64,
+    pub without_leader_accel_mps2: f64,
+    pub rows: Vec<LeaderRow>,
+}
+
+impl LeaderReport {
+    /// Plans each of `ablations` with and without its leaders (Euler, `nfe`, on the CPU).
+    pub fn measure(
+        model: &crate::model::FlowModel,
+        ablations: &[LeaderAblation],
+        nfe: usize,
+    ) -> Result<Self, crate::model::ModelError> {
+        let accel = |raster: &[u8]| -> Result<f64, crate::model::ModelError> {
+            let plan = model.plan(raster, crate::model::Solver::Euler, nfe, tch::Device::Cpu)?;
+            Ok(crate::protocol::short_term_mean(plan).0)
+        };
+        let rows = ablations
+            .iter()
+            .map(|ab| {
+                Ok(LeaderRow {
+                    speed_mps: ab.speed_mps,
+                    label_accel_mps2: ab.label_accel_mps2,
+                    with_leader_accel_mps2: accel(&ab.with_leader)?,
+                    without_leader_accel_mps2: accel(&ab.without_leader)?,
+                })
+            })
+            .collect::<Result<Vec<_>, crate::model::ModelError>>()?;
+        let n = rows.len().max(1) as f64;
+        let mean = |f: fn(&LeaderRow) -> f64| rows.iter().map(f).sum::<f64>() / n;
+        Ok(Self {
+            frames: rows.len(),
+            label_accel_mps2: mean(|r| r.label_accel_mps2),
+            with_leader_accel_mps2: mean(|r| r.with_leader_accel_mps2),
+            without_leader_accel_mps2: mean(|r| r.without_leader_accel_mps2),
+            rows,
+        })
+    }
 }
 
 /// The raster of a recorded frame with `agents` (the frame's own, or perturbed ones): what the
@@ -251,14 +369,14 @@ impl Drop for Prefetch {
 impl Loader {
     /// Reads the curated episodes of the datasets in `dirs` (one or more `collect` folders,
     /// trained on as one set) for rasters of `spec`. Training samples are uniform over all
-    /// frames, or, with `shares` (one per dataset), drawn from each dataset in that share. A
-    /// `leader_share` of the samples comes from the frames that [`closes_on_leader`].
+    /// frames, or, with `shares` (one per dataset), drawn from each dataset in that share.
+    /// `focus` sets the share of the samples drawn from the frames of each [`Focus`].
     /// `progress` gets (shards read, shards).
     #[allow(clippy::too_many_arguments)]
     pub fn open(
         dirs: &[PathBuf],
         shares: &[f64],
-        leader_share: f64,
+        focus: FocusShares,
         root: &Path,
         spec: RasterSpec,
         norm: ControlNorm,
@@ -410,14 +528,18 @@ impl Loader {
                 cause: "no curated frames to train on".to_owned(),
             });
         }
-        let leader = if leader_share > 0.0 {
+        let mut focused = Vec::new();
+        let mut cum = 0.0;
+        for (kind, share) in focus.each() {
+            if share <= 0.0 {
+                continue;
+            }
             let frames: Vec<u32> = train
                 .iter()
                 .enumerate()
                 .filter(|(_, (e, f))| {
                     let ep = &episodes[*e as usize].1;
-                    let route = &layers[ep.layers];
-                    closes_on_leader(&ep.frames[*f as usize], |p| route.on_route(p))
+                    is_focus(kind, ep, &layers[ep.layers], *f as usize)
                 })
                 .map(|(i, _)| i as u32)
                 .collect();
@@ -425,14 +547,20 @@ impl Loader {
                 return Err(LoaderError::Data {
                     dir: first_dir.to_owned(),
                     cause: format!(
-                        "leader share {leader_share} but no training frame closes on a leader"
+                        "a share {share} of frames that {} but no training frame does",
+                        kind.name()
                     ),
                 });
             }
-            Some((frames, leader_share))
-        } else {
-            None
-        };
+            cum += share;
+            focused.push((kind, frames, cum));
+        }
+        if cum >= 1.0 {
+            return Err(LoaderError::Data {
+                dir: first_dir.to_owned(),
+                cause: format!("focus shares {focus:?} add up to {cum}: leave room for the rest"),
+            });
+        }
         if val.is_empty() {
             // A tiny dataset: validate on its first episode rather than on nothing.
             val.extend((0..episodes[0].1.frames.len() as u32).map(|f| (0, f)));
@@ -444,7 +572,7 @@ impl Loader {
                 layers,
                 train,
                 mix,
-                leader,
+                focus: focused,
                 val,
                 spec,
                 norm,
@@ -467,8 +595,7 @@ impl Loader {
             .into_iter()
             .filter(|(e, f)| {
                 let ep = &s.episodes[*e as usize];
-                let route = &s.layers[ep.layers];
-                closes_on_leader(&ep.frames[*f as usize], |p| route.on_route(p))
+                is_focus(Focus::Leader, ep, &s.layers[ep.layers], *f as usize)
             })
             .collect();
         let stride = flagged.len().div_ceil(max.max(1)).max(1);
@@ -494,15 +621,22 @@ impl Loader {
                     with_leader,
                     without_leader: bev.data.clone(),
                     speed_mps: frame.ego.speed_mps,
-                    label_accel_mps2: label[..10].iter().map(|c| c.accel_mps2).sum::<f64>() / 10.0,
+                    label_accel_mps2: crate::protocol::short_term_mean(
+                        label.iter().map(|c| (c.accel_mps2, c.kappa_per_m)),
+                    )
+                    .0,
                 }
             })
             .collect()
     }
 
-    /// With a leader share: how many training frames close on a leader.
-    pub fn leader_frames(&self) -> Option<usize> {
-        self.shared.leader.as_ref().map(|(f, _)| f.len())
+    /// For each [`Focus`] with a share: how many training frames it holds.
+    pub fn focus_frames(&self) -> Vec<(Focus, usize)> {
+        self.shared
+            .focus
+            .iter()
+            .map(|(kind, frames, _)| (*kind, frames.len()))
+            .collect()
     }
 
     /// The raster of training frame `i` (episode order, then frame order) without augmentation,
@@ -655,6 +789,26 @@ mod tests {
     }
 
     #[test]
+    fn a_start_needs_a_standstill_and_a_label_that_pulls_away() {
+        let label = |first_s_mps2: f64, then_mps2: f64| -> Vec<Control> {
+            (0..HORIZON)
+                .map(|k| Control {
+                    accel_mps2: if k < 20 { first_s_mps2 } else { then_mps2 },
+                    kappa_per_m: 0.0,
+                })
+                .collect()
+        };
+        assert!(starts_from_standstill(0.0, &label(0.8, 0.0)));
+        assert!(starts_from_standstill(0.4, &label(0.31, -1.0)));
+        // Waiting (braking at a standstill), or pulling away only after the first second.
+        assert!(!starts_from_standstill(0.0, &label(-0.2, 0.0)));
+        assert!(!starts_from_standstill(0.0, &label(0.0, 1.5)));
+        // Already rolling.
+        assert!(!starts_from_standstill(0.6, &label(1.0, 1.0)));
+        assert!(!starts_from_standstill(0.0, &[]));
+    }
+
+    #[test]
     fn closing_on_a_leader_needs_a_slower_or_near_car_ahead_on_the_route() {
         let north = std::f64::consts::FRAC_PI_2;
         // The route: the ego's lane, 3.2 m wide, along x = 10.
@@ -685,10 +839,15 @@ mod tests {
         ] {
             assert!(!closes_on_leader(&frame(8.0, vec![a])));
         }
-        // A standing ego closes on nothing.
-        assert!(!closes_on_leader(&frame(
+        // A crawling ego behind a standing car 8 m ahead (bumper gap 3.4 m < 4 + 0.75 m) must
+        // stay behind it; 20 m ahead it may still roll up.
+        assert!(closes_on_leader(&frame(
             0.5,
             vec![car(8.0, 0.0, north, 0.0)]
+        )));
+        assert!(!closes_on_leader(&frame(
+            0.5,
+            vec![car(20.0, 0.0, north, 0.0)]
         )));
     }
 }

@@ -52,6 +52,10 @@ pub struct TrainConfig {
     /// out).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub leader_share: f64,
+    /// The share of the samples drawn from the frames that start from a standstill (0: none
+    /// singled out).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub start_share: f64,
 }
 
 fn is_zero(x: &f64) -> bool {
@@ -86,6 +90,7 @@ impl Default for TrainConfig {
             init_from: None,
             data_shares: Vec::new(),
             leader_share: 0.0,
+            start_share: 0.0,
         }
     }
 }

@@ -200,15 +200,16 @@ pub fn probe(
                         planner.nfe,
                         planner.device,
                     )?;
-                    let n = 10.min(plan.len()).max(1);
+                    let (accel_mps2, kappa_per_m) =
+                        crate::protocol::short_term_mean(plan.iter().copied());
                     out.push(ProbeRow {
                         s_m,
                         speed_mps,
                         offset_m,
                         leader_gap_m: gap,
                         leader_speed_mps: grid.leader_speed_mps,
-                        kappa_per_m: plan[..n].iter().map(|p| p.1).sum::<f64>() / n as f64,
-                        accel_mps2: plan[..n].iter().map(|p| p.0).sum::<f64>() / n as f64,
+                        kappa_per_m,
+                        accel_mps2,
                     });
                 }
             }

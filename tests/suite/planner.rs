@@ -91,7 +91,7 @@ fn the_loader_draws_a_recorded_frame_byte_for_byte_as_the_planner_saw_it_live() 
     let loader = Loader::open(
         std::slice::from_ref(&data),
         &[],
-        0.0,
+        Default::default(),
         &root(),
         spec,
         ControlNorm::default(),
@@ -401,6 +401,17 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
         String::from_utf8_lossy(&share.stderr).contains("--leader-share 1.5: a share in [0, 1)"),
         "{}",
         String::from_utf8_lossy(&share.stderr)
+    );
+    let both = tune(
+        &tmp.path().join("both"),
+        &["--leader-share", "0.6", "--start-share", "0.5"],
+    );
+    assert!(!both.status.success());
+    assert!(
+        String::from_utf8_lossy(&both.stderr)
+            .contains("--leader-share 0.6 and --start-share 0.5 add up to 1 or more"),
+        "{}",
+        String::from_utf8_lossy(&both.stderr)
     );
     let small = root().join("models/flow_small").display().to_string();
     let wrong = tune(&tmp.path().join("wrong"), &["--init-from", &small]);
