@@ -687,6 +687,17 @@ pub struct Which {
     all: bool,
 }
 
+#[derive(Debug, Args)]
+#[group(required = true, multiple = false)]
+pub struct NewSource {
+    /// An OSM XML file (or a .pbf) that covers the box.
+    #[arg(long)]
+    osm: Option<PathBuf>,
+    /// An OSM PBF file, e.g. a regional extract: only what lies in the box is read.
+    #[arg(long)]
+    pbf: Option<PathBuf>,
+}
+
 #[derive(Debug, Subcommand)]
 pub enum MapCommand {
     /// Crop the OSM extract to each scenario's bbox and run netconvert, writing
@@ -697,6 +708,17 @@ pub enum MapCommand {
         /// The OSM extract to crop [default: osm/parma.osm in the project root].
         #[arg(long)]
         osm: Option<PathBuf>,
+    },
+    /// A scenario's entries, exits and routes on its net: each with its edges and lanes, each
+    /// route with its length and its tightest curvature against the car's limit (or why it
+    /// cannot be driven); then the net's entry-to-exit routes that the scenario leaves out.
+    Routes {
+        /// The scenario, e.g. parma_roundabout_03, or a path to its .toml.
+        #[arg(long)]
+        scenario: String,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
     },
     /// Lane, junction, traffic-light and route counts, the area and the total lane length of a
     /// scenario's net.
@@ -720,6 +742,33 @@ pub enum ScenariosCommand {
         /// Print one JSON document on stdout instead of text.
         #[arg(long)]
         json: bool,
+    },
+    /// A new scenario from real OpenStreetMap data: crop the extract to the box, build the net
+    /// with netconvert, find the entries, exits and routes, set traffic from the net, draw 10
+    /// initial conditions (seeded by the name), and write osm/NAME.osm (the crop, which `map
+    /// build` rebuilds from), sumo_nets/NAME.net.xml and scenarios/NAME.toml. Prints the routes
+    /// with their lengths and tightest curvature against the car's limit, and every warning.
+    /// Nothing is written unless all of it works.
+    New {
+        #[command(flatten)]
+        source: NewSource,
+        /// West,South,East,North in degrees.
+        #[arg(long, allow_hyphen_values = true)]
+        bbox: BBox,
+        /// The scenario's name ([a-z0-9_]+), as `run --scenario` will take it.
+        #[arg(long)]
+        name: String,
+        /// The category [default: guessed from the net: a roundabout, else a lane of 90 km/h or
+        /// more (highway), else the most arms at a junction (crossroad, tjunction), else street].
+        #[arg(long)]
+        category: Option<crate::scenario::Category>,
+        /// ood (out of the training distribution: the default for a city the planner has not
+        /// seen) or id.
+        #[arg(long, default_value = "ood")]
+        split: Split,
+        /// Replace a scenario of the same name (its .toml, net and extract).
+        #[arg(long)]
+        replace: bool,
     },
     /// Author the catalog: build every layout's net from the extract, compute all feasible
     /// routes, and (re)write scenarios/NAME.toml with traffic and 10 initial conditions each.
@@ -873,8 +922,8 @@ fn map(cmd: MapCommand) -> Result<()> {
         MapCommand::Build { which, osm } => {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
-            let osm_path = in_project(osm.as_deref(), "osm/parma.osm");
-            let data = OsmData::read_roads(&osm_path)?;
+            let default_osm = in_project(osm.as_deref(), "osm/parma.osm");
+            let mut extracts: std::collections::BTreeMap<PathBuf, OsmData> = Default::default();
             let list = selected(&which)?;
             let started = std::time::Instant::now();
             let bar = progress(list.len(), "netconvert");
@@ -882,10 +931,16 @@ fn map(cmd: MapCommand) -> Result<()> {
             for s in &list {
                 bar.set_message(s.name.clone());
                 let bbox = s.bbox;
+                // A scenario made by `scenarios new` keeps its own extract.
+                let osm_path = s.osm_path(&root, &default_osm);
+                if !extracts.contains_key(&osm_path) {
+                    let data = OsmData::read_roads(&osm_path)?;
+                    extracts.insert(osm_path.clone(), data);
+                }
                 let out = crate::map::build::build_net(
                     &rt,
                     &s.name,
-                    &data,
+                    &extracts[&osm_path],
                     &osm_path,
                     &bbox,
                     &s.net_path(&root),
@@ -906,6 +961,55 @@ fn map(cmd: MapCommand) -> Result<()> {
                 list.len(),
                 started.elapsed().as_secs_f64()
             );
+        }
+        MapCommand::Routes { scenario, json } => {
+            let (s, _) = Scenario::resolve(&scenario)?;
+            let map = Map::load(&s.net_path(&scenario::project_root()))?;
+            let l = crate::sim::route::RoutesListing::of(&s, &map);
+            if json {
+                println!("{}", serde_json::to_string_pretty(&l)?);
+            } else {
+                let ends = |title: &str, list: &[crate::sim::route::EndpointListing]| {
+                    println!("{title}:");
+                    for p in list {
+                        match &p.error {
+                            None => {
+                                println!("  {:<4} {}  lanes {}", p.id, p.edge, p.lanes.join(" "))
+                            }
+                            Some(e) => println!("  {:<4} {}  ERROR {e}", p.id, p.edge),
+                        }
+                    }
+                };
+                let routes = |title: &str, list: &[crate::sim::route::RouteListing]| {
+                    println!("{title}:");
+                    for r in list {
+                        let name = if r.id.is_empty() { "-" } else { r.id.as_str() };
+                        match &r.error {
+                            None => println!(
+                                "  {name:<4} {} -> {}  {:.1} m, tightest {:.3} 1/m at {:.0} m{}\n       edges {}\n       lanes {}",
+                                r.entry,
+                                r.exit,
+                                r.length_m,
+                                r.tightest_kappa_per_m,
+                                r.tightest_at_m,
+                                if r.tightest_kappa_per_m > l.kappa_max_per_m {
+                                    format!("  (beyond the car's {} 1/m)", l.kappa_max_per_m)
+                                } else {
+                                    String::new()
+                                },
+                                r.edges.join(" "),
+                                r.lanes.join(" ")
+                            ),
+                            Some(e) => println!("  {name:<4} {} -> {}  ERROR {e}", r.entry, r.exit),
+                        }
+                    }
+                };
+                println!("{} ({})", l.scenario, map.path.display());
+                ends("entries", &l.entries);
+                ends("exits", &l.exits);
+                routes("routes", &l.routes);
+                routes("the net's other entry-to-exit routes", &l.unlisted);
+            }
         }
         MapCommand::Info { scenario, json } => {
             let (s, _) = Scenario::resolve(&scenario)?;
@@ -1032,6 +1136,88 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                 }
                 eprintln!("{} scenario(s)", rows.len());
             }
+        }
+        ScenariosCommand::New {
+            source,
+            bbox,
+            name,
+            category,
+            split,
+            replace,
+        } => {
+            let rt = Runtime::discover()?;
+            let root = scenario::project_root();
+            let file = source.osm.or(source.pbf).context("give --osm or --pbf")?;
+            let out = scenario::generate::new_scenario(
+                &rt,
+                &root,
+                &scenario::generate::NewScenario {
+                    name,
+                    source: file,
+                    bbox,
+                    category,
+                    split,
+                    replace,
+                },
+            )?;
+            let s = &out.scenario;
+            let map = Map::load(&out.net_path)?;
+            let info = MapInfo::of(s, &map);
+            println!(
+                "{}: {} ({}{}), {} vehicle lanes, {} junctions, {} traffic lights, {} roundabouts, net {:.0} m x {:.0} m",
+                s.name,
+                s.category.as_str(),
+                if s.split == Split::Id { "id" } else { "ood" },
+                if out.category_guessed {
+                    ", category guessed"
+                } else {
+                    ""
+                },
+                info.vehicle_lanes,
+                info.junctions,
+                info.traffic_lights,
+                info.roundabouts,
+                info.width_m,
+                info.height_m
+            );
+            let listing = crate::sim::route::RoutesListing::of(s, &map);
+            let mut warnings = out.warnings.clone();
+            for r in &listing.routes {
+                match &r.error {
+                    Some(e) => warnings.push(format!("route {}: {e}", r.id)),
+                    None => {
+                        println!(
+                            "  route {} {} -> {}: {:.0} m, tightest curvature {:.3} 1/m at {:.0} m",
+                            r.id,
+                            r.entry,
+                            r.exit,
+                            r.length_m,
+                            r.tightest_kappa_per_m,
+                            r.tightest_at_m
+                        );
+                        if r.tightest_kappa_per_m > listing.kappa_max_per_m {
+                            warnings.push(format!(
+                                "route {} needs {:.3} 1/m at {:.0} m, more than the car's {} 1/m",
+                                r.id,
+                                r.tightest_kappa_per_m,
+                                r.tightest_at_m,
+                                listing.kappa_max_per_m
+                            ));
+                        }
+                    }
+                }
+            }
+            for w in &warnings {
+                println!("  warning: {w}");
+            }
+            println!(
+                "wrote {}, {} and {} ({} warning(s)); next: flowsim run --scenario {}",
+                out.toml_path.display(),
+                out.net_path.display(),
+                out.osm_path.display(),
+                warnings.len(),
+                s.name
+            );
         }
         ScenariosCommand::Generate { osm } => {
             let rt = Runtime::discover()?;

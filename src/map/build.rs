@@ -110,7 +110,11 @@ pub fn build_net(
     if !patch.is_empty() {
         text = apply_node_types(rt, scenario, work.path(), &patch)?;
     }
-    let text = normalize_header(&text, scenario, bbox);
+    let source = osm_path.file_name().map_or_else(
+        || "the extract".to_owned(),
+        |f| format!("osm/{}", f.to_string_lossy()),
+    );
+    let text = normalize_header(&text, scenario, &source, bbox);
     crate::fsutil::write_atomic(out, text.as_bytes()).map_err(|source| MapError::Io {
         path: out.to_owned(),
         source,
@@ -258,7 +262,7 @@ fn apply_node_types(
 
 /// Replaces netconvert's leading comment (it holds a timestamp and the temp paths) with a fixed
 /// description of how the net was made.
-fn normalize_header(text: &str, scenario: &str, bbox: &BBox) -> String {
+fn normalize_header(text: &str, scenario: &str, source: &str, bbox: &BBox) -> String {
     // netconvert's comment follows the XML declaration directly.
     let prolog_end = text.find("?>").map_or(0, |p| p + 2);
     let body = match text[prolog_end..]
@@ -270,7 +274,7 @@ fn normalize_header(text: &str, scenario: &str, bbox: &BBox) -> String {
         None => text.to_owned(),
     };
     let header = format!(
-        "<!-- flowsim map build: scenario {scenario}, osm/parma.osm cropped to bbox {bbox}, netconvert options {} with typemaps {} -->\n",
+        "<!-- flowsim map build: scenario {scenario}, {source} cropped to bbox {bbox}, netconvert options {} with typemaps {} -->\n",
         // XML comments may not hold "--": name the options without their dashes.
         NETCONVERT_OPTIONS
             .iter()

@@ -880,6 +880,126 @@ impl Map {
         None
     }
 
+    /// The shortest lane-level route that drives exactly the normal edges `edges`, in order
+    /// (internal junction lanes between them, lane changes within an edge), as Dijkstra over
+    /// (lane, position in `edges`) with [`Map::route`]'s costs and tie-break. Any connected
+    /// path is accepted, not only the shortest one between its ends. The error names the first
+    /// edge that is unknown or cannot be reached from the one before it, and where that one's
+    /// lanes lead instead.
+    pub fn route_via(&self, edges: &[String]) -> Result<LaneRoute, String> {
+        #[derive(PartialEq)]
+        struct Item(f64, LaneId, usize);
+        impl Eq for Item {}
+        impl PartialOrd for Item {
+            fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+                Some(self.cmp(other))
+            }
+        }
+        impl Ord for Item {
+            fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+                other
+                    .0
+                    .total_cmp(&self.0)
+                    .then_with(|| other.1.cmp(&self.1))
+                    .then_with(|| other.2.cmp(&self.2))
+            }
+        }
+        if edges.is_empty() {
+            return Err("a route needs at least one edge".to_owned());
+        }
+        let mut ids = Vec::with_capacity(edges.len());
+        for (k, name) in edges.iter().enumerate() {
+            let Some(e) = self.edge_by_name(name) else {
+                return Err(format!(
+                    "edge {k} of the route, {name:?}, is not in the net"
+                ));
+            };
+            if self.edge(e).function != EdgeFunction::Normal {
+                return Err(format!(
+                    "edge {k} of the route, {name:?}, is an internal junction edge: list only normal edges"
+                ));
+            }
+            if !self
+                .edge(e)
+                .lanes
+                .iter()
+                .any(|l| self.lane(*l).for_vehicles)
+            {
+                return Err(format!(
+                    "edge {k} of the route, {name:?}, has no lane that cars may use"
+                ));
+            }
+            ids.push(e);
+        }
+        let mut dist: BTreeMap<(LaneId, usize), f64> = BTreeMap::new();
+        let mut prev: BTreeMap<(LaneId, usize), (LaneId, usize)> = BTreeMap::new();
+        let mut heap = BinaryHeap::new();
+        for l in &self.edge(ids[0]).lanes {
+            if self.lane(*l).for_vehicles {
+                dist.insert((*l, 0), self.lane(*l).length_m);
+                heap.push(Item(self.lane(*l).length_m, *l, 0));
+            }
+        }
+        let mut reached = 0;
+        let mut succ = Vec::new();
+        while let Some(Item(d, lane, k)) = heap.pop() {
+            if dist.get(&(lane, k)).is_some_and(|best| d > *best) {
+                continue;
+            }
+            reached = reached.max(k);
+            if k + 1 == ids.len() && self.lane(lane).edge == ids[k] {
+                let mut lanes = vec![lane];
+                let mut cur = (lane, k);
+                while let Some(p) = prev.get(&cur) {
+                    lanes.push(p.0);
+                    cur = *p;
+                }
+                lanes.reverse();
+                return Ok(LaneRoute { lanes, length_m: d });
+            }
+            self.successors(lane, &mut succ);
+            let here = self.lane(lane).edge;
+            for (next, cost) in succ.iter().copied() {
+                let to = self.lane(next).edge;
+                // Internal lanes keep the position; a normal edge is either this one (a lane
+                // change) or the next on the list.
+                let nk = if self.edge(to).function != EdgeFunction::Normal || to == here {
+                    k
+                } else if k + 1 < ids.len() && to == ids[k + 1] {
+                    k + 1
+                } else {
+                    continue;
+                };
+                let nd = d + cost;
+                if dist.get(&(next, nk)).is_none_or(|best| nd < *best) {
+                    dist.insert((next, nk), nd);
+                    prev.insert((next, nk), (lane, k));
+                    heap.push(Item(nd, next, nk));
+                }
+            }
+        }
+        let from = &edges[reached];
+        let mut leads: Vec<String> = self
+            .edge(ids[reached])
+            .lanes
+            .iter()
+            .flat_map(|l| self.outgoing(*l))
+            .map(|c| self.edge(self.lane(c.to_lane).edge).sumo_id.clone())
+            .collect();
+        leads.sort();
+        leads.dedup();
+        Err(format!(
+            "edge {} of the route, {:?}, does not follow {from:?}: {}",
+            reached + 1,
+            edges[reached + 1],
+            if leads.is_empty() {
+                format!("{from:?} leads nowhere (a dead end)")
+            } else {
+                format!("{from:?} leads only to {}", leads.join(", "))
+            }
+        ))
+    }
+
     /// The normal edges a lane route drives, in order (what SUMO's `route` wants).
     pub fn route_edges(&self, route: &LaneRoute) -> Vec<String> {
         let mut out: Vec<String> = Vec::new();

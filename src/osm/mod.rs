@@ -24,7 +24,7 @@ pub enum OsmError {
     Pbf { path: PathBuf, cause: String },
     #[error("{path}: holds no roads (no way tagged highway=*)")]
     NoRoads { path: PathBuf },
-    #[error("{path}: bbox {bbox} lies outside the extract's data ({extent})")]
+    #[error("{path}: bbox {bbox} (W,S,E,N) lies outside the extract's data, which spans {extent}")]
     BboxOutside {
         path: PathBuf,
         bbox: BBox,

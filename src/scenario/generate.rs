@@ -1,7 +1,8 @@
 //! Authoring the catalog: for each layout of the Parma extract, build its net, find every
 //! feasible route, draw a traffic spec and 10 initial conditions from a generator seeded by the
 //! scenario's name, and write `scenarios/NAME.toml`. Run by `flowsim scenarios generate`.
-use std::path::Path;
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
 
 use super::synth::CatalogEntry;
 use super::{Category, ObstaclePlacement, StartDraw, draw_lane_obstacle, round};
@@ -196,11 +197,167 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
         category: entry.category,
         description: entry.description.clone(),
         bbox: entry.bbox,
+        osm: None,
         max_duration_secs: round(40.0 + longest / 3.0, 0),
         entries,
         exits,
         routes,
         traffic,
         initial_conditions,
+    })
+}
+
+/// What `scenarios new` is given.
+#[derive(Debug, Clone)]
+pub struct NewScenario {
+    pub name: String,
+    /// OSM XML, or PBF by extension `.pbf` (read only within `bbox`).
+    pub source: PathBuf,
+    pub bbox: crate::osm::BBox,
+    /// `None`: guessed from the net ([`guess_category`]).
+    pub category: Option<Category>,
+    pub split: super::Split,
+    /// Replace a scenario of that name.
+    pub replace: bool,
+}
+
+/// What `scenarios new` wrote.
+#[derive(Debug, Clone)]
+pub struct NewScenarioOutcome {
+    pub scenario: Scenario,
+    pub toml_path: PathBuf,
+    pub osm_path: PathBuf,
+    pub net_path: PathBuf,
+    pub category_guessed: bool,
+    /// The net's warnings ([`Map::warnings`]).
+    pub warnings: Vec<String>,
+}
+
+/// A category from the net's shape: a roundabout, else a motorway-speed lane (90 km/h or more),
+/// else the most arms at a junction (4 or more: a crossroad, 3: a T-junction), else a street.
+pub fn guess_category(map: &Map) -> Category {
+    if !map.roundabouts.is_empty() {
+        return Category::Roundabout;
+    }
+    let normal = |e: &crate::map::Edge| e.function == EdgeFunction::Normal;
+    if map
+        .lanes
+        .iter()
+        .any(|l| l.for_vehicles && normal(map.edge(l.edge)) && l.speed_mps >= 25.0)
+    {
+        return Category::Highway;
+    }
+    // Arms: the other junctions a junction's normal edges lead to or come from.
+    let mut arms: std::collections::BTreeMap<u32, BTreeSet<u32>> = Default::default();
+    for e in map.edges.iter().filter(|e| normal(e)) {
+        if let (Some(a), Some(b)) = (e.from, e.to) {
+            arms.entry(a.0).or_default().insert(b.0);
+            arms.entry(b.0).or_default().insert(a.0);
+        }
+    }
+    match arms.values().map(BTreeSet::len).max().unwrap_or(0) {
+        n if n >= 4 => Category::Crossroad,
+        3 => Category::Tjunction,
+        _ => Category::Street,
+    }
+}
+
+/// `scenarios new`: crops the extract to the box, builds the net, finds the entries, exits and
+/// routes, draws traffic and 10 initial conditions (seeded by the name), and writes
+/// `osm/NAME.osm` (the crop, for `map build`), `sumo_nets/NAME.net.xml` and
+/// `scenarios/NAME.toml` under `root`. Everything is built in a temporary folder first and
+/// moved in only when it all worked, so a failure leaves nothing half-written and nothing
+/// replaced.
+pub fn new_scenario(
+    rt: &Runtime,
+    root: &Path,
+    n: &NewScenario,
+) -> Result<NewScenarioOutcome, super::ScenarioError> {
+    use super::ScenarioError;
+    super::check_name(&n.name)?;
+    let toml_path = root.join("scenarios").join(format!("{}.toml", n.name));
+    let osm_rel = format!("osm/{}.osm", n.name);
+    let osm_path = root.join(&osm_rel);
+    let net_path = root.join("sumo_nets").join(format!("{}.net.xml", n.name));
+    let invalid = |field: &str, cause: String| ScenarioError::Invalid {
+        path: n.source.clone(),
+        field: field.to_owned(),
+        cause,
+    };
+    if !n.replace {
+        for p in [&toml_path, &osm_path, &net_path] {
+            if p.exists() {
+                return Err(invalid(
+                    "name",
+                    format!(
+                        "{} exists: choose another --name, or pass --replace",
+                        p.display()
+                    ),
+                ));
+            }
+        }
+    }
+    let map_err = |e: MapError| invalid("net", e.to_string());
+    let osm_err = |e: crate::osm::OsmError| invalid("osm", e.to_string());
+    let data = if n.source.extension().is_some_and(|e| e == "pbf") {
+        crate::osm::pbf::read(&n.source, Some(&n.bbox)).map_err(osm_err)?
+    } else {
+        OsmData::read_roads(&n.source).map_err(osm_err)?
+    };
+    let crop = data.crop_roads(&n.bbox, &n.source).map_err(osm_err)?;
+    let work = tempfile::Builder::new()
+        .prefix("flowsim-new-")
+        .tempdir()
+        .map_err(|source| ScenarioError::Io {
+            path: std::env::temp_dir(),
+            source,
+        })?;
+    let (osm_tmp, net_tmp) = (work.path().join("crop.osm"), work.path().join("net.xml"));
+    let write = |path: &Path, bytes: &[u8]| {
+        crate::fsutil::write_atomic(path, bytes).map_err(|source| ScenarioError::Io {
+            path: path.to_owned(),
+            source,
+        })
+    };
+    write(&osm_tmp, crop.to_xml().as_bytes())?;
+    crate::map::build::build_net(rt, &n.name, &crop, &osm_path, &n.bbox, &net_tmp)
+        .map_err(map_err)?;
+    let map = Map::load(&net_tmp).map_err(map_err)?;
+    let category_guessed = n.category.is_none();
+    let category = n.category.unwrap_or_else(|| guess_category(&map));
+    let entry = CatalogEntry {
+        name: n.name.clone(),
+        split: n.split,
+        category,
+        bbox: n.bbox,
+        description: format!(
+            "{} cropped to {}",
+            n.source
+                .file_name()
+                .map_or_else(String::new, |f| f.to_string_lossy().into_owned()),
+            n.bbox
+        ),
+    };
+    let mut scenario = from_map(&entry, &map).map_err(map_err)?;
+    scenario.osm = Some(osm_rel);
+    let warnings = map.warnings();
+    // All built: move the three files in, the scenario last, so that it never names a net that
+    // is not there.
+    let read = |p: &Path| {
+        std::fs::read(p).map_err(|source| ScenarioError::Io {
+            path: p.to_owned(),
+            source,
+        })
+    };
+    write(&osm_path, &read(&osm_tmp)?)?;
+    write(&net_path, &read(&net_tmp)?)?;
+    write(&toml_path, scenario.to_toml().as_bytes())?;
+    Ok(NewScenarioOutcome {
+        scenario,
+        toml_path,
+        osm_path,
+        net_path,
+        category_guessed,
+        warnings,
     })
 }

@@ -89,9 +89,13 @@ pub struct Scenario {
     pub split: Split,
     pub category: Category,
     pub description: String,
-    /// The crop of `osm/parma.osm`; in the file, `[W, S, E, N]` in degrees.
+    /// The crop of the OSM extract; in the file, `[W, S, E, N]` in degrees.
     #[serde(with = "bbox_array")]
     pub bbox: BBox,
+    /// The OSM extract that `map build` crops, relative to the project root; absent: the
+    /// shipped `osm/parma.osm`. `scenarios new` keeps a scenario's own extract there.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub osm: Option<String>,
     /// Beyond this the episode ends as a timeout.
     pub max_duration_secs: f64,
     pub entries: Vec<Endpoint>,
@@ -349,6 +353,14 @@ impl Scenario {
     }
 
     /// Where the scenario's net lives under the project root.
+    /// The OSM extract that `map build` crops for this scenario, or `default` (the shipped
+    /// extract, or `--osm`) when the scenario names none.
+    pub fn osm_path(&self, root: &Path, default: &Path) -> PathBuf {
+        self.osm
+            .as_ref()
+            .map_or_else(|| default.to_owned(), |p| root.join(p))
+    }
+
     pub fn net_path(&self, root: &Path) -> PathBuf {
         root.join("sumo_nets")
             .join(format!("{}.net.xml", self.name))

@@ -25,24 +25,9 @@ pub struct EgoRoute {
 
 impl EgoRoute {
     pub fn new(map: &Map, edges: &[String]) -> Result<EgoRoute, String> {
-        let (Some(first), Some(last)) = (
-            edges.first().and_then(|e| map.edge_by_name(e)),
-            edges.last().and_then(|e| map.edge_by_name(e)),
-        ) else {
-            return Err(format!("route {edges:?}: unknown first or last edge"));
-        };
-        let lanes = map.route(first, last).ok_or_else(|| {
-            format!(
-                "no lane route from {} to {}",
-                edges[0],
-                edges[edges.len() - 1]
-            )
-        })?;
-        if map.route_edges(&lanes) != edges {
-            return Err(format!(
-                "route {edges:?} is not the shortest lane route on this map"
-            ));
-        }
+        let lanes = map
+            .route_via(edges)
+            .map_err(|cause| format!("route {edges:?}: {cause}"))?;
         // Before a lane change the car is still on the earlier lane; the centreline follows the
         // lane it ends up on.
         let driven: Vec<_> = lanes
@@ -132,6 +117,162 @@ impl EgoRoute {
 
     pub fn contains(&self, p: Vec2) -> bool {
         self.corridor.iter().any(|b| b.contains(p))
+    }
+}
+
+impl EgoRoute {
+    /// The tightest curvature along the centreline, |1/m| over 2.5 m either side, sampled every
+    /// metre, and where it is: what a car that steers to at most
+    /// [`crate::protocol::KAPPA_MAX_PER_M`] can follow.
+    pub fn tightest_curvature(&self) -> (f64, f64) {
+        let len = self.length_m();
+        let mut best = (0.0, 0.0);
+        let mut s = 0.0;
+        while s <= len {
+            let k = self.centerline.curvature_at(s, 2.5).abs();
+            if k > best.0 {
+                best = (k, s);
+            }
+            s += 1.0;
+        }
+        best
+    }
+}
+
+/// One endpoint of `map routes`: a scenario's entry or exit, its edge and that edge's lanes.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct EndpointListing {
+    pub id: String,
+    pub edge: String,
+    pub lanes: Vec<String>,
+    /// Why the edge cannot be an endpoint (not in the net, no car lane), if it cannot.
+    pub error: Option<String>,
+}
+
+/// One route of `map routes`.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct RouteListing {
+    pub id: String,
+    pub entry: String,
+    pub exit: String,
+    pub edges: Vec<String>,
+    /// The lanes the ego drives, internal junction lanes included.
+    pub lanes: Vec<String>,
+    pub length_m: f64,
+    /// The tightest curvature on the route ([`EgoRoute::tightest_curvature`]) and where.
+    pub tightest_kappa_per_m: f64,
+    pub tightest_at_m: f64,
+    /// Why the route cannot be driven, if it cannot.
+    pub error: Option<String>,
+}
+
+/// `map routes`: a scenario's entries, exits and routes on its net, and the other
+/// entry-to-exit routes the net has (edges where traffic can enter and leave, the shortest lane
+/// route between them).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct RoutesListing {
+    pub scenario: String,
+    pub entries: Vec<EndpointListing>,
+    pub exits: Vec<EndpointListing>,
+    pub routes: Vec<RouteListing>,
+    /// Entry-to-exit routes of the net that no route of the scenario drives.
+    pub unlisted: Vec<RouteListing>,
+    /// The car's curvature limit.
+    pub kappa_max_per_m: f64,
+}
+
+impl RoutesListing {
+    pub fn of(scenario: &crate::scenario::Scenario, map: &Map) -> Self {
+        let endpoint = |p: &crate::scenario::Endpoint| {
+            let (lanes, error) = match map.edge_by_name(&p.edge) {
+                None => (
+                    Vec::new(),
+                    Some(format!("edge {:?} is not in the net", p.edge)),
+                ),
+                Some(e) => {
+                    let lanes: Vec<String> = map
+                        .edge(e)
+                        .lanes
+                        .iter()
+                        .filter(|l| map.lane(**l).for_vehicles)
+                        .map(|l| map.lane(*l).sumo_id.clone())
+                        .collect();
+                    let error = lanes
+                        .is_empty()
+                        .then(|| format!("edge {:?} has no lane that cars may use", p.edge));
+                    (lanes, error)
+                }
+            };
+            EndpointListing {
+                id: p.id.clone(),
+                edge: p.edge.clone(),
+                lanes,
+                error,
+            }
+        };
+        let listing =
+            |id: String, entry: String, exit: String, edges: &[String]| match EgoRoute::new(
+                map, edges,
+            ) {
+                Ok(r) => {
+                    let (k, at) = r.tightest_curvature();
+                    RouteListing {
+                        id,
+                        entry,
+                        exit,
+                        edges: edges.to_vec(),
+                        lanes: r
+                            .lanes
+                            .lanes
+                            .iter()
+                            .map(|l| map.lane(*l).sumo_id.clone())
+                            .collect(),
+                        length_m: r.length_m(),
+                        tightest_kappa_per_m: k,
+                        tightest_at_m: at,
+                        error: None,
+                    }
+                }
+                Err(e) => RouteListing {
+                    id,
+                    entry,
+                    exit,
+                    edges: edges.to_vec(),
+                    lanes: Vec::new(),
+                    length_m: 0.0,
+                    tightest_kappa_per_m: 0.0,
+                    tightest_at_m: 0.0,
+                    error: Some(e),
+                },
+            };
+        let routes: Vec<RouteListing> = scenario
+            .routes
+            .iter()
+            .map(|r| listing(r.id.clone(), r.entry.clone(), r.exit.clone(), &r.edges))
+            .collect();
+        let driven: std::collections::BTreeSet<&[String]> =
+            scenario.routes.iter().map(|r| r.edges.as_slice()).collect();
+        let unlisted = map
+            .all_routes()
+            .iter()
+            .map(|(e, x, r)| {
+                (
+                    map.edge(*e).sumo_id.clone(),
+                    map.edge(*x).sumo_id.clone(),
+                    map.route_edges(r),
+                )
+            })
+            .filter(|(_, _, edges)| !driven.contains(edges.as_slice()))
+            .map(|(e, x, edges)| listing(String::new(), e, x, &edges))
+            .collect();
+        Self {
+            scenario: scenario.name.clone(),
+            entries: scenario.entries.iter().map(endpoint).collect(),
+            exits: scenario.exits.iter().map(endpoint).collect(),
+            routes,
+            unlisted,
+            kappa_max_per_m: crate::protocol::KAPPA_MAX_PER_M,
+        }
     }
 }
 

@@ -57,3 +57,115 @@ fn real_osm_extracts_build_into_nets_that_pass_the_invariants() {
         );
     }
 }
+
+/// Runs the binary in `dir`, a project root of its own (`scenarios/` and `Cargo.toml`), so that
+/// what `scenarios new` writes stays out of the repository.
+fn flowsim_in(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("flowsim runs")
+}
+
+/// `scenarios new` on a real extract: one command to a scenario whose routes `map routes` lists
+/// and whose episodes the expert runs; the same name again is refused and leaves the files as
+/// they were; a box beside the extract names the extract's own box.
+#[test]
+fn scenarios_new_turns_a_real_extract_into_a_scenario_that_runs() {
+    let Some(dir) = fixtures() else { return };
+    let project = tempfile::tempdir().expect("tempdir");
+    std::fs::create_dir_all(project.path().join("scenarios")).expect("scenarios/");
+    std::fs::write(project.path().join("Cargo.toml"), "").expect("marker");
+    let osm = dir.join("tiny_roundabout.osm");
+    let data = OsmData::read_roads(&osm).expect("osm");
+    let bbox = data.extent().expect("extent").to_string();
+    let osm_arg = osm.display().to_string();
+    let new = |name: &str, bbox: &str| {
+        flowsim_in(
+            project.path(),
+            &[
+                "scenarios",
+                "new",
+                "--osm",
+                &osm_arg,
+                "--bbox",
+                bbox,
+                "--name",
+                name,
+            ],
+        )
+    };
+    let out = new("tiny_rb", &bbox);
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(
+        out.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        text.contains("tiny_rb: roundabout (ood, category guessed)"),
+        "{text}"
+    );
+    let toml = project.path().join("scenarios/tiny_rb.toml");
+    let s = flowsim::scenario::Scenario::load(&toml).expect("the scenario loads");
+    assert_eq!(s.initial_conditions.len(), 10);
+    assert!(!s.routes.is_empty());
+    assert_eq!(s.osm.as_deref(), Some("osm/tiny_rb.osm"));
+    let listed = flowsim_in(
+        project.path(),
+        &["map", "routes", "--scenario", "tiny_rb", "--json"],
+    );
+    assert!(
+        listed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&listed.stderr)
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&listed.stdout).expect("json");
+    assert_eq!(doc["routes"].as_array().map(Vec::len), Some(s.routes.len()));
+    assert!(
+        doc["routes"][0]["lanes"]
+            .as_array()
+            .is_some_and(|l| !l.is_empty())
+    );
+    assert!(doc["routes"][0]["error"].is_null());
+    let run = flowsim_in(
+        project.path(),
+        &[
+            "run",
+            "--scenario",
+            "tiny_rb",
+            "--init",
+            "0",
+            "--driver",
+            "expert",
+            "--vehicle",
+            "plant",
+            "--no-rerun",
+            "--json",
+        ],
+    );
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let episode: serde_json::Value = serde_json::from_slice(&run.stdout).expect("json");
+    assert!(episode["summary"]["steps"].as_u64().is_some_and(|n| n > 0));
+
+    let before = std::fs::read(&toml).expect("toml");
+    let again = new("tiny_rb", &bbox);
+    assert!(!again.status.success());
+    let err = String::from_utf8_lossy(&again.stderr).into_owned();
+    assert!(
+        err.contains("tiny_rb.toml exists") && err.contains("--replace"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(&toml).expect("toml"), before);
+
+    let beside = new("beside", "10.0,44.0,10.01,44.01");
+    assert!(!beside.status.success());
+    let err = String::from_utf8_lossy(&beside.stderr).into_owned();
+    assert!(err.contains(&osm_arg) && err.contains(&bbox[..6]), "{err}");
+    assert!(!project.path().join("scenarios/beside.toml").exists());
+}
