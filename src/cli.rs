@@ -814,8 +814,24 @@ pub fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => fail(&format!("{e:#}"), 1),
+        Err(e) => fail(&one_line_cause(&e), 1),
     }
+}
+
+/// The error's chain on one line, leaving out a cause that the message before already says (an
+/// I/O error that its path-naming wrapper prints too).
+fn one_line_cause(e: &anyhow::Error) -> String {
+    let mut out = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if !out.contains(&text) {
+            if !out.is_empty() {
+                out.push_str(": ");
+            }
+            out.push_str(&text);
+        }
+    }
+    out
 }
 
 fn doctor(json: bool) -> ExitCode {

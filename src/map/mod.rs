@@ -26,12 +26,14 @@ pub enum MapError {
     NotSumoNet { path: PathBuf, cause: String },
     #[error("{path}: {cause}")]
     Invalid { path: PathBuf, cause: String },
-    #[error("{path}: {count} invariant violation(s), first: {first}")]
+    #[error("{path}: {count} invariant violation(s): {}", all.join("; "))]
     Invariants {
         path: PathBuf,
         count: usize,
-        first: String,
+        all: Vec<String>,
     },
+    #[error("{path} does not exist: build it with `flowsim map build --scenario {scenario}`")]
+    Missing { path: PathBuf, scenario: String },
     #[error("scenario {scenario}: netconvert failed ({status}):\n{stderr}")]
     Netconvert {
         scenario: String,
@@ -439,6 +441,15 @@ fn bounds4(text: &str) -> [f64; 4] {
 impl Map {
     /// Parses and checks a `.net.xml`.
     pub fn load(path: &Path) -> Result<Map, MapError> {
+        if !path.exists() {
+            let name = path
+                .file_name()
+                .map_or_else(String::new, |f| f.to_string_lossy().into_owned());
+            return Err(MapError::Missing {
+                path: path.to_owned(),
+                scenario: name.strip_suffix(".net.xml").unwrap_or(&name).to_owned(),
+            });
+        }
         let raw = RawNet::read(path)?;
         let map = Map::from_raw(raw, path)?;
         map.check_invariants()?;
@@ -742,19 +753,6 @@ impl Map {
                 ));
             }
         }
-        for j in &self.junctions {
-            if j.kind != JunctionKind::DeadEnd
-                && j.kind != JunctionKind::Internal
-                && j.shape.as_ref().is_none_or(|s| s.area_m2() <= 0.0)
-            {
-                v.push(format!("junction {} ({}) has no shape", j.sumo_id, j.kind));
-            }
-        }
-        for r in &self.roundabouts {
-            if r.edges.len() < 2 {
-                v.push(format!("roundabout with {} edge(s)", r.edges.len()));
-            }
-        }
         v
     }
 
@@ -762,6 +760,32 @@ impl Map {
     /// turn restrictions or a bbox cut leave none). flowsim's own nets have none.
     pub fn warnings(&self) -> Vec<String> {
         let mut w = Vec::new();
+        // Real nets have these, and still drive: netconvert gives some junctions a zero-area
+        // shape, and guesses roundabouts of one edge.
+        for j in &self.junctions {
+            if j.kind != JunctionKind::DeadEnd
+                && j.kind != JunctionKind::Internal
+                && j.shape.as_ref().is_none_or(|s| s.area_m2() <= 0.0)
+            {
+                w.push(format!(
+                    "junction {} ({}) has no shape: its area is not drivable",
+                    j.sumo_id, j.kind
+                ));
+            }
+        }
+        for r in &self.roundabouts {
+            if r.edges.len() < 2 {
+                w.push(format!(
+                    "roundabout of {} edge(s) ({}): too small to be a roundabout",
+                    r.edges.len(),
+                    r.edges
+                        .iter()
+                        .map(|e| self.edge(*e).sumo_id.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ));
+            }
+        }
         // Vehicles can leave every vehicle lane unless it ends the network.
         for (i, l) in self.lanes.iter().enumerate() {
             let edge = self.edge(l.edge);
@@ -788,18 +812,18 @@ impl Map {
         w
     }
 
-    /// Fails on the first structural violation ([`violations`](Self::violations)); warnings
-    /// do not fail.
+    /// Fails on structural violations ([`violations`](Self::violations)), naming every one;
+    /// warnings do not fail.
     pub fn check_invariants(&self) -> Result<(), MapError> {
         let v = self.violations();
-        match v.first() {
-            None => Ok(()),
-            Some(first) => Err(MapError::Invariants {
-                path: self.path.clone(),
-                count: v.len(),
-                first: first.clone(),
-            }),
+        if v.is_empty() {
+            return Ok(());
         }
+        Err(MapError::Invariants {
+            path: self.path.clone(),
+            count: v.len(),
+            all: v,
+        })
     }
 
     /// Lanes reachable from `lane` in one move: through a connection (into its via lane, or into

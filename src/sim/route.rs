@@ -121,15 +121,16 @@ impl EgoRoute {
 }
 
 impl EgoRoute {
-    /// The tightest curvature along the centreline, |1/m| over 2.5 m either side, sampled every
-    /// metre, and where it is: what a car that steers to at most
-    /// [`crate::protocol::KAPPA_MAX_PER_M`] can follow.
+    /// The tightest curvature along the centreline, |1/m| as the heading change over
+    /// [`TIGHTEST_HALF_M`] either side, sampled every metre, and where it is: what a car that
+    /// steers to at most [`crate::protocol::KAPPA_MAX_PER_M`] must follow, give or take what
+    /// the lane's width lets it cut.
     pub fn tightest_curvature(&self) -> (f64, f64) {
         let len = self.length_m();
         let mut best = (0.0, 0.0);
         let mut s = 0.0;
         while s <= len {
-            let k = self.centerline.curvature_at(s, 2.5).abs();
+            let k = self.centerline.curvature_at(s, TIGHTEST_HALF_M).abs();
             if k > best.0 {
                 best = (k, s);
             }
@@ -138,6 +139,10 @@ impl EgoRoute {
         best
     }
 }
+
+/// Half the window of [`EgoRoute::tightest_curvature`]: a corner's curvature over 10 m of
+/// centreline, not the kinks between the short segments of a junction's internal lanes.
+pub const TIGHTEST_HALF_M: f64 = 5.0;
 
 /// One endpoint of `map routes`: a scenario's entry or exit, its edge and that edge's lanes.
 #[derive(Debug, Clone, serde::Serialize)]

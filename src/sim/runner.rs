@@ -10,7 +10,7 @@ use crate::vehicle::{VehicleModel, VehicleParams};
 
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
-    #[error("{scenario}: no initial condition {init} (it has {count}: 0..{count})")]
+    #[error("{scenario}: no initial condition {init}: it has {count}, give --init 0 to {}", count.saturating_sub(1))]
     NoInit {
         scenario: String,
         init: usize,

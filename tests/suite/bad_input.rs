@@ -197,3 +197,41 @@ fn refused_for_lane_nope(text: &str, init: &str) {
         "{err}"
     );
 }
+
+/// A scenario whose net was never built says how to build it, once; an initial condition past
+/// the last says which ones there are.
+#[test]
+fn a_missing_net_names_the_build_command_and_a_bad_init_the_range() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("ghost.toml");
+    let text = scenario_text().replacen("name = \"parma_roundabout_03\"", "name = \"ghost\"", 1);
+    assert!(text.contains("name = \"ghost\""));
+    std::fs::write(&path, text).expect("write");
+    let (code, err) = flowsim(&[
+        "run",
+        "--scenario",
+        path.to_str().expect("utf-8"),
+        "--no-rerun",
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains(
+            "ghost.net.xml does not exist: build it with `flowsim map build --scenario ghost`"
+        ) && err.trim().lines().count() == 1
+            && err.matches("No such file").count() == 0,
+        "{err}"
+    );
+    let (code, err) = flowsim(&[
+        "run",
+        "--scenario",
+        "parma_roundabout_03",
+        "--init",
+        "10",
+        "--no-rerun",
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("no initial condition 10: it has 10, give --init 0 to 9"),
+        "{err}"
+    );
+}
