@@ -45,6 +45,33 @@ impl LoadedScenario {
             map,
             drivable,
         };
+        // An endpoint that the net lacks would make its traffic vanish without a word.
+        for (kind, list) in [
+            ("entry", &ls.scenario.entries),
+            ("exit", &ls.scenario.exits),
+        ] {
+            for p in list.iter() {
+                let usable = ls.map.edge_by_name(&p.edge).is_some_and(|e| {
+                    ls.map
+                        .edge(e)
+                        .lanes
+                        .iter()
+                        .any(|l| ls.map.lane(*l).for_vehicles)
+                });
+                if !usable {
+                    return Err(RunError::Route {
+                        scenario: ls.scenario.name.clone(),
+                        cause: format!(
+                            "{kind} {} names edge {:?}, which is no edge with a vehicle lane in {} (see `flowsim map routes --scenario {}`)",
+                            p.id,
+                            p.edge,
+                            net.display(),
+                            ls.scenario.name
+                        ),
+                    });
+                }
+            }
+        }
         for (i, o) in ls.scenario.traffic.static_obstacles.iter().enumerate() {
             ls.check_obstacle(o, &format!("static obstacle {i}"))?;
         }

@@ -235,3 +235,28 @@ fn a_missing_net_names_the_build_command_and_a_bad_init_the_range() {
         "{err}"
     );
 }
+
+/// An entry on an edge the net lacks would make its traffic vanish: it is refused by name.
+#[test]
+fn an_entry_on_an_edge_the_net_lacks_is_refused_with_the_edge() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("parma_roundabout_03.toml");
+    let text = scenario_text().replacen(
+        "id = \"e0\"\nedge = \"-1270001#1\"",
+        "id = \"e0\"\nedge = \"nope\"",
+        1,
+    );
+    assert!(text.contains("edge = \"nope\""));
+    std::fs::write(&path, text).expect("write");
+    let (code, err) = flowsim(&[
+        "run",
+        "--scenario",
+        path.to_str().expect("utf-8"),
+        "--no-rerun",
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("entry e0 names edge \"nope\"") && err.trim().lines().count() == 1,
+        "{err}"
+    );
+}
