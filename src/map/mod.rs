@@ -391,6 +391,25 @@ pub struct LaneRoute {
     pub length_m: f64,
 }
 
+/// A Dijkstra queue entry: the nearest first, ties broken by the smaller key, so that routes
+/// are deterministic.
+#[derive(PartialEq)]
+struct Queued<K>(f64, K);
+impl<K: Ord> Eq for Queued<K> {}
+impl<K: Ord> PartialOrd for Queued<K> {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl<K: Ord> Ord for Queued<K> {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        other
+            .0
+            .total_cmp(&self.0)
+            .then_with(|| other.1.cmp(&self.1))
+    }
+}
+
 pub struct Map {
     pub path: PathBuf,
     pub lanes: Vec<Lane>,
@@ -851,33 +870,17 @@ impl Map {
     /// The shortest lane-level route from any vehicle lane of `from` to any of `to` (Dijkstra on
     /// lane lengths; ties broken by lane id, so the answer is deterministic).
     pub fn route(&self, from: EdgeId, to: EdgeId) -> Option<LaneRoute> {
-        #[derive(PartialEq)]
-        struct Item(f64, LaneId);
-        impl Eq for Item {}
-        impl PartialOrd for Item {
-            fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-                Some(self.cmp(other))
-            }
-        }
-        impl Ord for Item {
-            fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-                other
-                    .0
-                    .total_cmp(&self.0)
-                    .then_with(|| other.1.cmp(&self.1))
-            }
-        }
         let mut dist = vec![f64::INFINITY; self.lanes.len()];
         let mut prev: Vec<Option<LaneId>> = vec![None; self.lanes.len()];
         let mut heap = BinaryHeap::new();
         for l in &self.edge(from).lanes {
             if self.lane(*l).for_vehicles {
                 dist[l.idx()] = self.lane(*l).length_m;
-                heap.push(Item(dist[l.idx()], *l));
+                heap.push(Queued(dist[l.idx()], *l));
             }
         }
         let mut succ = Vec::new();
-        while let Some(Item(d, lane)) = heap.pop() {
+        while let Some(Queued(d, lane)) = heap.pop() {
             if d > dist[lane.idx()] {
                 continue;
             }
@@ -897,7 +900,7 @@ impl Map {
                 if nd < dist[next.idx()] {
                     dist[next.idx()] = nd;
                     prev[next.idx()] = Some(lane);
-                    heap.push(Item(nd, next));
+                    heap.push(Queued(nd, next));
                 }
             }
         }
@@ -911,23 +914,6 @@ impl Map {
     /// edge that is unknown or cannot be reached from the one before it, and where that one's
     /// lanes lead instead.
     pub fn route_via(&self, edges: &[String]) -> Result<LaneRoute, String> {
-        #[derive(PartialEq)]
-        struct Item(f64, LaneId, usize);
-        impl Eq for Item {}
-        impl PartialOrd for Item {
-            fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-                Some(self.cmp(other))
-            }
-        }
-        impl Ord for Item {
-            fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-                other
-                    .0
-                    .total_cmp(&self.0)
-                    .then_with(|| other.1.cmp(&self.1))
-                    .then_with(|| other.2.cmp(&self.2))
-            }
-        }
         if edges.is_empty() {
             return Err("a route needs at least one edge".to_owned());
         }
@@ -961,12 +947,12 @@ impl Map {
         for l in &self.edge(ids[0]).lanes {
             if self.lane(*l).for_vehicles {
                 dist.insert((*l, 0), self.lane(*l).length_m);
-                heap.push(Item(self.lane(*l).length_m, *l, 0));
+                heap.push(Queued(self.lane(*l).length_m, (*l, 0)));
             }
         }
         let mut reached = 0;
         let mut succ = Vec::new();
-        while let Some(Item(d, lane, k)) = heap.pop() {
+        while let Some(Queued(d, (lane, k))) = heap.pop() {
             if dist.get(&(lane, k)).is_some_and(|best| d > *best) {
                 continue;
             }
@@ -998,7 +984,7 @@ impl Map {
                 if dist.get(&(next, nk)).is_none_or(|best| nd < *best) {
                     dist.insert((next, nk), nd);
                     prev.insert((next, nk), (lane, k));
-                    heap.push(Item(nd, next, nk));
+                    heap.push(Queued(nd, (next, nk)));
                 }
             }
         }
