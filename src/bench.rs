@@ -201,6 +201,7 @@ pub fn raster(
                 speed_mps: rng.range(0.0, 15.0),
                 length_m: 4.5,
                 width_m: 1.8,
+                z_m: 0.0,
             }
         })
         .collect();
@@ -215,7 +216,7 @@ pub fn raster(
         .collect();
     let mut rows = Vec::new();
     for spec in specs {
-        let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, *spec);
+        let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, *spec, 0);
         let mut bev = Bev::new(*spec);
         let (mut render_times, mut memset_times) = (Vec::new(), Vec::new());
         for _round in 0..5 {

@@ -1196,6 +1196,18 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                 info.width_m,
                 info.height_m
             );
+            let levels = map.levels();
+            if levels.len() > 1 {
+                let off_ground = map
+                    .lanes
+                    .iter()
+                    .filter(|l| l.for_vehicles && !l.z.on_level(0))
+                    .count();
+                println!(
+                    "  levels {:?} (bridges and tunnels): {off_ground} vehicle lanes off the ground; traffic on one level never meets the other",
+                    levels
+                );
+            }
             let listing = crate::sim::route::RoutesListing::of(s, &map);
             let mut warnings = out.warnings.clone();
             for r in &listing.routes {
@@ -1289,6 +1301,7 @@ fn run(args: RunArgs) -> Result<()> {
                 &loaded.map,
                 &route.lanes.lanes,
                 crate::bev::RasterSpec::of(args.rerun_bev_preset),
+                route.level_at(&loaded.map, 0.0),
             );
             Some(crate::viz::RerunLogger::new(
                 &rt,
@@ -1550,7 +1563,10 @@ fn bev(cmd: BevCommand) -> Result<()> {
             let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
             let (_, route) = loaded.initial(init)?;
             let spec = crate::bev::RasterSpec::of(preset);
-            let layers = crate::bev::StaticLayers::build(&loaded.map, &route.lanes.lanes, spec);
+            // The level of the route's start: the step's progress is known only once it runs.
+            let level = route.level_at(&loaded.map, 0.0);
+            let layers =
+                crate::bev::StaticLayers::build(&loaded.map, &route.lanes.lanes, spec, level);
             let at_step = (time_secs / crate::protocol::DT_SECS).round().max(1.0) as u64;
             let mut capture = crate::viz::capture::BevCapture::new(
                 layers,

@@ -116,7 +116,7 @@ impl Polyline {
         wrap_angle(self.heading_at(s_m + half_m) - self.heading_at(s_m - half_m)) / (2.0 * half_m)
     }
 
-    fn segment_at(&self, s_m: f64) -> (usize, f64) {
+    pub fn segment_at(&self, s_m: f64) -> (usize, f64) {
         let n = self.points.len();
         if n < 2 {
             return (0, 0.0);
@@ -271,6 +271,19 @@ impl OrientedBox {
 }
 
 /// Parses SUMO's "x,y x,y ..." shape strings.
+/// The third coordinate of each point of a SUMO shape, m: netconvert writes one where the net has
+/// elevation (`--osm.layer-elevation`). Empty when no point has one.
+pub fn parse_shape_z(text: &str) -> Vec<f64> {
+    let z: Vec<Option<f64>> = text
+        .split_whitespace()
+        .map(|p| p.split(',').nth(2).and_then(|v| v.parse::<f64>().ok()))
+        .collect();
+    if z.iter().all(Option::is_none) {
+        return Vec::new();
+    }
+    z.into_iter().map(|v| v.unwrap_or(0.0)).collect()
+}
+
 pub fn parse_shape(text: &str) -> Result<Vec<Vec2>, String> {
     text.split_whitespace()
         .map(|pair| {

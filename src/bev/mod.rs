@@ -322,7 +322,9 @@ fn line_corners(center: Vec2, heading_rad: f64, width_m: f64, depth_m: f64) -> [
 impl StaticLayers {
     /// Draws the map's drivable area and regulation lines, and the route's lanes, around the
     /// map's extent plus the raster's half-size, so frames near the edge sample empty cells.
-    pub fn build(map: &Map, route_lanes: &[LaneId], spec: RasterSpec) -> StaticLayers {
+    /// Only what lies on `level` is drawn: a car on a bridge does not see the road below as its
+    /// own (a flat net has only level 0).
+    pub fn build(map: &Map, route_lanes: &[LaneId], spec: RasterSpec, level: i32) -> StaticLayers {
         let b = map.location.conv_boundary;
         let margin = spec.extent_m() / 2.0 + 10.0;
         let origin = v2(b[0] - margin, b[1] - margin);
@@ -341,13 +343,17 @@ impl StaticLayers {
         };
         // Drivable area: the faster limit wins where areas overlap.
         let mut polys: Vec<(crate::geom::Polygon, u8)> = Vec::new();
-        for l in map.lanes.iter().filter(|l| l.for_vehicles) {
+        for l in map
+            .lanes
+            .iter()
+            .filter(|l| l.for_vehicles && l.z.on_level(level))
+        {
             polys.push((l.drivable_polygon(), limit_value(l.speed_mps)));
         }
         // Junction areas carry no limit of their own: an urban 50 km/h, minus walking areas.
         let junction_value = limit_value(50.0 / 3.6);
-        let walking = map.walking_areas();
-        for j in map.drivable_junction_shapes() {
+        let walking = map.walking_areas_on(level);
+        for j in map.drivable_junction_shapes_on(level) {
             let (origin, res) = (layers.origin, res);
             layers.fill_world_at(&j.points, |cell, row, col| {
                 let p = origin + v2((col as f64 + 0.5) * res, (row as f64 + 0.5) * res);
@@ -359,14 +365,21 @@ impl StaticLayers {
         for (poly, value) in &polys {
             layers.fill_world(&poly.points, |cell| cell[0] = cell[0].max(*value));
         }
-        for l in route_lanes {
+        for l in route_lanes
+            .iter()
+            .filter(|l| map.lane(**l).z.on_level(level))
+        {
             let lane = map.lane(*l);
             layers.fill_world(&lane.shape.buffer(lane.width_m).points, |cell| {
                 cell[1] = 255
             });
         }
         let depth = (1.5 * res).max(0.5);
-        for line in map.stop_lines() {
+        for line in map
+            .stop_lines()
+            .into_iter()
+            .filter(|line| map.lane(line.lane).z.on_level(level))
+        {
             let corners = line_corners(line.center, line.heading_rad, line.width_m, depth);
             let value = match line.kind {
                 LineKind::Yield => YIELD_VALUE,

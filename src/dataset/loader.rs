@@ -437,7 +437,22 @@ impl Loader {
                                 cause: format!("episode {}: {cause}", ep.info.attempt),
                             }
                         })?;
-                        layers.push(StaticLayers::build(map, &lanes, spec));
+                        // One level per route: the nets flowsim collects on are flat, and a
+                        // route that climbs onto a bridge would need the level of every frame.
+                        let level = lanes
+                            .first()
+                            .map_or(0, |l| crate::map::level_at(map.lane(*l).elevation_at(0.0)));
+                        if let Some(l) = lanes.iter().find(|l| !map.lane(**l).z.on_level(level)) {
+                            return Err(LoaderError::Data {
+                                dir: dir.to_owned(),
+                                cause: format!(
+                                    "episode {}: its route leaves level {level} at lane {} (a ramp to a bridge or tunnel); the loader draws one level per route",
+                                    ep.info.attempt,
+                                    map.lane(*l).sumo_id
+                                ),
+                            });
+                        }
+                        layers.push(StaticLayers::build(map, &lanes, spec, level));
                         layer_keys.insert(key, layers.len() - 1);
                         layers.len() - 1
                     }
@@ -785,6 +800,7 @@ mod tests {
             speed_mps,
             length_m: 4.5,
             width_m: 1.8,
+            z_m: 0.0,
         }
     }
 

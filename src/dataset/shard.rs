@@ -420,6 +420,8 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
                     speed_mps: av.value(j),
                     length_m: al.value(j),
                     width_m: aw.value(j),
+                    // The dataset's nets are flat; a shard keeps no elevation.
+                    z_m: 0.0,
                 });
             }
             let li = lights.value(i);

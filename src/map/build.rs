@@ -50,7 +50,11 @@ pub fn build_net(
     bbox: &BBox,
     out: &Path,
 ) -> Result<BuildOutcome, MapError> {
-    let crop = osm.crop_roads(bbox, osm_path)?;
+    let mut crop = osm.crop_roads(bbox, osm_path)?;
+    crop.imply_layers();
+    // Bridges and tunnels get their height, so that flowsim can tell their traffic from the
+    // road's (a flat net, such as every Parma tile, is built exactly as before).
+    let levels = crop.has_levels();
     let work = tempfile::Builder::new()
         .prefix("flowsim-netconvert-")
         .tempdir()
@@ -87,6 +91,14 @@ pub fn build_net(
         ])
         .arg(typemaps.join(","))
         .args(NETCONVERT_OPTIONS)
+        .args(if levels {
+            vec![
+                "--osm.layer-elevation".to_owned(),
+                super::LEVEL_HEIGHT_M.to_string(),
+            ]
+        } else {
+            Vec::new()
+        })
         .output()
         .map_err(|source| MapError::Io {
             path: rt.sumo_tool("netconvert"),

@@ -8,7 +8,7 @@ use std::collections::{BTreeMap, BinaryHeap, HashMap};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::geom::{Band, Frenet, Polygon, Polyline, Vec2, parse_shape, v2};
+use crate::geom::{Band, Frenet, Polygon, Polyline, Vec2, parse_shape, parse_shape_z, v2};
 
 pub mod build;
 pub mod net;
@@ -101,8 +101,56 @@ pub struct Lane {
     pub allow: Vec<String>,
     pub disallow: Vec<String>,
     pub shape: Polyline,
+    /// The elevation of each shape point, m; empty on a flat net.
+    pub elevation_m: Vec<f64>,
+    pub z: ZRange,
     /// Passenger cars may use it (SUMO's allow/disallow lists).
     pub for_vehicles: bool,
+}
+
+/// How far netconvert raises each OSM `layer` (`--osm.layer-elevation`), m: the height of one
+/// level of a grade-separated net.
+pub const LEVEL_HEIGHT_M: f64 = 6.0;
+
+/// The level an elevation belongs to: level k holds z within half a level of k levels up.
+pub fn level_at(z_m: f64) -> i32 {
+    (z_m / LEVEL_HEIGHT_M).round() as i32
+}
+
+/// Whether two things at these elevations can meet: a car on a bridge and a car below it
+/// cannot, two cars on the same ramp can.
+pub fn same_level(a_z_m: f64, b_z_m: f64) -> bool {
+    (a_z_m - b_z_m).abs() < LEVEL_HEIGHT_M / 2.0
+}
+
+/// The vertical extent of a lane or junction, m (0 to 0 on a flat net).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ZRange {
+    pub min_m: f64,
+    pub max_m: f64,
+}
+
+impl ZRange {
+    pub fn of(z_m: &[f64]) -> ZRange {
+        if z_m.is_empty() {
+            return ZRange::default();
+        }
+        ZRange {
+            min_m: z_m.iter().copied().fold(f64::INFINITY, f64::min),
+            max_m: z_m.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+
+    /// Whether it reaches into level `level`'s band: a ramp is on both levels it joins, a flat
+    /// road on one.
+    pub fn on_level(&self, level: i32) -> bool {
+        let z0 = level as f64 * LEVEL_HEIGHT_M;
+        self.min_m < z0 + LEVEL_HEIGHT_M / 2.0 && self.max_m >= z0 - LEVEL_HEIGHT_M / 2.0
+    }
+
+    pub fn levels(&self) -> std::ops::RangeInclusive<i32> {
+        level_at(self.min_m)..=level_at(self.max_m)
+    }
 }
 
 /// SUMO's junction types (`type` of `<junction>`); the rest keep their name.
@@ -171,6 +219,7 @@ pub struct Junction {
     pub kind: JunctionKind,
     pub center: Vec2,
     pub shape: Option<Polygon>,
+    pub z: ZRange,
     pub inc_lanes: Vec<LaneId>,
     pub int_lanes: Vec<LaneId>,
 }
@@ -304,6 +353,25 @@ pub struct DrivableArea {
     pub lanes: Vec<Band>,
     pub junctions: Vec<Polygon>,
     pub walking: Vec<Polygon>,
+}
+
+/// The drivable area level by level (one level on a flat net).
+#[derive(Debug, Clone)]
+pub struct DrivableLevels {
+    by_level: Vec<(i32, DrivableArea)>,
+}
+
+impl DrivableLevels {
+    /// The area of the level that holds elevation `z_m` (the nearest level the net has).
+    pub fn at(&self, z_m: f64) -> &DrivableArea {
+        let k = level_at(z_m);
+        &self
+            .by_level
+            .iter()
+            .min_by_key(|(level, _)| (level - k).abs())
+            .expect("a net has at least one level")
+            .1
+    }
 }
 
 impl DrivableArea {
@@ -444,6 +512,17 @@ impl Lane {
     pub fn drivable_polygon(&self) -> Polygon {
         self.shape.extended(1.0).buffer(self.width_m)
     }
+
+    /// The elevation at arc length `s_m`, m (0 on a flat net).
+    pub fn elevation_at(&self, s_m: f64) -> f64 {
+        let z = &self.elevation_m;
+        let (i, t) = self.shape.segment_at(s_m);
+        match (z.get(i), z.get(i + 1)) {
+            (Some(a), Some(b)) => a + (b - a) * t,
+            (Some(a), None) => *a,
+            _ => 0.0,
+        }
+    }
 }
 
 /// Default lane width SUMO uses when a lane has none.
@@ -504,6 +583,7 @@ impl Map {
             for l in &e.lanes {
                 let shape =
                     parse_shape(&l.shape).map_err(|c| invalid(format!("lane {}: {c}", l.id)))?;
+                let elevation_m = parse_shape_z(&l.shape);
                 let allow: Vec<String> = l.allow.split_whitespace().map(str::to_owned).collect();
                 let disallow: Vec<String> =
                     l.disallow.split_whitespace().map(str::to_owned).collect();
@@ -527,6 +607,8 @@ impl Map {
                     allow,
                     disallow,
                     shape: Polyline::new(shape),
+                    z: ZRange::of(&elevation_m),
+                    elevation_m,
                     for_vehicles,
                 });
             }
@@ -559,6 +641,7 @@ impl Map {
                     kind: JunctionKind::parse(&j.junction_type),
                     center: v2(j.x, j.y),
                     shape,
+                    z: ZRange::of(&parse_shape_z(&j.shape)),
                     inc_lanes: lane_list(&j.inc_lanes),
                     int_lanes: lane_list(&j.int_lanes),
                 }
@@ -1081,8 +1164,18 @@ impl Map {
 
     /// The shapes of junctions with vehicle links.
     pub fn drivable_junction_shapes(&self) -> Vec<Polygon> {
+        self.drivable_junction_shapes_where(|_| true)
+    }
+
+    /// The shapes of junctions with vehicle links on one level.
+    pub fn drivable_junction_shapes_on(&self, level: i32) -> Vec<Polygon> {
+        self.drivable_junction_shapes_where(|z| z.on_level(level))
+    }
+
+    fn drivable_junction_shapes_where(&self, keep: impl Fn(&ZRange) -> bool) -> Vec<Polygon> {
         self.junctions
             .iter()
+            .filter(|j| keep(&j.z))
             .filter(|j| j.int_lanes.iter().any(|l| self.lane(*l).for_vehicles))
             .filter_map(|j| j.shape.clone())
             .collect()
@@ -1090,28 +1183,72 @@ impl Map {
 
     /// Walking areas: the sidewalk corners of junctions, never drivable.
     pub fn walking_areas(&self) -> Vec<Polygon> {
+        self.walking_areas_where(|_| true)
+    }
+
+    /// The walking areas on one level.
+    pub fn walking_areas_on(&self, level: i32) -> Vec<Polygon> {
+        self.walking_areas_where(|z| z.on_level(level))
+    }
+
+    fn walking_areas_where(&self, keep: impl Fn(&ZRange) -> bool) -> Vec<Polygon> {
         self.edges
             .iter()
             .filter(|e| e.function == EdgeFunction::WalkingArea)
-            .flat_map(|e| {
-                e.lanes
-                    .iter()
-                    .map(|l| Polygon::new(self.lane(*l).shape.points.clone()))
-            })
+            .flat_map(|e| e.lanes.iter().map(|l| self.lane(*l)))
+            .filter(|l| keep(&l.z))
+            .map(|l| Polygon::new(l.shape.points.clone()))
             .filter(|p| p.points.len() >= 3)
             .collect()
     }
 
+    /// Every level a vehicle lane reaches, sorted: `[0]` on a flat net.
+    pub fn levels(&self) -> Vec<i32> {
+        let mut levels: Vec<i32> = self
+            .lanes
+            .iter()
+            .filter(|l| l.for_vehicles)
+            .flat_map(|l| l.z.levels())
+            .collect();
+        levels.sort_unstable();
+        levels.dedup();
+        if levels.is_empty() {
+            levels.push(0);
+        }
+        levels
+    }
+
     pub fn drivable_area(&self) -> DrivableArea {
+        self.drivable_area_where(|_| true)
+    }
+
+    /// The drivable area of one level: what a car there can drive on, without the bridge above
+    /// it or the road below.
+    pub fn drivable_area_on(&self, level: i32) -> DrivableArea {
+        self.drivable_area_where(|z| z.on_level(level))
+    }
+
+    /// The drivable area of each level.
+    pub fn drivable_levels(&self) -> DrivableLevels {
+        DrivableLevels {
+            by_level: self
+                .levels()
+                .into_iter()
+                .map(|k| (k, self.drivable_area_on(k)))
+                .collect(),
+        }
+    }
+
+    fn drivable_area_where(&self, keep: impl Fn(&ZRange) -> bool) -> DrivableArea {
         DrivableArea {
             lanes: self
                 .lanes
                 .iter()
-                .filter(|l| l.for_vehicles)
+                .filter(|l| l.for_vehicles && keep(&l.z))
                 .map(|l| Band::new(l.shape.clone(), l.width_m / 2.0 + LANE_EDGE_TOLERANCE_M))
                 .collect(),
-            junctions: self.drivable_junction_shapes(),
-            walking: self.walking_areas(),
+            junctions: self.drivable_junction_shapes_where(&keep),
+            walking: self.walking_areas_where(&keep),
         }
     }
 

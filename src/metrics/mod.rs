@@ -380,6 +380,7 @@ pub fn agent(
         speed_mps,
         length_m: 4.5,
         width_m: 1.8,
+        z_m: 0.0,
     }
 }
 

@@ -179,6 +179,39 @@ impl OsmData {
         OsmData { nodes, ways }
     }
 
+    /// Gives a bridge without a `layer` tag layer 1 and a tunnel without one layer -1, the
+    /// usual reading of OSM (netconvert reads only `layer`). Returns how many ways it tagged.
+    pub fn imply_layers(&mut self) -> usize {
+        let mut n = 0;
+        for w in self.ways.values_mut() {
+            if w.tags.contains_key("layer") || !w.tags.contains_key("highway") {
+                continue;
+            }
+            let yes = |k: &str| w.tags.get(k).is_some_and(|v| v != "no");
+            let layer = if yes("bridge") {
+                "1"
+            } else if yes("tunnel") {
+                "-1"
+            } else {
+                continue;
+            };
+            w.tags.insert("layer".to_owned(), layer.to_owned());
+            n += 1;
+        }
+        n
+    }
+
+    /// Whether some road lies on another level than the ground (`layer` other than 0).
+    pub fn has_levels(&self) -> bool {
+        self.ways.values().any(|w| {
+            w.tags.contains_key("highway")
+                && w.tags
+                    .get("layer")
+                    .and_then(|l| l.trim().parse::<f64>().ok())
+                    .is_some_and(|l| l != 0.0)
+        })
+    }
+
     /// Like [`crop`](Self::crop), but refuses a box that catches no road.
     pub fn crop_roads(&self, bbox: &BBox, path: &Path) -> Result<OsmData, OsmError> {
         let cropped = self.crop(bbox);

@@ -22,7 +22,9 @@ pub struct FlowPlanner {
     pub nfe: usize,
     device: tch::Device,
     spec: RasterSpec,
-    layers: Option<StaticLayers>,
+    /// The episode's static layers, one per level the ego has driven on (one on a flat net).
+    layers: Vec<(i32, StaticLayers)>,
+    route_lanes: Option<Vec<crate::map::LaneId>>,
     params: VehicleParams,
     bev: Bev,
 }
@@ -47,7 +49,8 @@ impl FlowPlanner {
             nfe,
             device,
             spec,
-            layers: None,
+            layers: Vec::new(),
+            route_lanes: None,
             params: VehicleParams::mid_size_suv(),
             bev: Bev::new(spec),
         })
@@ -55,10 +58,20 @@ impl FlowPlanner {
 
     /// The raster of this observation, as the model sees it.
     pub fn raster(&mut self, obs: &Observation<'_>) -> Result<&Bev, DriverError> {
-        let layers = self.layers.as_ref().ok_or_else(|| DriverError {
+        let route_lanes = self.route_lanes.as_ref().ok_or_else(|| DriverError {
             driver: "model".to_owned(),
             cause: "plan before begin_episode".to_owned(),
         })?;
+        let level = obs.route.level_at(obs.map, obs.progress_m);
+        let i = match self.layers.iter().position(|(k, _)| *k == level) {
+            Some(i) => i,
+            None => {
+                let built = StaticLayers::build(obs.map, route_lanes, self.spec, level);
+                self.layers.push((level, built));
+                self.layers.len() - 1
+            }
+        };
+        let layers = &self.layers[i].1;
         crate::bev::render(
             layers,
             &FrameInput {
@@ -81,11 +94,14 @@ impl Driver for FlowPlanner {
     }
 
     fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
-        self.layers = Some(StaticLayers::build(
-            start.map,
-            &start.route.lanes.lanes,
-            self.spec,
-        ));
+        let level = start
+            .route
+            .level_at(start.map, crate::sim::spawn_progress_m(start.params));
+        self.layers = vec![(
+            level,
+            StaticLayers::build(start.map, &start.route.lanes.lanes, self.spec, level),
+        )];
+        self.route_lanes = Some(start.route.lanes.lanes.clone());
         self.params = *start.params;
         Ok(())
     }
@@ -152,7 +168,9 @@ pub fn probe(
     route: &crate::sim::EgoRoute,
     grid: &ProbeGrid,
 ) -> Result<Vec<ProbeRow>, ModelError> {
-    let layers = StaticLayers::build(map, &route.lanes.lanes, planner.spec);
+    // The probe's points lie on the route; it keeps to the level of the route's start.
+    let level = route.level_at(map, 0.0);
+    let layers = StaticLayers::build(map, &route.lanes.lanes, planner.spec, level);
     let mut bev = Bev::new(planner.spec);
     let gaps: Vec<Option<f64>> = if grid.leader_gaps_m.is_empty() {
         vec![None]
@@ -175,6 +193,7 @@ pub fn probe(
                             speed_mps: grid.leader_speed_mps,
                             length_m: planner.params.length_m,
                             width_m: planner.params.width_m,
+                            z_m: 0.0,
                         })
                         .into_iter()
                         .collect();

@@ -8,7 +8,7 @@ pub mod runner;
 use sha2::{Digest, Sha256};
 
 use crate::geom::{OrientedBox, heading_vec};
-use crate::map::{DrivableArea, Map};
+use crate::map::{DrivableArea, DrivableLevels, Map};
 use crate::protocol::DT_SECS;
 use crate::scenario::{InitialCondition, Scenario};
 use crate::traffic::{EgoPlacement, TrafficBackend, TrafficFrame};
@@ -250,7 +250,8 @@ pub struct EpisodeContext<'a> {
     pub map: &'a Map,
     pub route: &'a EgoRoute,
     pub params: VehicleParams,
-    pub drivable: &'a DrivableArea,
+    /// Level by level: the ego checks the one it drives on.
+    pub drivable: &'a DrivableLevels,
 }
 
 fn hash_frame(h: &mut Sha256, step: u64, ego: &EgoState, frame: &TrafficFrame) {
@@ -312,7 +313,9 @@ pub fn step(
     vehicle: &mut dyn VehicleModel,
     observers: &mut [&mut dyn Observer],
 ) -> Option<Outcome> {
-    let frame = traffic.frame();
+    let ego_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
+    let seen = traffic.frame().on_level(ego_z_m);
+    let frame: &TrafficFrame = &seen;
     let obs = Observation {
         step: state.step,
         time_secs: frame.time_secs,
@@ -322,7 +325,7 @@ pub fn step(
         route: ctx.route,
         progress_m: state.progress_m,
         map: ctx.map,
-        drivable: ctx.drivable,
+        drivable: ctx.drivable.at(ego_z_m),
     };
     let plan = match driver.plan(&obs) {
         Ok(p) if !p.controls.is_empty() => p,
@@ -363,17 +366,21 @@ pub fn step(
         .project_window(center, state.progress_m - 2.0, state.progress_m + lookahead)
         .s_m
         .max(state.progress_m);
+    let ego_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
+    let seen = frame.on_level(ego_z_m);
+    let frame: &TrafficFrame = &seen;
+    let drivable = ctx.drivable.at(ego_z_m);
     let ego_box = footprint(&state.ego, &ctx.params);
     let outside = ego_box
         .corners()
         .into_iter()
         .zip(CORNER_NAMES)
-        .find(|(c, _)| !ctx.drivable.contains(*c));
+        .find(|(c, _)| !drivable.contains(*c));
     let off_drivable = outside.map(|(c, corner)| OffDrivable {
         step: state.step,
         x_m: c.x,
         y_m: c.y,
-        beyond_lane_m: ctx.drivable.beyond_lane_m(c),
+        beyond_lane_m: drivable.beyond_lane_m(c),
         corner,
         ego_speed_mps: state.ego.speed_mps,
         ego_kappa_per_m: control.kappa_per_m,
@@ -475,8 +482,9 @@ pub fn run_episode(
                     };
                 }
             };
+            let spawn_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
             if frame.time_secs + 1e-9 >= ic.spawn_time_secs
-                && first_collision(&spawn_box, frame).is_none()
+                && first_collision(&spawn_box, &frame.on_level(spawn_z_m)).is_none()
             {
                 break;
             }
@@ -504,8 +512,9 @@ pub fn run_episode(
                 cause: e.to_string(),
             };
         }
+        let spawn_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
         for o in observers.iter_mut() {
-            o.on_start(&state.ego, traffic.frame());
+            o.on_start(&state.ego, &traffic.frame().on_level(spawn_z_m));
         }
         loop {
             if let Some(o) = step(&mut state, ctx, traffic, driver, vehicle, observers) {

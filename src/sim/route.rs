@@ -107,6 +107,35 @@ impl EgoRoute {
         self.centerline.length_m()
     }
 
+    /// The route's elevation at arc length `s_m`, from the lane the centreline follows there
+    /// (0 on a flat net).
+    pub fn elevation_at(&self, map: &Map, s_m: f64) -> f64 {
+        let i = self
+            .driven
+            .partition_point(|(_, s0)| *s0 <= s_m)
+            .saturating_sub(1);
+        let Some((lane, s0)) = self.driven.get(i) else {
+            return 0.0;
+        };
+        let lane = map.lane(*lane);
+        // A lane-change path is about as long as the lane it ends on; scale to be sure.
+        let end = self
+            .driven
+            .get(i + 1)
+            .map_or(self.length_m(), |(_, s1)| *s1);
+        let along = if end > *s0 {
+            (s_m - s0) / (end - s0) * lane.shape.length_m()
+        } else {
+            0.0
+        };
+        lane.elevation_at(along)
+    }
+
+    /// The level the ego drives on at `s_m`.
+    pub fn level_at(&self, map: &Map, s_m: f64) -> i32 {
+        crate::map::level_at(self.elevation_at(map, s_m))
+    }
+
     pub fn speed_limit_at(&self, s_m: f64) -> f64 {
         let i = self
             .speed_limits

@@ -31,14 +31,15 @@ pub struct LoadedScenario {
     pub root: std::path::PathBuf,
     pub scenario: Scenario,
     pub map: Map,
-    pub drivable: crate::map::DrivableArea,
+    /// Level by level (one level on a flat net).
+    pub drivable: crate::map::DrivableLevels,
 }
 
 impl LoadedScenario {
     pub fn load(root: &Path, scenario: Scenario) -> Result<Self, RunError> {
         let net = scenario.net_path(root);
         let map = Map::load(&net)?;
-        let drivable = map.drivable_area();
+        let drivable = map.drivable_levels();
         let ls = Self {
             root: root.to_owned(),
             scenario,

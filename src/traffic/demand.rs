@@ -208,6 +208,7 @@ pub fn roadside_obstacles(scenario: &Scenario, map: &Map) -> Vec<crate::traffic:
             speed_mps: 0.0,
             length_m,
             width_m,
+            z_m: lane.elevation_at(s),
         });
     }
     out

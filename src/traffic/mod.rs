@@ -79,6 +79,8 @@ pub struct Agent {
     pub speed_mps: f64,
     pub length_m: f64,
     pub width_m: f64,
+    /// Elevation, m: 0 on a flat net.
+    pub z_m: f64,
 }
 
 impl Agent {
@@ -170,6 +172,24 @@ pub struct TrafficFrame {
     pub lights: Vec<LightState>,
     /// SUMO's own collision records (collider, victim), kept for reference.
     pub sumo_collisions: Vec<(String, String)>,
+}
+
+impl TrafficFrame {
+    /// The frame as a car at elevation `z_m` meets it: without those on a bridge above or a road
+    /// below. Borrowed when nobody is on another level (always on a flat net).
+    pub fn on_level(&self, z_m: f64) -> std::borrow::Cow<'_, TrafficFrame> {
+        let meets = |a: &Agent| crate::map::same_level(a.z_m, z_m);
+        if self.agents.iter().all(meets) {
+            return std::borrow::Cow::Borrowed(self);
+        }
+        std::borrow::Cow::Owned(TrafficFrame {
+            time_secs: self.time_secs,
+            agents: self.agents.iter().filter(|a| meets(a)).cloned().collect(),
+            ego: self.ego.clone(),
+            lights: self.lights.clone(),
+            sumo_collisions: self.sumo_collisions.clone(),
+        })
+    }
 }
 
 /// Where flowsim puts the ego before the next step.
@@ -285,6 +305,7 @@ impl SumoTraffic {
                 speed_mps: m.speed_mps,
                 length_m: info.length_m,
                 width_m: info.width_m,
+                z_m: m.z_m,
             };
             if agent.id == EGO_ID {
                 ego = Some(agent);

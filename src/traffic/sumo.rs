@@ -140,12 +140,13 @@ pub struct AgentInfo {
     pub width_m: f64,
 }
 
-/// One agent this step: front-bumper x and y (network frame, m), navigational angle (degrees
+/// One agent this step: front-bumper x, y and z (network frame, m), navigational angle (degrees
 /// clockwise from north) and speed (m/s).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RawMotion {
     pub front_x_m: f64,
     pub front_y_m: f64,
+    pub z_m: f64,
     pub angle_deg: f64,
     pub speed_mps: f64,
 }
@@ -177,14 +178,15 @@ type ObserveTuple = (
 );
 
 fn motions(ids: Vec<String>, vals: &[f64], out: &mut Vec<(String, RawMotion)>) {
-    for (id, v) in ids.into_iter().zip(vals.chunks_exact(4)) {
+    for (id, v) in ids.into_iter().zip(vals.chunks_exact(5)) {
         out.push((
             id,
             RawMotion {
                 front_x_m: v[0],
                 front_y_m: v[1],
-                angle_deg: v[2],
-                speed_mps: v[3],
+                z_m: v[2],
+                angle_deg: v[3],
+                speed_mps: v[4],
             },
         ));
     }

@@ -7,7 +7,7 @@ _tls = None
 
 
 def observe():
-    """(time, vehicle ids, [x, y, angle, speed] * n, new vehicles' (id, vClass, vType, length,
+    """(time, vehicle ids, [x, y, z, angle, speed] * n, new vehicles' (id, vClass, vType, length,
     width), the same three for persons, light states, collisions). Static facts travel once."""
     global _tls
     v = ls.vehicle
@@ -17,7 +17,8 @@ def observe():
         if vid not in _known:
             _known.add(vid)
             new.append((vid, v.getVehicleClass(vid), v.getTypeID(vid), v.getLength(vid), v.getWidth(vid)))
-    pos, ang, spd = v.getPosition, v.getAngle, v.getSpeed
+    # 3D: a car on a bridge and a car below it share x and y.
+    pos, ang, spd = v.getPosition3D, v.getAngle, v.getSpeed
     vals = []
     for vid in ids:
         vals.extend(pos(vid))
@@ -31,7 +32,7 @@ def observe():
         if pid not in _known:
             _known.add(pid)
             pnew.append((pid, "pedestrian", "pedestrian", p.getLength(pid), p.getWidth(pid)))
-        pvals.extend(p.getPosition(pid))
+        pvals.extend(p.getPosition3D(pid))
         pvals.append(p.getAngle(pid))
         pvals.append(p.getSpeed(pid))
     if _tls is None:

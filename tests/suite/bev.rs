@@ -38,6 +38,7 @@ fn car(
         speed_mps,
         length_m,
         width_m,
+        z_m: 0.0,
     }
 }
 
@@ -55,7 +56,7 @@ fn link_count(map: &Map, tl: &str) -> usize {
 /// Static layers of a map with nothing on it, far from the world origin.
 fn empty_layers(spec: RasterSpec) -> StaticLayers {
     let (_, map) = load("parma_street_01");
-    StaticLayers::build(&map, &[], spec)
+    StaticLayers::build(&map, &[], spec, 0)
 }
 
 fn frame<'a>(ego: Pose2, agents: &'a [Agent], lights: &'a [LightState]) -> FrameInput<'a> {
@@ -194,7 +195,7 @@ fn values_encode_as_documented() {
     // reads its lane's speed limit.
     let (s, map) = load("parma_street_03");
     let route = EgoRoute::new(&map, &s.routes[0].edges).expect("route");
-    let layers = StaticLayers::build(&map, &route.lanes.lanes, RasterSpec::SMALL);
+    let layers = StaticLayers::build(&map, &route.lanes.lanes, RasterSpec::SMALL, 0);
     let p = route.centerline.point_at(60.0);
     let h = route.centerline.heading_at(60.0);
     let ahead = p + v2(h.cos(), h.sin()) * 20.0;
@@ -230,7 +231,7 @@ fn the_route_channel_lights_up_only_the_route_lanes() {
         size_px: 256,
         m_per_px: 0.5,
     };
-    let layers = StaticLayers::build(&map, &route.lanes.lanes, spec);
+    let layers = StaticLayers::build(&map, &route.lanes.lanes, spec, 0);
     let p = route.centerline.point_at(100.0);
     let ego = Pose2 {
         x_m: p.x,
@@ -323,7 +324,7 @@ fn a_light_state_change_shows_in_channel_4() {
     let tl = line.tl.clone().expect("tl");
     let n = link_count(&map, &tl);
     let spec = RasterSpec::SMALL;
-    let layers = StaticLayers::build(&map, &[], spec);
+    let layers = StaticLayers::build(&map, &[], spec, 0);
     let h = line.heading_rad;
     let ego_p = line.center - v2(h.cos(), h.sin()) * 15.0;
     let ego = Pose2 {
@@ -381,7 +382,7 @@ fn golden_rasters_one_scene_per_category() {
         let (s, map) = load(name);
         let ic = &s.initial_conditions[0];
         let route = EgoRoute::new(&map, &s.route(&ic.route).expect("route").edges).expect("route");
-        let layers = StaticLayers::build(&map, &route.lanes.lanes, spec);
+        let layers = StaticLayers::build(&map, &route.lanes.lanes, spec, 0);
         // A fixed scene: the ego 40% along its route, cars ahead and behind on it.
         let len = route.length_m();
         let at = |f: f64| {
@@ -472,6 +473,7 @@ fn pedestrians_and_cyclists_are_visible_in_every_frame_at_every_preset() {
                     speed_mps: 1.0,
                     length_m,
                     width_m,
+                    z_m: 0.0,
                 }];
                 render(&layers, &frame(ego, &agents, &[]), &mut out);
                 let value = bev::speed_value(1.0);
@@ -553,7 +555,7 @@ fn a_light_line_shows_the_signal_of_the_link_the_route_takes() {
         (&green, bev::LIGHT_GREEN_VALUE),
     ] {
         let route = [lane, taken.via.unwrap_or(taken.to_lane)];
-        let layers = StaticLayers::build(&map, &route, spec);
+        let layers = StaticLayers::build(&map, &route, spec, 0);
         let line = map
             .stop_lines()
             .into_iter()

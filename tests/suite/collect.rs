@@ -245,6 +245,7 @@ fn shard_round_trip_keeps_every_field() {
                 speed_mps: 3.0,
                 length_m: 1.8,
                 width_m: 0.6,
+                z_m: 0.0,
             })
             .collect(),
         lights: vec![LightState {

@@ -68,7 +68,7 @@ pub fn drive(
     let horizon_secs = 300.0;
     let mut traffic = SumoTraffic::start(
         &rt,
-        &root(),
+        &loaded.root,
         &loaded.scenario,
         &loaded.map,
         spawn.seed,

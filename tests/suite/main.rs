@@ -10,6 +10,7 @@ mod cosim;
 mod dynamics;
 mod eval;
 mod expert;
+mod levels;
 mod map_pipeline;
 mod native_rerun;
 mod native_sumo;

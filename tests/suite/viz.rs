@@ -20,7 +20,7 @@ fn an_episode_saved_to_rrd_reads_back_with_its_entities_and_steps() {
     let (_, route) = loaded.initial(0).expect("route");
     let dir = tempfile::tempdir().expect("tempdir");
     let path = dir.path().join("episode.rrd");
-    let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, RasterSpec::TINY);
+    let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, RasterSpec::TINY, 0);
     let bev_every = 20;
     let mut logger = RerunLogger::new(
         &rt,
@@ -131,7 +131,7 @@ fn with_the_learned_planner_rerun_logs_the_raster_it_planned_from_every_step() {
     let dir = tempfile::tempdir().expect("tempdir");
     let path = dir.path().join("episode.rrd");
     // The logger's own layers (small preset, every 20 steps) go unused: the plans carry rasters.
-    let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, RasterSpec::SMALL);
+    let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, RasterSpec::SMALL, 0);
     let mut logger = RerunLogger::new(
         &rt,
         &Sink::Save(path.clone()),
