@@ -732,6 +732,14 @@ pub enum MapCommand {
     },
 }
 
+/// `scenarios new --lefthand`.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum LeftHand {
+    Auto,
+    Yes,
+    No,
+}
+
 #[derive(Debug, Subcommand)]
 pub enum ScenariosCommand {
     /// List the scenarios with their split, category and counts.
@@ -769,6 +777,11 @@ pub enum ScenariosCommand {
         /// Replace a scenario of the same name (its .toml, net and extract).
         #[arg(long)]
         replace: bool,
+        /// Which side traffic drives on: auto (the roads' driving_side tags, else where the box
+        /// lies: coarse boxes around the countries that drive on the left), yes (left-hand) or
+        /// no (right-hand).
+        #[arg(long, default_value = "auto")]
+        lefthand: LeftHand,
     },
     /// Author the catalog: build every layout's net from the extract, compute all feasible
     /// routes, and (re)write scenarios/NAME.toml with traffic and 10 initial conditions each.
@@ -959,8 +972,12 @@ fn map(cmd: MapCommand) -> Result<()> {
                     &extracts[&osm_path],
                     &osm_path,
                     &bbox,
+                    &s.netconvert,
                     &s.net_path(&root),
                 )?;
+                for w in &out.warnings {
+                    bar.suspend(|| eprintln!("{}: warning: {w}", s.name));
+                }
                 let map = Map::load(&out.net_path)?;
                 let warnings = map.warnings();
                 if let Some(first) = warnings.first() {
@@ -1160,6 +1177,7 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
             category,
             split,
             replace,
+            lefthand,
         } => {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
@@ -1174,6 +1192,11 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                     category,
                     split,
                     replace,
+                    lefthand: match lefthand {
+                        LeftHand::Auto => None,
+                        LeftHand::Yes => Some(true),
+                        LeftHand::No => Some(false),
+                    },
                 },
             )?;
             let s = &out.scenario;
@@ -1196,6 +1219,7 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                 info.width_m,
                 info.height_m
             );
+            println!("  {}", out.driving_side);
             let levels = map.levels();
             if levels.len() > 1 {
                 let off_ground = map
@@ -1343,12 +1367,32 @@ fn run(args: RunArgs) -> Result<()> {
         .as_ref()
         .context("the metrics observer saw no end of the episode")?;
     if args.json {
-        let v = serde_json::json!({ "summary": &summary, "metrics": m });
+        let (ic, route) = loaded.initial(args.init)?;
+        let spec = loaded.scenario.route(&ic.route);
+        let v = serde_json::json!({
+            "summary": &summary,
+            "metrics": m,
+            "route": {
+                "id": &ic.route,
+                "entry": spec.map(|r| r.entry.as_str()),
+                "exit": spec.map(|r| r.exit.as_str()),
+                "edges": &route.edges,
+                "length_m": route.length_m(),
+            },
+        });
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         let with = match &summary.outcome {
             crate::sim::Outcome::Collision { with } => format!(" with {with}"),
             crate::sim::Outcome::Error { cause } => format!(": {cause}"),
+            crate::sim::Outcome::OutOfRoute {
+                x_m,
+                y_m,
+                beyond_m,
+                progress_m,
+            } => format!(
+                " at ({x_m:.1}, {y_m:.1}), {beyond_m:.2} m past the route's margin, {progress_m:.0} m along"
+            ),
             _ => String::new(),
         };
         let dac = match metrics.first_off_drivable() {

@@ -33,28 +33,116 @@ pub const NETCONVERT_OPTIONS: &[&str] = &[
     "--no-warnings",
 ];
 
+/// How a scenario changes netconvert's options: the driving side, and options added to or
+/// removed from [`NETCONVERT_OPTIONS`]. In a scenario file, the `[netconvert]` table.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NetOptions {
+    /// Left-hand traffic (netconvert's `--lefthand`).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub lefthand: bool,
+    /// Options appended as given, e.g. `["--junctions.corner-detail", "5"]`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub add: Vec<String>,
+    /// Options of [`NETCONVERT_OPTIONS`] left out by name (with their value), e.g.
+    /// `["--osm.crossings"]`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub remove: Vec<String>,
+}
+
+impl NetOptions {
+    pub fn is_default(&self) -> bool {
+        *self == NetOptions::default()
+    }
+
+    /// The options netconvert runs with (besides input, output and typemaps).
+    pub fn args(&self, levels: bool) -> Result<Vec<String>, String> {
+        for r in &self.remove {
+            if !NETCONVERT_OPTIONS.contains(&r.as_str()) || !r.starts_with("--") {
+                return Err(format!(
+                    "netconvert option {r:?} cannot be removed: it is not one of flowsim's ({})",
+                    NETCONVERT_OPTIONS
+                        .iter()
+                        .filter(|o| o.starts_with("--"))
+                        .copied()
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                ));
+            }
+        }
+        let mut out = Vec::new();
+        let mut skipping = false;
+        for o in NETCONVERT_OPTIONS {
+            if o.starts_with("--") {
+                skipping = self.remove.iter().any(|r| r == o);
+            }
+            if !skipping {
+                out.push((*o).to_owned());
+            }
+        }
+        if self.lefthand {
+            out.push("--lefthand".to_owned());
+        }
+        if levels {
+            out.push("--osm.layer-elevation".to_owned());
+            out.push(super::LEVEL_HEIGHT_M.to_string());
+        }
+        out.extend(self.add.iter().cloned());
+        Ok(out)
+    }
+}
+
 /// What one build wrote.
 #[derive(Debug, Clone)]
 pub struct BuildOutcome {
     pub net_path: PathBuf,
     pub bytes: usize,
+    /// What the build did differently from what was asked (a retry without a step that crashed
+    /// netconvert).
+    pub warnings: Vec<String>,
 }
 
-/// Crops `osm` to `bbox`, runs netconvert on the crop and writes `out` atomically. netconvert's
-/// header (timestamp and temp paths) is replaced by a fixed one, so a rebuild gives the same bytes.
+/// Import steps netconvert's OSM reader can crash in on real data (a SIGSEGV in the crossing
+/// import on some roundabouts); a build that crashes is retried once without them.
+const OPTIONAL_STEPS: &[&str] = &["--osm.crossings", "--crossings.guess"];
+
+/// netconvert prints this on every build: its PROJ library looks for a database that
+/// `--proj.utm` does not need. It is no cause, so errors leave it out.
+const PROJ_DB_NOISE: &str = "Cannot find proj.db";
+
+fn stderr_text(output: &std::process::Output) -> String {
+    String::from_utf8_lossy(&output.stderr)
+        .lines()
+        .filter(|l| !l.contains(PROJ_DB_NOISE))
+        .collect::<Vec<_>>()
+        .join("\n")
+        .trim()
+        .to_owned()
+}
+
+/// Crops `osm` to `bbox`, runs netconvert on the crop with `options` and writes `out`
+/// atomically. netconvert's header (timestamp and temp paths) is replaced by a fixed one, so a
+/// rebuild gives the same bytes.
 pub fn build_net(
     rt: &Runtime,
     scenario: &str,
     osm: &OsmData,
     osm_path: &Path,
     bbox: &BBox,
+    options: &NetOptions,
     out: &Path,
 ) -> Result<BuildOutcome, MapError> {
     let mut crop = osm.crop_roads(bbox, osm_path)?;
     crop.imply_layers();
+    let mut warnings = crop.split_shared_lanes();
     // Bridges and tunnels get their height, so that flowsim can tell their traffic from the
     // road's (a flat net, such as every Parma tile, is built exactly as before).
     let levels = crop.has_levels();
+    let args = options.args(levels).map_err(|cause| MapError::Netconvert {
+        scenario: scenario.to_owned(),
+        status: "not run".to_owned(),
+        stderr: cause,
+    })?;
     let work = tempfile::Builder::new()
         .prefix("flowsim-netconvert-")
         .tempdir()
@@ -79,36 +167,49 @@ pub fn build_net(
                 .to_string()
         })
         .collect();
-    let output = rt
-        .sumo_command("netconvert")
-        .current_dir(work.path())
-        .args([
-            "--osm-files",
-            "crop.osm.xml",
-            "--output-file",
-            "net.xml",
-            "--type-files",
-        ])
-        .arg(typemaps.join(","))
-        .args(NETCONVERT_OPTIONS)
-        .args(if levels {
-            vec![
-                "--osm.layer-elevation".to_owned(),
-                super::LEVEL_HEIGHT_M.to_string(),
-            ]
-        } else {
-            Vec::new()
-        })
-        .output()
-        .map_err(|source| MapError::Io {
-            path: rt.sumo_tool("netconvert"),
-            source,
-        })?;
+    let run = |args: &[String]| {
+        rt.sumo_command("netconvert")
+            .current_dir(work.path())
+            .args([
+                "--osm-files",
+                "crop.osm.xml",
+                "--output-file",
+                "net.xml",
+                "--type-files",
+            ])
+            .arg(typemaps.join(","))
+            .args(args)
+            .output()
+            .map_err(|source| MapError::Io {
+                path: rt.sumo_tool("netconvert"),
+                source,
+            })
+    };
+    let mut output = run(&args)?;
+    let crashed = |o: &std::process::Output| o.status.code().is_none();
+    if crashed(&output) && OPTIONAL_STEPS.iter().any(|s| args.iter().any(|a| a == s)) {
+        let fewer: Vec<String> = args
+            .iter()
+            .filter(|a| !OPTIONAL_STEPS.contains(&a.as_str()))
+            .cloned()
+            .collect();
+        warnings.push(format!(
+            "netconvert crashed ({}) with {}; built again without them: the net has no pedestrian crossings from OSM",
+            output.status,
+            OPTIONAL_STEPS.join(" and ")
+        ));
+        output = run(&fewer)?;
+    }
     if !output.status.success() {
+        let status = if crashed(&output) {
+            format!("crashed: {}", output.status)
+        } else {
+            output.status.to_string()
+        };
         return Err(MapError::Netconvert {
             scenario: scenario.to_owned(),
-            status: output.status.to_string(),
-            stderr: String::from_utf8_lossy(&output.stderr).trim().to_owned(),
+            status,
+            stderr: stderr_text(&output),
         });
     }
     let mut text = std::fs::read_to_string(&net_tmp).map_err(|source| MapError::Io {
@@ -134,6 +235,7 @@ pub fn build_net(
     Ok(BuildOutcome {
         net_path: out.to_owned(),
         bytes: text.len(),
+        warnings,
     })
 }
 
@@ -265,7 +367,7 @@ fn apply_node_types(
         return Err(MapError::Netconvert {
             scenario: scenario.to_owned(),
             status: output.status.to_string(),
-            stderr: String::from_utf8_lossy(&output.stderr).trim().to_owned(),
+            stderr: stderr_text(&output),
         });
     }
     let out = work.join("net2.xml");
@@ -303,5 +405,44 @@ fn normalize_header(text: &str, scenario: &str, source: &str, bbox: &BBox) -> St
             body[p + 2..].trim_start_matches(['\n', '\r'])
         ),
         None => format!("{header}{body}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_scenario_adds_and_removes_netconvert_options_and_an_unknown_removal_is_named() {
+        let o = NetOptions {
+            lefthand: true,
+            add: vec!["--junctions.corner-detail".into(), "5".into()],
+            remove: vec!["--osm.crossings".into(), "--tls.default-type".into()],
+        };
+        let args = o.args(true).expect("args");
+        assert!(!args.iter().any(|a| a == "--osm.crossings"));
+        // A removed option takes its value with it.
+        assert!(
+            !args
+                .iter()
+                .any(|a| a == "--tls.default-type" || a == "static")
+        );
+        assert!(args.iter().any(|a| a == "--osm.sidewalks"));
+        assert!(args.ends_with(&["--junctions.corner-detail".to_owned(), "5".to_owned()]));
+        assert!(args.contains(&"--lefthand".to_owned()));
+        assert!(args.contains(&"--osm.layer-elevation".to_owned()));
+        let bad = NetOptions {
+            remove: vec!["--bogus".into()],
+            ..Default::default()
+        };
+        let err = bad.args(false).expect_err("refused");
+        assert!(
+            err.contains("\"--bogus\"") && err.contains("--osm.crossings"),
+            "{err}"
+        );
+        assert_eq!(
+            NetOptions::default().args(false).expect("args"),
+            NETCONVERT_OPTIONS
+        );
     }
 }

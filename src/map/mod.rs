@@ -487,6 +487,8 @@ pub struct Map {
     pub tl_logics: Vec<TlLogic>,
     pub roundabouts: Vec<Roundabout>,
     pub location: Location,
+    /// Built for left-hand traffic (netconvert's `--lefthand`): the kerb is on the left.
+    pub lefthand: bool,
     lane_by_name: HashMap<String, LaneId>,
     edge_by_name: HashMap<String, EdgeId>,
     /// Connections leaving each lane, by index into `connections`.
@@ -524,6 +526,9 @@ impl Lane {
         }
     }
 }
+
+/// The widest vehicle type flowsim's traffic draws (a bus or truck), m.
+pub const WIDEST_VEHICLE_M: f64 = 2.55;
 
 /// Default lane width SUMO uses when a lane has none.
 const DEFAULT_LANE_WIDTH_M: f64 = 3.2;
@@ -738,6 +743,7 @@ impl Map {
             tl_logics,
             roundabouts,
             location,
+            lefthand: raw.lefthand,
             lane_by_name,
             edge_by_name,
             out_connections,
@@ -885,6 +891,20 @@ impl Map {
                         .map(|e| self.edge(*e).sumo_id.as_str())
                         .collect::<Vec<_>>()
                         .join(", ")
+                ));
+            }
+        }
+        // A lane narrower than the widest vehicle cannot carry it: SUMO lets it drive there and
+        // it overlaps whatever is beside it.
+        for l in self
+            .lanes
+            .iter()
+            .filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Normal)
+        {
+            if l.width_m < WIDEST_VEHICLE_M {
+                w.push(format!(
+                    "lane {} is {:.2} m wide, narrower than the widest vehicle ({WIDEST_VEHICLE_M} m)",
+                    l.sumo_id, l.width_m
                 ));
             }
         }

@@ -8,6 +8,8 @@ use super::MapError;
 
 #[derive(Debug, Clone, Default)]
 pub struct RawNet {
+    /// `lefthand="true"` on `<net>`: built for left-hand traffic.
+    pub lefthand: bool,
     pub location: RawLocation,
     pub edges: Vec<RawEdge>,
     pub junctions: Vec<RawJunction>,
@@ -176,7 +178,10 @@ impl RawNet {
             };
             let a = Attrs { e: &e, element };
             match element {
-                "net" => saw_root = true,
+                "net" => {
+                    saw_root = true;
+                    net.lefthand = a.get("lefthand")? == "true";
+                }
                 "location" => {
                     net.location = RawLocation {
                         net_offset: a.get("netOffset")?,

@@ -6,6 +6,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+pub mod driving;
 pub mod pbf;
 
 /// Metres per degree of latitude near 45 N (the local flat-earth scale of small extracts).
@@ -118,6 +119,8 @@ pub struct Way {
 pub struct OsmData {
     pub nodes: BTreeMap<i64, Node>,
     pub ways: BTreeMap<i64, Way>,
+    /// What reading it found wrong but could work around (ways that name missing nodes).
+    pub warnings: Vec<String>,
 }
 
 impl OsmData {
@@ -176,7 +179,11 @@ impl OsmData {
             .into_iter()
             .filter_map(|id| self.nodes.get(&id).map(|n| (id, n.clone())))
             .collect();
-        OsmData { nodes, ways }
+        OsmData {
+            nodes,
+            ways,
+            warnings: self.warnings.clone(),
+        }
     }
 
     /// Gives a bridge without a `layer` tag layer 1 and a tunnel without one layer -1, the
@@ -201,6 +208,36 @@ impl OsmData {
         n
     }
 
+    /// A two-way road tagged `lanes=1` is one lane shared by both directions in OSM; netconvert
+    /// gives each direction half a lane (1.6 m, narrower than a car). SUMO has no shared lanes,
+    /// so such a road gets one lane each way at its type's width (`lanes=2`, the carriageway
+    /// `width` dropped). Returns a warning per road changed.
+    pub fn split_shared_lanes(&mut self) -> Vec<String> {
+        let mut warnings = Vec::new();
+        for (id, w) in &mut self.ways {
+            let t = &w.tags;
+            let Some(highway) = t.get("highway") else {
+                continue;
+            };
+            let oneway = t.get("oneway").is_some_and(|v| v != "no")
+                || t.get("junction")
+                    .is_some_and(|v| v == "roundabout" || v == "circular")
+                || highway == "motorway"
+                || highway == "motorway_link";
+            if oneway || t.get("lanes").map(String::as_str) != Some("1") {
+                continue;
+            }
+            let width = t.get("width").cloned();
+            w.tags.insert("lanes".to_owned(), "2".to_owned());
+            w.tags.remove("width");
+            warnings.push(format!(
+                "way {id}: a two-way road with lanes=1{} (one shared lane in OSM) gets one lane each way at its type's width",
+                width.map_or_else(String::new, |v| format!(" and width={v}"))
+            ));
+        }
+        warnings
+    }
+
     /// Whether some road lies on another level than the ground (`layer` other than 0).
     pub fn has_levels(&self) -> bool {
         self.ways.values().any(|w| {
@@ -210,6 +247,112 @@ impl OsmData {
                     .and_then(|l| l.trim().parse::<f64>().ok())
                     .is_some_and(|l| l != 0.0)
         })
+    }
+
+    /// Cuts every way at `bbox` grown by `margin_m`: a way that leaves the box ends at a new node
+    /// on its edge, one that leaves and comes back becomes several ways (the first keeps the id,
+    /// the others get new ones above the largest), and what lies outside is dropped with the
+    /// tagged nodes there. Real extracts carry whole roads, kilometres past a small box; the clip
+    /// makes the net match the box. Deterministic: new ids follow way and node order.
+    pub fn clip(&self, bbox: &BBox, margin_m: f64) -> OsmData {
+        let mid_lat = (bbox.south_deg + bbox.north_deg) / 2.0;
+        let dlat = margin_m / M_PER_DEG_LAT;
+        let dlon = margin_m / (M_PER_DEG_LAT * mid_lat.to_radians().cos().max(0.01));
+        let (w, s, e, n) = (
+            bbox.west_deg - dlon,
+            bbox.south_deg - dlat,
+            bbox.east_deg + dlon,
+            bbox.north_deg + dlat,
+        );
+        let inside = |p: &Node| (w..=e).contains(&p.lon_deg) && (s..=n).contains(&p.lat_deg);
+        let mut next_node = self.nodes.keys().next_back().copied().unwrap_or(0).max(0) + 1;
+        let mut next_way = self.ways.keys().next_back().copied().unwrap_or(0).max(0) + 1;
+        let mut nodes: BTreeMap<i64, Node> = BTreeMap::new();
+        // A cut shared by two ways (the same segment) gets one node.
+        let mut cuts: BTreeMap<(i64, i64, i64), i64> = BTreeMap::new();
+        let mut ways = BTreeMap::new();
+        for (id, way) in &self.ways {
+            let mut pieces: Vec<Vec<i64>> = Vec::new();
+            let mut piece: Vec<i64> = Vec::new();
+            let pts: Vec<(i64, &Node)> = way
+                .node_ids
+                .iter()
+                .filter_map(|k| self.nodes.get(k).map(|p| (*k, p)))
+                .collect();
+            if pts.len() == 1 && inside(pts[0].1) {
+                piece.push(pts[0].0);
+            }
+            for pair in pts.windows(2) {
+                let ((ka, a), (kb, b)) = (pair[0], pair[1]);
+                let Some((t0, t1)) =
+                    clip_segment((a.lon_deg, a.lat_deg), (b.lon_deg, b.lat_deg), (w, s, e, n))
+                else {
+                    pieces.push(std::mem::take(&mut piece));
+                    continue;
+                };
+                let mut cut_at = |t: f64| -> i64 {
+                    let key = (ka.min(kb), ka.max(kb), (t * 1e9).round() as i64);
+                    *cuts.entry(key).or_insert_with(|| {
+                        let k = next_node;
+                        next_node += 1;
+                        nodes.insert(
+                            k,
+                            Node {
+                                lat_deg: a.lat_deg + (b.lat_deg - a.lat_deg) * t,
+                                lon_deg: a.lon_deg + (b.lon_deg - a.lon_deg) * t,
+                                tags: Tags::new(),
+                            },
+                        );
+                        k
+                    })
+                };
+                if t0 > 0.0 {
+                    pieces.push(std::mem::take(&mut piece));
+                    piece.push(cut_at(t0));
+                } else if piece.is_empty() {
+                    piece.push(ka);
+                }
+                if t1 < 1.0 {
+                    piece.push(cut_at(t1));
+                    pieces.push(std::mem::take(&mut piece));
+                } else {
+                    piece.push(kb);
+                }
+            }
+            pieces.push(piece);
+            let mut first = true;
+            for p in pieces.into_iter().filter(|p| p.len() >= 2) {
+                let wid = if first {
+                    *id
+                } else {
+                    next_way += 1;
+                    next_way - 1
+                };
+                first = false;
+                for k in &p {
+                    if let Some(node) = self.nodes.get(k) {
+                        nodes.insert(*k, node.clone());
+                    }
+                }
+                ways.insert(
+                    wid,
+                    Way {
+                        node_ids: p,
+                        tags: way.tags.clone(),
+                    },
+                );
+            }
+        }
+        for (k, node) in &self.nodes {
+            if !node.tags.is_empty() && inside(node) {
+                nodes.insert(*k, node.clone());
+            }
+        }
+        OsmData {
+            nodes,
+            ways,
+            warnings: self.warnings.clone(),
+        }
     }
 
     /// Like [`crop`](Self::crop), but refuses a box that catches no road.
@@ -295,6 +438,7 @@ impl OsmData {
         let mut reader = quick_xml::Reader::from_str(text);
         let mut data = OsmData::default();
         let mut saw_root = false;
+        let mut closed = false;
         enum Cur {
             None,
             Node(i64),
@@ -310,8 +454,10 @@ impl OsmData {
                 Event::Start(e) => (e, false),
                 Event::Empty(e) => (e, true),
                 Event::End(e) => {
-                    if matches!(e.name().into_inner(), "node" | "way" | "relation") {
-                        cur = Cur::None;
+                    match e.name().into_inner() {
+                        "node" | "way" | "relation" => cur = Cur::None,
+                        "osm" => closed = true,
+                        _ => {}
                     }
                     continue;
                 }
@@ -398,9 +544,41 @@ impl OsmData {
         if !saw_root {
             return Err("no <osm> root element".to_owned());
         }
+        if !closed {
+            return Err(format!(
+                "cut off: the file ends at byte {} without </osm>",
+                text.len()
+            ));
+        }
         // Ways that reference missing nodes would break netconvert: keep only known nodes.
-        for w in data.ways.values_mut() {
-            w.node_ids.retain(|id| data.nodes.contains_key(id));
+        let mut broken = Vec::new();
+        for (id, w) in data.ways.iter_mut() {
+            let before = w.node_ids.len();
+            let first = w
+                .node_ids
+                .iter()
+                .copied()
+                .find(|n| !data.nodes.contains_key(n));
+            w.node_ids.retain(|n| data.nodes.contains_key(n));
+            if let Some(first) = first {
+                broken.push((*id, before - w.node_ids.len(), first));
+            }
+        }
+        for (id, missing, first) in broken.iter().take(5) {
+            data.warnings.push(format!(
+                "way {id} references {missing} node(s) the file lacks (first: {first}): it is joined across them{}",
+                if data.ways[id].node_ids.len() < 2 {
+                    " and, with fewer than 2 left, dropped"
+                } else {
+                    ""
+                }
+            ));
+        }
+        if broken.len() > 5 {
+            data.warnings.push(format!(
+                "{} more ways reference nodes the file lacks",
+                broken.len() - 5
+            ));
         }
         data.ways.retain(|_, w| w.node_ids.len() >= 2);
         Ok(data)
@@ -418,9 +596,121 @@ fn write_tags(out: &mut String, tags: &Tags) {
     }
 }
 
+/// The part of segment a-b inside the box (w, s, e, n), as parameters 0 <= t0 <= t1 <= 1
+/// along it (Liang-Barsky); `None` when it misses the box.
+fn clip_segment(
+    a: (f64, f64),
+    b: (f64, f64),
+    (w, s, e, n): (f64, f64, f64, f64),
+) -> Option<(f64, f64)> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [(-dx, a.0 - w), (dx, e - a.0), (-dy, a.1 - s), (dy, n - a.1)] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 <= t1).then_some((t0, t1))
+}
+
 pub fn xml_escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn node(lon_deg: f64, lat_deg: f64) -> Node {
+        Node {
+            lat_deg,
+            lon_deg,
+            tags: Tags::new(),
+        }
+    }
+
+    #[test]
+    fn clipping_cuts_ways_at_the_box_and_splits_one_that_leaves_and_returns() {
+        let mut data = OsmData::default();
+        // Way 1 runs west-east through the box; way 2 leaves it northwards and comes back.
+        for (k, lon, lat) in [
+            (1, -1.0, 0.5),
+            (2, 0.5, 0.5),
+            (3, 2.0, 0.5),
+            (4, 0.2, 0.2),
+            (5, 0.2, 3.0),
+            (6, 0.8, 3.0),
+            (7, 0.8, 0.2),
+        ] {
+            data.nodes.insert(k, node(lon, lat));
+        }
+        data.nodes
+            .get_mut(&5)
+            .expect("5")
+            .tags
+            .insert("highway".into(), "traffic_signals".into());
+        let tags: Tags = [("highway".to_owned(), "primary".to_owned())].into();
+        data.ways.insert(
+            1,
+            Way {
+                node_ids: vec![1, 2, 3],
+                tags: tags.clone(),
+            },
+        );
+        data.ways.insert(
+            2,
+            Way {
+                node_ids: vec![4, 5, 6, 7],
+                tags,
+            },
+        );
+        let bbox = BBox {
+            west_deg: 0.0,
+            south_deg: 0.0,
+            east_deg: 1.0,
+            north_deg: 1.0,
+        };
+        let clipped = data.clip(&bbox, 0.0);
+        let lons = |way: &Way| -> Vec<(f64, f64)> {
+            way.node_ids
+                .iter()
+                .map(|k| {
+                    let n = &clipped.nodes[k];
+                    (
+                        (n.lon_deg * 1e6).round() / 1e6,
+                        (n.lat_deg * 1e6).round() / 1e6,
+                    )
+                })
+                .collect()
+        };
+        assert_eq!(
+            lons(&clipped.ways[&1]),
+            vec![(0.0, 0.5), (0.5, 0.5), (1.0, 0.5)]
+        );
+        assert_eq!(clipped.ways.len(), 3, "way 2 is two pieces");
+        assert_eq!(lons(&clipped.ways[&2]), vec![(0.2, 0.2), (0.2, 1.0)]);
+        let other = clipped
+            .ways
+            .keys()
+            .copied()
+            .find(|k| *k > 2)
+            .expect("a new way");
+        assert_eq!(lons(&clipped.ways[&other]), vec![(0.8, 1.0), (0.8, 0.2)]);
+        assert!(
+            !clipped.nodes.contains_key(&5),
+            "the signal outside is gone"
+        );
+    }
 }

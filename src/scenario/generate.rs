@@ -26,7 +26,15 @@ pub fn scenario_for(
     let net_path = root
         .join("sumo_nets")
         .join(format!("{}.net.xml", entry.name));
-    crate::map::build::build_net(rt, &entry.name, osm, osm_path, &entry.bbox, &net_path)?;
+    crate::map::build::build_net(
+        rt,
+        &entry.name,
+        osm,
+        osm_path,
+        &entry.bbox,
+        &Default::default(),
+        &net_path,
+    )?;
     let map = Map::load(&net_path)?;
     from_map(entry, &map)
 }
@@ -198,6 +206,7 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
         description: entry.description.clone(),
         bbox: entry.bbox,
         osm: None,
+        netconvert: Default::default(),
         max_duration_secs: round(40.0 + longest / 3.0, 0),
         entries,
         exits,
@@ -206,6 +215,9 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
         initial_conditions,
     })
 }
+
+/// How far past the box `scenarios new` keeps roads, m: room for the entry edges.
+pub const CLIP_MARGIN_M: f64 = 20.0;
 
 /// What `scenarios new` is given.
 #[derive(Debug, Clone)]
@@ -219,6 +231,9 @@ pub struct NewScenario {
     pub split: super::Split,
     /// Replace a scenario of that name.
     pub replace: bool,
+    /// Left-hand traffic; `None`: from the roads' `driving_side` tags, else from where the box
+    /// lies ([`crate::osm::driving::left_hand_region`]).
+    pub lefthand: Option<bool>,
 }
 
 /// What `scenarios new` wrote.
@@ -229,8 +244,10 @@ pub struct NewScenarioOutcome {
     pub osm_path: PathBuf,
     pub net_path: PathBuf,
     pub category_guessed: bool,
-    /// The net's warnings ([`Map::warnings`]).
+    /// The net's warnings ([`Map::warnings`]) and the build's.
     pub warnings: Vec<String>,
+    /// Which side traffic drives on, and why.
+    pub driving_side: String,
 }
 
 /// A category from the net's shape: a roundabout, else a motorway-speed lane (90 km/h or more),
@@ -304,7 +321,11 @@ pub fn new_scenario(
     } else {
         OsmData::read_roads(&n.source).map_err(osm_err)?
     };
-    let crop = data.crop_roads(&n.bbox, &n.source).map_err(osm_err)?;
+    // Real extracts hold whole roads, kilometres past a small box: cut them at the box.
+    let crop = data
+        .crop_roads(&n.bbox, &n.source)
+        .map_err(osm_err)?
+        .clip(&n.bbox, CLIP_MARGIN_M);
     let work = tempfile::Builder::new()
         .prefix("flowsim-new-")
         .tempdir()
@@ -320,8 +341,35 @@ pub fn new_scenario(
         })
     };
     write(&osm_tmp, crop.to_xml().as_bytes())?;
-    crate::map::build::build_net(rt, &n.name, &crop, &osm_path, &n.bbox, &net_tmp)
-        .map_err(map_err)?;
+    let (lon, lat) = (
+        (n.bbox.west_deg + n.bbox.east_deg) / 2.0,
+        (n.bbox.south_deg + n.bbox.north_deg) / 2.0,
+    );
+    let (lefthand, driving_side) = match (n.lefthand, crate::osm::driving::tagged_side(&crop)) {
+        (Some(l), _) => (l, "as given (--lefthand)".to_owned()),
+        (None, Some(side)) => (
+            side == "left",
+            format!("from the roads' driving_side={side}"),
+        ),
+        (None, None) => match crate::osm::driving::left_hand_region(lon, lat) {
+            Some(region) => (true, format!("the box lies in {region}")),
+            None => (
+                false,
+                "the box lies in no left-hand-traffic region".to_owned(),
+            ),
+        },
+    };
+    let driving_side = format!(
+        "{}-hand traffic: {driving_side}",
+        if lefthand { "left" } else { "right" }
+    );
+    let options = crate::map::build::NetOptions {
+        lefthand,
+        ..Default::default()
+    };
+    let built =
+        crate::map::build::build_net(rt, &n.name, &crop, &osm_path, &n.bbox, &options, &net_tmp)
+            .map_err(map_err)?;
     let map = Map::load(&net_tmp).map_err(map_err)?;
     let category_guessed = n.category.is_none();
     let category = n.category.unwrap_or_else(|| guess_category(&map));
@@ -340,7 +388,10 @@ pub fn new_scenario(
     };
     let mut scenario = from_map(&entry, &map).map_err(map_err)?;
     scenario.osm = Some(osm_rel);
-    let warnings = map.warnings();
+    scenario.netconvert = options;
+    let mut warnings = crop.warnings.clone();
+    warnings.extend(built.warnings);
+    warnings.extend(map.warnings());
     // All built: move the three files in, the scenario last, so that it never names a net that
     // is not there.
     let read = |p: &Path| {
@@ -359,5 +410,6 @@ pub fn new_scenario(
         net_path,
         category_guessed,
         warnings,
+        driving_side,
     })
 }

@@ -96,6 +96,12 @@ pub struct Scenario {
     /// shipped `osm/parma.osm`. `scenarios new` keeps a scenario's own extract there.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub osm: Option<String>,
+    /// How `map build` runs netconvert for it: the driving side, options added or removed.
+    #[serde(
+        default,
+        skip_serializing_if = "crate::map::build::NetOptions::is_default"
+    )]
+    pub netconvert: crate::map::build::NetOptions,
     /// Beyond this the episode ends as a timeout.
     pub max_duration_secs: f64,
     pub entries: Vec<Endpoint>,

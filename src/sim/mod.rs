@@ -85,10 +85,21 @@ pub trait Driver {
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Outcome {
     Success,
-    OutOfRoute,
+    /// The ego's centre left the route's lanes: where, how far past their edges (the route's
+    /// margin included), and how far along the route it had come.
+    OutOfRoute {
+        x_m: f64,
+        y_m: f64,
+        beyond_m: f64,
+        progress_m: f64,
+    },
     Timeout,
-    Collision { with: String },
-    Error { cause: String },
+    Collision {
+        with: String,
+    },
+    Error {
+        cause: String,
+    },
 }
 
 /// An [`Outcome`] without its details: what shards, tables and counts are keyed by.
@@ -127,7 +138,7 @@ impl Outcome {
     pub fn kind(&self) -> OutcomeKind {
         match self {
             Outcome::Success => OutcomeKind::Success,
-            Outcome::OutOfRoute => OutcomeKind::OutOfRoute,
+            Outcome::OutOfRoute { .. } => OutcomeKind::OutOfRoute,
             Outcome::Timeout => OutcomeKind::Timeout,
             Outcome::Collision { .. } => OutcomeKind::Collision,
             Outcome::Error { .. } => OutcomeKind::Error,
@@ -430,7 +441,12 @@ pub fn step(
         return Some(Outcome::Success);
     }
     if !ctx.route.contains(center) {
-        return Some(Outcome::OutOfRoute);
+        return Some(Outcome::OutOfRoute {
+            x_m: center.x,
+            y_m: center.y,
+            beyond_m: ctx.route.beyond_m(center),
+            progress_m: state.progress_m,
+        });
     }
     if frame.time_secs - state.spawn_time_secs > ctx.scenario.max_duration_secs {
         return Some(Outcome::Timeout);

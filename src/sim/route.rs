@@ -147,6 +147,14 @@ impl EgoRoute {
     pub fn contains(&self, p: Vec2) -> bool {
         self.corridor.iter().any(|b| b.contains(p))
     }
+
+    /// How far `p` lies outside the corridor, m (negative inside).
+    pub fn beyond_m(&self, p: Vec2) -> f64 {
+        self.corridor
+            .iter()
+            .map(|b| b.beyond_m(p))
+            .fold(f64::INFINITY, f64::min)
+    }
 }
 
 impl EgoRoute {

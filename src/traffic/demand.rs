@@ -166,7 +166,7 @@ fn vtype_xml(id: &str, c: &ClassSpec, spread: f64, rng: &mut SplitMix64) -> Stri
 }
 
 /// Roadside obstacles (parked cars, skips, road works) are flowsim's own static boxes, half on
-/// the kerb: their centre sits 0.6 m outside the right edge of the edge's rightmost vehicle lane, so a car on
+/// the kerb: their centre sits 0.6 m outside the outer edge of the edge's outermost vehicle lane (right, or left on a left-hand net), so a car on
 /// the lane centre passes with about 0.35 m to spare. SUMO does not see them; the ego's collision
 /// check and the raster do.
 pub const ROADSIDE_OFFSET_M: f64 = 0.6;
@@ -198,8 +198,13 @@ pub fn roadside_obstacles(scenario: &Scenario, map: &Map) -> Vec<crate::traffic:
             .pos_m
             .clamp(length_m, (lane.shape.length_m() - length_m).max(length_m));
         let h = lane.shape.heading_at(s);
-        let right = -crate::geom::left_vec(h);
-        let center = lane.shape.point_at(s) + right * (lane.width_m / 2.0 + ROADSIDE_OFFSET_M);
+        // The kerb: lane 0 is the outermost lane on either side of the road.
+        let kerb = if map.lefthand {
+            crate::geom::left_vec(h)
+        } else {
+            -crate::geom::left_vec(h)
+        };
+        let center = lane.shape.point_at(s) + kerb * (lane.width_m / 2.0 + ROADSIDE_OFFSET_M);
         out.push(crate::traffic::Agent {
             id: format!("{STATIC_PREFIX}{si}"),
             class: crate::traffic::AgentClass::Static,

@@ -199,3 +199,69 @@ pub fn assert_goldens(goldens: impl IntoIterator<Item = (String, Vec<u8>)>) {
         .collect();
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
+
+/// An OSM XML extract from local coordinates: nodes `(id, x_m east, y_m north)` around
+/// (`lat0_deg`, `lon0_deg`), and ways `(id, node ids, tags)`. Tests make their own extracts.
+pub fn osm_xml(
+    lat0_deg: f64,
+    lon0_deg: f64,
+    nodes: &[(i64, f64, f64)],
+    ways: &[(i64, &[i64], &[(&str, &str)])],
+) -> String {
+    let m_per_deg_lat = flowsim::osm::M_PER_DEG_LAT;
+    let m_per_deg_lon = m_per_deg_lat * lat0_deg.to_radians().cos();
+    let mut xml =
+        String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<osm version=\"0.6\">\n");
+    for (id, x, y) in nodes {
+        xml.push_str(&format!(
+            "<node id=\"{id}\" lat=\"{:.7}\" lon=\"{:.7}\"/>\n",
+            lat0_deg + y / m_per_deg_lat,
+            lon0_deg + x / m_per_deg_lon
+        ));
+    }
+    for (id, refs, tags) in ways {
+        xml.push_str(&format!("<way id=\"{id}\">"));
+        for r in refs.iter() {
+            xml.push_str(&format!("<nd ref=\"{r}\"/>"));
+        }
+        for (k, v) in tags.iter() {
+            xml.push_str(&format!("<tag k=\"{k}\" v=\"{v}\"/>"));
+        }
+        xml.push_str("</way>\n");
+    }
+    xml.push_str("</osm>\n");
+    xml
+}
+
+/// The box `[x0, y0] .. [x1, y1]` m around (`lat0_deg`, `lon0_deg`) as `W,S,E,N`.
+pub fn local_bbox(lat0_deg: f64, lon0_deg: f64, x0: f64, y0: f64, x1: f64, y1: f64) -> String {
+    let m_per_deg_lat = flowsim::osm::M_PER_DEG_LAT;
+    let m_per_deg_lon = m_per_deg_lat * lat0_deg.to_radians().cos();
+    format!(
+        "{:.6},{:.6},{:.6},{:.6}",
+        lon0_deg + x0 / m_per_deg_lon,
+        lat0_deg + y0 / m_per_deg_lat,
+        lon0_deg + x1 / m_per_deg_lon,
+        lat0_deg + y1 / m_per_deg_lat
+    )
+}
+
+/// A project root of its own (`scenarios/` and the `Cargo.toml` marker), so that what
+/// `scenarios new` writes stays out of the repository; the shipped models are linked in.
+pub fn scratch_project() -> tempfile::TempDir {
+    let project = tempfile::tempdir().expect("tempdir");
+    std::fs::create_dir_all(project.path().join("scenarios")).expect("scenarios/");
+    std::fs::write(project.path().join("Cargo.toml"), "").expect("marker");
+    std::os::unix::fs::symlink(root().join("models"), project.path().join("models"))
+        .expect("models link");
+    project
+}
+
+/// Runs the binary in `dir` with `args`.
+pub fn flowsim_in(dir: &Path, args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("flowsim runs")
+}

@@ -271,7 +271,18 @@ fn steering_off_the_road_records_drivable_area_violations() {
         trace.off_drivable > 0,
         "no off-drivable step recorded ({outcome:?})"
     );
-    assert_eq!(outcome, Some(Outcome::OutOfRoute));
+    match outcome {
+        Some(Outcome::OutOfRoute {
+            beyond_m,
+            progress_m,
+            ..
+        }) => {
+            // It ends at the first step past the margin: just past it, and after some progress.
+            assert!((0.0..0.5).contains(&beyond_m), "{beyond_m} m");
+            assert!(progress_m > 0.0);
+        }
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]

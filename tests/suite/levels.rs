@@ -15,78 +15,64 @@ use flowsim::vehicle::Control;
 
 use crate::common;
 
-const M_PER_DEG_LAT: f64 = 111_320.0;
-
-/// The overpass in OSM XML, around 45 N 10 E: A from x = -200 to 200 m at y = 0; B from y = -250
-/// to 250 m at x = 0, its middle 120 m a bridge.
-fn overpass_osm() -> (String, String) {
-    let m_per_deg_lon = M_PER_DEG_LAT * 45f64.to_radians().cos();
-    let at = |x: f64, y: f64| (45.0 + y / M_PER_DEG_LAT, 10.0 + x / m_per_deg_lon);
-    let nodes = [
-        (1, -200.0, 0.0),
-        (2, 200.0, 0.0),
-        (11, 0.0, -250.0),
-        (12, 0.0, -60.0),
-        (13, 0.0, 60.0),
-        (14, 0.0, 250.0),
-    ];
-    let mut xml =
-        String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<osm version=\"0.6\">\n");
-    for (id, x, y) in nodes {
-        let (lat, lon) = at(x, y);
-        xml.push_str(&format!(
-            "<node id=\"{id}\" lat=\"{lat:.7}\" lon=\"{lon:.7}\"/>\n"
-        ));
-    }
-    let road = "<tag k=\"highway\" v=\"primary\"/><tag k=\"lanes\" v=\"2\"/><tag k=\"maxspeed\" v=\"50\"/>";
-    for (id, a, b, extra) in [
-        (100, 1, 2, ""),
-        (200, 11, 12, ""),
-        (
-            201,
-            12,
-            13,
-            "<tag k=\"bridge\" v=\"yes\"/><tag k=\"layer\" v=\"1\"/>",
-        ),
-        (202, 13, 14, ""),
-    ] {
-        xml.push_str(&format!(
-            "<way id=\"{id}\"><nd ref=\"{a}\"/><nd ref=\"{b}\"/>{road}{extra}</way>\n"
-        ));
-    }
-    xml.push_str("</osm>\n");
-    let (s, w) = at(-210.0, -260.0);
-    let (n, e) = at(210.0, 260.0);
-    (xml, format!("{w:.6},{s:.6},{e:.6},{n:.6}"))
-}
-
-/// A project of its own with the overpass scenario made by `scenarios new`.
+/// The overpass around 45 N 10 E: A from x = -200 to 200 m at y = 0; B from y = -250 to 250 m
+/// at x = 0, its middle 120 m a bridge.
 fn overpass_project() -> tempfile::TempDir {
-    let project = tempfile::tempdir().expect("tempdir");
-    std::fs::create_dir_all(project.path().join("scenarios")).expect("scenarios/");
-    std::fs::write(project.path().join("Cargo.toml"), "").expect("marker");
-    let (xml, bbox) = overpass_osm();
+    let road: &[(&str, &str)] = &[("highway", "primary"), ("lanes", "2"), ("maxspeed", "50")];
+    let bridge: &[(&str, &str)] = &[
+        ("highway", "primary"),
+        ("lanes", "2"),
+        ("maxspeed", "50"),
+        ("bridge", "yes"),
+        ("layer", "1"),
+    ];
+    let xml = common::osm_xml(
+        45.0,
+        10.0,
+        &[
+            (1, -200.0, 0.0),
+            (2, 200.0, 0.0),
+            (11, 0.0, -250.0),
+            (12, 0.0, -60.0),
+            (13, 0.0, 60.0),
+            (14, 0.0, 250.0),
+        ],
+        &[
+            (100, &[1, 2], road),
+            (200, &[11, 12], road),
+            (201, &[12, 13], bridge),
+            (202, &[13, 14], road),
+        ],
+    );
+    let project = common::scratch_project();
     let osm = project.path().join("overpass.osm");
     std::fs::write(&osm, xml).expect("osm");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_flowsim"))
-        .current_dir(project.path())
-        .args(["scenarios", "new", "--osm"])
-        .arg(&osm)
-        .args([
+    let bbox = common::local_bbox(45.0, 10.0, -210.0, -260.0, 210.0, 260.0);
+    let out = common::flowsim_in(
+        project.path(),
+        &[
+            "scenarios",
+            "new",
+            "--osm",
+            &osm.display().to_string(),
             "--bbox",
             &bbox,
             "--name",
             "overpass",
             "--category",
             "street",
-        ])
-        .output()
-        .expect("flowsim runs");
+        ],
+    );
     assert!(
         out.status.success(),
         "{}{}",
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        String::from_utf8_lossy(&out.stdout).contains("levels [0, 1]"),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
     );
     project
 }

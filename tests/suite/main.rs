@@ -15,6 +15,7 @@ mod map_pipeline;
 mod native_rerun;
 mod native_sumo;
 mod native_torch;
+mod osm_import;
 mod planner;
 mod real_osm;
 mod slurm;

@@ -118,8 +118,16 @@ fn map_build_regenerates_the_committed_extract_and_nets_byte_for_byte() {
     for entry in catalog {
         let s = Scenario::resolve(&entry.name).expect("scenario").0;
         let out = dir.path().join(format!("{}.net.xml", s.name));
-        flowsim::map::build::build_net(&rt, &s.name, &data, &osm_path, &s.bbox, &out)
-            .expect("build");
+        flowsim::map::build::build_net(
+            &rt,
+            &s.name,
+            &data,
+            &osm_path,
+            &s.bbox,
+            &s.netconvert,
+            &out,
+        )
+        .expect("build");
         let fresh = std::fs::read(&out).expect("fresh");
         let kept = std::fs::read(s.net_path(&root())).expect("committed");
         assert!(

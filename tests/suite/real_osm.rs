@@ -40,7 +40,7 @@ fn real_osm_extracts_build_into_nets_that_pass_the_invariants() {
         let bbox = data.extent().expect("extent");
         let name = file.split('.').next().expect("stem");
         let out = work.path().join(format!("{name}.net.xml"));
-        flowsim::map::build::build_net(&rt, name, &data, &path, &bbox, &out)
+        flowsim::map::build::build_net(&rt, name, &data, &path, &bbox, &Default::default(), &out)
             .unwrap_or_else(|e| panic!("{file}: {e}"));
         let map = Map::load(&out).unwrap_or_else(|e| panic!("{file}: {e}"));
         let vehicle_lanes = map.lanes.iter().filter(|l| l.for_vehicles).count();
@@ -58,16 +58,6 @@ fn real_osm_extracts_build_into_nets_that_pass_the_invariants() {
     }
 }
 
-/// Runs the binary in `dir`, a project root of its own (`scenarios/` and `Cargo.toml`), so that
-/// what `scenarios new` writes stays out of the repository.
-fn flowsim_in(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_flowsim"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("flowsim runs")
-}
-
 /// `scenarios new` on a real extract: one command to a scenario whose routes `map routes` lists
 /// and whose episodes the expert runs; the same name again is refused and leaves the files as
 /// they were; a box beside the extract names the extract's own box.
@@ -82,7 +72,7 @@ fn scenarios_new_turns_a_real_extract_into_a_scenario_that_runs() {
     let bbox = data.extent().expect("extent").to_string();
     let osm_arg = osm.display().to_string();
     let new = |name: &str, bbox: &str| {
-        flowsim_in(
+        common::flowsim_in(
             project.path(),
             &[
                 "scenarios",
@@ -112,7 +102,7 @@ fn scenarios_new_turns_a_real_extract_into_a_scenario_that_runs() {
     assert_eq!(s.initial_conditions.len(), 10);
     assert!(!s.routes.is_empty());
     assert_eq!(s.osm.as_deref(), Some("osm/tiny_rb.osm"));
-    let listed = flowsim_in(
+    let listed = common::flowsim_in(
         project.path(),
         &["map", "routes", "--scenario", "tiny_rb", "--json"],
     );
@@ -129,7 +119,7 @@ fn scenarios_new_turns_a_real_extract_into_a_scenario_that_runs() {
             .is_some_and(|l| !l.is_empty())
     );
     assert!(doc["routes"][0]["error"].is_null());
-    let run = flowsim_in(
+    let run = common::flowsim_in(
         project.path(),
         &[
             "run",
