@@ -1420,6 +1420,12 @@ fn run(args: RunArgs) -> Result<()> {
             summary.sumo_ego_collisions
         );
     }
+    if let Some(first) = summary.sumo_messages.first() {
+        eprintln!(
+            "  SUMO reported {} message(s) (all in --json's summary.sumo_messages), first: {first}",
+            summary.sumo_messages.len()
+        );
+    }
     if let Some(crate::viz::Sink::Save(path)) = &sink {
         let size = std::fs::metadata(path).map_or(0, |m| m.len());
         eprintln!(

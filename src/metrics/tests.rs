@@ -16,6 +16,7 @@ fn summary(outcome: Outcome, route_length_m: f64) -> EpisodeSummary {
         progress_m: 0.0,
         collision: None,
         sumo_ego_collisions: 0,
+        sumo_messages: Vec::new(),
         trace_sha256: String::new(),
         max_agents: 0,
     }

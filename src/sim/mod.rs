@@ -182,6 +182,10 @@ pub struct EpisodeSummary {
     pub collision: Option<CollisionInfo>,
     /// Collisions SUMO recorded involving the ego (for reference; ours decide the outcome).
     pub sumo_ego_collisions: u64,
+    /// SUMO's errors and warnings during the episode (at most [`MAX_SUMO_MESSAGES`], then a
+    /// count of the rest).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub sumo_messages: Vec<String>,
     /// SHA-256 over every step's ego state and agents: equal for equal runs.
     pub trace_sha256: String,
     pub max_agents: usize,
@@ -454,6 +458,18 @@ pub fn step(
     None
 }
 
+/// How many of SUMO's messages an episode's summary keeps.
+pub const MAX_SUMO_MESSAGES: usize = 20;
+
+fn capped(mut messages: Vec<String>) -> Vec<String> {
+    if messages.len() > MAX_SUMO_MESSAGES {
+        let rest = messages.len() - MAX_SUMO_MESSAGES;
+        messages.truncate(MAX_SUMO_MESSAGES);
+        messages.push(format!("... and {rest} more"));
+    }
+    messages
+}
+
 /// How far along its route the ego's centre starts: its rear 1 m past the route's start.
 pub fn spawn_progress_m(params: &VehicleParams) -> f64 {
     params.length_m / 2.0 + 1.0
@@ -551,6 +567,7 @@ pub fn run_episode(
         progress_m: state.progress_m,
         collision: state.collision.clone(),
         sumo_ego_collisions: state.sumo_ego_collisions,
+        sumo_messages: capped(traffic.messages()),
         trace_sha256: format!("{:x}", state.hasher.clone().finalize()),
         max_agents: state.max_agents,
     };

@@ -208,6 +208,10 @@ pub trait TrafficBackend {
     /// Moves the ego (if spawned) to `placement`, advances one step and observes.
     fn step(&mut self, ego: Option<&EgoPlacement>) -> Result<&TrafficFrame, SumoError>;
     fn frame(&self) -> &TrafficFrame;
+    /// What the traffic simulation reported so far (SUMO's errors and warnings), oldest first.
+    fn messages(&self) -> Vec<String> {
+        Vec::new()
+    }
 }
 
 pub const EGO_ID: &str = "ego";
@@ -222,6 +226,8 @@ pub struct SumoTraffic {
     ego_spawned: bool,
     _demand_dir: tempfile::TempDir,
     pub demand_file: PathBuf,
+    /// SUMO's messages (instead of stderr), for the episode's summary.
+    error_log: PathBuf,
 }
 
 impl SumoTraffic {
@@ -244,8 +250,10 @@ impl SumoTraffic {
             demand::demand_xml(scenario, map, seed, horizon_secs),
         )
         .map_err(|e| SumoError::Sumo(format!("{}: {e}", demand_file.display())))?;
+        let error_log = dir.path().join("sumo-errors.log");
         let mut config = SumoConfig::new(scenario.net_path(root), seed);
         config.route_files.push(demand_file.clone());
+        config.message_log = Some(error_log.clone());
         config.extra_args.extend(
             [
                 "--ignore-route-errors",
@@ -268,6 +276,7 @@ impl SumoTraffic {
             ego_spawned: false,
             _demand_dir: dir,
             demand_file,
+            error_log,
         })
     }
 
@@ -354,6 +363,17 @@ impl TrafficBackend for SumoTraffic {
 
     fn frame(&self) -> &TrafficFrame {
         &self.frame
+    }
+
+    fn messages(&self) -> Vec<String> {
+        std::fs::read_to_string(&self.error_log)
+            .map(|t| {
+                t.lines()
+                    .filter(|l| !l.trim().is_empty())
+                    .map(str::to_owned)
+                    .collect()
+            })
+            .unwrap_or_default()
     }
 }
 

@@ -45,6 +45,8 @@ pub struct SumoConfig {
     pub seed: u64,
     /// Further SUMO options, each already split into its own argument.
     pub extra_args: Vec<String>,
+    /// Where SUMO's messages go instead of stderr (see [`Sumo::start`]); `None`: stderr.
+    pub message_log: Option<PathBuf>,
 }
 
 impl SumoConfig {
@@ -55,6 +57,7 @@ impl SumoConfig {
             step_length_secs: crate::protocol::DT_SECS,
             seed,
             extra_args: Vec::new(),
+            message_log: None,
         }
     }
 
@@ -217,8 +220,11 @@ impl Sumo {
             return Err(SumoError::AlreadyRunning);
         }
         let started = Python::attach(|py| -> PyResult<()> {
-            helper(py)?.call_method0("reset")?;
-            libsumo(py)?.call_method1("start", (config.args(),))?;
+            let h = helper(py)?;
+            h.call_method0("reset")?;
+            let log = config.message_log.as_ref().map(|p| p.display().to_string());
+            h.call_method1("set_log", (log,))?;
+            h.call_method1("start", (config.args(),))?;
             Ok(())
         });
         if let Err(err) = started {
@@ -248,7 +254,10 @@ impl Sumo {
 
     /// Advances the simulation by one step.
     pub fn step(&mut self) -> Result<(), SumoError> {
-        self.call(|m| m.getattr("simulation")?.call_method0("step").map(drop))
+        if !self.open {
+            return Err(SumoError::Closed);
+        }
+        Python::attach(|py| helper(py)?.call_method0("step").map(drop)).map_err(SumoError::from)
     }
 
     pub fn time_secs(&self) -> Result<f64, SumoError> {
@@ -440,6 +449,7 @@ impl Sumo {
         self.open = false;
         let closed = Python::attach(|py| -> PyResult<()> {
             libsumo(py)?.call_method0("close")?;
+            helper(py)?.call_method1("set_log", (None::<String>,))?;
             Ok(())
         });
         RUNNING.store(false, Ordering::SeqCst);

@@ -1,9 +1,46 @@
 # flowsim's in-process helper around libsumo: one Python call per step gathers everything the
 # observation needs, which is far cheaper than one pyo3 round trip per getter.
+import os
+import sys
+
 import libsumo as ls
 
 _known = set()
 _tls = None
+# Where SUMO's messages go instead of the process's stderr (a file descriptor), if set.
+_log = None
+
+
+def set_log(path):
+    """SUMO prints its errors (a car that cannot depart, a teleport) on stderr, whatever its
+    options; with a log, the calls that make them write them to the file at `path` instead."""
+    global _log
+    if _log is not None:
+        os.close(_log)
+        _log = None
+    if path:
+        _log = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
+
+
+def _quiet(f, *args):
+    if _log is None:
+        return f(*args)
+    sys.stderr.flush()
+    saved = os.dup(2)
+    os.dup2(_log, 2)
+    try:
+        return f(*args)
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def start(args):
+    _quiet(ls.start, args)
+
+
+def step():
+    _quiet(ls.simulationStep)
 
 
 def observe():
@@ -51,6 +88,10 @@ def reset():
 
 
 def add_ego(ego_id, route_id, edges, type_id, depart_speed):
+    _quiet(_add_ego, ego_id, route_id, edges, type_id, depart_speed)
+
+
+def _add_ego(ego_id, route_id, edges, type_id, depart_speed):
     ls.route.add(route_id, edges)
     ls.vehicle.add(ego_id, route_id, typeID=type_id, depart="now", departLane="best", departSpeed=str(depart_speed))
     # flowsim drives it: no SUMO speed or lane-change control.
