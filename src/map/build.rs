@@ -134,6 +134,7 @@ pub fn build_net(
 ) -> Result<BuildOutcome, MapError> {
     let mut crop = osm.crop_roads(bbox, osm_path)?;
     crop.imply_layers();
+    crop.imply_crossings();
     let mut warnings = crop.split_shared_lanes();
     // Bridges and tunnels get their height, so that flowsim can tell their traffic from the
     // road's (a flat net, such as every Parma tile, is built exactly as before).

@@ -238,6 +238,65 @@ impl OsmData {
         warnings
     }
 
+    /// Current OSM tagging that netconvert's reader misses, in the form it reads:
+    /// - a node on a road with `crossing=*` or `crossing:markings=*` but no `highway` tag (a
+    ///   crossing mapped only by its kind or markings) gets `highway=crossing`;
+    /// - a `highway=traffic_signals` node on a road with no junction within 25 m (a mid-block
+    ///   signal, which netconvert drops as a geometry node) is a signalled pedestrian crossing:
+    ///   `highway=crossing` with `crossing=traffic_signals`. Signals near a junction stay: they
+    ///   are its approach signals, which `--tls.guess-signals` joins into its light.
+    ///
+    /// Returns how many nodes it retagged.
+    pub fn imply_crossings(&mut self) -> usize {
+        const APPROACH_M: f64 = 25.0;
+        let mut ways_at: BTreeMap<i64, usize> = BTreeMap::new();
+        for w in self
+            .ways
+            .values()
+            .filter(|w| w.tags.contains_key("highway"))
+        {
+            let mut ids = w.node_ids.clone();
+            ids.dedup();
+            for n in ids {
+                *ways_at.entry(n).or_default() += 1;
+            }
+        }
+        let junctions: Vec<(f64, f64)> = ways_at
+            .iter()
+            .filter(|(_, k)| **k >= 2)
+            .filter_map(|(id, _)| self.nodes.get(id).map(|n| (n.lat_deg, n.lon_deg)))
+            .collect();
+        let near_junction = |n: &Node| {
+            let m_per_deg_lon = M_PER_DEG_LAT * n.lat_deg.to_radians().cos();
+            junctions.iter().any(|(lat, lon)| {
+                let dy = (lat - n.lat_deg) * M_PER_DEG_LAT;
+                let dx = (lon - n.lon_deg) * m_per_deg_lon;
+                dx.hypot(dy) <= APPROACH_M
+            })
+        };
+        let mut changed = 0;
+        for (id, n) in self.nodes.iter_mut() {
+            if !ways_at.contains_key(id) {
+                continue;
+            }
+            let yes = |k: &str| n.tags.get(k).is_some_and(|v| v != "no");
+            match n.tags.get("highway").map(String::as_str) {
+                None if yes("crossing") || yes("crossing:markings") => {
+                    n.tags.insert("highway".to_owned(), "crossing".to_owned());
+                    changed += 1;
+                }
+                Some("traffic_signals") if ways_at[id] == 1 && !near_junction(n) => {
+                    n.tags.insert("highway".to_owned(), "crossing".to_owned());
+                    n.tags
+                        .insert("crossing".to_owned(), "traffic_signals".to_owned());
+                    changed += 1;
+                }
+                _ => {}
+            }
+        }
+        changed
+    }
+
     /// Whether some road lies on another level than the ground (`layer` other than 0).
     pub fn has_levels(&self) -> bool {
         self.ways.values().any(|w| {

@@ -208,16 +208,33 @@ pub fn osm_xml(
     nodes: &[(i64, f64, f64)],
     ways: &[(i64, &[i64], &[(&str, &str)])],
 ) -> String {
+    osm_xml_tagged(lat0_deg, lon0_deg, nodes, &[], ways)
+}
+
+/// [`osm_xml`] with tags on some nodes: `(node id, tags)`.
+pub fn osm_xml_tagged(
+    lat0_deg: f64,
+    lon0_deg: f64,
+    nodes: &[(i64, f64, f64)],
+    node_tags: &[(i64, &[(&str, &str)])],
+    ways: &[(i64, &[i64], &[(&str, &str)])],
+) -> String {
     let m_per_deg_lat = flowsim::osm::M_PER_DEG_LAT;
     let m_per_deg_lon = m_per_deg_lat * lat0_deg.to_radians().cos();
     let mut xml =
         String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<osm version=\"0.6\">\n");
     for (id, x, y) in nodes {
         xml.push_str(&format!(
-            "<node id=\"{id}\" lat=\"{:.7}\" lon=\"{:.7}\"/>\n",
+            "<node id=\"{id}\" lat=\"{:.7}\" lon=\"{:.7}\">",
             lat0_deg + y / m_per_deg_lat,
             lon0_deg + x / m_per_deg_lon
         ));
+        for (_, tags) in node_tags.iter().filter(|(n, _)| n == id) {
+            for (k, v) in tags.iter() {
+                xml.push_str(&format!("<tag k=\"{k}\" v=\"{v}\"/>"));
+            }
+        }
+        xml.push_str("</node>\n");
     }
     for (id, refs, tags) in ways {
         xml.push_str(&format!("<way id=\"{id}\">"));

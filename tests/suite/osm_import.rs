@@ -238,3 +238,47 @@ fn ways_are_cut_at_the_box_and_bad_extracts_are_named() {
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(!project.path().join("scenarios/truncated.toml").exists());
 }
+
+/// A crossing mapped only by its markings, and a signal in the middle of a block, both of which
+/// netconvert alone drops, reach the net: crossing edges and a traffic light.
+#[test]
+fn current_crossing_and_signal_tagging_reaches_the_net() {
+    let project = common::scratch_project();
+    let tagged = common::osm_xml_tagged(
+        LAT0,
+        LON0,
+        &[
+            (1, -150.0, 0.0),
+            (2, -50.0, 0.0),
+            (3, 50.0, 0.0),
+            (4, 150.0, 0.0),
+        ],
+        &[
+            (
+                2,
+                &[("crossing", "uncontrolled"), ("crossing:markings", "zebra")],
+            ),
+            (3, &[("highway", "traffic_signals")]),
+        ],
+        &[(
+            100,
+            &[1, 2, 3, 4],
+            &[
+                ("highway", "secondary"),
+                ("lanes", "2"),
+                ("sidewalk", "both"),
+            ],
+        )],
+    );
+    let out = new_scenario(project.path(), &tagged, "marked", &["--lefthand", "no"]);
+    assert!(out.status.success(), "{}", text(&out));
+    let s = Scenario::load(&project.path().join("scenarios/marked.toml")).expect("scenario");
+    let map = Map::load(&s.net_path(project.path())).expect("net");
+    let crossings = map
+        .edges
+        .iter()
+        .filter(|e| e.function == flowsim::map::EdgeFunction::Crossing)
+        .count();
+    assert!(crossings >= 4, "{crossings} crossing edges");
+    assert_eq!(map.tl_logics.len(), 1, "the mid-block signal");
+}
