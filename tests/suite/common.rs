@@ -200,13 +200,16 @@ pub fn assert_goldens(goldens: impl IntoIterator<Item = (String, Vec<u8>)>) {
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
 
+/// A way of [`osm_xml`]: id, node ids, tags.
+pub type OsmWay<'a> = (i64, &'a [i64], &'a [(&'a str, &'a str)]);
+
 /// An OSM XML extract from local coordinates: nodes `(id, x_m east, y_m north)` around
 /// (`lat0_deg`, `lon0_deg`), and ways `(id, node ids, tags)`. Tests make their own extracts.
 pub fn osm_xml(
     lat0_deg: f64,
     lon0_deg: f64,
     nodes: &[(i64, f64, f64)],
-    ways: &[(i64, &[i64], &[(&str, &str)])],
+    ways: &[OsmWay<'_>],
 ) -> String {
     osm_xml_tagged(lat0_deg, lon0_deg, nodes, &[], ways)
 }
@@ -217,7 +220,7 @@ pub fn osm_xml_tagged(
     lon0_deg: f64,
     nodes: &[(i64, f64, f64)],
     node_tags: &[(i64, &[(&str, &str)])],
-    ways: &[(i64, &[i64], &[(&str, &str)])],
+    ways: &[OsmWay<'_>],
 ) -> String {
     let m_per_deg_lat = flowsim::osm::M_PER_DEG_LAT;
     let m_per_deg_lon = m_per_deg_lat * lat0_deg.to_radians().cos();
