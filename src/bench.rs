@@ -301,6 +301,67 @@ pub struct PlannerBench {
     pub rows: Vec<PlannerBenchRow>,
 }
 
+/// The paper's latency figure from a [`PlannerBench`]: the ODE's median integration time
+/// against NFE, one line per solver, into `path`; the ODE's share of the total against NFE into
+/// `path`'s stem + `_share.png`. Returns both paths.
+pub fn planner_pngs(
+    b: &PlannerBench,
+    path: &std::path::Path,
+) -> std::io::Result<Vec<std::path::PathBuf>> {
+    use crate::plot::{Line, line_png};
+    const COLORS: [[u8; 3]; 3] = [[31, 119, 180], [255, 127, 14], [44, 160, 44]];
+    let mut solvers: Vec<crate::model::Solver> = b.rows.iter().map(|r| r.solver).collect();
+    solvers.sort_by_key(|s| s.as_str());
+    solvers.dedup();
+    let curve = |s: crate::model::Solver, f: &dyn Fn(&PlannerBenchRow) -> f64| -> Vec<(f64, f64)> {
+        let mut p: Vec<(f64, f64)> = b
+            .rows
+            .iter()
+            .filter(|r| r.solver == s)
+            .map(|r| (r.nfe as f64, f(r)))
+            .collect();
+        p.sort_by(|a, b| a.0.total_cmp(&b.0));
+        p
+    };
+    let share = path.with_file_name(format!(
+        "{}_share.png",
+        path.file_stem()
+            .map_or_else(|| "planner".into(), |s| s.to_string_lossy())
+    ));
+    let device = &b.device;
+    let preset = b.preset.as_str();
+    let mut written = Vec::new();
+    for (file, title, y_label, f) in [
+        (
+            path.to_owned(),
+            format!("ODE integration time, {preset} preset, {device}"),
+            "median ODE time [ms]",
+            &(|r: &PlannerBenchRow| r.ode_ms.median) as &dyn Fn(&PlannerBenchRow) -> f64,
+        ),
+        (
+            share,
+            format!("ODE share of the plan, {preset} preset, {device}"),
+            "ODE share of the total [%]",
+            &|r: &PlannerBenchRow| 100.0 * r.ode_share,
+        ),
+    ] {
+        let points: Vec<Vec<(f64, f64)>> = solvers.iter().map(|s| curve(*s, f)).collect();
+        let lines: Vec<Line<'_>> = solvers
+            .iter()
+            .zip(&points)
+            .enumerate()
+            .map(|(i, (s, p))| Line {
+                label: s.as_str(),
+                points: p,
+                color: COLORS[i % COLORS.len()],
+            })
+            .collect();
+        line_png(&file, &title, "NFE", y_label, &lines, false)?;
+        written.push(file);
+    }
+    Ok(written)
+}
+
 /// Plan latency of `model` (encoder once, then the ODE), `plans` timed plans per (solver, NFE)
 /// after 3 warm-up plans, on rasters of random bytes (latency does not depend on the content).
 /// Also plans `batch` rasters at once for the throughput.

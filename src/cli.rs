@@ -126,6 +126,12 @@ pub struct EvalArgs {
     /// Solvers, comma-separated (model only).
     #[arg(long, value_delimiter = ',', default_value = "euler")]
     solver: Vec<crate::model::Solver>,
+    /// Planner latencies to sweep, ms, comma-separated: each plan applies only that long after
+    /// the observation it came from, in simulated time, and the previous plan runs meanwhile.
+    /// `auto` is the latency `bench planner` measured for the model's preset, solver and NFE on
+    /// CPU (results/bench/planner.json; one solver and NFE only). Default: plans apply at once.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    latency_ms: Vec<String>,
     /// Worker processes.
     #[arg(long, default_value_t = 2)]
     jobs: usize,
@@ -523,6 +529,10 @@ pub enum BenchCommand {
         /// Print one JSON document on stdout instead of text.
         #[arg(long)]
         json: bool,
+        /// Also draw the paper's figure: the ODE's integration time against NFE per solver into
+        /// FILE, and the ODE's share of the plan against NFE beside it (FILE's stem + _share.png).
+        #[arg(long)]
+        png: Option<PathBuf>,
     },
     /// The time of one training step (forward, backward, gradient clipping, AdamW) on synthetic
     /// data on the CPU: the tch side of `tools/bench-train-step`, which runs the same model in
@@ -588,10 +598,41 @@ pub struct DriverArgs {
     /// libtorch threads of this process.
     #[arg(long, default_value_t = 1)]
     threads: usize,
+    /// The planner's latency, ms, or `auto` (what `bench planner` measured for the model's
+    /// preset, solver and NFE on CPU, from results/bench/planner.json): each plan applies only
+    /// that long after its observation, in simulated time, and the previous plan runs meanwhile.
+    #[arg(long, allow_hyphen_values = true)]
+    latency_ms: Option<String>,
 }
 
 impl DriverArgs {
     fn build(&self) -> Result<Box<dyn crate::sim::Driver>> {
+        let driver = self.build_instant()?;
+        Ok(match &self.latency_ms {
+            Some(text) => {
+                let model = (self.driver == crate::planner::DriverKind::Model).then(|| {
+                    in_project(
+                        self.model.as_deref(),
+                        crate::planner::flow::DEFAULT_MODEL_DIR,
+                    )
+                });
+                let us = latency_us(
+                    &scenario::project_root(),
+                    text,
+                    model.as_deref(),
+                    &[self.solver],
+                    &[self.nfe],
+                )?;
+                Box::new(crate::planner::latency::Delayed::new(
+                    driver,
+                    us as f64 / 1000.0,
+                ))
+            }
+            None => driver,
+        })
+    }
+
+    fn build_instant(&self) -> Result<Box<dyn crate::sim::Driver>> {
         use crate::planner::DriverKind;
         Ok(match self.driver {
             DriverKind::Model => {
@@ -1480,6 +1521,7 @@ fn bench(cmd: BenchCommand) -> Result<()> {
             plans,
             threads: _,
             json,
+            png,
         } => {
             let device = device.device()?;
             let (vs, m) = match &model {
@@ -1498,6 +1540,11 @@ fn bench(cmd: BenchCommand) -> Result<()> {
             };
             let params = crate::model::param_count(&vs);
             let b = crate::bench::planner(&m, params, device, &solver, &nfe, plans.max(1), batch)?;
+            if let Some(path) = &png {
+                for p in crate::bench::planner_pngs(&b, path)? {
+                    eprintln!("wrote {}", p.display());
+                }
+            }
             if json {
                 println!("{}", serde_json::to_string_pretty(&b)?);
             } else {
@@ -2249,6 +2296,78 @@ fn model(cmd: ModelCommand) -> Result<()> {
     Ok(())
 }
 
+/// Where `--latency-ms auto` reads the measured latency: `bench planner --json` output.
+const PLANNER_BENCH: &str = "results/bench/planner.json";
+
+/// A `--latency-ms` value in microseconds: a number of ms, or `auto` for the measured median
+/// plan latency of the model's preset at this solver and NFE on CPU.
+fn latency_us(
+    root: &Path,
+    text: &str,
+    model: Option<&Path>,
+    solvers: &[crate::model::Solver],
+    nfes: &[usize],
+) -> Result<u64> {
+    if text.trim() != "auto" {
+        let ms: f64 = text
+            .trim()
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite() && *v >= 0.0)
+            .with_context(|| {
+                format!("--latency-ms {text:?}: give milliseconds (0 or more) or auto")
+            })?;
+        return Ok((ms * 1000.0).round() as u64);
+    }
+    let model = model.context("--latency-ms auto needs --driver model")?;
+    let ([solver], [nfe]) = (solvers, nfes) else {
+        bail!("--latency-ms auto needs one --solver and one --nfe");
+    };
+    let config = crate::model::LoadedModel::load(model, tch::Device::Cpu)
+        .with_context(|| format!("loading the planner in {}", model.display()))?
+        .model
+        .config
+        .clone();
+    let path = root.join(PLANNER_BENCH);
+    let text = std::fs::read_to_string(&path).with_context(|| {
+        format!(
+            "{}: --latency-ms auto reads it; make it with `flowsim bench planner --preset {} --json > {PLANNER_BENCH}`",
+            path.display(),
+            config.preset.as_str()
+        )
+    })?;
+    let doc: serde_json::Value =
+        serde_json::from_str(&text).with_context(|| format!("{}", path.display()))?;
+    let docs: Vec<&serde_json::Value> = match doc.as_array() {
+        Some(a) => a.iter().collect(),
+        None => vec![&doc],
+    };
+    for d in docs {
+        let cpu = d["device"]
+            .as_str()
+            .is_some_and(|s| s.eq_ignore_ascii_case("cpu"));
+        if !cpu || d["preset"] != config.preset.as_str() {
+            continue;
+        }
+        for row in d["rows"].as_array().into_iter().flatten() {
+            if row["solver"] == solver.as_str()
+                && row["nfe"] == *nfe as u64
+                && let Some(ms) = row["total_ms"]["median"].as_f64()
+            {
+                return Ok((ms * 1000.0).round() as u64);
+            }
+        }
+    }
+    bail!(
+        "{}: no CPU row for the {} preset at {} NFE {nfe}; rerun `flowsim bench planner --preset {} --nfe {nfe} --solver {} --json > {PLANNER_BENCH}`",
+        path.display(),
+        config.preset.as_str(),
+        solver.as_str(),
+        config.preset.as_str(),
+        solver.as_str()
+    )
+}
+
 fn eval(a: EvalArgs) -> Result<()> {
     let root = scenario::project_root();
     if let Some(w) = a.worker {
@@ -2290,6 +2409,18 @@ fn eval(a: EvalArgs) -> Result<()> {
         ),
         None => None,
     };
+    let mut latencies_us = Vec::new();
+    for text in &a.latency_ms {
+        latencies_us.push(latency_us(
+            &root,
+            text,
+            model.as_deref(),
+            &a.solver,
+            &a.nfe,
+        )?);
+    }
+    latencies_us.sort_unstable();
+    latencies_us.dedup();
     let settings = crate::eval::EvalSettings {
         split: match a.split {
             SplitArg::Id => Some(Split::Id),
@@ -2308,6 +2439,7 @@ fn eval(a: EvalArgs) -> Result<()> {
         model_sha256,
         nfes: a.nfe.clone(),
         solvers: a.solver.clone(),
+        latencies_us,
         vehicle: a.vehicle.vehicle,
         dynamics: std::path::absolute(in_project(a.vehicle.dynamics.as_deref(), "models/dynamics"))
             .context("the dynamics folder")?,

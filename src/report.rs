@@ -266,6 +266,75 @@ impl Report {
         self.write_plots(dir)
     }
 
+    /// `cr_dac_vs_latency.png` where configurations differ only in the planner's latency: CR
+    /// and DAC against the latency, per split: the price of each millisecond.
+    fn write_latency_plot(&self, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+        use crate::plot::{Line, line_png};
+        // (configuration without latency, split, metric) -> [(latency ms, value)].
+        type Curve = Vec<(f64, f64)>;
+        let mut curves: BTreeMap<(String, String, &str), Curve> = BTreeMap::new();
+        for (label, by) in &self.summary {
+            let Some(c) = self.configs.get(label) else {
+                continue;
+            };
+            let Some(ms) = c.latency_ms() else {
+                continue;
+            };
+            let base = crate::eval::Config {
+                latency_us: None,
+                ..c.clone()
+            }
+            .label();
+            for split in ["id", "ood"] {
+                if let Some(s) = by.get(split) {
+                    for (metric, v) in [("CR", s.collision_rate), ("DAC", s.dac)] {
+                        curves
+                            .entry((base.clone(), split.to_uppercase(), metric))
+                            .or_default()
+                            .push((ms, 100.0 * v));
+                    }
+                }
+            }
+        }
+        curves.retain(|_, points| points.len() >= 2);
+        if curves.is_empty() {
+            return Ok(Vec::new());
+        }
+        const COLORS: [[u8; 3]; 4] = [[214, 39, 40], [31, 119, 180], [255, 127, 14], [44, 160, 44]];
+        let labels: Vec<String> = curves
+            .keys()
+            .map(|(b, sp, m)| format!("{m} {sp} {b}"))
+            .collect();
+        let points: Vec<Vec<(f64, f64)>> = curves
+            .values()
+            .map(|p| {
+                let mut p = p.clone();
+                p.sort_by(|a, b| a.0.total_cmp(&b.0));
+                p
+            })
+            .collect();
+        let lines: Vec<Line<'_>> = labels
+            .iter()
+            .zip(&points)
+            .enumerate()
+            .map(|(i, (l, p))| Line {
+                label: l,
+                points: p,
+                color: COLORS[i % COLORS.len()],
+            })
+            .collect();
+        let p = dir.join("cr_dac_vs_latency.png");
+        line_png(
+            &p,
+            "CR and DAC against the planner's latency",
+            "latency [ms] (simulated time)",
+            "share of episodes [%]",
+            &lines,
+            false,
+        )?;
+        Ok(vec![p])
+    }
+
     /// The PNGs: `outcomes_<configuration>.png`, the outcome shares per scenario category of
     /// each configuration; and where models were evaluated, `<metric>_vs_nfe.png` for CR, DAC,
     /// RP, J_seq and J_exec, one line per solver and split (the expert has no NFE, so it is
@@ -298,13 +367,14 @@ impl Report {
             )?;
             written.push(p);
         }
-        // (solver, split) -> [(nfe, summary)], in NFE order.
+        written.extend(self.write_latency_plot(dir)?);
+        // (solver, split) -> [(nfe, summary)], in NFE order; a latency sweep has its own plot.
         let mut curves: BTreeMap<(String, String), Vec<(usize, &Summary)>> = BTreeMap::new();
         for (label, by) in &self.summary {
             let Some(c) = self.configs.get(label) else {
                 continue;
             };
-            let (Some(solver), Some(nfe)) = (c.solver, c.nfe) else {
+            let (Some(solver), Some(nfe), None | Some(0)) = (c.solver, c.nfe, c.latency_us) else {
                 continue;
             };
             for split in ["id", "ood"] {
@@ -419,6 +489,7 @@ mod tests {
                 driver,
                 solver,
                 nfe,
+                latency_us: None,
             };
             let eps = [
                 episode(OutcomeKind::Success),

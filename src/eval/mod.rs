@@ -136,6 +136,9 @@ pub struct EvalSettings {
     pub model_sha256: Option<String>,
     pub nfes: Vec<usize>,
     pub solvers: Vec<Solver>,
+    /// Planner latencies to sweep, microseconds (empty: plans apply at once).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub latencies_us: Vec<u64>,
     pub vehicle: crate::vehicle::VehicleKind,
     pub dynamics: PathBuf,
     pub shard: Shard,
@@ -147,17 +150,37 @@ pub struct Config {
     pub driver: EvalDriver,
     pub solver: Option<Solver>,
     pub nfe: Option<usize>,
+    /// The planner's latency in simulated time, microseconds ([`crate::planner::latency`]);
+    /// `None`: plans apply at once.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub latency_us: Option<u64>,
 }
 
 impl Config {
     /// The folder name: `expert` or `model-euler-nfe10`.
     pub fn label(&self) -> String {
-        match (self.driver, self.solver, self.nfe) {
+        let base = match (self.driver, self.solver, self.nfe) {
             (EvalDriver::Model, Some(s), Some(n)) => format!("model-{}-nfe{n}", s.as_str()),
             _ => "expert".to_owned(),
+        };
+        match self.latency_us {
+            Some(us) => format!("{base}-lat{}ms", latency_ms_text(us)),
+            None => base,
         }
     }
+
+    pub fn latency_ms(&self) -> Option<f64> {
+        self.latency_us.map(|us| us as f64 / 1000.0)
+    }
 }
+
+/// Milliseconds without trailing zeros: 25000 us -> "25", 9310 us -> "9.31".
+pub fn latency_ms_text(us: u64) -> String {
+    let text = format!("{:.3}", us as f64 / 1000.0);
+    text.trim_end_matches('0').trim_end_matches('.').to_owned()
+}
+
+impl Config {}
 
 impl EvalSettings {
     pub fn path(out: &Path) -> PathBuf {
@@ -166,23 +189,35 @@ impl EvalSettings {
 
     /// The configurations, sorted; an NFE a solver cannot divide is an error.
     pub fn configs(&self) -> Result<Vec<Config>, EvalError> {
+        let latencies: Vec<Option<u64>> = if self.latencies_us.is_empty() {
+            vec![None]
+        } else {
+            self.latencies_us.iter().map(|l| Some(*l)).collect()
+        };
         if self.driver == EvalDriver::Expert {
-            return Ok(vec![Config {
-                driver: EvalDriver::Expert,
-                solver: None,
-                nfe: None,
-            }]);
+            return Ok(latencies
+                .into_iter()
+                .map(|latency_us| Config {
+                    driver: EvalDriver::Expert,
+                    solver: None,
+                    nfe: None,
+                    latency_us,
+                })
+                .collect());
         }
         let mut out = Vec::new();
         for s in &self.solvers {
             for n in &self.nfes {
                 s.steps_for(*n)
                     .map_err(|e| EvalError::Settings(e.to_string()))?;
-                out.push(Config {
-                    driver: EvalDriver::Model,
-                    solver: Some(*s),
-                    nfe: Some(*n),
-                });
+                for latency_us in &latencies {
+                    out.push(Config {
+                        driver: EvalDriver::Model,
+                        solver: Some(*s),
+                        nfe: Some(*n),
+                        latency_us: *latency_us,
+                    });
+                }
             }
         }
         out.sort();
@@ -424,6 +459,17 @@ pub fn worker(
 }
 
 fn build_driver(
+    settings: &EvalSettings,
+    config: &Config,
+) -> Result<Box<dyn crate::sim::Driver>, EvalError> {
+    let driver = build_instant_driver(settings, config)?;
+    Ok(match config.latency_ms() {
+        Some(ms) => Box::new(crate::planner::latency::Delayed::new(driver, ms)),
+        None => driver,
+    })
+}
+
+fn build_instant_driver(
     settings: &EvalSettings,
     config: &Config,
 ) -> Result<Box<dyn crate::sim::Driver>, EvalError> {

@@ -4,6 +4,7 @@ pub mod explore;
 pub mod flow;
 pub mod follow;
 pub mod lane_follower;
+pub mod latency;
 pub mod supervise;
 
 pub use expert::Expert;

@@ -81,6 +81,18 @@ pub trait Driver {
     fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError>;
 }
 
+impl<D: Driver + ?Sized> Driver for Box<D> {
+    fn name(&self) -> &str {
+        (**self).name()
+    }
+    fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
+        (**self).begin_episode(start)
+    }
+    fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
+        (**self).plan(obs)
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Outcome {

@@ -58,6 +58,11 @@ fn bad_settings_are_refused_in_one_line_before_any_episode() {
             vec!["--driver", "model", "--model", "/nonexistent/model"],
             "/nonexistent/model",
         ),
+        (
+            vec!["--driver", "expert", "--latency-ms", "auto"],
+            "--latency-ms auto needs --driver model",
+        ),
+        (vec!["--driver", "expert", "--latency-ms", "-5"], "\"-5\""),
     ] {
         let out = tmp.path().join("x");
         let o = eval(&out, &extra);
@@ -178,4 +183,55 @@ fn a_report_over_two_shards_equals_the_unsharded_run() {
         .expect_err("same configuration, other settings")
         .to_string();
     assert!(e.contains("different settings"), "{e}");
+}
+
+/// A latency sweep: one configuration per latency, named by it; a late planner drives
+/// differently from an instant one, and the report plots CR and DAC against the latency.
+#[test]
+fn a_latency_sweep_runs_one_configuration_per_latency_and_plots_them() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().join("lat");
+    let o = eval(
+        &out,
+        &[
+            "--driver",
+            "expert",
+            "--shard",
+            "1/40",
+            "--latency-ms",
+            "0,200",
+            "--jobs",
+            "2",
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let jsonl = std::fs::read_to_string(out.join("episodes.jsonl")).expect("episodes.jsonl");
+    let recs: Vec<serde_json::Value> = jsonl
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("json"))
+        .collect();
+    assert_eq!(recs.len(), 4, "2 episodes x 2 latencies");
+    let sha = |lat: u64, init: u64| {
+        recs.iter()
+            .find(|r| r["config"]["latency_us"] == lat && r["init"] == init)
+            .map(|r| r["trace_sha256"].clone())
+            .expect("record")
+    };
+    let init = recs[0]["init"].as_u64().expect("init");
+    assert_ne!(
+        sha(0, init),
+        sha(200_000, init),
+        "the late expert drives differently"
+    );
+    assert!(out.join("episodes/expert-lat200ms").is_dir());
+    let r = Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args(["report"])
+        .arg(&out)
+        .arg("--out")
+        .arg(&out)
+        .current_dir(root())
+        .output()
+        .expect("report");
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(out.join("cr_dac_vs_latency.png").is_file());
 }
