@@ -267,7 +267,10 @@ pub struct PlannerBenchRow {
     pub solver: crate::model::Solver,
     pub nfe: usize,
     pub encoder_ms: Percentiles,
+    /// The planner's path: the U-Net's time shifts kept across plans.
     pub ode_ms: Percentiles,
+    /// The same ODE computing the time shifts in every U-Net call, timed alternately with it.
+    pub ode_uncached_ms: Percentiles,
     pub total_ms: Percentiles,
     /// Median ODE time over median total time.
     pub ode_share: f64,
@@ -397,23 +400,39 @@ pub fn planner(
                 continue;
             };
             let (mut enc, mut ode, mut total) = (Vec::new(), Vec::new(), Vec::new());
+            let mut ode_uncached = Vec::new();
+            // The planner's path keeps the time shifts across plans; the uncached one computes
+            // them in every U-Net call. Plans alternate between the two, side by side.
+            let mut shifts = crate::model::TimeShifts::default();
             for k in 0..plans + 3 {
-                let t0 = Instant::now();
-                let (t_enc, z) = tch::no_grad(|| {
-                    let ctx = model.condition(&one, false);
-                    sync();
-                    let t_enc = t0.elapsed().as_secs_f64();
-                    let x0 = Tensor::zeros([1, 2, cfg.horizon], (Kind::Float, device));
-                    let z =
-                        solver.integrate(x0, steps, |x, t| model.velocity(x, &[t as f32], &ctx));
-                    (t_enc, z.to_device(tch::Device::Cpu))
-                });
-                let _: Vec<f32> = Vec::<f32>::try_from(z.view([-1]))?;
-                let t = t0.elapsed().as_secs_f64();
-                if k >= 3 {
-                    enc.push(1e3 * t_enc);
-                    ode.push(1e3 * (t - t_enc));
-                    total.push(1e3 * t);
+                for cached in [true, false] {
+                    let t0 = Instant::now();
+                    let (t_enc, z) = tch::no_grad(|| {
+                        let ctx = model.condition(&one, false);
+                        sync();
+                        let t_enc = t0.elapsed().as_secs_f64();
+                        let x0 = Tensor::zeros([1, 2, cfg.horizon], (Kind::Float, device));
+                        let z = solver.integrate(x0, steps, |x, t| {
+                            if cached {
+                                model.velocity_cached(x, t as f32, &ctx, &mut shifts)
+                            } else {
+                                model.velocity(x, &[t as f32], &ctx)
+                            }
+                        });
+                        (t_enc, z.to_device(tch::Device::Cpu))
+                    });
+                    let _: Vec<f32> = Vec::<f32>::try_from(z.view([-1]))?;
+                    let t = t0.elapsed().as_secs_f64();
+                    if k < 3 {
+                        continue;
+                    }
+                    if cached {
+                        enc.push(1e3 * t_enc);
+                        ode.push(1e3 * (t - t_enc));
+                        total.push(1e3 * t);
+                    } else {
+                        ode_uncached.push(1e3 * (t - t_enc));
+                    }
                 }
             }
             let t0 = Instant::now();
@@ -426,6 +445,7 @@ pub fn planner(
                 nfe,
                 encoder_ms: e,
                 ode_ms: o,
+                ode_uncached_ms: percentiles(ode_uncached),
                 ode_share: o.median / t.median,
                 total_ms: t,
                 batched_plans_per_sec,

@@ -1557,12 +1557,12 @@ fn bench(cmd: BenchCommand) -> Result<()> {
                     b.plans
                 );
                 eprintln!(
-                    "  solver  NFE   encoder med/p95 ms     ODE med/p95 ms   total med/p95 ms  ODE share  plans/s at batch {}",
+                    "  solver  NFE   encoder med/p95 ms     ODE med/p95 ms   total med/p95 ms  ODE share  plans/s at batch {}  ODE uncached med ms (ratio)",
                     b.batch
                 );
                 for r in &b.rows {
                     eprintln!(
-                        "  {:<6} {:>4}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.1}%  {:>10.1}",
+                        "  {:<6} {:>4}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.1}%  {:>10.1}          {:>7.2} ({:.3})",
                         r.solver.as_str(),
                         r.nfe,
                         r.encoder_ms.median,
@@ -1572,7 +1572,9 @@ fn bench(cmd: BenchCommand) -> Result<()> {
                         r.total_ms.median,
                         r.total_ms.p95,
                         100.0 * r.ode_share,
-                        r.batched_plans_per_sec
+                        r.batched_plans_per_sec,
+                        r.ode_uncached_ms.median,
+                        r.ode_ms.median / r.ode_uncached_ms.median
                     );
                 }
             }

@@ -209,13 +209,24 @@ impl VectorField {
 
     /// u(x, t | c) for `x` `[B, 2, L]` (L = 64) and one t per sample.
     pub fn forward(&self, x: &Tensor, t_host: &[f32], ctx: &Context) -> Tensor {
-        let (b, l) = (x.size()[0], x.size()[2]);
-        let temb = Tensor::from_slice(&time_embedding(t_host, self.time_dim))
-            .view([b, self.time_dim])
-            .to_device(x.device());
-        let temb = self.time2.forward(&self.time1.forward(&temb).silu());
-        let shift = self.time_shift.forward(&temb.silu());
+        let shift = self.time_shift(t_host, x.device());
+        self.forward_shifted(x, &shift, ctx)
+    }
 
+    /// Every residual block's time shift for these times (one per sample): it depends on t
+    /// alone, so a sampler that visits the same times every plan can keep it.
+    pub fn time_shift(&self, t_host: &[f32], device: tch::Device) -> Tensor {
+        let temb = Tensor::from_slice(&time_embedding(t_host, self.time_dim))
+            .view([t_host.len() as i64, self.time_dim])
+            .to_device(device);
+        let temb = self.time2.forward(&self.time1.forward(&temb).silu());
+        self.time_shift.forward(&temb.silu())
+    }
+
+    /// [`forward`](Self::forward) with the time shift already computed.
+    pub fn forward_shifted(&self, x: &Tensor, shift: &Tensor, ctx: &Context) -> Tensor {
+        let l = x.size()[2];
+        let shift = shift.shallow_clone();
         let h = self.inp.forward(x);
         let s1 = self
             .attn1

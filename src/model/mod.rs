@@ -320,6 +320,25 @@ impl FlowModel {
         self.field.forward(x, t_host, ctx)
     }
 
+    /// The velocity at `x` with the time shift of `t` from `shifts` (computed there on the
+    /// first visit of `t` at this batch size). Bit for bit what [`velocity`](Self::velocity)
+    /// gives. For inference only: the cache does not follow the weights.
+    pub fn velocity_cached(
+        &self,
+        x: &Tensor,
+        t: f32,
+        ctx: &field::Context,
+        shifts: &mut TimeShifts,
+    ) -> Tensor {
+        let b = x.size()[0];
+        let key = (t.to_bits(), b, format!("{:?}", x.device()));
+        let shift = shifts
+            .by_time
+            .entry(key)
+            .or_insert_with(|| self.field.time_shift(&vec![t; b as usize], x.device()));
+        self.field.forward_shifted(x, shift, ctx)
+    }
+
     /// Plans for a batch of rasters: integrates from X0 = 0 with `solver` in `nfe` network
     /// evaluations and returns `[B, 64, 2]` normalized controls. Records no gradients.
     pub fn sample(
@@ -327,6 +346,18 @@ impl FlowModel {
         raster_u8: &Tensor,
         solver: Solver,
         nfe: usize,
+    ) -> Result<Tensor, ModelError> {
+        self.sample_cached(raster_u8, solver, nfe, &mut TimeShifts::default())
+    }
+
+    /// [`sample`](Self::sample) keeping the time shifts in `shifts` for the next plan: a
+    /// planner visits the same times every plan.
+    pub fn sample_cached(
+        &self,
+        raster_u8: &Tensor,
+        solver: Solver,
+        nfe: usize,
+        shifts: &mut TimeShifts,
     ) -> Result<Tensor, ModelError> {
         let steps = solver.steps_for(nfe)?;
         Ok(tch::no_grad(|| {
@@ -337,7 +368,7 @@ impl FlowModel {
                 (Kind::Float, raster_u8.device()),
             );
             let x1 = solver.integrate(x0, steps, |x, t| {
-                self.velocity(x, &vec![t as f32; b as usize], &ctx)
+                self.velocity_cached(x, t as f32, &ctx, shifts)
             });
             x1.transpose(1, 2).contiguous()
         }))
@@ -352,11 +383,25 @@ impl FlowModel {
         nfe: usize,
         device: Device,
     ) -> Result<Vec<(f64, f64)>, ModelError> {
+        self.plan_cached(raster, solver, nfe, device, &mut TimeShifts::default())
+    }
+
+    /// [`plan`](Self::plan) keeping the time shifts in `shifts` across plans.
+    pub fn plan_cached(
+        &self,
+        raster: &[u8],
+        solver: Solver,
+        nfe: usize,
+        device: Device,
+        shifts: &mut TimeShifts,
+    ) -> Result<Vec<(f64, f64)>, ModelError> {
         let n = self.config.raster_px;
         let x = Tensor::from_slice(raster)
             .view([1, self.config.channels, n, n])
             .to_device(device);
-        let z = self.sample(&x, solver, nfe)?.to_device(Device::Cpu);
+        let z = self
+            .sample_cached(&x, solver, nfe, shifts)?
+            .to_device(Device::Cpu);
         let flat: Vec<f32> = Vec::<f32>::try_from(z.view([-1]))?;
         let mut out = Vec::with_capacity(flat.len() / 2);
         for (i, c) in flat.chunks_exact(2).enumerate() {
@@ -376,6 +421,14 @@ impl FlowModel {
         }
         Ok(out)
     }
+}
+
+/// The U-Net's time conditioning for each time a sampler visits, by (t's bits, batch size,
+/// device): an inference path's cache across plans (the solvers visit the same times every
+/// plan). Build a new one when the weights change.
+#[derive(Debug, Default)]
+pub struct TimeShifts {
+    by_time: std::collections::BTreeMap<(u32, i64, String), Tensor>,
 }
 
 /// Parameter counts: the encoder's, the U-Net's and the total.
@@ -669,6 +722,22 @@ mod tests {
         assert_eq!(a, c, "the saved model plans what the trained one did");
         for s in [Solver::Heun, Solver::Rk4] {
             assert!(loaded.model.plan(raster, s, 4, Device::Cpu).is_ok());
+        }
+        // The planner's path keeps the time shifts across plans, and plans the same bits,
+        // the first time and the next, for every solver.
+        let mut shifts = TimeShifts::default();
+        for (s, nfe) in [(Solver::Euler, 10), (Solver::Heun, 4), (Solver::Rk4, 8)] {
+            let plain = loaded
+                .model
+                .plan(raster, s, nfe, Device::Cpu)
+                .expect("plan");
+            for _ in 0..2 {
+                let kept = loaded
+                    .model
+                    .plan_cached(raster, s, nfe, Device::Cpu, &mut shifts)
+                    .expect("plan");
+                assert_eq!(plain, kept, "{s:?}");
+            }
         }
     }
 

@@ -27,6 +27,8 @@ pub struct FlowPlanner {
     route_lanes: Option<Vec<crate::map::LaneId>>,
     params: VehicleParams,
     bev: Bev,
+    /// The U-Net's time conditioning, kept across plans.
+    shifts: crate::model::TimeShifts,
 }
 
 impl FlowPlanner {
@@ -53,6 +55,7 @@ impl FlowPlanner {
             route_lanes: None,
             params: VehicleParams::mid_size_suv(),
             bev: Bev::new(spec),
+            shifts: Default::default(),
         })
     }
 
@@ -115,7 +118,13 @@ impl Driver for FlowPlanner {
         let controls = self
             .model
             .model
-            .plan(&self.bev.data, self.solver, self.nfe, self.device)
+            .plan_cached(
+                &self.bev.data,
+                self.solver,
+                self.nfe,
+                self.device,
+                &mut self.shifts,
+            )
             .map_err(err)?
             .into_iter()
             .map(|(a, k)| Control {
