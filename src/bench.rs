@@ -311,8 +311,7 @@ pub fn planner_pngs(
     b: &PlannerBench,
     path: &std::path::Path,
 ) -> std::io::Result<Vec<std::path::PathBuf>> {
-    use crate::plot::{Line, line_png};
-    const COLORS: [[u8; 3]; 3] = [[31, 119, 180], [255, 127, 14], [44, 160, 44]];
+    use crate::plot::line_png;
     let mut solvers: Vec<crate::model::Solver> = b.rows.iter().map(|r| r.solver).collect();
     solvers.sort_by_key(|s| s.as_str());
     solvers.dedup();
@@ -349,16 +348,8 @@ pub fn planner_pngs(
         ),
     ] {
         let points: Vec<Vec<(f64, f64)>> = solvers.iter().map(|s| curve(*s, f)).collect();
-        let lines: Vec<Line<'_>> = solvers
-            .iter()
-            .zip(&points)
-            .enumerate()
-            .map(|(i, (s, p))| Line {
-                label: s.as_str(),
-                points: p,
-                color: COLORS[i % COLORS.len()],
-            })
-            .collect();
+        let labels: Vec<&str> = solvers.iter().map(|s| s.as_str()).collect();
+        let lines = crate::plot::palette_lines(&labels, &points);
         line_png(&file, &title, "NFE", y_label, &lines, false)?;
         written.push(file);
     }

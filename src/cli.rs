@@ -1426,15 +1426,9 @@ fn run(args: RunArgs) -> Result<()> {
         let with = match &summary.outcome {
             crate::sim::Outcome::Collision { with } => format!(" with {with}"),
             crate::sim::Outcome::Error { cause } => format!(": {cause}"),
-            crate::sim::Outcome::OutOfRoute {
-                x_m,
-                y_m,
-                beyond_m,
-                progress_m,
-            } => format!(
-                " at ({x_m:.1}, {y_m:.1}), {beyond_m:.2} m past the route's margin, {progress_m:.0} m along"
-            ),
-            _ => String::new(),
+            o => o
+                .left_route_at()
+                .map_or_else(String::new, |w| format!(": {w}")),
         };
         let dac = match metrics.first_off_drivable() {
             None => "ok".to_owned(),
@@ -2325,11 +2319,8 @@ fn latency_us(
     let ([solver], [nfe]) = (solvers, nfes) else {
         bail!("--latency-ms auto needs one --solver and one --nfe");
     };
-    let config = crate::model::LoadedModel::load(model, tch::Device::Cpu)
-        .with_context(|| format!("loading the planner in {}", model.display()))?
-        .model
-        .config
-        .clone();
+    let config = crate::model::read_config(model)
+        .with_context(|| format!("reading the planner in {}", model.display()))?;
     let path = root.join(PLANNER_BENCH);
     let text = std::fs::read_to_string(&path).with_context(|| {
         format!(

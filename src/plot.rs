@@ -190,6 +190,33 @@ pub fn bin_uniform(values: impl Iterator<Item = f64>, lo: f64, hi: f64, bins: us
     out
 }
 
+/// The colours of line series, in order (matplotlib's first six).
+pub const PALETTE: [[u8; 3]; 6] = [
+    [31, 119, 180],
+    [255, 127, 14],
+    [44, 160, 44],
+    [214, 39, 40],
+    [148, 103, 189],
+    [140, 86, 75],
+];
+
+/// One series per label, coloured from [`PALETTE`] in order.
+pub fn palette_lines<'a, S: AsRef<str>>(
+    labels: &'a [S],
+    points: &'a [Vec<(f64, f64)>],
+) -> Vec<Line<'a>> {
+    labels
+        .iter()
+        .zip(points)
+        .enumerate()
+        .map(|(i, (l, p))| Line {
+            label: l.as_ref(),
+            points: p,
+            color: PALETTE[i % PALETTE.len()],
+        })
+        .collect()
+}
+
 /// One line series: a label, its (x, y) points in x order and a colour.
 #[derive(Debug)]
 pub struct Line<'a> {

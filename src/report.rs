@@ -269,7 +269,7 @@ impl Report {
     /// `cr_dac_vs_latency.png` where configurations differ only in the planner's latency: CR
     /// and DAC against the latency, per split: the price of each millisecond.
     fn write_latency_plot(&self, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
-        use crate::plot::{Line, line_png};
+        use crate::plot::line_png;
         // (configuration without latency, split, metric) -> [(latency ms, value)].
         type Curve = Vec<(f64, f64)>;
         let mut curves: BTreeMap<(String, String, &str), Curve> = BTreeMap::new();
@@ -300,7 +300,6 @@ impl Report {
         if curves.is_empty() {
             return Ok(Vec::new());
         }
-        const COLORS: [[u8; 3]; 4] = [[214, 39, 40], [31, 119, 180], [255, 127, 14], [44, 160, 44]];
         let labels: Vec<String> = curves
             .keys()
             .map(|(b, sp, m)| format!("{m} {sp} {b}"))
@@ -313,16 +312,7 @@ impl Report {
                 p
             })
             .collect();
-        let lines: Vec<Line<'_>> = labels
-            .iter()
-            .zip(&points)
-            .enumerate()
-            .map(|(i, (l, p))| Line {
-                label: l,
-                points: p,
-                color: COLORS[i % COLORS.len()],
-            })
-            .collect();
+        let lines = crate::plot::palette_lines(&labels, &points);
         let p = dir.join("cr_dac_vs_latency.png");
         line_png(
             &p,
@@ -340,7 +330,7 @@ impl Report {
     /// RP, J_seq and J_exec, one line per solver and split (the expert has no NFE, so it is
     /// left out of them). Returns the paths written.
     pub fn write_plots(&self, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
-        use crate::plot::{Line, Stack, line_png, stacked_bars_png};
+        use crate::plot::{Stack, line_png, stacked_bars_png};
         let mut written = Vec::new();
         for (label, by) in &self.by_category {
             let groups: Vec<String> = by.keys().cloned().collect();
@@ -389,14 +379,6 @@ impl Report {
         if curves.is_empty() {
             return Ok(written);
         }
-        const COLORS: [[u8; 3]; 6] = [
-            [31, 119, 180],
-            [255, 127, 14],
-            [44, 160, 44],
-            [214, 39, 40],
-            [148, 103, 189],
-            [140, 86, 75],
-        ];
         type Metric = (&'static str, &'static str, fn(&Summary) -> Option<f64>);
         let metrics: [Metric; 5] = [
             ("cr", "CR [%]", |s| Some(100.0 * s.collision_rate)),
@@ -418,16 +400,7 @@ impl Report {
                     c
                 })
                 .collect();
-            let lines: Vec<Line<'_>> = labels
-                .iter()
-                .zip(&points)
-                .enumerate()
-                .map(|(i, (l, p))| Line {
-                    label: l,
-                    points: p,
-                    color: COLORS[i % COLORS.len()],
-                })
-                .collect();
+            let lines = crate::plot::palette_lines(&labels, &points);
             let p = dir.join(format!("{file}_vs_nfe.png"));
             line_png(
                 &p,

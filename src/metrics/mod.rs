@@ -225,18 +225,7 @@ impl Observer for MetricsObserver {
                 (Some(with.clone()), fault.or(Some(true)))
             }
             Outcome::Error { cause } => (Some(cause.clone()), None),
-            Outcome::OutOfRoute {
-                x_m,
-                y_m,
-                beyond_m,
-                progress_m,
-            } => (
-                Some(format!(
-                    "left the route at ({x_m:.1}, {y_m:.1}), {beyond_m:.2} m past its lanes' margin, {progress_m:.0} m along"
-                )),
-                None,
-            ),
-            _ => (None, None),
+            _ => (s.outcome.left_route_at(), None),
         };
         let start = self.start_progress_m.unwrap_or(self.last_progress_m);
         let goal = (s.route_length_m - SUCCESS_MARGIN_M).max(start + 1e-9);

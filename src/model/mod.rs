@@ -331,10 +331,13 @@ impl FlowModel {
         shifts: &mut TimeShifts,
     ) -> Tensor {
         let b = x.size()[0];
-        let key = (t.to_bits(), b, format!("{:?}", x.device()));
+        if shifts.device != Some(x.device()) {
+            shifts.by_time.clear();
+            shifts.device = Some(x.device());
+        }
         let shift = shifts
             .by_time
-            .entry(key)
+            .entry((t.to_bits(), b))
             .or_insert_with(|| self.field.time_shift(&vec![t; b as usize], x.device()));
         self.field.forward_shifted(x, shift, ctx)
     }
@@ -423,12 +426,13 @@ impl FlowModel {
     }
 }
 
-/// The U-Net's time conditioning for each time a sampler visits, by (t's bits, batch size,
-/// device): an inference path's cache across plans (the solvers visit the same times every
+/// The U-Net's time conditioning for each time a sampler visits, by (t's bits, batch size), on
+/// one device: an inference path's cache across plans (the solvers visit the same times every
 /// plan). Build a new one when the weights change.
 #[derive(Debug, Default)]
 pub struct TimeShifts {
-    by_time: std::collections::BTreeMap<(u32, i64, String), Tensor>,
+    device: Option<Device>,
+    by_time: std::collections::BTreeMap<(u32, i64), Tensor>,
 }
 
 /// Parameter counts: the encoder's, the U-Net's and the total.

@@ -147,6 +147,21 @@ impl std::fmt::Display for OutcomeKind {
 }
 
 impl Outcome {
+    /// Where an out-of-route episode left its route, in words; `None` for other outcomes.
+    pub fn left_route_at(&self) -> Option<String> {
+        match self {
+            Outcome::OutOfRoute {
+                x_m,
+                y_m,
+                beyond_m,
+                progress_m,
+            } => Some(format!(
+                "left the route at ({x_m:.1}, {y_m:.1}), {beyond_m:.2} m past its lanes' margin, {progress_m:.0} m along"
+            )),
+            _ => None,
+        }
+    }
+
     pub fn kind(&self) -> OutcomeKind {
         match self {
             Outcome::Success => OutcomeKind::Success,
@@ -517,6 +532,7 @@ pub fn run_episode(
         let mut spawn_box = footprint(&ego, &ctx.params);
         spawn_box.length_m += 4.0;
         spawn_box.width_m += 1.0;
+        let spawn_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
         loop {
             let frame = match traffic.step(None) {
                 Ok(f) => f,
@@ -526,7 +542,6 @@ pub fn run_episode(
                     };
                 }
             };
-            let spawn_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
             if frame.time_secs + 1e-9 >= ic.spawn_time_secs
                 && first_collision(&spawn_box, &frame.on_level(spawn_z_m)).is_none()
             {
@@ -556,7 +571,6 @@ pub fn run_episode(
                 cause: e.to_string(),
             };
         }
-        let spawn_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
         for o in observers.iter_mut() {
             o.on_start(&state.ego, &traffic.frame().on_level(spawn_z_m));
         }

@@ -254,10 +254,7 @@ impl Sumo {
 
     /// Advances the simulation by one step.
     pub fn step(&mut self) -> Result<(), SumoError> {
-        if !self.open {
-            return Err(SumoError::Closed);
-        }
-        Python::attach(|py| helper(py)?.call_method0("step").map(drop)).map_err(SumoError::from)
+        self.helper_call("step", ())
     }
 
     pub fn time_secs(&self) -> Result<f64, SumoError> {

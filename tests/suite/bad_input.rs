@@ -20,6 +20,21 @@ fn flowsim(args: &[&str]) -> (i32, String) {
     )
 }
 
+/// `flowsim run --scenario` on `text` saved as `file` in a temporary folder, at `init`.
+fn run_scenario_text(file: &str, text: &str, init: &str) -> (i32, String) {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join(file);
+    std::fs::write(&path, text).expect("write");
+    flowsim(&[
+        "run",
+        "--scenario",
+        path.to_str().expect("utf-8"),
+        "--init",
+        init,
+        "--no-rerun",
+    ])
+}
+
 fn scenario_text() -> String {
     std::fs::read_to_string(root().join("scenarios/parma_roundabout_03.toml")).expect("scenario")
 }
@@ -177,17 +192,7 @@ fn an_initial_conditions_obstacle_on_a_lane_the_net_lacks_is_refused_with_the_la
 /// `flowsim run` on scenario `text` (parma_roundabout_03 with a bad lane) fails with one line
 /// naming the scenario, the lane and the net.
 fn refused_for_lane_nope(text: &str, init: &str) {
-    let dir = tempfile::tempdir().expect("tempdir");
-    let path = dir.path().join("parma_roundabout_03.toml");
-    std::fs::write(&path, text).expect("write");
-    let (code, err) = flowsim(&[
-        "run",
-        "--scenario",
-        path.to_str().expect("utf-8"),
-        "--init",
-        init,
-        "--no-rerun",
-    ]);
+    let (code, err) = run_scenario_text("parma_roundabout_03.toml", text, init);
     assert_ne!(code, 0);
     let line = err.lines().last().unwrap_or_default();
     assert!(
@@ -202,17 +207,9 @@ fn refused_for_lane_nope(text: &str, init: &str) {
 /// the last says which ones there are.
 #[test]
 fn a_missing_net_names_the_build_command_and_a_bad_init_the_range() {
-    let dir = tempfile::tempdir().expect("tempdir");
-    let path = dir.path().join("ghost.toml");
     let text = scenario_text().replacen("name = \"parma_roundabout_03\"", "name = \"ghost\"", 1);
     assert!(text.contains("name = \"ghost\""));
-    std::fs::write(&path, text).expect("write");
-    let (code, err) = flowsim(&[
-        "run",
-        "--scenario",
-        path.to_str().expect("utf-8"),
-        "--no-rerun",
-    ]);
+    let (code, err) = run_scenario_text("ghost.toml", &text, "0");
     assert_ne!(code, 0);
     assert!(
         err.contains(
@@ -239,21 +236,13 @@ fn a_missing_net_names_the_build_command_and_a_bad_init_the_range() {
 /// An entry on an edge the net lacks would make its traffic vanish: it is refused by name.
 #[test]
 fn an_entry_on_an_edge_the_net_lacks_is_refused_with_the_edge() {
-    let dir = tempfile::tempdir().expect("tempdir");
-    let path = dir.path().join("parma_roundabout_03.toml");
     let text = scenario_text().replacen(
         "id = \"e0\"\nedge = \"-1270001#1\"",
         "id = \"e0\"\nedge = \"nope\"",
         1,
     );
     assert!(text.contains("edge = \"nope\""));
-    std::fs::write(&path, text).expect("write");
-    let (code, err) = flowsim(&[
-        "run",
-        "--scenario",
-        path.to_str().expect("utf-8"),
-        "--no-rerun",
-    ]);
+    let (code, err) = run_scenario_text("parma_roundabout_03.toml", &text, "0");
     assert_ne!(code, 0);
     assert!(
         err.contains("entry e0 names edge \"nope\"") && err.trim().lines().count() == 1,

@@ -70,8 +70,8 @@ fn text(out: &std::process::Output) -> String {
     )
 }
 
-/// The y of the main road's eastbound and westbound vehicle lanes, at x = -50 m... from the
-/// middle of each: their headings tell them apart.
+/// The y of the main road's eastbound and westbound vehicle lanes at the middle of each (their
+/// headings tell them apart; the side road runs north-south).
 fn main_road_lane_ys(map: &Map) -> (f64, f64) {
     let mut east = None;
     let mut west = None;
