@@ -399,7 +399,7 @@ pub fn planner(
                 for cached in [true, false] {
                     let t0 = Instant::now();
                     let (t_enc, z) = tch::no_grad(|| {
-                        let ctx = model.condition(&one, false);
+                        let ctx = model.condition(&one, crate::model::Rows::Invariant);
                         sync();
                         let t_enc = t0.elapsed().as_secs_f64();
                         let x0 = Tensor::zeros([1, 2, cfg.horizon], (Kind::Float, device));
@@ -550,5 +550,111 @@ pub fn train_step(
         steps,
         samples_per_sec: batch as f64 / (step_ms.median / 1e3),
         step_ms,
+    })
+}
+
+/// One arm of [`sweep`]: the same evaluation without or with the planner server.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SweepArm {
+    pub planner_server: bool,
+    pub episodes: usize,
+    /// Wall-clock seconds from the first worker's start to the last record.
+    pub secs: f64,
+    pub episodes_per_min: f64,
+    pub episodes_per_min_per_worker: f64,
+    pub server: Option<crate::planner::server::ServerStats>,
+}
+
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SweepBench {
+    pub jobs: usize,
+    pub device: crate::eval::PlanDevice,
+    pub server_wait_ms: f64,
+    pub settings: crate::eval::EvalSettings,
+    pub without: SweepArm,
+    pub with: SweepArm,
+    /// Episodes per minute with the server over without.
+    pub speedup: f64,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    #[error(transparent)]
+    Eval(#[from] crate::eval::EvalError),
+    #[error("{0}")]
+    Differ(String),
+}
+
+/// Sweep throughput without and with the planner server: the evaluation `settings` run into two
+/// fresh folders under `scratch`, one after the other, in `jobs` workers. The two must write the
+/// same `episodes.jsonl` bytes (the server batches, it changes no plan); that they differ is an
+/// error naming the first episode that does.
+pub fn sweep(
+    root: &Path,
+    scratch: &Path,
+    settings: &crate::eval::EvalSettings,
+    jobs: usize,
+    exe: &Path,
+    server_wait: std::time::Duration,
+    on_progress: &mut dyn FnMut(bool, crate::eval::Progress),
+) -> Result<SweepBench, SweepError> {
+    let mut arms = Vec::new();
+    let mut jsonl = Vec::new();
+    for with_server in [false, true] {
+        let out = scratch.join(if with_server { "with" } else { "without" });
+        if out.exists() {
+            std::fs::remove_dir_all(&out).map_err(|e| crate::eval::EvalError::Io {
+                path: out.display().to_string(),
+                cause: e.to_string(),
+            })?;
+        }
+        let r = crate::eval::eval(
+            root,
+            &out,
+            settings,
+            jobs,
+            exe,
+            with_server.then_some(server_wait),
+            &mut |p| on_progress(with_server, p),
+        )?;
+        let per_min = r.ran as f64 / (r.ran_secs / 60.0);
+        arms.push(SweepArm {
+            planner_server: with_server,
+            episodes: r.ran,
+            secs: r.ran_secs,
+            episodes_per_min: per_min,
+            episodes_per_min_per_worker: per_min / jobs.clamp(1, r.ran.max(1)) as f64,
+            server: r.server,
+        });
+        let path = out.join("episodes.jsonl");
+        jsonl.push(
+            std::fs::read_to_string(&path).map_err(|e| crate::eval::EvalError::Io {
+                path: path.display().to_string(),
+                cause: e.to_string(),
+            })?,
+        );
+    }
+    if jsonl[0] != jsonl[1] {
+        let first = jsonl[0]
+            .lines()
+            .zip(jsonl[1].lines())
+            .find(|(a, b)| a != b)
+            .map_or("a missing line".to_owned(), |(a, _)| {
+                a.chars().take(160).collect::<String>()
+            });
+        return Err(SweepError::Differ(format!(
+            "the planner server changed an episode: {first}"
+        )));
+    }
+    let with = arms.pop().expect("two arms");
+    let without = arms.pop().expect("two arms");
+    Ok(SweepBench {
+        jobs,
+        device: settings.device,
+        server_wait_ms: server_wait.as_secs_f64() * 1000.0,
+        settings: settings.clone(),
+        speedup: with.episodes_per_min / without.episodes_per_min,
+        without,
+        with,
     })
 }

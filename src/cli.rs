@@ -102,8 +102,9 @@ pub enum SplitArg {
     All,
 }
 
+/// What an evaluation runs: `eval`'s settings, shared by `bench sweep`.
 #[derive(Debug, Args)]
-pub struct EvalArgs {
+pub struct EvalSelection {
     /// id (in-distribution), ood (out-of-distribution) or all.
     #[arg(long, default_value = "all")]
     split: SplitArg,
@@ -132,9 +133,6 @@ pub struct EvalArgs {
     /// CPU (results/bench/planner.json; one solver and NFE only). Default: plans apply at once.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     latency_ms: Vec<String>,
-    /// Worker processes.
-    #[arg(long, default_value_t = 2)]
-    jobs: usize,
     /// Run only shard I of N (every N-th episode); default: from SLURM_ARRAY_TASK_ID and
     /// SLURM_ARRAY_TASK_COUNT, or JOB_COMPLETION_INDEX with --shard-count, or all.
     #[arg(long)]
@@ -142,17 +140,61 @@ pub struct EvalArgs {
     /// The shard count that goes with Kubernetes' JOB_COMPLETION_INDEX.
     #[arg(long)]
     shard_count: Option<usize>,
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Where the model plans (model only): cpu, or cuda (the first GPU). Part of the settings:
+    /// the two round differently.
+    #[arg(long, default_value = "cpu")]
+    device: crate::eval::PlanDevice,
+}
+
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    #[command(flatten)]
+    sel: EvalSelection,
+    /// Worker processes.
+    #[arg(long, default_value_t = 2)]
+    jobs: usize,
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
-    #[command(flatten)]
-    vehicle: VehicleArgs,
     /// Print the summary as one JSON document on stdout.
     #[arg(long)]
     json: bool,
+    /// One planner server in this process plans for every worker, in batches (model only):
+    /// the workers render and simulate, and the episodes are the same bits as without it.
+    #[arg(long)]
+    planner_server: bool,
+    #[command(flatten)]
+    server: ServerArgs,
     /// Internal: run as worker I of --jobs (started by the coordinator).
     #[arg(long, hide = true)]
     worker: Option<usize>,
+    /// Internal: the planner server's socket (given by the coordinator to its workers).
+    #[arg(long, hide = true)]
+    planner_socket: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct ServerArgs {
+    /// The planner server's batching: how long a batch waits, after its first request, for the
+    /// workers that have not asked yet (a worker loading a scenario must not stall the rest), ms.
+    #[arg(long, default_value_t = 5.0)]
+    server_wait_ms: f64,
+}
+
+impl ServerArgs {
+    fn wait(&self) -> Result<std::time::Duration> {
+        if !(self.server_wait_ms.is_finite() && self.server_wait_ms >= 0.0) {
+            bail!(
+                "--server-wait-ms {}: give a number of milliseconds, 0 or more",
+                self.server_wait_ms
+            );
+        }
+        Ok(std::time::Duration::from_secs_f64(
+            self.server_wait_ms / 1000.0,
+        ))
+    }
 }
 
 #[derive(Debug, Args)]
@@ -553,6 +595,24 @@ pub enum BenchCommand {
         /// Print one JSON document on stdout instead of text.
         #[arg(long)]
         json: bool,
+    },
+    /// Sweep throughput in episodes per minute, without and with the planner server (`eval
+    /// --planner-server`): the same model evaluation run twice, into OUT/without and OUT/with,
+    /// one after the other. The two must write the same episodes, byte for byte.
+    Sweep {
+        #[command(flatten)]
+        sel: EvalSelection,
+        /// Worker processes (one SUMO simulation each).
+        #[arg(long, default_value_t = 2)]
+        jobs: usize,
+        #[command(flatten)]
+        server: ServerArgs,
+        /// The folder for the two evaluations (both are rerun from scratch).
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write the result as JSON to FILE.
+        #[arg(long)]
+        json: Option<PathBuf>,
     },
     /// Bare SUMO stepping against the full flowsim step without a model (traffic, observation,
     /// lane-following driver, ego update, outcome checks), same scenario, demand and seed.
@@ -1573,6 +1633,59 @@ fn bench(cmd: BenchCommand) -> Result<()> {
                 }
             }
         }
+        BenchCommand::Sweep {
+            sel,
+            jobs,
+            server,
+            out,
+            json,
+        } => {
+            if sel.driver != crate::eval::EvalDriver::Model {
+                bail!("bench sweep: --driver model (the planner server serves the model)");
+            }
+            let root = scenario::project_root();
+            let wait = server.wait()?;
+            let settings = eval_settings(&root, &sel)?;
+            let exe = std::env::current_exe().context("locating this binary")?;
+            let bar = progress(0, "without");
+            let b =
+                crate::bench::sweep(&root, &out, &settings, jobs, &exe, wait, &mut |with, p| {
+                    bar.set_prefix(if with { "with server" } else { "without" });
+                    bar.set_length(p.total as u64);
+                    bar.set_position(p.done as u64);
+                })?;
+            bar.finish_and_clear();
+            eprintln!(
+                "bench sweep: {} episodes per arm, {} worker(s), the model on {:?}, batches wait {} ms",
+                b.without.episodes, b.jobs, b.device, b.server_wait_ms
+            );
+            eprintln!("  planner server   seconds   episodes/min   per worker   mean batch");
+            for arm in [&b.without, &b.with] {
+                eprintln!(
+                    "  {:<14} {:>9.1}   {:>12.2}   {:>10.2}   {:>10}",
+                    if arm.planner_server {
+                        "with"
+                    } else {
+                        "without"
+                    },
+                    arm.secs,
+                    arm.episodes_per_min,
+                    arm.episodes_per_min_per_worker,
+                    arm.server
+                        .map_or("-".to_owned(), |s| format!("{:.2}", s.mean_batch()))
+                );
+            }
+            eprintln!(
+                "  with / without: {:.3} (the same episodes, byte for byte)",
+                b.speedup
+            );
+            if let Some(path) = json {
+                let text = serde_json::to_string_pretty(&b)?;
+                crate::fsutil::write_atomic(&path, text.as_bytes())
+                    .with_context(|| format!("writing {}", path.display()))?;
+                eprintln!("wrote {}", path.display());
+            }
+        }
         BenchCommand::Raster {
             scenario,
             agents,
@@ -2361,21 +2474,18 @@ fn latency_us(
     )
 }
 
-fn eval(a: EvalArgs) -> Result<()> {
-    let root = scenario::project_root();
-    if let Some(w) = a.worker {
-        let rt = Runtime::discover()?;
-        let stop = crate::pool::stop_on_stdin_close();
-        let mut stdout = std::io::stdout();
-        crate::eval::worker(&rt, &root, &a.out, w, a.jobs.max(1), &stop, &mut stdout)?;
-        return Ok(());
-    }
+/// The settings `eval` (and `bench sweep`) run: the selection checked, the model's weights
+/// hashed, `auto` latencies looked up.
+fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eval::EvalSettings> {
     let shard = match a.shard {
         Some(s) => s,
         None => crate::eval::Shard::from_env(a.shard_count)
             .map_err(anyhow::Error::msg)?
             .unwrap_or(crate::eval::Shard::ALL),
     };
+    if a.device == crate::eval::PlanDevice::Cuda && !tch::Cuda::is_available() {
+        bail!("--device cuda: libtorch finds no CUDA device (run `flowsim doctor`)");
+    }
     // Every solver must divide every NFE before anything loads or runs.
     if a.driver == crate::eval::EvalDriver::Model {
         for s in &a.solver {
@@ -2404,13 +2514,7 @@ fn eval(a: EvalArgs) -> Result<()> {
     };
     let mut latencies_us = Vec::new();
     for text in &a.latency_ms {
-        latencies_us.push(latency_us(
-            &root,
-            text,
-            model.as_deref(),
-            &a.solver,
-            &a.nfe,
-        )?);
+        latencies_us.push(latency_us(root, text, model.as_deref(), &a.solver, &a.nfe)?);
     }
     latencies_us.sort_unstable();
     latencies_us.dedup();
@@ -2437,7 +2541,43 @@ fn eval(a: EvalArgs) -> Result<()> {
         dynamics: std::path::absolute(in_project(a.vehicle.dynamics.as_deref(), "models/dynamics"))
             .context("the dynamics folder")?,
         shard,
+        device: match a.driver {
+            crate::eval::EvalDriver::Model => a.device,
+            crate::eval::EvalDriver::Expert => crate::eval::PlanDevice::Cpu,
+        },
     };
+    Ok(settings)
+}
+
+fn eval(a: EvalArgs) -> Result<()> {
+    let root = scenario::project_root();
+    if let Some(w) = a.worker {
+        let rt = Runtime::discover()?;
+        let stop = crate::pool::stop_on_stdin_close();
+        let mut stdout = std::io::stdout();
+        crate::eval::worker(
+            &rt,
+            &root,
+            &a.out,
+            crate::eval::WorkerSlot {
+                index: w,
+                jobs: a.jobs.max(1),
+                planner_socket: a.planner_socket.as_deref(),
+            },
+            &stop,
+            &mut stdout,
+        )?;
+        return Ok(());
+    }
+    if a.planner_server && a.sel.driver != crate::eval::EvalDriver::Model {
+        bail!("--planner-server: the expert plans without a model, give --driver model");
+    }
+    let server_wait = match a.planner_server {
+        true => Some(a.server.wait()?),
+        false => None,
+    };
+    let settings = eval_settings(&root, &a.sel)?;
+    let shard = settings.shard;
     let exe = std::env::current_exe().context("locating this binary")?;
     let bar = progress(0, "eval");
     bar.set_style(
@@ -2447,11 +2587,40 @@ fn eval(a: EvalArgs) -> Result<()> {
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
         .progress_chars("=> "),
     );
-    let report = crate::eval::eval(&root, &a.out, &settings, a.jobs, &exe, &mut |p| {
-        bar.set_length(p.total as u64);
-        bar.set_position(p.done as u64);
-    })?;
+    let report = crate::eval::eval(
+        &root,
+        &a.out,
+        &settings,
+        a.jobs,
+        &exe,
+        server_wait,
+        &mut |p| {
+            bar.set_length(p.total as u64);
+            bar.set_position(p.done as u64);
+        },
+    )?;
     bar.finish_and_clear();
+    if report.ran > 0 {
+        let per_min = report.ran as f64 / (report.ran_secs / 60.0);
+        let workers = a.jobs.clamp(1, report.ran);
+        eprintln!(
+            "eval: ran {} episodes in {:.1} s with {workers} worker(s): {per_min:.2} episodes/min, {:.2} per worker",
+            report.ran,
+            report.ran_secs,
+            per_min / workers as f64
+        );
+    }
+    if let Some(s) = &report.server {
+        eprintln!(
+            "eval: the planner server planned {} times in {} batches (mean {:.2}, largest {}) for {} worker(s), {:.1} s in the model",
+            s.plans,
+            s.batches,
+            s.mean_batch(),
+            s.largest_batch,
+            s.workers,
+            s.plan_secs
+        );
+    }
     eprintln!(
         "eval: {} episodes (shard {}/{}) in {}",
         report.episodes,

@@ -37,6 +37,8 @@ pub enum EvalError {
     Io { path: String, cause: String },
     #[error(transparent)]
     Worker(#[from] crate::pool::PoolError),
+    #[error(transparent)]
+    Server(#[from] crate::planner::server::ServerError),
 }
 
 fn io(path: &Path) -> impl Fn(std::io::Error) -> EvalError + '_ {
@@ -54,6 +56,28 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> EvalError + '_ {
 pub enum EvalDriver {
     Expert,
     Model,
+}
+
+/// Where the model plans. CUDA and the CPU round differently, so it is part of the settings.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum PlanDevice {
+    #[default]
+    Cpu,
+    Cuda,
+}
+
+impl PlanDevice {
+    pub fn tch(self) -> tch::Device {
+        match self {
+            PlanDevice::Cpu => tch::Device::Cpu,
+            PlanDevice::Cuda => tch::Device::Cuda(0),
+        }
+    }
+
+    fn is_cpu(&self) -> bool {
+        *self == PlanDevice::Cpu
+    }
 }
 
 /// One shard's part of a 1-in-N split of the items.
@@ -142,6 +166,9 @@ pub struct EvalSettings {
     pub vehicle: crate::vehicle::VehicleKind,
     pub dynamics: PathBuf,
     pub shard: Shard,
+    /// Where the model plans (model only).
+    #[serde(default, skip_serializing_if = "PlanDevice::is_cpu")]
+    pub device: PlanDevice,
 }
 
 /// One configuration: the expert, or the model with one solver and NFE.
@@ -383,17 +410,30 @@ fn error_metrics(cause: String) -> EpisodeMetrics {
     }
 }
 
-/// A worker: runs items `worker`, `worker + jobs`, ... that have no record yet, until done or
+/// Which worker a process is, and where it plans.
+#[derive(Debug, Clone, Copy)]
+pub struct WorkerSlot<'a> {
+    pub index: usize,
+    pub jobs: usize,
+    /// The planner server's socket; `None`: the worker plans itself.
+    pub planner_socket: Option<&'a Path>,
+}
+
+/// A worker: runs items `index`, `index + jobs`, ... that have no record yet, until done or
 /// told to stop.
 pub fn worker(
     rt: &Runtime,
     root: &Path,
     out: &Path,
-    worker: usize,
-    jobs: usize,
+    slot: WorkerSlot<'_>,
     stop: &AtomicBool,
     report: &mut dyn std::io::Write,
 ) -> Result<(), EvalError> {
+    let WorkerSlot {
+        index: worker,
+        jobs,
+        planner_socket,
+    } = slot;
     let settings = read_settings(out)?
         .ok_or_else(|| EvalError::Settings(format!("{}: no eval.json", out.display())))?;
     let scenarios = settings.scenarios(root)?;
@@ -421,7 +461,10 @@ pub fn worker(
         }
         let label = item.config.label();
         if !planners.contains_key(&label) {
-            planners.insert(label.clone(), build_driver(&settings, &item.config)?);
+            planners.insert(
+                label.clone(),
+                build_driver(&settings, &item.config, planner_socket)?,
+            );
         }
         let driver = planners.get_mut(&label).expect("inserted");
         let mut tr = trace::TraceRecorder::default();
@@ -458,11 +501,14 @@ pub fn worker(
     Ok(())
 }
 
+/// The configuration's driver; the model plans through the planner server at `planner_socket`
+/// when one is given.
 fn build_driver(
     settings: &EvalSettings,
     config: &Config,
+    planner_socket: Option<&Path>,
 ) -> Result<Box<dyn crate::sim::Driver>, EvalError> {
-    let driver = build_instant_driver(settings, config)?;
+    let driver = build_instant_driver(settings, config, planner_socket)?;
     Ok(match config.latency_ms() {
         Some(ms) => Box::new(crate::planner::latency::Delayed::new(driver, ms)),
         None => driver,
@@ -472,6 +518,7 @@ fn build_driver(
 fn build_instant_driver(
     settings: &EvalSettings,
     config: &Config,
+    planner_socket: Option<&Path>,
 ) -> Result<Box<dyn crate::sim::Driver>, EvalError> {
     Ok(match (config.driver, config.solver, config.nfe) {
         (EvalDriver::Model, Some(solver), Some(nfe)) => {
@@ -479,10 +526,17 @@ fn build_instant_driver(
                 .model
                 .as_ref()
                 .ok_or_else(|| EvalError::Settings("--driver model needs --model".to_owned()))?;
-            Box::new(
-                crate::planner::flow::FlowPlanner::load(dir, tch::Device::Cpu, solver, nfe)
-                    .map_err(|e| EvalError::Settings(format!("{}: {e}", dir.display())))?,
-            )
+            // With a server this copy only renders: it plans nothing, so the CPU serves.
+            let device = match planner_socket {
+                Some(_) => tch::Device::Cpu,
+                None => settings.device.tch(),
+            };
+            let mut planner = crate::planner::flow::FlowPlanner::load(dir, device, solver, nfe)
+                .map_err(|e| EvalError::Settings(format!("{}: {e}", dir.display())))?;
+            if let Some(socket) = planner_socket {
+                planner.use_server(socket)?;
+            }
+            Box::new(planner)
         }
         _ => Box::new(crate::planner::Expert::default()),
     })
@@ -511,6 +565,12 @@ pub struct Progress {
 pub struct EvalReport {
     pub out: PathBuf,
     pub episodes: usize,
+    /// The episodes this call ran (the rest were on disk) and the wall-clock seconds they took:
+    /// the sweep's throughput. Kept out of every file, which stay the same bytes on a rerun.
+    pub ran: usize,
+    pub ran_secs: f64,
+    /// What the planner server did, when there was one.
+    pub server: Option<crate::planner::server::ServerStats>,
     /// Per configuration label, per split (`id`, `ood`, `all`).
     pub summary: BTreeMap<String, BTreeMap<String, Summary>>,
 }
@@ -518,19 +578,22 @@ pub struct EvalReport {
 /// The coordinator: checks the settings (the model loads, every NFE suits its solver), writes or
 /// checks `eval.json`, runs the missing items in `jobs` workers, then writes `episodes.jsonl` and
 /// `summary.json`.
+/// With `planner_server` (how long a batch waits for stragglers), one planner server in this
+/// process plans for every worker ([`crate::planner::server`]): the same episodes, in batches.
 pub fn eval(
     root: &Path,
     out: &Path,
     settings: &EvalSettings,
     jobs: usize,
     exe: &Path,
+    planner_server: Option<std::time::Duration>,
     on_progress: &mut dyn FnMut(Progress),
 ) -> Result<EvalReport, EvalError> {
     let scenarios = settings.scenarios(root)?;
     let configs = settings.configs()?;
     if settings.driver == EvalDriver::Model {
         let c = &configs[0];
-        build_driver(settings, c)?;
+        build_driver(settings, c, None)?;
     }
     let items = settings.items(&scenarios)?;
     match read_settings(out)? {
@@ -556,18 +619,41 @@ pub fn eval(
         total: items.len(),
     };
     on_progress(progress);
+    let started = std::time::Instant::now();
+    let first_done = progress.done;
+    let mut server_stats = None;
     if progress.done < progress.total {
         let jobs = jobs.clamp(1, progress.total - progress.done);
+        let server = match (planner_server, &settings.model) {
+            (Some(wait), Some(dir)) if settings.driver == EvalDriver::Model => Some(
+                crate::planner::server::PlannerServer::start(dir, settings.device.tch(), wait)?,
+            ),
+            _ => None,
+        };
+        let extra: Vec<String> = match &server {
+            Some(s) => vec![
+                "--planner-socket".to_owned(),
+                s.socket().display().to_string(),
+            ],
+            None => Vec::new(),
+        };
         let mut pool: crate::pool::Pool<WorkerReport> = crate::pool::Pool::spawn(exe, jobs, |w| {
-            crate::pool::worker_args("eval", w, jobs, out, &[])
+            crate::pool::worker_args("eval", w, jobs, out, &extra)
         })?;
-        pool.drive(|_: WorkerReport| -> Result<bool, EvalError> {
+        let driven = pool.drive(|_: WorkerReport| -> Result<bool, EvalError> {
             progress.done += 1;
             on_progress(progress);
             Ok(false)
-        })?;
+        });
+        drop(pool);
+        server_stats = server.map(|s| s.finish());
+        driven?;
     }
-    finish(out, &items)
+    let mut report = finish(out, &items)?;
+    report.ran = progress.done - first_done;
+    report.ran_secs = started.elapsed().as_secs_f64();
+    report.server = server_stats;
+    Ok(report)
 }
 
 /// Reads every record of `items` (in their order) and writes `episodes.jsonl` and
@@ -593,6 +679,9 @@ pub fn finish(out: &Path, items: &[Item]) -> Result<EvalReport, EvalError> {
     Ok(EvalReport {
         out: out.to_owned(),
         episodes: records.len(),
+        ran: 0,
+        ran_secs: 0.0,
+        server: None,
         summary,
     })
 }

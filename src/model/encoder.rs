@@ -7,6 +7,7 @@
 use tch::{Kind, Tensor, nn, nn::Module};
 
 use super::ModelConfig;
+use super::rows::{self, Rows};
 
 /// Group norm with at most 8 groups that divide `c`.
 pub(crate) fn groups(c: i64) -> i64 {
@@ -15,9 +16,9 @@ pub(crate) fn groups(c: i64) -> i64 {
 
 #[derive(Debug)]
 struct Stage {
-    down: nn::Conv2D,
+    down: rows::Conv<[i64; 2]>,
     down_norm: nn::GroupNorm,
-    res: nn::Conv2D,
+    res: rows::Conv<[i64; 2]>,
     res_norm: nn::GroupNorm,
 }
 
@@ -33,16 +34,16 @@ impl Stage {
             ..Default::default()
         };
         Self {
-            down: nn::conv2d(p / "down", c_in, c_out, 3, down_cfg),
+            down: rows::conv2d(p / "down", c_in, c_out, 3, down_cfg),
             down_norm: nn::group_norm(p / "down_norm", groups(c_out), c_out, Default::default()),
-            res: nn::conv2d(p / "res", c_out, c_out, 3, res_cfg),
+            res: rows::conv2d(p / "res", c_out, c_out, 3, res_cfg),
             res_norm: nn::group_norm(p / "res_norm", groups(c_out), c_out, Default::default()),
         }
     }
 
-    fn forward(&self, x: &Tensor) -> Tensor {
-        let x = self.down_norm.forward(&self.down.forward(x)).silu();
-        let r = self.res_norm.forward(&self.res.forward(&x)).silu();
+    fn forward(&self, x: &Tensor, rows: Rows) -> Tensor {
+        let x = self.down_norm.forward(&self.down.forward(x, rows)).silu();
+        let r = self.res_norm.forward(&self.res.forward(&x, rows)).silu();
         x + r
     }
 }
@@ -62,7 +63,7 @@ pub(crate) fn network_input(raster: &Tensor, agent_floor: f64) -> Tensor {
 
 #[derive(Debug)]
 pub struct BevEncoder {
-    stem: nn::Conv2D,
+    stem: rows::Conv<[i64; 2]>,
     stem_norm: nn::GroupNorm,
     stages: Vec<Stage>,
     proj: nn::Linear,
@@ -81,7 +82,7 @@ impl BevEncoder {
             padding: if k > e.stem_stride { 1 } else { 0 },
             ..Default::default()
         };
-        let stem = nn::conv2d(p / "stem", cfg.channels, e.stem_channels, k, stem_cfg);
+        let stem = rows::conv2d(p / "stem", cfg.channels, e.stem_channels, k, stem_cfg);
         let stem_norm = nn::group_norm(
             p / "stem_norm",
             groups(e.stem_channels),
@@ -115,11 +116,11 @@ impl BevEncoder {
     }
 
     /// Raster `[B, C, H, W]` u8 (or float in [0, 255]) -> tokens `[B, N, D]`.
-    pub fn forward_t(&self, raster: &Tensor, _train: bool) -> Tensor {
+    pub fn forward_t(&self, raster: &Tensor, rows: Rows) -> Tensor {
         let x = network_input(raster, self.agent_floor);
-        let mut x = self.stem_norm.forward(&self.stem.forward(&x)).silu();
+        let mut x = self.stem_norm.forward(&self.stem.forward(&x, rows)).silu();
         for s in &self.stages {
-            x = s.forward(&x);
+            x = s.forward(&x, rows);
         }
         // [B, C, h, w] -> [B, h*w, C] -> [B, N, D]
         let x = x.flatten(2, 3).transpose(1, 2);

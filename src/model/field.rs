@@ -11,6 +11,7 @@ use tch::{Tensor, nn, nn::Module};
 
 use super::ModelConfig;
 use super::encoder::groups;
+use super::rows::{self, Rows};
 
 /// The sinusoidal embedding of each t in [0, 1], `[B, dim]` (sin half, then cos half).
 pub fn time_embedding(t: &[f32], dim: i64) -> Vec<f32> {
@@ -32,10 +33,10 @@ pub fn time_embedding(t: &[f32], dim: i64) -> Vec<f32> {
 #[derive(Debug)]
 struct ResBlock {
     norm1: nn::GroupNorm,
-    conv1: nn::Conv1D,
+    conv1: rows::Conv<[i64; 1]>,
     norm2: nn::GroupNorm,
-    conv2: nn::Conv1D,
-    skip: Option<nn::Conv1D>,
+    conv2: rows::Conv<[i64; 1]>,
+    skip: Option<rows::Conv<[i64; 1]>>,
     /// Where this block's time shift sits in the shared projection.
     t_at: i64,
     c_out: i64,
@@ -49,22 +50,22 @@ impl ResBlock {
         };
         Self {
             norm1: nn::group_norm(p / "norm1", groups(c_in), c_in, Default::default()),
-            conv1: nn::conv1d(p / "conv1", c_in, c_out, 3, k3),
+            conv1: rows::conv1d(p / "conv1", c_in, c_out, 3, k3),
             norm2: nn::group_norm(p / "norm2", groups(c_out), c_out, Default::default()),
-            conv2: nn::conv1d(p / "conv2", c_out, c_out, 3, k3),
+            conv2: rows::conv1d(p / "conv2", c_out, c_out, 3, k3),
             skip: (c_in != c_out)
-                .then(|| nn::conv1d(p / "skip", c_in, c_out, 1, Default::default())),
+                .then(|| rows::conv1d(p / "skip", c_in, c_out, 1, Default::default())),
             t_at,
             c_out,
         }
     }
 
-    fn forward(&self, x: &Tensor, t_shift: &Tensor) -> Tensor {
-        let h = self.conv1.forward(&self.norm1.forward(x).silu());
+    fn forward(&self, x: &Tensor, t_shift: &Tensor, rows: Rows) -> Tensor {
+        let h = self.conv1.forward(&self.norm1.forward(x).silu(), rows);
         let h = h + t_shift.narrow(1, self.t_at, self.c_out).unsqueeze(-1);
-        let h = self.conv2.forward(&self.norm2.forward(&h).silu());
+        let h = self.conv2.forward(&self.norm2.forward(&h).silu(), rows);
         match &self.skip {
-            Some(s) => h + s.forward(x),
+            Some(s) => h + s.forward(x, rows),
             None => h + x,
         }
     }
@@ -135,20 +136,20 @@ pub struct VectorField {
     time2: nn::Linear,
     /// Every residual block's time shift, concatenated.
     time_shift: nn::Linear,
-    inp: nn::Conv1D,
+    inp: rows::Conv<[i64; 1]>,
     down1: ResBlock,
     attn1: CrossAttention,
-    ds1: nn::Conv1D,
+    ds1: rows::Conv<[i64; 1]>,
     down2: ResBlock,
     attn2: CrossAttention,
-    ds2: nn::Conv1D,
+    ds2: rows::Conv<[i64; 1]>,
     mid1: ResBlock,
     attn_mid: CrossAttention,
     mid2: ResBlock,
     up2: ResBlock,
     up1: ResBlock,
     out_norm: nn::GroupNorm,
-    out: nn::Conv1D,
+    out: rows::Conv<[i64; 1]>,
 }
 
 impl VectorField {
@@ -181,20 +182,20 @@ impl VectorField {
             time1: nn::linear(p / "time1", f.time_dim, 2 * f.time_dim, Default::default()),
             time2: nn::linear(p / "time2", 2 * f.time_dim, f.time_dim, Default::default()),
             time_shift: nn::linear(p / "time_shift", f.time_dim, t_total, Default::default()),
-            inp: nn::conv1d(p / "inp", 2, c0, 3, k3),
+            inp: rows::conv1d(p / "inp", 2, c0, 3, k3),
             down1: ResBlock::new(&(p / "down1"), c0, c0, at[0]),
             attn1: CrossAttention::new(&(p / "attn1"), c0, d, f.heads),
-            ds1: nn::conv1d(p / "ds1", c0, c1, 3, k3s2),
+            ds1: rows::conv1d(p / "ds1", c0, c1, 3, k3s2),
             down2: ResBlock::new(&(p / "down2"), c1, c1, at[1]),
             attn2: CrossAttention::new(&(p / "attn2"), c1, d, f.heads),
-            ds2: nn::conv1d(p / "ds2", c1, c1, 3, k3s2),
+            ds2: rows::conv1d(p / "ds2", c1, c1, 3, k3s2),
             mid1: ResBlock::new(&(p / "mid1"), c1, c1, at[2]),
             attn_mid: CrossAttention::new(&(p / "attn_mid"), c1, d, f.heads),
             mid2: ResBlock::new(&(p / "mid2"), c1, c1, at[3]),
             up2: ResBlock::new(&(p / "up2"), 2 * c1, c1, at[4]),
             up1: ResBlock::new(&(p / "up1"), c1 + c0, c0, at[5]),
             out_norm: nn::group_norm(p / "out_norm", groups(c0), c0, Default::default()),
-            out: nn::conv1d(p / "out", c0, 2, 3, k3),
+            out: rows::conv1d(p / "out", c0, 2, 3, k3),
         }
     }
 
@@ -210,7 +211,7 @@ impl VectorField {
     /// u(x, t | c) for `x` `[B, 2, L]` (L = 64) and one t per sample.
     pub fn forward(&self, x: &Tensor, t_host: &[f32], ctx: &Context) -> Tensor {
         let shift = self.time_shift(t_host, x.device());
-        self.forward_shifted(x, &shift, ctx)
+        self.forward_shifted(x, &shift, ctx, Rows::Fast)
     }
 
     /// Every residual block's time shift for these times (one per sample): it depends on t
@@ -223,26 +224,27 @@ impl VectorField {
         self.time_shift.forward(&temb.silu())
     }
 
-    /// [`forward`](Self::forward) with the time shift already computed.
-    pub fn forward_shifted(&self, x: &Tensor, shift: &Tensor, ctx: &Context) -> Tensor {
+    /// [`forward`](Self::forward) with the time shift already computed (`[B or 1, shifts]`);
+    /// `rows` says whether each row must compute what it would alone ([`Rows`]).
+    pub fn forward_shifted(&self, x: &Tensor, shift: &Tensor, ctx: &Context, rows: Rows) -> Tensor {
         let l = x.size()[2];
         let shift = shift.shallow_clone();
-        let h = self.inp.forward(x);
+        let h = self.inp.forward(x, rows);
         let s1 = self
             .attn1
-            .forward(&self.down1.forward(&h, &shift), &ctx.skip1);
-        let h = self.ds1.forward(&s1);
+            .forward(&self.down1.forward(&h, &shift, rows), &ctx.skip1);
+        let h = self.ds1.forward(&s1, rows);
         let s2 = self
             .attn2
-            .forward(&self.down2.forward(&h, &shift), &ctx.skip2);
-        let h = self.ds2.forward(&s2);
-        let h = self.mid1.forward(&h, &shift);
+            .forward(&self.down2.forward(&h, &shift, rows), &ctx.skip2);
+        let h = self.ds2.forward(&s2, rows);
+        let h = self.mid1.forward(&h, &shift, rows);
         let h = self.attn_mid.forward(&h, &ctx.mid);
-        let h = self.mid2.forward(&h, &shift);
+        let h = self.mid2.forward(&h, &shift, rows);
         let h = h.upsample_nearest1d([l / 2], None::<f64>);
-        let h = self.up2.forward(&Tensor::cat(&[h, s2], 1), &shift);
+        let h = self.up2.forward(&Tensor::cat(&[h, s2], 1), &shift, rows);
         let h = h.upsample_nearest1d([l], None::<f64>);
-        let h = self.up1.forward(&Tensor::cat(&[h, s1], 1), &shift);
-        self.out.forward(&self.out_norm.forward(&h).silu())
+        let h = self.up1.forward(&Tensor::cat(&[h, s1], 1), &shift, rows);
+        self.out.forward(&self.out_norm.forward(&h).silu(), rows)
     }
 }

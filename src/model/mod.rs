@@ -15,6 +15,7 @@
 //! raster arrives as bytes, the plan leaves as numbers.
 pub mod encoder;
 pub mod field;
+pub mod rows;
 pub mod solver;
 pub mod train;
 
@@ -24,6 +25,7 @@ use serde::{Deserialize, Serialize};
 use tch::{Device, Kind, Tensor, nn};
 
 use crate::protocol::{ACCEL_MAX_MPS2, ACCEL_MIN_MPS2, HORIZON, KAPPA_MAX_PER_M};
+pub use rows::Rows;
 
 pub use solver::Solver;
 
@@ -310,8 +312,8 @@ impl FlowModel {
 
     /// The conditioning of a batch of rasters `[B, 4, H, W]` (u8): tokens and each attention
     /// site's keys and values, computed once per plan.
-    pub fn condition(&self, raster_u8: &Tensor, train: bool) -> field::Context {
-        let tokens = self.encoder.forward_t(raster_u8, train);
+    pub fn condition(&self, raster_u8: &Tensor, rows: Rows) -> field::Context {
+        let tokens = self.encoder.forward_t(raster_u8, rows);
         self.field.context(&tokens)
     }
 
@@ -321,8 +323,10 @@ impl FlowModel {
     }
 
     /// The velocity at `x` with the time shift of `t` from `shifts` (computed there on the
-    /// first visit of `t` at this batch size). Bit for bit what [`velocity`](Self::velocity)
-    /// gives. For inference only: the cache does not follow the weights.
+    /// first visit of `t`, for one row: a linear layer's rows depend on the batch, and every row
+    /// shares t), each row computing what it would alone ([`Rows::Invariant`]). For one raster,
+    /// bit for bit what [`velocity`](Self::velocity) gives. For inference only: the cache does
+    /// not follow the weights.
     pub fn velocity_cached(
         &self,
         x: &Tensor,
@@ -330,16 +334,15 @@ impl FlowModel {
         ctx: &field::Context,
         shifts: &mut TimeShifts,
     ) -> Tensor {
-        let b = x.size()[0];
         if shifts.device != Some(x.device()) {
             shifts.by_time.clear();
             shifts.device = Some(x.device());
         }
         let shift = shifts
             .by_time
-            .entry((t.to_bits(), b))
-            .or_insert_with(|| self.field.time_shift(&vec![t; b as usize], x.device()));
-        self.field.forward_shifted(x, shift, ctx)
+            .entry(t.to_bits())
+            .or_insert_with(|| self.field.time_shift(&[t], x.device()));
+        self.field.forward_shifted(x, shift, ctx, Rows::Invariant)
     }
 
     /// Plans for a batch of rasters: integrates from X0 = 0 with `solver` in `nfe` network
@@ -364,7 +367,7 @@ impl FlowModel {
     ) -> Result<Tensor, ModelError> {
         let steps = solver.steps_for(nfe)?;
         Ok(tch::no_grad(|| {
-            let ctx = self.condition(raster_u8, false);
+            let ctx = self.condition(raster_u8, Rows::Invariant);
             let b = raster_u8.size()[0];
             let x0 = Tensor::zeros(
                 [b, 2, self.config.horizon],
@@ -398,41 +401,75 @@ impl FlowModel {
         device: Device,
         shifts: &mut TimeShifts,
     ) -> Result<Vec<(f64, f64)>, ModelError> {
+        let mut plans = self.plan_batch(&[raster], solver, nfe, device, shifts)?;
+        plans.pop().expect("one raster, one plan")
+    }
+
+    /// One plan per raster, batched: row i plans the same bits as `rasters[i]` alone would
+    /// (tested), so a planner server's batches leave every episode as it is. A plan with a
+    /// non-finite value is an error of its own row.
+    pub fn plan_batch(
+        &self,
+        rasters: &[&[u8]],
+        solver: Solver,
+        nfe: usize,
+        device: Device,
+        shifts: &mut TimeShifts,
+    ) -> Result<Vec<PlanResult>, ModelError> {
         let n = self.config.raster_px;
-        let x = Tensor::from_slice(raster)
-            .view([1, self.config.channels, n, n])
+        let len = (self.config.channels * n * n) as usize;
+        if let Some(bad) = rasters.iter().find(|r| r.len() != len) {
+            return Err(ModelError::Torch(format!(
+                "a raster of {} bytes: this model takes {len} ({} channels of {n}x{n})",
+                bad.len(),
+                self.config.channels
+            )));
+        }
+        let b = rasters.len() as i64;
+        let x = Tensor::from_slice(&rasters.concat())
+            .view([b, self.config.channels, n, n])
             .to_device(device);
         let z = self
             .sample_cached(&x, solver, nfe, shifts)?
             .to_device(Device::Cpu);
         let flat: Vec<f32> = Vec::<f32>::try_from(z.view([-1]))?;
-        let mut out = Vec::with_capacity(flat.len() / 2);
-        for (i, c) in flat.chunks_exact(2).enumerate() {
-            if !c[0].is_finite() {
-                return Err(ModelError::NonFinite {
-                    what: "acceleration",
-                    step: i,
-                });
-            }
-            if !c[1].is_finite() {
-                return Err(ModelError::NonFinite {
-                    what: "curvature",
-                    step: i,
-                });
-            }
-            out.push(self.config.norm.denormalize([c[0], c[1]]));
-        }
-        Ok(out)
+        let per = 2 * self.config.horizon as usize;
+        Ok(flat
+            .chunks_exact(per)
+            .map(|plan| {
+                plan.chunks_exact(2)
+                    .enumerate()
+                    .map(|(i, c)| {
+                        if !c[0].is_finite() {
+                            return Err(ModelError::NonFinite {
+                                what: "acceleration",
+                                step: i,
+                            });
+                        }
+                        if !c[1].is_finite() {
+                            return Err(ModelError::NonFinite {
+                                what: "curvature",
+                                step: i,
+                            });
+                        }
+                        Ok(self.config.norm.denormalize([c[0], c[1]]))
+                    })
+                    .collect()
+            })
+            .collect())
     }
 }
 
-/// The U-Net's time conditioning for each time a sampler visits, by (t's bits, batch size), on
-/// one device: an inference path's cache across plans (the solvers visit the same times every
-/// plan). Build a new one when the weights change.
+/// One row of [`FlowModel::plan_batch`]: (a m/s^2, kappa 1/m) per step, or why not.
+pub type PlanResult = Result<Vec<(f64, f64)>, ModelError>;
+
+/// The U-Net's time conditioning for each time a sampler visits, by t's bits, for one row (every
+/// row of a plan shares t), on one device: an inference path's cache across plans (the solvers
+/// visit the same times every plan). Build a new one when the weights change.
 #[derive(Debug, Default)]
 pub struct TimeShifts {
     device: Option<Device>,
-    by_time: std::collections::BTreeMap<(u32, i64), Tensor>,
+    by_time: std::collections::BTreeMap<u32, Tensor>,
 }
 
 /// Parameter counts: the encoder's, the U-Net's and the total.
@@ -743,6 +780,46 @@ mod tests {
                 assert_eq!(plain, kept, "{s:?}");
             }
         }
+    }
+
+    #[test]
+    fn a_row_of_a_batch_plans_the_bits_it_plans_alone() {
+        tch::set_num_threads(1);
+        // The kernels libtorch picks depend on the shapes, so both CPU presets are checked.
+        for preset in [ModelPreset::Tiny, ModelPreset::Small] {
+            let cfg = ModelConfig::preset(preset);
+            let src = Fixed::new(&cfg, 5);
+            let vs = nn::VarStore::new(Device::Cpu);
+            let model = FlowModel::new(&vs.root(), cfg.clone());
+            let n = (4 * cfg.raster_px * cfg.raster_px) as usize;
+            let rasters: Vec<&[u8]> = src.rasters.chunks_exact(n).collect();
+            let mut shifts = TimeShifts::default();
+            for (s, nfe) in [(Solver::Euler, 10), (Solver::Heun, 4)] {
+                let alone: Vec<_> = rasters
+                    .iter()
+                    .map(|r| model.plan(r, s, nfe, Device::Cpu).expect("plan"))
+                    .collect();
+                for b in 1..=rasters.len() {
+                    let batched: Vec<_> = model
+                        .plan_batch(&rasters[..b], s, nfe, Device::Cpu, &mut shifts)
+                        .expect("plan")
+                        .into_iter()
+                        .map(|p| p.expect("finite"))
+                        .collect();
+                    assert_eq!(batched, alone[..b], "{preset:?} {s:?}, batch {b}");
+                }
+            }
+        }
+        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let vs = nn::VarStore::new(Device::Cpu);
+        let model = FlowModel::new(&vs.root(), cfg);
+        let mut shifts = TimeShifts::default();
+        let raster = [0u8; 10];
+        let short = &raster[..];
+        let e = model
+            .plan_batch(&[short], Solver::Euler, 1, Device::Cpu, &mut shifts)
+            .expect_err("a short raster");
+        assert!(e.to_string().contains("10 bytes"), "{e}");
     }
 
     #[test]

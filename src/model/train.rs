@@ -161,7 +161,7 @@ pub fn normals(rng: &mut SplitMix64, n: usize) -> Vec<f32> {
 
 /// The CFM loss of a batch: x_t = t z + (1 - t) eps, target z - eps, mean squared error.
 /// `draw` seeds t ~ U(0, 1) and eps ~ N(0, I).
-pub fn cfm_loss(model: &FlowModel, batch: &Batch, draw: u64, train: bool) -> Tensor {
+pub fn cfm_loss(model: &FlowModel, batch: &Batch, draw: u64) -> Tensor {
     let dev = batch.raster_u8.device();
     let size = batch.controls.size();
     let (b, l) = (size[0], size[1]);
@@ -174,7 +174,9 @@ pub fn cfm_loss(model: &FlowModel, batch: &Batch, draw: u64, train: bool) -> Ten
     let tt = Tensor::from_slice(&t).view([b, 1, 1]).to_device(dev);
     let x_t = &tt * &z + (1.0 - &tt) * &eps;
     let target = z - eps;
-    let ctx = model.condition(&batch.raster_u8, train);
+    // Training and validation keep libtorch's fastest kernels; only inference needs rows that
+    // do not depend on the batch.
+    let ctx = model.condition(&batch.raster_u8, super::Rows::Fast);
     let u = model.velocity(&x_t, &t, &ctx);
     (u.to_kind(Kind::Float) - target).square().mean(Kind::Float)
 }
@@ -446,7 +448,7 @@ impl Trainer {
             val.iter()
                 .enumerate()
                 .map(|(i, b)| {
-                    cfm_loss(&self.model, b, seed.wrapping_add(i as u64), false).double_value(&[])
+                    cfm_loss(&self.model, b, seed.wrapping_add(i as u64)).double_value(&[])
                 })
                 .collect()
         });
@@ -493,9 +495,9 @@ impl Trainer {
             };
             let draw = cfg.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ step;
             let loss = if cfg.bf16 && self.device.is_cuda() {
-                tch::autocast(true, || cfm_loss(&self.model, &batch, draw, true))
+                tch::autocast(true, || cfm_loss(&self.model, &batch, draw))
             } else {
-                cfm_loss(&self.model, &batch, draw, true)
+                cfm_loss(&self.model, &batch, draw)
             };
             loss.backward();
             let loss_v = loss.double_value(&[]);

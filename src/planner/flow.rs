@@ -29,6 +29,9 @@ pub struct FlowPlanner {
     bev: Bev,
     /// The U-Net's time conditioning, kept across plans.
     shifts: crate::model::TimeShifts,
+    /// Where plans come from when a planner server plans for this process
+    /// ([`super::server`]); `None`: the model here.
+    server: Option<super::server::PlannerClient>,
 }
 
 impl FlowPlanner {
@@ -56,7 +59,18 @@ impl FlowPlanner {
             params: VehicleParams::mid_size_suv(),
             bev: Bev::new(spec),
             shifts: Default::default(),
+            server: None,
         })
+    }
+
+    /// Plans through the planner server at `socket` from now on, which must hold the same
+    /// weights: the plans are the same bits, computed in the server's batches.
+    pub fn use_server(&mut self, socket: &Path) -> Result<(), super::server::ServerError> {
+        self.server = Some(super::server::PlannerClient::connect(
+            socket,
+            &self.model.weights_sha256,
+        )?);
+        Ok(())
     }
 
     /// The raster of this observation, as the model sees it.
@@ -115,17 +129,26 @@ impl Driver for FlowPlanner {
             driver: "model".to_owned(),
             cause: e.to_string(),
         };
-        let controls = self
-            .model
-            .model
-            .plan_cached(
-                &self.bev.data,
-                self.solver,
-                self.nfe,
-                self.device,
-                &mut self.shifts,
-            )
-            .map_err(err)?
+        let plan = match &mut self.server {
+            Some(server) => server
+                .plan(&self.bev.data, self.solver, self.nfe)
+                .map_err(|e| DriverError {
+                    driver: "model".to_owned(),
+                    cause: e.to_string(),
+                })?,
+            None => self
+                .model
+                .model
+                .plan_cached(
+                    &self.bev.data,
+                    self.solver,
+                    self.nfe,
+                    self.device,
+                    &mut self.shifts,
+                )
+                .map_err(err)?,
+        };
+        let controls = plan
             .into_iter()
             .map(|(a, k)| Control {
                 accel_mps2: a,

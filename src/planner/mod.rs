@@ -5,6 +5,7 @@ pub mod flow;
 pub mod follow;
 pub mod lane_follower;
 pub mod latency;
+pub mod server;
 pub mod supervise;
 
 pub use expert::Expert;

@@ -235,3 +235,41 @@ fn a_latency_sweep_runs_one_configuration_per_latency_and_plots_them() {
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     assert!(out.join("cr_dac_vs_latency.png").is_file());
 }
+
+/// `--planner-server`: one server in the coordinator plans for both workers, in batches, and
+/// the episodes are the bytes the workers write when each plans for itself.
+#[test]
+fn the_planner_server_leaves_every_episode_as_it_is() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let (a, b) = (tmp.path().join("alone"), tmp.path().join("served"));
+    let args = [
+        "--driver", "model", "--nfe", "1", "--shard", "3/40", "--jobs", "2",
+    ];
+    let o = eval(&a, &args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut served = args.to_vec();
+    served.push("--planner-server");
+    let o = eval(&b, &served);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("the planner server planned") && err.contains("for 2 worker(s)"),
+        "{err}"
+    );
+    let jsonl = |d: &Path| std::fs::read(d.join("episodes.jsonl")).expect("episodes.jsonl");
+    assert_eq!(jsonl(&a), jsonl(&b));
+    assert_eq!(
+        String::from_utf8(jsonl(&a)).expect("utf-8").lines().count(),
+        2
+    );
+    let expert = eval(
+        &tmp.path().join("expert"),
+        &["--driver", "expert", "--planner-server"],
+    );
+    assert!(!expert.status.success());
+    assert!(
+        String::from_utf8_lossy(&expert.stderr).contains("--planner-server"),
+        "{}",
+        String::from_utf8_lossy(&expert.stderr)
+    );
+}
