@@ -298,6 +298,8 @@ pub struct PlannerBench {
     pub preset: crate::model::ModelPreset,
     pub device: String,
     pub threads: i32,
+    /// The weights' and activations' kind: float, or bf16 (`--bf16`).
+    pub kind: String,
     pub params: crate::model::ParamCount,
     pub plans: usize,
     pub batch: usize,
@@ -402,7 +404,7 @@ pub fn planner(
                         let ctx = model.condition(&one, crate::model::Rows::Invariant);
                         sync();
                         let t_enc = t0.elapsed().as_secs_f64();
-                        let x0 = Tensor::zeros([1, 2, cfg.horizon], (Kind::Float, device));
+                        let x0 = Tensor::zeros([1, 2, cfg.horizon], (model.kind(), device));
                         let z = solver.integrate(x0, steps, |x, t| {
                             if cached {
                                 model.velocity_cached(x, t as f32, &ctx, &mut shifts)
@@ -410,7 +412,7 @@ pub fn planner(
                                 model.velocity(x, &[t as f32], &ctx)
                             }
                         });
-                        (t_enc, z.to_device(tch::Device::Cpu))
+                        (t_enc, z.to_device(tch::Device::Cpu).to_kind(Kind::Float))
                     });
                     let _: Vec<f32> = Vec::<f32>::try_from(z.view([-1]))?;
                     let t = t0.elapsed().as_secs_f64();
@@ -447,6 +449,7 @@ pub fn planner(
         preset: cfg.preset,
         device: format!("{device:?}"),
         threads: tch::get_num_threads(),
+        kind: format!("{:?}", model.kind()),
         params,
         plans,
         batch,

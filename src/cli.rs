@@ -146,6 +146,9 @@ pub struct EvalSelection {
     /// the two round differently.
     #[arg(long, default_value = "cpu")]
     device: crate::eval::PlanDevice,
+    /// The model plans in bf16 (model only; part of the settings).
+    #[arg(long)]
+    bf16: bool,
 }
 
 #[derive(Debug, Args)]
@@ -568,6 +571,9 @@ pub enum BenchCommand {
         /// libtorch threads.
         #[arg(long, default_value_t = 1)]
         threads: usize,
+        /// Weights and activations in bf16.
+        #[arg(long)]
+        bf16: bool,
         /// Print one JSON document on stdout instead of text.
         #[arg(long)]
         json: bool,
@@ -1574,11 +1580,12 @@ fn bench(cmd: BenchCommand) -> Result<()> {
             batch,
             plans,
             threads: _,
+            bf16,
             json,
             png,
         } => {
             let device = device.device()?;
-            let (vs, m) = match &model {
+            let (mut vs, m) = match &model {
                 Some(dir) => {
                     let l = crate::model::LoadedModel::load(dir, device)?;
                     (l.vs, l.model)
@@ -1593,6 +1600,9 @@ fn bench(cmd: BenchCommand) -> Result<()> {
                 }
             };
             let params = crate::model::param_count(&vs);
+            if bf16 {
+                vs.bfloat16();
+            }
             let b = crate::bench::planner(&m, params, device, &solver, &nfe, plans.max(1), batch)?;
             if let Some(path) = &png {
                 for p in crate::bench::planner_pngs(&b, path)? {
@@ -1603,9 +1613,10 @@ fn bench(cmd: BenchCommand) -> Result<()> {
                 println!("{}", serde_json::to_string_pretty(&b)?);
             } else {
                 eprintln!(
-                    "bench planner: {} preset ({} parameters), {}, {} libtorch thread(s), {} plans per row",
+                    "bench planner: {} preset ({} parameters, {}), {}, {} libtorch thread(s), {} plans per row",
                     b.preset.as_str(),
                     b.params.total,
+                    b.kind,
                     b.device,
                     b.threads,
                     b.plans
@@ -2545,6 +2556,7 @@ fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eval::EvalSett
             crate::eval::EvalDriver::Model => a.device,
             crate::eval::EvalDriver::Expert => crate::eval::PlanDevice::Cpu,
         },
+        bf16: a.bf16 && a.driver == crate::eval::EvalDriver::Model,
     };
     Ok(settings)
 }

@@ -169,6 +169,9 @@ pub struct EvalSettings {
     /// Where the model plans (model only).
     #[serde(default, skip_serializing_if = "PlanDevice::is_cpu")]
     pub device: PlanDevice,
+    /// The model plans in bf16 (model only).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub bf16: bool,
 }
 
 /// One configuration: the expert, or the model with one solver and NFE.
@@ -533,8 +536,10 @@ fn build_instant_driver(
             };
             let mut planner = crate::planner::flow::FlowPlanner::load(dir, device, solver, nfe)
                 .map_err(|e| EvalError::Settings(format!("{}: {e}", dir.display())))?;
-            if let Some(socket) = planner_socket {
-                planner.use_server(socket)?;
+            match planner_socket {
+                Some(socket) => planner.use_server(socket)?,
+                None if settings.bf16 => planner.to_bf16(),
+                None => {}
             }
             Box::new(planner)
         }
@@ -625,9 +630,14 @@ pub fn eval(
     if progress.done < progress.total {
         let jobs = jobs.clamp(1, progress.total - progress.done);
         let server = match (planner_server, &settings.model) {
-            (Some(wait), Some(dir)) if settings.driver == EvalDriver::Model => Some(
-                crate::planner::server::PlannerServer::start(dir, settings.device.tch(), wait)?,
-            ),
+            (Some(wait), Some(dir)) if settings.driver == EvalDriver::Model => {
+                Some(crate::planner::server::PlannerServer::start(
+                    dir,
+                    settings.device.tch(),
+                    settings.bf16,
+                    wait,
+                )?)
+            }
             _ => None,
         };
         let extra: Vec<String> = match &server {

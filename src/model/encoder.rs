@@ -115,9 +115,13 @@ impl BevEncoder {
         }
     }
 
+    pub fn kind(&self) -> Kind {
+        self.stem.kind()
+    }
+
     /// Raster `[B, C, H, W]` u8 (or float in [0, 255]) -> tokens `[B, N, D]`.
     pub fn forward_t(&self, raster: &Tensor, rows: Rows) -> Tensor {
-        let x = network_input(raster, self.agent_floor);
+        let x = network_input(raster, self.agent_floor).to_kind(self.stem.kind());
         let mut x = self.stem_norm.forward(&self.stem.forward(&x, rows)).silu();
         for s in &self.stages {
             x = s.forward(&x, rows);

@@ -219,7 +219,8 @@ impl VectorField {
     pub fn time_shift(&self, t_host: &[f32], device: tch::Device) -> Tensor {
         let temb = Tensor::from_slice(&time_embedding(t_host, self.time_dim))
             .view([t_host.len() as i64, self.time_dim])
-            .to_device(device);
+            .to_device(device)
+            .to_kind(self.time1.ws.kind());
         let temb = self.time2.forward(&self.time1.forward(&temb).silu());
         self.time_shift.forward(&temb.silu())
     }

@@ -310,6 +310,11 @@ impl FlowModel {
         }
     }
 
+    /// The weights' kind: float, or bf16 after [`LoadedModel::to_bf16`] (inference only).
+    pub fn kind(&self) -> Kind {
+        self.encoder.kind()
+    }
+
     /// The conditioning of a batch of rasters `[B, 4, H, W]` (u8): tokens and each attention
     /// site's keys and values, computed once per plan.
     pub fn condition(&self, raster_u8: &Tensor, rows: Rows) -> field::Context {
@@ -371,12 +376,12 @@ impl FlowModel {
             let b = raster_u8.size()[0];
             let x0 = Tensor::zeros(
                 [b, 2, self.config.horizon],
-                (Kind::Float, raster_u8.device()),
+                (self.kind(), raster_u8.device()),
             );
             let x1 = solver.integrate(x0, steps, |x, t| {
                 self.velocity_cached(x, t as f32, &ctx, shifts)
             });
-            x1.transpose(1, 2).contiguous()
+            x1.transpose(1, 2).to_kind(Kind::Float).contiguous()
         }))
     }
 
@@ -509,6 +514,13 @@ pub struct LoadedModel {
 }
 
 impl LoadedModel {
+    /// Plans in bf16 from now on: the weights rounded to bf16, the activations bf16 (inference
+    /// only). On a GPU with bf16 units the fast path; on a CPU without them, slower (measured
+    /// by `bench planner --bf16`).
+    pub fn to_bf16(&mut self) {
+        self.vs.bfloat16();
+    }
+
     /// Loads `dir/config.json` and `dir/model.safetensors` onto `device`. Only JSON and
     /// safetensors are read: nothing in the directory can run code. A tensor the config does not
     /// expect, one it expects that is missing, or one of the wrong shape is a one-line error
@@ -820,6 +832,39 @@ mod tests {
             .plan_batch(&[short], Solver::Euler, 1, Device::Cpu, &mut shifts)
             .expect_err("a short raster");
         assert!(e.to_string().contains("10 bytes"), "{e}");
+    }
+
+    #[test]
+    fn a_bf16_model_plans_finite_controls_near_the_float_ones() {
+        tch::set_num_threads(1);
+        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let src = Fixed::new(&cfg, 1);
+        let mut vs = nn::VarStore::new(Device::Cpu);
+        let model = FlowModel::new(&vs.root(), cfg.clone());
+        let float = model
+            .plan(&src.rasters, Solver::Euler, 4, Device::Cpu)
+            .expect("plan");
+        vs.bfloat16();
+        assert_eq!(model.kind(), Kind::BFloat16);
+        let half = model
+            .plan(&src.rasters, Solver::Euler, 4, Device::Cpu)
+            .expect("bf16 plan");
+        assert_eq!(half.len(), HORIZON);
+        let accel_range = cfg.norm.accel_max_mps2 - cfg.norm.accel_min_mps2;
+        let kappa_range = 2.0 * cfg.norm.kappa_max_per_m;
+        // bf16 keeps 8 bits of mantissa; an untrained network's outputs may leave the control
+        // range, so the bound scales with them.
+        for ((a, k), (ha, hk)) in float.iter().zip(&half) {
+            assert!(
+                (a - ha).abs() < 0.1 * (a.abs() + accel_range),
+                "accel {a} in float, {ha} in bf16"
+            );
+            assert!(
+                (k - hk).abs() < 0.1 * (k.abs() + kappa_range),
+                "kappa {k} in float, {hk} in bf16"
+            );
+        }
+        assert_ne!(float, half, "bf16 rounds differently");
     }
 
     #[test]

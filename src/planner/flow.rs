@@ -63,6 +63,12 @@ impl FlowPlanner {
         })
     }
 
+    /// Plans in bf16 from now on ([`LoadedModel::to_bf16`]).
+    pub fn to_bf16(&mut self) {
+        self.model.to_bf16();
+        self.shifts = Default::default();
+    }
+
     /// Plans through the planner server at `socket` from now on, which must hold the same
     /// weights: the plans are the same bits, computed in the server's batches.
     pub fn use_server(&mut self, socket: &Path) -> Result<(), super::server::ServerError> {

@@ -201,6 +201,7 @@ impl PlannerServer {
     pub fn start(
         model_dir: &Path,
         device: tch::Device,
+        bf16: bool,
         wait: Duration,
     ) -> Result<Self, ServerError> {
         let dir = tempfile::Builder::new()
@@ -221,7 +222,10 @@ impl PlannerServer {
             .name("planner-batcher".to_owned())
             .spawn(move || {
                 let model = match LoadedModel::load(&model_dir, device) {
-                    Ok(m) => {
+                    Ok(mut m) => {
+                        if bf16 {
+                            m.to_bf16();
+                        }
                         let _ = loaded_tx.send(Ok(m.weights_sha256.clone()));
                         m
                     }
@@ -563,8 +567,9 @@ mod tests {
             })
             .collect();
         // A long wait: both requests land in one batch however the threads are scheduled.
-        let server = PlannerServer::start(&shipped(), tch::Device::Cpu, Duration::from_secs(2))
-            .expect("server");
+        let server =
+            PlannerServer::start(&shipped(), tch::Device::Cpu, false, Duration::from_secs(2))
+                .expect("server");
         let mut clients: Vec<PlannerClient> = (0..2)
             .map(|_| PlannerClient::connect(server.socket(), &local.weights_sha256).expect("hello"))
             .collect();
