@@ -182,7 +182,7 @@ pub struct EvalArgs {
 pub struct ServerArgs {
     /// The planner server's batching: how long a batch waits, after its first request, for the
     /// workers that have not asked yet (a worker loading a scenario must not stall the rest), ms.
-    #[arg(long, default_value_t = 5.0)]
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
     server_wait_ms: f64,
 }
 
@@ -1585,6 +1585,7 @@ fn bench(cmd: BenchCommand) -> Result<()> {
             png,
         } => {
             let device = device.device()?;
+            crate::model::prepare_inference(device);
             let (mut vs, m) = match &model {
                 Some(dir) => {
                     let l = crate::model::LoadedModel::load(dir, device)?;

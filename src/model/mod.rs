@@ -644,6 +644,15 @@ pub fn save_tensors(path: &Path, tensors: &[(String, Tensor)]) -> Result<(), Mod
 }
 
 /// The device `auto` picks: CUDA where present, else the CPU.
+/// Readies `device` for planning: on CUDA, cuDNN's benchmark mode, which times the convolution
+/// algorithms for each new input shape once and keeps the fastest (a planner sees one shape per
+/// batch size). A no-op on the CPU.
+pub fn prepare_inference(device: Device) {
+    if device.is_cuda() {
+        tch::Cuda::cudnn_set_benchmark(true);
+    }
+}
+
 pub fn auto_device() -> Device {
     if tch::Cuda::is_available() {
         Device::Cuda(0)

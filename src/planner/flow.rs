@@ -43,6 +43,7 @@ impl FlowPlanner {
         nfe: usize,
     ) -> Result<Self, ModelError> {
         solver.steps_for(nfe)?;
+        crate::model::prepare_inference(device);
         let model = LoadedModel::load(dir, device)?;
         let spec = RasterSpec {
             size_px: model.model.config.raster_px as usize,

@@ -221,6 +221,7 @@ impl PlannerServer {
         let batcher = std::thread::Builder::new()
             .name("planner-batcher".to_owned())
             .spawn(move || {
+                crate::model::prepare_inference(device);
                 let model = match LoadedModel::load(&model_dir, device) {
                     Ok(mut m) => {
                         if bf16 {

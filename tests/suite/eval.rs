@@ -63,6 +63,14 @@ fn bad_settings_are_refused_in_one_line_before_any_episode() {
             "--latency-ms auto needs --driver model",
         ),
         (vec!["--driver", "expert", "--latency-ms", "-5"], "\"-5\""),
+        (
+            vec!["--planner-server", "--server-wait-ms", "-1"],
+            "--server-wait-ms -1",
+        ),
+        (
+            vec!["--driver", "expert", "--planner-server"],
+            "--planner-server",
+        ),
     ] {
         let out = tmp.path().join("x");
         let o = eval(&out, &extra);
@@ -261,15 +269,5 @@ fn the_planner_server_leaves_every_episode_as_it_is() {
     assert_eq!(
         String::from_utf8(jsonl(&a)).expect("utf-8").lines().count(),
         2
-    );
-    let expert = eval(
-        &tmp.path().join("expert"),
-        &["--driver", "expert", "--planner-server"],
-    );
-    assert!(!expert.status.success());
-    assert!(
-        String::from_utf8_lossy(&expert.stderr).contains("--planner-server"),
-        "{}",
-        String::from_utf8_lossy(&expert.stderr)
     );
 }
