@@ -846,10 +846,13 @@ mod tests {
     #[test]
     fn a_bf16_model_plans_finite_controls_near_the_float_ones() {
         tch::set_num_threads(1);
-        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        // The shipped weights: an untrained network's outputs depend on the global seed, and
+        // bf16 may take them anywhere.
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/flow_small");
+        let LoadedModel { mut vs, model, .. } =
+            LoadedModel::load(&dir, Device::Cpu).expect("shipped model");
+        let cfg = model.config.clone();
         let src = Fixed::new(&cfg, 1);
-        let mut vs = nn::VarStore::new(Device::Cpu);
-        let model = FlowModel::new(&vs.root(), cfg.clone());
         let float = model
             .plan(&src.rasters, Solver::Euler, 4, Device::Cpu)
             .expect("plan");
@@ -861,15 +864,15 @@ mod tests {
         assert_eq!(half.len(), HORIZON);
         let accel_range = cfg.norm.accel_max_mps2 - cfg.norm.accel_min_mps2;
         let kappa_range = 2.0 * cfg.norm.kappa_max_per_m;
-        // bf16 keeps 8 bits of mantissa; an untrained network's outputs may leave the control
-        // range, so the bound scales with them.
+        // bf16 keeps 8 bits of mantissa: the shipped model's plan moved by at most 0.016 m/s^2
+        // and 0.0006 1/m on this raster when this test was written.
         for ((a, k), (ha, hk)) in float.iter().zip(&half) {
             assert!(
-                (a - ha).abs() < 0.1 * (a.abs() + accel_range),
+                (a - ha).abs() < 0.02 * accel_range,
                 "accel {a} in float, {ha} in bf16"
             );
             assert!(
-                (k - hk).abs() < 0.1 * (k.abs() + kappa_range),
+                (k - hk).abs() < 0.01 * kappa_range,
                 "kappa {k} in float, {hk} in bf16"
             );
         }

@@ -333,8 +333,13 @@ fn connection(id: u64, mut stream: UnixStream, sha: &str, tx: &Sender<Msg>) {
     let Ok(writer) = stream.try_clone() else {
         return;
     };
-    if write_frame(&mut stream, ANSWER, &[0]).is_err() || tx.send(Msg::Joined(id, writer)).is_err()
-    {
+    // Joined goes first: once its hello is answered, a worker counts in every batch's "all
+    // waiting" check.
+    if tx.send(Msg::Joined(id, writer)).is_err() {
+        return;
+    }
+    if write_frame(&mut stream, ANSWER, &[0]).is_err() {
+        let _ = tx.send(Msg::Left(id));
         return;
     }
     while let Ok(Some(payload)) = read_frame(&mut stream, ASK) {
