@@ -480,6 +480,13 @@ pub fn worker(
             settings.model_sha256.clone(),
             &mut tr,
         );
+        if let Some(cause) = driver.broken() {
+            // The coordinator (and its planner server) is gone: a rerun plays this episode.
+            return Err(EvalError::Settings(format!(
+                "{}-init{}: not recorded: {cause}",
+                item.scenario, item.init
+            )));
+        }
         tr.write(&item.trace_path(out))
             .map_err(|cause| EvalError::Io {
                 path: item.trace_path(out).display().to_string(),

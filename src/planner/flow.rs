@@ -32,6 +32,8 @@ pub struct FlowPlanner {
     /// Where plans come from when a planner server plans for this process
     /// ([`super::server`]); `None`: the model here.
     server: Option<super::server::PlannerClient>,
+    /// Why the planner server can no longer be reached ([`Driver::broken`]).
+    server_lost: Option<String>,
 }
 
 impl FlowPlanner {
@@ -61,6 +63,7 @@ impl FlowPlanner {
             bev: Bev::new(spec),
             shifts: Default::default(),
             server: None,
+            server_lost: None,
         })
     }
 
@@ -117,6 +120,10 @@ impl Driver for FlowPlanner {
         "model"
     }
 
+    fn broken(&self) -> Option<&str> {
+        self.server_lost.as_deref()
+    }
+
     fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
         let level = start
             .route
@@ -137,12 +144,18 @@ impl Driver for FlowPlanner {
             cause: e.to_string(),
         };
         let plan = match &mut self.server {
-            Some(server) => server
-                .plan(&self.bev.data, self.solver, self.nfe)
-                .map_err(|e| DriverError {
-                    driver: "model".to_owned(),
-                    cause: e.to_string(),
-                })?,
+            Some(server) => match server.plan(&self.bev.data, self.solver, self.nfe) {
+                Ok(p) => p,
+                Err(e) => {
+                    if matches!(e, super::server::ServerError::Io { .. }) {
+                        self.server_lost = Some(e.to_string());
+                    }
+                    return Err(DriverError {
+                        driver: "model".to_owned(),
+                        cause: e.to_string(),
+                    });
+                }
+            },
             None => self
                 .model
                 .model

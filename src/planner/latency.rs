@@ -54,6 +54,10 @@ impl<D: Driver> Driver for Delayed<D> {
         self.inner.name()
     }
 
+    fn broken(&self) -> Option<&str> {
+        self.inner.broken()
+    }
+
     fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
         self.recent.clear();
         self.inner.begin_episode(start)

@@ -392,7 +392,14 @@ fn serve(
             },
         };
         match msg {
-            None | Some(Msg::Shutdown) => break,
+            None | Some(Msg::Shutdown) => {
+                // A worker still waiting hears the end instead of waiting for ever: shutting a
+                // socket down reaches its reading half too.
+                for w in writers.values() {
+                    let _ = w.shutdown(std::net::Shutdown::Both);
+                }
+                break;
+            }
             Some(Msg::Joined(id, w)) => {
                 stats.workers += 1;
                 writers.insert(id, w);
@@ -451,9 +458,23 @@ fn plan_pending(
     for ((solver, nfe), rows) in groups {
         let rasters: Vec<&[u8]> = rows.iter().map(|(_, r)| r.as_slice()).collect();
         let t0 = Instant::now();
-        let planned = model
-            .model
-            .plan_batch(&rasters, solver, nfe, device, shifts);
+        // libtorch reports some failures (a GPU out of memory) by panicking: that batch's
+        // workers hear it as their error, and the server plans on.
+        let planned = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            model
+                .model
+                .plan_batch(&rasters, solver, nfe, device, shifts)
+        }))
+        .unwrap_or_else(|p| {
+            let what = p
+                .downcast_ref::<String>()
+                .map(String::as_str)
+                .or_else(|| p.downcast_ref::<&str>().copied())
+                .unwrap_or("a panic");
+            Err(crate::model::ModelError::Torch(crate::fsutil::one_line(
+                what,
+            )))
+        });
         stats.plan_secs += t0.elapsed().as_secs_f64();
         stats.batches += 1;
         stats.plans += rows.len() as u64;
@@ -607,9 +628,15 @@ mod tests {
         );
         let e = PlannerClient::connect(server.socket(), &"0".repeat(64)).expect_err("weights");
         assert!(e.to_string().contains("weights"), "{e}");
+        let mut last = clients.pop().expect("two clients");
         drop(clients);
         let stats = server.finish();
         assert_eq!((stats.workers, stats.plans, stats.largest_batch), (2, 3, 2));
+        // A worker whose server is gone hears it as a transport error, at once.
+        let e = last
+            .plan(&rasters[1], Solver::Euler, 2)
+            .expect_err("server gone");
+        assert!(matches!(e, ServerError::Io { .. }), "{e}");
     }
 
     #[test]

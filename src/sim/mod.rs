@@ -79,11 +79,19 @@ pub trait Driver {
     /// ends the episode as `error` before any step.
     fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError>;
     fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError>;
+    /// A failure outside the episode that ended it (the planner server is gone): the episode's
+    /// result says nothing about the driver, so it must not be recorded.
+    fn broken(&self) -> Option<&str> {
+        None
+    }
 }
 
 impl<D: Driver + ?Sized> Driver for Box<D> {
     fn name(&self) -> &str {
         (**self).name()
+    }
+    fn broken(&self) -> Option<&str> {
+        (**self).broken()
     }
     fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
         (**self).begin_episode(start)
