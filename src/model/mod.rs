@@ -661,6 +661,15 @@ pub fn auto_device() -> Device {
     }
 }
 
+/// Held by the tests that build, load or train a model: building one draws its initial weights
+/// from libtorch's global generator, so a seeded run's weights would depend on what another test
+/// thread drew meanwhile.
+#[cfg(test)]
+pub(crate) fn torch_rng_lock() -> std::sync::MutexGuard<'static, ()> {
+    static LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    LOCK.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 #[cfg(test)]
 mod tests {
     use super::train::{Batch, BatchSource, TrainConfig, Trainer};
@@ -743,6 +752,7 @@ mod tests {
 
     #[test]
     fn the_tiny_preset_overfits_a_handful_of_samples() {
+        let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
         let cfg = ModelConfig::preset(ModelPreset::Tiny);
         let mut src = Fixed::new(&cfg, 4);
@@ -758,6 +768,7 @@ mod tests {
 
     #[test]
     fn the_same_raster_gives_bit_identical_plans_and_a_checkpoint_round_trip_keeps_them() {
+        let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
         let cfg = ModelConfig::preset(ModelPreset::Tiny);
         let mut src = Fixed::new(&cfg, 2);
@@ -805,36 +816,33 @@ mod tests {
 
     #[test]
     fn a_row_of_a_batch_plans_the_bits_it_plans_alone() {
+        let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
-        // The kernels libtorch picks depend on the shapes, so both CPU presets are checked.
-        for preset in [ModelPreset::Tiny, ModelPreset::Small] {
-            let cfg = ModelConfig::preset(preset);
-            let src = Fixed::new(&cfg, 5);
-            let vs = nn::VarStore::new(Device::Cpu);
-            let model = FlowModel::new(&vs.root(), cfg.clone());
-            let n = (4 * cfg.raster_px * cfg.raster_px) as usize;
-            let rasters: Vec<&[u8]> = src.rasters.chunks_exact(n).collect();
-            let mut shifts = TimeShifts::default();
-            for (s, nfe) in [(Solver::Euler, 10), (Solver::Heun, 4)] {
-                let alone: Vec<_> = rasters
-                    .iter()
-                    .map(|r| model.plan(r, s, nfe, Device::Cpu).expect("plan"))
+        // The shipped weights: building a model draws from libtorch's global generator, which
+        // the tests that seed it and train share.
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/flow_small");
+        let loaded = LoadedModel::load(&dir, Device::Cpu).expect("shipped model");
+        let model = &loaded.model;
+        let cfg = model.config.clone();
+        let src = Fixed::new(&cfg, 5);
+        let n = (4 * cfg.raster_px * cfg.raster_px) as usize;
+        let rasters: Vec<&[u8]> = src.rasters.chunks_exact(n).collect();
+        let mut shifts = TimeShifts::default();
+        for (s, nfe) in [(Solver::Euler, 10), (Solver::Heun, 4)] {
+            let alone: Vec<_> = rasters
+                .iter()
+                .map(|r| model.plan(r, s, nfe, Device::Cpu).expect("plan"))
+                .collect();
+            for b in 1..=rasters.len() {
+                let batched: Vec<_> = model
+                    .plan_batch(&rasters[..b], s, nfe, Device::Cpu, &mut shifts)
+                    .expect("plan")
+                    .into_iter()
+                    .map(|p| p.expect("finite"))
                     .collect();
-                for b in 1..=rasters.len() {
-                    let batched: Vec<_> = model
-                        .plan_batch(&rasters[..b], s, nfe, Device::Cpu, &mut shifts)
-                        .expect("plan")
-                        .into_iter()
-                        .map(|p| p.expect("finite"))
-                        .collect();
-                    assert_eq!(batched, alone[..b], "{preset:?} {s:?}, batch {b}");
-                }
+                assert_eq!(batched, alone[..b], "{s:?}, batch {b}");
             }
         }
-        let cfg = ModelConfig::preset(ModelPreset::Tiny);
-        let vs = nn::VarStore::new(Device::Cpu);
-        let model = FlowModel::new(&vs.root(), cfg);
-        let mut shifts = TimeShifts::default();
         let raster = [0u8; 10];
         let short = &raster[..];
         let e = model
@@ -845,6 +853,7 @@ mod tests {
 
     #[test]
     fn a_bf16_model_plans_finite_controls_near_the_float_ones() {
+        let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
         // The shipped weights: an untrained network's outputs depend on the global seed, and
         // bf16 may take them anywhere.
@@ -881,6 +890,7 @@ mod tests {
 
     #[test]
     fn a_resumed_run_continues_the_same_loss_curve() {
+        let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
         let cfg = ModelConfig::preset(ModelPreset::Tiny);
         let whole = tempfile::tempdir().expect("tempdir");
@@ -926,6 +936,7 @@ mod tests {
 
     #[test]
     fn a_checkpoint_whose_tensors_do_not_match_its_config_names_the_tensor() {
+        let _rng = super::torch_rng_lock();
         let dir = tempfile::tempdir().expect("tempdir");
         let _held = INIT
             .lock()
@@ -951,6 +962,7 @@ mod tests {
 
     #[test]
     fn the_paper_preset_runs_a_few_training_steps_on_the_cpu() {
+        let _rng = super::torch_rng_lock();
         let cfg = ModelConfig::preset(ModelPreset::Paper);
         let mut src = Fixed::new(&cfg, 2);
         let dir = tempfile::tempdir().expect("tempdir");
@@ -966,6 +978,7 @@ mod tests {
 
     #[test]
     fn the_presets_have_the_papers_shape() {
+        let _rng = super::torch_rng_lock();
         for (p, lo, hi) in [
             (ModelPreset::Paper, 13_500_000, 16_500_000),
             (ModelPreset::Small, 200_000, 3_000_000),

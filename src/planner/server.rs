@@ -573,6 +573,7 @@ mod tests {
     /// with their cause, and the connection serves on.
     #[test]
     fn the_server_plans_what_the_model_plans_alone_and_refuses_what_it_cannot_plan() {
+        let _rng = crate::model::torch_rng_lock();
         tch::set_num_threads(1);
         let local = LoadedModel::load(&shipped(), tch::Device::Cpu).expect("model");
         let n = (4 * local.model.config.raster_px * local.model.config.raster_px) as usize;
