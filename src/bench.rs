@@ -571,7 +571,6 @@ pub struct SweepArm {
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct SweepBench {
     pub jobs: usize,
-    pub device: crate::eval::PlanDevice,
     pub server_wait_ms: f64,
     pub settings: crate::eval::EvalSettings,
     pub without: SweepArm,
@@ -620,13 +619,13 @@ pub fn sweep(
             with_server.then_some(server_wait),
             &mut |p| on_progress(with_server, p),
         )?;
-        let per_min = r.ran as f64 / (r.ran_secs / 60.0);
+        let (per_min, per_worker) = r.episodes_per_min();
         arms.push(SweepArm {
             planner_server: with_server,
             episodes: r.ran,
             secs: r.ran_secs,
             episodes_per_min: per_min,
-            episodes_per_min_per_worker: per_min / jobs.clamp(1, r.ran.max(1)) as f64,
+            episodes_per_min_per_worker: per_worker,
             server: r.server,
         });
         let path = out.join("episodes.jsonl");
@@ -653,7 +652,6 @@ pub fn sweep(
     let without = arms.pop().expect("two arms");
     Ok(SweepBench {
         jobs,
-        device: settings.device,
         server_wait_ms: server_wait.as_secs_f64() * 1000.0,
         settings: settings.clone(),
         speedup: with.episodes_per_min / without.episodes_per_min,

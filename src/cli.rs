@@ -1669,7 +1669,7 @@ fn bench(cmd: BenchCommand) -> Result<()> {
             bar.finish_and_clear();
             eprintln!(
                 "bench sweep: {} episodes per arm, {} worker(s), the model on {:?}, batches wait {} ms",
-                b.without.episodes, b.jobs, b.device, b.server_wait_ms
+                b.without.episodes, b.jobs, b.settings.device, b.server_wait_ms
             );
             eprintln!("  planner server   seconds   episodes/min   per worker   mean batch");
             for arm in [&b.without, &b.with] {
@@ -2614,13 +2614,10 @@ fn eval(a: EvalArgs) -> Result<()> {
     )?;
     bar.finish_and_clear();
     if report.ran > 0 {
-        let per_min = report.ran as f64 / (report.ran_secs / 60.0);
-        let workers = a.jobs.clamp(1, report.ran);
+        let (per_min, per_worker) = report.episodes_per_min();
         eprintln!(
-            "eval: ran {} episodes in {:.1} s with {workers} worker(s): {per_min:.2} episodes/min, {:.2} per worker",
-            report.ran,
-            report.ran_secs,
-            per_min / workers as f64
+            "eval: ran {} episodes in {:.1} s with {} worker(s): {per_min:.2} episodes/min, {per_worker:.2} per worker",
+            report.ran, report.ran_secs, report.workers
         );
     }
     if let Some(s) = &report.server {

@@ -581,10 +581,20 @@ pub struct EvalReport {
     /// the sweep's throughput. Kept out of every file, which stay the same bytes on a rerun.
     pub ran: usize,
     pub ran_secs: f64,
+    /// The worker processes that ran them (`jobs`, at most one per missing episode).
+    pub workers: usize,
     /// What the planner server did, when there was one.
     pub server: Option<crate::planner::server::ServerStats>,
     /// Per configuration label, per split (`id`, `ood`, `all`).
     pub summary: BTreeMap<String, BTreeMap<String, Summary>>,
+}
+
+impl EvalReport {
+    /// The episodes this call ran per wall-clock minute: in all, and per worker.
+    pub fn episodes_per_min(&self) -> (f64, f64) {
+        let all = self.ran as f64 / (self.ran_secs / 60.0);
+        (all, all / self.workers.max(1) as f64)
+    }
 }
 
 /// The coordinator: checks the settings (the model loads, every NFE suits its solver), writes or
@@ -634,8 +644,10 @@ pub fn eval(
     let started = std::time::Instant::now();
     let first_done = progress.done;
     let mut server_stats = None;
+    let mut workers = 0;
     if progress.done < progress.total {
         let jobs = jobs.clamp(1, progress.total - progress.done);
+        workers = jobs;
         let server = match (planner_server, &settings.model) {
             (Some(wait), Some(dir)) if settings.driver == EvalDriver::Model => {
                 Some(crate::planner::server::PlannerServer::start(
@@ -669,6 +681,7 @@ pub fn eval(
     let mut report = finish(out, &items)?;
     report.ran = progress.done - first_done;
     report.ran_secs = started.elapsed().as_secs_f64();
+    report.workers = workers;
     report.server = server_stats;
     Ok(report)
 }
@@ -698,6 +711,7 @@ pub fn finish(out: &Path, items: &[Item]) -> Result<EvalReport, EvalError> {
         episodes: records.len(),
         ran: 0,
         ran_secs: 0.0,
+        workers: 0,
         server: None,
         summary,
     })
