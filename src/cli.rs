@@ -2211,6 +2211,12 @@ fn collect(args: CollectArgs) -> Result<()> {
         m.curation.cap_frames,
         out.display()
     );
+    if let Some(first) = p.crashes.first() {
+        bail!(
+            "SUMO crashed in {} attempts of this collection, each counted as a failed attempt (a rerun of the same command plays them again), the first: {first}",
+            p.crashes.len()
+        );
+    }
     Ok(())
 }
 

@@ -51,6 +51,19 @@ pub struct Pool<R> {
     tx: std::sync::mpsc::Sender<Msg<R>>,
     exe: std::path::PathBuf,
     running: usize,
+    /// Set once the coordinator asked its workers to stop: no worker is started after it.
+    stopping: bool,
+}
+
+/// What the coordinator does after a worker died by a signal (SUMO crashing inside libsumo).
+#[derive(Debug)]
+pub enum AfterCrash {
+    /// The crash is recorded: a fresh worker with these arguments takes the dead one's place.
+    Respawn(Vec<OsString>),
+    /// The crash is recorded and the dead worker had nothing left to do.
+    Retire,
+    /// The worker held no episode: a failure like any other.
+    Fail,
 }
 
 impl<R: serde::de::DeserializeOwned + Send + 'static> Pool<R> {
@@ -71,6 +84,7 @@ impl<R: serde::de::DeserializeOwned + Send + 'static> Pool<R> {
             rx,
             tx,
             exe: exe.to_owned(),
+            stopping: false,
         })
     }
 
@@ -111,8 +125,11 @@ impl<R: serde::de::DeserializeOwned + Send + 'static> Pool<R> {
     }
 
     /// Starts a fresh worker in slot `w`, whose last one has exited (a crashed worker's
-    /// successor), with `args`.
+    /// successor), with `args`; none once the pool is stopping.
     pub fn respawn(&mut self, w: usize, args: Vec<OsString>) -> Result<(), PoolError> {
+        if self.stopping {
+            return Ok(());
+        }
         let child = Self::start(&self.exe, w, args, &self.tx)?;
         self.children[w] = child;
         self.running += 1;
@@ -145,17 +162,21 @@ impl<R: serde::de::DeserializeOwned + Send + 'static> Pool<R> {
         }
     }
 
-    /// Runs the pool to its end: `on_report` hears each report and returns whether the workers
-    /// should stop. A bad report or a worker that exits with a failure stops them all; the first
+    /// Runs the pool to its end, surviving workers that die by a signal: `on_report` hears
+    /// each report (with its worker) and returns whether the workers should stop; `on_crash`
+    /// hears a worker's death by `signal` and says what follows. A bad report, a worker that
+    /// exits with any other failure, or an error from either callback stops them all; the first
     /// such failure is the result, once every worker is gone.
-    pub fn drive<E: From<PoolError>>(
+    pub fn drive_surviving<E: From<PoolError>>(
         &mut self,
-        mut on_report: impl FnMut(R) -> Result<bool, E>,
+        mut on_report: impl FnMut(usize, R) -> Result<bool, E>,
+        mut on_crash: impl FnMut(usize, i32) -> Result<AfterCrash, E>,
     ) -> Result<(), E> {
+        use std::os::unix::process::ExitStatusExt;
         let mut failure: Option<E> = None;
         while let Some(event) = self.next_event() {
             let failed = match event {
-                Event::Report { report, .. } => match on_report(report) {
+                Event::Report { worker, report } => match on_report(worker, report) {
                     Ok(stop) => {
                         if stop {
                             self.stop();
@@ -172,12 +193,26 @@ impl<R: serde::de::DeserializeOwned + Send + 'static> Pool<R> {
                     worker,
                     status,
                     last_stderr,
-                } => (!status.success()).then(|| {
-                    E::from(PoolError {
-                        worker,
-                        cause: format!("{status}: {last_stderr}"),
-                    })
-                }),
+                } => {
+                    let fail = || {
+                        E::from(PoolError {
+                            worker,
+                            cause: format!("{status}: {last_stderr}"),
+                        })
+                    };
+                    match status.signal() {
+                        _ if status.success() => None,
+                        Some(signal) if failure.is_none() => match on_crash(worker, signal) {
+                            Ok(AfterCrash::Respawn(args)) => {
+                                self.respawn(worker, args).err().map(E::from)
+                            }
+                            Ok(AfterCrash::Retire) => None,
+                            Ok(AfterCrash::Fail) => Some(fail()),
+                            Err(e) => Some(e),
+                        },
+                        _ => Some(fail()),
+                    }
+                }
             };
             if let Some(f) = failed {
                 self.stop();
@@ -189,6 +224,7 @@ impl<R: serde::de::DeserializeOwned + Send + 'static> Pool<R> {
 
     /// Asks every worker to stop (closes their stdin).
     pub fn stop(&mut self) {
+        self.stopping = true;
         for c in &mut self.children {
             drop(c.stdin.take());
         }

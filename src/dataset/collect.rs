@@ -177,7 +177,17 @@ impl Draw {
     }
 }
 
-/// What a worker reports after each shard it writes (one JSON line on its stdout).
+/// One JSON line on a worker's stdout.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub enum WorkerLine {
+    /// Before an attempt runs: should SUMO kill this process, the coordinator knows which
+    /// attempt it was.
+    Starting { attempt: u64, scenario: String },
+    /// After each shard the worker writes.
+    Shard(WorkerReport),
+}
+
+/// What a worker reports after each shard it writes.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct WorkerReport {
     pub worker: usize,
@@ -219,12 +229,17 @@ pub fn scan(out: &Path) -> Result<BTreeMap<u64, (Attempt, PathBuf)>, CollectErro
     Ok(map)
 }
 
-/// Removes temporary files a killed writer left behind.
+/// Removes temporary files a killed writer left behind, and the records of crashed attempts,
+/// so that a rerun plays them again.
 fn clean_temporaries(out: &Path) {
     if let Ok(rd) = std::fs::read_dir(out.join("shards")) {
         for e in rd.flatten() {
             let p = e.path();
-            if p.extension().is_none_or(|x| x != "parquet") {
+            let crashed = p
+                .file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with(CRASH_SHARD_PREFIX));
+            if crashed || p.extension().is_none_or(|x| x != "parquet") {
                 let _ = std::fs::remove_file(p);
             }
         }
@@ -302,13 +317,13 @@ pub fn worker(
     let mut loaded: HashMap<usize, LoadedScenario> = HashMap::new();
     let (mut eps, mut atts): (Vec<Episode>, Vec<Attempt>) = (Vec::new(), Vec::new());
     let (mut steps, mut started) = (0u64, std::time::Instant::now());
-    let mut flush = |eps: &mut Vec<Episode>,
-                     atts: &mut Vec<Attempt>,
-                     steps: &mut u64,
-                     started: &mut std::time::Instant|
-     -> Result<bool, CollectError> {
+    let flush = |eps: &mut Vec<Episode>,
+                 atts: &mut Vec<Attempt>,
+                 steps: &mut u64,
+                 started: &mut std::time::Instant|
+     -> Result<Option<WorkerReport>, CollectError> {
         let Some(first) = atts.first() else {
-            return Ok(true);
+            return Ok(None);
         };
         let path = out
             .join("shards")
@@ -328,14 +343,7 @@ pub fn worker(
         atts.clear();
         *steps = 0;
         *started = std::time::Instant::now();
-        // A closed pipe means the coordinator is gone: stop.
-        Ok(writeln!(
-            report,
-            "{}",
-            serde_json::to_string(&r).expect("report serializes")
-        )
-        .and_then(|_| report.flush())
-        .is_ok())
+        Ok(Some(r))
     };
     let mut k = worker as u64;
     while k < max_attempts(episodes) && !stop.load(Ordering::SeqCst) {
@@ -348,6 +356,13 @@ pub fn worker(
                 );
             }
             let ls = &loaded[&d.scenario];
+            let starting = WorkerLine::Starting {
+                attempt: k,
+                scenario: ls.scenario.name.clone(),
+            };
+            if !say(report, &starting) {
+                return Ok(());
+            }
             let mut recorder = Recorder::default();
             let (outcome, route_edges, route_lanes, ic) = match ls.route(&d.ic.route) {
                 Ok(route) => {
@@ -426,16 +441,28 @@ pub fn worker(
                     frames: std::mem::take(&mut recorder.frames),
                 });
             }
-            if (eps.len() >= settings.shard_episodes || atts.len() >= 4 * settings.shard_episodes)
-                && !flush(&mut eps, &mut atts, &mut steps, &mut started)?
-            {
-                return Ok(());
+            if eps.len() >= settings.shard_episodes || atts.len() >= 4 * settings.shard_episodes {
+                let r = flush(&mut eps, &mut atts, &mut steps, &mut started)?;
+                if r.is_some_and(|r| !say(report, &WorkerLine::Shard(r))) {
+                    return Ok(());
+                }
             }
         }
         k += jobs as u64;
     }
-    flush(&mut eps, &mut atts, &mut steps, &mut started)?;
+    if let Some(r) = flush(&mut eps, &mut atts, &mut steps, &mut started)? {
+        say(report, &WorkerLine::Shard(r));
+    }
     Ok(())
+}
+
+/// Writes one line to the coordinator; false when it is gone (a closed pipe), which stops the
+/// worker.
+fn say(report: &mut dyn Write, line: &WorkerLine) -> bool {
+    let text = serde_json::to_string(line).expect("report serializes");
+    writeln!(report, "{text}")
+        .and_then(|_| report.flush())
+        .is_ok()
 }
 
 /// The dataset's manifest.
@@ -498,6 +525,9 @@ pub struct Progress {
     pub frames_per_sec_per_worker: f64,
     pub steps_per_sec_per_worker: f64,
     pub peak_rss_mib: f64,
+    /// The attempts whose worker SUMO killed in this run, each with where it crashed and its
+    /// bundle. They count as failed attempts; a rerun plays them again.
+    pub crashes: Vec<String>,
 }
 
 /// How big a collection is.
@@ -664,7 +694,7 @@ fn run_until(
     progress.attempts = done.len() as u64;
     on_progress(progress);
     if selection(done, episodes).is_none() {
-        let mut pool: crate::pool::Pool<WorkerReport> = crate::pool::Pool::spawn(exe, jobs, |w| {
+        let mut pool: crate::pool::Pool<WorkerLine> = crate::pool::Pool::spawn(exe, jobs, |w| {
             crate::pool::worker_args(
                 "collect",
                 w,
@@ -674,28 +704,100 @@ fn run_until(
             )
         })?;
         let (mut frames, mut steps, mut wall) = (0u64, 0u64, 0f64);
-        pool.drive(|r: WorkerReport| -> Result<bool, CollectError> {
-            for a in shard::footer(&r.shard)?.attempts {
-                done.insert(a.attempt, (a, r.shard.clone()));
-            }
-            frames += r.frames;
-            steps += r.steps;
-            wall += r.wall_secs;
-            progress.episodes = count(done);
-            progress.attempts = done.len() as u64;
-            progress.frames += r.frames;
-            progress.frames_per_sec_per_worker = frames as f64 / wall.max(1e-9);
-            progress.steps_per_sec_per_worker = steps as f64 / wall.max(1e-9);
-            progress.peak_rss_mib = progress.peak_rss_mib.max(r.peak_rss_mib);
-            on_progress(progress);
-            // Closing stdin asks the workers to flush and stop.
-            Ok(selection(done, episodes).is_some())
-        })?;
+        // Shared by both callbacks: the attempt each worker runs now, and the collection's state.
+        let running = std::cell::RefCell::new(vec![None::<(u64, String)>; jobs]);
+        let state = std::cell::RefCell::new((&mut *done, &mut *progress, &mut *on_progress));
+        pool.drive_surviving(
+            |worker, line: WorkerLine| -> Result<bool, CollectError> {
+                let r = match line {
+                    WorkerLine::Starting { attempt, scenario } => {
+                        running.borrow_mut()[worker] = Some((attempt, scenario));
+                        return Ok(false);
+                    }
+                    WorkerLine::Shard(r) => r,
+                };
+                let (done, progress, on_progress) = &mut *state.borrow_mut();
+                for a in shard::footer(&r.shard)?.attempts {
+                    done.insert(a.attempt, (a, r.shard.clone()));
+                }
+                frames += r.frames;
+                steps += r.steps;
+                wall += r.wall_secs;
+                progress.episodes = count(done);
+                progress.attempts = done.len() as u64;
+                progress.frames += r.frames;
+                progress.frames_per_sec_per_worker = frames as f64 / wall.max(1e-9);
+                progress.steps_per_sec_per_worker = steps as f64 / wall.max(1e-9);
+                progress.peak_rss_mib = progress.peak_rss_mib.max(r.peak_rss_mib);
+                on_progress(progress);
+                // Closing stdin asks the workers to flush and stop.
+                Ok(selection(done, episodes).is_some())
+            },
+            |worker, signal| {
+                let Some((attempt, scenario)) = running.borrow_mut()[worker].take() else {
+                    return Ok(crate::pool::AfterCrash::Fail);
+                };
+                let (done, progress, on_progress) = &mut *state.borrow_mut();
+                let cause = record_crash(out, worker, attempt, &scenario, signal, done)?;
+                progress
+                    .crashes
+                    .push(format!("attempt {attempt} ({scenario}): {cause}"));
+                progress.attempts = done.len() as u64;
+                on_progress(progress);
+                // The fresh worker skips what is on disk (the crash among it) and runs again
+                // what the dead one held unwritten.
+                Ok(crate::pool::AfterCrash::Respawn(crate::pool::worker_args(
+                    "collect",
+                    worker,
+                    jobs,
+                    out,
+                    &["--episodes".to_owned(), episodes.to_string()],
+                )))
+            },
+        )?;
         drop(pool);
         *done = scan(out)?;
     }
     Ok(())
 }
+
+/// Records `attempt`, whose worker died by `signal`, as a crashed attempt: a shard of its own
+/// (`crash-K.parquet`, with no frames) and its crash bundle in `crashes/`. Returns the cause.
+fn record_crash(
+    out: &Path,
+    worker: usize,
+    attempt: u64,
+    scenario: &str,
+    signal: i32,
+    done: &mut BTreeMap<u64, (Attempt, PathBuf)>,
+) -> Result<String, CollectError> {
+    let dest = out
+        .join("crashes")
+        .join(format!("attempt-{attempt:08}-{scenario}"));
+    let cause = crate::traffic::crash::bundle_cause(
+        &crate::traffic::crash::worker_scratch_dir(out, worker),
+        &dest,
+        signal,
+    );
+    let a = Attempt {
+        attempt,
+        scenario: scenario.to_owned(),
+        outcome: OutcomeKind::Crash,
+        frames: 0,
+    };
+    let path = crash_shard(out, attempt);
+    shard::write(&path, &[], std::slice::from_ref(&a))?;
+    done.insert(attempt, (a, path));
+    Ok(cause)
+}
+
+/// The shard that records a crashed attempt.
+fn crash_shard(out: &Path, attempt: u64) -> PathBuf {
+    out.join("shards")
+        .join(format!("{CRASH_SHARD_PREFIX}{attempt:08}.parquet"))
+}
+
+const CRASH_SHARD_PREFIX: &str = "crash-";
 
 /// Rewrites the shards that hold attempts past `last` (workers run ahead of the selection)
 /// without them, so the shards hold exactly the dataset. Each rewrite is atomic; dropped attempts
@@ -839,6 +941,9 @@ pub fn worker_main(
     out: &Path,
     role: WorkerRole,
 ) -> Result<(), CollectError> {
+    crate::traffic::crash::set_scratch_dir(&crate::traffic::crash::worker_scratch_dir(
+        out, role.index,
+    ));
     let stop = crate::pool::stop_on_stdin_close();
     let mut stdout = std::io::stdout();
     worker(rt, root, out, role, &stop, &mut stdout)

@@ -403,11 +403,6 @@ pub fn finished(item: &Item, out: &Path) -> bool {
     })
 }
 
-/// Worker `w`'s scratch folder: its current episode's SUMO inputs and command log.
-pub fn scratch_dir(out: &Path, w: usize) -> PathBuf {
-    out.join(".scratch").join(format!("worker-{w}"))
-}
-
 /// Runs one item: the episode with a metrics observer, and its record.
 fn run_item(
     rt: &Runtime,
@@ -491,7 +486,7 @@ pub fn worker(
         from,
         planner_socket,
     } = slot;
-    crate::traffic::crash::set_scratch_dir(&scratch_dir(out, worker));
+    crate::traffic::crash::set_scratch_dir(&crate::traffic::crash::worker_scratch_dir(out, worker));
     let settings = read_settings(out)?
         .ok_or_else(|| EvalError::Settings(format!("{}: no eval.json", out.display())))?;
     let scenarios = settings.scenarios(root)?;
@@ -778,57 +773,36 @@ fn drive(
     extra: &[String],
     on_done: &mut dyn FnMut(usize),
 ) -> Result<(), EvalError> {
-    use std::os::unix::process::ExitStatusExt;
-    let mut running: Vec<Option<usize>> = vec![None; jobs];
-    let mut failure: Option<EvalError> = None;
-    while let Some(event) = pool.next_event() {
-        match event {
-            crate::pool::Event::Report { worker, report } => match report.outcome {
-                None => running[worker] = Some(report.item),
+    use crate::pool::AfterCrash;
+    // Shared by both callbacks: what each worker runs now.
+    let running = std::cell::RefCell::new(vec![None::<usize>; jobs]);
+    let on_done = std::cell::RefCell::new(on_done);
+    pool.drive_surviving(
+        |worker, report: WorkerReport| {
+            running.borrow_mut()[worker] = match report.outcome {
+                None => Some(report.item),
                 Some(_) => {
-                    running[worker] = None;
-                    on_done(1);
+                    (on_done.borrow_mut())(1);
+                    None
                 }
-            },
-            crate::pool::Event::BadReport { worker, line } => {
-                pool.stop();
-                failure.get_or_insert(EvalError::from(crate::pool::PoolError {
-                    worker,
-                    cause: format!("bad report {line:?}"),
-                }));
-            }
-            crate::pool::Event::Exited {
-                worker,
-                status,
-                last_stderr,
-            } => {
-                let in_flight = running[worker].take();
-                match (status.signal(), in_flight) {
-                    (_, _) if status.success() => {}
-                    (Some(signal), Some(i)) if failure.is_none() => {
-                        record_crash(out, &items[i], scenarios, settings, worker, signal)?;
-                        on_done(1);
-                        if (i + 1..items.len()).any(|k| k % jobs == worker) {
-                            let mut args = extra.to_vec();
-                            args.extend(["--from".to_owned(), (i + 1).to_string()]);
-                            pool.respawn(
-                                worker,
-                                crate::pool::worker_args("eval", worker, jobs, out, &args),
-                            )?;
-                        }
-                    }
-                    _ => {
-                        pool.stop();
-                        failure.get_or_insert(EvalError::from(crate::pool::PoolError {
-                            worker,
-                            cause: format!("{status}: {last_stderr}"),
-                        }));
-                    }
-                }
-            }
-        }
-    }
-    failure.map_or(Ok(()), Err)
+            };
+            Ok(false)
+        },
+        |worker, signal| {
+            let Some(i) = running.borrow_mut()[worker].take() else {
+                return Ok(AfterCrash::Fail);
+            };
+            record_crash(out, &items[i], scenarios, settings, worker, signal)?;
+            (on_done.borrow_mut())(1);
+            Ok(if (i + 1..items.len()).any(|k| k % jobs == worker) {
+                let mut args = extra.to_vec();
+                args.extend(["--from".to_owned(), (i + 1).to_string()]);
+                AfterCrash::Respawn(crate::pool::worker_args("eval", worker, jobs, out, &args))
+            } else {
+                AfterCrash::Retire
+            })
+        },
+    )
 }
 
 /// The record of an episode whose worker died by `signal`, and its crash bundle.
@@ -848,19 +822,11 @@ fn record_crash(
         .join("crashes")
         .join(item.config.label())
         .join(format!("{}-init{}", item.scenario, item.init));
-    let cause = match crate::traffic::crash::bundle(&scratch_dir(out, worker), &dest, signal) {
-        Ok(c) => {
-            let mut text = c.describe();
-            if let Some(last) = c.last_messages.last() {
-                text.push_str(&format!("; SUMO's last message: {last}"));
-            }
-            text
-        }
-        Err(e) => format!(
-            "the worker died ({}) and left no crash bundle: {e}",
-            crate::traffic::crash::signal_name(signal)
-        ),
-    };
+    let cause = crate::traffic::crash::bundle_cause(
+        &crate::traffic::crash::worker_scratch_dir(out, worker),
+        &dest,
+        signal,
+    );
     let rec = EpisodeRecord {
         config: item.config.clone(),
         scenario: item.scenario.clone(),

@@ -21,6 +21,12 @@ pub fn set_scratch_dir(dir: &Path) {
         .unwrap_or_else(std::sync::PoisonError::into_inner) = Some(dir.to_owned());
 }
 
+/// Worker `w`'s scratch folder in a sweep's output folder `out` (eval's, collect's): its current
+/// episode's SUMO inputs and command log.
+pub fn worker_scratch_dir(out: &Path, w: usize) -> PathBuf {
+    out.join(".scratch").join(format!("worker-{w}"))
+}
+
 pub(crate) fn scratch_dir() -> Option<PathBuf> {
     SCRATCH
         .lock()
@@ -198,6 +204,24 @@ pub fn bundle(scratch: &Path, dest: &Path, signal: i32) -> std::io::Result<Crash
         last_messages,
         bundle: dest.to_owned(),
     })
+}
+
+/// The crash bundle of the episode in `scratch` made at `dest`, and the one-line cause a record
+/// of it keeps: where SUMO crashed and its last message, or why no bundle could be made.
+pub fn bundle_cause(scratch: &Path, dest: &Path, signal: i32) -> String {
+    match bundle(scratch, dest, signal) {
+        Ok(c) => {
+            let mut text = c.describe();
+            if let Some(last) = c.last_messages.last() {
+                text.push_str(&format!("; SUMO's last message: {last}"));
+            }
+            text
+        }
+        Err(e) => format!(
+            "the worker died ({}) and left no crash bundle: {e}",
+            signal_name(signal)
+        ),
+    }
 }
 
 #[cfg(test)]

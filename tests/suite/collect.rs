@@ -16,7 +16,7 @@ use flowsim::sim::OutcomeKind;
 
 const EPISODES: &str = "4";
 
-fn collect_cmd(out: &Path) -> Command {
+pub(crate) fn collect_cmd(out: &Path) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_flowsim"));
     c.args([
         "collect",
@@ -37,7 +37,7 @@ fn collect_cmd(out: &Path) -> Command {
     c
 }
 
-fn episodes_of(m: &Manifest) -> Vec<(u64, u64, String)> {
+pub(crate) fn episodes_of(m: &Manifest) -> Vec<(u64, u64, String)> {
     m.episodes
         .iter()
         .map(|(e, _)| (e.info.attempt, e.frames, e.info.scenario.clone()))

@@ -1,6 +1,7 @@
 //! A crash inside SUMO kills its process. `eval` records that one episode as a crash with a
 //! bundle that replays it in plain SUMO, starts a fresh worker for the rest, exits non-zero, and
-//! a rerun plays the crashed episode again; `run` says where it happened. The crash is raised
+//! a rerun plays the crashed episode again; `collect` counts a crashed attempt as a failed one;
+//! `run` says where it happened. The crash is raised
 //! inside simulationStep by a test-only variable (`FLOWSIM_TEST_SIGSEGV`), and the Kingsway
 //! fixture, where SUMO itself crashed, runs to an outcome.
 use crate::common::{self, root};
@@ -107,6 +108,63 @@ fn a_worker_that_dies_inside_sumo_costs_one_episode_and_a_rerun_plays_it() {
             .expect("mtime"),
         kept
     );
+}
+
+/// collect: the crashed attempt is a failed attempt of the dataset, with its bundle; the worker's
+/// successor runs the rest, the collection exits non-zero, and a rerun plays the crash again,
+/// which gives the dataset of a collection that never crashed.
+#[test]
+fn a_crashed_collection_attempt_is_a_failed_attempt_and_a_rerun_plays_it() {
+    use flowsim::dataset::collect::{Manifest, Settings};
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let (crashed, clean) = (tmp.path().join("crashed"), tmp.path().join("clean"));
+    let settings = Settings {
+        split: flowsim::scenario::Split::Id,
+        categories: vec![flowsim::scenario::Category::Street],
+        seed: 7,
+        vehicle: flowsim::vehicle::VehicleKind::Learned,
+        dynamics: root().join("models/dynamics"),
+        shard_episodes: 1,
+        exploration: None,
+        supervision: None,
+    };
+    let scenarios = settings.scenarios(&root()).expect("scenarios");
+    let d = flowsim::dataset::collect::draw(7, 1, &scenarios);
+    let scenario = &scenarios[d.scenario].name;
+    let o = crate::collect::collect_cmd(&crashed)
+        .env(TEST_CRASH_ENV, format!("{scenario}:{}:60", d.ic.seed))
+        .output()
+        .expect("flowsim collect");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{err}");
+    assert!(
+        err.contains("SUMO crashed in 1 attempts of this collection")
+            && err.contains(&format!(
+                "attempt 1 ({scenario}): SUMO crashed (SIGSEGV) at step 60"
+            )),
+        "{err}"
+    );
+    let m = Manifest::load(&crashed).expect("manifest");
+    assert_eq!(m.episodes.len(), 4);
+    assert_eq!(m.outcomes.get(&flowsim::sim::OutcomeKind::Crash), Some(&1));
+    assert!(m.episodes.iter().all(|(e, _)| e.info.attempt != 1));
+    let bundle = crashed.join(format!("crashes/attempt-00000001-{scenario}"));
+    assert!(bundle.join("replay.py").is_file());
+    let o = crate::collect::collect_cmd(&crashed)
+        .output()
+        .expect("rerun");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = crate::collect::collect_cmd(&clean).output().expect("clean");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (a, b) = (
+        Manifest::load(&crashed).expect("manifest"),
+        Manifest::load(&clean).expect("manifest"),
+    );
+    assert_eq!(
+        crate::collect::episodes_of(&a),
+        crate::collect::episodes_of(&b)
+    );
+    assert_eq!(a.outcomes, b.outcomes);
 }
 
 #[test]
