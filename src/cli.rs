@@ -1470,7 +1470,9 @@ fn run(args: RunArgs) -> Result<()> {
         .map_or_else(|| "?".to_owned(), |v| v.to_string());
     let scratch = std::env::temp_dir().join(format!("flowsim-run-{}", std::process::id()));
     let exe = std::env::current_exe().context("locating this binary")?;
-    let status = std::process::Command::new(exe)
+    let mut child = std::process::Command::new(exe);
+    crate::pool::die_with_parent(&mut child);
+    let status = child
         .args(std::env::args_os().skip(1))
         .env(RUN_EPISODE_ENV, &scratch)
         .status()
@@ -1521,6 +1523,9 @@ fn run_episode(args: RunArgs) -> Result<()> {
             }),
         ))
     };
+    // A recording that cannot be written (a full disk) costs the recording, not the episode: its
+    // result is printed first, then what could not be saved.
+    let mut save_error: Option<String> = None;
     let mut logger = match &sink {
         Some(sink) => {
             let (_, route) = loaded.initial(args.init)?;
@@ -1530,7 +1535,7 @@ fn run_episode(args: RunArgs) -> Result<()> {
                 crate::bev::RasterSpec::of(args.rerun_bev_preset),
                 route.level_at(&loaded.map, 0.0),
             );
-            Some(crate::viz::RerunLogger::new(
+            crate::viz::RerunLogger::new(
                 &rt,
                 sink,
                 &loaded.map,
@@ -1538,7 +1543,9 @@ fn run_episode(args: RunArgs) -> Result<()> {
                 layers,
                 args.rerun_bev_every,
                 crate::vehicle::VehicleParams::mid_size_suv(),
-            )?)
+            )
+            .map_err(|e| save_error = Some(crate::fsutil::one_line(&e.to_string())))
+            .ok()
         }
         None => None,
     };
@@ -1560,9 +1567,14 @@ fn run_episode(args: RunArgs) -> Result<()> {
     drop(observers);
     let wall = started.elapsed().as_secs_f64();
     if let Some(l) = &logger {
-        l.flush()?;
+        if let Err(e) = l.flush() {
+            save_error.get_or_insert(crate::fsutil::one_line(&e.to_string()));
+        }
         if let Some(e) = l.error() {
-            eprintln!("flowsim: rerun logging failed part-way: {e}");
+            save_error.get_or_insert(format!(
+                "logging failed part-way: {}",
+                crate::fsutil::one_line(&e)
+            ));
         }
     }
     let m = metrics
@@ -1623,7 +1635,7 @@ fn run_episode(args: RunArgs) -> Result<()> {
             summary.sumo_messages.len()
         );
     }
-    if let Some(crate::viz::Sink::Save(path)) = &sink {
+    if let (Some(crate::viz::Sink::Save(path)), None) = (&sink, &save_error) {
         let size = std::fs::metadata(path).map_or(0, |m| m.len());
         eprintln!(
             "  rerun recording {} ({:.1} MB); open it with: {} {}",
@@ -1639,6 +1651,13 @@ fn run_episode(args: RunArgs) -> Result<()> {
             summary.scenario,
             summary.init
         );
+    }
+    if let Some(e) = save_error {
+        let what = match &sink {
+            Some(crate::viz::Sink::Save(path)) => format!("the rerun recording {}", path.display()),
+            _ => "the rerun stream".to_owned(),
+        };
+        bail!("{what} could not be saved (the episode's result is above): {e}");
     }
     Ok(())
 }

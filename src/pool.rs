@@ -94,7 +94,9 @@ impl<R: serde::de::DeserializeOwned + Send + 'static> Pool<R> {
         args: Vec<OsString>,
         tx: &std::sync::mpsc::Sender<Msg<R>>,
     ) -> Result<Child, PoolError> {
-        let mut child = Command::new(exe)
+        let mut cmd = Command::new(exe);
+        die_with_parent(&mut cmd);
+        let mut child = cmd
             .args(args)
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
@@ -237,6 +239,30 @@ impl<R> Drop for Pool<R> {
             drop(c.stdin.take());
             let _ = c.wait();
         }
+    }
+}
+
+/// Makes the process `cmd` starts die by SIGKILL when the thread that starts it ends, so that
+/// a coordinator killed with SIGKILL leaves no worker running, and writing, behind it (closing
+/// stdin only asks a worker to stop after its episode).
+// The crate denies unsafe code; pre_exec is the one way to set the child's death signal before it
+// runs, and the closure does nothing but two syscalls.
+#[allow(unsafe_code)]
+pub fn die_with_parent(cmd: &mut Command) {
+    use std::os::unix::process::CommandExt;
+    let parent = std::process::id() as libc::pid_t;
+    // SAFETY: prctl, getppid and raise are async-signal-safe, and the closure allocates nothing.
+    unsafe {
+        cmd.pre_exec(move || {
+            if libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            // The parent may have died before the prctl: then no signal would come.
+            if libc::getppid() != parent {
+                libc::raise(libc::SIGKILL);
+            }
+            Ok(())
+        });
     }
 }
 

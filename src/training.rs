@@ -84,6 +84,8 @@ pub fn train(
     if o.batch == 0 {
         bail!("--batch 0: a batch needs at least one sample");
     }
+    // One run per folder: a second `train` on it is refused while this one runs.
+    let _lock = crate::fsutil::FolderLock::acquire(&o.out)?;
     let existing = Trainer::latest_checkpoint(&o.out);
     let mut trainer = match (&existing, o.resume) {
         (Some(_), true) => {

@@ -577,6 +577,9 @@ pub fn collect(
             )));
         }
     }
+    // One coordinator per folder; the settings check and the collection run under its lock.
+    let _lock = crate::fsutil::FolderLock::acquire(out)
+        .map_err(|e| CollectError::Settings(e.to_string()))?;
     prepare(root, out, settings)?;
     let mut done = scan(out)?;
     let mut progress = Progress::default();

@@ -686,6 +686,9 @@ pub fn eval(
         build_driver(settings, c, None)?;
     }
     let items = settings.items(&scenarios)?;
+    // One coordinator per folder; the settings check and the sweep run under its lock.
+    let _lock =
+        crate::fsutil::FolderLock::acquire(out).map_err(|e| EvalError::Settings(e.to_string()))?;
     match read_settings(out)? {
         Some(old) if &old != settings => {
             return Err(EvalError::Settings(format!(

@@ -153,12 +153,23 @@ impl RawNet {
         let mut reader = quick_xml::Reader::from_str(text);
         let mut net = RawNet::default();
         let mut saw_root = false;
+        // The elements open at this point: a truncated file ends with some still open, which
+        // quick-xml does not count as an error.
+        let mut open: Vec<String> = Vec::new();
         loop {
             let ev = reader
                 .read_event()
                 .map_err(|e| format!("at byte {}: {e}", reader.buffer_position()))?;
             let e = match ev {
-                Event::Start(e) | Event::Empty(e) => e,
+                Event::Start(e) => {
+                    open.push(e.name().into_inner().to_owned());
+                    e
+                }
+                Event::Empty(e) => e,
+                Event::End(_) => {
+                    open.pop();
+                    continue;
+                }
                 Event::Eof => break,
                 _ => continue,
             };
@@ -264,6 +275,19 @@ impl RawNet {
         }
         if !saw_root {
             return Err("no <net> root element".to_owned());
+        }
+        if let Some(inner) = open.last() {
+            return Err(format!(
+                "the file ends inside <{inner}>, without </{}> (cut short?)",
+                open[0]
+            ));
+        }
+        if net.edges.is_empty() || net.junctions.is_empty() {
+            return Err(format!(
+                "a net needs edges and junctions; this one has {} edges and {} junctions",
+                net.edges.len(),
+                net.junctions.len()
+            ));
         }
         Ok(net)
     }

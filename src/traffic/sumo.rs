@@ -262,7 +262,30 @@ impl Sumo {
         });
         if let Err(err) = started {
             RUNNING.store(false, Ordering::SeqCst);
-            return Err(err.into());
+            // libsumo's exception says only "Process Error"; SUMO's reason is in its messages.
+            let SumoError::Sumo(what) = SumoError::from(err) else {
+                unreachable!("a Python error converts to SumoError::Sumo")
+            };
+            let said: Vec<String> = config
+                .message_log
+                .as_ref()
+                .and_then(|p| std::fs::read_to_string(p).ok())
+                .map(|log| {
+                    log.lines()
+                        .filter(|l| l.starts_with("Error:"))
+                        .map(|l| l.trim().to_owned())
+                        .collect()
+                })
+                .unwrap_or_default();
+            let reason = if said.is_empty() {
+                String::new()
+            } else {
+                format!("; SUMO said: {}", said.join(" / "))
+            };
+            return Err(SumoError::Sumo(format!(
+                "{what} (net {}){reason}",
+                config.net_file.display()
+            )));
         }
         Ok(Self {
             open: true,

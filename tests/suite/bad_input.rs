@@ -132,6 +132,42 @@ fn a_file_that_is_not_sumo_xml_is_refused() {
     assert!(Map::load(&path).is_err());
 }
 
+/// A net cut short (no `</net>`) is refused by flowsim's parser, naming the file; SUMO, handed
+/// the same file, refuses to start, and its own reason and the file reach the user.
+#[test]
+fn a_net_cut_short_is_refused_by_the_parser_and_by_sumo_with_its_reason() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let whole = std::fs::read_to_string(root().join("sumo_nets/parma_street_01.net.xml"))
+        .expect("a shipped net");
+    let cut = &whole[..whole.rfind("</net>").expect("closing element")];
+    let path = dir.path().join("cut.net.xml");
+    std::fs::write(&path, cut).expect("write");
+    let err = Map::load(&path).expect_err("cut short").to_string();
+    assert!(
+        err.contains("cut.net.xml") && err.contains("without </net>") && err.lines().count() == 1,
+        "{err}"
+    );
+    // Without its edges: a part is missing.
+    let (head, _) = whole.split_once("<edge ").expect("edges");
+    let junctions_only = format!("{head}</net>\n");
+    std::fs::write(&path, junctions_only).expect("write");
+    let err = Map::load(&path).expect_err("no edges").to_string();
+    assert!(err.contains("a net needs edges and junctions"), "{err}");
+
+    std::fs::write(&path, cut).expect("write");
+    let rt = flowsim::runtime::Runtime::discover().expect("venv");
+    let mut config = flowsim::traffic::SumoConfig::new(&path, 1);
+    config.message_log = Some(dir.path().join("sumo.log"));
+    let err = flowsim::traffic::Sumo::start(&rt, &config)
+        .err()
+        .expect("SUMO refuses a net cut short")
+        .to_string();
+    assert!(
+        err.contains(&path.display().to_string()) && err.contains("SUMO said: Error:"),
+        "{err}"
+    );
+}
+
 #[test]
 fn an_osm_file_with_no_roads_is_refused() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -287,5 +323,184 @@ fn train_never_overwrites_a_trained_model_unasked() {
     assert_eq!(
         std::fs::read(model.join("model.safetensors")).expect("weights"),
         before
+    );
+}
+
+/// An expert eval of parma_street_01's inits 0 and 5 (shard 0/5) in `out` with `jobs` workers.
+fn eval_cmd(out: &std::path::Path, jobs: &str) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_flowsim"));
+    c.args([
+        "eval",
+        "--split",
+        "id",
+        "--scenario",
+        "parma_street_01",
+        "--driver",
+        "expert",
+        "--shard",
+        "0/5",
+        "--jobs",
+        jobs,
+        "--out",
+    ])
+    .arg(out)
+    .current_dir(root())
+    .stdout(std::process::Stdio::null())
+    .stderr(std::process::Stdio::piped());
+    c
+}
+
+/// The PIDs of the processes whose command line names `needle`.
+fn processes_naming(needle: &str) -> Vec<u32> {
+    let mut pids = Vec::new();
+    for e in std::fs::read_dir("/proc").expect("/proc").flatten() {
+        let Some(pid) = e.file_name().to_str().and_then(|n| n.parse::<u32>().ok()) else {
+            continue;
+        };
+        let Ok(cmd) = std::fs::read(e.path().join("cmdline")) else {
+            continue;
+        };
+        if String::from_utf8_lossy(&cmd)
+            .replace('\0', " ")
+            .contains(needle)
+        {
+            pids.push(pid);
+        }
+    }
+    pids.sort_unstable();
+    pids
+}
+
+/// Every file under `dir` with its size, sorted.
+fn files_under(dir: &std::path::Path) -> Vec<(String, u64)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_owned()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if let Ok(m) = p.metadata() {
+                out.push((p.display().to_string(), m.len()));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+#[test]
+fn workers_die_with_a_coordinator_killed_by_sigkill_and_write_nothing_after() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().join("e");
+    let needle = format!("--worker 0 --jobs 2 --out {}", out.display());
+    let mut coordinator = eval_cmd(&out, "2").spawn().expect("flowsim eval");
+    // Both workers are inside their first episode once each has written its replay script.
+    let t0 = std::time::Instant::now();
+    while !(0..2).all(|w| {
+        out.join(format!(".scratch/worker-{w}/commands.py"))
+            .is_file()
+    }) {
+        assert!(t0.elapsed().as_secs() < 60, "the workers never started");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    assert_eq!(processes_naming(&needle).len(), 1, "worker 0 runs");
+    coordinator.kill().expect("SIGKILL");
+    coordinator.wait().expect("reaped");
+    let killed = std::time::Instant::now();
+    while !processes_naming(&format!("--jobs 2 --out {}", out.display())).is_empty() {
+        assert!(
+            killed.elapsed().as_millis() < 1000,
+            "workers outlived their coordinator by a second"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let after = files_under(&out);
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    assert_eq!(
+        files_under(&out),
+        after,
+        "something was written after the kill"
+    );
+    assert!(
+        after.iter().all(|(p, _)| !p.contains("/episodes/")),
+        "no episode had ended: {after:?}"
+    );
+}
+
+#[test]
+fn a_second_writer_of_an_output_folder_is_refused_with_the_holders_pid() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().join("e");
+    let mut first = eval_cmd(&out, "1").spawn().expect("flowsim eval");
+    let t0 = std::time::Instant::now();
+    while !out.join(".scratch/worker-0/commands.py").is_file() {
+        assert!(t0.elapsed().as_secs() < 60, "the first eval never started");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let second = eval_cmd(&out, "1").output().expect("flowsim eval");
+    let err = String::from_utf8_lossy(&second.stderr);
+    assert!(!second.status.success());
+    assert!(
+        err.contains(&format!(
+            "{} is being written by PID {}",
+            out.display(),
+            first.id()
+        )) && err.trim().lines().count() == 1,
+        "{err}"
+    );
+    first.kill().expect("SIGKILL");
+    first.wait().expect("reaped");
+    // The kernel drops a dead holder's lock: the folder is free again.
+    flowsim::fsutil::FolderLock::acquire(&out).expect("the lock is free");
+}
+
+#[test]
+fn an_out_that_is_a_file_or_cannot_be_made_says_so() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let file = tmp.path().join("a-file");
+    std::fs::write(&file, b"x").expect("write");
+    let o = eval_cmd(&file, "1").output().expect("flowsim eval");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert!(
+        err.contains(&format!("{} is a file, not a folder", file.display())),
+        "{err}"
+    );
+    let o = eval_cmd(std::path::Path::new("/proc/flowsim-x"), "1")
+        .output()
+        .expect("flowsim eval");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert!(
+        err.contains("cannot create the folder /proc/flowsim-x"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_full_disk_costs_the_recording_and_the_episodes_result_is_printed() {
+    let (code, err) = flowsim(&[
+        "run",
+        "--scenario",
+        "parma_street_01",
+        "--init",
+        "0",
+        "--driver",
+        "expert",
+        "--rerun-save",
+        "/dev/full",
+    ]);
+    assert_ne!(code, 0);
+    let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert!(
+        lines[0].starts_with("parma_street_01 init 0 seed") && lines[0].ends_with(": success"),
+        "{err}"
+    );
+    assert!(
+        lines.last().is_some_and(|l| l.contains(
+            "the rerun recording /dev/full could not be saved (the episode's result is above)"
+        ) && l.contains("No space left on device")),
+        "{err}"
     );
 }
