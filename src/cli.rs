@@ -1293,7 +1293,7 @@ struct ListedScenario<'a> {
 fn scenarios(cmd: ScenariosCommand) -> Result<()> {
     match cmd {
         ScenariosCommand::List { split, json } => {
-            let all = scenario::list(&scenario::project_root())?;
+            let (all, broken) = scenario::catalog(&scenario::project_root())?;
             let rows: Vec<ListedScenario<'_>> = all
                 .iter()
                 .filter(|s| split.is_none_or(|sp| s.split == sp))
@@ -1320,6 +1320,13 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                     );
                 }
                 eprintln!("{} scenario(s)", rows.len());
+            }
+            // The others are listed; a broken file is named, and the exit says something is wrong.
+            for e in &broken {
+                eprintln!("flowsim: {e}");
+            }
+            if !broken.is_empty() {
+                bail!("{} scenario file(s) could not be read", broken.len());
             }
         }
         ScenariosCommand::New {

@@ -272,31 +272,47 @@ impl EvalSettings {
         Ok(out)
     }
 
-    /// The scenarios of the selection, by name.
+    /// The scenarios of the selection, by name. Named scenarios are read alone, so a broken
+    /// file of another scenario stops only a selection that needs it.
     pub fn scenarios(&self, root: &Path) -> Result<Vec<Scenario>, EvalError> {
-        let all: Vec<Scenario> = crate::scenario::list(root)
-            .map_err(|e| EvalError::Settings(e.to_string()))?
-            .into_iter()
-            .filter(|s| {
-                self.split.is_none_or(|sp| s.split == sp)
-                    && (self.categories.is_empty() || self.categories.contains(&s.category))
-                    && (self.scenarios.is_empty() || self.scenarios.contains(&s.name))
-            })
-            .collect();
-        if let Some(missing) = self
-            .scenarios
-            .iter()
-            .find(|n| !all.iter().any(|s| &s.name == *n))
-        {
-            return Err(EvalError::Settings(format!(
-                "scenario {missing:?} is not in split {:?} and categories {:?}",
-                self.split, self.categories
-            )));
-        }
+        let split = self.split.map_or("any", |s| s.as_str());
+        let categories = match self.categories.is_empty() {
+            true => "any".to_owned(),
+            false => self
+                .categories
+                .iter()
+                .map(|c| c.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+        };
+        let wanted = |s: &Scenario| {
+            self.split.is_none_or(|sp| s.split == sp)
+                && (self.categories.is_empty() || self.categories.contains(&s.category))
+        };
+        let settings = |e: crate::scenario::ScenarioError| EvalError::Settings(e.to_string());
+        let mut all: Vec<Scenario> = if self.scenarios.is_empty() {
+            crate::scenario::list(root).map_err(settings)?
+        } else {
+            let mut named = Vec::new();
+            for n in &self.scenarios {
+                let (s, _) = Scenario::resolve_in(root, n).map_err(settings)?;
+                if !wanted(&s) {
+                    return Err(EvalError::Settings(format!(
+                        "scenario {n} is a {} scenario of split {}, outside the selection (split {split}, categories {categories})",
+                        s.category.as_str(),
+                        s.split.as_str()
+                    )));
+                }
+                named.push(s);
+            }
+            named
+        };
+        all.retain(|s| wanted(s));
+        all.sort_by(|a, b| a.name.cmp(&b.name));
+        all.dedup_by(|a, b| a.name == b.name);
         if all.is_empty() {
             return Err(EvalError::Settings(format!(
-                "no scenarios in split {:?} and categories {:?}",
-                self.split, self.categories
+                "no scenarios in split {split} and categories {categories}"
             )));
         }
         Ok(all)

@@ -73,8 +73,14 @@ impl Split {
 pub enum ScenarioError {
     #[error("scenario name {0:?} is not an identifier ([a-z0-9_]+)")]
     BadName(String),
-    #[error("no scenario {name}: {path} does not exist (see `flowsim scenarios list`)")]
-    Unknown { name: String, path: PathBuf },
+    #[error(
+        "no scenario {name}: {path} does not exist; the closest names: {closest} (see `flowsim scenarios list`)"
+    )]
+    Unknown {
+        name: String,
+        path: PathBuf,
+        closest: String,
+    },
     #[error("{path}: {source}")]
     Io {
         path: PathBuf,
@@ -331,17 +337,30 @@ pub fn project_root() -> PathBuf {
 impl Scenario {
     /// A catalog name (`parma_roundabout_03`) or a path to a `.toml`.
     pub fn resolve(name_or_path: &str) -> Result<(Scenario, PathBuf), ScenarioError> {
+        Self::resolve_in(&project_root(), name_or_path)
+    }
+
+    /// [`Scenario::resolve`] in the project at `root`: a name reads `scenarios/NAME.toml` alone,
+    /// so a broken file of another scenario is no obstacle.
+    pub fn resolve_in(
+        root: &Path,
+        name_or_path: &str,
+    ) -> Result<(Scenario, PathBuf), ScenarioError> {
         let path = if name_or_path.ends_with(".toml") {
             PathBuf::from(name_or_path)
         } else {
             check_name(name_or_path)?;
-            let path = project_root()
-                .join("scenarios")
-                .join(format!("{name_or_path}.toml"));
+            let path = root.join("scenarios").join(format!("{name_or_path}.toml"));
             if !path.is_file() {
+                let closest = closest_names(root, name_or_path, 3);
                 return Err(ScenarioError::Unknown {
                     name: name_or_path.to_owned(),
                     path,
+                    closest: if closest.is_empty() {
+                        "none, the folder holds no scenarios".to_owned()
+                    } else {
+                        closest.join(", ")
+                    },
                 });
             }
             path
@@ -524,6 +543,27 @@ impl Scenario {
 
 /// Every scenario under `root/scenarios`, sorted by name.
 pub fn list(root: &Path) -> Result<Vec<Scenario>, ScenarioError> {
+    let (scenarios, mut broken) = catalog(root)?;
+    match broken.is_empty() {
+        true => Ok(scenarios),
+        false => Err(broken.remove(0)),
+    }
+}
+
+/// Every scenario file of the project, sorted by path: those that load, and the errors of those
+/// that do not (each names its file), so that one broken file stops only what needs it.
+pub fn catalog(root: &Path) -> Result<(Vec<Scenario>, Vec<ScenarioError>), ScenarioError> {
+    let (mut scenarios, mut broken) = (Vec::new(), Vec::new());
+    for p in scenario_files(root)? {
+        match Scenario::load(&p) {
+            Ok(s) => scenarios.push(s),
+            Err(e) => broken.push(e),
+        }
+    }
+    Ok((scenarios, broken))
+}
+
+fn scenario_files(root: &Path) -> Result<Vec<PathBuf>, ScenarioError> {
     let dir = root.join("scenarios");
     let rd = std::fs::read_dir(&dir).map_err(|source| ScenarioError::Io {
         path: dir.clone(),
@@ -534,5 +574,33 @@ pub fn list(root: &Path) -> Result<Vec<Scenario>, ScenarioError> {
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
         .collect();
     paths.sort();
-    paths.iter().map(|p| Scenario::load(p)).collect()
+    Ok(paths)
+}
+
+/// Up to `n` scenario names of the project nearest to `name` (edit distance, then name).
+pub fn closest_names(root: &Path, name: &str, n: usize) -> Vec<String> {
+    let mut names: Vec<(usize, String)> = scenario_files(root)
+        .unwrap_or_default()
+        .iter()
+        .filter_map(|p| p.file_stem()?.to_str().map(str::to_owned))
+        .map(|stem| (edit_distance(name, &stem), stem))
+        .collect();
+    names.sort();
+    names.into_iter().take(n).map(|(_, s)| s).collect()
+}
+
+/// Levenshtein's distance between `a` and `b`, by characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let up = row[j + 1];
+            row[j + 1] = (diag + usize::from(ca != *cb)).min(up + 1).min(row[j] + 1);
+            diag = up;
+        }
+    }
+    row[b.len()]
 }

@@ -504,3 +504,61 @@ fn a_full_disk_costs_the_recording_and_the_episodes_result_is_printed() {
         "{err}"
     );
 }
+
+#[test]
+fn an_unknown_scenario_is_named_with_the_closest_names() {
+    let (code, err) = flowsim(&[
+        "eval",
+        "--scenario",
+        "parma_stret_01",
+        "--driver",
+        "expert",
+        "--out",
+        "/nonexistent/never-written",
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("no scenario parma_stret_01")
+            && err.contains("the closest names: parma_street_01")
+            && err.trim().lines().count() == 1,
+        "{err}"
+    );
+}
+
+/// A broken scenario file stops only what needs it: the list shows the others and names it, an
+/// eval of another scenario runs, and an eval of the whole split (which might need it) stops.
+#[test]
+fn a_broken_scenario_file_stops_only_the_commands_that_need_it() {
+    let project = common::scratch_project();
+    let p = project.path();
+    std::fs::copy(
+        root().join("scenarios/parma_street_01.toml"),
+        p.join("scenarios/parma_street_01.toml"),
+    )
+    .expect("copy a scenario");
+    std::os::unix::fs::symlink(root().join("sumo_nets"), p.join("sumo_nets")).expect("nets");
+    std::fs::write(p.join("scenarios/broken.toml"), "name = = \"x\"\n").expect("broken");
+    let list = common::flowsim_in(p, &["scenarios", "list"]);
+    let err = String::from_utf8_lossy(&list.stderr);
+    assert!(!list.status.success());
+    assert!(
+        err.contains("parma_street_01") && err.contains("scenarios/broken.toml"),
+        "{err}"
+    );
+    let out = p.join("e").display().to_string();
+    let eval = |extra: &[&str]| {
+        let mut args = vec!["eval", "--driver", "expert", "--jobs", "1", "--out", &out];
+        args.extend_from_slice(extra);
+        common::flowsim_in(p, &args)
+    };
+    let one = eval(&["--scenario", "parma_street_01", "--shard", "0/10"]);
+    assert!(
+        one.status.success(),
+        "{}",
+        String::from_utf8_lossy(&one.stderr)
+    );
+    let whole = eval(&["--split", "id"]);
+    let err = String::from_utf8_lossy(&whole.stderr);
+    assert!(!whole.status.success());
+    assert!(err.contains("scenarios/broken.toml"), "{err}");
+}
