@@ -699,6 +699,7 @@ pub fn sweep(
             jobs,
             exe,
             with_server.then_some(server_wait),
+            false,
             &mut |p| on_progress(with_server, p),
         )?;
         let (per_min, per_worker) = r.episodes_per_min();

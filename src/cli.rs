@@ -166,6 +166,10 @@ pub struct EvalSelection {
     /// The model plans in bf16 (model only; part of the settings).
     #[arg(long)]
     bf16: bool,
+    /// libtorch's intra-op threads in each worker (and in a planner server). Part of the
+    /// settings: each count gives its own bits.
+    #[arg(long, default_value_t = 1)]
+    threads: usize,
 }
 
 #[derive(Debug, Args)]
@@ -187,6 +191,11 @@ pub struct EvalArgs {
     planner_server: bool,
     #[command(flatten)]
     server: ServerArgs,
+    /// Start over: delete what an earlier evaluation left in --out (eval.json, its records,
+    /// traces, crash bundles and summaries) before running. Without it, an --out whose
+    /// settings or inputs differ from these is refused.
+    #[arg(long)]
+    restart: bool,
     /// Internal: run as worker I of --jobs (started by the coordinator).
     #[arg(long, hide = true)]
     worker: Option<usize>,
@@ -1580,7 +1589,7 @@ fn run_episode(args: RunArgs) -> Result<()> {
         if let Some(e) = l.error() {
             save_error.get_or_insert(format!(
                 "logging failed part-way: {}",
-                crate::fsutil::one_line(&e)
+                crate::fsutil::one_line(e)
             ));
         }
     }
@@ -1594,6 +1603,7 @@ fn run_episode(args: RunArgs) -> Result<()> {
         let v = serde_json::json!({
             "summary": &summary,
             "metrics": m,
+            "torch_threads": tch::get_num_threads(),
             "route": {
                 "id": &ic.route,
                 "entry": spec.map(|r| r.entry.as_str()),
@@ -2799,6 +2809,9 @@ fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eval::EvalSett
             crate::eval::EvalDriver::Expert => crate::eval::PlanDevice::Cpu,
         },
         bf16: a.bf16 && a.driver == crate::eval::EvalDriver::Model,
+        torch_threads: a.threads,
+        inputs: Default::default(),
+        flowsim_version: String::new(),
     };
     Ok(settings)
 }
@@ -2831,7 +2844,12 @@ fn eval(a: EvalArgs) -> Result<()> {
         true => Some(a.server.wait()?),
         false => None,
     };
+    if a.sel.threads == 0 {
+        bail!("--threads 0: give 1 or more");
+    }
     let settings = eval_settings(&root, &a.sel)?;
+    // A planner server plans in this process, on the settings' threads.
+    tch::set_num_threads(a.sel.threads as i32);
     let shard = settings.shard;
     let exe = std::env::current_exe().context("locating this binary")?;
     let bar = progress(0, "eval");
@@ -2849,6 +2867,7 @@ fn eval(a: EvalArgs) -> Result<()> {
         a.jobs,
         &exe,
         server_wait,
+        a.restart,
         &mut |p| {
             bar.set_length(p.total as u64);
             bar.set_position(p.done as u64);

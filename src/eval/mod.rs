@@ -186,6 +186,91 @@ pub struct EvalSettings {
     /// The model plans in bf16 (model only).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub bf16: bool,
+    /// libtorch's intra-op threads in each worker: another count gives other bits.
+    #[serde(default = "one_thread")]
+    pub torch_threads: usize,
+    /// Every file an episode reads, by its path (relative to the project where it lies there),
+    /// with its SHA-256: each scenario's TOML, net and OSM extract, the dynamics model, the
+    /// planner's config. Filled in by [`eval`]; a rerun after any of them changed refuses to mix.
+    #[serde(default)]
+    pub inputs: BTreeMap<String, String>,
+    /// The binary that ran it.
+    #[serde(default)]
+    pub flowsim_version: String,
+}
+
+fn one_thread() -> usize {
+    1
+}
+
+/// What the settings of `root`'s evaluation of `scenarios` read, by path: see
+/// [`EvalSettings::inputs`].
+fn input_digests(
+    root: &Path,
+    settings: &EvalSettings,
+    scenarios: &[Scenario],
+) -> Result<BTreeMap<String, String>, EvalError> {
+    let mut files: Vec<PathBuf> = Vec::new();
+    let default_osm = root.join("osm").join("parma.osm");
+    for s in scenarios {
+        files.push(root.join("scenarios").join(format!("{}.toml", s.name)));
+        files.push(s.net_path(root));
+        files.push(s.osm_path(root, &default_osm));
+    }
+    if settings.vehicle == crate::vehicle::VehicleKind::Learned {
+        files.push(settings.dynamics.join("config.json"));
+        files.push(settings.dynamics.join("model.safetensors"));
+    }
+    if let Some(m) = &settings.model {
+        files.push(m.join("config.json"));
+    }
+    let mut out = BTreeMap::new();
+    for f in files {
+        let name = f.strip_prefix(root).unwrap_or(&f).display().to_string();
+        if out.contains_key(&name) {
+            continue;
+        }
+        // A scenario whose net was never built says so when its episode runs.
+        let digest = match std::fs::read(&f) {
+            Ok(bytes) => crate::fsutil::sha256_hex(&bytes),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => "missing".to_owned(),
+            Err(e) => return Err(io(&f)(e)),
+        };
+        out.insert(name, digest);
+    }
+    Ok(out)
+}
+
+/// Why `old` settings (on disk) and `new` ones differ, naming the input or setting that changed.
+fn settings_change(old: &EvalSettings, new: &EvalSettings) -> String {
+    for (k, v) in &new.inputs {
+        match old.inputs.get(k) {
+            Some(o) if o != v => {
+                return format!("{k} changed since (SHA-256 {o:.12} then, {v:.12} now)");
+            }
+            None if !old.inputs.is_empty() => return format!("{k} was not an input then"),
+            _ => {}
+        }
+    }
+    if let Some(k) = old.inputs.keys().find(|k| !new.inputs.contains_key(*k)) {
+        return format!("{k} is no longer an input");
+    }
+    if old.inputs.is_empty() {
+        return "it was made before eval.json recorded its inputs".to_owned();
+    }
+    if old.flowsim_version != new.flowsim_version {
+        return format!(
+            "flowsim {} made it, this is {}",
+            old.flowsim_version, new.flowsim_version
+        );
+    }
+    if old.torch_threads != new.torch_threads {
+        return format!(
+            "it ran on {} libtorch threads, this on {}",
+            old.torch_threads, new.torch_threads
+        );
+    }
+    "other settings".to_owned()
 }
 
 /// One configuration: the expert, or the model with one solver and NFE.
@@ -395,6 +480,9 @@ pub struct EpisodeRecord {
     pub trace_sha256: String,
     pub flowsim_version: String,
     pub model_sha256: Option<String>,
+    /// libtorch's intra-op threads of the process that ran it.
+    #[serde(default = "one_thread")]
+    pub torch_threads: usize,
 }
 
 /// What a worker reports per episode: that it starts it (`outcome` `None`), and how it ended.
@@ -453,6 +541,7 @@ fn run_item(
         trace_sha256,
         flowsim_version: env!("CARGO_PKG_VERSION").to_owned(),
         model_sha256,
+        torch_threads: tch::get_num_threads().max(1) as usize,
     }
 }
 
@@ -505,6 +594,8 @@ pub fn worker(
     crate::traffic::crash::set_scratch_dir(&crate::traffic::crash::worker_scratch_dir(out, worker));
     let settings = read_settings(out)?
         .ok_or_else(|| EvalError::Settings(format!("{}: no eval.json", out.display())))?;
+    // The process's thread pool is eval.json's, set before any model runs.
+    tch::set_num_threads(settings.torch_threads.max(1) as i32);
     let scenarios = settings.scenarios(root)?;
     let items = settings.items(&scenarios)?;
     let mut vehicle = crate::vehicle::by_kind(settings.vehicle, &settings.dynamics)
@@ -686,6 +777,7 @@ impl EvalReport {
 /// `summary.json`.
 /// With `planner_server` (how long a batch waits for stragglers), one planner server in this
 /// process plans for every worker ([`crate::planner::server`]): the same episodes, in batches.
+#[allow(clippy::too_many_arguments)]
 pub fn eval(
     root: &Path,
     out: &Path,
@@ -693,9 +785,14 @@ pub fn eval(
     jobs: usize,
     exe: &Path,
     planner_server: Option<std::time::Duration>,
+    restart: bool,
     on_progress: &mut dyn FnMut(Progress),
 ) -> Result<EvalReport, EvalError> {
     let scenarios = settings.scenarios(root)?;
+    let mut settings = settings.clone();
+    settings.inputs = input_digests(root, &settings, &scenarios)?;
+    settings.flowsim_version = env!("CARGO_PKG_VERSION").to_owned();
+    let settings = &settings;
     let configs = settings.configs()?;
     if settings.driver == EvalDriver::Model {
         let c = &configs[0];
@@ -705,11 +802,33 @@ pub fn eval(
     // One coordinator per folder; the settings check and the sweep run under its lock.
     let _lock =
         crate::fsutil::FolderLock::acquire(out).map_err(|e| EvalError::Settings(e.to_string()))?;
+    if restart {
+        for made in [
+            "eval.json",
+            "episodes",
+            "traces",
+            "crashes",
+            "summary.json",
+            "episodes.jsonl",
+            ".scratch",
+        ] {
+            let p = out.join(made);
+            let gone = match p.is_dir() {
+                true => std::fs::remove_dir_all(&p),
+                false => std::fs::remove_file(&p),
+            };
+            match gone {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(io(&p)(e)),
+                _ => {}
+            }
+        }
+    }
     match read_settings(out)? {
         Some(old) if &old != settings => {
             return Err(EvalError::Settings(format!(
-                "{} holds an evaluation with other settings ({}): use another --out",
+                "{} holds an evaluation that cannot be continued: {} ({}); use another --out, or --restart to start over",
                 out.display(),
+                settings_change(&old, settings),
                 EvalSettings::path(out).display()
             )));
         }
@@ -861,6 +980,7 @@ fn record_crash(
         trace_sha256: String::new(),
         flowsim_version: env!("CARGO_PKG_VERSION").to_owned(),
         model_sha256: settings.model_sha256.clone(),
+        torch_threads: settings.torch_threads,
     };
     let path = item.record_path(out);
     let json = serde_json::to_string(&rec).expect("record serializes");

@@ -158,10 +158,10 @@ fn a_net_cut_short_is_refused_by_the_parser_and_by_sumo_with_its_reason() {
     let rt = flowsim::runtime::Runtime::discover().expect("venv");
     let mut config = flowsim::traffic::SumoConfig::new(&path, 1);
     config.message_log = Some(dir.path().join("sumo.log"));
-    let err = flowsim::traffic::Sumo::start(&rt, &config)
-        .err()
-        .expect("SUMO refuses a net cut short")
-        .to_string();
+    let Err(err) = flowsim::traffic::Sumo::start(&rt, &config) else {
+        panic!("SUMO started on a net cut short");
+    };
+    let err = err.to_string();
     assert!(
         err.contains(&path.display().to_string()) && err.contains("SUMO said: Error:"),
         "{err}"
@@ -561,4 +561,78 @@ fn a_broken_scenario_file_stops_only_the_commands_that_need_it() {
     let err = String::from_utf8_lossy(&whole.stderr);
     assert!(!whole.status.success());
     assert!(err.contains("scenarios/broken.toml"), "{err}");
+}
+
+/// eval.json fingerprints every input (each scenario's TOML, net and extract, the dynamics
+/// model) and the thread count: a rerun after one changed names it and refuses to mix, and
+/// `--restart` starts over.
+#[test]
+fn a_rerun_after_an_input_changed_names_it_and_restart_starts_over() {
+    let project = common::scratch_project();
+    let p = project.path();
+    let toml = p.join("scenarios/parma_street_01.toml");
+    std::fs::copy(root().join("scenarios/parma_street_01.toml"), &toml).expect("scenario");
+    std::fs::create_dir_all(p.join("sumo_nets")).expect("nets");
+    std::fs::copy(
+        root().join("sumo_nets/parma_street_01.net.xml"),
+        p.join("sumo_nets/parma_street_01.net.xml"),
+    )
+    .expect("net");
+    std::os::unix::fs::symlink(root().join("osm"), p.join("osm")).expect("extract");
+    let out = p.join("e").display().to_string();
+    let eval = |extra: &[&str]| {
+        let mut args = vec![
+            "eval",
+            "--driver",
+            "expert",
+            "--scenario",
+            "parma_street_01",
+            "--shard",
+            "0/10",
+            "--jobs",
+            "1",
+            "--out",
+            &out,
+        ];
+        args.extend_from_slice(extra);
+        common::flowsim_in(p, &args)
+    };
+    let ok = |o: &std::process::Output| {
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    ok(&eval(&[]));
+    let settings: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(p.join("e/eval.json")).expect("eval.json"))
+            .expect("json");
+    for input in [
+        "scenarios/parma_street_01.toml",
+        "sumo_nets/parma_street_01.net.xml",
+        "osm/parma.osm",
+    ] {
+        assert!(settings["inputs"][input].is_string(), "{input}: {settings}");
+    }
+    assert_eq!(settings["torch_threads"].as_u64(), Some(1));
+    let record = std::fs::read_to_string(p.join("e/episodes.jsonl")).expect("records");
+    assert!(record.contains("\"torch_threads\":1"), "{record}");
+
+    let mut text = std::fs::read_to_string(&toml).expect("read");
+    text.push_str("\n# edited\n");
+    std::fs::write(&toml, text).expect("edit");
+    let refused = eval(&[]);
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(!refused.status.success());
+    assert!(
+        err.contains("scenarios/parma_street_01.toml changed since")
+            && err.contains("--restart")
+            && err.trim().lines().count() == 1,
+        "{err}"
+    );
+    ok(&eval(&["--restart"]));
+    let refused = eval(&["--threads", "2"]);
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(!refused.status.success());
+    assert!(
+        err.contains("it ran on 1 libtorch threads, this on 2"),
+        "{err}"
+    );
 }
