@@ -503,6 +503,9 @@ pub enum DynamicsCommand {
         /// Output folder [default: models/dynamics in the project root].
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Overwrite a trained model in --out (the shipped one, by default).
+        #[arg(long)]
+        replace: bool,
         /// Optimizer steps.
         #[arg(long, default_value_t = 24_000)]
         steps: usize,
@@ -2061,6 +2064,7 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
     match cmd {
         DynamicsCommand::Train {
             out,
+            replace,
             steps,
             sequences,
             seed,
@@ -2072,6 +2076,13 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
                 ..Default::default()
             };
             let out = in_project(out.as_deref(), "models/dynamics");
+            let _lock = crate::fsutil::FolderLock::acquire(&out)?;
+            if out.join("model.safetensors").is_file() && !replace {
+                bail!(
+                    "{} holds a trained dynamics model: choose another --out, or pass --replace to overwrite it",
+                    out.display()
+                );
+            }
             let bar = progress(steps, "train");
             let started = std::time::Instant::now();
             let cfg = learned::train(&opts, &out, |step, loss| {

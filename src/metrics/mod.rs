@@ -77,8 +77,10 @@ pub struct Comfort {
     pub comfortable: bool,
 }
 
-/// What an episode scored.
+/// What an episode scored. An episode that could not run (an error, a crash) scored nothing:
+/// its record keeps the outcome, the cause and the steps, and null for every metric.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(into = "MetricsRecord", from = "MetricsRecord")]
 pub struct EpisodeMetrics {
     pub outcome: OutcomeKind,
     /// The colliding agent, or the error's cause.
@@ -95,6 +97,71 @@ pub struct EpisodeMetrics {
     pub consistency_kappa: Pooled,
     pub comfort: Comfort,
     pub steps: u64,
+}
+
+impl EpisodeMetrics {
+    /// Whether the episode ran to an outcome of the drive (not an error or a crash): only
+    /// those have metrics, and only those enter the rates.
+    pub fn ran(&self) -> bool {
+        !matches!(self.outcome, OutcomeKind::Error | OutcomeKind::Crash)
+    }
+}
+
+/// [`EpisodeMetrics`] as a record holds them: null where the episode did not run.
+#[derive(Serialize, Deserialize)]
+struct MetricsRecord {
+    outcome: OutcomeKind,
+    cause: Option<String>,
+    collision: Option<bool>,
+    at_fault: Option<bool>,
+    dac_ok: Option<bool>,
+    route_progress: Option<f64>,
+    j_seq: Option<Pooled>,
+    j_exec: Option<Pooled>,
+    consistency_accel: Option<Pooled>,
+    consistency_kappa: Option<Pooled>,
+    comfort: Option<Comfort>,
+    steps: u64,
+}
+
+impl From<EpisodeMetrics> for MetricsRecord {
+    fn from(m: EpisodeMetrics) -> Self {
+        let ran = m.ran();
+        let kept = |v| ran.then_some(v);
+        MetricsRecord {
+            outcome: m.outcome,
+            cause: m.cause,
+            collision: ran.then_some(m.collision),
+            at_fault: m.at_fault.filter(|_| ran),
+            dac_ok: ran.then_some(m.dac_ok),
+            route_progress: ran.then_some(m.route_progress),
+            j_seq: kept(m.j_seq),
+            j_exec: kept(m.j_exec),
+            consistency_accel: kept(m.consistency_accel),
+            consistency_kappa: kept(m.consistency_kappa),
+            comfort: ran.then_some(m.comfort),
+            steps: m.steps,
+        }
+    }
+}
+
+impl From<MetricsRecord> for EpisodeMetrics {
+    fn from(r: MetricsRecord) -> Self {
+        EpisodeMetrics {
+            outcome: r.outcome,
+            cause: r.cause,
+            collision: r.collision.unwrap_or(false),
+            at_fault: r.at_fault,
+            dac_ok: r.dac_ok.unwrap_or(false),
+            route_progress: r.route_progress.unwrap_or(0.0),
+            j_seq: r.j_seq.unwrap_or_default(),
+            j_exec: r.j_exec.unwrap_or_default(),
+            consistency_accel: r.consistency_accel.unwrap_or_default(),
+            consistency_kappa: r.consistency_kappa.unwrap_or_default(),
+            comfort: r.comfort.unwrap_or_default(),
+            steps: r.steps,
+        }
+    }
 }
 
 /// Whether the ego caused a collision with `other`, from the states at contact. The rules
@@ -354,7 +421,15 @@ pub struct Summary {
 }
 
 impl Summary {
-    pub fn of(eps: &[EpisodeMetrics]) -> Summary {
+    /// The summary of `all` episodes: the error and crash shares are of them all; every other
+    /// rate and metric is of the episodes that ran ([`EpisodeMetrics::ran`]).
+    pub fn of(all: &[EpisodeMetrics]) -> Summary {
+        let n_all = all.len().max(1) as f64;
+        let failed = |f: &dyn Fn(&EpisodeMetrics) -> bool| {
+            all.iter().filter(|e| f(e)).count() as f64 / n_all
+        };
+        let eps: Vec<EpisodeMetrics> = all.iter().filter(|e| e.ran()).cloned().collect();
+        let eps = eps.as_slice();
         let n = eps.len().max(1) as f64;
         let share =
             |f: &dyn Fn(&EpisodeMetrics) -> bool| eps.iter().filter(|e| f(e)).count() as f64 / n;
@@ -376,14 +451,14 @@ impl Summary {
             .collect();
         let rate = |name: &str| intervals[name].share;
         Summary {
-            episodes: eps.len() as u64,
+            episodes: all.len() as u64,
             success: rate("success"),
             collision_rate: rate("CR"),
             at_fault_collision_rate: rate("at-fault CR"),
             out_of_route: rate("out of route"),
             timeout: rate("timeout"),
-            error: share(&|e| e.outcome == OutcomeKind::Error),
-            crash: share(&|e| e.outcome == OutcomeKind::Crash),
+            error: failed(&|e| e.outcome == OutcomeKind::Error),
+            crash: failed(&|e| e.outcome == OutcomeKind::Crash),
             dac: rate("DAC"),
             intervals,
             route_progress: eps.iter().map(|e| e.route_progress).sum::<f64>() / n,

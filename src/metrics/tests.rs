@@ -234,9 +234,8 @@ fn comfort_flags_a_hard_brake_and_passes_a_steady_cruise() {
     );
 }
 
-#[test]
-fn the_summary_pools_j_exec_over_all_steps_and_also_averages_per_episode() {
-    let ep = |sum: f64, count: u64, outcome: OutcomeKind| EpisodeMetrics {
+fn ep(sum: f64, count: u64, outcome: OutcomeKind) -> EpisodeMetrics {
+    EpisodeMetrics {
         outcome,
         cause: None,
         collision: outcome == OutcomeKind::Collision,
@@ -256,7 +255,11 @@ fn the_summary_pools_j_exec_over_all_steps_and_also_averages_per_episode() {
             ..Default::default()
         },
         steps: count,
-    };
+    }
+}
+
+#[test]
+fn the_summary_pools_j_exec_over_all_steps_and_also_averages_per_episode() {
     // 3 steps of mean 1 and 1 step of mean 5: pooled (3 + 5) / 4 = 2, per episode (1 + 5) / 2 = 3.
     let s = Summary::of(&[
         ep(3.0, 3, OutcomeKind::Success),
@@ -269,4 +272,46 @@ fn the_summary_pools_j_exec_over_all_steps_and_also_averages_per_episode() {
     assert_eq!(s.dac, 0.5);
     assert_eq!(s.route_progress, 0.75);
     assert_eq!(s.success, 0.5);
+}
+
+/// An episode that could not run has no metrics: null in its record (not true or 0), and left
+/// out of every rate but its own.
+#[test]
+fn an_error_has_null_metrics_and_stays_out_of_the_rates() {
+    let mut error = ep(0.0, 0, OutcomeKind::Error);
+    error.dac_ok = true;
+    error.cause = Some("NaN plan".to_owned());
+    let json = serde_json::to_value(&error).expect("serializes");
+    for k in [
+        "collision",
+        "at_fault",
+        "dac_ok",
+        "route_progress",
+        "j_seq",
+        "j_exec",
+        "consistency_accel",
+        "consistency_kappa",
+        "comfort",
+    ] {
+        assert!(json[k].is_null(), "{k}: {json}");
+    }
+    assert_eq!(json["cause"], "NaN plan");
+    let back: EpisodeMetrics = serde_json::from_value(json).expect("reads back");
+    assert_eq!(back.outcome, OutcomeKind::Error);
+    let ok = ep(3.0, 3, OutcomeKind::Success);
+    assert_eq!(
+        serde_json::from_value::<EpisodeMetrics>(serde_json::to_value(&ok).expect("ser"))
+            .expect("de"),
+        ok
+    );
+    let mut crash = ep(0.0, 0, OutcomeKind::Crash);
+    crash.comfort.comfortable = true;
+    let s = Summary::of(&[ok, error, crash, ep(5.0, 1, OutcomeKind::Collision)]);
+    assert_eq!(s.episodes, 4);
+    assert_eq!((s.error, s.crash), (0.25, 0.25));
+    assert_eq!((s.success, s.collision_rate), (0.5, 0.5));
+    assert_eq!(s.dac, 0.5);
+    assert_eq!(s.comfortable, 1.0);
+    assert_eq!(s.route_progress, 0.75);
+    assert_eq!(s.intervals["success"].n, 2);
 }

@@ -636,3 +636,35 @@ fn a_rerun_after_an_input_changed_names_it_and_restart_starts_over() {
         "{err}"
     );
 }
+
+#[test]
+fn dynamics_train_never_overwrites_a_trained_model_unasked() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    for f in ["config.json", "model.safetensors"] {
+        std::fs::copy(root().join("models/dynamics").join(f), tmp.path().join(f))
+            .expect("copy the shipped dynamics");
+    }
+    let before = std::fs::read(tmp.path().join("model.safetensors")).expect("weights");
+    let out = tmp.path().display().to_string();
+    let (code, err) = flowsim(&[
+        "dynamics",
+        "train",
+        "--out",
+        &out,
+        "--steps",
+        "1",
+        "--sequences",
+        "1",
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("holds a trained dynamics model")
+            && err.contains("--replace")
+            && err.trim().lines().count() == 1,
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read(tmp.path().join("model.safetensors")).expect("weights"),
+        before
+    );
+}
