@@ -1734,6 +1734,7 @@ fn bench(cmd: BenchCommand) -> Result<()> {
             threads: _,
             json,
         } => {
+            crate::training::check_batch_fits(preset, batch).map_err(anyhow::Error::msg)?;
             let b = crate::bench::train_step(preset, batch.max(1), steps.max(1))?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&b)?);
@@ -1875,6 +1876,7 @@ fn bench(cmd: BenchCommand) -> Result<()> {
             if sel.driver != crate::eval::EvalDriver::Model {
                 bail!("bench sweep: --driver model (the planner server serves the model)");
             }
+            crate::runtime::check_jobs(jobs).map_err(anyhow::Error::msg)?;
             let root = scenario::project_root();
             let wait = server.wait()?;
             let settings = eval_settings(&root, &sel)?;
@@ -2162,9 +2164,7 @@ fn collect(args: CollectArgs) -> Result<()> {
     } else {
         std::env::current_dir()?.join(&args.out)
     };
-    if args.jobs == 0 {
-        bail!("--jobs must be at least 1");
-    }
+    crate::runtime::check_jobs(args.jobs).map_err(anyhow::Error::msg)?;
     if let Some(w) = args.worker {
         return Ok(c::worker_main(
             &rt,
@@ -2858,6 +2858,7 @@ fn eval(a: EvalArgs) -> Result<()> {
     if a.sel.threads == 0 {
         bail!("--threads 0: give 1 or more");
     }
+    crate::runtime::check_jobs(a.jobs).map_err(anyhow::Error::msg)?;
     let settings = eval_settings(&root, &a.sel)?;
     // A planner server plans in this process, on the settings' threads.
     tch::set_num_threads(a.sel.threads as i32);

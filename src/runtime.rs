@@ -131,6 +131,45 @@ pub fn peak_rss_mib() -> f64 {
         .map_or(0.0, |kb| kb / 1024.0)
 }
 
+/// This host's memory (MemTotal), bytes; `None` where /proc/meminfo does not say.
+pub fn mem_total_bytes() -> Option<u64> {
+    std::fs::read_to_string("/proc/meminfo").ok().and_then(|s| {
+        s.lines()
+            .find(|l| l.starts_with("MemTotal:"))
+            .and_then(|l| l.split_whitespace().nth(1))
+            .and_then(|kb| kb.parse::<u64>().ok())
+            .map(|kb| kb * 1024)
+    })
+}
+
+/// Refuses `flag value`, which would make this process hold `bytes`, when that is past this
+/// host's memory: before the allocation, by value, rather than an abort inside it.
+pub fn check_fits(flag: &str, value: u64, bytes: u64, what: &str) -> Result<(), String> {
+    match mem_total_bytes() {
+        Some(total) if bytes > total => Err(format!(
+            "{flag} {value}: {what} alone would take {:.1} GiB, past this host's {:.1} GiB of memory",
+            bytes as f64 / (1u64 << 30) as f64,
+            total as f64 / (1u64 << 30) as f64
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// The most worker processes a command starts: far past any host's cores, and short of what
+/// would exhaust its process table.
+pub const MAX_JOBS: usize = 1024;
+
+/// Refuses `--jobs` past [`MAX_JOBS`] or of 0.
+pub fn check_jobs(jobs: usize) -> Result<(), String> {
+    match jobs {
+        0 => Err("--jobs 0: give 1 or more".to_owned()),
+        j if j > MAX_JOBS => Err(format!(
+            "--jobs {j}: past the bound of {MAX_JOBS} worker processes"
+        )),
+        _ => Ok(()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

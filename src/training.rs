@@ -71,6 +71,19 @@ pub enum TrainEvent {
     Step(Progress),
 }
 
+/// Refuses a `--batch` of `preset` whose input rasters alone (f32, the batch in use and the one
+/// being filled) would not fit in this host's memory.
+pub fn check_batch_fits(preset: crate::model::ModelPreset, batch: usize) -> Result<(), String> {
+    let px = crate::model::ModelConfig::preset(preset).raster_px as u64;
+    let raster_bytes = crate::bev::CHANNELS as u64 * px * px * 4;
+    crate::runtime::check_fits(
+        "--batch",
+        batch as u64,
+        (batch as u64).saturating_mul(2 * raster_bytes),
+        "its rasters",
+    )
+}
+
 pub fn train(
     root: &Path,
     o: &TrainOptions,
@@ -83,6 +96,14 @@ pub fn train(
     }
     if o.batch == 0 {
         bail!("--batch 0: a batch needs at least one sample");
+    }
+    check_batch_fits(o.preset, o.batch).map_err(anyhow::Error::msg)?;
+    if o.workers > crate::runtime::MAX_JOBS {
+        bail!(
+            "--workers {}: past the bound of {} loader threads",
+            o.workers,
+            crate::runtime::MAX_JOBS
+        );
     }
     // One run per folder: a second `train` on it is refused while this one runs.
     let _lock = crate::fsutil::FolderLock::acquire(&o.out)?;

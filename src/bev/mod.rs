@@ -93,6 +93,7 @@ impl RasterSpec {
 }
 
 pub const CHANNELS: usize = 4;
+
 pub const CH_OBSTACLES: usize = 0;
 pub const CH_DRIVABLE: usize = 1;
 pub const CH_ROUTE: usize = 2;

@@ -668,3 +668,54 @@ fn dynamics_train_never_overwrites_a_trained_model_unasked() {
         before
     );
 }
+
+/// Numeric flags that size an allocation or a process count are refused by value before it.
+#[test]
+fn flags_that_size_allocations_are_bounded_before_the_allocation() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = |n: &str| tmp.path().join(n).display().to_string();
+    let (code, err) = flowsim(&[
+        "train",
+        "--data",
+        "/nonexistent/data",
+        "--preset",
+        "paper",
+        "--batch",
+        "1000000",
+        "--steps",
+        "1",
+        "--out",
+        &out("t"),
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("--batch 1000000: its rasters alone would take") && err.contains("of memory"),
+        "{err}"
+    );
+    let (code, err) = flowsim(&[
+        "collect",
+        "--jobs",
+        "100000",
+        "--episodes",
+        "1",
+        "--out",
+        &out("c"),
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("--jobs 100000: past the bound of 1024"),
+        "{err}"
+    );
+    let (code, err) = flowsim(&[
+        "eval",
+        "--driver",
+        "expert",
+        "--jobs",
+        "5000",
+        "--out",
+        &out("e"),
+    ]);
+    assert_ne!(code, 0);
+    assert!(err.contains("--jobs 5000: past the bound of 1024"), "{err}");
+    assert!(!tmp.path().join("c").exists() && !tmp.path().join("e").exists());
+}
