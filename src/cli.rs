@@ -97,9 +97,13 @@ pub enum Command {
         /// compares with a screening run on the same initial conditions.
         #[arg(long, value_parser = crate::eval::sample::parse_sample)]
         sample: Option<usize>,
-        /// Also write the report files and PNG plots here.
+        /// Also write the report files and PNG plots here. A folder that holds a report of
+        /// other evaluations is refused unless --replace.
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Overwrite a report of other evaluations in --out.
+        #[arg(long)]
+        replace: bool,
         /// Print the report as one JSON document on stdout instead of Markdown.
         #[arg(long)]
         json: bool,
@@ -986,8 +990,9 @@ pub fn main() -> ExitCode {
             dirs,
             sample,
             out,
+            replace,
             json,
-        } => report(&dirs, sample, out.as_deref(), json),
+        } => report(&dirs, sample, out.as_deref(), replace, json),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -2966,11 +2971,28 @@ fn report(
     dirs: &[crate::report::Input],
     sample: Option<usize>,
     out: Option<&Path>,
+    replace: bool,
     json: bool,
 ) -> Result<()> {
     let root = scenario::project_root();
     let r = crate::report::read_inputs(dirs, sample.map(|k| (root.as_path(), k)))?;
     if let Some(dir) = out {
+        let _lock = crate::fsutil::FolderLock::acquire(dir)?;
+        // A report of the same evaluations is this command's to renew; another's is not.
+        let earlier = dir.join("report.json");
+        if earlier.is_file() && !replace {
+            let dirs_then = std::fs::read_to_string(&earlier)
+                .ok()
+                .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+                .map(|v| v["dirs"].clone());
+            if dirs_then != Some(serde_json::to_value(&r.dirs)?) {
+                bail!(
+                    "{} holds a report of other evaluations ({}): choose another --out, or pass --replace to overwrite it",
+                    dir.display(),
+                    dirs_then.map_or_else(|| "unreadable".to_owned(), |d| d.to_string())
+                );
+            }
+        }
         let plots = r
             .write(dir)
             .with_context(|| format!("writing the report into {}", dir.display()))?;

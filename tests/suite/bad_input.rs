@@ -719,3 +719,83 @@ fn flags_that_size_allocations_are_bounded_before_the_allocation() {
     assert!(err.contains("--jobs 5000: past the bound of 1024"), "{err}");
     assert!(!tmp.path().join("c").exists() && !tmp.path().join("e").exists());
 }
+
+/// `report --out` renews its own report of the same evaluations, and refuses to overwrite a
+/// report of others unless --replace.
+#[test]
+fn report_never_overwrites_a_report_of_other_evaluations_unasked() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().display().to_string();
+    let report = |args: &[&str]| {
+        let mut a = vec!["report"];
+        a.extend_from_slice(args);
+        a.extend_from_slice(&["--out", &out]);
+        flowsim(&a)
+    };
+    assert_eq!(report(&["results/eval/expert"]).0, 0);
+    assert_eq!(report(&["results/eval/expert"]).0, 0, "its own report");
+    let before = std::fs::read(tmp.path().join("report.json")).expect("report.json");
+    let (code, err) = report(&["results/eval/flow_small"]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("holds a report of other evaluations") && err.contains("--replace"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read(tmp.path().join("report.json")).expect("report.json"),
+        before
+    );
+    assert_eq!(report(&["results/eval/flow_small", "--replace"]).0, 0);
+}
+
+/// `collect` continues only its own collection: another's folder is refused before any attempt.
+#[test]
+fn collect_refuses_a_folder_collected_with_other_settings() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let first = Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args([
+            "collect",
+            "--episodes",
+            "1",
+            "--jobs",
+            "1",
+            "--category",
+            "street",
+            "--seed",
+            "3",
+            "--out",
+        ])
+        .arg(tmp.path())
+        .current_dir(root())
+        .output()
+        .expect("flowsim collect");
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let manifest = std::fs::read(tmp.path().join("manifest.json")).expect("manifest");
+    let out = tmp.path().display().to_string();
+    let (code, err) = flowsim(&[
+        "collect",
+        "--episodes",
+        "1",
+        "--jobs",
+        "1",
+        "--category",
+        "street",
+        "--seed",
+        "4",
+        "--out",
+        &out,
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("was collected with other settings") && err.contains("a new --out"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read(tmp.path().join("manifest.json")).expect("manifest"),
+        manifest
+    );
+}
