@@ -1330,7 +1330,7 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                     eprintln!(
                         "{:<22} {:<4} {:<11} {:>3} routes  {}",
                         r.name,
-                        if r.split == Split::Id { "id" } else { "ood" },
+                        r.split.as_str(),
                         r.category.as_str(),
                         r.routes,
                         r.description
@@ -1382,7 +1382,7 @@ fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                 "{}: {} ({}{}), {} vehicle lanes, {} junctions, {} traffic lights, {} roundabouts, net {:.0} m x {:.0} m",
                 s.name,
                 s.category.as_str(),
-                if s.split == Split::Id { "id" } else { "ood" },
+                s.split.as_str(),
                 if out.category_guessed {
                     ", category guessed"
                 } else {

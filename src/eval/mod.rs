@@ -720,7 +720,12 @@ fn build_instant_driver(
             }
             Box::new(planner)
         }
-        _ => Box::new(crate::planner::Expert::default()),
+        (EvalDriver::Model, solver, nfe) => {
+            return Err(EvalError::Settings(format!(
+                "--driver model needs a solver and an NFE (got {solver:?} and {nfe:?})"
+            )));
+        }
+        (EvalDriver::Expert, _, _) => Box::new(crate::planner::Expert::default()),
     })
 }
 

@@ -107,8 +107,11 @@ impl EpisodeMetrics {
     }
 }
 
-/// [`EpisodeMetrics`] as a record holds them: null where the episode did not run.
+/// [`EpisodeMetrics`] as a record holds them: null where the episode did not run. Every metric
+/// reads as absent where a record lacks it, so a metric added later leaves the committed
+/// `episodes.jsonl` files readable.
 #[derive(Serialize, Deserialize)]
+#[serde(default)]
 struct MetricsRecord {
     outcome: OutcomeKind,
     cause: Option<String>,
@@ -122,6 +125,26 @@ struct MetricsRecord {
     consistency_kappa: Option<Pooled>,
     comfort: Option<Comfort>,
     steps: u64,
+}
+
+impl Default for MetricsRecord {
+    fn default() -> Self {
+        EpisodeMetrics {
+            outcome: OutcomeKind::Error,
+            cause: None,
+            collision: false,
+            at_fault: None,
+            dac_ok: false,
+            route_progress: 0.0,
+            j_seq: Pooled::default(),
+            j_exec: Pooled::default(),
+            consistency_accel: Pooled::default(),
+            consistency_kappa: Pooled::default(),
+            comfort: Comfort::default(),
+            steps: 0,
+        }
+        .into()
+    }
 }
 
 impl From<EpisodeMetrics> for MetricsRecord {

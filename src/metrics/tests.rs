@@ -315,3 +315,13 @@ fn an_error_has_null_metrics_and_stays_out_of_the_rates() {
     assert_eq!(s.route_progress, 0.75);
     assert_eq!(s.intervals["success"].n, 2);
 }
+
+/// A record written before a metric existed still reads: the metric is absent, not an error.
+#[test]
+fn a_record_without_a_later_metric_still_reads() {
+    let mut json = serde_json::to_value(ep(3.0, 3, OutcomeKind::Success)).expect("ser");
+    json.as_object_mut().expect("object").remove("comfort");
+    let back: EpisodeMetrics = serde_json::from_value(json).expect("reads without comfort");
+    assert_eq!(back.comfort, Comfort::default());
+    assert_eq!(back.j_exec, Pooled { sum: 3.0, count: 3 });
+}
