@@ -2860,13 +2860,8 @@ fn eval(a: EvalArgs) -> Result<()> {
         true => Some(a.server.wait()?),
         false => None,
     };
-    if a.sel.threads == 0 {
-        bail!("--threads 0: give 1 or more");
-    }
     crate::runtime::check_jobs(a.jobs).map_err(anyhow::Error::msg)?;
     let settings = eval_settings(&root, &a.sel)?;
-    // A planner server plans in this process, on the settings' threads.
-    tch::set_num_threads(a.sel.threads as i32);
     let shard = settings.shard;
     let exe = std::env::current_exe().context("locating this binary")?;
     let bar = progress(0, "eval");
@@ -2985,7 +2980,20 @@ fn report(
                 .ok()
                 .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
                 .map(|v| v["dirs"].clone());
-            if dirs_then != Some(serde_json::to_value(&r.dirs)?) {
+            let canonical = |d: &serde_json::Value| -> Vec<PathBuf> {
+                d.as_array()
+                    .into_iter()
+                    .flatten()
+                    .filter_map(|p| p.as_str())
+                    .map(|p| std::fs::canonicalize(p).unwrap_or_else(|_| PathBuf::from(p)))
+                    .collect()
+            };
+            let now: Vec<PathBuf> = r
+                .dirs
+                .iter()
+                .map(|p| std::fs::canonicalize(p).unwrap_or_else(|_| p.clone()))
+                .collect();
+            if dirs_then.as_ref().map(canonical) != Some(now) {
                 bail!(
                     "{} holds a report of other evaluations ({}): choose another --out, or pass --replace to overwrite it",
                     dir.display(),

@@ -87,6 +87,20 @@ impl FolderLock {
             .map_err(|e| with_path(&path, e))?;
         match file.try_lock() {
             Ok(()) => {}
+            // File systems without flock (some NFS and Lustre mounts): one writer is then the
+            // user's to keep, and nothing else stops.
+            Err(std::fs::TryLockError::Error(e))
+                if matches!(
+                    e.raw_os_error(),
+                    Some(libc::ENOLCK) | Some(libc::EOPNOTSUPP) | Some(libc::ENOSYS)
+                ) =>
+            {
+                eprintln!(
+                    "flowsim: warning: {} cannot be locked on this file system ({e}); run one writer at a time there",
+                    path.display()
+                );
+                return Ok(Self { _file: file });
+            }
             Err(std::fs::TryLockError::WouldBlock) => {
                 let holder = std::fs::read_to_string(&path).unwrap_or_default();
                 let holder = holder.trim();
@@ -130,7 +144,8 @@ pub fn remove_temporaries(dir: &Path) {
     for e in entries {
         let p = e.path();
         match e.file_type() {
-            Ok(t) if t.is_dir() => remove_temporaries(&p),
+            // A folder with a lock of its own is another writer's (a shard's eval).
+            Ok(t) if t.is_dir() && !p.join(LOCK_FILE).exists() => remove_temporaries(&p),
             Ok(t) if t.is_file() && is_temporary(&p) => {
                 let _ = std::fs::remove_file(&p);
             }

@@ -177,11 +177,14 @@ pub fn read_inputs(
                 continue;
             }
             // Shards and samples of one evaluation are parts of one whole.
-            let same_but_part = EvalSettings {
-                shard: s.shard,
-                sample: s.sample,
-                ..other.clone()
-            } == s;
+            let same_but_part = crate::eval::same_settings(
+                &EvalSettings {
+                    shard: s.shard,
+                    sample: s.sample,
+                    ..other.clone()
+                },
+                &s,
+            );
             let configs_overlap = other
                 .configs()
                 .ok()
@@ -276,6 +279,8 @@ fn paired(
         let shared: Vec<(&EpisodeRecord, &EpisodeRecord)> = base
             .iter()
             .filter_map(|(k, a)| cand.get(k).map(|b| (*a, *b)))
+            // Rates are of the episodes that ran: a pair is compared where both did.
+            .filter(|(a, b)| a.metrics.ran() && b.metrics.ran())
             .collect();
         for split in ["id", "ood", "all"] {
             let pairs: Vec<_> = shared
@@ -309,14 +314,28 @@ fn paired(
 
 /// The outcome shares of `outcomes_<configuration>.png`, bottom to top, with their colours.
 type OutcomeLayer = (&'static str, fn(&Summary) -> f64, [u8; 3]);
+/// Each outcome's share of all episodes: the drive's outcomes are shares of the episodes that
+/// ran, scaled by the share that ran, so the stack sums to 100%.
 const OUTCOME_LAYERS: [OutcomeLayer; 6] = [
-    ("success", |s| s.success, [44, 160, 44]),
-    ("collision", |s| s.collision_rate, [214, 39, 40]),
-    ("out of route", |s| s.out_of_route, [255, 127, 14]),
-    ("timeout", |s| s.timeout, [148, 103, 189]),
+    ("success", |s| s.success * ran_share(s), [44, 160, 44]),
+    (
+        "collision",
+        |s| s.collision_rate * ran_share(s),
+        [214, 39, 40],
+    ),
+    (
+        "out of route",
+        |s| s.out_of_route * ran_share(s),
+        [255, 127, 14],
+    ),
+    ("timeout", |s| s.timeout * ran_share(s), [148, 103, 189]),
     ("error", |s| s.error, [127, 127, 127]),
     ("crash", |s| s.crash, [23, 23, 23]),
 ];
+
+fn ran_share(s: &Summary) -> f64 {
+    1.0 - s.error - s.crash
+}
 
 fn pct(v: f64) -> String {
     format!("{:.2}", 100.0 * v)

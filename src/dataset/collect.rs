@@ -183,6 +183,9 @@ pub enum WorkerLine {
     /// Before an attempt runs: should SUMO kill this process, the coordinator knows which
     /// attempt it was.
     Starting { attempt: u64, scenario: String },
+    /// After the attempt ended (written with its shard later): a death after it is no crash of
+    /// that attempt.
+    Finished { attempt: u64 },
     /// After each shard the worker writes.
     Shard(WorkerReport),
 }
@@ -423,6 +426,9 @@ pub fn worker(
                 outcome,
                 frames,
             });
+            if !say(report, &WorkerLine::Finished { attempt: k }) {
+                return Ok(());
+            }
             if outcome == OutcomeKind::Success {
                 let info = EpisodeInfo {
                     attempt: k,
@@ -717,6 +723,13 @@ fn run_until(
                         running.borrow_mut()[worker] = Some((attempt, scenario));
                         return Ok(false);
                     }
+                    WorkerLine::Finished { attempt } => {
+                        let mut r = running.borrow_mut();
+                        if r[worker].as_ref().is_some_and(|(a, _)| *a == attempt) {
+                            r[worker] = None;
+                        }
+                        return Ok(false);
+                    }
                     WorkerLine::Shard(r) => r,
                 };
                 let (done, progress, on_progress) = &mut *state.borrow_mut();
@@ -741,6 +754,10 @@ fn run_until(
                     return Ok(crate::pool::AfterCrash::Fail);
                 };
                 let (done, progress, on_progress) = &mut *state.borrow_mut();
+                if done.contains_key(&attempt) {
+                    // On disk already: the process died after it, outside any attempt.
+                    return Ok(crate::pool::AfterCrash::Fail);
+                }
                 let cause = record_crash(out, worker, attempt, &scenario, signal, done)?;
                 progress
                     .crashes

@@ -241,8 +241,34 @@ fn input_digests(
     Ok(out)
 }
 
+/// `s` without what only records where it came from (its inputs' digests and the binary).
+fn without_provenance(s: &EvalSettings) -> EvalSettings {
+    EvalSettings {
+        inputs: BTreeMap::new(),
+        flowsim_version: String::new(),
+        ..s.clone()
+    }
+}
+
+/// Whether two settings evaluate the same thing: equal, or equal but for the provenance that
+/// one of them predates (an `eval.json` written before it recorded its inputs).
+pub fn same_settings(a: &EvalSettings, b: &EvalSettings) -> bool {
+    a == b
+        || ((a.inputs.is_empty() || b.inputs.is_empty())
+            && without_provenance(a) == without_provenance(b))
+}
+
 /// Why `old` settings (on disk) and `new` ones differ, naming the input or setting that changed.
 fn settings_change(old: &EvalSettings, new: &EvalSettings) -> String {
+    if old.torch_threads != new.torch_threads {
+        return format!(
+            "it ran on {} libtorch threads, this on {}",
+            old.torch_threads, new.torch_threads
+        );
+    }
+    if without_provenance(old) != without_provenance(new) {
+        return "other settings".to_owned();
+    }
     for (k, v) in &new.inputs {
         match old.inputs.get(k) {
             Some(o) if o != v => {
@@ -255,19 +281,10 @@ fn settings_change(old: &EvalSettings, new: &EvalSettings) -> String {
     if let Some(k) = old.inputs.keys().find(|k| !new.inputs.contains_key(*k)) {
         return format!("{k} is no longer an input");
     }
-    if old.inputs.is_empty() {
-        return "it was made before eval.json recorded its inputs".to_owned();
-    }
     if old.flowsim_version != new.flowsim_version {
         return format!(
             "flowsim {} made it, this is {}",
             old.flowsim_version, new.flowsim_version
-        );
-    }
-    if old.torch_threads != new.torch_threads {
-        return format!(
-            "it ran on {} libtorch threads, this on {}",
-            old.torch_threads, new.torch_threads
         );
     }
     "other settings".to_owned()
@@ -380,6 +397,7 @@ impl EvalSettings {
         } else {
             let mut named = Vec::new();
             for n in &self.scenarios {
+                crate::scenario::check_name(n).map_err(settings)?;
                 let (s, _) = Scenario::resolve_in(root, n).map_err(settings)?;
                 if !wanted(&s) {
                     return Err(EvalError::Settings(format!(
@@ -793,6 +811,13 @@ pub fn eval(
     restart: bool,
     on_progress: &mut dyn FnMut(Progress),
 ) -> Result<EvalReport, EvalError> {
+    if settings.torch_threads == 0 {
+        return Err(EvalError::Settings(
+            "--threads 0: give 1 or more".to_owned(),
+        ));
+    }
+    // A planner server plans in this process, on the settings' threads, as the workers do.
+    tch::set_num_threads(settings.torch_threads as i32);
     let scenarios = settings.scenarios(root)?;
     let mut settings = settings.clone();
     settings.inputs = input_digests(root, &settings, &scenarios)?;
@@ -829,6 +854,12 @@ pub fn eval(
         }
     }
     match read_settings(out)? {
+        // An eval.json from before the inputs were recorded is adopted: it gains them now.
+        Some(old) if old.inputs.is_empty() && same_settings(&old, settings) => {
+            let json = serde_json::to_string_pretty(settings).expect("settings serialize");
+            crate::fsutil::write_atomic(&EvalSettings::path(out), json.as_bytes())
+                .map_err(io(out))?;
+        }
         Some(old) if &old != settings => {
             return Err(EvalError::Settings(format!(
                 "{} holds an evaluation that cannot be continued: {} ({}); use another --out, or --restart to start over",
