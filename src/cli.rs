@@ -2082,6 +2082,13 @@ fn dynamics(cmd: DynamicsCommand) -> Result<()> {
                 optimizer_steps: steps,
                 ..Default::default()
             };
+            // The rollouts are held whole, and their training windows beside them (about 4
+            // copies), before the first step.
+            let bytes = (sequences as u64)
+                .saturating_mul(opts.steps_per_sequence as u64 + 1)
+                .saturating_mul(4 * std::mem::size_of::<learned::Sample>() as u64);
+            crate::runtime::check_fits("--sequences", sequences as u64, bytes, "its rollouts")
+                .map_err(anyhow::Error::msg)?;
             let out = in_project(out.as_deref(), "models/dynamics");
             let _lock = crate::fsutil::FolderLock::acquire(&out)?;
             if out.join("model.safetensors").is_file() && !replace {

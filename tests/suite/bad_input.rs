@@ -718,6 +718,20 @@ fn flags_that_size_allocations_are_bounded_before_the_allocation() {
     assert_ne!(code, 0);
     assert!(err.contains("--jobs 5000: past the bound of 1024"), "{err}");
     assert!(!tmp.path().join("c").exists() && !tmp.path().join("e").exists());
+    let (code, err) = flowsim(&[
+        "dynamics",
+        "train",
+        "--sequences",
+        "1000000000",
+        "--out",
+        &out("d"),
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("--sequences 1000000000: its rollouts alone would take"),
+        "{err}"
+    );
+    assert!(!tmp.path().join("d").exists());
 }
 
 /// `report --out` renews its own report of the same evaluations, and refuses to overwrite a
