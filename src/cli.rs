@@ -323,12 +323,7 @@ impl DeviceArg {
         Ok(match self {
             DeviceArg::Auto => crate::model::auto_device(),
             DeviceArg::Cpu => tch::Device::Cpu,
-            DeviceArg::Cuda => {
-                if !tch::Cuda::is_available() {
-                    bail!("--device cuda: libtorch finds no CUDA device (run `flowsim doctor`)");
-                }
-                tch::Device::Cuda(0)
-            }
+            DeviceArg::Cuda => crate::model::cuda_device().map_err(anyhow::Error::msg)?,
         })
     }
 }
@@ -2768,8 +2763,8 @@ fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eval::EvalSett
             .map_err(anyhow::Error::msg)?
             .unwrap_or(crate::eval::Shard::ALL),
     };
-    if a.device == crate::eval::PlanDevice::Cuda && !tch::Cuda::is_available() {
-        bail!("--device cuda: libtorch finds no CUDA device (run `flowsim doctor`)");
+    if a.device == crate::eval::PlanDevice::Cuda {
+        crate::model::cuda_device().map_err(anyhow::Error::msg)?;
     }
     // Every solver must divide every NFE before anything loads or runs.
     if a.driver == crate::eval::EvalDriver::Model {

@@ -659,10 +659,16 @@ pub fn prepare_inference(device: Device) {
 }
 
 pub fn auto_device() -> Device {
-    if tch::Cuda::is_available() {
-        Device::Cuda(0)
-    } else {
-        Device::Cpu
+    cuda_device().unwrap_or(Device::Cpu)
+}
+
+/// The first CUDA device, or the one-line refusal of `--device cuda` where libtorch finds none.
+pub fn cuda_device() -> Result<Device, String> {
+    match tch::Cuda::is_available() {
+        true => Ok(Device::Cuda(0)),
+        false => {
+            Err("--device cuda: libtorch finds no CUDA device (run `flowsim doctor`)".to_owned())
+        }
     }
 }
 
