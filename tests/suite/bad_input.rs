@@ -326,30 +326,6 @@ fn train_never_overwrites_a_trained_model_unasked() {
     );
 }
 
-/// An expert eval of parma_street_01's inits 0 and 5 (shard 0/5) in `out` with `jobs` workers.
-fn eval_cmd(out: &std::path::Path, jobs: &str) -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_flowsim"));
-    c.args([
-        "eval",
-        "--split",
-        "id",
-        "--scenario",
-        "parma_street_01",
-        "--driver",
-        "expert",
-        "--shard",
-        "0/5",
-        "--jobs",
-        jobs,
-        "--out",
-    ])
-    .arg(out)
-    .current_dir(root())
-    .stdout(std::process::Stdio::null())
-    .stderr(std::process::Stdio::piped());
-    c
-}
-
 /// The PIDs of the processes whose command line names `needle`.
 fn processes_naming(needle: &str) -> Vec<u32> {
     let mut pids = Vec::new();
@@ -394,7 +370,9 @@ fn workers_die_with_a_coordinator_killed_by_sigkill_and_write_nothing_after() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let out = tmp.path().join("e");
     let needle = format!("--worker 0 --jobs 2 --out {}", out.display());
-    let mut coordinator = eval_cmd(&out, "2").spawn().expect("flowsim eval");
+    let mut coordinator = common::street_eval(&out, "2")
+        .spawn()
+        .expect("flowsim eval");
     // Both workers are inside their first episode once each has written its replay script.
     let t0 = std::time::Instant::now();
     while !(0..2).all(|w| {
@@ -432,13 +410,17 @@ fn workers_die_with_a_coordinator_killed_by_sigkill_and_write_nothing_after() {
 fn a_second_writer_of_an_output_folder_is_refused_with_the_holders_pid() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let out = tmp.path().join("e");
-    let mut first = eval_cmd(&out, "1").spawn().expect("flowsim eval");
+    let mut first = common::street_eval(&out, "1")
+        .spawn()
+        .expect("flowsim eval");
     let t0 = std::time::Instant::now();
     while !out.join(".scratch/worker-0/commands.py").is_file() {
         assert!(t0.elapsed().as_secs() < 60, "the first eval never started");
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
-    let second = eval_cmd(&out, "1").output().expect("flowsim eval");
+    let second = common::street_eval(&out, "1")
+        .output()
+        .expect("flowsim eval");
     let err = String::from_utf8_lossy(&second.stderr);
     assert!(!second.status.success());
     assert!(
@@ -460,14 +442,16 @@ fn an_out_that_is_a_file_or_cannot_be_made_says_so() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let file = tmp.path().join("a-file");
     std::fs::write(&file, b"x").expect("write");
-    let o = eval_cmd(&file, "1").output().expect("flowsim eval");
+    let o = common::street_eval(&file, "1")
+        .output()
+        .expect("flowsim eval");
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success());
     assert!(
         err.contains(&format!("{} is a file, not a folder", file.display())),
         "{err}"
     );
-    let o = eval_cmd(std::path::Path::new("/proc/flowsim-x"), "1")
+    let o = common::street_eval(std::path::Path::new("/proc/flowsim-x"), "1")
         .output()
         .expect("flowsim eval");
     let err = String::from_utf8_lossy(&o.stderr);

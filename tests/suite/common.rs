@@ -285,3 +285,28 @@ pub fn flowsim_in(dir: &Path, args: &[&str]) -> std::process::Output {
         .output()
         .expect("flowsim runs")
 }
+
+/// An expert eval of parma_street_01's inits 0 and 5 (shard 0/5) in `out` with `jobs` workers,
+/// its stdout discarded and its stderr piped.
+pub fn street_eval(out: &Path, jobs: &str) -> std::process::Command {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_flowsim"));
+    c.args([
+        "eval",
+        "--split",
+        "id",
+        "--scenario",
+        "parma_street_01",
+        "--driver",
+        "expert",
+        "--shard",
+        "0/5",
+        "--jobs",
+        jobs,
+        "--out",
+    ])
+    .arg(out)
+    .current_dir(root())
+    .stdout(std::process::Stdio::null())
+    .stderr(std::process::Stdio::piped());
+    c
+}

@@ -33,23 +33,7 @@ fn a_worker_that_dies_inside_sumo_costs_one_episode_and_a_rerun_plays_it() {
     let out = tmp.path().join("e");
     let crash = format!("parma_street_01:{}:100", seed_of("parma_street_01", 0));
     let eval = |with_crash: bool| {
-        let mut c = Command::new(env!("CARGO_BIN_EXE_flowsim"));
-        c.args([
-            "eval",
-            "--split",
-            "id",
-            "--scenario",
-            "parma_street_01",
-            "--driver",
-            "expert",
-            "--shard",
-            "0/5",
-            "--jobs",
-            "1",
-            "--out",
-        ])
-        .arg(&out)
-        .current_dir(root());
+        let mut c = common::street_eval(&out, "1");
         if with_crash {
             c.env(TEST_CRASH_ENV, &crash);
         }
@@ -209,9 +193,7 @@ fn the_kingsway_junction_runs_to_an_outcome() {
         eprintln!("SKIPPED: {} is absent", dir.display());
         return;
     }
-    let project = tempfile::tempdir().expect("tempdir");
-    std::fs::create_dir_all(project.path().join("scenarios")).expect("scenarios/");
-    std::fs::write(project.path().join("Cargo.toml"), "").expect("marker");
+    let project = common::scratch_project();
     let osm = dir.join("kingsway_junction.osm").display().to_string();
     let new = common::flowsim_in(
         project.path(),
