@@ -2615,8 +2615,15 @@ fn model(cmd: ModelCommand) -> Result<()> {
                     leader_speed_mps: leader_speed,
                 },
             )?;
+            let gains = crate::planner::flow::probe_gains(&rows);
             if json {
-                println!("{}", serde_json::to_string_pretty(&rows)?);
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&serde_json::json!({
+                        "rows": rows,
+                        "gains": gains,
+                    }))?
+                );
             } else {
                 eprintln!(
                     "model probe {}: {name} {route}, mean of the first 10 controls",
@@ -2627,8 +2634,23 @@ fn model(cmd: ModelCommand) -> Result<()> {
                         format!("  leader {g:>5.1} m at {:>4.1} m/s", row.leader_speed_mps)
                     });
                     eprintln!(
-                        "  s {:>6.1} m  v {:>4.1} m/s  offset {:>+5.1} m{leader}: kappa {:>+8.4} 1/m  a {:>+6.2} m/s^2",
-                        row.s_m, row.speed_mps, row.offset_m, row.kappa_per_m, row.accel_mps2
+                        "  s {:>6.1} m  v {:>4.1} m/s  offset {:>+6.2} m{leader}: kappa {:>+8.4} 1/m (route {:>+8.4}, correction {:>+8.4})  a {:>+6.2} m/s^2",
+                        row.s_m,
+                        row.speed_mps,
+                        row.offset_m,
+                        row.kappa_per_m,
+                        row.route_kappa_per_m,
+                        row.kappa_per_m - row.route_kappa_per_m,
+                        row.accel_mps2
+                    );
+                }
+                for g in &gains {
+                    let leader = g
+                        .leader_gap_m
+                        .map_or(String::new(), |gap| format!("  leader {gap:>5.1} m"));
+                    eprintln!(
+                        "  gain at s {:>6.1} m  v {:>4.1} m/s{leader}: {:>+8.4} 1/m per m of offset (r^2 {:.2})",
+                        g.s_m, g.speed_mps, g.gain_per_m2, g.r2
                     );
                 }
             }

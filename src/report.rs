@@ -395,6 +395,18 @@ fn rows(cols: &[(String, &Summary)], ci: bool) -> Vec<(String, Vec<String>)> {
             "plan consistency, mean abs da".into(),
             m(&|s| opt(s.consistency_accel_mps2)),
         ),
+        (
+            "off-drivable steps (%)".into(),
+            m(&|s| s.off_drivable_steps.map_or("-".to_owned(), pct)),
+        ),
+        (
+            "overshoot per off step (m)".into(),
+            m(&|s| opt(s.overshoot_mean_m)),
+        ),
+        (
+            "worst overshoot, episodes off (m)".into(),
+            m(&|s| opt(s.overshoot_max_mean_m)),
+        ),
         ("episodes".into(), m(&|s| s.episodes.to_string())),
     ];
     if !ci {
@@ -454,17 +466,19 @@ impl Report {
                 "Restricted to the stratified sample of {k} initial conditions of each folder's selection (`--sample {k}`).\n"
             ));
         }
-        out.push_str("\n## By category\n\n| configuration | category | episodes | success (%) | CR (%) | at-fault CR (%) | DAC (%) | RP (%) |\n|---|---|---|---|---|---|---|---|\n");
+        out.push_str("\n## By category\n\n| configuration | category | episodes | success (%) | CR (%) | at-fault CR (%) | DAC (%) | RP (%) | off-drivable steps (%) | worst overshoot (m) |\n|---|---|---|---|---|---|---|---|---|---|\n");
         for (label, by) in &self.by_category {
             for (cat, s) in by {
                 out.push_str(&format!(
-                    "| {label} | {cat} | {} | {} | {} | {} | {} | {} |\n",
+                    "| {label} | {cat} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
                     s.episodes,
                     rate_cell(s, "success", true),
                     rate_cell(s, "CR", true),
                     rate_cell(s, "at-fault CR", true),
                     rate_cell(s, "DAC", true),
-                    pct(s.route_progress)
+                    pct(s.route_progress),
+                    s.off_drivable_steps.map_or("-".to_owned(), pct),
+                    opt(s.overshoot_max_mean_m)
                 ));
             }
         }
@@ -703,6 +717,7 @@ mod tests {
             consistency_kappa: Default::default(),
             comfort: Default::default(),
             steps: 10,
+            ..EpisodeMetrics::not_run(outcome, None)
         }
     }
 

@@ -565,20 +565,7 @@ fn run_item(
 
 /// The metrics of an episode that could not run.
 fn error_metrics(cause: String) -> EpisodeMetrics {
-    EpisodeMetrics {
-        outcome: crate::sim::OutcomeKind::Error,
-        cause: Some(cause),
-        collision: false,
-        at_fault: None,
-        dac_ok: false,
-        route_progress: 0.0,
-        j_seq: Default::default(),
-        j_exec: Default::default(),
-        consistency_accel: Default::default(),
-        consistency_kappa: Default::default(),
-        comfort: Default::default(),
-        steps: 0,
-    }
+    EpisodeMetrics::not_run(crate::sim::OutcomeKind::Error, Some(cause))
 }
 
 /// Which worker a process is, and where it plans.
@@ -1009,10 +996,7 @@ fn record_crash(
         init: item.init,
         seed: s.initial_conditions[item.init].seed,
         duration_secs: 0.0,
-        metrics: EpisodeMetrics {
-            outcome: crate::sim::OutcomeKind::Crash,
-            ..error_metrics(cause)
-        },
+        metrics: EpisodeMetrics::not_run(crate::sim::OutcomeKind::Crash, Some(cause)),
         trace_sha256: String::new(),
         flowsim_version: env!("CARGO_PKG_VERSION").to_owned(),
         model_sha256: settings.model_sha256.clone(),

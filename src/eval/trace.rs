@@ -1,7 +1,8 @@
 //! Per-step traces of an evaluated episode, as Parquet: with them anyone can recompute every
 //! metric. One row per step: `step`, `time_secs`, the ego's pose and speed after the step, the
 //! executed control, the whole predicted sequence (`plan_accel_mps2`, `plan_kappa_per_m`, 64
-//! each), `off_drivable`, `progress_m`, and the agents within [`NEARBY_M`] of the ego.
+//! each), `off_drivable` and `off_drivable_m` (how far the ego's farthest corner was beyond the
+//! nearest lane's edge, 0 on the drivable area), `progress_m`, and the agents within [`NEARBY_M`] of the ego.
 use std::path::Path;
 use std::sync::Arc;
 
@@ -30,6 +31,7 @@ struct Row {
     plan_accel: Vec<f32>,
     plan_kappa: Vec<f32>,
     off_drivable: bool,
+    off_drivable_m: f64,
     progress_m: f64,
     agents: Vec<Agent>,
 }
@@ -66,6 +68,7 @@ impl Observer for TraceRecorder {
                 .map(|c| c.kappa_per_m as f32)
                 .collect(),
             off_drivable: r.off_drivable.is_some(),
+            off_drivable_m: r.off_drivable.map_or(0.0, |o| o.beyond_lane_m.max(0.0)),
             progress_m: r.progress_m,
             agents: r
                 .traffic
@@ -136,6 +139,7 @@ impl TraceRecorder {
                     rows.iter().map(|r| r.off_drivable).collect::<Vec<_>>(),
                 )),
             ),
+            ("off_drivable_m", f64s(&|r| r.off_drivable_m)),
             ("progress_m", f64s(&|r| r.progress_m)),
             ("agents", Arc::new(agents)),
         ];

@@ -96,10 +96,36 @@ pub struct EpisodeMetrics {
     pub consistency_accel: Pooled,
     pub consistency_kappa: Pooled,
     pub comfort: Comfort,
+    /// How far the ego's farthest corner was beyond the nearest lane's edge, over the steps it
+    /// was off the drivable area (count: those steps), m.
+    pub overshoot_m: Pooled,
+    /// The worst step's overshoot (0 for an episode that stayed on the drivable area), m.
+    pub overshoot_max_m: f64,
     pub steps: u64,
 }
 
 impl EpisodeMetrics {
+    /// The metrics of an episode that did not run to an outcome of the drive (an error, a
+    /// crash): nothing scored.
+    pub fn not_run(outcome: OutcomeKind, cause: Option<String>) -> EpisodeMetrics {
+        EpisodeMetrics {
+            outcome,
+            cause,
+            collision: false,
+            at_fault: None,
+            dac_ok: false,
+            route_progress: 0.0,
+            j_seq: Pooled::default(),
+            j_exec: Pooled::default(),
+            consistency_accel: Pooled::default(),
+            consistency_kappa: Pooled::default(),
+            comfort: Comfort::default(),
+            overshoot_m: Pooled::default(),
+            overshoot_max_m: 0.0,
+            steps: 0,
+        }
+    }
+
     /// Whether the episode ran to an outcome of the drive (not an error or a crash): only
     /// those have metrics, and only those enter the rates.
     pub fn ran(&self) -> bool {
@@ -124,26 +150,14 @@ struct MetricsRecord {
     consistency_accel: Option<Pooled>,
     consistency_kappa: Option<Pooled>,
     comfort: Option<Comfort>,
+    overshoot_m: Option<Pooled>,
+    overshoot_max_m: Option<f64>,
     steps: u64,
 }
 
 impl Default for MetricsRecord {
     fn default() -> Self {
-        EpisodeMetrics {
-            outcome: OutcomeKind::Error,
-            cause: None,
-            collision: false,
-            at_fault: None,
-            dac_ok: false,
-            route_progress: 0.0,
-            j_seq: Pooled::default(),
-            j_exec: Pooled::default(),
-            consistency_accel: Pooled::default(),
-            consistency_kappa: Pooled::default(),
-            comfort: Comfort::default(),
-            steps: 0,
-        }
-        .into()
+        EpisodeMetrics::not_run(OutcomeKind::Error, None).into()
     }
 }
 
@@ -163,6 +177,8 @@ impl From<EpisodeMetrics> for MetricsRecord {
             consistency_accel: kept(m.consistency_accel),
             consistency_kappa: kept(m.consistency_kappa),
             comfort: ran.then_some(m.comfort),
+            overshoot_m: kept(m.overshoot_m),
+            overshoot_max_m: ran.then_some(m.overshoot_max_m),
             steps: m.steps,
         }
     }
@@ -182,6 +198,8 @@ impl From<MetricsRecord> for EpisodeMetrics {
             consistency_accel: r.consistency_accel.unwrap_or_default(),
             consistency_kappa: r.consistency_kappa.unwrap_or_default(),
             comfort: r.comfort.unwrap_or_default(),
+            overshoot_m: r.overshoot_m.unwrap_or_default(),
+            overshoot_max_m: r.overshoot_max_m.unwrap_or(0.0),
             steps: r.steps,
         }
     }
@@ -232,6 +250,8 @@ pub struct MetricsObserver {
     j_exec: Pooled,
     consistency_accel: Pooled,
     consistency_kappa: Pooled,
+    overshoot_m: Pooled,
+    overshoot_max_m: f64,
     last_control: Option<Control>,
     last_plan: Option<Vec<Control>>,
     /// The ego and the other agents at the last step: a collision's states.
@@ -281,6 +301,13 @@ impl Observer for MetricsObserver {
             self.first_off_drivable = Some(off);
         }
         self.dac_ok &= r.off_drivable.is_none();
+        if let Some(off) = r.off_drivable {
+            // A corner outside the lanes' union can still lie within a tolerated edge (in a
+            // junction's mouth): it counts as off, at 0 m.
+            let beyond_m = off.beyond_lane_m.max(0.0);
+            self.overshoot_m.add(beyond_m);
+            self.overshoot_max_m = self.overshoot_max_m.max(beyond_m);
+        }
         for w in r.plan.controls.windows(2) {
             self.j_seq
                 .add((w[1].accel_mps2 - w[0].accel_mps2).abs() * STEP_HZ);
@@ -340,6 +367,8 @@ impl Observer for MetricsObserver {
             consistency_accel: self.consistency_accel,
             consistency_kappa: self.consistency_kappa,
             comfort: comfort_of(&self.speeds, &self.headings),
+            overshoot_m: self.overshoot_m,
+            overshoot_max_m: self.overshoot_max_m,
             steps: self.steps,
         });
     }
@@ -441,6 +470,17 @@ pub struct Summary {
     pub comfortable: f64,
     pub consistency_accel_mps2: Option<f64>,
     pub consistency_kappa_per_m: Option<f64>,
+    /// The share of all steps that had a corner off the drivable area (absent from summaries
+    /// written before it, and from records without it).
+    #[serde(default)]
+    pub off_drivable_steps: Option<f64>,
+    /// How far beyond the lane edge, pooled over those steps, m.
+    #[serde(default)]
+    pub overshoot_mean_m: Option<f64>,
+    /// The mean of the episodes' worst overshoot, over the episodes that left the drivable
+    /// area, m.
+    #[serde(default)]
+    pub overshoot_max_mean_m: Option<f64>,
 }
 
 impl Summary {
@@ -464,6 +504,14 @@ impl Summary {
             p.mean()
         };
         let per_ep: Vec<f64> = eps.iter().filter_map(|e| e.j_exec.mean()).collect();
+        // Records written before the overshoot was kept read as 0 steps off: leave it absent.
+        let with_overshoot = eps.iter().all(|e| e.dac_ok || e.overshoot_m.count > 0);
+        let steps: u64 = eps.iter().map(|e| e.steps).sum();
+        let off: Vec<f64> = eps
+            .iter()
+            .filter(|e| !e.dac_ok)
+            .map(|e| e.overshoot_max_m)
+            .collect();
         // Each rate's share is its interval's: one count per rate.
         let intervals: BTreeMap<String, interval::Rate> = RATES
             .iter()
@@ -492,6 +540,12 @@ impl Summary {
             comfortable: share(&|e| e.comfort.comfortable),
             consistency_accel_mps2: pooled(&|e| e.consistency_accel),
             consistency_kappa_per_m: pooled(&|e| e.consistency_kappa),
+            off_drivable_steps: (with_overshoot && steps > 0).then(|| {
+                eps.iter().map(|e| e.overshoot_m.count).sum::<u64>() as f64 / steps as f64
+            }),
+            overshoot_mean_m: pooled(&|e| e.overshoot_m).filter(|_| with_overshoot),
+            overshoot_max_mean_m: (with_overshoot && !off.is_empty())
+                .then(|| off.iter().sum::<f64>() / off.len() as f64),
         }
     }
 }

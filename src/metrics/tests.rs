@@ -69,7 +69,7 @@ fn drive(
                 step: k,
                 x_m: e.x_m,
                 y_m: 1.0,
-                beyond_lane_m: 0.2,
+                beyond_lane_m: 0.1 * k as f64,
                 corner: "front_left",
                 ego_speed_mps: e.speed_mps,
                 ego_kappa_per_m: 0.0,
@@ -135,6 +135,7 @@ fn route_progress_runs_from_the_spawn_to_the_success_line_and_success_scores_one
     );
     m.on_end(&summary(Outcome::Success, 103.4));
     assert_eq!(m.first_off_drivable().map(|o| o.step), Some(2));
+    assert_eq!(m.result.as_ref().map(|r| r.overshoot_m.count), Some(1));
     let r = m.result.expect("result");
     assert_eq!(r.route_progress, 1.0);
     assert!(!r.dac_ok, "one corner off the road at step 2");
@@ -255,6 +256,7 @@ fn ep(sum: f64, count: u64, outcome: OutcomeKind) -> EpisodeMetrics {
             ..Default::default()
         },
         steps: count,
+        ..EpisodeMetrics::not_run(outcome, None)
     }
 }
 
@@ -324,4 +326,42 @@ fn a_record_without_a_later_metric_still_reads() {
     let back: EpisodeMetrics = serde_json::from_value(json).expect("reads without comfort");
     assert_eq!(back.comfort, Comfort::default());
     assert_eq!(back.j_exec, Pooled { sum: 3.0, count: 3 });
+}
+
+#[test]
+fn the_overshoot_is_kept_per_step_off_the_drivable_area_and_summed_over_episodes() {
+    // Off at steps 2 and 3 of 4, 0.2 and 0.3 m beyond the lane's edge.
+    let mut m = MetricsObserver::new(VehicleParams::mid_size_suv());
+    drive(
+        &mut m,
+        4,
+        |_| 0.0,
+        |_| vec![c(0.0); 64],
+        |k| 3.4 + k as f64,
+        &[2, 3],
+        vec![],
+    );
+    m.on_end(&summary(Outcome::Timeout, 100.0));
+    let off = m.result.expect("result");
+    assert_eq!(off.overshoot_m.count, 2);
+    assert!((off.overshoot_m.mean().expect("mean") - 0.25).abs() < 1e-12);
+    assert!((off.overshoot_max_m - 0.3).abs() < 1e-12);
+    let on = EpisodeMetrics {
+        dac_ok: true,
+        steps: 4,
+        ..EpisodeMetrics::not_run(OutcomeKind::Success, None)
+    };
+    let s = Summary::of(&[off.clone(), on.clone()]);
+    assert_eq!(s.off_drivable_steps, Some(2.0 / 8.0));
+    assert!((s.overshoot_mean_m.expect("mean") - 0.25).abs() < 1e-12);
+    assert!((s.overshoot_max_mean_m.expect("max") - 0.3).abs() < 1e-12);
+    // A record from before the overshoot was kept: off the area with no step counted.
+    let old = EpisodeMetrics {
+        overshoot_m: Pooled::default(),
+        overshoot_max_m: 0.0,
+        ..off
+    };
+    let s = Summary::of(&[old, on]);
+    assert_eq!(s.off_drivable_steps, None);
+    assert_eq!(s.overshoot_max_mean_m, None);
 }

@@ -195,8 +195,72 @@ pub struct ProbeRow {
     pub offset_m: f64,
     pub leader_gap_m: Option<f64>,
     pub leader_speed_mps: f64,
+    /// The route centreline's own curvature at `s_m` (over 2.5 m either side), so that the
+    /// plan's correction is `kappa_per_m - route_kappa_per_m`.
+    pub route_kappa_per_m: f64,
     pub kappa_per_m: f64,
     pub accel_mps2: f64,
+}
+
+/// How hard the plan steers back per metre of offset: the least-squares slope of the correction
+/// (`kappa_per_m - route_kappa_per_m`) against `offset_m` over rows that share their arc length,
+/// speed and leader, 1/m per m. A planner that sees its offset has a negative gain; one that
+/// cannot locate the lane edges has a gain near 0.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct ProbeGain {
+    pub s_m: f64,
+    pub speed_mps: f64,
+    pub leader_gap_m: Option<f64>,
+    pub route_kappa_per_m: f64,
+    pub gain_per_m2: f64,
+    /// How much of the correction's variance the line explains (1: all of it).
+    pub r2: f64,
+}
+
+/// One [`ProbeGain`] per group of rows with the same arc length, speed and leader, in the rows'
+/// order; groups of fewer than two distinct offsets are left out.
+pub fn probe_gains(rows: &[ProbeRow]) -> Vec<ProbeGain> {
+    let key = |r: &ProbeRow| {
+        (
+            r.s_m.to_bits(),
+            r.speed_mps.to_bits(),
+            r.leader_gap_m.map(f64::to_bits),
+        )
+    };
+    let mut keys = Vec::new();
+    for r in rows {
+        if !keys.contains(&key(r)) {
+            keys.push(key(r));
+        }
+    }
+    keys.into_iter()
+        .filter_map(|k| {
+            let group: Vec<&ProbeRow> = rows.iter().filter(|r| key(r) == k).collect();
+            let n = group.len() as f64;
+            let mx = group.iter().map(|r| r.offset_m).sum::<f64>() / n;
+            let corr = |r: &ProbeRow| r.kappa_per_m - r.route_kappa_per_m;
+            let my = group.iter().map(|r| corr(r)).sum::<f64>() / n;
+            let sxx: f64 = group.iter().map(|r| (r.offset_m - mx).powi(2)).sum();
+            let sxy: f64 = group
+                .iter()
+                .map(|r| (r.offset_m - mx) * (corr(r) - my))
+                .sum();
+            let syy: f64 = group.iter().map(|r| (corr(r) - my).powi(2)).sum();
+            if sxx <= 0.0 {
+                return None;
+            }
+            let gain = sxy / sxx;
+            let first = group[0];
+            Some(ProbeGain {
+                s_m: first.s_m,
+                speed_mps: first.speed_mps,
+                leader_gap_m: first.leader_gap_m,
+                route_kappa_per_m: first.route_kappa_per_m,
+                gain_per_m2: gain,
+                r2: if syy > 0.0 { gain * sxy / syy } else { 1.0 },
+            })
+        })
+        .collect()
 }
 
 /// The probe's grid: every combination of arc length, ego speed, lateral offset and leader gap.
@@ -233,6 +297,7 @@ pub fn probe(
     let mut out = Vec::new();
     for &s_m in grid.at_m {
         let h = route.centerline.heading_at(s_m);
+        let route_kappa_per_m = route.centerline.curvature_at(s_m, 2.5);
         for &speed_mps in grid.speeds_mps {
             for &offset_m in grid.offsets_m {
                 for &gap in &gaps {
@@ -280,6 +345,7 @@ pub fn probe(
                         offset_m,
                         leader_gap_m: gap,
                         leader_speed_mps: grid.leader_speed_mps,
+                        route_kappa_per_m,
                         kappa_per_m,
                         accel_mps2,
                     });
@@ -288,4 +354,42 @@ pub fn probe(
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(s_m: f64, offset_m: f64, route_kappa_per_m: f64, kappa_per_m: f64) -> ProbeRow {
+        ProbeRow {
+            s_m,
+            speed_mps: 5.0,
+            offset_m,
+            leader_gap_m: None,
+            leader_speed_mps: 0.0,
+            route_kappa_per_m,
+            kappa_per_m,
+            accel_mps2: 0.0,
+        }
+    }
+
+    #[test]
+    fn the_probe_gain_is_the_slope_of_the_correction_per_group() {
+        // In the ring (route curvature 0.05) the plan corrects by -0.02 1/m per m; on the
+        // straight it does not steer at all.
+        let mut rows = Vec::new();
+        for offset_m in [-1.0, -0.5, 0.0, 0.5, 1.0] {
+            rows.push(row(10.0, offset_m, 0.05, 0.05 - 0.02 * offset_m));
+            rows.push(row(90.0, offset_m, 0.0, 0.003));
+        }
+        let gains = probe_gains(&rows);
+        assert_eq!(gains.len(), 2);
+        assert_eq!(gains[0].s_m, 10.0);
+        assert!((gains[0].gain_per_m2 + 0.02).abs() < 1e-12);
+        assert!((gains[0].r2 - 1.0).abs() < 1e-12);
+        assert_eq!(gains[1].s_m, 90.0);
+        assert!(gains[1].gain_per_m2.abs() < 1e-12);
+        // One offset alone has no slope.
+        assert!(probe_gains(&rows[..1]).is_empty());
+    }
 }

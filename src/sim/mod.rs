@@ -7,7 +7,7 @@ pub mod runner;
 
 use sha2::{Digest, Sha256};
 
-use crate::geom::{OrientedBox, heading_vec};
+use crate::geom::{OrientedBox, Vec2, heading_vec};
 use crate::map::{DrivableArea, DrivableLevels, Map};
 use crate::protocol::DT_SECS;
 use crate::scenario::{InitialCondition, Scenario};
@@ -199,7 +199,7 @@ pub struct StepRecord<'a> {
     pub plan: &'a Plan,
     pub traffic: &'a TrafficFrame,
     pub progress_m: f64,
-    /// The first ego corner outside the drivable area this step, if one is.
+    /// The ego corner farthest outside the drivable area this step, if one is outside.
     pub off_drivable: Option<OffDrivable>,
 }
 
@@ -230,7 +230,7 @@ pub struct EpisodeSummary {
     pub max_agents: usize,
 }
 
-/// An ego corner outside the drivable area at one step.
+/// The ego corner farthest outside the drivable area at one step.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct OffDrivable {
     pub step: u64,
@@ -425,16 +425,25 @@ pub fn step(
     let frame: &TrafficFrame = &seen;
     let drivable = ctx.drivable.at(ego_z_m);
     let ego_box = footprint(&state.ego, &ctx.params);
+    // The corner farthest out, so that a step's overshoot is the worst of its corners'.
     let outside = ego_box
         .corners()
         .into_iter()
         .zip(CORNER_NAMES)
-        .find(|(c, _)| !drivable.contains(*c));
-    let off_drivable = outside.map(|(c, corner)| OffDrivable {
+        .filter(|(c, _)| !drivable.contains(*c))
+        .map(|(c, corner)| (c, corner, drivable.beyond_lane_m(c)))
+        .fold(
+            None,
+            |worst: Option<(Vec2, &'static str, f64)>, x| match worst {
+                Some(w) if w.2 >= x.2 => Some(w),
+                _ => Some(x),
+            },
+        );
+    let off_drivable = outside.map(|(c, corner, beyond_lane_m)| OffDrivable {
         step: state.step,
         x_m: c.x,
         y_m: c.y,
-        beyond_lane_m: drivable.beyond_lane_m(c),
+        beyond_lane_m,
         corner,
         ego_speed_mps: state.ego.speed_mps,
         ego_kappa_per_m: control.kappa_per_m,
