@@ -115,17 +115,19 @@ pub enum Command {
 pub enum SplitArg {
     Id,
     Ood,
+    Extra,
     All,
 }
 
 /// What an evaluation runs: `eval`'s settings, shared by `bench sweep`.
 #[derive(Debug, Args)]
 pub struct EvalSelection {
-    /// id (in-distribution), ood (out-of-distribution) or all.
+    /// id (in-distribution), ood (out-of-distribution), all (both: the paper's fixed 500), or
+    /// extra (outside the fixed 500: the highways above 90 km/h, category highway_fast).
     #[arg(long, default_value = "all")]
     split: SplitArg,
     /// Only these categories (comma-separated: street, tjunction, crossroad, roundabout,
-    /// highway, heldout); default: all of the split.
+    /// highway, heldout, highway_fast); default: all of the split.
     #[arg(long, value_delimiter = ',')]
     category: Vec<crate::scenario::Category>,
     /// Only these scenarios (comma-separated names).
@@ -406,7 +408,7 @@ pub enum ModelCommand {
 
 #[derive(Debug, Args)]
 pub struct CollectArgs {
-    /// Which scenarios: id (training) or ood.
+    /// Which scenarios: id (training), ood or extra.
     #[arg(long, default_value = "id")]
     split: Split,
     /// Successful episodes to collect: the first N successful attempts, whatever --jobs, all
@@ -929,7 +931,7 @@ pub enum ScenariosCommand {
         #[arg(long)]
         category: Option<crate::scenario::Category>,
         /// ood (out of the training distribution: the default for a city the planner has not
-        /// seen) or id.
+        /// seen), id, or extra (outside the fixed 500).
         #[arg(long, default_value = "ood")]
         split: Split,
         /// Replace a scenario of the same name (its .toml, net and extract).
@@ -2824,6 +2826,7 @@ fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eval::EvalSett
         split: match a.split {
             SplitArg::Id => Some(Split::Id),
             SplitArg::Ood => Some(Split::Ood),
+            SplitArg::Extra => Some(Split::Extra),
             SplitArg::All => None,
         },
         categories: a.category.clone(),

@@ -282,7 +282,8 @@ fn paired(
             // Rates are of the episodes that ran: a pair is compared where both did.
             .filter(|(a, b)| a.metrics.ran() && b.metrics.ran())
             .collect();
-        for split in ["id", "ood", "all"] {
+        let splits = crate::scenario::Split::ALL.map(|s| s.as_str());
+        for split in splits.into_iter().chain(["all"]) {
             let pairs: Vec<_> = shared
                 .iter()
                 .filter(|(a, _)| split == "all" || a.split.as_str() == split)
@@ -424,11 +425,11 @@ fn rows(cols: &[(String, &Summary)], ci: bool) -> Vec<(String, Vec<String>)> {
 }
 
 impl Report {
-    /// Columns: every configuration x split (id, ood), then the paper's.
+    /// Columns: every configuration x split (id, ood, extra), then the paper's.
     fn table3_columns(&self) -> Vec<(String, &Summary)> {
         let mut cols = Vec::new();
         for (label, by) in &self.summary {
-            for split in ["id", "ood"] {
+            for split in crate::scenario::Split::ALL.map(|s| s.as_str()) {
                 if let Some(s) = by.get(split) {
                     cols.push((format!("{label} {}", split.to_uppercase()), s));
                 }
@@ -564,7 +565,7 @@ impl Report {
                 .label(),
                 1,
             );
-            for split in ["id", "ood"] {
+            for split in crate::scenario::Split::ALL.map(|s| s.as_str()) {
                 if let Some(s) = by.get(split) {
                     for (metric, v) in [("CR", s.collision_rate), ("DAC", s.dac)] {
                         curves
@@ -646,7 +647,7 @@ impl Report {
             let (Some(solver), Some(nfe), None | Some(0)) = (c.solver, c.nfe, c.latency_us) else {
                 continue;
             };
-            for split in ["id", "ood"] {
+            for split in crate::scenario::Split::ALL.map(|s| s.as_str()) {
                 if let Some(s) = by.get(split) {
                     curves
                         .entry((solver.as_str().to_owned(), split.to_uppercase()))

@@ -8,37 +8,37 @@
     <type id="highway.motorway_link" priority="9" numLanes="1" speed="22.22" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" oneway="1"/>
 
     <edge id=":1410000#0-AddedOffRampNode_0" function="internal">
-        <lane id=":1410000#0-AddedOffRampNode_0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="8.27" shape="96.90,40.26 99.37,39.80 100.93,38.73 102.49,37.65 104.96,37.19"/>
-        <lane id=":1410000#0-AddedOffRampNode_0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="8.27" shape="96.90,40.26 104.90,40.39"/>
-        <lane id=":1410000#0-AddedOffRampNode_0_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="8.27" shape="96.85,43.46 104.85,43.59"/>
+        <lane id=":1410000#0-AddedOffRampNode_0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="8.27" shape="96.90,40.26 99.37,39.80 100.93,38.73 102.49,37.65 104.96,37.19"/>
+        <lane id=":1410000#0-AddedOffRampNode_0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="8.27" shape="96.90,40.26 104.90,40.39"/>
+        <lane id=":1410000#0-AddedOffRampNode_0_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="8.27" shape="96.85,43.46 104.85,43.59"/>
     </edge>
     <edge id=":1410001_0" function="internal">
-        <lane id=":1410001_0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="23.62" length="3.08" shape="199.40,38.79 202.48,38.77"/>
+        <lane id=":1410001_0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="19.45" length="3.08" shape="199.40,38.79 202.48,38.77"/>
     </edge>
     <edge id=":1410001_1" function="internal">
-        <lane id=":1410001_1_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="3.08" shape="199.35,41.99 202.43,42.05"/>
-        <lane id=":1410001_1_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="3.08" shape="199.29,45.19 202.37,45.25"/>
+        <lane id=":1410001_1_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="3.08" shape="199.35,41.99 202.43,42.05"/>
+        <lane id=":1410001_1_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="3.08" shape="199.29,45.19 202.37,45.25"/>
     </edge>
 
     <edge id="1410000#0" from="1410002" to="1410000#0-AddedOffRampNode" name="Via highway 02 1" priority="14" type="highway.motorway" spreadType="center">
-        <lane id="1410000#0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="96.62" shape="0.30,38.62 96.90,40.26"/>
-        <lane id="1410000#0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="96.62" shape="0.24,41.82 96.85,43.46"/>
+        <lane id="1410000#0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="96.62" shape="0.30,38.62 96.90,40.26"/>
+        <lane id="1410000#0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="96.62" shape="0.24,41.82 96.85,43.46"/>
     </edge>
     <edge id="1410000#0-AddedOffRampEdge" from="1410000#0-AddedOffRampNode" to="1410001" name="Via highway 02 1" priority="14" type="highway.motorway" spreadType="center" shape="100.90,40.33 200.89,42.02">
-        <lane id="1410000#0-AddedOffRampEdge_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="94.46" shape="104.96,37.19 199.40,38.79"/>
-        <lane id="1410000#0-AddedOffRampEdge_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="94.46" shape="104.90,40.39 199.35,41.99"/>
-        <lane id="1410000#0-AddedOffRampEdge_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="94.46" shape="104.85,43.59 199.29,45.19"/>
+        <lane id="1410000#0-AddedOffRampEdge_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="94.46" shape="104.96,37.19 199.40,38.79"/>
+        <lane id="1410000#0-AddedOffRampEdge_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="94.46" shape="104.90,40.39 199.35,41.99"/>
+        <lane id="1410000#0-AddedOffRampEdge_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="94.46" shape="104.85,43.59 199.29,45.19"/>
     </edge>
     <edge id="1410000#1" from="1410001" to="1410003" name="Via highway 02 1" priority="14" type="highway.motorway" spreadType="center">
-        <lane id="1410000#1_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="78.71" shape="202.43,42.05 281.13,43.38"/>
-        <lane id="1410000#1_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="78.71" shape="202.37,45.25 281.07,46.58"/>
+        <lane id="1410000#1_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="78.71" shape="202.43,42.05 281.13,43.38"/>
+        <lane id="1410000#1_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="78.71" shape="202.37,45.25 281.07,46.58"/>
     </edge>
     <edge id="1410001" from="1410001" to="1410006" name="Via highway 02 2" priority="9" type="highway.motorway_link" spreadType="center" shape="200.94,38.82 226.04,38.04 251.35,24.47 281.86,0.00">
         <lane id="1410001_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="16.67" length="91.40" shape="202.48,38.77 226.04,38.04 251.35,24.47 281.86,0.00"/>
     </edge>
     <edge id="1410002" from="1410007" to="1410008" name="Via highway 02 3" priority="14" type="highway.motorway" spreadType="center">
-        <lane id="1410002_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="280.86" shape="280.79,62.57 -0.03,57.82"/>
-        <lane id="1410002_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="280.86" shape="280.85,59.37 0.03,54.62"/>
+        <lane id="1410002_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="280.86" shape="280.79,62.57 -0.03,57.82"/>
+        <lane id="1410002_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="22.22" length="280.86" shape="280.85,59.37 0.03,54.62"/>
     </edge>
 
     <junction id="1410000#0-AddedOffRampNode" type="priority" x="100.87" y="41.93" incLanes="1410000#0_0 1410000#0_1" intLanes=":1410000#0-AddedOffRampNode_0_0 :1410000#0-AddedOffRampNode_0_1 :1410000#0-AddedOffRampNode_0_2" shape="104.82,45.19 104.98,35.59 101.94,36.37 99.97,37.88 98.72,38.45 96.93,38.66 96.82,45.06">

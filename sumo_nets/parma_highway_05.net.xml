@@ -8,42 +8,42 @@
     <type id="highway.motorway_link" priority="9" numLanes="1" speed="22.22" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" oneway="1"/>
 
     <edge id=":1440000_0" function="internal">
-        <lane id=":1440000_0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="3.10" shape="109.19,68.63 112.28,68.69"/>
-        <lane id=":1440000_0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="3.10" shape="109.13,71.83 112.23,71.89"/>
-        <lane id=":1440000_0_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="3.10" shape="109.08,75.03 112.17,75.09"/>
+        <lane id=":1440000_0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="3.10" shape="109.19,68.63 112.28,68.69"/>
+        <lane id=":1440000_0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="3.10" shape="109.13,71.83 112.23,71.89"/>
+        <lane id=":1440000_0_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="3.10" shape="109.08,75.03 112.17,75.09"/>
     </edge>
     <edge id=":1440000_3" function="internal">
-        <lane id=":1440000_3_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="23.62" length="3.10" shape="109.24,65.46 112.34,65.49"/>
+        <lane id=":1440000_3_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="20.84" length="3.10" shape="109.24,65.46 112.34,65.49"/>
     </edge>
     <edge id=":1440000#1-AddedOnRampNode_0" function="internal">
-        <lane id=":1440000#1-AddedOnRampNode_0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="8.00" shape="206.77,70.30 214.77,70.44"/>
-        <lane id=":1440000#1-AddedOnRampNode_0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="8.00" shape="206.72,73.50 214.71,73.64"/>
-        <lane id=":1440000#1-AddedOnRampNode_0_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="8.00" shape="206.66,76.70 214.66,76.84"/>
+        <lane id=":1440000#1-AddedOnRampNode_0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="8.00" shape="206.77,70.30 214.77,70.44"/>
+        <lane id=":1440000#1-AddedOnRampNode_0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="8.00" shape="206.72,73.50 214.71,73.64"/>
+        <lane id=":1440000#1-AddedOnRampNode_0_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="8.00" shape="206.66,76.70 214.66,76.84"/>
     </edge>
 
     <edge id="1440000#0" from="1440002" to="1440000" name="Via highway 05 1" priority="14" type="highway.motorway" spreadType="center">
-        <lane id="1440000#0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="108.74" shape="0.46,66.77 109.19,68.63"/>
-        <lane id="1440000#0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="108.74" shape="0.41,69.97 109.13,71.83"/>
-        <lane id="1440000#0_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="108.74" shape="0.36,73.17 109.08,75.03"/>
+        <lane id="1440000#0_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="108.74" shape="0.46,66.77 109.19,68.63"/>
+        <lane id="1440000#0_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="108.74" shape="0.41,69.97 109.13,71.83"/>
+        <lane id="1440000#0_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="108.74" shape="0.36,73.17 109.08,75.03"/>
     </edge>
     <edge id="1440000#1" from="1440000#1-AddedOnRampNode" to="1440003" name="Via highway 05 1" priority="14" type="highway.motorway" spreadType="center">
-        <lane id="1440000#1_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="66.54" shape="214.77,70.44 281.29,71.58"/>
-        <lane id="1440000#1_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="66.54" shape="214.71,73.64 281.24,74.78"/>
-        <lane id="1440000#1_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="66.54" shape="214.66,76.84 281.19,77.98"/>
+        <lane id="1440000#1_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="66.54" shape="214.77,70.44 281.29,71.58"/>
+        <lane id="1440000#1_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="66.54" shape="214.71,73.64 281.24,74.78"/>
+        <lane id="1440000#1_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="66.54" shape="214.66,76.84 281.19,77.98"/>
     </edge>
     <edge id="1440000#1-AddedOnRampEdge" from="1440000" to="1440000#1-AddedOnRampNode" name="Via highway 05 1" priority="14" type="highway.motorway" spreadType="center" shape="110.76,70.26 210.74,71.97">
-        <lane id="1440000#1-AddedOnRampEdge_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="94.50" acceleration="1" shape="112.34,65.49 206.83,67.10"/>
-        <lane id="1440000#1-AddedOnRampEdge_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="94.50" shape="112.28,68.69 206.77,70.30"/>
-        <lane id="1440000#1-AddedOnRampEdge_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="94.50" shape="112.23,71.89 206.72,73.50"/>
-        <lane id="1440000#1-AddedOnRampEdge_3" index="3" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="94.50" shape="112.17,75.09 206.66,76.70"/>
+        <lane id="1440000#1-AddedOnRampEdge_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="94.50" acceleration="1" shape="112.34,65.49 206.83,67.10"/>
+        <lane id="1440000#1-AddedOnRampEdge_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="94.50" shape="112.28,68.69 206.77,70.30"/>
+        <lane id="1440000#1-AddedOnRampEdge_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="94.50" shape="112.23,71.89 206.72,73.50"/>
+        <lane id="1440000#1-AddedOnRampEdge_3" index="3" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="94.50" shape="112.17,75.09 206.66,76.70"/>
     </edge>
     <edge id="1440001" from="1440004" to="1440000" name="Via highway 05 2" priority="9" type="highway.motorway_link" spreadType="center" shape="1.61,0.00 31.27,25.51 60.92,51.02 85.76,65.43 110.84,65.46">
         <lane id="1440001_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="16.67" length="130.43" shape="1.61,0.00 31.27,25.51 60.92,51.02 85.76,65.43 109.24,65.46"/>
     </edge>
     <edge id="1440002" from="1440008" to="1440009" name="Via highway 05 3" priority="14" type="highway.motorway" spreadType="center">
-        <lane id="1440002_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="280.86" shape="280.77,101.98 -0.05,97.17"/>
-        <lane id="1440002_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="280.86" shape="280.82,98.78 -0.00,93.97"/>
-        <lane id="1440002_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="30.56" length="280.86" shape="280.87,95.58 0.05,90.77"/>
+        <lane id="1440002_0" index="0" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="280.86" shape="280.77,101.98 -0.05,97.17"/>
+        <lane id="1440002_1" index="1" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="280.86" shape="280.82,98.78 -0.00,93.97"/>
+        <lane id="1440002_2" index="2" allow="private emergency authority army vip passenger hov taxi bus coach delivery truck trailer motorcycle evehicle custom1 custom2" speed="25.00" length="280.86" shape="280.87,95.58 0.05,90.77"/>
     </edge>
 
     <junction id="1440000" type="priority" x="110.73" y="71.86" incLanes="1440000#0_0 1440000#0_1 1440000#0_2 1440001_0" intLanes=":1440000_0_0 :1440000_0_1 :1440000_0_2 :1440000_3_0" shape="112.14,76.68 112.36,63.89 109.27,63.86 109.05,76.63">

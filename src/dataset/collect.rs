@@ -778,6 +778,7 @@ fn run_until(
         drop(pool);
         *done = scan(out)?;
     }
+    crate::traffic::crash::remove_worker_scratch(out).map_err(io_err(&out.join(".scratch")))?;
     Ok(())
 }
 

@@ -10,7 +10,8 @@
 //!   records the episode as a crash (where, and SUMO's last messages), keeps the bundle that
 //!   replays it without flowsim ([`crate::traffic::crash`]), and starts a fresh worker for the
 //!   rest; eval then exits non-zero.
-//! - `.scratch/worker-W/`: each worker's current episode's SUMO inputs and command log.
+//! - `.scratch/worker-W/`: each worker's current episode's SUMO inputs and command log, while
+//!   the workers run (removed when they are done).
 //! - `traces/<config>/<scenario>-init<K>.parquet`: the episode's per-step trace ([`trace`]),
 //!   written before its record.
 //! - `episodes.jsonl`: every record of this shard, sorted by configuration, scenario and initial
@@ -156,7 +157,7 @@ impl Shard {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EvalSettings {
-    /// `None`: both splits.
+    /// `None`: the fixed catalog, both of the paper's splits (ID and OOD, not the extra one).
     pub split: Option<Split>,
     /// Empty: every category of the split.
     pub categories: Vec<Category>,
@@ -388,7 +389,7 @@ impl EvalSettings {
                 .join(", "),
         };
         let wanted = |s: &Scenario| {
-            self.split.is_none_or(|sp| s.split == sp)
+            self.split.map_or(s.split.is_fixed(), |sp| s.split == sp)
                 && (self.categories.is_empty() || self.categories.contains(&s.category))
         };
         let settings = |e: crate::scenario::ScenarioError| EvalError::Settings(e.to_string());
@@ -911,6 +912,7 @@ pub fn eval(
         drop(pool);
         server_stats = server.map(|s| s.finish());
         driven?;
+        crate::traffic::crash::remove_worker_scratch(out).map_err(io(&out.join(".scratch")))?;
     }
     let mut report = finish(out, &items)?;
     report.ran = progress.done - first_done;
@@ -1094,5 +1096,26 @@ mod tests {
         assert!("1/0".parse::<Shard>().is_err());
         assert!("a/2".parse::<Shard>().is_err());
         assert_eq!("1/3".parse::<Shard>(), Ok(Shard { index: 1, count: 3 }));
+    }
+
+    #[test]
+    fn split_all_is_the_fixed_500_and_the_extra_split_stands_apart() {
+        let root = crate::scenario::project_root();
+        let settings = |split: serde_json::Value| -> EvalSettings {
+            serde_json::from_value(serde_json::json!({
+                "split": split, "categories": [], "driver": "expert", "model": null,
+                "model_sha256": null, "nfes": [10], "solvers": ["euler"], "vehicle": "kinematic",
+                "dynamics": "models/dynamics", "shard": {"index": 0, "count": 1},
+            }))
+            .expect("settings")
+        };
+        let all = settings(serde_json::Value::Null)
+            .scenarios(&root)
+            .expect("all");
+        assert_eq!(all.len(), 50);
+        assert!(all.iter().all(|s| s.split.is_fixed()));
+        let extra = settings("extra".into()).scenarios(&root).expect("extra");
+        assert_eq!(extra.len(), 4);
+        assert!(extra.iter().all(|s| s.category == Category::HighwayFast));
     }
 }

@@ -94,9 +94,9 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
         });
     }
 
-    let highway = entry.category == Category::Highway;
+    let highway = entry.category.is_highway();
     let base_rate = match entry.category {
-        Category::Highway => 1400.0,
+        Category::Highway | Category::HighwayFast => 1400.0,
         Category::Street => 300.0,
         Category::Roundabout => 320.0,
         _ => 260.0,
@@ -127,7 +127,7 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
             motorcycle: 0.09,
         }
     };
-    let junction = !matches!(entry.category, Category::Street | Category::Highway);
+    let junction = !(entry.category == Category::Street || highway);
     let queues = if junction && !routes.is_empty() {
         vec![QueueSpec {
             route: routes[rng.below(routes.len())].id.clone(),

@@ -1,5 +1,6 @@
 //! Scenarios: `scenarios/NAME.toml` -> [`Scenario`] (bbox, category, entries and exits with all
-//! feasible routes, traffic spec, and exactly 10 fixed initial conditions), and the catalog of 50.
+//! feasible routes, traffic spec, and exactly 10 fixed initial conditions), and the catalog: the
+//! fixed 50 of the paper's protocol and the 4 of the extra split.
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
@@ -22,6 +23,9 @@ pub const INITIAL_CONDITIONS: usize = 10;
 pub enum Split {
     Id,
     Ood,
+    /// Outside the paper's protocol and the fixed 500 (`--split all`): scenarios that stress the
+    /// planner beyond it, each category with its own row (the highways above 90 km/h).
+    Extra,
 }
 
 #[derive(
@@ -44,6 +48,10 @@ pub enum Category {
     Roundabout,
     Highway,
     Heldout,
+    /// Highways above the paper's 90 km/h, in the extra split.
+    #[serde(rename = "highway_fast")]
+    #[value(name = "highway_fast")]
+    HighwayFast,
 }
 
 impl Category {
@@ -55,16 +63,33 @@ impl Category {
             Category::Roundabout => "roundabout",
             Category::Highway => "highway",
             Category::Heldout => "heldout",
+            Category::HighwayFast => "highway_fast",
         }
+    }
+
+    /// A highway of either speed range: highway traffic (rate and mix), no queues and no lane
+    /// obstacles.
+    pub fn is_highway(self) -> bool {
+        matches!(self, Category::Highway | Category::HighwayFast)
     }
 }
 
 impl Split {
+    /// Every split, in table order.
+    pub const ALL: [Split; 3] = [Split::Id, Split::Ood, Split::Extra];
+
+    /// Whether the split is part of the paper's protocol: the fixed 500 initial conditions
+    /// (`--split all`) are those of the ID and OOD splits.
+    pub fn is_fixed(self) -> bool {
+        self != Split::Extra
+    }
+
     /// The name of the split in tables and files (its serde name).
     pub fn as_str(self) -> &'static str {
         match self {
             Split::Id => "id",
             Split::Ood => "ood",
+            Split::Extra => "extra",
         }
     }
 }
@@ -269,7 +294,7 @@ pub fn draw_lane_obstacle(
     category: Category,
     edges: &[String],
 ) -> Option<StaticObstacleSpec> {
-    if category == Category::Highway || rng.unit() >= LANE_OBSTACLE_SHARE {
+    if category.is_highway() || rng.unit() >= LANE_OBSTACLE_SHARE {
         return None;
     }
     let first = map.edge_by_name(edges.first()?)?;

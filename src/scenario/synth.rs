@@ -1,5 +1,6 @@
 //! The generator of `osm/parma.osm`, flowsim's stand-in for the OpenStreetMap extract of Parma
-//! (which cannot be downloaded on the project's machines), and of the 50-scenario catalog.
+//! (which cannot be downloaded on the project's machines), and of its catalog: the fixed 50
+//! scenarios and the extra split's fast highways.
 //!
 //! Each scenario is one layout drawn in its own 300 m tile, in local metres (x east, y north)
 //! around the tile centre, and placed at real coordinates near Parma. In-distribution tiles lie
@@ -953,48 +954,48 @@ fn catalog_layouts() -> Vec<(Category, Split, Layout, &'static str)> {
             Split::Ood,
             L::Highway {
                 lanes: 2,
-                maxspeed_kmh: 110,
+                maxspeed_kmh: 80,
                 on_ramp: false,
                 off_ramp: true,
                 both_directions: true,
             },
-            "2-lane highway, 110 km/h, off-ramp",
+            "2-lane highway, 80 km/h, off-ramp",
         ),
         (
             C::Highway,
             Split::Ood,
             L::Highway {
                 lanes: 3,
-                maxspeed_kmh: 130,
+                maxspeed_kmh: 90,
                 on_ramp: true,
                 off_ramp: true,
                 both_directions: true,
             },
-            "3-lane motorway, 130 km/h, on- and off-ramp",
+            "3-lane motorway, 90 km/h, on- and off-ramp",
         ),
         (
             C::Highway,
             Split::Ood,
             L::Highway {
                 lanes: 2,
-                maxspeed_kmh: 100,
+                maxspeed_kmh: 70,
                 on_ramp: true,
                 off_ramp: true,
                 both_directions: false,
             },
-            "2-lane carriageway, 100 km/h, on- and off-ramp",
+            "2-lane carriageway, 70 km/h, on- and off-ramp",
         ),
         (
             C::Highway,
             Split::Ood,
             L::Highway {
                 lanes: 3,
-                maxspeed_kmh: 110,
+                maxspeed_kmh: 90,
                 on_ramp: true,
                 off_ramp: false,
                 both_directions: true,
             },
-            "3-lane highway, 110 km/h, on-ramp",
+            "3-lane highway, 90 km/h, on-ramp",
         ),
         (
             C::Highway,
@@ -1044,6 +1045,56 @@ fn catalog_layouts() -> Vec<(Category, Split, Layout, &'static str)> {
             },
             "held-out sharp Y-junction (35 degrees), signalized",
         ),
+        // The paper's highways run up to 90 km/h; the faster ones stay as a category of the extra
+        // split, after the fixed catalog so that its tiles and ids keep their places.
+        (
+            C::HighwayFast,
+            Split::Extra,
+            L::Highway {
+                lanes: 2,
+                maxspeed_kmh: 110,
+                on_ramp: false,
+                off_ramp: true,
+                both_directions: true,
+            },
+            "fast 2-lane highway, 110 km/h, off-ramp",
+        ),
+        (
+            C::HighwayFast,
+            Split::Extra,
+            L::Highway {
+                lanes: 3,
+                maxspeed_kmh: 130,
+                on_ramp: true,
+                off_ramp: true,
+                both_directions: true,
+            },
+            "fast 3-lane motorway, 130 km/h, on- and off-ramp",
+        ),
+        (
+            C::HighwayFast,
+            Split::Extra,
+            L::Highway {
+                lanes: 2,
+                maxspeed_kmh: 100,
+                on_ramp: true,
+                off_ramp: true,
+                both_directions: false,
+            },
+            "fast 2-lane carriageway, 100 km/h, on- and off-ramp",
+        ),
+        (
+            C::HighwayFast,
+            Split::Extra,
+            L::Highway {
+                lanes: 3,
+                maxspeed_kmh: 110,
+                on_ramp: true,
+                off_ramp: false,
+                both_directions: true,
+            },
+            "fast 3-lane highway, 110 km/h, on-ramp",
+        ),
     ]
 }
 
@@ -1059,7 +1110,7 @@ pub fn generate() -> (OsmData, Vec<CatalogEntry>) {
         let name = format!("parma_{}_{:02}", category.as_str(), no);
         let (origin, idx, cols) = match split {
             Split::Id => (PARMA_ID_ORIGIN, &mut id_k, 8),
-            Split::Ood => (PARMA_OOD_ORIGIN, &mut ood_k, 5),
+            Split::Ood | Split::Extra => (PARMA_OOD_ORIGIN, &mut ood_k, 5),
         };
         let (col, row) = (f64::from(*idx % cols), f64::from(*idx / cols));
         *idx += 1;

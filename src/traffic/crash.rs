@@ -27,6 +27,15 @@ pub fn worker_scratch_dir(out: &Path, w: usize) -> PathBuf {
     out.join(".scratch").join(format!("worker-{w}"))
 }
 
+/// Removes the workers' scratch of `out` once its pool is gone: it only serves a crash bundle
+/// while an episode is in flight, and a finished folder keeps its results alone.
+pub fn remove_worker_scratch(out: &Path) -> std::io::Result<()> {
+    match std::fs::remove_dir_all(out.join(".scratch")) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e),
+        _ => Ok(()),
+    }
+}
+
 pub(crate) fn scratch_dir() -> Option<PathBuf> {
     SCRATCH
         .lock()

@@ -90,6 +90,10 @@ fn collection_killed_with_sigkill_resumes_to_the_same_dataset() {
     let status = collect_cmd(&b).stderr(Stdio::null()).status().expect("ok");
     assert!(status.success());
     let mb = Manifest::load(&b).expect("ok");
+    assert!(
+        !b.join(".scratch").exists(),
+        "the workers' scratch goes with them"
+    );
     assert_eq!(
         episodes_of(&mb),
         episodes_of(&ma),

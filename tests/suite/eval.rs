@@ -26,6 +26,10 @@ fn a_shard_run_twice_gives_byte_identical_jsonl_and_a_rerun_resumes() {
     }
     let jsonl = |d: &Path| std::fs::read(d.join("episodes.jsonl")).expect("episodes.jsonl");
     assert_eq!(jsonl(&a), jsonl(&b));
+    assert!(
+        !a.join(".scratch").exists(),
+        "the workers' scratch goes with them"
+    );
     let lines = String::from_utf8(jsonl(&a)).expect("utf-8");
     assert_eq!(lines.lines().count(), 2, "80 street episodes, every 40th");
     // A rerun finds every record and runs nothing; the same settings are required.

@@ -1,4 +1,4 @@
-//! The Parma map pipeline: golden summaries, invariants on all 50 nets, routes that resolve,
+//! The Parma map pipeline: golden summaries, invariants on all 54 nets, routes that resolve,
 //! byte-for-byte rebuilds, and the PBF import round trip.
 use crate::common;
 
@@ -33,11 +33,13 @@ fn golden_summaries_of_imported_nets() {
 }
 
 #[test]
-fn catalog_has_50_scenarios_with_10_initial_conditions_each() {
+fn catalog_has_50_fixed_scenarios_and_4_extra_with_10_initial_conditions_each() {
     let all = catalog();
-    assert_eq!(all.len(), 50);
+    assert_eq!(all.len(), 54);
     assert_eq!(all.iter().filter(|s| s.split == Split::Id).count(), 40);
     assert_eq!(all.iter().filter(|s| s.split == Split::Ood).count(), 10);
+    assert_eq!(all.iter().filter(|s| s.split == Split::Extra).count(), 4);
+    assert_eq!(all.iter().filter(|s| s.split.is_fixed()).count(), 50);
     assert!(all.iter().all(|s| s.initial_conditions.len() == 10));
     assert!(all.iter().any(|s| s.name == "parma_roundabout_03"));
     let id: Vec<&Scenario> = all.iter().filter(|s| s.split == Split::Id).collect();
@@ -52,7 +54,42 @@ fn catalog_has_50_scenarios_with_10_initial_conditions_each() {
 }
 
 #[test]
-fn invariants_hold_and_every_route_resolves_on_all_50_nets() {
+fn the_ood_highways_run_at_the_papers_speeds_and_the_faster_ones_are_extra() {
+    use flowsim::scenario::Category;
+    let fastest_kmh = |s: &Scenario| {
+        let map = Map::load(&s.net_path(&root())).expect("net");
+        map.lanes
+            .iter()
+            .filter(|l| l.for_vehicles)
+            .map(|l| l.speed_mps * 3.6)
+            .fold(0.0, f64::max)
+    };
+    let all = catalog();
+    let highways: Vec<&Scenario> = all
+        .iter()
+        .filter(|s| s.category == Category::Highway)
+        .collect();
+    assert_eq!(highways.len(), 6);
+    for s in &highways {
+        assert_eq!(s.split, Split::Ood, "{}", s.name);
+        let v = fastest_kmh(s);
+        // The paper's highways run "up to 90 km/h"; 60 km/h and more: a highway still.
+        assert!((60.0..=90.0 + 1e-6).contains(&v), "{}: {v} km/h", s.name);
+    }
+    let fast: Vec<&Scenario> = all
+        .iter()
+        .filter(|s| s.category == Category::HighwayFast)
+        .collect();
+    assert_eq!(fast.len(), 4);
+    for s in &fast {
+        assert_eq!(s.split, Split::Extra, "{}", s.name);
+        let v = fastest_kmh(s);
+        assert!(v > 90.0 + 1e-6, "{}: {v} km/h", s.name);
+    }
+}
+
+#[test]
+fn invariants_hold_and_every_route_resolves_on_all_54_nets() {
     for s in catalog() {
         let map = Map::load(&s.net_path(&root())).unwrap_or_else(|e| panic!("{}: {e}", s.name));
         assert!(
