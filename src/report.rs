@@ -541,6 +541,71 @@ impl Report {
         self.write_plots(dir)
     }
 
+    /// The screening curve, where folders are named by the training samples their checkpoint
+    /// had seen (`report 928000=DIR 1072000=DIR ...`): `curve_{success,cr,dac}.png`, each rate
+    /// over all the folder's episodes against samples seen with its Wilson 95% interval, and
+    /// `curve.csv` with every point. Nothing where fewer than two folders are so named.
+    fn write_curve(&self, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+        // (samples seen, the summary over all episodes), in samples order.
+        let mut points: Vec<(f64, &Summary)> = self
+            .summary
+            .iter()
+            .filter_map(|(label, by)| {
+                let samples = label.split_once('-')?.0.parse::<f64>().ok()?;
+                Some((samples, by.get("all")?))
+            })
+            .collect();
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        if points.len() < 2 {
+            return Ok(Vec::new());
+        }
+        let mut csv = String::from("samples_seen,episodes");
+        for (name, _) in crate::metrics::RATES {
+            csv.push_str(&format!(",{name} (%),{name} low,{name} high"));
+        }
+        csv.push('\n');
+        for (samples, s) in &points {
+            csv.push_str(&format!("{samples},{}", s.episodes));
+            for (name, _) in crate::metrics::RATES {
+                match s.intervals.get(name) {
+                    Some(r) => {
+                        csv.push_str(&format!(",{},{},{}", pct(r.share), pct(r.lo), pct(r.hi)))
+                    }
+                    None => csv.push_str(",-,-,-"),
+                }
+            }
+            csv.push('\n');
+        }
+        let mut written = vec![dir.join("curve.csv")];
+        crate::fsutil::write_atomic(&written[0], csv.as_bytes())?;
+        for (name, file) in [("success", "success"), ("CR", "cr"), ("DAC", "dac")] {
+            let at = |end: fn(&crate::metrics::interval::Rate) -> f64| -> Vec<(f64, f64)> {
+                points
+                    .iter()
+                    .filter_map(|(x, s)| s.intervals.get(name).map(|r| (*x, 100.0 * end(r))))
+                    .collect()
+            };
+            let series = [at(|r| r.share), at(|r| r.lo), at(|r| r.hi)];
+            let labels = [
+                name.to_owned(),
+                format!("{name} 95% low"),
+                format!("{name} 95% high"),
+            ];
+            let lines = crate::plot::palette_lines(&labels, &series);
+            let p = dir.join(format!("curve_{file}.png"));
+            crate::plot::line_png(
+                &p,
+                &format!("{name} against training samples seen"),
+                "training samples seen",
+                &format!("{name} [%] (Wilson 95% interval)"),
+                &lines,
+                false,
+            )?;
+            written.push(p);
+        }
+        Ok(written)
+    }
+
     /// `cr_dac_vs_latency.png` where configurations differ only in the planner's latency: CR
     /// and DAC against the latency, per split: the price of each millisecond.
     fn write_latency_plot(&self, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
@@ -638,6 +703,7 @@ impl Report {
             written.push(p);
         }
         written.extend(self.write_latency_plot(dir)?);
+        written.extend(self.write_curve(dir)?);
         // (solver, split) -> [(nfe, summary)], in NFE order; a latency sweep has its own plot.
         let mut curves: BTreeMap<(String, String), Vec<(usize, &Summary)>> = BTreeMap::new();
         for (label, by) in &self.summary {
@@ -756,7 +822,9 @@ mod tests {
             r.episodes += eps.len();
             r.summary.insert(
                 c.label(),
-                [("id".to_owned(), s.clone()), ("ood".to_owned(), s.clone())].into(),
+                [crate::scenario::Split::Id, crate::scenario::Split::Ood]
+                    .map(|sp| (sp.as_str().to_owned(), s.clone()))
+                    .into(),
             );
             r.by_category.insert(
                 c.label(),
@@ -785,6 +853,49 @@ mod tests {
             ]
         );
         for p in &written {
+            assert_eq!(&std::fs::read(p).expect("png")[1..4], b"PNG");
+        }
+    }
+
+    #[test]
+    fn folders_named_by_samples_seen_make_a_screening_curve_with_intervals() {
+        let mut r = Report {
+            dirs: vec![],
+            episodes: 0,
+            sample: None,
+            paired: Vec::new(),
+            summary: BTreeMap::new(),
+            by_category: BTreeMap::new(),
+            failures: BTreeMap::new(),
+            configs: BTreeMap::new(),
+        };
+        // Two checkpoints, and a reference whose name is not a number: left off the curve.
+        for (name, successes) in [("shipped", 1), ("2000", 2), ("1000", 1)] {
+            let eps: Vec<EpisodeMetrics> = (0..4)
+                .map(|k| {
+                    episode(if k < successes {
+                        OutcomeKind::Success
+                    } else {
+                        OutcomeKind::Collision
+                    })
+                })
+                .collect();
+            r.summary.insert(
+                format!("{name}-model-euler-nfe10"),
+                [("all".to_owned(), Summary::of(&eps))].into(),
+            );
+        }
+        let dir = tempfile::tempdir().expect("tempdir");
+        let written = r.write_curve(dir.path()).expect("curve");
+        assert_eq!(written.len(), 4, "{written:?}");
+        let csv = std::fs::read_to_string(dir.path().join("curve.csv")).expect("csv");
+        let rows: Vec<&str> = csv.lines().collect();
+        assert_eq!(rows.len(), 3, "{csv}");
+        assert!(rows[0].starts_with("samples_seen,episodes,success (%),success low,success high"));
+        // In samples order; 1 of 4 and 2 of 4 successes.
+        assert!(rows[1].starts_with("1000,4,25.00,"), "{}", rows[1]);
+        assert!(rows[2].starts_with("2000,4,50.00,"), "{}", rows[2]);
+        for p in &written[1..] {
             assert_eq!(&std::fs::read(p).expect("png")[1..4], b"PNG");
         }
     }

@@ -74,6 +74,18 @@ impl Category {
     }
 }
 
+impl std::fmt::Display for Split {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl std::fmt::Display for Category {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 impl Split {
     /// Every split, in table order.
     pub const ALL: [Split; 3] = [Split::Id, Split::Ood, Split::Extra];
@@ -628,4 +640,23 @@ fn edit_distance(a: &str, b: &str) -> usize {
         }
     }
     row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splits_and_categories_print_their_serde_and_command_line_names() {
+        use clap::ValueEnum;
+        assert_eq!(Split::value_variants(), Split::ALL, "ALL names every split");
+        for s in Split::ALL {
+            assert_eq!(serde_json::to_string(&s).ok(), Some(format!("\"{s}\"")));
+            assert_eq!(Split::from_str(s.as_str(), false), Ok(s));
+        }
+        for c in Category::value_variants() {
+            assert_eq!(serde_json::to_string(c).ok(), Some(format!("\"{c}\"")));
+            assert_eq!(Category::from_str(c.as_str(), false).as_ref(), Ok(c));
+        }
+    }
 }

@@ -1,0 +1,120 @@
+use super::eval::latency_us;
+use super::*;
+
+/// Where tensors live.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DeviceArg {
+    Auto,
+    Cpu,
+    Cuda,
+}
+
+impl DeviceArg {
+    pub(super) fn device(self) -> Result<tch::Device> {
+        Ok(match self {
+            DeviceArg::Auto => crate::model::auto_device(),
+            DeviceArg::Cpu => tch::Device::Cpu,
+            DeviceArg::Cuda => crate::model::cuda_device().map_err(anyhow::Error::msg)?,
+        })
+    }
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct VehicleArgs {
+    /// What moves the ego: the learned deep dynamics model (default, as in the paper), the
+    /// reference plant it was trained on, or the kinematic bicycle.
+    #[arg(long, default_value = "learned")]
+    pub(super) vehicle: crate::vehicle::VehicleKind,
+    /// The learned model's folder (config.json + model.safetensors) [default: models/dynamics
+    /// in the project root].
+    #[arg(long)]
+    pub(super) dynamics: Option<PathBuf>,
+}
+
+pub(super) fn vehicle_model(args: &VehicleArgs) -> Result<Box<dyn crate::vehicle::VehicleModel>> {
+    Ok(crate::vehicle::by_kind(
+        args.vehicle,
+        &in_project(args.dynamics.as_deref(), "models/dynamics"),
+    )?)
+}
+
+#[derive(Debug, Args, Clone)]
+pub struct DriverArgs {
+    /// Who drives the ego: `expert` (privileged rules: IDM, lights, stop signs, yielding by
+    /// predicted conflicts), `model` (the learned flow-matching planner in --model) or `lane`
+    /// (pure pursuit + IDM along the route, no lights or yielding).
+    #[arg(long, default_value = "expert")]
+    pub(super) driver: crate::planner::DriverKind,
+    /// With --driver model: the model's folder (config.json + model.safetensors) [default:
+    /// models/flow_small in the project root].
+    #[arg(long)]
+    pub(super) model: Option<PathBuf>,
+    /// With --driver model: network evaluations per plan (Euler 1 per step, Heun 2, RK4 4).
+    #[arg(long, default_value_t = 10)]
+    pub(super) nfe: usize,
+    /// With --driver model: the ODE solver, euler, heun or rk4.
+    #[arg(long, default_value = "euler")]
+    pub(super) solver: crate::model::Solver,
+    /// With --driver model: auto (CUDA where present), cpu or cuda.
+    #[arg(long, default_value = "cpu")]
+    pub(super) device: DeviceArg,
+    /// libtorch threads of this process.
+    #[arg(long, default_value_t = 1)]
+    pub(super) threads: usize,
+    /// The planner's latency, ms, or `auto` (what `bench planner` measured for the model's
+    /// preset, solver and NFE on CPU, from results/bench/planner.json): each plan applies only
+    /// that long after its observation, in simulated time, and the previous plan runs meanwhile.
+    #[arg(long, allow_hyphen_values = true)]
+    pub(super) latency_ms: Option<String>,
+}
+
+impl DriverArgs {
+    pub(super) fn build(&self) -> Result<Box<dyn crate::sim::Driver>> {
+        let driver = self.build_instant()?;
+        Ok(match &self.latency_ms {
+            Some(text) => {
+                let model = (self.driver == crate::planner::DriverKind::Model).then(|| {
+                    in_project(
+                        self.model.as_deref(),
+                        crate::planner::flow::DEFAULT_MODEL_DIR,
+                    )
+                });
+                let us = latency_us(
+                    &scenario::project_root(),
+                    text,
+                    model.as_deref(),
+                    &[self.solver],
+                    &[self.nfe],
+                )?;
+                Box::new(crate::planner::latency::Delayed::new(
+                    driver,
+                    us as f64 / 1000.0,
+                ))
+            }
+            None => driver,
+        })
+    }
+
+    pub(super) fn build_instant(&self) -> Result<Box<dyn crate::sim::Driver>> {
+        use crate::planner::DriverKind;
+        Ok(match self.driver {
+            DriverKind::Model => {
+                let dir = in_project(
+                    self.model.as_deref(),
+                    crate::planner::flow::DEFAULT_MODEL_DIR,
+                );
+                Box::new(
+                    crate::planner::flow::FlowPlanner::load(
+                        &dir,
+                        self.device.device()?,
+                        self.solver,
+                        self.nfe,
+                    )
+                    .with_context(|| format!("loading the planner in {}", dir.display()))?,
+                )
+            }
+            DriverKind::Expert => Box::new(crate::planner::Expert::default()),
+            DriverKind::Lane => Box::new(crate::planner::LaneFollower::default()),
+        })
+    }
+}

@@ -1,0 +1,414 @@
+use super::*;
+
+/// Which split `eval` runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SplitArg {
+    Id,
+    Ood,
+    Extra,
+    All,
+}
+
+/// What an evaluation runs: `eval`'s settings, shared by `bench sweep`.
+#[derive(Debug, Args)]
+pub struct EvalSelection {
+    /// id (in-distribution), ood (out-of-distribution), all (both: the paper's fixed 500), or
+    /// extra (outside the fixed 500: the highways above 90 km/h, category highway_fast).
+    #[arg(long, default_value = "all")]
+    pub(super) split: SplitArg,
+    /// Only these categories (comma-separated: street, tjunction, crossroad, roundabout,
+    /// highway, heldout, highway_fast); default: all of the split.
+    #[arg(long, value_delimiter = ',')]
+    pub(super) category: Vec<crate::scenario::Category>,
+    /// Only these scenarios (comma-separated names).
+    #[arg(long, value_delimiter = ',')]
+    pub(super) scenario: Vec<String>,
+    /// expert or model.
+    #[arg(long, default_value = "model")]
+    pub(super) driver: crate::eval::EvalDriver,
+    /// The model's folder [default: models/flow_small in the project root].
+    #[arg(long)]
+    pub(super) model: Option<PathBuf>,
+    /// NFE values, comma-separated (model only).
+    #[arg(long, value_delimiter = ',', default_value = "10")]
+    pub(super) nfe: Vec<usize>,
+    /// Solvers, comma-separated (model only).
+    #[arg(long, value_delimiter = ',', default_value = "euler")]
+    pub(super) solver: Vec<crate::model::Solver>,
+    /// Planner latencies to sweep, ms, comma-separated: each plan applies only that long after
+    /// the observation it came from, in simulated time, and the previous plan runs meanwhile.
+    /// `auto` is the latency `bench planner` measured for the model's preset, solver and NFE on
+    /// CPU (results/bench/planner.json; one solver and NFE only). Default: plans apply at once.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub(super) latency_ms: Vec<String>,
+    /// A stratified sample of K initial conditions of the selection: every category, scenario
+    /// and init index in proportion, the same K and selection always the same items (part of
+    /// the settings). `screen`: the screening set, 100 (with --split all: 100 of the 500).
+    #[arg(long, value_parser = crate::eval::sample::parse_sample)]
+    pub(super) sample: Option<usize>,
+    /// Run only shard I of N (every N-th episode); default: from SLURM_ARRAY_TASK_ID and
+    /// SLURM_ARRAY_TASK_COUNT, or JOB_COMPLETION_INDEX with --shard-count, or all.
+    #[arg(long)]
+    pub(super) shard: Option<crate::eval::Shard>,
+    /// The shard count that goes with Kubernetes' JOB_COMPLETION_INDEX.
+    #[arg(long)]
+    pub(super) shard_count: Option<usize>,
+    #[command(flatten)]
+    pub(super) vehicle: VehicleArgs,
+    /// Where the model plans (model only): cpu, or cuda (the first GPU). Part of the settings:
+    /// the two round differently.
+    #[arg(long, default_value = "cpu")]
+    pub(super) device: crate::eval::PlanDevice,
+    /// The model plans in bf16 (model only; part of the settings).
+    #[arg(long)]
+    pub(super) bf16: bool,
+    /// libtorch's intra-op threads in each worker (and in a planner server). Part of the
+    /// settings: each count gives its own bits.
+    #[arg(long, default_value_t = 1)]
+    pub(super) threads: usize,
+}
+
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    #[command(flatten)]
+    pub(super) sel: EvalSelection,
+    /// Worker processes.
+    #[arg(long, default_value_t = 2)]
+    pub(super) jobs: usize,
+    /// Output folder.
+    #[arg(long)]
+    pub(super) out: PathBuf,
+    /// Print the summary as one JSON document on stdout.
+    #[arg(long)]
+    pub(super) json: bool,
+    /// One planner server in this process plans for every worker, in batches (model only):
+    /// the workers render and simulate, and the episodes are the same bits as without it.
+    #[arg(long)]
+    pub(super) planner_server: bool,
+    #[command(flatten)]
+    pub(super) server: ServerArgs,
+    /// Start over: delete what an earlier evaluation left in --out (eval.json, its records,
+    /// traces, crash bundles and summaries) before running. Without it, an --out whose
+    /// settings or inputs differ from these is refused.
+    #[arg(long)]
+    pub(super) restart: bool,
+    /// Internal: run as worker I of --jobs (started by the coordinator).
+    #[arg(long, hide = true)]
+    pub(super) worker: Option<usize>,
+    /// Internal: the planner server's socket (given by the coordinator to its workers).
+    #[arg(long, hide = true)]
+    pub(super) planner_socket: Option<PathBuf>,
+    /// Internal: the first item a worker may run (a crashed worker's successor's).
+    #[arg(long, hide = true, default_value_t = 0)]
+    pub(super) from: usize,
+}
+
+#[derive(Debug, Args)]
+pub struct ServerArgs {
+    /// The planner server's batching: how long a batch waits, after its first request, for the
+    /// workers that have not asked yet (a worker loading a scenario must not stall the rest), ms.
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    pub(super) server_wait_ms: f64,
+}
+
+impl ServerArgs {
+    pub(super) fn wait(&self) -> Result<std::time::Duration> {
+        if !(self.server_wait_ms.is_finite() && self.server_wait_ms >= 0.0) {
+            bail!(
+                "--server-wait-ms {}: give a number of milliseconds, 0 or more",
+                self.server_wait_ms
+            );
+        }
+        Ok(std::time::Duration::from_secs_f64(
+            self.server_wait_ms / 1000.0,
+        ))
+    }
+}
+
+/// Where `--latency-ms auto` reads the measured latency: `bench planner --json` output.
+pub(super) const PLANNER_BENCH: &str = "results/bench/planner.json";
+
+/// A `--latency-ms` value in microseconds: a number of ms, or `auto` for the measured median
+/// plan latency of the model's preset at this solver and NFE on CPU.
+pub(super) fn latency_us(
+    root: &Path,
+    text: &str,
+    model: Option<&Path>,
+    solvers: &[crate::model::Solver],
+    nfes: &[usize],
+) -> Result<u64> {
+    if text.trim() != "auto" {
+        let ms: f64 = text
+            .trim()
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite() && *v >= 0.0)
+            .with_context(|| {
+                format!("--latency-ms {text:?}: give milliseconds (0 or more) or auto")
+            })?;
+        // A plan covers the horizon; a later one would leave the ego without controls (and
+        // the delay line would grow without bound).
+        let horizon_ms = 1000.0 * crate::protocol::HORIZON as f64 * crate::protocol::DT_SECS;
+        if ms >= horizon_ms {
+            bail!(
+                "--latency-ms {text}: at least the plan's horizon ({horizon_ms:.0} ms), past its last control"
+            );
+        }
+        return Ok((ms * 1000.0).round() as u64);
+    }
+    let model = model.context("--latency-ms auto needs --driver model")?;
+    let ([solver], [nfe]) = (solvers, nfes) else {
+        bail!("--latency-ms auto needs one --solver and one --nfe");
+    };
+    let config = crate::model::read_config(model)
+        .with_context(|| format!("reading the planner in {}", model.display()))?;
+    let path = root.join(PLANNER_BENCH);
+    let text = std::fs::read_to_string(&path).with_context(|| {
+        format!(
+            "{}: --latency-ms auto reads it; make it with `flowsim bench planner --preset {} --json > {PLANNER_BENCH}`",
+            path.display(),
+            config.preset.as_str()
+        )
+    })?;
+    let doc: serde_json::Value =
+        serde_json::from_str(&text).with_context(|| format!("{}", path.display()))?;
+    let docs: Vec<&serde_json::Value> = match doc.as_array() {
+        Some(a) => a.iter().collect(),
+        None => vec![&doc],
+    };
+    for d in docs {
+        let cpu = d["device"]
+            .as_str()
+            .is_some_and(|s| s.eq_ignore_ascii_case("cpu"));
+        if !cpu || d["preset"] != config.preset.as_str() {
+            continue;
+        }
+        for row in d["rows"].as_array().into_iter().flatten() {
+            if row["solver"] == solver.as_str()
+                && row["nfe"] == *nfe as u64
+                && let Some(ms) = row["total_ms"]["median"].as_f64()
+            {
+                return Ok((ms * 1000.0).round() as u64);
+            }
+        }
+    }
+    bail!(
+        "{}: no CPU row for the {} preset at {} NFE {nfe}; rerun `flowsim bench planner --preset {} --nfe {nfe} --solver {} --json > {PLANNER_BENCH}`",
+        path.display(),
+        config.preset.as_str(),
+        solver.as_str(),
+        config.preset.as_str(),
+        solver.as_str()
+    )
+}
+
+/// The settings `eval` (and `bench sweep`) run: the selection checked, the model's weights
+/// hashed, `auto` latencies looked up.
+pub(super) fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eval::EvalSettings> {
+    let shard = match a.shard {
+        Some(s) => s,
+        None => crate::eval::Shard::from_env(a.shard_count)
+            .map_err(anyhow::Error::msg)?
+            .unwrap_or(crate::eval::Shard::ALL),
+    };
+    if a.device == crate::eval::PlanDevice::Cuda {
+        crate::model::cuda_device().map_err(anyhow::Error::msg)?;
+    }
+    // Every solver must divide every NFE before anything loads or runs.
+    if a.driver == crate::eval::EvalDriver::Model {
+        for s in &a.solver {
+            for n in &a.nfe {
+                s.steps_for(*n)?;
+            }
+        }
+    }
+    let model = match a.driver {
+        crate::eval::EvalDriver::Model => Some(
+            std::path::absolute(in_project(
+                a.model.as_deref(),
+                crate::planner::flow::DEFAULT_MODEL_DIR,
+            ))
+            .context("the model folder")?,
+        ),
+        crate::eval::EvalDriver::Expert => None,
+    };
+    let model_sha256 = match &model {
+        Some(dir) => Some(
+            crate::model::LoadedModel::load(dir, tch::Device::Cpu)
+                .with_context(|| format!("loading the planner in {}", dir.display()))?
+                .weights_sha256,
+        ),
+        None => None,
+    };
+    let mut latencies_us = Vec::new();
+    for text in &a.latency_ms {
+        latencies_us.push(latency_us(root, text, model.as_deref(), &a.solver, &a.nfe)?);
+    }
+    latencies_us.sort_unstable();
+    latencies_us.dedup();
+    let settings = crate::eval::EvalSettings {
+        split: match a.split {
+            SplitArg::Id => Some(Split::Id),
+            SplitArg::Ood => Some(Split::Ood),
+            SplitArg::Extra => Some(Split::Extra),
+            SplitArg::All => None,
+        },
+        categories: a.category.clone(),
+        scenarios: {
+            let mut v = a.scenario.clone();
+            v.sort();
+            v.dedup();
+            v
+        },
+        driver: a.driver,
+        model,
+        model_sha256,
+        nfes: a.nfe.clone(),
+        solvers: a.solver.clone(),
+        latencies_us,
+        vehicle: a.vehicle.vehicle,
+        dynamics: std::path::absolute(in_project(a.vehicle.dynamics.as_deref(), "models/dynamics"))
+            .context("the dynamics folder")?,
+        sample: a.sample,
+        shard,
+        device: match a.driver {
+            crate::eval::EvalDriver::Model => a.device,
+            crate::eval::EvalDriver::Expert => crate::eval::PlanDevice::Cpu,
+        },
+        bf16: a.bf16 && a.driver == crate::eval::EvalDriver::Model,
+        torch_threads: a.threads,
+        inputs: Default::default(),
+        flowsim_version: String::new(),
+    };
+    Ok(settings)
+}
+
+pub(super) fn eval(a: EvalArgs) -> Result<()> {
+    let root = scenario::project_root();
+    if let Some(w) = a.worker {
+        let rt = Runtime::discover()?;
+        let stop = crate::pool::stop_on_stdin_close();
+        let mut stdout = std::io::stdout();
+        crate::eval::worker(
+            &rt,
+            &root,
+            &a.out,
+            crate::eval::WorkerSlot {
+                index: w,
+                jobs: a.jobs.max(1),
+                from: a.from,
+                planner_socket: a.planner_socket.as_deref(),
+            },
+            &stop,
+            &mut stdout,
+        )?;
+        return Ok(());
+    }
+    if a.planner_server && a.sel.driver != crate::eval::EvalDriver::Model {
+        bail!("--planner-server: the expert plans without a model, give --driver model");
+    }
+    let server_wait = match a.planner_server {
+        true => Some(a.server.wait()?),
+        false => None,
+    };
+    crate::runtime::check_jobs(a.jobs).map_err(anyhow::Error::msg)?;
+    let settings = eval_settings(&root, &a.sel)?;
+    let shard = settings.shard;
+    let exe = std::env::current_exe().context("locating this binary")?;
+    let bar = progress(0, "eval");
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{prefix:>12} [{bar:30}] {pos}/{len} episodes {elapsed} eta {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    let report = crate::eval::eval(
+        &root,
+        &a.out,
+        &settings,
+        a.jobs,
+        &exe,
+        server_wait,
+        a.restart,
+        &mut |p| {
+            bar.set_length(p.total as u64);
+            bar.set_position(p.done as u64);
+        },
+    )?;
+    bar.finish_and_clear();
+    if report.ran > 0 {
+        let (per_min, per_worker) = report.episodes_per_min();
+        eprintln!(
+            "eval: ran {} episodes in {:.1} s with {} worker(s): {per_min:.2} episodes/min, {per_worker:.2} per worker",
+            report.ran, report.ran_secs, report.workers
+        );
+    }
+    if let Some(s) = &report.server {
+        eprintln!(
+            "eval: the planner server planned {} times in {} batches (mean {:.2}, largest {}) for {} worker(s), {:.1} s in the model",
+            s.plans,
+            s.batches,
+            s.mean_batch(),
+            s.largest_batch,
+            s.workers,
+            s.plan_secs
+        );
+    }
+    eprintln!(
+        "eval: {} episodes (shard {}/{}) in {}",
+        report.episodes,
+        shard.index,
+        shard.count,
+        report.out.display()
+    );
+    eprintln!(
+        "  {:<22} {:>5} {:>5} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7} {:>7} {:>7} {:>7}",
+        "configuration",
+        "split",
+        "n",
+        "success",
+        "CR",
+        "CR fault",
+        "DAC",
+        "RP",
+        "J_seq",
+        "J_exec",
+        "comfort",
+        "error",
+        "crash"
+    );
+    let opt = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.2}"));
+    for (label, by) in &report.summary {
+        for (split, s) in by {
+            eprintln!(
+                "  {:<22} {:>5} {:>5} {:>7.1}% {:>7.1}% {:>7.1}% {:>7.1}% {:>7.1}% {:>7} {:>7} {:>6.1}% {:>6.1}% {:>6.1}%",
+                label,
+                split,
+                s.episodes,
+                100.0 * s.success,
+                100.0 * s.collision_rate,
+                100.0 * s.at_fault_collision_rate,
+                100.0 * s.dac,
+                100.0 * s.route_progress,
+                opt(s.j_seq),
+                opt(s.j_exec),
+                100.0 * s.comfortable,
+                100.0 * s.error,
+                100.0 * s.crash
+            );
+        }
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report.summary)?);
+    }
+    if let Some(first) = report.unfinished.first() {
+        bail!(
+            "{} of {} episodes did not finish ({} crashed; a rerun of the same command plays them again), the first: {first}",
+            report.unfinished.len(),
+            report.episodes,
+            report.crashed
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,253 @@
+use super::*;
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// A catalog name (e.g. parma_roundabout_03) or a path to a scenario .toml.
+    #[arg(long)]
+    pub(super) scenario: String,
+    #[command(flatten)]
+    pub(super) driver: DriverArgs,
+    /// Which of the scenario's 10 fixed initial conditions, 0-9.
+    #[arg(long, default_value_t = 0)]
+    pub(super) init: usize,
+    /// Traffic seed; default: the initial condition's own seed.
+    #[arg(long)]
+    pub(super) seed: Option<u64>,
+    /// Print one JSON document on stdout instead of text.
+    #[arg(long)]
+    pub(super) json: bool,
+    #[command(flatten)]
+    pub(super) vehicle: VehicleArgs,
+    /// Save the rerun recording here [default: runs/<scenario>-init<K>.rrd in the project root].
+    #[arg(long, conflicts_with_all = ["rerun_spawn", "rerun_connect", "no_rerun"])]
+    pub(super) rerun_save: Option<PathBuf>,
+    /// Stream to a newly spawned rerun viewer (the venv's) instead of a file.
+    #[arg(long, conflicts_with_all = ["rerun_connect", "no_rerun"])]
+    pub(super) rerun_spawn: bool,
+    /// Stream to a running rerun viewer at this gRPC address, e.g. rerun+http://127.0.0.1:9876/proxy.
+    #[arg(long, conflicts_with = "no_rerun")]
+    pub(super) rerun_connect: Option<String>,
+    /// Log nothing to rerun.
+    #[arg(long)]
+    pub(super) no_rerun: bool,
+    /// Log the BEV images every N steps (1 = every 50 ms step).
+    #[arg(long, default_value_t = 10)]
+    pub(super) rerun_bev_every: u64,
+    /// Raster preset of the logged BEV: paper, small or tiny.
+    #[arg(long, default_value = "small")]
+    pub(super) rerun_bev_preset: crate::bev::Preset,
+}
+
+/// Set in the process that `run` starts for the episode: the folder where the episode keeps its
+/// SUMO inputs and command log ([`crate::traffic::crash`]).
+pub(super) const RUN_EPISODE_ENV: &str = "FLOWSIM_RUN_EPISODE_DIR";
+
+/// `run`: the episode runs in a child process, so that a crash inside SUMO (which takes its
+/// process with it) is reported here: where it happened, and a bundle that replays it.
+pub(super) fn run(args: RunArgs) -> Result<()> {
+    if let Some(dir) = std::env::var_os(RUN_EPISODE_ENV) {
+        crate::traffic::crash::set_scratch_dir(Path::new(&dir));
+        return run_episode(args);
+    }
+    use std::os::unix::process::ExitStatusExt;
+    let root = scenario::project_root();
+    let (s, _) = Scenario::resolve(&args.scenario)?;
+    // A bad --init is the episode's process's to report.
+    let seed = args
+        .seed
+        .or_else(|| s.initial_conditions.get(args.init).map(|ic| ic.seed))
+        .map_or_else(|| "?".to_owned(), |v| v.to_string());
+    let scratch = std::env::temp_dir().join(format!("flowsim-run-{}", std::process::id()));
+    let exe = std::env::current_exe().context("locating this binary")?;
+    let mut child = std::process::Command::new(exe);
+    crate::pool::die_with_parent(&mut child);
+    let status = child
+        .args(std::env::args_os().skip(1))
+        .env(RUN_EPISODE_ENV, &scratch)
+        .status()
+        .context("starting the episode's process")?;
+    let crashed = status.signal().map(|sig| {
+        let dest = root
+            .join("runs")
+            .join("crashes")
+            .join(format!("{}-init{}-seed{seed}", s.name, args.init));
+        crate::traffic::crash::bundle(&scratch, &dest, sig)
+            .map(|c| c.describe())
+            .unwrap_or_else(|e| {
+                format!(
+                    "the episode's process died ({}) and left no crash bundle: {e}",
+                    crate::traffic::crash::signal_name(sig)
+                )
+            })
+    });
+    let _ = std::fs::remove_dir_all(&scratch);
+    if let Some(what) = crashed {
+        bail!("{} init {} seed {seed}: {what}", s.name, args.init);
+    }
+    if !status.success() {
+        // The episode's process printed its own error.
+        std::process::exit(status.code().unwrap_or(1));
+    }
+    Ok(())
+}
+
+pub(super) fn run_episode(args: RunArgs) -> Result<()> {
+    let rt = Runtime::discover()?;
+    let root = scenario::project_root();
+    let (s, _) = Scenario::resolve(&args.scenario)?;
+    let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
+    let mut driver = args.driver.build()?;
+    let mut vehicle = vehicle_model(&args.vehicle)?;
+    let sink = if args.no_rerun {
+        None
+    } else if args.rerun_spawn {
+        Some(crate::viz::Sink::Spawn)
+    } else if let Some(addr) = &args.rerun_connect {
+        Some(crate::viz::Sink::Connect(addr.clone()))
+    } else {
+        Some(crate::viz::Sink::Save(
+            args.rerun_save.clone().unwrap_or_else(|| {
+                root.join("runs")
+                    .join(format!("{}-init{}.rrd", loaded.scenario.name, args.init))
+            }),
+        ))
+    };
+    // A recording that cannot be written (a full disk) costs the recording, not the episode: its
+    // result is printed first, then what could not be saved.
+    let mut save_error: Option<String> = None;
+    let mut logger = match &sink {
+        Some(sink) => {
+            let (_, route) = loaded.initial(args.init)?;
+            let layers = crate::bev::StaticLayers::build(
+                &loaded.map,
+                &route.lanes.lanes,
+                crate::bev::RasterSpec::of(args.rerun_bev_preset),
+                route.level_at(&loaded.map, 0.0),
+            );
+            crate::viz::RerunLogger::new(
+                &rt,
+                sink,
+                &loaded.map,
+                &route,
+                layers,
+                args.rerun_bev_every,
+                crate::vehicle::VehicleParams::mid_size_suv(),
+            )
+            .map_err(|e| save_error = Some(crate::fsutil::one_line(&e.to_string())))
+            .ok()
+        }
+        None => None,
+    };
+    let started = std::time::Instant::now();
+    let mut metrics =
+        crate::metrics::MetricsObserver::new(crate::vehicle::VehicleParams::mid_size_suv());
+    let mut observers: Vec<&mut dyn crate::sim::Observer> = vec![&mut metrics];
+    if let Some(l) = logger.as_mut() {
+        observers.push(l);
+    }
+    let summary = loaded.run(
+        &rt,
+        args.init,
+        args.seed,
+        driver.as_mut(),
+        vehicle.as_mut(),
+        &mut observers,
+    )?;
+    drop(observers);
+    let wall = started.elapsed().as_secs_f64();
+    if let Some(l) = &logger {
+        if let Err(e) = l.flush() {
+            save_error.get_or_insert(crate::fsutil::one_line(&e.to_string()));
+        }
+        if let Some(e) = l.error() {
+            save_error.get_or_insert(format!(
+                "logging failed part-way: {}",
+                crate::fsutil::one_line(e)
+            ));
+        }
+    }
+    let m = metrics
+        .result
+        .as_ref()
+        .context("the metrics observer saw no end of the episode")?;
+    if args.json {
+        let (ic, route) = loaded.initial(args.init)?;
+        let spec = loaded.scenario.route(&ic.route);
+        let v = serde_json::json!({
+            "summary": &summary,
+            "metrics": m,
+            "torch_threads": tch::get_num_threads(),
+            "route": {
+                "id": &ic.route,
+                "entry": spec.map(|r| r.entry.as_str()),
+                "exit": spec.map(|r| r.exit.as_str()),
+                "edges": &route.edges,
+                "length_m": route.length_m(),
+            },
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        let with = match &summary.outcome {
+            crate::sim::Outcome::Collision { with } => format!(" with {with}"),
+            crate::sim::Outcome::Error { cause } => format!(": {cause}"),
+            o => o
+                .left_route_at()
+                .map_or_else(String::new, |w| format!(": {w}")),
+        };
+        let dac = match metrics.first_off_drivable() {
+            None => "ok".to_owned(),
+            Some(o) => format!(
+                "violated from step {} ({} corner {:.2} m beyond the lane)",
+                o.step, o.corner, o.beyond_lane_m
+            ),
+        };
+        eprintln!(
+            "{} init {} seed {} driver {} vehicle {}: {}{with}\n  {:.1} s simulated in {:.1} s wall ({} steps), route progress {:.1}% of {:.0} m, DAC {dac}, J_exec {:.2} m/s3, up to {} agents, SUMO ego collisions {}",
+            summary.scenario,
+            summary.init,
+            summary.seed,
+            summary.driver,
+            summary.vehicle,
+            summary.outcome.label(),
+            summary.duration_secs,
+            wall,
+            summary.steps,
+            100.0 * m.route_progress,
+            summary.route_length_m,
+            m.j_exec.mean().unwrap_or(0.0),
+            summary.max_agents,
+            summary.sumo_ego_collisions
+        );
+    }
+    if let Some(first) = summary.sumo_messages.first() {
+        eprintln!(
+            "  SUMO reported {} message(s) (all in --json's summary.sumo_messages), first: {first}",
+            summary.sumo_messages.len()
+        );
+    }
+    if let (Some(crate::viz::Sink::Save(path)), None) = (&sink, &save_error) {
+        let size = std::fs::metadata(path).map_or(0, |m| m.len());
+        eprintln!(
+            "  rerun recording {} ({:.1} MB); open it with: {} {}",
+            path.display(),
+            size as f64 / 1e6,
+            rt.venv_bin("rerun").display(),
+            path.display()
+        );
+    }
+    if let crate::sim::Outcome::Error { cause } = &summary.outcome {
+        bail!(
+            "{} init {}: episode error: {cause}",
+            summary.scenario,
+            summary.init
+        );
+    }
+    if let Some(e) = save_error {
+        let what = match &sink {
+            Some(crate::viz::Sink::Save(path)) => format!("the rerun recording {}", path.display()),
+            _ => "the rerun stream".to_owned(),
+        };
+        bail!("{what} could not be saved (the episode's result is above): {e}");
+    }
+    Ok(())
+}

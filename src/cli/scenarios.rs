@@ -1,0 +1,238 @@
+use super::map::{MapInfo, NewSource};
+use super::*;
+
+/// `scenarios new --lefthand`.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum LeftHand {
+    Auto,
+    Yes,
+    No,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum ScenariosCommand {
+    /// List the scenarios with their split, category and counts.
+    List {
+        /// Only this split: id (in-distribution) or ood (out-of-distribution).
+        #[arg(long)]
+        split: Option<Split>,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// A new scenario from real OpenStreetMap data: crop the extract to the box, build the net
+    /// with netconvert, find the entries, exits and routes, set traffic from the net, draw 10
+    /// initial conditions (seeded by the name), and write osm/NAME.osm (the crop, which `map
+    /// build` rebuilds from), sumo_nets/NAME.net.xml and scenarios/NAME.toml. Prints the routes
+    /// with their lengths and tightest curvature against the car's limit, and every warning.
+    /// Nothing is written unless all of it works.
+    New {
+        #[command(flatten)]
+        source: NewSource,
+        /// West,South,East,North in degrees.
+        #[arg(long, allow_hyphen_values = true)]
+        bbox: BBox,
+        /// The scenario's name ([a-z0-9_]+), as `run --scenario` will take it.
+        #[arg(long)]
+        name: String,
+        /// The category [default: guessed from the net: a roundabout, else a lane of 90 km/h or
+        /// more (highway), else the most arms at a junction (crossroad, tjunction), else street].
+        #[arg(long)]
+        category: Option<crate::scenario::Category>,
+        /// ood (out of the training distribution: the default for a city the planner has not
+        /// seen), id, or extra (outside the fixed 500).
+        #[arg(long, default_value_t = Split::Ood)]
+        split: Split,
+        /// Replace a scenario of the same name (its .toml, net and extract).
+        #[arg(long)]
+        replace: bool,
+        /// Which side traffic drives on: auto (the roads' driving_side tags, else where the box
+        /// lies: coarse boxes around the countries that drive on the left), yes (left-hand) or
+        /// no (right-hand).
+        #[arg(long, default_value = "auto")]
+        lefthand: LeftHand,
+    },
+    /// Author the catalog: build every layout's net from the extract, compute all feasible
+    /// routes, and (re)write scenarios/NAME.toml with traffic and 10 initial conditions each.
+    Generate {
+        /// The OSM extract [default: osm/parma.osm in the project root].
+        #[arg(long)]
+        osm: Option<PathBuf>,
+    },
+}
+
+#[derive(Debug, serde::Serialize)]
+pub(super) struct ListedScenario<'a> {
+    pub(super) name: &'a str,
+    pub(super) split: Split,
+    pub(super) category: crate::scenario::Category,
+    pub(super) description: &'a str,
+    pub(super) routes: usize,
+    pub(super) initial_conditions: usize,
+}
+
+pub(super) fn scenarios(cmd: ScenariosCommand) -> Result<()> {
+    match cmd {
+        ScenariosCommand::List { split, json } => {
+            let (all, broken) = scenario::catalog(&scenario::project_root())?;
+            let rows: Vec<ListedScenario<'_>> = all
+                .iter()
+                .filter(|s| split.is_none_or(|sp| s.split == sp))
+                .map(|s| ListedScenario {
+                    name: &s.name,
+                    split: s.split,
+                    category: s.category,
+                    description: &s.description,
+                    routes: s.routes.len(),
+                    initial_conditions: s.initial_conditions.len(),
+                })
+                .collect();
+            if json {
+                println!("{}", serde_json::to_string_pretty(&rows)?);
+            } else {
+                for r in &rows {
+                    eprintln!(
+                        "{:<22} {:<4} {:<11} {:>3} routes  {}",
+                        r.name,
+                        r.split.as_str(),
+                        r.category.as_str(),
+                        r.routes,
+                        r.description
+                    );
+                }
+                eprintln!("{} scenario(s)", rows.len());
+            }
+            // The others are listed; a broken file is named, and the exit says something is wrong.
+            for e in &broken {
+                eprintln!("flowsim: {e}");
+            }
+            if !broken.is_empty() {
+                bail!("{} scenario file(s) could not be read", broken.len());
+            }
+        }
+        ScenariosCommand::New {
+            source,
+            bbox,
+            name,
+            category,
+            split,
+            replace,
+            lefthand,
+        } => {
+            let rt = Runtime::discover()?;
+            let root = scenario::project_root();
+            let file = source.osm.or(source.pbf).context("give --osm or --pbf")?;
+            let out = scenario::generate::new_scenario(
+                &rt,
+                &root,
+                &scenario::generate::NewScenario {
+                    name,
+                    source: file,
+                    bbox,
+                    category,
+                    split,
+                    replace,
+                    lefthand: match lefthand {
+                        LeftHand::Auto => None,
+                        LeftHand::Yes => Some(true),
+                        LeftHand::No => Some(false),
+                    },
+                },
+            )?;
+            let s = &out.scenario;
+            let map = Map::load(&out.net_path)?;
+            let info = MapInfo::of(s, &map);
+            println!(
+                "{}: {} ({}{}), {} vehicle lanes, {} junctions, {} traffic lights, {} roundabouts, net {:.0} m x {:.0} m",
+                s.name,
+                s.category.as_str(),
+                s.split.as_str(),
+                if out.category_guessed {
+                    ", category guessed"
+                } else {
+                    ""
+                },
+                info.vehicle_lanes,
+                info.junctions,
+                info.traffic_lights,
+                info.roundabouts,
+                info.width_m,
+                info.height_m
+            );
+            println!("  {}", out.driving_side);
+            let levels = map.levels();
+            if levels.len() > 1 {
+                let off_ground = map
+                    .lanes
+                    .iter()
+                    .filter(|l| l.for_vehicles && !l.z.on_level(0))
+                    .count();
+                println!(
+                    "  levels {:?} (bridges and tunnels): {off_ground} vehicle lanes off the ground; traffic on one level never meets the other",
+                    levels
+                );
+            }
+            let listing = crate::sim::route::RoutesListing::of(s, &map);
+            let mut warnings = out.warnings.clone();
+            for r in &listing.routes {
+                match &r.error {
+                    Some(e) => warnings.push(format!("route {}: {e}", r.id)),
+                    None => {
+                        println!(
+                            "  route {} {} -> {}: {:.0} m, tightest curvature {:.3} 1/m at {:.0} m",
+                            r.id,
+                            r.entry,
+                            r.exit,
+                            r.length_m,
+                            r.tightest_kappa_per_m,
+                            r.tightest_at_m
+                        );
+                        if r.tightest_kappa_per_m > listing.kappa_max_per_m {
+                            warnings.push(format!(
+                                "route {} needs {:.3} 1/m at {:.0} m, more than the car's {} 1/m",
+                                r.id,
+                                r.tightest_kappa_per_m,
+                                r.tightest_at_m,
+                                listing.kappa_max_per_m
+                            ));
+                        }
+                    }
+                }
+            }
+            for w in &warnings {
+                println!("  warning: {w}");
+            }
+            println!(
+                "wrote {}, {} and {} ({} warning(s)); next: flowsim run --scenario {}",
+                out.toml_path.display(),
+                out.net_path.display(),
+                out.osm_path.display(),
+                warnings.len(),
+                s.name
+            );
+        }
+        ScenariosCommand::Generate { osm } => {
+            let rt = Runtime::discover()?;
+            let root = scenario::project_root();
+            let osm_path = in_project(osm.as_deref(), "osm/parma.osm");
+            let data = OsmData::read_roads(&osm_path)?;
+            let (_, catalog) = crate::scenario::synth::generate();
+            let bar = progress(catalog.len(), "generate");
+            for entry in &catalog {
+                bar.set_message(entry.name.clone());
+                let s = scenario::generate::scenario_for(&rt, &root, &data, &osm_path, entry)?;
+                let path = root.join("scenarios").join(format!("{}.toml", s.name));
+                crate::fsutil::write_atomic(&path, s.to_toml().as_bytes())
+                    .with_context(|| format!("writing {}", path.display()))?;
+                bar.inc(1);
+            }
+            bar.finish_and_clear();
+            eprintln!(
+                "wrote {} scenarios under {}",
+                catalog.len(),
+                root.join("scenarios").display()
+            );
+        }
+    }
+    Ok(())
+}
