@@ -269,14 +269,16 @@ pub fn raster(
 }
 
 /// One (solver, NFE) row of `bench planner`: latencies of one plan, milliseconds.
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct PlannerBenchRow {
     pub solver: crate::model::Solver,
     pub nfe: usize,
     pub encoder_ms: Percentiles,
     /// The planner's path: the U-Net's time shifts kept across plans.
     pub ode_ms: Percentiles,
-    /// The same ODE computing the time shifts in every U-Net call, timed alternately with it.
+    /// The same ODE computing the time shifts in every U-Net call, timed alternately with it
+    /// (zero in files written before it was timed).
+    #[serde(default)]
     pub ode_uncached_ms: Percentiles,
     pub total_ms: Percentiles,
     /// Median ODE time over median total time.
@@ -284,10 +286,11 @@ pub struct PlannerBenchRow {
     /// Plans per second when `batch` rasters are planned in one call.
     pub batched_plans_per_sec: f64,
     /// The median plan's GFLOP/s against this run's roof (CPU only).
+    #[serde(default)]
     pub against_roof: Option<AgainstRoof>,
 }
 
-#[derive(Debug, Clone, Copy, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
 pub struct Percentiles {
     pub median: f64,
     pub p95: f64,
@@ -302,21 +305,60 @@ fn percentiles(mut v: Vec<f64>) -> Percentiles {
     }
 }
 
-#[derive(Debug, Clone, serde::Serialize)]
+/// What `bench planner --json` writes, and what `--latency-ms auto` reads back
+/// ([`measured_latency_ms`]). Fields added after the first files were written read as absent.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct PlannerBench {
     pub preset: crate::model::ModelPreset,
     pub device: String,
     pub threads: i32,
     /// The weights' and activations' kind: float, or bf16 (`--bf16`).
+    #[serde(default = "float_kind")]
     pub kind: String,
     pub params: crate::model::ParamCount,
     pub plans: usize,
     pub batch: usize,
     pub rows: Vec<PlannerBenchRow>,
     /// FLOPs per sample from the config ([`crate::model::flops`]).
+    #[serde(default)]
     pub flops: crate::model::flops::Flops,
     /// The host's roof at this thread count, measured in this run (CPU only).
+    #[serde(default)]
     pub roof: Option<Roof>,
+}
+
+fn float_kind() -> String {
+    "float".to_owned()
+}
+
+/// The median latency of one plan, ms, that `bench planner --json` measured on the CPU for
+/// `preset` at `solver` and `nfe`, from `path` (one document or an array of them). `None`
+/// where no such row is there; `Err` names the file that does not read.
+pub fn measured_latency_ms(
+    path: &std::path::Path,
+    preset: crate::model::ModelPreset,
+    solver: crate::model::Solver,
+    nfe: usize,
+) -> Result<Option<f64>, String> {
+    #[derive(serde::Deserialize)]
+    #[serde(untagged)]
+    enum Doc {
+        Many(Vec<PlannerBench>),
+        One(Box<PlannerBench>),
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let docs = match serde_json::from_str::<Doc>(&text)
+        .map_err(|e| format!("{}: not `bench planner --json` output: {e}", path.display()))?
+    {
+        Doc::Many(v) => v,
+        Doc::One(b) => vec![*b],
+    };
+    Ok(docs
+        .iter()
+        .filter(|d| d.device.eq_ignore_ascii_case("cpu") && d.preset == preset)
+        .flat_map(|d| &d.rows)
+        .find(|r| r.solver == solver && r.nfe == nfe)
+        .map(|r| r.total_ms.median))
 }
 
 /// The paper's latency figure from a [`PlannerBench`]: the ODE's median integration time
@@ -744,7 +786,7 @@ pub fn sweep(
 }
 
 /// One GEMM timing of `bench roof`.
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct GemmRow {
     /// `large` (1024^3) or the model shape it stands for.
     pub shape: String,
@@ -758,7 +800,7 @@ pub struct GemmRow {
 }
 
 /// This host's peak, measured in the process that reports against it.
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Roof {
     pub cpu: String,
     /// The CPU's bf16 units (from /proc/cpuinfo): AMX tiles, AVX-512 BF16.
@@ -869,7 +911,7 @@ pub fn roof(threads: &[i32], secs: f64) -> Roof {
 }
 
 /// Achieved GFLOP/s against the same run's roof.
-#[derive(Debug, Clone, Copy, serde::Serialize)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct AgainstRoof {
     /// FLOPs of one plan or one training sample ([`crate::model::flops`]).
     pub flops: f64,
@@ -888,5 +930,26 @@ impl AgainstRoof {
             roof_gflops,
             roof_ratio: gflops / roof_gflops,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{ModelPreset, Solver};
+
+    #[test]
+    fn the_committed_planner_bench_reads_typed_for_latency_auto() {
+        let path = crate::scenario::project_root().join("results/bench/planner.json");
+        let ms = measured_latency_ms(&path, ModelPreset::Small, Solver::Euler, 10);
+        assert_eq!(ms, Ok(Some(29.494886)));
+        let absent = measured_latency_ms(&path, ModelPreset::Small, Solver::Euler, 3);
+        assert_eq!(absent, Ok(None));
+        let dir = tempfile::tempdir().expect("tempdir");
+        let bad = dir.path().join("planner.json");
+        std::fs::write(&bad, "{\"preset\": 3}").expect("write");
+        let err = measured_latency_ms(&bad, ModelPreset::Small, Solver::Euler, 10)
+            .expect_err("a file that is no bench output");
+        assert!(err.contains(&bad.display().to_string()), "{err}");
     }
 }

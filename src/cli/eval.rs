@@ -163,34 +163,17 @@ pub(super) fn latency_us(
     let config = crate::model::read_config(model)
         .with_context(|| format!("reading the planner in {}", model.display()))?;
     let path = root.join(PLANNER_BENCH);
-    let text = std::fs::read_to_string(&path).with_context(|| {
-        format!(
+    if !path.is_file() {
+        bail!(
             "{}: --latency-ms auto reads it; make it with `flowsim bench planner --preset {} --json > {PLANNER_BENCH}`",
             path.display(),
             config.preset.as_str()
-        )
-    })?;
-    let doc: serde_json::Value =
-        serde_json::from_str(&text).with_context(|| format!("{}", path.display()))?;
-    let docs: Vec<&serde_json::Value> = match doc.as_array() {
-        Some(a) => a.iter().collect(),
-        None => vec![&doc],
-    };
-    for d in docs {
-        let cpu = d["device"]
-            .as_str()
-            .is_some_and(|s| s.eq_ignore_ascii_case("cpu"));
-        if !cpu || d["preset"] != config.preset.as_str() {
-            continue;
-        }
-        for row in d["rows"].as_array().into_iter().flatten() {
-            if row["solver"] == solver.as_str()
-                && row["nfe"] == *nfe as u64
-                && let Some(ms) = row["total_ms"]["median"].as_f64()
-            {
-                return Ok((ms * 1000.0).round() as u64);
-            }
-        }
+        );
+    }
+    if let Some(ms) = crate::bench::measured_latency_ms(&path, config.preset, *solver, *nfe)
+        .map_err(anyhow::Error::msg)?
+    {
+        return Ok((ms * 1000.0).round() as u64);
     }
     bail!(
         "{}: no CPU row for the {} preset at {} NFE {nfe}; rerun `flowsim bench planner --preset {} --nfe {nfe} --solver {} --json > {PLANNER_BENCH}`",

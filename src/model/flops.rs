@@ -9,7 +9,7 @@ use serde::Serialize;
 use super::ModelConfig;
 
 /// Forward FLOPs of one sample.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, serde::Deserialize)]
 pub struct Flops {
     /// The BEV encoder, raster to tokens.
     pub encoder: f64,

@@ -483,7 +483,7 @@ pub struct TimeShifts {
 }
 
 /// Parameter counts: the encoder's, the U-Net's and the total.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ParamCount {
     pub encoder: i64,
     pub field: i64,
