@@ -940,7 +940,7 @@ mod tests {
 
     #[test]
     fn the_committed_planner_bench_reads_typed_for_latency_auto() {
-        let path = crate::scenario::project_root().join("results/bench/planner.json");
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/bench/planner.json");
         let ms = measured_latency_ms(&path, ModelPreset::Small, Solver::Euler, 10);
         assert_eq!(ms, Ok(Some(29.494886)));
         let absent = measured_latency_ms(&path, ModelPreset::Small, Solver::Euler, 3);

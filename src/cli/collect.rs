@@ -82,7 +82,7 @@ pub(super) fn collect(args: CollectArgs) -> Result<()> {
     let mut categories = args.category.clone();
     categories.sort();
     categories.dedup();
-    let settings = c::Settings {
+    let settings = crate::dataset::manifest::Settings {
         split: args.split,
         categories,
         seed: args.seed,
@@ -98,7 +98,7 @@ pub(super) fn collect(args: CollectArgs) -> Result<()> {
                 let loaded = crate::model::LoadedModel::load(&model, tch::Device::Cpu)
                     .with_context(|| format!("loading the planner in {}", model.display()))?;
                 crate::model::Solver::Euler.steps_for(args.supervise_nfe)?;
-                Some(c::Supervision {
+                Some(crate::dataset::manifest::Supervision {
                     model,
                     model_sha256: loaded.weights_sha256,
                     nfe: args.supervise_nfe,

@@ -17,11 +17,12 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use serde::{Deserialize, Serialize};
 
 use super::curate::{Candidate, Curation, FrameBudget, curate_within};
+use super::manifest::{CurationSummary, DatasetError, Manifest, Settings};
 use super::shard::{self, Attempt, EpisodeMeta};
 use super::{Episode, EpisodeInfo, Recorder, SCHEMA_VERSION};
 use crate::rng::SplitMix64;
 use crate::runtime::Runtime;
-use crate::scenario::{Category, InitialCondition, Scenario, Split, StartDraw};
+use crate::scenario::{Category, InitialCondition, Scenario, StartDraw};
 use crate::sim::OutcomeKind;
 use crate::sim::runner::LoadedScenario;
 
@@ -31,6 +32,8 @@ pub enum CollectError {
     Settings(String),
     #[error(transparent)]
     Shard(#[from] shard::ShardError),
+    #[error(transparent)]
+    Dataset(#[from] DatasetError),
     #[error("{path}: {cause}")]
     Io { path: String, cause: String },
     #[error("worker {worker}: {cause}")]
@@ -50,39 +53,6 @@ fn io_err(path: &Path) -> impl Fn(std::io::Error) -> CollectError + '_ {
         path: path.display().to_string(),
         cause: e.to_string(),
     }
-}
-
-/// What a collection is: fixed at its first start, checked on every restart.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Settings {
-    pub split: Split,
-    /// Scenario categories to draw from; empty: all of the split.
-    pub categories: Vec<Category>,
-    pub seed: u64,
-    pub vehicle: crate::vehicle::VehicleKind,
-    pub dynamics: PathBuf,
-    /// Successful episodes per shard.
-    pub shard_episodes: usize,
-    /// Exploration noise on the executed controls (the expert's own stay the labels).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub exploration: Option<crate::planner::explore::Exploration>,
-    /// A learned planner drives under the expert's supervision (HG-DAgger); the expert's
-    /// controls stay the labels.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub supervision: Option<Supervision>,
-}
-
-/// The learner of a supervised collection.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Supervision {
-    /// The model folder (config.json + model.safetensors).
-    pub model: PathBuf,
-    /// Its SHA-256, so that a resumed collection cannot switch learners halfway.
-    pub model_sha256: String,
-    /// Euler steps per plan.
-    pub nfe: usize,
-    pub takeover: crate::planner::supervise::Takeover,
 }
 
 impl From<crate::pool::PoolError> for CollectError {
@@ -469,54 +439,6 @@ fn say(report: &mut dyn Write, line: &WorkerLine) -> bool {
     writeln!(report, "{text}")
         .and_then(|_| report.flush())
         .is_ok()
-}
-
-/// The dataset's manifest.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct Manifest {
-    pub schema_version: u32,
-    pub settings: Settings,
-    pub attempts: u64,
-    /// Attempts by outcome, up to the last selected episode.
-    pub outcomes: BTreeMap<OutcomeKind, u64>,
-    pub frames: u64,
-    /// The episodes, in attempt order, each with its shard (relative to the dataset folder).
-    pub episodes: Vec<(EpisodeMeta, String)>,
-    pub curation: CurationSummary,
-}
-
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct CurationSummary {
-    pub rule: String,
-    pub cap_frames: u64,
-    /// Attempt ids of the episodes curation keeps: the training set.
-    pub kept: Vec<u64>,
-    pub kept_frames: u64,
-    pub before: Vec<u64>,
-    pub after: Vec<u64>,
-}
-
-impl Manifest {
-    pub fn path(dir: &Path) -> PathBuf {
-        dir.join("manifest.json")
-    }
-    pub fn load(dir: &Path) -> Result<Manifest, CollectError> {
-        let p = Self::path(dir);
-        let text = std::fs::read_to_string(&p).map_err(|e| CollectError::Io {
-            path: p.display().to_string(),
-            cause: format!("{e} (is this a dataset made by `flowsim collect`?)"),
-        })?;
-        let m: Manifest = serde_json::from_str(&text)
-            .map_err(|e| CollectError::Settings(format!("{}: {e}", p.display())))?;
-        if m.schema_version != SCHEMA_VERSION {
-            return Err(CollectError::Settings(format!(
-                "{}: schema version {} (this flowsim reads {SCHEMA_VERSION})",
-                p.display(),
-                m.schema_version
-            )));
-        }
-        Ok(m)
-    }
 }
 
 /// Progress as the coordinator sees it.

@@ -16,7 +16,7 @@ use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 
 use tch::Tensor;
 
-use super::collect::Manifest;
+use super::manifest::Manifest;
 use super::{Frame, shard};
 use crate::bev::augment::Augment;
 use crate::bev::{Bev, FrameInput, RasterSpec, StaticLayers};
@@ -35,7 +35,7 @@ pub const VAL_BATCHES: usize = 8;
 #[derive(Debug, thiserror::Error)]
 pub enum LoaderError {
     #[error("{0}")]
-    Collect(#[from] super::collect::CollectError),
+    Dataset(#[from] super::manifest::DatasetError),
     #[error(transparent)]
     Shard(#[from] shard::ShardError),
     #[error(transparent)]

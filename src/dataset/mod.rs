@@ -14,6 +14,7 @@
 pub mod collect;
 pub mod curate;
 pub mod loader;
+pub mod manifest;
 pub mod shard;
 pub mod stats;
 

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 
 use super::STOPPED_MPS;
-use super::collect::{CollectError, Manifest};
+use super::manifest::{DatasetError, Manifest};
 use super::shard;
 use crate::plot::{Series, bin_uniform, histogram_png};
 use crate::scenario::Category;
@@ -130,7 +130,7 @@ fn table(rows: &[&Row], episodes: usize) -> Table {
     }
 }
 
-fn read_rows(dir: &Path, m: &Manifest) -> Result<Rows, CollectError> {
+fn read_rows(dir: &Path, m: &Manifest) -> Result<Rows, DatasetError> {
     let mut by_shard: BTreeMap<&str, BTreeSet<u64>> = BTreeMap::new();
     let mut category: BTreeMap<u64, Category> = BTreeMap::new();
     for (e, shard) in &m.episodes {
@@ -156,7 +156,7 @@ fn read_rows(dir: &Path, m: &Manifest) -> Result<Rows, CollectError> {
 
 /// Reads the dataset at `dir`; with `plots`, writes acceleration, curvature and speed histograms
 /// there (collected against curated).
-pub fn stats(dir: &Path, plots: Option<&Path>) -> Result<(Stats, Vec<PathBuf>), CollectError> {
+pub fn stats(dir: &Path, plots: Option<&Path>) -> Result<(Stats, Vec<PathBuf>), DatasetError> {
     let m = Manifest::load(dir)?;
     let rows = read_rows(dir, &m)?;
     let kept: BTreeSet<u64> = m.curation.kept.iter().copied().collect();
@@ -179,7 +179,7 @@ pub fn stats(dir: &Path, plots: Option<&Path>) -> Result<(Stats, Vec<PathBuf>), 
     };
     let mut written = Vec::new();
     if let Some(pd) = plots {
-        std::fs::create_dir_all(pd).map_err(|e| CollectError::Io {
+        std::fs::create_dir_all(pd).map_err(|e| DatasetError::Io {
             path: pd.display().to_string(),
             cause: e.to_string(),
         })?;
@@ -239,7 +239,7 @@ pub fn stats(dir: &Path, plots: Option<&Path>) -> Result<(Stats, Vec<PathBuf>), 
                 ],
                 sp.log_y,
             )
-            .map_err(|e| CollectError::Io {
+            .map_err(|e| DatasetError::Io {
                 path: p.display().to_string(),
                 cause: e.to_string(),
             })?;

@@ -10,7 +10,8 @@ use std::os::unix::process::CommandExt;
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use flowsim::dataset::collect::{Manifest, scan};
+use flowsim::dataset::collect::scan;
+use flowsim::dataset::manifest::Manifest;
 use flowsim::dataset::shard;
 use flowsim::sim::OutcomeKind;
 

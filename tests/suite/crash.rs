@@ -99,7 +99,7 @@ fn a_worker_that_dies_inside_sumo_costs_one_episode_and_a_rerun_plays_it() {
 /// which gives the dataset of a collection that never crashed.
 #[test]
 fn a_crashed_collection_attempt_is_a_failed_attempt_and_a_rerun_plays_it() {
-    use flowsim::dataset::collect::{Manifest, Settings};
+    use flowsim::dataset::manifest::{Manifest, Settings};
     let tmp = tempfile::tempdir().expect("tempdir");
     let (crashed, clean) = (tmp.path().join("crashed"), tmp.path().join("clean"));
     let settings = Settings {

@@ -7,8 +7,8 @@ use std::os::unix::process::CommandExt;
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use flowsim::dataset::collect::Manifest;
 use flowsim::dataset::loader::Loader;
+use flowsim::dataset::manifest::Manifest;
 use flowsim::model::{ControlNorm, FlowModel, ModelConfig, ModelPreset, Solver};
 use flowsim::planner::Expert;
 use flowsim::planner::flow::FlowPlanner;
