@@ -728,12 +728,8 @@ pub fn sweep(
     let mut jsonl = Vec::new();
     for with_server in [false, true] {
         let out = scratch.join(if with_server { "with" } else { "without" });
-        if out.exists() {
-            std::fs::remove_dir_all(&out).map_err(|e| crate::eval::EvalError::Io {
-                path: out.display().to_string(),
-                cause: e.to_string(),
-            })?;
-        }
+        // A fresh arm: eval's restart clears what an earlier sweep left, under the folder's lock,
+        // so a sweep running there already keeps its files.
         let r = crate::eval::eval(
             root,
             &out,
@@ -741,7 +737,7 @@ pub fn sweep(
             jobs,
             exe,
             with_server.then_some(server_wait),
-            false,
+            true,
             &mut |p| on_progress(with_server, p),
         )?;
         let (per_min, per_worker) = r.episodes_per_min();
