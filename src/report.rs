@@ -544,7 +544,7 @@ impl Report {
     /// The screening curve, where folders are named by the training samples their checkpoint
     /// had seen (`report 928000=DIR 1072000=DIR ...`): `curve_{success,cr,dac}.png`, each rate
     /// over all the folder's episodes against samples seen with its Wilson 95% interval, and
-    /// `curve.csv` with every point. Nothing where fewer than two folders are so named.
+    /// `curve.csv` with every point. Nothing where no folder is so named.
     fn write_curve(&self, dir: &Path) -> std::io::Result<Vec<PathBuf>> {
         // (samples seen, the summary over all episodes), in samples order.
         let mut points: Vec<(f64, &Summary)> = self
@@ -556,7 +556,7 @@ impl Report {
             })
             .collect();
         points.sort_by(|a, b| a.0.total_cmp(&b.0));
-        if points.len() < 2 {
+        if points.is_empty() {
             return Ok(Vec::new());
         }
         let mut csv = String::from("samples_seen,episodes");
