@@ -788,9 +788,8 @@ mod tests {
         }
     }
 
-    #[test]
-    fn plots_show_each_configurations_outcomes_and_each_metric_against_nfe() {
-        let mut r = Report {
+    fn empty_report() -> Report {
+        Report {
             dirs: vec![],
             episodes: 0,
             sample: None,
@@ -799,7 +798,12 @@ mod tests {
             by_category: BTreeMap::new(),
             failures: BTreeMap::new(),
             configs: BTreeMap::new(),
-        };
+        }
+    }
+
+    #[test]
+    fn plots_show_each_configurations_outcomes_and_each_metric_against_nfe() {
+        let mut r = empty_report();
         let configs = [
             (None, None, EvalDriver::Expert),
             (Some(Solver::Euler), Some(1), EvalDriver::Model),
@@ -859,16 +863,7 @@ mod tests {
 
     #[test]
     fn folders_named_by_samples_seen_make_a_screening_curve_with_intervals() {
-        let mut r = Report {
-            dirs: vec![],
-            episodes: 0,
-            sample: None,
-            paired: Vec::new(),
-            summary: BTreeMap::new(),
-            by_category: BTreeMap::new(),
-            failures: BTreeMap::new(),
-            configs: BTreeMap::new(),
-        };
+        let mut r = empty_report();
         // Two checkpoints, and a reference whose name is not a number: left off the curve.
         for (name, successes) in [("shipped", 1), ("2000", 2), ("1000", 1)] {
             let eps: Vec<EpisodeMetrics> = (0..4)
