@@ -410,14 +410,9 @@ fn workers_die_with_a_coordinator_killed_by_sigkill_and_write_nothing_after() {
 fn a_second_writer_of_an_output_folder_is_refused_with_the_holders_pid() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let out = tmp.path().join("e");
-    let mut first = common::street_eval(&out, "1")
-        .spawn()
-        .expect("flowsim eval");
-    let t0 = std::time::Instant::now();
-    while !out.join(".scratch/worker-0/commands.py").is_file() {
-        assert!(t0.elapsed().as_secs() < 60, "the first eval never started");
-        std::thread::sleep(std::time::Duration::from_millis(50));
-    }
+    // This process holds the lock, so the refusal cannot race a first writer that finishes
+    // before the second one starts (two expert episodes end in about a second on a fast host).
+    let held = flowsim::fsutil::FolderLock::acquire(&out).expect("lock");
     let second = common::street_eval(&out, "1")
         .output()
         .expect("flowsim eval");
@@ -427,13 +422,22 @@ fn a_second_writer_of_an_output_folder_is_refused_with_the_holders_pid() {
         err.contains(&format!(
             "{} is being written by PID {}",
             out.display(),
-            first.id()
+            std::process::id()
         )) && err.trim().lines().count() == 1,
         "{err}"
     );
+    drop(held);
+    // The kernel drops a dead holder's lock: an eval killed mid-episode leaves the folder free.
+    let mut first = common::street_eval(&out, "1")
+        .spawn()
+        .expect("flowsim eval");
+    let t0 = std::time::Instant::now();
+    while !out.join(".scratch/worker-0/commands.py").is_file() {
+        assert!(t0.elapsed().as_secs() < 60, "the eval never started");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
     first.kill().expect("SIGKILL");
     first.wait().expect("reaped");
-    // The kernel drops a dead holder's lock: the folder is free again.
     flowsim::fsutil::FolderLock::acquire(&out).expect("the lock is free");
 }
 
