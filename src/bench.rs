@@ -73,15 +73,7 @@ pub fn sim(
         let ego = spawn_state(&route, &params, ic);
         let mut state = SimState::new(ego, spawn_progress_m(&params), traffic.frame().time_secs);
         traffic
-            .spawn_ego(
-                &route.edges,
-                &crate::traffic::EgoPlacement {
-                    center: ego.position(),
-                    heading_rad: ego.heading_rad,
-                    speed_mps: ego.speed_mps,
-                    length_m: params.length_m,
-                },
-            )
+            .spawn_ego(&route.edges, &crate::sim::placement(&ego, &params))
             .map_err(|e| RunError::Start {
                 scenario: s.name.clone(),
                 cause: e.to_string(),

@@ -22,6 +22,7 @@ pub mod cli;
 pub mod dataset;
 pub mod doctor;
 pub mod eval;
+pub mod explain;
 pub mod fsutil;
 pub mod geom;
 pub mod map;

@@ -318,6 +318,87 @@ pub fn line_png(
     })
 }
 
+/// One filled shape of a [`sketch_png`] panel, world frame (m), drawn in the order given.
+#[derive(Debug, Clone)]
+pub struct Shape {
+    pub points: Vec<(f64, f64)>,
+    pub color: [u8; 3],
+    /// Outline only, this many pixels wide, instead of filled.
+    pub outline_px: Option<u32>,
+}
+
+/// One square view of a [`sketch_png`]: `half_m` metres around `center` in every direction.
+#[derive(Debug, Clone)]
+pub struct Panel {
+    pub title: String,
+    pub center: (f64, f64),
+    pub half_m: f64,
+    pub shapes: Vec<Shape>,
+}
+
+/// Writes `panels` side by side at equal scale and aspect (a net with footprints over it: what
+/// `explain` draws), under `title`, with a legend of (label, colour).
+pub fn sketch_png(
+    path: &Path,
+    title: &str,
+    panels: &[Panel],
+    legend_entries: &[(&str, [u8; 3])],
+) -> std::io::Result<()> {
+    let n = panels.len().max(1);
+    render(path, |root| {
+        let (top, rest) = root.split_vertically(40);
+        top.titled(title, (FONT, 20))?;
+        let (body, foot) = rest.split_vertically(H as i32 - 40 - 36);
+        let cells = body.split_evenly((1, n));
+        for (cell, panel) in cells.iter().zip(panels) {
+            let (cx, cy) = panel.center;
+            let h = panel.half_m;
+            // Equal scale on both axes: the taller side shows more metres.
+            let (w_px, h_px) = cell.dim_in_pixel();
+            let hy = h * (h_px as f64 - 36.0) / (w_px as f64 - 12.0).max(1.0);
+            let mut chart = ChartBuilder::on(cell)
+                .caption(&panel.title, (FONT, 15))
+                .margin(6)
+                .build_cartesian_2d(cx - h..cx + h, cy - hy..cy + hy)?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .disable_x_axis()
+                .disable_y_axis()
+                .draw()?;
+            for shape in &panel.shapes {
+                let c = rgb(shape.color);
+                match shape.outline_px {
+                    Some(px) => {
+                        let mut pts = shape.points.clone();
+                        pts.extend(shape.points.first().copied());
+                        chart.draw_series(std::iter::once(PathElement::new(
+                            pts,
+                            c.stroke_width(px),
+                        )))?;
+                    }
+                    None => {
+                        chart.draw_series(std::iter::once(plotters::element::Polygon::new(
+                            shape.points.clone(),
+                            c.filled(),
+                        )))?;
+                    }
+                }
+            }
+        }
+        let mut x = 16;
+        for (label, color) in legend_entries {
+            foot.draw(&Rectangle::new(
+                [(x, 10), (x + 18, 26)],
+                rgb(*color).filled(),
+            ))?;
+            foot.draw(&Text::new(label.to_string(), (x + 24, 10), (FONT, 14)))?;
+            x += 34 + 8 * label.len() as i32;
+        }
+        Ok(())
+    })
+}
+
 /// One layer of a stacked bar chart: a label, its value in each group and a colour.
 #[derive(Debug)]
 pub struct Stack<'a> {

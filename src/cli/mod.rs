@@ -7,6 +7,7 @@ mod collect;
 mod dataset;
 mod dynamics;
 mod eval;
+mod explain;
 mod map;
 mod model;
 mod osm;
@@ -22,6 +23,7 @@ use self::collect::CollectArgs;
 use self::dataset::DatasetCommand;
 use self::dynamics::DynamicsCommand;
 use self::eval::EvalArgs;
+use self::explain::ExplainArgs;
 use self::map::MapCommand;
 use self::model::ModelCommand;
 use self::osm::OsmCommand;
@@ -71,6 +73,14 @@ pub enum Command {
     /// success, out-of-route, timeout or collision. Prints the outcome, duration, route progress
     /// and collisions.
     Run(RunArgs),
+    /// Explain how an episode ended: play it again with a read-only probe on SUMO and, for a
+    /// collision, say where it happened and who knew what in the last seconds before contact
+    /// (each party's lane, crossing or walking area; where SUMO held the ego against its
+    /// footprint; whether SUMO listed the ego as the other's leader, junction foe or crossing
+    /// foe; the ego against its stop line) and class its cause. Writes explain.txt,
+    /// explain.json and explain.png (both footprints over the net). With --eval, every
+    /// collision of an evaluation folder and causes.md, the table of causes.
+    Explain(ExplainArgs),
     /// Speed measured side by side in one run, printed as ratios.
     #[command(subcommand)]
     Bench(BenchCommand),
@@ -148,6 +158,7 @@ pub fn main() -> ExitCode {
         Command::Train(a) => a.torch_threads(cores),
         Command::Dynamics(c) => c.torch_threads(cores),
         Command::Run(a) => a.driver.threads,
+        Command::Explain(a) => a.driver.threads,
         Command::Bev(c) => c.torch_threads(),
         Command::Bench(c) => c.torch_threads(),
         _ => 1,
@@ -159,6 +170,7 @@ pub fn main() -> ExitCode {
         Command::Map(cmd) => map::map(cmd),
         Command::Scenarios(cmd) => scenarios::scenarios(cmd),
         Command::Run(args) => run::run(args),
+        Command::Explain(args) => explain::explain(args),
         Command::Bench(cmd) => bench::bench(cmd),
         Command::Bev(cmd) => bev::bev(cmd),
         Command::Dynamics(cmd) => dynamics::dynamics(cmd),

@@ -160,6 +160,7 @@ pub(super) fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                 info.height_m
             );
             println!("  {}", out.driving_side);
+            println!("  {}", out.speed_limits);
             let levels = map.levels();
             if levels.len() > 1 {
                 let off_ground = map

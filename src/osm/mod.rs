@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 
 pub mod driving;
 pub mod pbf;
+pub mod speed;
 
 /// Metres per degree of latitude near 45 N (the local flat-earth scale of small extracts).
 pub const M_PER_DEG_LAT: f64 = 111_132.954;

@@ -248,6 +248,8 @@ pub struct NewScenarioOutcome {
     pub warnings: Vec<String>,
     /// Which side traffic drives on, and why.
     pub driving_side: String,
+    /// Which default speed limits roads without `maxspeed` got ([`crate::osm::speed`]).
+    pub speed_limits: String,
 }
 
 /// A category from the net's shape: a roundabout, else a motorway-speed lane (90 km/h or more),
@@ -322,7 +324,7 @@ pub fn new_scenario(
         OsmData::read_roads(&n.source).map_err(osm_err)?
     };
     // Real extracts hold whole roads, kilometres past a small box: cut them at the box.
-    let crop = data
+    let mut crop = data
         .crop_roads(&n.bbox, &n.source)
         .map_err(osm_err)?
         .clip(&n.bbox, CLIP_MARGIN_M);
@@ -340,11 +342,16 @@ pub fn new_scenario(
             source,
         })
     };
-    write(&osm_tmp, crop.to_xml().as_bytes())?;
     let (lon, lat) = (
         (n.bbox.west_deg + n.bbox.east_deg) / 2.0,
         (n.bbox.south_deg + n.bbox.north_deg) / 2.0,
     );
+    // In the crop itself, so that `map build` on osm/NAME.osm builds the same net.
+    let speed_limits = match crate::osm::speed::fill_defaults(&mut crop, lon, lat) {
+        Some(filled) => filled.describe(),
+        None => "speed limits: no country defaults for this box; netconvert's typemap gives roads without maxspeed their type's speed".to_owned(),
+    };
+    write(&osm_tmp, crop.to_xml().as_bytes())?;
     let (lefthand, driving_side) = match (n.lefthand, crate::osm::driving::tagged_side(&crop)) {
         (Some(l), _) => (l, "as given (--lefthand)".to_owned()),
         (None, Some(side)) => (
@@ -411,5 +418,6 @@ pub fn new_scenario(
         category_guessed,
         warnings,
         driving_side,
+        speed_limits,
     })
 }

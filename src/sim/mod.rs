@@ -327,7 +327,8 @@ fn hash_frame(h: &mut Sha256, step: u64, ego: &EgoState, frame: &TrafficFrame) {
 /// In the order of [`OrientedBox::corners`].
 const CORNER_NAMES: [&str; 4] = ["front_left", "rear_left", "rear_right", "front_right"];
 
-fn footprint(ego: &EgoState, p: &VehicleParams) -> OrientedBox {
+/// The ego's box: what collides and what must stay on the drivable area.
+pub fn footprint(ego: &EgoState, p: &VehicleParams) -> OrientedBox {
     OrientedBox {
         center: ego.position(),
         heading_rad: ego.heading_rad,
@@ -336,12 +337,14 @@ fn footprint(ego: &EgoState, p: &VehicleParams) -> OrientedBox {
     }
 }
 
-fn placement(ego: &EgoState, p: &VehicleParams) -> EgoPlacement {
+/// Where SUMO is told the ego is.
+pub fn placement(ego: &EgoState, p: &VehicleParams) -> EgoPlacement {
     EgoPlacement {
         center: ego.position(),
         heading_rad: ego.heading_rad,
         speed_mps: ego.speed_mps,
         length_m: p.length_m,
+        width_m: p.width_m,
     }
 }
 

@@ -5,7 +5,7 @@ use super::{Driver, EgoRoute, EpisodeContext, EpisodeSummary, Observer, run_epis
 use crate::map::Map;
 use crate::runtime::Runtime;
 use crate::scenario::Scenario;
-use crate::traffic::SumoTraffic;
+use crate::traffic::{SumoProbe, SumoTraffic};
 use crate::vehicle::{VehicleModel, VehicleParams};
 
 #[derive(Debug, thiserror::Error)]
@@ -161,6 +161,41 @@ impl LoadedScenario {
         vehicle: &mut dyn VehicleModel,
         observers: &mut [&mut dyn Observer],
     ) -> Result<EpisodeSummary, RunError> {
+        self.run_ic_probed(rt, ic, route, driver, vehicle, observers, None)
+    }
+
+    /// [`run`](Self::run) with `probe` reading SUMO after every step (`explain`); the episode
+    /// plays as it does unprobed.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_probed(
+        &self,
+        rt: &Runtime,
+        init: usize,
+        seed: Option<u64>,
+        driver: &mut dyn Driver,
+        vehicle: &mut dyn VehicleModel,
+        observers: &mut [&mut dyn Observer],
+        probe: &mut dyn SumoProbe,
+    ) -> Result<EpisodeSummary, RunError> {
+        let (ic, route) = self.initial(init)?;
+        let ic = crate::scenario::InitialCondition {
+            seed: seed.unwrap_or(ic.seed),
+            ..ic.clone()
+        };
+        self.run_ic_probed(rt, &ic, &route, driver, vehicle, observers, Some(probe))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn run_ic_probed(
+        &self,
+        rt: &Runtime,
+        ic: &crate::scenario::InitialCondition,
+        route: &EgoRoute,
+        driver: &mut dyn Driver,
+        vehicle: &mut dyn VehicleModel,
+        observers: &mut [&mut dyn Observer],
+        probe: Option<&mut dyn SumoProbe>,
+    ) -> Result<EpisodeSummary, RunError> {
         let root = self.root.as_path();
         // An initial condition's own obstacle joins the scenario's for this episode only.
         let with_obstacle;
@@ -176,13 +211,12 @@ impl LoadedScenario {
         };
         let seed = ic.seed;
         let horizon = ic.spawn_time_secs + super::SPAWN_WAIT_SECS + s.max_duration_secs + 5.0;
-        let mut traffic =
-            SumoTraffic::start(rt, root, s, &self.map, seed, horizon).map_err(|e| {
-                RunError::Start {
-                    scenario: s.name.clone(),
-                    cause: e.to_string(),
-                }
-            })?;
+        let traffic = SumoTraffic::start(rt, root, s, &self.map, seed, horizon).map_err(|e| {
+            RunError::Start {
+                scenario: s.name.clone(),
+                cause: e.to_string(),
+            }
+        })?;
         let ctx = EpisodeContext {
             scenario: s,
             map: &self.map,
@@ -190,14 +224,16 @@ impl LoadedScenario {
             params: VehicleParams::mid_size_suv(),
             drivable: &self.drivable,
         };
-        Ok(run_episode(
-            &ctx,
-            ic,
-            seed,
-            &mut traffic,
-            driver,
-            vehicle,
-            observers,
-        ))
+        let summary = match probe {
+            Some(probe) => {
+                let mut probed = crate::traffic::Probed { traffic, probe };
+                run_episode(&ctx, ic, seed, &mut probed, driver, vehicle, observers)
+            }
+            None => {
+                let mut traffic = traffic;
+                run_episode(&ctx, ic, seed, &mut traffic, driver, vehicle, observers)
+            }
+        };
+        Ok(summary)
     }
 }

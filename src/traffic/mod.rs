@@ -11,7 +11,9 @@ use crate::geom::{OrientedBox, Vec2, heading_vec, v2};
 use crate::map::Map;
 use crate::runtime::Runtime;
 use crate::scenario::Scenario;
-pub use sumo::{Sumo, SumoConfig, SumoError, libsumo_version};
+pub use sumo::{
+    EgoView, PersonView, Sumo, SumoConfig, SumoError, SumoView, VehicleView, libsumo_version,
+};
 
 #[derive(
     Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
@@ -200,6 +202,21 @@ pub struct EgoPlacement {
     pub heading_rad: f64,
     pub speed_mps: f64,
     pub length_m: f64,
+    pub width_m: f64,
+}
+
+/// How far ahead a vehicle SUMO has just inserted may not reach the ego, s.
+pub const INSERTION_REACH_SECS: f64 = 1.0;
+
+/// Whether `a`, moving on at its speed along its heading, meets `ego` within
+/// [`INSERTION_REACH_SECS`] (checked every 0.25 s, and where it stands).
+pub fn reaches(a: &Agent, ego: &OrientedBox) -> bool {
+    (0..=4).any(|k| {
+        let t = INSERTION_REACH_SECS * k as f64 / 4.0;
+        let mut b = a.footprint();
+        b.center += heading_vec(a.heading_rad) * (a.speed_mps * t);
+        b.intersects(ego)
+    })
 }
 
 /// A traffic simulation the episode loop drives one 50 ms step at a time.
@@ -217,6 +234,46 @@ pub trait TrafficBackend {
 
 pub const EGO_ID: &str = "ego";
 
+/// Reads SUMO after each step, read-only: `explain`'s record of what SUMO knew.
+pub trait SumoProbe {
+    fn after_step(&mut self, sumo: &Sumo, frame: &TrafficFrame);
+}
+
+/// SUMO traffic with a probe that reads it after every step; the episode plays as without one.
+pub struct Probed<'p> {
+    pub traffic: SumoTraffic,
+    pub probe: &'p mut dyn SumoProbe,
+}
+
+impl std::fmt::Debug for Probed<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Probed")
+            .field("traffic", &self.traffic)
+            .finish_non_exhaustive()
+    }
+}
+
+impl TrafficBackend for Probed<'_> {
+    fn spawn_ego(&mut self, edges: &[String], placement: &EgoPlacement) -> Result<(), SumoError> {
+        self.traffic.spawn_ego(edges, placement)
+    }
+
+    fn step(&mut self, ego: Option<&EgoPlacement>) -> Result<&TrafficFrame, SumoError> {
+        self.traffic.step(ego)?;
+        self.probe
+            .after_step(&self.traffic.sumo, &self.traffic.frame);
+        Ok(&self.traffic.frame)
+    }
+
+    fn frame(&self) -> &TrafficFrame {
+        self.traffic.frame()
+    }
+
+    fn messages(&self) -> Vec<String> {
+        self.traffic.messages()
+    }
+}
+
 /// SUMO through libsumo with a scenario's demand.
 #[derive(Debug)]
 pub struct SumoTraffic {
@@ -225,6 +282,12 @@ pub struct SumoTraffic {
     statics: Vec<Agent>,
     frame: TrafficFrame,
     ego_spawned: bool,
+    /// The ego's footprint as last placed.
+    ego_box: Option<OrientedBox>,
+    /// Every agent id seen in an earlier frame: the others are this step's insertions.
+    seen: std::collections::HashSet<String>,
+    /// What flowsim took out of SUMO's insertions, for the episode's messages.
+    refused: Vec<String>,
     /// The episode's SUMO inputs when no scratch folder is set ([`crash::set_scratch_dir`]).
     _demand_dir: Option<tempfile::TempDir>,
     pub demand_file: PathBuf,
@@ -307,6 +370,9 @@ impl SumoTraffic {
             statics,
             frame: TrafficFrame::default(),
             ego_spawned: false,
+            ego_box: None,
+            seen: std::collections::HashSet::new(),
+            refused: Vec::new(),
             _demand_dir: temp,
             demand_file,
             error_log,
@@ -318,6 +384,12 @@ impl SumoTraffic {
     }
 
     fn place(&mut self, p: &EgoPlacement) -> Result<(), SumoError> {
+        self.ego_box = Some(OrientedBox {
+            center: p.center,
+            heading_rad: p.heading_rad,
+            length_m: p.length_m,
+            width_m: p.width_m,
+        });
         let front = p.center + heading_vec(p.heading_rad) * (p.length_m / 2.0);
         self.sumo.move_ego(
             EGO_ID,
@@ -326,6 +398,37 @@ impl SumoTraffic {
             nav_deg_from_heading(p.heading_rad),
             p.speed_mps,
         )
+    }
+
+    /// SUMO inserts a step's departures before flowsim's move of the ego takes effect, so in the
+    /// ego's first steps, and wherever an entry lane meets the ego's, it could put a car onto
+    /// the ego or close enough behind or beside it to hit it within a second. Such a vehicle is
+    /// taken out again before anyone sees it, and the episode's messages say so.
+    fn refuse_insertions_onto_ego(&mut self) -> Result<(), SumoError> {
+        let Some(ego) = self.ego_box.filter(|_| self.ego_spawned) else {
+            return Ok(());
+        };
+        let refused: Vec<String> = self
+            .frame
+            .agents
+            .iter()
+            .filter(|a| {
+                a.class != AgentClass::Static
+                    && a.class != AgentClass::Pedestrian
+                    && !self.seen.contains(&a.id)
+                    && reaches(a, &ego)
+            })
+            .map(|a| a.id.clone())
+            .collect();
+        for id in &refused {
+            self.sumo.remove_vehicle(id)?;
+            self.refused.push(format!(
+                "flowsim removed {id}, which SUMO inserted at t={:.2} s where it would reach the ego within {INSERTION_REACH_SECS} s",
+                self.frame.time_secs
+            ));
+        }
+        self.frame.agents.retain(|a| !refused.contains(&a.id));
+        Ok(())
     }
 
     fn observe(&mut self) -> Result<(), SumoError> {
@@ -391,6 +494,12 @@ impl TrafficBackend for SumoTraffic {
         }
         self.sumo.step()?;
         self.observe()?;
+        self.refuse_insertions_onto_ego()?;
+        for a in &self.frame.agents {
+            if !self.seen.contains(&a.id) {
+                self.seen.insert(a.id.clone());
+            }
+        }
         Ok(&self.frame)
     }
 
@@ -399,14 +508,16 @@ impl TrafficBackend for SumoTraffic {
     }
 
     fn messages(&self) -> Vec<String> {
-        std::fs::read_to_string(&self.error_log)
+        let mut out: Vec<String> = std::fs::read_to_string(&self.error_log)
             .map(|t| {
                 t.lines()
                     .filter(|l| !l.trim().is_empty())
                     .map(str::to_owned)
                     .collect()
             })
-            .unwrap_or_default()
+            .unwrap_or_default();
+        out.extend(self.refused.iter().cloned());
+        out
     }
 }
 

@@ -191,6 +191,66 @@ pub struct RawFrame {
     pub collisions: Vec<(String, String)>,
 }
 
+/// What SUMO itself holds about the ego and the agents near it ([`Sumo::view`]): the record that
+/// `explain` reads to say who knew what before a collision.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SumoView {
+    pub time_secs: f64,
+    /// `None` before the ego is inserted.
+    pub ego: Option<EgoView>,
+    /// Vehicles within the radius, sorted by id.
+    pub vehicles: Vec<VehicleView>,
+    /// Persons within the radius, sorted by id.
+    pub persons: Vec<PersonView>,
+}
+
+/// Where SUMO holds the ego.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EgoView {
+    /// SUMO's lane id (`:junction_k_i` inside a junction).
+    pub lane: String,
+    pub lane_pos_m: f64,
+    /// SUMO's front-bumper centre, network frame.
+    pub front_x_m: f64,
+    pub front_y_m: f64,
+    /// SUMO's lateral offset of the ego from its lane's centre (left positive), m.
+    pub lateral_m: f64,
+    pub lane_width_m: f64,
+    /// The vehicles SUMO lists as the ego's junction foes within 60 m.
+    pub junction_foes: Vec<String>,
+}
+
+/// A vehicle as SUMO drives it: its lane, its leader and its junction foes within 60 m.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct VehicleView {
+    pub id: String,
+    pub lane: String,
+    pub lane_pos_m: f64,
+    /// Its lateral offset from its lane's centre (left positive), m.
+    pub lateral_m: f64,
+    pub lane_width_m: f64,
+    pub width_m: f64,
+    pub speed_mps: f64,
+    pub waiting_secs: f64,
+    /// (leader id, gap m): whom it follows.
+    pub leader: Option<(String, f64)>,
+    pub junction_foes: Vec<String>,
+}
+
+/// A person as SUMO walks it: on a sidewalk lane, a crossing (`:junction_cK_0`) or a walking
+/// area (`:junction_wK_0`).
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PersonView {
+    pub id: String,
+    pub lane: String,
+    pub lane_pos_m: f64,
+    pub speed_mps: f64,
+    pub waiting_secs: f64,
+    /// On an internal lane (a crossing): the internal lanes SUMO holds as its foes, the lanes
+    /// whose vehicles the person waits for.
+    pub lane_internal_foes: Option<Vec<String>>,
+}
+
 type NewInfo = Vec<(String, String, String, f64, f64)>;
 type ObserveTuple = (
     f64,
@@ -397,6 +457,22 @@ impl Sumo {
         })
     }
 
+    /// SUMO's own view of the ego (`ego_id`) and of every agent within `radius_m` of its front,
+    /// read-only: a probed episode plays exactly as an unprobed one.
+    pub fn view(&self, ego_id: &str, radius_m: f64) -> Result<SumoView, SumoError> {
+        if !self.open {
+            return Err(SumoError::Closed);
+        }
+        let json: String = Python::attach(|py| -> PyResult<String> {
+            helper(py)?
+                .call_method1("view", (ego_id, radius_m))?
+                .extract()
+        })
+        .map_err(SumoError::from)?;
+        serde_json::from_str(&json)
+            .map_err(|e| SumoError::Sumo(format!("the helper's view does not parse: {e}")))
+    }
+
     /// The static facts of an agent seen by [`observe`](Self::observe).
     pub fn agent_info(&self, id: &str) -> Option<&AgentInfo> {
         self.info.get(id)
@@ -471,6 +547,11 @@ impl Sumo {
                 max_speed_mps,
             ),
         )
+    }
+
+    /// Takes a vehicle out of the simulation.
+    pub fn remove_vehicle(&mut self, vehicle_id: &str) -> Result<(), SumoError> {
+        self.helper_call("remove_vehicle", (vehicle_id,))
     }
 
     /// Overrides a traffic light's state letters (by linkIndex) until its program resumes.

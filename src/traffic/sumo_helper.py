@@ -204,3 +204,66 @@ def add_at(vid, route_id, lane_index, pos, speed, max_speed):
         ls.vehicle.setMaxSpeed(vid, max_speed)
     _call("ls.vehicle.add(%r, %r, depart='now', departLane=%r, departPos=%r, departSpeed=%r); ls.vehicle.setMaxSpeed(%r, %r)"
           % (vid, route_id, str(lane_index), str(pos), str(speed), vid, max_speed), f)
+
+
+def view(ego_id, radius):
+    """What SUMO itself holds about the ego and everyone within `radius` m of it, for `explain`:
+    lanes and positions, each vehicle's leader and junction foes, each person's lane (crossings
+    and walking areas included) and whether the ego's lane is a foe of that person's crossing.
+    Read-only: nothing here changes the simulation, so an explained episode plays as it did.
+    Returned as JSON text: one pyo3 crossing for a nested record."""
+    import json
+    import math
+    v = ls.vehicle
+    out = {"time_secs": ls.simulation.getTime(), "ego": None, "vehicles": [], "persons": []}
+    vids = v.getIDList()
+    if ego_id not in vids:
+        return json.dumps(out)
+    ex, ey = v.getPosition(ego_id)
+    ego_lane = v.getLaneID(ego_id)
+
+    def foes(vid):
+        return sorted({f[0] if isinstance(f, tuple) else f.foeId for f in v.getJunctionFoes(vid, 60.0)})
+
+    def leader(vid):
+        lead = v.getLeader(vid, 60.0)
+        if lead is None or not lead[0]:
+            return None
+        return [lead[0], lead[1]]
+
+    out["ego"] = {"lane": ego_lane, "lane_pos_m": v.getLanePosition(ego_id), "front_x_m": ex,
+                  "front_y_m": ey, "lateral_m": v.getLateralLanePosition(ego_id),
+                  "lane_width_m": ls.lane.getWidth(ego_lane), "junction_foes": foes(ego_id)}
+    for vid in sorted(vids):
+        if vid == ego_id:
+            continue
+        x, y = v.getPosition(vid)
+        if math.hypot(x - ex, y - ey) > radius:
+            continue
+        lane = v.getLaneID(vid)
+        out["vehicles"].append({"id": vid, "lane": lane, "lane_pos_m": v.getLanePosition(vid),
+                                "lateral_m": v.getLateralLanePosition(vid),
+                                "lane_width_m": ls.lane.getWidth(lane) if lane else 0.0,
+                                "width_m": v.getWidth(vid),
+                                "speed_mps": v.getSpeed(vid), "waiting_secs": v.getWaitingTime(vid),
+                                "leader": leader(vid), "junction_foes": foes(vid)})
+    p = ls.person
+    for pid in sorted(p.getIDList()):
+        x, y = p.getPosition(pid)
+        if math.hypot(x - ex, y - ey) > radius:
+            continue
+        lane = p.getLaneID(pid)
+        crossing_foes = None
+        if lane.startswith(":"):
+            try:
+                crossing_foes = sorted(ls.lane.getInternalFoes(lane))
+            except Exception:
+                crossing_foes = None
+        out["persons"].append({"id": pid, "lane": lane, "lane_pos_m": p.getLanePosition(pid),
+                               "speed_mps": p.getSpeed(pid), "waiting_secs": p.getWaitingTime(pid),
+                               "lane_internal_foes": crossing_foes})
+    return json.dumps(out)
+
+
+def remove_vehicle(vid):
+    _call("ls.vehicle.remove(%r)" % (vid,), ls.vehicle.remove, vid)

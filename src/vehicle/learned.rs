@@ -247,12 +247,26 @@ impl VehicleModel for LearnedDynamics {
         self.reset_with_history(*s, &[], 0.0, 0.0);
     }
     fn step(&mut self, c: Control, _dt_secs: f64) -> Result<EgoState, VehicleError> {
-        let d = self.predict(c.clamped())?;
-        let moved = self.pose.pose().world_from_ego_dir(v2(d[0], d[1]));
+        let c = c.clamped();
+        let d = self.predict(c)?;
+        let was_at_rest = self.vx == 0.0;
+        // The car has no reverse gear: it never moves backwards, and at rest under a brake it
+        // does not move at all. The MLP's residuals there are a few mm per step, mostly
+        // backwards, which crept a waiting ego 1-2 m back into the car stopped behind it.
+        self.vx = if was_at_rest && c.accel_mps2 <= 0.0 {
+            0.0
+        } else {
+            (self.vx + d[3]).max(0.0)
+        };
+        let (dx, dy, dh) = if was_at_rest && self.vx == 0.0 {
+            (0.0, 0.0, 0.0)
+        } else {
+            (d[0].max(0.0), d[1], d[2])
+        };
+        let moved = self.pose.pose().world_from_ego_dir(v2(dx, dy));
         self.pose.x_m += moved.x;
         self.pose.y_m += moved.y;
-        self.pose.heading_rad = crate::geom::wrap_angle(self.pose.heading_rad + d[2]);
-        self.vx = (self.vx + d[3]).max(0.0);
+        self.pose.heading_rad = crate::geom::wrap_angle(self.pose.heading_rad + dh);
         self.vy += d[4];
         self.r += d[5];
         if self.vx == 0.0 {

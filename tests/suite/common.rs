@@ -97,6 +97,7 @@ pub fn drive(
                 heading_rad: ego.heading_rad,
                 speed_mps: spawn.speed_mps,
                 length_m: params.length_m,
+                width_m: params.width_m,
             },
         )
         .expect("spawn ego");

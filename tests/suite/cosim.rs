@@ -328,6 +328,7 @@ fn same_seed_same_trace_and_sumo_errors_end_only_the_episode() {
             heading_rad: 0.0,
             speed_mps: 0.0,
             length_m: VehicleParams::mid_size_suv().length_m,
+            width_m: VehicleParams::mid_size_suv().width_m,
         },
     );
     assert!(err.is_err(), "SUMO accepted a bogus route");

@@ -34,6 +34,45 @@ fn drive(m: &mut LearnedDynamics) -> Vec<EgoState> {
         .collect()
 }
 
+/// The MLP's residuals at rest were a few mm per step backwards: a waiting ego crept back into
+/// the car stopped behind it (`explain` on a Kingsway junction episode). Braked to a stop and
+/// held there, the car must not move, and it never moves backwards.
+#[test]
+fn a_car_braked_to_rest_stays_put_and_never_rolls_back() {
+    let mut m = LearnedDynamics::load(&model_dir()).expect("load");
+    m.reset(&EgoState {
+        x_m: 3.0,
+        y_m: 4.0,
+        heading_rad: 2.8,
+        speed_mps: 2.0,
+    });
+    let brake = |accel_mps2| Control {
+        accel_mps2,
+        kappa_per_m: 0.0,
+    };
+    let fwd = flowsim::geom::heading_vec(2.8);
+    let mut last = flowsim::geom::v2(3.0, 4.0);
+    let mut rest: Option<EgoState> = None;
+    for k in 0..600 {
+        // Hard, then the light holding brakes planners give at a standstill.
+        let s = m
+            .step(brake(if k < 100 { -3.0 } else { -0.5 }), DT_SECS)
+            .expect("step");
+        let along = (s.position() - last).dot(&fwd);
+        assert!(along >= -1e-6, "step {k}: moved {along} m backwards");
+        last = s.position();
+        if s.speed_mps == 0.0 {
+            let r = *rest.get_or_insert(s);
+            assert_eq!(
+                (s.x_m, s.y_m, s.heading_rad),
+                (r.x_m, r.y_m, r.heading_rad),
+                "step {k}"
+            );
+        }
+    }
+    assert!(rest.is_some(), "the car never came to rest");
+}
+
 #[test]
 fn learned_model_inference_is_deterministic() {
     let mut a = LearnedDynamics::load(&model_dir()).expect("load");

@@ -11,6 +11,7 @@ mod crash;
 mod dynamics;
 mod eval;
 mod expert;
+mod explain;
 mod levels;
 mod map_pipeline;
 mod native_rerun;

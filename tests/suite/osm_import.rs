@@ -282,3 +282,96 @@ fn current_crossing_and_signal_tagging_reaches_the_net() {
     assert!(crossings >= 4, "{crossings} crossing edges");
     assert_eq!(map.tl_logics.len(), 1, "the mid-block signal");
 }
+
+/// Roads without `maxspeed` get their country's default by road type, named in the summary and
+/// written into the crop (so `map build` rebuilds the same net): an Italian trunk road 110 km/h
+/// (netconvert's typemap: 100), and in London a residential street 30 mph.
+#[test]
+fn roads_without_maxspeed_get_their_countrys_default_limits() {
+    let project = common::scratch_project();
+    let (lat, lon) = (44.80, 10.33);
+    let xml = common::osm_xml(
+        lat,
+        lon,
+        &[
+            (1, -200.0, 0.0),
+            (2, 0.0, 0.0),
+            (3, 200.0, 0.0),
+            (4, 0.0, -200.0),
+        ],
+        &[
+            (100, &[1, 2, 3], &[("highway", "trunk"), ("lanes", "2")]),
+            (
+                101,
+                &[4, 2],
+                &[("highway", "residential"), ("maxspeed", "30")],
+            ),
+        ],
+    );
+    let osm = project.path().join("it.osm");
+    std::fs::write(&osm, xml).expect("osm");
+    let bbox = common::local_bbox(lat, lon, -120.0, -120.0, 120.0, 60.0);
+    let osm_arg = format!("--osm={}", osm.display());
+    let out = common::flowsim_in(
+        project.path(),
+        &[
+            "scenarios",
+            "new",
+            "--bbox",
+            &bbox,
+            "--name",
+            "it",
+            "--category",
+            "tjunction",
+            &osm_arg,
+        ],
+    );
+    let said = text(&out);
+    assert!(out.status.success(), "{said}");
+    assert!(
+        said.contains(
+            "speed limits: Italy's defaults where OSM has no maxspeed: trunk 110 km/h (1 ways)"
+        ),
+        "{said}"
+    );
+    let s = Scenario::load(&project.path().join("scenarios/it.toml")).expect("scenario");
+    let map = Map::load(&s.net_path(project.path())).expect("net");
+    let speeds = |east_west: bool| -> Vec<f64> {
+        map.lanes
+            .iter()
+            .filter(|l| {
+                l.for_vehicles
+                    && map.edge(l.edge).function == flowsim::map::EdgeFunction::Normal
+                    && (l.shape.heading_at(1.0).sin().abs() < 0.3) == east_west
+            })
+            .map(|l| l.speed_mps)
+            .collect()
+    };
+    let (trunk, side) = (speeds(true), speeds(false));
+    assert!(!trunk.is_empty() && !side.is_empty());
+    for v in trunk {
+        assert!((v - 110.0 / 3.6).abs() < 0.01, "trunk lane at {v} m/s");
+    }
+    for v in side {
+        assert!(
+            (v - 30.0 / 3.6).abs() < 0.01,
+            "the tagged 30 km/h stays: {v} m/s"
+        );
+    }
+    let crop = std::fs::read_to_string(project.path().join("osm/it.osm")).expect("crop");
+    assert!(
+        crop.contains(r#"k="maxspeed" v="110""#),
+        "the crop keeps the default"
+    );
+
+    // London: the residential side road gets 30 mph; the tagged main road keeps its own.
+    let out = new_scenario(project.path(), &tee_xml(&[4, 2]), "tee", &[]);
+    let said = text(&out);
+    assert!(out.status.success(), "{said}");
+    assert!(
+        said.contains(
+            "speed limits: United Kingdom's defaults where OSM has no maxspeed: residential 48 km/h (1 ways)"
+        ),
+        "{said}"
+    );
+}
