@@ -184,6 +184,48 @@ pub struct Contact {
     pub steps: Vec<StepFacts>,
 }
 
+/// What kept a timed-out ego from finishing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StallKind {
+    /// The ego kept moving, slower than the route needed.
+    Slow,
+    /// It stood while half or more of the agents near it moved: the gap it waited for never came.
+    NoGap,
+    /// It stood among agents that stood too: a jam or a gridlock of SUMO's traffic.
+    Jam,
+}
+
+impl StallKind {
+    pub const ALL: [StallKind; 3] = [StallKind::Slow, StallKind::NoGap, StallKind::Jam];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            StallKind::Slow => "moving, too slowly",
+            StallKind::NoGap => "standing while the traffic near it moved (no gap came)",
+            StallKind::Jam => "standing in traffic that stood too (a jam)",
+        }
+    }
+}
+
+/// A timeout: where the ego stood and what moved around it.
+#[derive(Debug, Clone, Serialize)]
+pub struct Stall {
+    pub progress_m: f64,
+    pub route_length_m: f64,
+    /// Since the ego last moved faster than 0.1 m/s, s.
+    pub stood_secs: f64,
+    /// The agents within 30 m of the ego in the episode's last 30 s, and how many of them moved
+    /// faster than 0.5 m/s at some point.
+    pub near_agents: usize,
+    pub near_moving: usize,
+    pub kind: StallKind,
+    /// Where SUMO held the ego at the end, and its front against the route's stop line.
+    pub ego_sumo_lane: Option<String>,
+    pub ego_past_stop_line_m: Option<f64>,
+    pub ego_covers: Vec<String>,
+}
+
 /// One explained episode.
 #[derive(Debug, Clone, Serialize)]
 pub struct Explanation {
@@ -194,6 +236,7 @@ pub struct Explanation {
     pub outcome: String,
     pub trace_sha256: String,
     pub contact: Option<Contact>,
+    pub stall: Option<Stall>,
     /// Why SUMO could not be probed, if it could not (the facts from SUMO are then missing).
     pub probe_error: Option<String>,
     #[serde(skip)]
@@ -247,6 +290,10 @@ struct Poses {
     spawn_time_secs: f64,
     /// Simulation time each agent was first seen (at the ego's spawn for those already there).
     first_seen: HashMap<String, f64>,
+    /// When the ego last moved faster than 0.1 m/s.
+    last_moving_secs: f64,
+    /// Once a second, for the last 30 s: each agent within 30 m and whether it moved.
+    near: VecDeque<(f64, Vec<(String, bool)>)>,
 }
 
 impl Observer for Poses {
@@ -259,6 +306,24 @@ impl Observer for Poses {
 
     fn on_step(&mut self, rec: &StepRecord<'_>) {
         let t = rec.traffic.time_secs;
+        if rec.ego.speed_mps > 0.1 {
+            self.last_moving_secs = t;
+        }
+        if rec.step.is_multiple_of(20) {
+            let at = rec.ego.position();
+            self.near.push_back((
+                t,
+                rec.traffic
+                    .agents
+                    .iter()
+                    .filter(|a| a.class != AgentClass::Static && (a.center - at).norm() <= 30.0)
+                    .map(|a| (a.id.clone(), a.speed_mps > 0.5))
+                    .collect(),
+            ));
+            while self.near.front().is_some_and(|(t0, _)| t - t0 > 30.0) {
+                self.near.pop_front();
+            }
+        }
         for a in &rec.traffic.agents {
             self.first_seen.entry(a.id.clone()).or_insert(t);
         }
@@ -303,6 +368,8 @@ pub fn explain_episode(
         steps: VecDeque::new(),
         spawn_time_secs: 0.0,
         first_seen: HashMap::new(),
+        last_moving_secs: 0.0,
+        near: VecDeque::new(),
     };
     let mut metrics = crate::metrics::MetricsObserver::new(params);
     let summary = {
@@ -319,6 +386,8 @@ pub fn explain_episode(
         }
         _ => (None, Vec::new()),
     };
+    let stall =
+        matches!(summary.outcome, Outcome::Timeout).then(|| facts.stall(&summary, &poses, &probe));
     Ok(Explanation {
         scenario: summary.scenario.clone(),
         init: summary.init,
@@ -327,6 +396,7 @@ pub fn explain_episode(
         outcome: summary.outcome.label().to_owned(),
         trace_sha256: summary.trace_sha256.clone(),
         contact,
+        stall,
         probe_error: probe.error,
         frames,
     })
@@ -433,6 +503,36 @@ impl<'a> Facts<'a> {
             .filter(|(s, _)| *s >= front_s_m - 10.0)
             .min_by(|a, b| a.0.total_cmp(&b.0))
             .map(|(s, l)| (front_s_m - s, l))
+    }
+
+    fn stall(&self, summary: &EpisodeSummary, poses: &Poses, probe: &Probe) -> Stall {
+        let end = poses.steps.back();
+        let t_end = end.map_or(0.0, |p| p.time_secs);
+        let mut moved: std::collections::BTreeMap<&str, bool> = Default::default();
+        for (_, agents) in &poses.near {
+            for (id, m) in agents {
+                *moved.entry(id.as_str()).or_insert(false) |= *m;
+            }
+        }
+        let near_agents = moved.len();
+        let near_moving = moved.values().filter(|m| **m).count();
+        let stood_secs = t_end - poses.last_moving_secs.max(poses.spawn_time_secs);
+        let ego_view = probe.views.back().and_then(|v| v.ego.as_ref());
+        Stall {
+            progress_m: summary.progress_m,
+            route_length_m: summary.route_length_m,
+            stood_secs: round3(stood_secs),
+            near_agents,
+            near_moving,
+            kind: stall_kind(stood_secs, near_agents, near_moving),
+            ego_sumo_lane: ego_view.map(|e| e.lane.clone()),
+            ego_past_stop_line_m: end
+                .and_then(|p| self.stop_line(p.progress_m + self.params.length_m / 2.0))
+                .map(|(d, _)| d),
+            ego_covers: end.map_or_else(Vec::new, |p| {
+                self.covers(&crate::sim::footprint(&p.ego, self.params))
+            }),
+        }
     }
 
     fn contact(
@@ -572,6 +672,17 @@ impl<'a> Facts<'a> {
     }
 }
 
+/// A timeout's kind: moving in its last 5 s, else whether half of the agents near it moved.
+fn stall_kind(stood_secs: f64, near_agents: usize, near_moving: usize) -> StallKind {
+    if stood_secs < 5.0 {
+        StallKind::Slow
+    } else if near_agents > 0 && 2 * near_moving >= near_agents {
+        StallKind::NoGap
+    } else {
+        StallKind::Jam
+    }
+}
+
 fn round3(x: f64) -> f64 {
     (x * 1000.0).round() / 1000.0
 }
@@ -654,8 +765,34 @@ impl Explanation {
         if let Some(e) = &self.probe_error {
             out.push_str(&format!("  SUMO could not be probed: {e}\n"));
         }
+        if let Some(st) = &self.stall {
+            out.push_str(&format!(
+                "  the ego got {:.0} of {:.0} m; it stood the last {:.1} s{}{}{}\n  within 30 m in the last 30 s: {} agents, {} of them moving: {}\n",
+                st.progress_m,
+                st.route_length_m,
+                st.stood_secs,
+                st.ego_sumo_lane
+                    .as_ref()
+                    .map_or_else(String::new, |l| format!(", SUMO holding it on {l}")),
+                st.ego_past_stop_line_m.map_or_else(String::new, |d| if d >= 0.0 {
+                    format!(", its front {d:.2} m past the stop line")
+                } else {
+                    format!(", its front {:.2} m before the stop line", -d)
+                }),
+                if st.ego_covers.is_empty() {
+                    String::new()
+                } else {
+                    format!(", covering {}", st.ego_covers.join(", "))
+                },
+                st.near_agents,
+                st.near_moving,
+                st.kind.label()
+            ));
+        }
         let Some(c) = &self.contact else {
-            out.push_str("  no collision: nothing to explain\n");
+            if self.stall.is_none() {
+                out.push_str("  no collision: nothing to explain\n");
+            }
             return out;
         };
         let fault = match c.at_fault {
@@ -923,6 +1060,22 @@ fn sketch(e: &Explanation, map: &Map, path: &Path) -> std::io::Result<()> {
     )
 }
 
+/// The table of timeouts over explained episodes: (kind, count), every kind listed.
+pub fn stall_counts(explained: &[Explanation]) -> Vec<(StallKind, usize)> {
+    StallKind::ALL
+        .iter()
+        .map(|k| {
+            (
+                *k,
+                explained
+                    .iter()
+                    .filter(|e| e.stall.as_ref().is_some_and(|s| s.kind == *k))
+                    .count(),
+            )
+        })
+        .collect()
+}
+
 /// The table of causes over explained episodes: (cause, count), every cause listed.
 pub fn cause_counts(explained: &[Explanation]) -> Vec<(Cause, usize)> {
     Cause::ALL
@@ -1034,5 +1187,13 @@ mod tests {
         for c in Cause::ALL {
             assert!(!c.label().is_empty() && !c.group().is_empty());
         }
+    }
+
+    #[test]
+    fn a_timeout_is_slow_no_gap_or_a_jam_by_what_moved_around_the_ego() {
+        assert_eq!(stall_kind(2.0, 10, 0), StallKind::Slow);
+        assert_eq!(stall_kind(120.0, 10, 5), StallKind::NoGap);
+        assert_eq!(stall_kind(120.0, 10, 4), StallKind::Jam);
+        assert_eq!(stall_kind(120.0, 0, 0), StallKind::Jam);
     }
 }

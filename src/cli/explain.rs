@@ -11,11 +11,12 @@ pub struct ExplainArgs {
     /// Traffic seed; default: the initial condition's own seed.
     #[arg(long, conflicts_with = "eval")]
     pub(super) seed: Option<u64>,
-    /// An evaluation folder: explain every collision its episodes.jsonl records (give the
-    /// driver options it ran with; each replay says whether it matched the record's trace).
+    /// An evaluation folder: explain every collision and timeout its episodes.jsonl records
+    /// (give the driver options it ran with; each replay says whether it matched the record's
+    /// trace).
     #[arg(long)]
     pub(super) eval: Option<PathBuf>,
-    /// With --eval: only the collisions the ego was not at fault for.
+    /// With --eval: only the collisions the ego was not at fault for (no timeouts).
     #[arg(long, requires = "eval")]
     pub(super) not_at_fault: bool,
     #[command(flatten)]
@@ -78,7 +79,10 @@ pub(super) fn explain(args: ExplainArgs) -> Result<()> {
     {
         let r: crate::eval::EpisodeRecord = serde_json::from_str(line)
             .with_context(|| format!("{} line {}", jsonl.display(), i + 1))?;
-        if r.metrics.collision && !(args.not_at_fault && r.metrics.at_fault == Some(true)) {
+        let timeout = r.metrics.outcome == crate::sim::OutcomeKind::Timeout;
+        let collision =
+            r.metrics.collision && !(args.not_at_fault && r.metrics.at_fault == Some(true));
+        if collision || (timeout && !args.not_at_fault) {
             records.push(r);
         }
     }
@@ -107,22 +111,23 @@ pub(super) fn explain(args: ExplainArgs) -> Result<()> {
         crate::explain::write(&e, &loaded.map, &dir)
             .with_context(|| format!("writing {}", dir.display()))?;
         let same = e.trace_sha256 == r.trace_sha256;
-        let cause = e
-            .contact
-            .as_ref()
-            .map_or("no collision in the replay", |c| c.cause.label());
+        let cause = match (&e.contact, &e.stall) {
+            (Some(c), _) => c.cause.label(),
+            (None, Some(s)) => s.kind.label(),
+            (None, None) => "neither a collision nor a timeout in the replay",
+        };
         lines.push(format!(
             "| {} | {} | {} | {} | {} | {} |",
             e.scenario,
             e.init,
             e.contact.as_ref().map_or_else(
-                || "-".to_owned(),
+                || format!("- ({})", e.outcome),
                 |c| format!("{} ({})", c.with, c.class.as_str())
             ),
-            if r.metrics.at_fault == Some(true) {
-                "yes"
-            } else {
-                "no"
+            match r.metrics.at_fault {
+                Some(true) => "yes",
+                Some(false) => "no",
+                None => "-",
             },
             cause,
             if same { "yes" } else { "no" }
@@ -132,12 +137,16 @@ pub(super) fn explain(args: ExplainArgs) -> Result<()> {
     }
     bar.finish_and_clear();
     let mut md = format!(
-        "# Collisions of {} explained\n\nCommand: `flowsim {}`\n\n| cause | class | collisions |\n|---|---|---|\n",
+        "# Collisions and timeouts of {} explained\n\nCommand: `flowsim {}`\n\n| cause | class | collisions |\n|---|---|---|\n",
         eval_dir.display(),
         std::env::args().skip(1).collect::<Vec<_>>().join(" ")
     );
     for (c, n) in crate::explain::cause_counts(&explained) {
         md.push_str(&format!("| {} | {} | {n} |\n", c.label(), c.group()));
+    }
+    md.push_str("\n| timeout | episodes |\n|---|---|\n");
+    for (k, n) in crate::explain::stall_counts(&explained) {
+        md.push_str(&format!("| {} | {n} |\n", k.label()));
     }
     md.push_str(&format!(
         "\n| scenario | init | with | at fault | cause | replay = record |\n|---|---|---|---|---|---|\n{}\n",
