@@ -39,9 +39,10 @@ pub struct CollectArgs {
     pub(super) explore: bool,
     /// Supervised (HG-DAgger): the learned planner in this model folder drives, the expert
     /// plans alongside and is recorded as the action, and it takes the wheel for 1 s whenever
-    /// the planner brakes more than 1 m/s^2 less than it would or steers more than 0.03 1/m
-    /// apart. The data show the planner's own mistakes with the expert's recoveries. Recorded
-    /// in `executed_*`.
+    /// the planner brakes more than 1 m/s^2 less than it would, steers more than 0.03 1/m
+    /// apart, or stands (under 0.5 m/s) while the expert would accelerate 0.5 m/s^2 more. The
+    /// data show the planner's own mistakes with the expert's recoveries. Recorded in
+    /// `executed_*`.
     #[arg(long, value_name = "MODEL_DIR")]
     pub(super) supervise: Option<PathBuf>,
     /// With --supervise: Euler steps per plan of the learner.
