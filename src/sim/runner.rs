@@ -130,12 +130,26 @@ impl LoadedScenario {
         vehicle: &mut dyn VehicleModel,
         observers: &mut [&mut dyn Observer],
     ) -> Result<EpisodeSummary, RunError> {
+        self.run_init(rt, init, seed, driver, vehicle, observers, None)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn run_init(
+        &self,
+        rt: &Runtime,
+        init: usize,
+        seed: Option<u64>,
+        driver: &mut dyn Driver,
+        vehicle: &mut dyn VehicleModel,
+        observers: &mut [&mut dyn Observer],
+        probe: Option<&mut dyn SumoProbe>,
+    ) -> Result<EpisodeSummary, RunError> {
         let (ic, route) = self.initial(init)?;
         let ic = crate::scenario::InitialCondition {
             seed: seed.unwrap_or(ic.seed),
             ..ic.clone()
         };
-        self.run_ic(rt, &ic, &route, driver, vehicle, observers)
+        self.run_ic_probed(rt, &ic, &route, driver, vehicle, observers, probe)
     }
 
     /// The ego route of one of this scenario's routes.
@@ -177,12 +191,7 @@ impl LoadedScenario {
         observers: &mut [&mut dyn Observer],
         probe: &mut dyn SumoProbe,
     ) -> Result<EpisodeSummary, RunError> {
-        let (ic, route) = self.initial(init)?;
-        let ic = crate::scenario::InitialCondition {
-            seed: seed.unwrap_or(ic.seed),
-            ..ic.clone()
-        };
-        self.run_ic_probed(rt, &ic, &route, driver, vehicle, observers, Some(probe))
+        self.run_init(rt, init, seed, driver, vehicle, observers, Some(probe))
     }
 
     #[allow(clippy::too_many_arguments)]
