@@ -213,9 +213,9 @@ pub struct EgoView {
     /// SUMO's front-bumper centre, network frame.
     pub front_x_m: f64,
     pub front_y_m: f64,
-    /// SUMO's lateral offset of the ego from its lane's centre (left positive), m.
+    /// SUMO's lateral offset of the ego from its lane's centre (left positive), m: 0 without
+    /// sublanes, whatever moveToXY was given.
     pub lateral_m: f64,
-    pub lane_width_m: f64,
     /// The vehicles SUMO lists as the ego's junction foes within 60 m.
     pub junction_foes: Vec<String>,
 }
@@ -226,10 +226,6 @@ pub struct VehicleView {
     pub id: String,
     pub lane: String,
     pub lane_pos_m: f64,
-    /// Its lateral offset from its lane's centre (left positive), m.
-    pub lateral_m: f64,
-    pub lane_width_m: f64,
-    pub width_m: f64,
     pub speed_mps: f64,
     pub waiting_secs: f64,
     /// (leader id, gap m): whom it follows.

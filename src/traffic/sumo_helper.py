@@ -233,18 +233,14 @@ def view(ego_id, radius):
 
     out["ego"] = {"lane": ego_lane, "lane_pos_m": v.getLanePosition(ego_id), "front_x_m": ex,
                   "front_y_m": ey, "lateral_m": v.getLateralLanePosition(ego_id),
-                  "lane_width_m": ls.lane.getWidth(ego_lane), "junction_foes": foes(ego_id)}
+                  "junction_foes": foes(ego_id)}
     for vid in sorted(vids):
         if vid == ego_id:
             continue
         x, y = v.getPosition(vid)
         if math.hypot(x - ex, y - ey) > radius:
             continue
-        lane = v.getLaneID(vid)
-        out["vehicles"].append({"id": vid, "lane": lane, "lane_pos_m": v.getLanePosition(vid),
-                                "lateral_m": v.getLateralLanePosition(vid),
-                                "lane_width_m": ls.lane.getWidth(lane) if lane else 0.0,
-                                "width_m": v.getWidth(vid),
+        out["vehicles"].append({"id": vid, "lane": v.getLaneID(vid), "lane_pos_m": v.getLanePosition(vid),
                                 "speed_mps": v.getSpeed(vid), "waiting_secs": v.getWaitingTime(vid),
                                 "leader": leader(vid), "junction_foes": foes(vid)})
     p = ls.person
