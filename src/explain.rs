@@ -224,9 +224,34 @@ pub struct Stall {
     pub ego_sumo_lane: Option<String>,
     pub ego_past_stop_line_m: Option<f64>,
     pub ego_covers: Vec<String>,
+    /// At the end: the agents in the ego's path up to [`HOLD_LOOK_M`] ahead, nearest first.
+    pub held_by: Vec<Holder>,
+    /// What the driver said it waited for at the end ([`Driver::waiting_for`]).
+    pub driver_waits_for: Option<String>,
+    /// Over the whole episode: how long the driver said it waited for each thing, s, longest
+    /// first (the whom of a gap left out, so that a gap's waits add up).
+    pub driver_waited: Vec<(String, f64)>,
 }
 
-/// One explained episode.
+/// How far ahead of the ego's front a standing ego's path is searched for what holds it, m.
+const HOLD_LOOK_M: f64 = 30.0;
+
+/// An agent in a standing ego's path, with what SUMO holds about it: what a user reads to tell
+/// a gap that never comes (it moves across), a gridlock (it stands, waiting), or a deadlock
+/// (it waits for the ego while the ego waits for it).
+#[derive(Debug, Clone, Serialize)]
+pub struct Holder {
+    pub id: String,
+    pub class: AgentClass,
+    /// From the ego's front to the agent's nearest point along the route, m.
+    pub ahead_m: f64,
+    pub speed_mps: f64,
+    pub sumo_lane: Option<String>,
+    pub waiting_secs: Option<f64>,
+    pub leader: Option<String>,
+    /// Whether SUMO has the ego as this vehicle's leader or junction foe.
+    pub waits_for_ego: bool,
+}
 #[derive(Debug, Clone, Serialize)]
 pub struct Explanation {
     pub scenario: String,
@@ -239,6 +264,9 @@ pub struct Explanation {
     pub stall: Option<Stall>,
     /// Why SUMO could not be probed, if it could not (the facts from SUMO are then missing).
     pub probe_error: Option<String>,
+    /// What ended an episode in an error.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
     #[serde(skip)]
     pub frames: Vec<FrameSketch>,
 }
@@ -346,6 +374,47 @@ impl Observer for Poses {
     }
 }
 
+/// The driver as the episode sees it, adding up after each plan what it says holds it.
+struct Told<'a> {
+    inner: &'a mut dyn Driver,
+    waited_secs: std::collections::BTreeMap<String, f64>,
+}
+
+impl Driver for Told<'_> {
+    fn name(&self) -> &str {
+        self.inner.name()
+    }
+    fn begin_episode(
+        &mut self,
+        start: &crate::sim::EpisodeStart<'_>,
+    ) -> Result<(), crate::sim::DriverError> {
+        self.inner.begin_episode(start)
+    }
+    fn plan(
+        &mut self,
+        obs: &crate::sim::Observation<'_>,
+    ) -> Result<crate::sim::Plan, crate::sim::DriverError> {
+        let plan = self.inner.plan(obs)?;
+        if let Some(w) = self.inner.waiting_for() {
+            // "a gap: v00012 crosses its path (...)" adds up as "a gap (...)".
+            let key = match (w.find(": "), w.find(" crosses its path")) {
+                (Some(a), Some(b)) if a < b => {
+                    format!("{}{}", &w[..a], &w[b + " crosses its path".len()..])
+                }
+                _ => w,
+            };
+            *self.waited_secs.entry(key).or_insert(0.0) += crate::protocol::DT_SECS;
+        }
+        Ok(plan)
+    }
+    fn broken(&self) -> Option<&str> {
+        self.inner.broken()
+    }
+    fn waiting_for(&self) -> Option<String> {
+        self.inner.waiting_for()
+    }
+}
+
 /// Plays `init` of `loaded` (with `seed`, the condition's own when `None`) and explains its end.
 pub fn explain_episode(
     rt: &crate::runtime::Runtime,
@@ -372,10 +441,29 @@ pub fn explain_episode(
         near: VecDeque::new(),
     };
     let mut metrics = crate::metrics::MetricsObserver::new(params);
+    let mut told = Told {
+        inner: driver,
+        waited_secs: Default::default(),
+    };
     let summary = {
         let mut observers: Vec<&mut dyn Observer> = vec![&mut metrics, &mut poses];
-        loaded.run_probed(rt, init, seed, driver, vehicle, &mut observers, &mut probe)?
+        loaded.run_probed(
+            rt,
+            init,
+            seed,
+            &mut told,
+            vehicle,
+            &mut observers,
+            &mut probe,
+        )?
     };
+    let mut driver_waited: Vec<(String, f64)> = told
+        .waited_secs
+        .iter()
+        .map(|(w, t)| (w.clone(), round3(*t)))
+        .collect();
+    driver_waited.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+    let driver = told.inner;
     let (_, route) = loaded.initial(init)?;
     let at_fault = metrics.result.as_ref().and_then(|m| m.at_fault);
     let facts = Facts::new(&loaded.map, &route, &params);
@@ -386,8 +474,11 @@ pub fn explain_episode(
         }
         _ => (None, Vec::new()),
     };
-    let stall =
-        matches!(summary.outcome, Outcome::Timeout).then(|| facts.stall(&summary, &poses, &probe));
+    let stall = matches!(summary.outcome, Outcome::Timeout).then(|| Stall {
+        driver_waits_for: driver.waiting_for(),
+        driver_waited,
+        ..facts.stall(&summary, &poses, &probe)
+    });
     Ok(Explanation {
         scenario: summary.scenario.clone(),
         init: summary.init,
@@ -398,6 +489,10 @@ pub fn explain_episode(
         contact,
         stall,
         probe_error: probe.error,
+        error: match &summary.outcome {
+            Outcome::Error { cause } => Some(cause.clone()),
+            _ => None,
+        },
         frames,
     })
 }
@@ -518,6 +613,7 @@ impl<'a> Facts<'a> {
         let near_moving = moved.values().filter(|m| **m).count();
         let stood_secs = t_end - poses.last_moving_secs.max(poses.spawn_time_secs);
         let ego_view = probe.views.back().and_then(|v| v.ego.as_ref());
+        let held_by = end.map_or_else(Vec::new, |p| self.holders(p, probe.views.back()));
         Stall {
             progress_m: summary.progress_m,
             route_length_m: summary.route_length_m,
@@ -532,7 +628,57 @@ impl<'a> Facts<'a> {
             ego_covers: end.map_or_else(Vec::new, |p| {
                 self.covers(&crate::sim::footprint(&p.ego, self.params))
             }),
+            held_by,
+            driver_waits_for: None,
+            driver_waited: Vec::new(),
         }
+    }
+
+    /// The agents whose footprint reaches into the ego's path (its width plus 0.5 m either
+    /// side) within [`HOLD_LOOK_M`] of its front.
+    fn holders(&self, p: &PoseStep, view: Option<&SumoView>) -> Vec<Holder> {
+        let line = &self.route.centerline;
+        let front_s = p.progress_m + self.params.length_m / 2.0;
+        let half = self.params.width_m / 2.0 + 0.5;
+        let mut out: Vec<Holder> = p
+            .agents
+            .iter()
+            .filter_map(|a| {
+                let pts = a.footprint().corners();
+                let mut ahead = f64::INFINITY;
+                for c in pts.iter().copied().chain([a.center]) {
+                    let f = line.project_window(c, front_s - 5.0, front_s + HOLD_LOOK_M + 5.0);
+                    let d = f.s_m - front_s;
+                    if f.d_m.abs() <= half && (-1.0..=HOLD_LOOK_M).contains(&d) {
+                        ahead = ahead.min(d);
+                    }
+                }
+                if !ahead.is_finite() {
+                    return None;
+                }
+                let v = view.and_then(|v| v.vehicles.iter().find(|o| o.id == a.id));
+                let person = view.and_then(|v| v.persons.iter().find(|o| o.id == a.id));
+                Some(Holder {
+                    id: a.id.clone(),
+                    class: a.class,
+                    ahead_m: round3(ahead.max(0.0)),
+                    speed_mps: round3(a.speed_mps),
+                    sumo_lane: v
+                        .map(|o| o.lane.clone())
+                        .or_else(|| person.map(|o| o.lane.clone())),
+                    waiting_secs: v
+                        .map(|o| round3(o.waiting_secs))
+                        .or_else(|| person.map(|o| round3(o.waiting_secs))),
+                    leader: v.and_then(|o| o.leader.as_ref().map(|(id, _)| id.clone())),
+                    waits_for_ego: v.is_some_and(|o| {
+                        o.leader.as_ref().is_some_and(|(id, _)| id == EGO_ID)
+                            || o.junction_foes.iter().any(|f| f == EGO_ID)
+                    }),
+                })
+            })
+            .collect();
+        out.sort_by(|a, b| a.ahead_m.total_cmp(&b.ahead_m).then(a.id.cmp(&b.id)));
+        out
     }
 
     fn contact(
@@ -765,6 +911,9 @@ impl Explanation {
         if let Some(e) = &self.probe_error {
             out.push_str(&format!("  SUMO could not be probed: {e}\n"));
         }
+        if let Some(e) = &self.error {
+            out.push_str(&format!("  the episode failed: {e}\n"));
+        }
         if let Some(st) = &self.stall {
             out.push_str(&format!(
                 "  the ego got {:.0} of {:.0} m; it stood the last {:.1} s{}{}{}\n  within 30 m in the last 30 s: {} agents, {} of them moving: {}\n",
@@ -788,6 +937,42 @@ impl Explanation {
                 st.near_moving,
                 st.kind.label()
             ));
+            if let Some(w) = &st.driver_waits_for {
+                out.push_str(&format!("  the driver waits for {w}\n"));
+            }
+            if !st.driver_waited.is_empty() {
+                let parts: Vec<String> = st
+                    .driver_waited
+                    .iter()
+                    .map(|(w, t)| format!("{t:.1} s for {w}"))
+                    .collect();
+                out.push_str(&format!(
+                    "  standing, the driver waited {}\n",
+                    parts.join(", ")
+                ));
+            }
+            for h in &st.held_by {
+                out.push_str(&format!(
+                    "  in its path {:.1} m ahead: {} ({}) at {:.1} m/s{}{}{}{}\n",
+                    h.ahead_m,
+                    h.id,
+                    h.class.as_str(),
+                    h.speed_mps,
+                    h.sumo_lane
+                        .as_ref()
+                        .map_or_else(String::new, |l| format!(" on {l}")),
+                    h.waiting_secs
+                        .map_or_else(String::new, |w| format!(", waiting {w:.1} s")),
+                    h.leader
+                        .as_ref()
+                        .map_or_else(String::new, |l| format!(", behind {l}")),
+                    if h.waits_for_ego {
+                        ", and SUMO has it wait for the ego"
+                    } else {
+                        ""
+                    },
+                ));
+            }
         }
         let Some(c) = &self.contact else {
             if self.stall.is_none() {

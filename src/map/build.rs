@@ -10,9 +10,12 @@ use super::MapError;
 pub const TYPEMAPS: &[&str] = &["osmNetconvert.typ.xml", "osmNetconvertPedestrians.typ.xml"];
 
 /// netconvert's options for every scenario net (besides input, output and typemaps). They turn on
-/// roundabout and ramp guessing, join junction clusters and traffic lights, keep OSM's signals,
-/// sidewalks, crossings and turn lanes, and project to UTM. U-turns at dead ends are left out:
-/// traffic leaves the scenario there.
+/// roundabout and ramp guessing, join junction clusters, keep OSM's signals, sidewalks, crossings
+/// and turn lanes, and project to UTM. U-turns at dead ends are left out: traffic leaves the
+/// scenario there. Traffic lights near each other are not joined (`--tls.join`): on real
+/// junction complexes netconvert's joined programs run every approach in turn, cycles of 184 to
+/// 476 s where a link stays red for up to 445 s (the Kingsway, Borough and Seattle fixtures),
+/// so the ego waited out whole episodes at a red light; unjoined, every cycle is 90 s.
 pub const NETCONVERT_OPTIONS: &[&str] = &[
     "--geometry.remove",
     "--ramps.guess",
@@ -20,7 +23,6 @@ pub const NETCONVERT_OPTIONS: &[&str] = &[
     "--junctions.join",
     "--tls.guess-signals",
     "--tls.discard-simple",
-    "--tls.join",
     "--tls.default-type",
     "static",
     "--output.street-names",

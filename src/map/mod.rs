@@ -950,6 +950,21 @@ impl Map {
 
     /// Lanes reachable from `lane` in one move: through a connection (into its via lane, or into
     /// its target) or by a lane change to a neighbour on the same normal edge.
+    /// A lane route's length as routes report it: its lanes' lengths, and
+    /// [`LANE_CHANGE_COST_M`] for each lane change (not the extra that steers the search off
+    /// short edges).
+    fn lane_route_length_m(&self, lanes: &[LaneId]) -> f64 {
+        let mut length_m = lanes.first().map_or(0.0, |l| self.lane(*l).length_m);
+        for w in lanes.windows(2) {
+            length_m += if self.lane(w[0]).edge == self.lane(w[1]).edge {
+                LANE_CHANGE_COST_M
+            } else {
+                self.lane(w[1]).length_m
+            };
+        }
+        length_m
+    }
+
     fn successors(&self, lane: LaneId, out: &mut Vec<(LaneId, f64)>) {
         out.clear();
         for c in self.outgoing(lane) {
@@ -963,8 +978,16 @@ impl Map {
             for other in &self.edge(l.edge).lanes {
                 let o = self.lane(*other);
                 if o.for_vehicles && o.index.abs_diff(l.index) == 1 {
-                    // A lane change costs more than staying, so routes change lanes only to turn.
-                    out.push((*other, LANE_CHANGE_COST_M));
+                    // A lane change costs more than staying, so routes change lanes only to turn;
+                    // and much more on an edge too short to move across on (real junction
+                    // clusters leave stubs of 0.2 m between them), so that it happens on a
+                    // longer edge before or after wherever one will do.
+                    let short = if l.length_m < LANE_CHANGE_MIN_EDGE_M {
+                        SHORT_LANE_CHANGE_COST_M
+                    } else {
+                        0.0
+                    };
+                    out.push((*other, LANE_CHANGE_COST_M + short));
                 }
             }
         }
@@ -995,7 +1018,8 @@ impl Map {
                     cur = p;
                 }
                 lanes.reverse();
-                return Some(LaneRoute { lanes, length_m: d });
+                let length_m = self.lane_route_length_m(&lanes);
+                return Some(LaneRoute { lanes, length_m });
             }
             self.successors(lane, &mut succ);
             for (next, cost) in succ.iter().copied() {
@@ -1068,7 +1092,8 @@ impl Map {
                     cur = *p;
                 }
                 lanes.reverse();
-                return Ok(LaneRoute { lanes, length_m: d });
+                let length_m = self.lane_route_length_m(&lanes);
+                return Ok(LaneRoute { lanes, length_m });
             }
             self.successors(lane, &mut succ);
             let here = self.lane(lane).edge;
@@ -1434,6 +1459,9 @@ impl Map {
 }
 
 const LANE_CHANGE_COST_M: f64 = 10.0;
+/// Edges shorter than this are no place for a lane change, m; one there costs this much more.
+const LANE_CHANGE_MIN_EDGE_M: f64 = 15.0;
+const SHORT_LANE_CHANGE_COST_M: f64 = 50.0;
 
 /// A uniform grid over lane segments for nearest-lane queries.
 struct LaneIndex {

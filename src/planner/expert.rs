@@ -146,7 +146,18 @@ pub struct Expert {
     last_pose: Option<(Vec2, f64)>,
     /// The lateral offset from the centreline the car is steering to.
     offset: Offset,
+    /// What holds the car, while it stands: see [`Driver::waiting_for`].
+    waiting_for: Option<String>,
 }
+
+/// A leader slower than this beyond a junction is a queue that may not leave the car room, m/s.
+const QUEUE_BELOW_MPS: f64 = 1.0;
+
+/// [`RouteLink::s_clear_m`] is this far past the junction's last internal lane, m.
+const JUNCTION_CLEAR_PAD_M: f64 = 5.0;
+
+/// Below this speed the car stands, for [`Driver::waiting_for`], m/s.
+const STANDING_MPS: f64 = 0.1;
 
 /// A predicted footprint: see [`Expert::predict`].
 struct Prediction {
@@ -305,7 +316,7 @@ impl Expert {
             }
             out.push(RouteLink {
                 s_line_m,
-                s_clear_m: s_clear_m + 5.0,
+                s_clear_m: s_clear_m + JUNCTION_CLEAR_PAD_M,
                 state: c.state,
                 tl: c.tl.clone().zip(c.link_index.map(|k| k as usize)),
             });
@@ -434,8 +445,8 @@ impl Expert {
         }
     }
 
-    /// Does any agent's predicted path come within reach of the ego's path through a link
-    /// before the ego would be through it?
+    /// The first agent whose predicted path comes within reach of the ego's path through a link
+    /// before the ego would be through it.
     /// Just after a permissive green comes on (`permissive`), oncoming cars standing at their
     /// line have the same green and are taken to move off at [`ONCOMING_START_ACCEL_MPS2`].
     fn conflict(
@@ -444,7 +455,7 @@ impl Expert {
         link: &RouteLink,
         yaw_rates: &HashMap<String, f64>,
         permissive: bool,
-    ) -> bool {
+    ) -> Option<String> {
         let v = obs.ego.speed_mps;
         // When the ego gets `x` metres on: from (nearly) a stop at the acceleration it gets going
         // with, moving at its current speed.
@@ -508,7 +519,7 @@ impl Expert {
                 if zone.iter().any(|(z, _, _)| {
                     (z - a.center).norm() < a.width_m / 2.0 + obs.params.width_m / 2.0 + 0.3
                 }) {
-                    return true;
+                    return Some(a.id.clone());
                 }
                 continue;
             }
@@ -536,7 +547,7 @@ impl Expert {
                     .any(|(z, t_in, t_out)| (*t_in..=*t_out).contains(&t) && (z - p).norm() < reach)
                     && (!vulnerable || on_roadway(p))
                 {
-                    return true;
+                    return Some(a.id.clone());
                 }
                 p += heading_vec(h) * (speed * dt);
                 h += w * dt;
@@ -546,7 +557,7 @@ impl Expert {
                 }
             }
         }
-        false
+        None
     }
 }
 
@@ -556,6 +567,23 @@ impl Expert {
 struct Constraints {
     leaders: Vec<(f64, f64)>,
     caps: Vec<(f64, f64)>,
+    /// What each leader is, by its gap: what a standing expert says it waits for.
+    why: Vec<(f64, String)>,
+}
+
+impl Constraints {
+    fn push(&mut self, leader: (f64, f64), why: impl Into<String>) {
+        self.leaders.push(leader);
+        self.why.push((leader.0, why.into()));
+    }
+
+    /// The nearest of the leaders: what holds the car when it stands.
+    fn binding(&self) -> Option<&str> {
+        self.why
+            .iter()
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, w)| w.as_str())
+    }
 }
 
 impl Expert {
@@ -608,6 +636,7 @@ impl Expert {
         let front = obs.progress_m + obs.params.length_m / 2.0;
         let mut out = Constraints {
             leaders: Vec::new(),
+            why: Vec::new(),
             // Approach yield lines slowly enough to stop if a crossing shows up.
             caps: self
                 .links
@@ -617,13 +646,14 @@ impl Expert {
                 .filter(|(d, _)| (p.yield_cap_from_m..p.link_window_m).contains(d))
                 .collect(),
         };
-        if let Some(l) = leader_gap(
+        let leader = leader_gap(
             obs,
             p.leader_look_m,
             obs.params.width_m / 2.0 + p.leader_corridor_pad_m,
             true,
-        ) {
-            out.leaders.push(l);
+        );
+        if let Some(l) = leader {
+            out.push(l, "the vehicle ahead in its lane");
         }
         for i in 0..self.links.len() {
             let link = &self.links[i];
@@ -649,17 +679,36 @@ impl Expert {
             let link = &self.links[i];
             let p = &self.params;
             let stop_dist_m = v * v / (2.0 * p.comfortable_decel_mps2);
+            // Keep the junction clear: behind a queue that stands beyond it, entering would leave
+            // the car standing inside it, across its crossings, in the way of crossing traffic
+            // and pedestrians. Wait at the line until the queue leaves room for the whole car.
+            if dist > stop_dist_m
+                && let Some((gap, lead_mps)) = leader
+                && lead_mps < QUEUE_BELOW_MPS
+            {
+                // Only a queue whose tail stands at the junction's far side: a car still inside
+                // it, or one moving off from this line, is followed as a leader.
+                let exit_m = link.s_clear_m - JUNCTION_CLEAR_PAD_M - front;
+                let tail_from_m = exit_m - obs.params.length_m / 2.0;
+                if gap > dist.max(tail_from_m) && gap < exit_m + obs.params.length_m + p.min_gap_m {
+                    out.push(
+                        stop_here,
+                        "room beyond the junction: the queue there would leave it standing inside",
+                    );
+                    continue;
+                }
+            }
             match light {
                 Some(SignalState::Stop) => {
                     if dist > -0.5 {
-                        out.leaders.push(stop_here);
+                        out.push(stop_here, "a red light");
                     }
                     continue;
                 }
                 Some(SignalState::Yellow) => {
                     // Stop for yellow only where a comfortable stop is still possible.
                     if dist > stop_dist_m {
-                        out.leaders.push(stop_here);
+                        out.push(stop_here, "a yellow light");
                     }
                     continue;
                 }
@@ -669,9 +718,12 @@ impl Expert {
                     if matches!(light, Some(SignalState::PermissiveGreen))
                         && dist < p.permissive_look_m
                         && dist > 0.0
-                        && self.conflict(obs, link, yaw_rates, fresh_green)
+                        && let Some(who) = self.conflict(obs, link, yaw_rates, fresh_green)
                     {
-                        out.leaders.push(stop_here);
+                        out.push(
+                            stop_here,
+                            format!("a gap: {who} crosses its path (permissive green)"),
+                        );
                     }
                     continue;
                 }
@@ -682,7 +734,7 @@ impl Expert {
                 if dist < p.stopped_within_m && v < p.stopped_below_mps {
                     self.stopped_at.push(i);
                 } else if dist > -0.5 {
-                    out.leaders.push(stop_here);
+                    out.push(stop_here, "a stop sign");
                     continue;
                 }
             }
@@ -690,9 +742,12 @@ impl Expert {
             if link.state.is_minor()
                 && dist > -0.5
                 && dist < look
-                && self.conflict(obs, link, yaw_rates, false)
+                && let Some(who) = self.conflict(obs, link, yaw_rates, false)
             {
-                out.leaders.push(stop_here);
+                out.push(
+                    stop_here,
+                    format!("a gap: {who} crosses its path ({:?} link)", link.state),
+                );
             }
         }
         out
@@ -717,7 +772,10 @@ impl Expert {
                     && !Self::gap_on(obs, *to)
                 {
                     hold_lane = Some(here);
-                    c.leaders.push((self.stop_gap_m(s_end - front - 1.0), 0.0));
+                    c.push(
+                        (self.stop_gap_m(s_end - front - 1.0), 0.0),
+                        format!("a gap on lane {}", obs.map.lane(*to).sumo_id),
+                    );
                 }
             }
         }
@@ -900,7 +958,12 @@ impl Driver for Expert {
         self.steer = SteerModel::default();
         self.offset = Offset::default();
         self.last_pose = None;
+        self.waiting_for = None;
         Ok(())
+    }
+
+    fn waiting_for(&self) -> Option<String> {
+        self.waiting_for.clone()
     }
 
     fn plan(&mut self, obs: &Observation<'_>) -> Result<Plan, DriverError> {
@@ -917,10 +980,16 @@ impl Driver for Expert {
         kappas.resize(HORIZON, kappas.last().copied().unwrap_or(0.0));
         // No way past something standing: stop short of it, as behind a leader.
         if let Some(d) = pred.hit_at_m {
-            constraints.leaders.push((self.stop_gap_m(d), 0.0));
+            constraints.push(
+                (self.stop_gap_m(d), 0.0),
+                "room to pass something standing beside its path",
+            );
             accels = self.speed_profile(v, v0, &constraints).0;
         }
         self.offset = offset;
+        self.waiting_for = (v < STANDING_MPS && accels[0] <= 0.0)
+            .then(|| constraints.binding().map(str::to_owned))
+            .flatten();
         let controls: Vec<Control> = accels
             .iter()
             .zip(&kappas)

@@ -84,6 +84,11 @@ pub trait Driver {
     fn broken(&self) -> Option<&str> {
         None
     }
+    /// While the ego stands after the last plan: what the driver says holds it (a red light, a
+    /// gap it waits for and whom it waits on), for `explain`. A learned driver cannot say.
+    fn waiting_for(&self) -> Option<String> {
+        None
+    }
 }
 
 impl<D: Driver + ?Sized> Driver for Box<D> {
@@ -92,6 +97,9 @@ impl<D: Driver + ?Sized> Driver for Box<D> {
     }
     fn broken(&self) -> Option<&str> {
         (**self).broken()
+    }
+    fn waiting_for(&self) -> Option<String> {
+        (**self).waiting_for()
     }
     fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
         (**self).begin_episode(start)

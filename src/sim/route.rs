@@ -1,6 +1,6 @@
 //! The ego's route as the episode uses it: lanes, a centreline for progress and steering, speed
 //! limits along it, and the corridor that decides out-of-route.
-use crate::geom::{Band, Polyline, Vec2};
+use crate::geom::{Band, Polygon, Polyline, Vec2};
 use crate::map::{EdgeFunction, LaneRoute, Map};
 
 /// How far outside its route lanes (beyond their edges) the ego's centre may stray before the
@@ -16,11 +16,16 @@ pub struct EgoRoute {
     pub speed_limits: Vec<(f64, f64)>,
     /// The lanes the centreline follows, each with its start arc length.
     pub driven: Vec<(crate::map::LaneId, f64)>,
-    /// Lane changes within an edge: the lane moved to, and the arc length where its edge ends.
+    /// Lane changes within an edge: each lane moved onto (across two lanes, both), and the arc
+    /// length where its edge ends.
     pub lane_changes: Vec<(crate::map::LaneId, f64)>,
     /// Every vehicle lane of the route's normal edges and the route's internal lanes, widened
     /// by the margin on each side.
     corridor: Vec<Band>,
+    /// The outlines of the junctions the route crosses: inside a junction all of its area is
+    /// road, and a car that cuts a corner over a neighbouring connection's lane (on real
+    /// junctions, by a few centimetres past the margin) has not left its route.
+    junction_areas: Vec<Polygon>,
 }
 
 impl EgoRoute {
@@ -65,8 +70,14 @@ impl EgoRoute {
             speed_limits.push((s, lane.speed_mps));
             driven_at.push((*l, s));
             s += shape.length_m();
-            if first != *l {
-                lane_changes.push((*l, s));
+            // Every lane moved onto, the ones crossed on the way included: each needs its gap.
+            for x in lanes
+                .lanes
+                .iter()
+                .filter(|x| map.lane(**x).edge == lane.edge)
+                .skip(1)
+            {
+                lane_changes.push((*x, s));
             }
             shapes.push(shape);
         }
@@ -92,6 +103,14 @@ impl EgoRoute {
                 ));
             }
         }
+        let mut junction_areas = Vec::new();
+        for j in &map.junctions {
+            if let Some(shape) = &j.shape
+                && j.int_lanes.iter().any(|l| lanes.lanes.contains(l))
+            {
+                junction_areas.push(shape.clone());
+            }
+        }
         Ok(EgoRoute {
             edges: edges.to_vec(),
             lanes,
@@ -100,6 +119,7 @@ impl EgoRoute {
             driven: driven_at,
             lane_changes,
             corridor,
+            junction_areas,
         })
     }
 
@@ -146,14 +166,22 @@ impl EgoRoute {
 
     pub fn contains(&self, p: Vec2) -> bool {
         self.corridor.iter().any(|b| b.contains(p))
+            || self.junction_areas.iter().any(|j| j.contains(p))
     }
 
-    /// How far `p` lies outside the corridor, m (negative inside).
+    /// How far `p` lies outside the corridor, m (negative inside; at most 0 inside a junction
+    /// the route crosses).
     pub fn beyond_m(&self, p: Vec2) -> f64 {
-        self.corridor
+        let lanes = self
+            .corridor
             .iter()
             .map(|b| b.beyond_m(p))
-            .fold(f64::INFINITY, f64::min)
+            .fold(f64::INFINITY, f64::min);
+        if self.junction_areas.iter().any(|j| j.contains(p)) {
+            lanes.min(0.0)
+        } else {
+            lanes
+        }
     }
 }
 

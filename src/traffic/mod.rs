@@ -101,6 +101,15 @@ impl Agent {
 /// `--lanechange.duration`).
 pub const LANE_CHANGE_SECS: &str = "3";
 
+/// How long a background vehicle may stand at the head of a lane, with no red light ahead,
+/// before flowsim takes it out, s. A gridlock of SUMO's own making on a real junction otherwise
+/// holds the ego for the whole episode. SUMO's own remedy, `--time-to-teleport`, is off: it
+/// teleports the ego too when the ego waits at the head of a lane.
+pub const GRIDLOCK_AFTER_SECS: f64 = 60.0;
+
+/// How often flowsim looks for a gridlock, in steps (1 s).
+const GRIDLOCK_CHECK_STEPS: u64 = 20;
+
 /// SUMO's navigational angle (degrees, clockwise from north) as a heading (radians,
 /// counter-clockwise from east).
 pub fn heading_from_nav_deg(angle_deg: f64) -> f64 {
@@ -286,8 +295,11 @@ pub struct SumoTraffic {
     ego_box: Option<OrientedBox>,
     /// Every agent id seen in an earlier frame: the others are this step's insertions.
     seen: std::collections::HashSet<String>,
-    /// What flowsim took out of SUMO's insertions, for the episode's messages.
+    /// What flowsim took out of SUMO's insertions and what SUMO teleported, for the episode's
+    /// messages.
     refused: Vec<String>,
+    teleported: Vec<String>,
+    steps: u64,
     /// The episode's SUMO inputs when no scratch folder is set ([`crash::set_scratch_dir`]).
     _demand_dir: Option<tempfile::TempDir>,
     pub demand_file: PathBuf,
@@ -357,6 +369,8 @@ impl SumoTraffic {
                 // paper's main failure mode, would arrive without warning.
                 "--lanechange.duration",
                 LANE_CHANGE_SECS,
+                "--time-to-teleport",
+                "-1",
             ]
             .map(str::to_owned),
         );
@@ -373,6 +387,8 @@ impl SumoTraffic {
             ego_box: None,
             seen: std::collections::HashSet::new(),
             refused: Vec::new(),
+            teleported: Vec::new(),
+            steps: 0,
             _demand_dir: temp,
             demand_file,
             error_log,
@@ -431,8 +447,45 @@ impl SumoTraffic {
         Ok(())
     }
 
+    /// Each teleport goes into the episode's messages. The ego is flowsim's to move: SUMO
+    /// teleporting it would be a co-simulation fault, so the episode ends with an error.
+    fn record_teleports(&mut self) -> Result<(), SumoError> {
+        for id in std::mem::take(&mut self.teleported) {
+            if id == EGO_ID {
+                return Err(SumoError::Sumo(format!(
+                    "SUMO teleported the ego at t={:.2} s; flowsim alone moves it",
+                    self.frame.time_secs
+                )));
+            }
+            self.refused.push(format!(
+                "SUMO teleported {id} at t={:.2} s",
+                self.frame.time_secs
+            ));
+        }
+        Ok(())
+    }
+
+    fn clear_gridlock(&mut self) -> Result<(), SumoError> {
+        self.steps += 1;
+        if !self.steps.is_multiple_of(GRIDLOCK_CHECK_STEPS) {
+            return Ok(());
+        }
+        let removed = self.sumo.clear_gridlock(EGO_ID, GRIDLOCK_AFTER_SECS)?;
+        for (id, lane, waited_secs) in &removed {
+            self.refused.push(format!(
+                "flowsim removed {id} at t={:.2} s: it had stood {waited_secs:.1} s at the head of {lane} with no red light ahead (a gridlock)",
+                self.frame.time_secs
+            ));
+        }
+        self.frame
+            .agents
+            .retain(|a| !removed.iter().any(|(id, _, _)| *id == a.id));
+        Ok(())
+    }
+
     fn observe(&mut self) -> Result<(), SumoError> {
         let raw = self.sumo.observe()?;
+        self.teleported = raw.teleported;
         let mut agents = Vec::with_capacity(raw.agents.len());
         let mut ego = None;
         for (id, m) in raw.agents {
@@ -494,6 +547,8 @@ impl TrafficBackend for SumoTraffic {
         }
         self.sumo.step()?;
         self.observe()?;
+        self.record_teleports()?;
+        self.clear_gridlock()?;
         self.refuse_insertions_onto_ego()?;
         for a in &self.frame.agents {
             if !self.seen.contains(&a.id) {

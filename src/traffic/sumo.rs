@@ -189,6 +189,8 @@ pub struct RawFrame {
     pub tls: Vec<(String, String)>,
     /// SUMO's own collision records this step: (collider, victim).
     pub collisions: Vec<(String, String)>,
+    /// The vehicles SUMO began to teleport this step (out of a jam, sorted).
+    pub teleported: Vec<String>,
 }
 
 /// What SUMO itself holds about the ego and the agents near it ([`Sumo::view`]): the record that
@@ -259,6 +261,7 @@ type ObserveTuple = (
     Vec<String>,
     Vec<String>,
     Vec<(String, String)>,
+    Vec<String>,
 );
 
 fn motions(ids: Vec<String>, vals: &[f64], out: &mut Vec<(String, RawMotion)>) {
@@ -430,7 +433,19 @@ impl Sumo {
             helper(py)?.call_method0("observe")?.extract()
         })
         .map_err(SumoError::from)?;
-        let (time_secs, ids, vals, new, pids, pvals, pnew, tl_ids, tl_states, collisions) = t;
+        let (
+            time_secs,
+            ids,
+            vals,
+            new,
+            pids,
+            pvals,
+            pnew,
+            tl_ids,
+            tl_states,
+            collisions,
+            teleported,
+        ) = t;
         for (id, vclass, type_id, length_m, width_m) in new.into_iter().chain(pnew) {
             self.info.insert(
                 id,
@@ -450,6 +465,7 @@ impl Sumo {
             agents,
             tls: tl_ids.into_iter().zip(tl_states).collect(),
             collisions,
+            teleported,
         })
     }
 
@@ -548,6 +564,24 @@ impl Sumo {
     /// Takes a vehicle out of the simulation.
     pub fn remove_vehicle(&mut self, vehicle_id: &str) -> Result<(), SumoError> {
         self.helper_call("remove_vehicle", (vehicle_id,))
+    }
+
+    /// Removes every background vehicle that has stood more than `after_secs` at the head of its
+    /// lane with no red or yellow light ahead: (id, lane, waited s), sorted by id.
+    pub fn clear_gridlock(
+        &mut self,
+        ego_id: &str,
+        after_secs: f64,
+    ) -> Result<Vec<(String, String, f64)>, SumoError> {
+        if !self.open {
+            return Err(SumoError::Closed);
+        }
+        Python::attach(|py| {
+            helper(py)?
+                .call_method1("clear_gridlock", (ego_id, after_secs))?
+                .extract()
+        })
+        .map_err(SumoError::from)
     }
 
     /// Overrides a traffic light's state letters (by linkIndex) until its program resumes.

@@ -100,7 +100,8 @@ def _stepped():
 
 def observe():
     """(time, vehicle ids, [x, y, z, angle, speed] * n, new vehicles' (id, vClass, vType, length,
-    width), the same three for persons, light states, collisions). Static facts travel once."""
+    width), the same three for persons, light states, collisions, vehicles that began a
+    teleport). Static facts travel once."""
     global _tls
     v = ls.vehicle
     ids = v.getIDList()
@@ -133,7 +134,9 @@ def observe():
     collisions = []
     if ls.simulation.getCollidingVehiclesNumber() > 0:
         collisions = sorted((c.collider, c.victim) for c in ls.simulation.getCollisions())
-    return ls.simulation.getTime(), ids, vals, new, pids, pvals, pnew, _tls, tls, collisions
+    # --no-warnings hides SUMO's own teleport messages; flowsim records each one itself.
+    teleports = sorted(ls.simulation.getStartingTeleportIDList())
+    return ls.simulation.getTime(), ids, vals, new, pids, pvals, pnew, _tls, tls, collisions, teleports
 
 
 def reset():
@@ -259,6 +262,35 @@ def view(ego_id, radius):
                                "speed_mps": p.getSpeed(pid), "waiting_secs": p.getWaitingTime(pid),
                                "lane_internal_foes": crossing_foes})
     return json.dumps(out)
+
+
+def clear_gridlock(ego_id, after_secs):
+    """Removes each background vehicle that has stood more than `after_secs` at the head of its
+    lane while no red or yellow light holds it: SUMO's own remedy for a gridlock
+    (--time-to-teleport) would teleport the ego too, which flowsim alone moves. Returns
+    [(id, lane, waited s)], sorted by id."""
+    v = ls.vehicle
+    stuck = []
+    for vid in v.getIDList():
+        if vid == ego_id:
+            continue
+        waited = v.getWaitingTime(vid)
+        if waited <= after_secs:
+            continue
+        lane = v.getLaneID(vid)
+        if not lane:
+            continue
+        on_lane = ls.lane.getLastStepVehicleIDs(lane)
+        if max(on_lane, key=v.getLanePosition) != vid:
+            continue
+        lights = v.getNextTLS(vid)
+        if lights and lights[0][3] in "rRyYu":
+            continue
+        stuck.append((vid, lane, waited))
+    stuck.sort()
+    for vid, _, _ in stuck:
+        _call("ls.vehicle.remove(%r)  # stood at the head of its lane" % (vid,), v.remove, vid)
+    return stuck
 
 
 def remove_vehicle(vid):

@@ -19,6 +19,7 @@ mod native_sumo;
 mod native_torch;
 mod osm_import;
 mod planner;
+mod real_cities;
 mod real_osm;
 mod slurm;
 mod sumo_nets;
