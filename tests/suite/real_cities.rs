@@ -110,7 +110,8 @@ fn assert_signal_cycles_at_most_90_s(net: &Path) {
 /// behind, where a pedestrian walked into it (init 0), and had rolled back into the car behind
 /// at a standstill (init 6). Now the expert keeps a junction clear while the queue beyond it
 /// leaves no room, flowsim takes gridlocked background cars out (and says so), and SUMO
-/// teleports nobody, the ego least of all.
+/// teleports nobody, the ego least of all. Where it still times out, `explain` says for how long
+/// the expert stood waiting for what.
 #[test]
 fn kingsway_junction_the_expert_keeps_junctions_clear_and_gridlocks_clear() {
     let name = "rc_kingsway_junction";
@@ -132,6 +133,42 @@ fn kingsway_junction_the_expert_keeps_junctions_clear_and_gridlocks_clear() {
     );
     assert!(!said.iter().any(|m| m.contains("teleported")), "{said:?}");
     assert_success(&expert_episode(project.path(), name, 6), "init 6");
+
+    // Init 2 still times out, waiting at a yield line for a gap: `explain` says what held it.
+    let out = project.path().join("explain-init2");
+    let explained = common::flowsim_in(
+        project.path(),
+        &[
+            "explain",
+            "--scenario",
+            name,
+            "--init",
+            "2",
+            "--out",
+            &out.display().to_string(),
+        ],
+    );
+    assert!(
+        explained.status.success(),
+        "{}",
+        String::from_utf8_lossy(&explained.stderr)
+    );
+    let text = std::fs::read_to_string(out.join("explain.txt")).expect("explain.txt");
+    assert!(text.contains(": timeout\n"), "{text}");
+    assert!(text.contains("  standing, the driver waited "), "{text}");
+    let doc: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("explain.json")).expect("json"))
+            .expect("explain.json");
+    let waited = doc["stall"]["driver_waited"]
+        .as_array()
+        .expect("driver_waited");
+    assert!(!waited.is_empty(), "{doc}");
+    let secs: Vec<f64> = waited.iter().filter_map(|w| w[1].as_f64()).collect();
+    assert!(
+        secs.windows(2).all(|w| w[0] >= w[1]),
+        "longest first: {secs:?}"
+    );
+    assert!(secs.iter().sum::<f64>() > 30.0, "{secs:?}");
 }
 
 /// Borough: the ego waited 196 s at a red light of a joined 307-s program (init 2); unjoined,

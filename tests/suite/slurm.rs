@@ -187,7 +187,7 @@ fn a_slurm_array_of_eval_shards_merges_into_the_unsharded_run() {
     let flowsim = env!("CARGO_BIN_EXE_flowsim");
     let only = "--split id --scenario parma_street_01 --driver expert --jobs 1";
     let out = tmp.path().join("sweep");
-    // The README's array job, cut to one scenario: each task is one shard (`flowsim eval` reads
+    // docs/sweeps.md's array job, cut to one scenario: each task is one shard (`flowsim eval` reads
     // SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT) into a folder of its own.
     let script = tmp.path().join("eval.sbatch");
     std::fs::write(
