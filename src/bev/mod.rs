@@ -40,9 +40,7 @@ use crate::traffic::{Agent, LightState, SignalState};
 /// Size and resolution of a raster.
 /// The raster presets by name: `paper` (768 px at 0.25 m/px), `small` (192 px at 1 m/px, the
 /// CPU model's) and `tiny` (64 px at 2 m/px, for tests).
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Preset {
     Paper,

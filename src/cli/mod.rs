@@ -3,6 +3,7 @@
 mod args;
 mod bench;
 mod bev;
+mod choices;
 mod collect;
 mod dataset;
 mod dynamics;

@@ -60,9 +60,7 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> EvalError + '_ {
 }
 
 /// Which driver an evaluation runs.
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize, clap::ValueEnum,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum EvalDriver {
     Expert,
@@ -70,7 +68,7 @@ pub enum EvalDriver {
 }
 
 /// Where the model plans. CUDA and the CPU round differently, so it is part of the settings.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum PlanDevice {
     #[default]

@@ -37,9 +37,7 @@ pub(crate) static INIT: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// The model presets by name. `paper`: 768 px at 0.25 m/px, about 15M parameters, 85% of them in
 /// the CNN (meant for a GPU). `small`: the CPU model, 192 px at 1 m/px. `tiny`: for tests.
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum, PartialOrd, Ord,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, PartialOrd, Ord)]
 #[serde(rename_all = "lowercase")]
 pub enum ModelPreset {
     Paper,

@@ -12,7 +12,7 @@ pub use expert::Expert;
 pub use lane_follower::LaneFollower;
 
 /// The drivers `flowsim run` and `bev render` offer by name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DriverKind {
     /// The privileged rule-based expert.
     Expert,

@@ -16,9 +16,7 @@ pub mod synth;
 /// Every scenario has this many fixed initial conditions (the paper's protocol).
 pub const INITIAL_CONDITIONS: usize = 10;
 
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Split {
     Id,
@@ -29,16 +27,7 @@ pub enum Split {
 }
 
 #[derive(
-    Debug,
-    Clone,
-    Copy,
-    PartialEq,
-    Eq,
-    PartialOrd,
-    Ord,
-    serde::Serialize,
-    serde::Deserialize,
-    clap::ValueEnum,
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
 )]
 #[serde(rename_all = "lowercase")]
 pub enum Category {
@@ -50,7 +39,6 @@ pub enum Category {
     Heldout,
     /// Highways above the paper's 90 km/h, in the extra split.
     #[serde(rename = "highway_fast")]
-    #[value(name = "highway_fast")]
     HighwayFast,
 }
 
@@ -647,16 +635,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn splits_and_categories_print_their_serde_and_command_line_names() {
-        use clap::ValueEnum;
-        assert_eq!(Split::value_variants(), Split::ALL, "ALL names every split");
+    fn splits_print_their_serde_names() {
         for s in Split::ALL {
             assert_eq!(serde_json::to_string(&s).ok(), Some(format!("\"{s}\"")));
-            assert_eq!(Split::from_str(s.as_str(), false), Ok(s));
-        }
-        for c in Category::value_variants() {
-            assert_eq!(serde_json::to_string(c).ok(), Some(format!("\"{c}\"")));
-            assert_eq!(Category::from_str(c.as_str(), false).as_ref(), Ok(c));
         }
     }
 }

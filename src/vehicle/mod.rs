@@ -267,9 +267,7 @@ impl VehicleModel for plant::Plant {
 
 /// The ego's vehicle models: the deep dynamics model (as in the paper), the reference plant it
 /// was trained on, or the kinematic bicycle.
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum VehicleKind {
     Learned,

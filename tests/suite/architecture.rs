@@ -545,6 +545,47 @@ fn architecture_md_is_what_the_code_imports() {
     }
 }
 
+/// Two invariants of ARCHITECTURE.md: the command line (clap) lives in `cli` and `main.rs` only,
+/// and Python (pyo3) in `traffic/sumo.rs` only. Comments and string literals do not count.
+#[test]
+fn clap_lives_only_in_cli_and_pyo3_only_in_traffic_sumo() {
+    let src = crate_root().join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    let mut problems = Vec::new();
+    for file in files {
+        let relative = file
+            .strip_prefix(&src)
+            .expect("walked from src")
+            .to_string_lossy()
+            .replace('\\', "/");
+        let code = blank_comments_and_literals(
+            &fs::read_to_string(&file).unwrap_or_else(|e| panic!("{}: {e}", file.display())),
+        );
+        let uses = |name: &str| {
+            code.lines().enumerate().find_map(|(i, l)| {
+                l.match_indices(name)
+                    .any(|(k, _)| {
+                        let before = l[..k].chars().next_back();
+                        let after = l[k + name.len()..].chars().next();
+                        !before.is_some_and(is_ident_char) && !after.is_some_and(is_ident_char)
+                    })
+                    .then_some(i + 1)
+            })
+        };
+        let cli = relative == "main.rs" || relative.starts_with("cli/");
+        if let (false, Some(line)) = (cli, uses("clap")) {
+            problems.push(format!("src/{relative}:{line}: clap outside cli"));
+        }
+        if let (false, Some(line)) = (relative == "traffic/sumo.rs", uses("pyo3")) {
+            problems.push(format!(
+                "src/{relative}:{line}: pyo3 outside traffic/sumo.rs"
+            ));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
 #[cfg(test)]
 mod parser {
     use super::*;

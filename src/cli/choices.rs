@@ -1,0 +1,87 @@
+//! The library's enums as command-line values: clap stays in `cli`, and each value is spelt as
+//! the enum's serde name, so a flag reads as the files write it.
+use crate::bev::Preset;
+use crate::eval::{EvalDriver, PlanDevice};
+use crate::model::ModelPreset;
+use crate::model::solver::Solver;
+use crate::planner::DriverKind;
+use crate::scenario::{Category, Split};
+use crate::vehicle::VehicleKind;
+
+macro_rules! values {
+    ($t:ty { $($v:path => $name:literal),+ $(,)? }) => {
+        impl clap::ValueEnum for $t {
+            fn value_variants<'a>() -> &'a [Self] {
+                &[$($v),+]
+            }
+
+            fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+                Some(clap::builder::PossibleValue::new(match self {
+                    $($v => $name),+
+                }))
+            }
+        }
+    };
+}
+
+values!(Solver { Solver::Euler => "euler", Solver::Heun => "heun", Solver::Rk4 => "rk4" });
+values!(ModelPreset {
+    ModelPreset::Paper => "paper",
+    ModelPreset::Small => "small",
+    ModelPreset::Tiny => "tiny",
+});
+values!(Preset { Preset::Paper => "paper", Preset::Small => "small", Preset::Tiny => "tiny" });
+values!(DriverKind {
+    DriverKind::Expert => "expert",
+    DriverKind::Model => "model",
+    DriverKind::Lane => "lane",
+});
+values!(Split { Split::Id => "id", Split::Ood => "ood", Split::Extra => "extra" });
+values!(Category {
+    Category::Street => "street",
+    Category::Tjunction => "tjunction",
+    Category::Crossroad => "crossroad",
+    Category::Roundabout => "roundabout",
+    Category::Highway => "highway",
+    Category::Heldout => "heldout",
+    Category::HighwayFast => "highway_fast",
+});
+values!(EvalDriver { EvalDriver::Expert => "expert", EvalDriver::Model => "model" });
+values!(PlanDevice { PlanDevice::Cpu => "cpu", PlanDevice::Cuda => "cuda" });
+values!(VehicleKind {
+    VehicleKind::Learned => "learned",
+    VehicleKind::Plant => "plant",
+    VehicleKind::Kinematic => "kinematic",
+});
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::ValueEnum;
+
+    /// Each value on the command line is the enum's serde name, and parses back.
+    fn same_names<T: ValueEnum + serde::Serialize + PartialEq + std::fmt::Debug>() {
+        for v in T::value_variants() {
+            let name = v.to_possible_value().expect("named").get_name().to_owned();
+            assert_eq!(
+                serde_json::to_string(v).ok(),
+                Some(format!("\"{name}\"")),
+                "{v:?}"
+            );
+            assert_eq!(T::from_str(&name, false).as_ref(), Ok(v));
+        }
+    }
+
+    #[test]
+    fn command_line_values_are_the_serde_names() {
+        same_names::<Solver>();
+        same_names::<ModelPreset>();
+        same_names::<Preset>();
+        same_names::<Split>();
+        same_names::<Category>();
+        same_names::<EvalDriver>();
+        same_names::<PlanDevice>();
+        same_names::<VehicleKind>();
+        assert_eq!(Split::value_variants(), Split::ALL, "ALL names every split");
+    }
+}
