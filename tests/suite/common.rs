@@ -311,3 +311,20 @@ pub fn street_eval(out: &Path, jobs: &str) -> std::process::Command {
     .stderr(std::process::Stdio::piped());
     c
 }
+
+/// `../shared/fixtures/real_osm`, the real extracts kept outside the repository; `None` (saying
+/// SKIPPED) where they are absent, except on CI (the `CI` variable set), which has them.
+pub fn real_osm_fixtures() -> Option<PathBuf> {
+    let dir = root().join("../shared/fixtures/real_osm");
+    if dir.is_dir() {
+        return Some(dir);
+    }
+    if std::env::var_os("CI").is_some() {
+        panic!(
+            "{} is absent, and CI has it beside the clone",
+            dir.display()
+        );
+    }
+    eprintln!("SKIPPED: {} is absent", dir.display());
+    None
+}

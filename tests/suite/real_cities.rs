@@ -5,23 +5,13 @@
 use crate::common;
 
 use common::root;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use flowsim::map::{EdgeFunction, Map};
 
-fn fixtures() -> Option<PathBuf> {
-    let dir = root().join("../shared/fixtures/real_osm");
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    assert!(std::env::var_os("CI").is_none(), "CI has the fixtures");
-    eprintln!("SKIPPED: {} is absent", dir.display());
-    None
-}
-
 /// `scenarios new` on one fixture with the box `tools/real-fixtures` gives it.
 fn fixture_project(file: &str, bbox: &str, name: &str) -> Option<tempfile::TempDir> {
-    let dir = fixtures()?;
+    let dir = common::real_osm_fixtures()?;
     let project = common::scratch_project();
     let source = if file.ends_with(".pbf") {
         "--pbf"
@@ -133,6 +123,14 @@ fn kingsway_junction_the_expert_keeps_junctions_clear_and_gridlocks_clear() {
     );
     assert!(!said.iter().any(|m| m.contains("teleported")), "{said:?}");
     assert_success(&expert_episode(project.path(), name, 6), "init 6");
+    // Where SUMO itself had crashed (SIGSEGV in simulationStep at step 848 of init 5, every time):
+    // moveToXY with keepRoute 3 put the ego on a bus lane of another connection inside a
+    // junction. With keepRoute 1 the episode runs to an outcome.
+    assert!(
+        expert_episode(project.path(), name, 5)["steps"]
+            .as_u64()
+            .is_some_and(|n| n > 0)
+    );
 
     // Init 2 still times out, waiting at a yield line for a gap: `explain` says what held it.
     let out = project.path().join("explain-init2");

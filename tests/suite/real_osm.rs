@@ -10,18 +10,7 @@ use flowsim::osm::OsmData;
 use flowsim::runtime::Runtime;
 
 fn fixtures() -> Option<PathBuf> {
-    let dir = common::root().join("../shared/fixtures/real_osm");
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    if std::env::var_os("CI").is_some() {
-        panic!(
-            "{} is absent, and CI has it beside the clone",
-            dir.display()
-        );
-    }
-    eprintln!("SKIPPED: {} is absent", dir.display());
-    None
+    common::real_osm_fixtures()
 }
 
 #[test]
