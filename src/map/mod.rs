@@ -948,8 +948,6 @@ impl Map {
         })
     }
 
-    /// Lanes reachable from `lane` in one move: through a connection (into its via lane, or into
-    /// its target) or by a lane change to a neighbour on the same normal edge.
     /// A lane route's length as routes report it: its lanes' lengths, and
     /// [`LANE_CHANGE_COST_M`] for each lane change (not the extra that steers the search off
     /// short edges).
@@ -965,6 +963,8 @@ impl Map {
         length_m
     }
 
+    /// Lanes reachable from `lane` in one move: through a connection (into its via lane, or into
+    /// its target) or by a lane change to a neighbour on the same normal edge.
     fn successors(&self, lane: LaneId, out: &mut Vec<(LaneId, f64)>) {
         out.clear();
         for c in self.outgoing(lane) {

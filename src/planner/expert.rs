@@ -449,13 +449,13 @@ impl Expert {
     /// before the ego would be through it.
     /// Just after a permissive green comes on (`permissive`), oncoming cars standing at their
     /// line have the same green and are taken to move off at [`ONCOMING_START_ACCEL_MPS2`].
-    fn conflict(
+    fn conflict<'o>(
         &self,
-        obs: &Observation<'_>,
+        obs: &'o Observation<'_>,
         link: &RouteLink,
         yaw_rates: &HashMap<String, f64>,
         permissive: bool,
-    ) -> Option<String> {
+    ) -> Option<&'o str> {
         let v = obs.ego.speed_mps;
         // When the ego gets `x` metres on: from (nearly) a stop at the acceleration it gets going
         // with, moving at its current speed.
@@ -519,7 +519,7 @@ impl Expert {
                 if zone.iter().any(|(z, _, _)| {
                     (z - a.center).norm() < a.width_m / 2.0 + obs.params.width_m / 2.0 + 0.3
                 }) {
-                    return Some(a.id.clone());
+                    return Some(&a.id);
                 }
                 continue;
             }
@@ -547,7 +547,7 @@ impl Expert {
                     .any(|(z, t_in, t_out)| (*t_in..=*t_out).contains(&t) && (z - p).norm() < reach)
                     && (!vulnerable || on_roadway(p))
                 {
-                    return Some(a.id.clone());
+                    return Some(&a.id);
                 }
                 p += heading_vec(h) * (speed * dt);
                 h += w * dt;
@@ -564,25 +564,68 @@ impl Expert {
 /// The speed plan's inputs: virtual or real leaders, `(gap_m, speed_mps)` along the route from
 /// the ego's front, and speed caps, `(distance_m, speed_mps)` to reach by then.
 #[derive(Debug, Default)]
-struct Constraints {
+struct Constraints<'o> {
     leaders: Vec<(f64, f64)>,
     caps: Vec<(f64, f64)>,
     /// What each leader is, by its gap: what a standing expert says it waits for.
-    why: Vec<(f64, String)>,
+    why: Vec<(f64, Hold<'o>)>,
 }
 
-impl Constraints {
-    fn push(&mut self, leader: (f64, f64), why: impl Into<String>) {
+impl<'o> Constraints<'o> {
+    fn push(&mut self, leader: (f64, f64), why: Hold<'o>) {
         self.leaders.push(leader);
-        self.why.push((leader.0, why.into()));
+        self.why.push((leader.0, why));
     }
 
     /// The nearest of the leaders: what holds the car when it stands.
-    fn binding(&self) -> Option<&str> {
+    fn binding(&self) -> Option<Hold<'o>> {
         self.why
             .iter()
             .min_by(|a, b| a.0.total_cmp(&b.0))
-            .map(|(_, w)| w.as_str())
+            .map(|(_, w)| *w)
+    }
+}
+
+/// What a leader of the speed plan stands for, borrowed from the step's observation: put into
+/// words only when the car stands ([`Driver::waiting_for`]), so that planning allocates nothing.
+#[derive(Debug, Clone, Copy)]
+enum Hold<'o> {
+    Leader,
+    RedLight,
+    YellowLight,
+    StopSign,
+    /// A gap at a link: who crosses the path, on a permissive green or at a minor link.
+    Gap {
+        who: &'o str,
+        permissive: bool,
+        state: LinkState,
+    },
+    RoomBeyondJunction,
+    LaneGap(&'o str),
+    StandingBeside,
+}
+
+impl std::fmt::Display for Hold<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Hold::Leader => f.write_str("the vehicle ahead in its lane"),
+            Hold::RedLight => f.write_str("a red light"),
+            Hold::YellowLight => f.write_str("a yellow light"),
+            Hold::StopSign => f.write_str("a stop sign"),
+            Hold::Gap {
+                who,
+                permissive: true,
+                ..
+            } => write!(f, "a gap: {who} crosses its path (permissive green)"),
+            Hold::Gap { who, state, .. } => {
+                write!(f, "a gap: {who} crosses its path ({state:?} link)")
+            }
+            Hold::RoomBeyondJunction => f.write_str(
+                "room beyond the junction: the queue there would leave it standing inside",
+            ),
+            Hold::LaneGap(lane) => write!(f, "a gap on lane {lane}"),
+            Hold::StandingBeside => f.write_str("room to pass something standing beside its path"),
+        }
     }
 }
 
@@ -626,11 +669,11 @@ impl Expert {
     /// Stage 1, the route's regulations: the leader in the route corridor; red and yellow lights;
     /// stop signs until the car has stopped; and, on minor links and permissive greens, the line
     /// while a predicted crossing conflicts. Yield lines also cap the approach speed.
-    fn link_constraints(
+    fn link_constraints<'o>(
         &mut self,
-        obs: &Observation<'_>,
+        obs: &'o Observation<'_>,
         yaw_rates: &HashMap<String, f64>,
-    ) -> Constraints {
+    ) -> Constraints<'o> {
         let p = &self.params;
         let v = obs.ego.speed_mps;
         let front = obs.progress_m + obs.params.length_m / 2.0;
@@ -653,7 +696,7 @@ impl Expert {
             true,
         );
         if let Some(l) = leader {
-            out.push(l, "the vehicle ahead in its lane");
+            out.push(l, Hold::Leader);
         }
         for i in 0..self.links.len() {
             let link = &self.links[i];
@@ -691,24 +734,21 @@ impl Expert {
                 let exit_m = link.s_clear_m - JUNCTION_CLEAR_PAD_M - front;
                 let tail_from_m = exit_m - obs.params.length_m / 2.0;
                 if gap > dist.max(tail_from_m) && gap < exit_m + obs.params.length_m + p.min_gap_m {
-                    out.push(
-                        stop_here,
-                        "room beyond the junction: the queue there would leave it standing inside",
-                    );
+                    out.push(stop_here, Hold::RoomBeyondJunction);
                     continue;
                 }
             }
             match light {
                 Some(SignalState::Stop) => {
                     if dist > -0.5 {
-                        out.push(stop_here, "a red light");
+                        out.push(stop_here, Hold::RedLight);
                     }
                     continue;
                 }
                 Some(SignalState::Yellow) => {
                     // Stop for yellow only where a comfortable stop is still possible.
                     if dist > stop_dist_m {
-                        out.push(stop_here, "a yellow light");
+                        out.push(stop_here, Hold::YellowLight);
                     }
                     continue;
                 }
@@ -722,7 +762,11 @@ impl Expert {
                     {
                         out.push(
                             stop_here,
-                            format!("a gap: {who} crosses its path (permissive green)"),
+                            Hold::Gap {
+                                who,
+                                permissive: true,
+                                state: link.state,
+                            },
                         );
                     }
                     continue;
@@ -734,7 +778,7 @@ impl Expert {
                 if dist < p.stopped_within_m && v < p.stopped_below_mps {
                     self.stopped_at.push(i);
                 } else if dist > -0.5 {
-                    out.push(stop_here, "a stop sign");
+                    out.push(stop_here, Hold::StopSign);
                     continue;
                 }
             }
@@ -746,7 +790,11 @@ impl Expert {
             {
                 out.push(
                     stop_here,
-                    format!("a gap: {who} crosses its path ({:?} link)", link.state),
+                    Hold::Gap {
+                        who,
+                        permissive: false,
+                        state: link.state,
+                    },
                 );
             }
         }
@@ -762,7 +810,11 @@ impl Expert {
 
     /// Stage 2, a lane change within an edge: wait on the current lane, stopping before it ends
     /// if need be, until the target lane has a gap. Returns the lane to hold.
-    fn lane_change_hold(&self, obs: &Observation<'_>, c: &mut Constraints) -> Option<LaneId> {
+    fn lane_change_hold<'o>(
+        &self,
+        obs: &'o Observation<'_>,
+        c: &mut Constraints<'o>,
+    ) -> Option<LaneId> {
         let front = obs.progress_m + obs.params.length_m / 2.0;
         let mut hold_lane = None;
         if let Some((here, _)) = obs.map.nearest_lane(obs.ego.position()) {
@@ -774,7 +826,7 @@ impl Expert {
                     hold_lane = Some(here);
                     c.push(
                         (self.stop_gap_m(s_end - front - 1.0), 0.0),
-                        format!("a gap on lane {}", obs.map.lane(*to).sumo_id),
+                        Hold::LaneGap(&obs.map.lane(*to).sumo_id),
                     );
                 }
             }
@@ -980,15 +1032,12 @@ impl Driver for Expert {
         kappas.resize(HORIZON, kappas.last().copied().unwrap_or(0.0));
         // No way past something standing: stop short of it, as behind a leader.
         if let Some(d) = pred.hit_at_m {
-            constraints.push(
-                (self.stop_gap_m(d), 0.0),
-                "room to pass something standing beside its path",
-            );
+            constraints.push((self.stop_gap_m(d), 0.0), Hold::StandingBeside);
             accels = self.speed_profile(v, v0, &constraints).0;
         }
         self.offset = offset;
         self.waiting_for = (v < STANDING_MPS && accels[0] <= 0.0)
-            .then(|| constraints.binding().map(str::to_owned))
+            .then(|| constraints.binding().map(|h| h.to_string()))
             .flatten();
         let controls: Vec<Control> = accels
             .iter()
