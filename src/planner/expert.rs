@@ -192,6 +192,15 @@ impl Offset {
 /// and steering rate cannot follow).
 const OFFSETS_M: [f64; 5] = [0.0, -0.3, 0.3, -0.6, 0.6];
 
+/// Commanded curvatures above this cap the speed (see [`Expert::steered_curve_caps`]), 1/m: the
+/// curve speed at 2 m/s^2 is 10 m/s here.
+const STEERED_CURVE_FROM_PER_M: f64 = 0.02;
+
+/// Farther than this from the line it steers to, the car is off its line (it could not follow a
+/// kink) and the speed holds for the curvatures it commands, m: on its line the curve speed of
+/// the centreline does.
+const OFF_LINE_M: f64 = 1.0;
+
 /// The footprint check looks at least this far ahead, m: a car waiting at a yield line must
 /// already be placed for the tight turn behind it.
 const LATERAL_CHECK_M: f64 = 15.0;
@@ -890,6 +899,21 @@ impl Expert {
         (lateral_speeds, reach)
     }
 
+    /// Speed caps for the curvatures the lateral law commands along the footprint check, where
+    /// they are tighter than [`STEERED_CURVE_FROM_PER_M`]: `(distance, speed)` at the lateral
+    /// acceleration of the curve speed.
+    fn steered_curve_caps(&self, kappas: &[f64], speeds: &[f64]) -> Vec<(f64, f64)> {
+        let mut out = Vec::new();
+        let mut travelled = 0.0;
+        for (k, v) in kappas.iter().zip(speeds) {
+            if k.abs() > STEERED_CURVE_FROM_PER_M {
+                out.push((travelled, (self.params.lateral_accel_mps2 / k.abs()).sqrt()));
+            }
+            travelled += v * DT_SECS;
+        }
+        out
+    }
+
     /// What stands still near the path within `reach_m`: parked cars, a queue's tail, waiting
     /// pedestrians, padded by their clearance. The leader check sees only what is in the lane; a
     /// turn that swings wide sees more.
@@ -1028,6 +1052,26 @@ impl Driver for Expert {
         let (mut accels, speeds) = self.speed_profile(v, v0, &constraints);
         let (lateral_speeds, reach_m) = self.lateral_speeds(v, v0, &speeds);
         let (offset, pred) = self.choose_offset(obs, &lateral_speeds, reach_m, hold_lane);
+        // Off its line the car drives the curve it steers, not the centreline's: coming back
+        // after a turn it could not follow (a kink of real lane geometry), the commands bend
+        // tighter than the line, and at the line's speed the steering lag swings the car across
+        // its lane and off its route.
+        let off_line_m = obs
+            .route
+            .centerline
+            .project_window(
+                obs.ego.position(),
+                obs.progress_m - 2.0,
+                obs.progress_m + 5.0,
+            )
+            .d_m
+            - offset.near_m;
+        if off_line_m.abs() > OFF_LINE_M {
+            constraints
+                .caps
+                .extend(self.steered_curve_caps(&pred.kappas, &lateral_speeds));
+            accels = self.speed_profile(v, v0, &constraints).0;
+        }
         let mut kappas = pred.kappas;
         kappas.resize(HORIZON, kappas.last().copied().unwrap_or(0.0));
         // No way past something standing: stop short of it, as behind a leader.

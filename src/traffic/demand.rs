@@ -4,6 +4,7 @@
 //! `.rou.xml`; every draw comes from a generator seeded by the episode seed.
 use std::fmt::Write as _;
 
+use crate::geom::Vec2;
 use crate::map::{EdgeFunction, Map};
 use crate::rng::SplitMix64;
 use crate::scenario::{EntryDensity, ObstaclePlacement, Scenario};
@@ -183,28 +184,56 @@ pub fn roadside_obstacles(scenario: &Scenario, map: &Map) -> Vec<crate::traffic:
         let Some(named) = map.lane_by_name(&o.lane) else {
             continue;
         };
-        // Parked at the kerb: beside the edge's rightmost vehicle lane, whichever lane the
+        // Parked at the kerb: beside the edge's outermost vehicle lane, whichever lane the
         // scenario names (a "roadside" car between two lanes would block the one it names).
-        let edge = map.edge(map.lane(named).edge);
-        let lane = edge
-            .lanes
-            .iter()
-            .map(|l| map.lane(*l))
-            .filter(|l| l.for_vehicles)
+        // Where another road's lane runs along that side (a slip road that leaves from the
+        // offside lane of a left-hand trunk road has its kerb side against the trunk road), the
+        // car parks on the edge's other side, or nowhere if both sides are road.
+        let edge_id = map.lane(named).edge;
+        let edge = map.edge(edge_id);
+        let vehicle_lanes = || {
+            edge.lanes
+                .iter()
+                .map(|l| map.lane(*l))
+                .filter(|l| l.for_vehicles)
+        };
+        let outer = vehicle_lanes()
             .min_by_key(|l| l.index)
             .unwrap_or(map.lane(named));
+        let inner = vehicle_lanes()
+            .max_by_key(|l| l.index)
+            .unwrap_or(map.lane(named));
         let (length_m, width_m) = (4.5, 1.8);
-        let s = o
-            .pos_m
-            .clamp(length_m, (lane.shape.length_m() - length_m).max(length_m));
-        let h = lane.shape.heading_at(s);
         // The kerb: lane 0 is the outermost lane on either side of the road.
-        let kerb = if map.lefthand {
-            crate::geom::left_vec(h)
-        } else {
-            -crate::geom::left_vec(h)
+        let kerb_sign = if map.lefthand { 1.0 } else { -1.0 };
+        let Some((lane, s, h, center)) = [(outer, kerb_sign), (inner, -kerb_sign)]
+            .into_iter()
+            .map(|(lane, side)| {
+                let s = o
+                    .pos_m
+                    .clamp(length_m, (lane.shape.length_m() - length_m).max(length_m));
+                let h = lane.shape.heading_at(s);
+                let out = crate::geom::left_vec(h) * side;
+                let center =
+                    lane.shape.point_at(s) + out * (lane.width_m / 2.0 + ROADSIDE_OFFSET_M);
+                (lane, s, h, center)
+            })
+            .find(|(_, _, h, center)| {
+                let body = crate::geom::OrientedBox {
+                    center: *center,
+                    heading_rad: *h,
+                    length_m,
+                    width_m,
+                };
+                !body
+                    .corners()
+                    .iter()
+                    .chain([center])
+                    .any(|p| on_other_road(map, edge_id, *p))
+            })
+        else {
+            continue;
         };
-        let center = lane.shape.point_at(s) + kerb * (lane.width_m / 2.0 + ROADSIDE_OFFSET_M);
         out.push(crate::traffic::Agent {
             id: format!("{STATIC_PREFIX}{si}"),
             class: crate::traffic::AgentClass::Static,
@@ -217,6 +246,18 @@ pub fn roadside_obstacles(scenario: &Scenario, map: &Map) -> Vec<crate::traffic:
         });
     }
     out
+}
+
+/// Whether `p` lies on a vehicle lane of a normal edge other than `edge`.
+fn on_other_road(map: &Map, edge: crate::map::EdgeId, p: Vec2) -> bool {
+    map.edges.iter().enumerate().any(|(i, e)| {
+        e.function == EdgeFunction::Normal
+            && i != edge.idx()
+            && e.lanes.iter().any(|l| {
+                let lane = map.lane(*l);
+                lane.for_vehicles && lane.shape.project(p).d_m.abs() < lane.width_m / 2.0
+            })
+    })
 }
 
 /// The whole `.rou.xml` for an episode that lasts `horizon_secs`.

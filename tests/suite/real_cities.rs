@@ -100,8 +100,7 @@ fn assert_signal_cycles_at_most_90_s(net: &Path) {
 /// behind, where a pedestrian walked into it (init 0), and had rolled back into the car behind
 /// at a standstill (init 6). Now the expert keeps a junction clear while the queue beyond it
 /// leaves no room, flowsim takes gridlocked background cars out (and says so), and SUMO
-/// teleports nobody, the ego least of all. Where it still times out, `explain` says for how long
-/// the expert stood waiting for what.
+/// teleports nobody, the ego least of all.
 #[test]
 fn kingsway_junction_the_expert_keeps_junctions_clear_and_gridlocks_clear() {
     let name = "rc_kingsway_junction";
@@ -132,8 +131,45 @@ fn kingsway_junction_the_expert_keeps_junctions_clear_and_gridlocks_clear() {
             .is_some_and(|n| n > 0)
     );
 
-    // Init 2 still times out, waiting at a yield line for a gap: `explain` says what held it.
-    let out = project.path().join("explain-init2");
+    // Init 2 had stood 195 s behind a "roadside" car: the slip road it was parked beside leaves
+    // from the offside lane of the left-hand trunk road, so its kerb side is the trunk road's
+    // lane, and the car stood in the ego's lane. It now parks on the slip road's other side.
+    let scenario =
+        flowsim::scenario::Scenario::load(&project.path().join(format!("scenarios/{name}.toml")))
+            .expect("scenario");
+    let map = Map::load(&scenario.net_path(project.path())).expect("net");
+    let trunk = map.edge(map.edge_by_name("1003081554").expect("the trunk road"));
+    for car in flowsim::traffic::demand::roadside_obstacles(&scenario, &map) {
+        for l in &trunk.lanes {
+            let lane = map.lane(*l);
+            assert!(
+                lane.shape.project(car.center).d_m.abs() > lane.width_m / 2.0,
+                "{} stands on {}",
+                car.id,
+                lane.sumo_id
+            );
+        }
+    }
+    assert_success(&expert_episode(project.path(), name, 2), "init 2");
+    // Init 4 left its route 0.26 m past the margin, swung across its lane coming back at 8.6
+    // m/s from a U-turn through a kink of the lane geometry that no car can follow. Off its
+    // line, the expert now comes back at the speed of the curve it steers.
+    assert_success(&expert_episode(project.path(), name, 4), "init 4");
+}
+
+/// Fremantle: where the expert still times out (init 9, behind a queue that crawls through
+/// the junction beyond), `explain` says for how long it stood waiting for what.
+#[test]
+fn fremantle_explain_says_what_held_a_timed_out_ego() {
+    let name = "rc_fremantle_placement";
+    let Some(project) = fixture_project(
+        "fremantle_placement.osm",
+        "115.7533608,-32.0379908,115.7579319,-32.034321",
+        name,
+    ) else {
+        return;
+    };
+    let out = project.path().join("explain-init9");
     let explained = common::flowsim_in(
         project.path(),
         &[
@@ -141,7 +177,7 @@ fn kingsway_junction_the_expert_keeps_junctions_clear_and_gridlocks_clear() {
             "--scenario",
             name,
             "--init",
-            "2",
+            "9",
             "--out",
             &out.display().to_string(),
         ],
@@ -207,6 +243,22 @@ fn borough_signals_cycle_in_90_s_and_routes_change_lanes_off_stub_edges() {
                 "a lane change on {} ({:.2} m long)",
                 a.sumo_id,
                 a.length_m
+            );
+        }
+    }
+    let scenario =
+        flowsim::scenario::Scenario::load(&project.path().join(format!("scenarios/{name}.toml")))
+            .expect("scenario");
+    let map = Map::load(&scenario.net_path(project.path())).expect("net");
+    let trunk = map.edge(map.edge_by_name("1003081554").expect("the trunk road"));
+    for car in flowsim::traffic::demand::roadside_obstacles(&scenario, &map) {
+        for l in &trunk.lanes {
+            let lane = map.lane(*l);
+            assert!(
+                lane.shape.project(car.center).d_m.abs() > lane.width_m / 2.0,
+                "{} stands on {}",
+                car.id,
+                lane.sumo_id
             );
         }
     }
