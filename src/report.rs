@@ -765,9 +765,10 @@ impl Report {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::eval::{Config, EvalDriver};
+    use crate::eval::Config;
     use crate::metrics::EpisodeMetrics;
     use crate::model::Solver;
+    use crate::planner::DriverKind;
     use crate::sim::OutcomeKind;
 
     fn episode(outcome: OutcomeKind) -> EpisodeMetrics {
@@ -805,10 +806,10 @@ mod tests {
     fn plots_show_each_configurations_outcomes_and_each_metric_against_nfe() {
         let mut r = empty_report();
         let configs = [
-            (None, None, EvalDriver::Expert),
-            (Some(Solver::Euler), Some(1), EvalDriver::Model),
-            (Some(Solver::Euler), Some(10), EvalDriver::Model),
-            (Some(Solver::Heun), Some(10), EvalDriver::Model),
+            (None, None, DriverKind::Expert),
+            (Some(Solver::Euler), Some(1), DriverKind::Model),
+            (Some(Solver::Euler), Some(10), DriverKind::Model),
+            (Some(Solver::Heun), Some(10), DriverKind::Model),
         ];
         for (solver, nfe, driver) in configs {
             let c = Config {

@@ -69,16 +69,34 @@ pub struct DriverArgs {
 }
 
 impl DriverArgs {
+    /// The driver these arguments name, as the library builds it.
+    pub(super) fn spec(&self) -> Result<crate::planner::DriverSpec> {
+        use crate::planner::{DriverKind, DriverSpec, ModelSpec};
+        Ok(match self.driver {
+            DriverKind::Model => DriverSpec::Model(ModelSpec {
+                dir: in_project(
+                    self.model.as_deref(),
+                    crate::planner::flow::DEFAULT_MODEL_DIR,
+                ),
+                device: self.device.device()?,
+                solver: self.solver,
+                nfe: self.nfe,
+                bf16: false,
+                server: None,
+            }),
+            DriverKind::Expert => DriverSpec::Expert,
+            DriverKind::Lane => DriverSpec::Lane,
+        })
+    }
+
     pub(super) fn build(&self) -> Result<Box<dyn crate::sim::Driver>> {
-        let driver = self.build_instant()?;
-        Ok(match &self.latency_ms {
+        let spec = self.spec()?;
+        let latency_ms = match &self.latency_ms {
             Some(text) => {
-                let model = (self.driver == crate::planner::DriverKind::Model).then(|| {
-                    in_project(
-                        self.model.as_deref(),
-                        crate::planner::flow::DEFAULT_MODEL_DIR,
-                    )
-                });
+                let model = match &spec {
+                    crate::planner::DriverSpec::Model(m) => Some(m.dir.clone()),
+                    _ => None,
+                };
                 let us = latency_us(
                     &scenario::project_root(),
                     text,
@@ -86,35 +104,10 @@ impl DriverArgs {
                     &[self.solver],
                     &[self.nfe],
                 )?;
-                Box::new(crate::planner::latency::Delayed::new(
-                    driver,
-                    us as f64 / 1000.0,
-                ))
+                Some(us as f64 / 1000.0)
             }
-            None => driver,
-        })
-    }
-
-    pub(super) fn build_instant(&self) -> Result<Box<dyn crate::sim::Driver>> {
-        use crate::planner::DriverKind;
-        Ok(match self.driver {
-            DriverKind::Model => {
-                let dir = in_project(
-                    self.model.as_deref(),
-                    crate::planner::flow::DEFAULT_MODEL_DIR,
-                );
-                Box::new(
-                    crate::planner::flow::FlowPlanner::load(
-                        &dir,
-                        self.device.device()?,
-                        self.solver,
-                        self.nfe,
-                    )
-                    .with_context(|| format!("loading the planner in {}", dir.display()))?,
-                )
-            }
-            DriverKind::Expert => Box::new(crate::planner::Expert::default()),
-            DriverKind::Lane => Box::new(crate::planner::LaneFollower::default()),
-        })
+            None => None,
+        };
+        spec.build(latency_ms).context("loading the planner")
     }
 }

@@ -324,7 +324,7 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             out,
             json,
         } => {
-            if sel.driver != crate::eval::EvalDriver::Model {
+            if sel.driver != crate::planner::DriverKind::Model {
                 bail!("bench sweep: --driver model (the planner server serves the model)");
             }
             crate::runtime::check_jobs(jobs).map_err(anyhow::Error::msg)?;

@@ -1,7 +1,7 @@
 //! The library's enums as command-line values: clap stays in `cli`, and each value is spelt as
 //! the enum's serde name, so a flag reads as the files write it.
 use crate::bev::Preset;
-use crate::eval::{EvalDriver, PlanDevice};
+use crate::eval::PlanDevice;
 use crate::model::ModelPreset;
 use crate::model::solver::Solver;
 use crate::planner::DriverKind;
@@ -46,7 +46,6 @@ values!(Category {
     Category::Heldout => "heldout",
     Category::HighwayFast => "highway_fast",
 });
-values!(EvalDriver { EvalDriver::Expert => "expert", EvalDriver::Model => "model" });
 values!(PlanDevice { PlanDevice::Cpu => "cpu", PlanDevice::Cuda => "cuda" });
 values!(VehicleKind {
     VehicleKind::Learned => "learned",
@@ -79,7 +78,7 @@ mod tests {
         same_names::<Preset>();
         same_names::<Split>();
         same_names::<Category>();
-        same_names::<EvalDriver>();
+        same_names::<DriverKind>();
         same_names::<PlanDevice>();
         same_names::<VehicleKind>();
         assert_eq!(Split::value_variants(), Split::ALL, "ALL names every split");

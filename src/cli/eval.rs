@@ -23,9 +23,10 @@ pub struct EvalSelection {
     /// Only these scenarios (comma-separated names).
     #[arg(long, value_delimiter = ',')]
     pub(super) scenario: Vec<String>,
-    /// expert or model.
+    /// Who drives: `model` (the learned planner in --model, at each --nfe and --solver),
+    /// `expert` (the privileged rules) or `lane` (pure pursuit + IDM, no lights or yielding).
     #[arg(long, default_value = "model")]
-    pub(super) driver: crate::eval::EvalDriver,
+    pub(super) driver: crate::planner::DriverKind,
     /// The model's folder [default: models/flow_small in the project root].
     #[arg(long)]
     pub(super) model: Option<PathBuf>,
@@ -198,7 +199,7 @@ pub(super) fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eva
         crate::model::cuda_device().map_err(anyhow::Error::msg)?;
     }
     // Every solver must divide every NFE before anything loads or runs.
-    if a.driver == crate::eval::EvalDriver::Model {
+    if a.driver == crate::planner::DriverKind::Model {
         for s in &a.solver {
             for n in &a.nfe {
                 s.steps_for(*n)?;
@@ -206,14 +207,14 @@ pub(super) fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eva
         }
     }
     let model = match a.driver {
-        crate::eval::EvalDriver::Model => Some(
+        crate::planner::DriverKind::Model => Some(
             std::path::absolute(in_project(
                 a.model.as_deref(),
                 crate::planner::flow::DEFAULT_MODEL_DIR,
             ))
             .context("the model folder")?,
         ),
-        crate::eval::EvalDriver::Expert => None,
+        crate::planner::DriverKind::Expert | crate::planner::DriverKind::Lane => None,
     };
     let model_sha256 = match &model {
         Some(dir) => Some(
@@ -255,10 +256,12 @@ pub(super) fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eva
         sample: a.sample,
         shard,
         device: match a.driver {
-            crate::eval::EvalDriver::Model => a.device,
-            crate::eval::EvalDriver::Expert => crate::eval::PlanDevice::Cpu,
+            crate::planner::DriverKind::Model => a.device,
+            crate::planner::DriverKind::Expert | crate::planner::DriverKind::Lane => {
+                crate::eval::PlanDevice::Cpu
+            }
         },
-        bf16: a.bf16 && a.driver == crate::eval::EvalDriver::Model,
+        bf16: a.bf16 && a.driver == crate::planner::DriverKind::Model,
         torch_threads: a.threads,
         inputs: Default::default(),
         flowsim_version: String::new(),
@@ -287,7 +290,7 @@ pub(super) fn eval(a: EvalArgs) -> Result<()> {
         )?;
         return Ok(());
     }
-    if a.planner_server && a.sel.driver != crate::eval::EvalDriver::Model {
+    if a.planner_server && a.sel.driver != crate::planner::DriverKind::Model {
         bail!("--planner-server: the expert plans without a model, give --driver model");
     }
     let server_wait = match a.planner_server {

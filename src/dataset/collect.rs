@@ -275,13 +275,16 @@ pub fn worker(
     // The learner loads once per worker; `begin_episode` resets it for each attempt.
     let mut supervised = match &settings.supervision {
         Some(s) => Some(crate::planner::supervise::Supervised::new(
-            crate::planner::flow::FlowPlanner::load(
-                &s.model,
-                tch::Device::Cpu,
-                crate::model::Solver::Euler,
-                s.nfe,
-            )
-            .map_err(|e| CollectError::Settings(format!("{}: {e}", s.model.display())))?,
+            crate::planner::DriverSpec::Model(crate::planner::ModelSpec {
+                dir: s.model.clone(),
+                device: tch::Device::Cpu,
+                solver: crate::model::Solver::Euler,
+                nfe: s.nfe,
+                bf16: false,
+                server: None,
+            })
+            .build(None)
+            .map_err(|e| CollectError::Settings(e.to_string()))?,
             crate::planner::Expert::default(),
             s.takeover,
         )),

@@ -36,6 +36,7 @@ pub mod trace;
 
 use crate::metrics::{EpisodeMetrics, MetricsObserver, Summary};
 use crate::model::Solver;
+use crate::planner::DriverKind;
 use crate::runtime::Runtime;
 use crate::scenario::{Category, Scenario, Split};
 use crate::sim::runner::LoadedScenario;
@@ -57,14 +58,6 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> EvalError + '_ {
         path: path.display().to_string(),
         cause: e.to_string(),
     }
-}
-
-/// Which driver an evaluation runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum EvalDriver {
-    Expert,
-    Model,
 }
 
 /// Where the model plans. CUDA and the CPU round differently, so it is part of the settings.
@@ -162,7 +155,7 @@ pub struct EvalSettings {
     /// Only these scenarios (empty: all of the selection).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub scenarios: Vec<String>,
-    pub driver: EvalDriver,
+    pub driver: DriverKind,
     /// The model's folder (driver model).
     pub model: Option<PathBuf>,
     /// The model's weights, SHA-256: a result names what produced it.
@@ -292,7 +285,7 @@ fn settings_change(old: &EvalSettings, new: &EvalSettings) -> String {
 /// One configuration: the expert, or the model with one solver and NFE.
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 pub struct Config {
-    pub driver: EvalDriver,
+    pub driver: DriverKind,
     pub solver: Option<Solver>,
     pub nfe: Option<usize>,
     /// The planner's latency in simulated time, microseconds ([`crate::planner::latency`]);
@@ -305,8 +298,10 @@ impl Config {
     /// The folder name: `expert` or `model-euler-nfe10`.
     pub fn label(&self) -> String {
         let base = match (self.driver, self.solver, self.nfe) {
-            (EvalDriver::Model, Some(s), Some(n)) => format!("model-{}-nfe{n}", s.as_str()),
-            _ => "expert".to_owned(),
+            (DriverKind::Model, Some(s), Some(n)) => format!("model-{}-nfe{n}", s.as_str()),
+            (DriverKind::Model, _, _) => "model".to_owned(),
+            (DriverKind::Expert, _, _) => "expert".to_owned(),
+            (DriverKind::Lane, _, _) => "lane".to_owned(),
         };
         match self.latency_us {
             Some(us) => format!("{base}-lat{}ms", latency_ms_text(us)),
@@ -339,11 +334,11 @@ impl EvalSettings {
         } else {
             self.latencies_us.iter().map(|l| Some(*l)).collect()
         };
-        if self.driver == EvalDriver::Expert {
+        if self.driver != DriverKind::Model {
             return Ok(latencies
                 .into_iter()
                 .map(|latency_us| Config {
-                    driver: EvalDriver::Expert,
+                    driver: self.driver,
                     solver: None,
                     nfe: None,
                     latency_us,
@@ -357,7 +352,7 @@ impl EvalSettings {
                     .map_err(|e| EvalError::Settings(e.to_string()))?;
                 for latency_us in &latencies {
                     out.push(Config {
-                        driver: EvalDriver::Model,
+                        driver: DriverKind::Model,
                         solver: Some(*s),
                         nfe: Some(*n),
                         latency_us: *latency_us,
@@ -692,44 +687,30 @@ fn build_driver(
     config: &Config,
     planner_socket: Option<&Path>,
 ) -> Result<Box<dyn crate::sim::Driver>, EvalError> {
-    let driver = build_instant_driver(settings, config, planner_socket)?;
-    Ok(match config.latency_ms() {
-        Some(ms) => Box::new(crate::planner::latency::Delayed::new(driver, ms)),
-        None => driver,
-    })
-}
-
-fn build_instant_driver(
-    settings: &EvalSettings,
-    config: &Config,
-    planner_socket: Option<&Path>,
-) -> Result<Box<dyn crate::sim::Driver>, EvalError> {
-    Ok(match (config.driver, config.solver, config.nfe) {
-        (EvalDriver::Model, Some(solver), Some(nfe)) => {
-            let dir = settings
+    use crate::planner::{DriverSpec, ModelSpec};
+    let spec = match (config.driver, config.solver, config.nfe) {
+        (DriverKind::Model, Some(solver), Some(nfe)) => DriverSpec::Model(ModelSpec {
+            dir: settings
                 .model
-                .as_ref()
-                .ok_or_else(|| EvalError::Settings("--driver model needs --model".to_owned()))?;
-            // With a server this copy only renders: it plans nothing, so the CPU serves.
-            let device = match planner_socket {
-                Some(_) => tch::Device::Cpu,
-                None => settings.device.tch(),
-            };
-            let mut planner = crate::planner::flow::FlowPlanner::load(dir, device, solver, nfe)
-                .map_err(|e| EvalError::Settings(format!("{}: {e}", dir.display())))?;
-            match planner_socket {
-                Some(socket) => planner.use_server(socket)?,
-                None if settings.bf16 => planner.to_bf16(),
-                None => {}
-            }
-            Box::new(planner)
-        }
-        (EvalDriver::Model, solver, nfe) => {
+                .clone()
+                .ok_or_else(|| EvalError::Settings("--driver model needs --model".to_owned()))?,
+            device: settings.device.tch(),
+            solver,
+            nfe,
+            bf16: settings.bf16,
+            server: planner_socket.map(Path::to_path_buf),
+        }),
+        (DriverKind::Model, solver, nfe) => {
             return Err(EvalError::Settings(format!(
                 "--driver model needs a solver and an NFE (got {solver:?} and {nfe:?})"
             )));
         }
-        (EvalDriver::Expert, _, _) => Box::new(crate::planner::Expert::default()),
+        (DriverKind::Expert, _, _) => DriverSpec::Expert,
+        (DriverKind::Lane, _, _) => DriverSpec::Lane,
+    };
+    spec.build(config.latency_ms()).map_err(|e| match e {
+        crate::planner::DriverBuildError::Server(s) => EvalError::Server(s),
+        other => EvalError::Settings(other.to_string()),
     })
 }
 
@@ -810,7 +791,7 @@ pub fn eval(
     settings.flowsim_version = env!("CARGO_PKG_VERSION").to_owned();
     let settings = &settings;
     let configs = settings.configs()?;
-    if settings.driver == EvalDriver::Model {
+    if settings.driver == DriverKind::Model {
         let c = &configs[0];
         build_driver(settings, c, None)?;
     }
@@ -874,7 +855,7 @@ pub fn eval(
         let jobs = jobs.clamp(1, progress.total - progress.done);
         workers = jobs;
         let server = match (planner_server, &settings.model) {
-            (Some(wait), Some(dir)) if settings.driver == EvalDriver::Model => {
+            (Some(wait), Some(dir)) if settings.driver == DriverKind::Model => {
                 Some(crate::planner::server::PlannerServer::start(
                     dir,
                     settings.device.tch(),
@@ -1115,5 +1096,26 @@ mod tests {
         let extra = settings("extra".into()).scenarios(&root).expect("extra");
         assert_eq!(extra.len(), 4);
         assert!(extra.iter().all(|s| s.category == Category::HighwayFast));
+    }
+
+    /// Every driver `run` offers evaluates under its own name, with one configuration, and
+    /// builds into the driver it names (before, a driver eval missed ran as the expert).
+    #[test]
+    fn every_driver_but_the_model_is_one_configuration_under_its_own_name() {
+        for (name, kind) in [("expert", DriverKind::Expert), ("lane", DriverKind::Lane)] {
+            let settings: EvalSettings = serde_json::from_value(serde_json::json!({
+                "split": null, "categories": [], "driver": name, "model": null,
+                "model_sha256": null, "nfes": [1, 10], "solvers": ["euler"],
+                "vehicle": "kinematic", "dynamics": "models/dynamics",
+                "shard": {"index": 0, "count": 1},
+            }))
+            .expect("settings");
+            let configs = settings.configs().expect("configs");
+            assert_eq!(configs.len(), 1, "{name}");
+            assert_eq!(configs[0].driver, kind);
+            assert_eq!(configs[0].label(), name);
+            let driver = build_driver(&settings, &configs[0], None).expect("driver");
+            assert_eq!(driver.name(), name);
+        }
     }
 }
