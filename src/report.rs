@@ -765,10 +765,9 @@ impl Report {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::eval::Config;
+    use crate::eval::{Config, DriverKind};
     use crate::metrics::EpisodeMetrics;
     use crate::model::Solver;
-    use crate::planner::DriverKind;
     use crate::sim::OutcomeKind;
 
     fn episode(outcome: OutcomeKind) -> EpisodeMetrics {

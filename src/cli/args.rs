@@ -1,22 +1,9 @@
 use super::eval::latency_us;
 use super::*;
 
-/// Where tensors live.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum DeviceArg {
-    Auto,
-    Cpu,
-    Cuda,
-}
-
-impl DeviceArg {
-    pub(super) fn device(self) -> Result<tch::Device> {
-        Ok(match self {
-            DeviceArg::Auto => crate::model::auto_device(),
-            DeviceArg::Cpu => tch::Device::Cpu,
-            DeviceArg::Cuda => crate::model::cuda_device().map_err(anyhow::Error::msg)?,
-        })
-    }
+/// `--device` resolved to libtorch's device, or its one-line refusal.
+pub(super) fn device(choice: crate::model::DeviceChoice) -> Result<tch::Device> {
+    Ok(choice.resolve().map_err(anyhow::Error::msg)?.tch())
 }
 
 #[derive(Debug, Args, Clone)]
@@ -57,7 +44,7 @@ pub struct DriverArgs {
     pub(super) solver: crate::model::Solver,
     /// With --driver model: auto (CUDA where present), cpu or cuda.
     #[arg(long, default_value = "cpu")]
-    pub(super) device: DeviceArg,
+    pub(super) device: crate::model::DeviceChoice,
     /// libtorch threads of this process.
     #[arg(long, default_value_t = 1)]
     pub(super) threads: usize,
@@ -78,7 +65,7 @@ impl DriverArgs {
                     self.model.as_deref(),
                     crate::planner::flow::DEFAULT_MODEL_DIR,
                 ),
-                device: self.device.device()?,
+                device: device(self.device)?,
                 solver: self.solver,
                 nfe: self.nfe,
                 bf16: false,

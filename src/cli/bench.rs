@@ -38,7 +38,7 @@ pub enum BenchCommand {
         solver: Vec<crate::model::Solver>,
         /// cpu, cuda or auto.
         #[arg(long, default_value = "cpu")]
-        device: DeviceArg,
+        device: crate::model::DeviceChoice,
         /// Rasters per batched plan, for the throughput.
         #[arg(long, default_value_t = 8)]
         batch: usize,
@@ -238,7 +238,7 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             json,
             png,
         } => {
-            let device = device.device()?;
+            let device = super::args::device(device)?;
             crate::model::prepare_inference(device);
             let (mut vs, m) = match &model {
                 Some(dir) => {

@@ -1,9 +1,8 @@
 //! The library's enums as command-line values: clap stays in `cli`, and each value is spelt as
 //! the enum's serde name, so a flag reads as the files write it.
 use crate::bev::Preset;
-use crate::eval::PlanDevice;
-use crate::model::ModelPreset;
 use crate::model::solver::Solver;
+use crate::model::{DeviceChoice, ModelPreset};
 use crate::planner::DriverKind;
 use crate::scenario::{Category, Split};
 use crate::vehicle::VehicleKind;
@@ -46,7 +45,11 @@ values!(Category {
     Category::Heldout => "heldout",
     Category::HighwayFast => "highway_fast",
 });
-values!(PlanDevice { PlanDevice::Cpu => "cpu", PlanDevice::Cuda => "cuda" });
+values!(DeviceChoice {
+    DeviceChoice::Auto => "auto",
+    DeviceChoice::Cpu => "cpu",
+    DeviceChoice::Cuda => "cuda",
+});
 values!(VehicleKind {
     VehicleKind::Learned => "learned",
     VehicleKind::Plant => "plant",
@@ -79,7 +82,7 @@ mod tests {
         same_names::<Split>();
         same_names::<Category>();
         same_names::<DriverKind>();
-        same_names::<PlanDevice>();
+        same_names::<DeviceChoice>();
         same_names::<VehicleKind>();
         assert_eq!(Split::value_variants(), Split::ALL, "ALL names every split");
     }

@@ -56,10 +56,10 @@ pub struct EvalSelection {
     pub(super) shard_count: Option<usize>,
     #[command(flatten)]
     pub(super) vehicle: VehicleArgs,
-    /// Where the model plans (model only): cpu, or cuda (the first GPU). Part of the settings:
-    /// the two round differently.
+    /// Where the model plans (model only): cpu, cuda (the first GPU) or auto (CUDA where
+    /// present). Part of the settings, as the device it resolves to: the two round differently.
     #[arg(long, default_value = "cpu")]
-    pub(super) device: crate::eval::PlanDevice,
+    pub(super) device: crate::model::DeviceChoice,
     /// The model plans in bf16 (model only; part of the settings).
     #[arg(long)]
     pub(super) bf16: bool,
@@ -195,9 +195,7 @@ pub(super) fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eva
             .map_err(anyhow::Error::msg)?
             .unwrap_or(crate::eval::Shard::ALL),
     };
-    if a.device == crate::eval::PlanDevice::Cuda {
-        crate::model::cuda_device().map_err(anyhow::Error::msg)?;
-    }
+    let plan_device = a.device.resolve().map_err(anyhow::Error::msg)?;
     // Every solver must divide every NFE before anything loads or runs.
     if a.driver == crate::planner::DriverKind::Model {
         for s in &a.solver {
@@ -256,9 +254,9 @@ pub(super) fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eva
         sample: a.sample,
         shard,
         device: match a.driver {
-            crate::planner::DriverKind::Model => a.device,
+            crate::planner::DriverKind::Model => plan_device,
             crate::planner::DriverKind::Expert | crate::planner::DriverKind::Lane => {
-                crate::eval::PlanDevice::Cpu
+                crate::model::DeviceChoice::Cpu
             }
         },
         bf16: a.bf16 && a.driver == crate::planner::DriverKind::Model,

@@ -17,7 +17,7 @@ mod run;
 mod scenarios;
 mod train;
 
-use self::args::{DeviceArg, DriverArgs, VehicleArgs, vehicle_model};
+use self::args::{DriverArgs, VehicleArgs, device, vehicle_model};
 use self::bench::BenchCommand;
 use self::bev::BevCommand;
 use self::collect::CollectArgs;

@@ -25,7 +25,7 @@ pub struct TrainArgs {
     pub(super) batch: usize,
     /// auto (CUDA where present), cpu or cuda.
     #[arg(long, default_value = "auto")]
-    pub(super) device: DeviceArg,
+    pub(super) device: crate::model::DeviceChoice,
     /// Seed of the initialization, the batches, t and eps.
     #[arg(long, default_value_t = 0)]
     pub(super) seed: u64,
@@ -85,7 +85,7 @@ pub(super) fn train(a: TrainArgs) -> Result<()> {
         preset: a.preset,
         steps: a.steps,
         batch: a.batch,
-        device: a.device.device()?,
+        device: device(a.device)?,
         seed: a.seed,
         resume: a.resume,
         replace: a.replace,

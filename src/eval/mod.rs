@@ -35,8 +35,10 @@ pub mod sample;
 pub mod trace;
 
 use crate::metrics::{EpisodeMetrics, MetricsObserver, Summary};
+use crate::model::DeviceChoice;
 use crate::model::Solver;
-use crate::planner::DriverKind;
+/// The drivers an evaluation runs, by name (the planner's own names).
+pub use crate::planner::DriverKind;
 use crate::runtime::Runtime;
 use crate::scenario::{Category, Scenario, Split};
 use crate::sim::runner::LoadedScenario;
@@ -57,28 +59,6 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> EvalError + '_ {
     move |e| EvalError::Io {
         path: path.display().to_string(),
         cause: e.to_string(),
-    }
-}
-
-/// Where the model plans. CUDA and the CPU round differently, so it is part of the settings.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum PlanDevice {
-    #[default]
-    Cpu,
-    Cuda,
-}
-
-impl PlanDevice {
-    pub fn tch(self) -> tch::Device {
-        match self {
-            PlanDevice::Cpu => tch::Device::Cpu,
-            PlanDevice::Cuda => tch::Device::Cuda(0),
-        }
-    }
-
-    fn is_cpu(&self) -> bool {
-        *self == PlanDevice::Cpu
     }
 }
 
@@ -173,8 +153,8 @@ pub struct EvalSettings {
     pub sample: Option<usize>,
     pub shard: Shard,
     /// Where the model plans (model only).
-    #[serde(default, skip_serializing_if = "PlanDevice::is_cpu")]
-    pub device: PlanDevice,
+    #[serde(default, skip_serializing_if = "DeviceChoice::is_cpu")]
+    pub device: DeviceChoice,
     /// The model plans in bf16 (model only).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub bf16: bool,

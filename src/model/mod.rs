@@ -660,6 +660,46 @@ pub fn auto_device() -> Device {
     cuda_device().unwrap_or(Device::Cpu)
 }
 
+/// Where tensors live, as every command's `--device` names it and an evaluation's settings
+/// record it (CUDA and the CPU round differently).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DeviceChoice {
+    /// CUDA where libtorch finds a device, else the CPU.
+    Auto,
+    #[default]
+    Cpu,
+    /// The first GPU.
+    Cuda,
+}
+
+impl DeviceChoice {
+    /// The device this stands for: `Auto` picks, and `Cuda` without a GPU is refused in one line.
+    pub fn resolve(self) -> Result<DeviceChoice, String> {
+        Ok(match self {
+            DeviceChoice::Auto if tch::Cuda::is_available() => DeviceChoice::Cuda,
+            DeviceChoice::Auto | DeviceChoice::Cpu => DeviceChoice::Cpu,
+            DeviceChoice::Cuda => {
+                cuda_device()?;
+                DeviceChoice::Cuda
+            }
+        })
+    }
+
+    /// libtorch's device (`Auto` picks as [`auto_device`] does).
+    pub fn tch(self) -> Device {
+        match self {
+            DeviceChoice::Auto => auto_device(),
+            DeviceChoice::Cpu => Device::Cpu,
+            DeviceChoice::Cuda => Device::Cuda(0),
+        }
+    }
+
+    pub fn is_cpu(&self) -> bool {
+        *self == DeviceChoice::Cpu
+    }
+}
+
 /// The first CUDA device, or the one-line refusal of `--device cuda` where libtorch finds none.
 pub fn cuda_device() -> Result<Device, String> {
     match tch::Cuda::is_available() {

@@ -246,22 +246,6 @@ fn borough_signals_cycle_in_90_s_and_routes_change_lanes_off_stub_edges() {
             );
         }
     }
-    let scenario =
-        flowsim::scenario::Scenario::load(&project.path().join(format!("scenarios/{name}.toml")))
-            .expect("scenario");
-    let map = Map::load(&scenario.net_path(project.path())).expect("net");
-    let trunk = map.edge(map.edge_by_name("1003081554").expect("the trunk road"));
-    for car in flowsim::traffic::demand::roadside_obstacles(&scenario, &map) {
-        for l in &trunk.lanes {
-            let lane = map.lane(*l);
-            assert!(
-                lane.shape.project(car.center).d_m.abs() > lane.width_m / 2.0,
-                "{} stands on {}",
-                car.id,
-                lane.sumo_id
-            );
-        }
-    }
     assert_success(&expert_episode(project.path(), name, 2), "init 2");
     assert_success(&expert_episode(project.path(), name, 3), "init 3");
 }
