@@ -386,6 +386,7 @@ fn workers_die_with_a_coordinator_killed_by_sigkill_and_write_nothing_after() {
     coordinator.kill().expect("SIGKILL");
     coordinator.wait().expect("reaped");
     let killed = std::time::Instant::now();
+    let killed_at = std::time::SystemTime::now();
     while !processes_naming(&format!("--jobs 2 --out {}", out.display())).is_empty() {
         assert!(
             killed.elapsed().as_millis() < 1000,
@@ -400,10 +401,18 @@ fn workers_die_with_a_coordinator_killed_by_sigkill_and_write_nothing_after() {
         after,
         "something was written after the kill"
     );
-    assert!(
-        after.iter().all(|(p, _)| !p.contains("/episodes/")),
-        "no episode had ended: {after:?}"
-    );
+    // A worker may finish an episode before the kill (one slow to start leaves the other time
+    // for a whole episode); none may finish one after it. The kernel stamps files with a coarse
+    // clock that lags the real one, so a file written before the kill never reads as later.
+    let late: Vec<_> = after
+        .iter()
+        .filter(|(p, _)| p.contains("/episodes/"))
+        .filter(|(p, _)| {
+            let written = std::fs::metadata(p).and_then(|m| m.modified());
+            written.map_or(true, |t| t > killed_at)
+        })
+        .collect();
+    assert!(late.is_empty(), "episodes ended after the kill: {late:?}");
 }
 
 #[test]
