@@ -301,7 +301,7 @@ fn percentiles(mut v: Vec<f64>) -> Percentiles {
 /// ([`measured_latency_ms`]). Fields added after the first files were written read as absent.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct PlannerBench {
-    pub preset: crate::model::ModelPreset,
+    pub preset: crate::model::Preset,
     pub device: String,
     pub threads: i32,
     /// The weights' and activations' kind: float, or bf16 (`--bf16`).
@@ -328,7 +328,7 @@ fn float_kind() -> String {
 /// where no such row is there; `Err` names the file that does not read.
 pub fn measured_latency_ms(
     path: &std::path::Path,
-    preset: crate::model::ModelPreset,
+    preset: crate::model::Preset,
     solver: crate::model::Solver,
     nfe: usize,
 ) -> Result<Option<f64>, String> {
@@ -558,7 +558,7 @@ impl crate::model::train::BatchSource for Synthetic {
 
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct TrainStepBench {
-    pub preset: crate::model::ModelPreset,
+    pub preset: crate::model::Preset,
     pub batch: usize,
     pub threads: i32,
     pub steps: usize,
@@ -581,7 +581,7 @@ pub struct TrainStepBench {
 /// The time of one training step of `preset` at `batch` on the CPU, on synthetic data, over
 /// `steps` steps after 3 warm-up steps.
 pub fn train_step(
-    preset: crate::model::ModelPreset,
+    preset: crate::model::Preset,
     batch: usize,
     steps: usize,
 ) -> Result<TrainStepBench, crate::model::ModelError> {
@@ -722,16 +722,15 @@ pub fn sweep(
         let out = scratch.join(if with_server { "with" } else { "without" });
         // A fresh arm: eval's restart clears what an earlier sweep left, under the folder's lock,
         // so a sweep running there already keeps its files.
-        let r = crate::eval::eval(
-            root,
-            &out,
-            settings,
+        let run = crate::eval::EvalRun {
             jobs,
             exe,
-            with_server.then_some(server_wait),
-            true,
-            &mut |p| on_progress(with_server, p),
-        )?;
+            planner_server: with_server.then_some(server_wait),
+            restart: true,
+        };
+        let r = crate::eval::eval(root, &out, settings, &run, &mut |p| {
+            on_progress(with_server, p)
+        })?;
         let (per_min, per_worker) = r.episodes_per_min();
         arms.push(SweepArm {
             planner_server: with_server,
@@ -924,19 +923,19 @@ impl AgainstRoof {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{ModelPreset, Solver};
+    use crate::model::{Preset, Solver};
 
     #[test]
     fn the_committed_planner_bench_reads_typed_for_latency_auto() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/bench/planner.json");
-        let ms = measured_latency_ms(&path, ModelPreset::Small, Solver::Euler, 10);
+        let ms = measured_latency_ms(&path, Preset::Small, Solver::Euler, 10);
         assert_eq!(ms, Ok(Some(29.494886)));
-        let absent = measured_latency_ms(&path, ModelPreset::Small, Solver::Euler, 3);
+        let absent = measured_latency_ms(&path, Preset::Small, Solver::Euler, 3);
         assert_eq!(absent, Ok(None));
         let dir = tempfile::tempdir().expect("tempdir");
         let bad = dir.path().join("planner.json");
         std::fs::write(&bad, "{\"preset\": 3}").expect("write");
-        let err = measured_latency_ms(&bad, ModelPreset::Small, Solver::Euler, 10)
+        let err = measured_latency_ms(&bad, Preset::Small, Solver::Euler, 10)
             .expect_err("a file that is no bench output");
         assert!(err.contains(&bad.display().to_string()), "{err}");
     }

@@ -447,15 +447,13 @@ pub fn explain_episode(
     };
     let summary = {
         let mut observers: Vec<&mut dyn Observer> = vec![&mut metrics, &mut poses];
-        loaded.run_probed(
-            rt,
-            init,
-            seed,
-            &mut told,
+        let cast = crate::sim::runner::Cast {
+            driver: &mut told,
             vehicle,
-            &mut observers,
-            &mut probe,
-        )?
+            observers: &mut observers,
+            probe: Some(&mut probe),
+        };
+        loaded.run_probed(rt, init, seed, cast)?
     };
     let mut driver_waited: Vec<(String, f64)> = told
         .waited_secs

@@ -30,6 +30,49 @@ impl RasterEdges {
     }
 }
 
+/// The presets by name, one table for a raster and the model that reads it: `paper` (768 px at
+/// 0.25 m/px, about 15M parameters, 85% of them in the CNN, meant for a GPU), `small` (192 px at
+/// 1 m/px, the CPU model's) and `tiny` (64 px at 2 m/px, for tests). The raster's size lives
+/// here; the model's layers live in `model::ModelConfig::preset`.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum Preset {
+    Paper,
+    Small,
+    Tiny,
+}
+
+impl Preset {
+    pub const ALL: [Preset; 3] = [Preset::Paper, Preset::Small, Preset::Tiny];
+
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Preset::Paper => "paper",
+            Preset::Small => "small",
+            Preset::Tiny => "tiny",
+        }
+    }
+
+    /// The raster's side in pixels.
+    pub const fn raster_px(self) -> usize {
+        match self {
+            Preset::Paper => 768,
+            Preset::Small => 192,
+            Preset::Tiny => 64,
+        }
+    }
+
+    pub const fn m_per_px(self) -> f64 {
+        match self {
+            Preset::Paper => 0.25,
+            Preset::Small => 1.0,
+            Preset::Tiny => 2.0,
+        }
+    }
+}
+
 /// The plan's short term, 10 controls (0.5 s): what diagnostics compare plans by.
 pub const SHORT_TERM_STEPS: usize = 10;
 

@@ -2,17 +2,16 @@
 //! (`loss.csv` and `loss.png` in the output directory).
 use std::path::{Path, PathBuf};
 
-use crate::bev::RasterSpec;
-use crate::dataset::loader::{Focus, FocusShares, Loader};
+use crate::dataset::loader::{Focus, FocusShares, Loader, LoaderSpec};
 use crate::model::train::{Progress, TrainConfig, Trainer};
-use crate::model::{ModelConfig, ModelPreset};
+use crate::model::{ModelConfig, Preset};
 
 #[derive(Debug, Clone)]
 pub struct TrainOptions {
     /// One or more datasets made by `collect`, trained on as one set.
     pub data: Vec<PathBuf>,
     pub out: PathBuf,
-    pub preset: ModelPreset,
+    pub preset: Preset,
     /// The run's total steps (`None`: the default, or the resumed run's own).
     pub steps: Option<u64>,
     pub batch: usize,
@@ -73,7 +72,7 @@ pub enum TrainEvent {
 
 /// Refuses a `--batch` of `preset` whose input rasters alone (f32, the batch in use and the one
 /// being filled) would not fit in this host's memory.
-pub fn check_batch_fits(preset: crate::model::ModelPreset, batch: usize) -> Result<(), String> {
+pub fn check_batch_fits(preset: crate::model::Preset, batch: usize) -> Result<(), String> {
     let px = crate::model::ModelConfig::preset(preset).raster_px as u64;
     let raster_bytes = crate::bev::CHANNELS as u64 * px * px * 4;
     crate::runtime::check_fits(
@@ -91,20 +90,7 @@ pub fn train(
     on: &mut dyn FnMut(TrainEvent),
 ) -> anyhow::Result<TrainReport> {
     use anyhow::{Context, bail};
-    if o.steps == Some(0) {
-        bail!("--steps 0: nothing to train");
-    }
-    if o.batch == 0 {
-        bail!("--batch 0: a batch needs at least one sample");
-    }
-    check_batch_fits(o.preset, o.batch).map_err(anyhow::Error::msg)?;
-    if o.workers > crate::runtime::MAX_JOBS {
-        bail!(
-            "--workers {}: past the bound of {} loader threads",
-            o.workers,
-            crate::runtime::MAX_JOBS
-        );
-    }
+    check_options(o)?;
     // One run per folder: a second `train` on it is refused while this one runs.
     let _lock = crate::fsutil::FolderLock::acquire(&o.out)?;
     let existing = Trainer::latest_checkpoint(&o.out);
@@ -126,135 +112,28 @@ pub fn train(
             o.out.display(),
             c.display()
         ),
-        (None, _) => {
-            // A folder with a model and no run is someone's result: never overwritten unasked.
-            let model = o.out.join("model.safetensors");
-            if model.is_file() && !o.replace {
-                bail!(
-                    "{} holds a trained model and no run to resume: choose another --out, or pass --replace to overwrite it",
-                    o.out.display()
-                );
-            }
-            let mut cfg = TrainConfig {
-                batch: o.batch,
-                seed: o.seed,
-                bf16: o.bf16,
-                checkpoint_every: o.checkpoint_every,
-                val_every: o.checkpoint_every,
-                ..TrainConfig::default()
-            };
-            if let Some(s) = o.steps {
-                cfg.steps = s;
-            }
-            cfg.data_shares = o.data_shares.clone();
-            for (flag, share, what) in [
-                ("--leader-share", o.leader_share, "closing on a leader"),
-                ("--start-share", o.start_share, "starting from a standstill"),
-            ] {
-                if !(0.0..1.0).contains(&share) {
-                    bail!(
-                        "{flag} {share}: a share in [0, 1), of the samples drawn from frames {what}"
-                    );
-                }
-            }
-            if o.leader_share + o.start_share >= 1.0 {
-                bail!(
-                    "--leader-share {} and --start-share {} add up to 1 or more: leave a share for the other frames",
-                    o.leader_share,
-                    o.start_share
-                );
-            }
-            cfg.leader_share = o.leader_share;
-            cfg.start_share = o.start_share;
-            if let Some(lr) = o.peak_lr {
-                if !(lr.is_finite() && lr > 0.0) {
-                    bail!("--peak-lr {lr}: a learning rate is a positive number");
-                }
-                cfg.peak_lr = lr;
-            }
-            let init = match &o.init_from {
-                Some(dir) => {
-                    let loaded = crate::model::LoadedModel::load(dir, tch::Device::Cpu)
-                        .with_context(|| format!("--init-from {}", dir.display()))?;
-                    if loaded.model.config.preset != o.preset {
-                        bail!(
-                            "--init-from {}: that model is the {} preset, not {}",
-                            dir.display(),
-                            loaded.model.config.preset.as_str(),
-                            o.preset.as_str()
-                        );
-                    }
-                    cfg.init_from = Some(crate::model::train::InitFrom {
-                        model: dir.display().to_string(),
-                        weights_sha256: loaded.weights_sha256,
-                    });
-                    Some(dir.join("model.safetensors"))
-                }
-                None => None,
-            };
-            let mut t = Trainer::new(&o.out, ModelConfig::preset(o.preset), cfg, o.device)?;
-            if let Some(weights) = init {
-                crate::model::load_weights(&mut t.vs, &weights)?;
-            }
-            t
-        }
+        (None, _) => new_run(o)?,
     };
     if o.resume && existing.is_some() {
-        if o.init_from.is_some() || o.peak_lr.is_some() {
-            bail!("--init-from and --peak-lr start a run; a resumed run keeps its own");
-        }
-        // A resumed run draws its batches from its own shares; others would change the curve.
-        let c = &trainer.state.config;
-        for (flag, run, given) in [
-            (
-                "--data-shares",
-                format!("{:?}", c.data_shares),
-                format!("{:?}", o.data_shares),
-            ),
-            (
-                "--leader-share",
-                c.leader_share.to_string(),
-                o.leader_share.to_string(),
-            ),
-            (
-                "--start-share",
-                c.start_share.to_string(),
-                o.start_share.to_string(),
-            ),
-        ] {
-            if run != given {
-                bail!(
-                    "{flag} {given}: the run in {} draws {run}; resume it with the same",
-                    o.out.display()
-                );
-            }
-        }
+        check_resumed(o, &trainer)?;
     }
     let mc = &trainer.model.config;
-    let spec = RasterSpec {
-        size_px: mc.raster_px as usize,
-        m_per_px: mc.m_per_px,
-        edges: mc.raster_edges,
-    };
-    let mut loader = Loader::open(
-        &o.data,
-        &o.data_shares,
-        FocusShares {
+    let spec = LoaderSpec {
+        shares: o.data_shares.clone(),
+        focus: FocusShares {
             leader: trainer.state.config.leader_share,
             start: trainer.state.config.start_share,
         },
-        root,
-        spec,
-        mc.norm,
-        trainer.state.config.seed,
-        o.workers,
-        &mut |shards_read, shards| {
-            on(TrainEvent::Loading {
-                shards_read,
-                shards,
-            })
-        },
-    )
+        seed: trainer.state.config.seed,
+        workers: o.workers,
+        ..LoaderSpec::for_model(o.data.clone(), root, mc)
+    };
+    let mut loader = Loader::open(&spec, &mut |shards_read, shards| {
+        on(TrainEvent::Loading {
+            shards_read,
+            shards,
+        })
+    })
     .with_context(|| {
         let dirs: Vec<String> = o.data.iter().map(|d| d.display().to_string()).collect();
         format!("reading the training set in {}", dirs.join(","))
@@ -267,11 +146,144 @@ pub fn train(
         on(TrainEvent::Step(p))
     })?;
     write_loss_png(&o.out, &trainer.state.log)?;
+    Ok(report(o, &trainer, &loader))
+}
+
+/// The options that no run takes, refused before any file is touched.
+fn check_options(o: &TrainOptions) -> anyhow::Result<()> {
+    use anyhow::bail;
+    if o.steps == Some(0) {
+        bail!("--steps 0: nothing to train");
+    }
+    if o.batch == 0 {
+        bail!("--batch 0: a batch needs at least one sample");
+    }
+    check_batch_fits(o.preset, o.batch).map_err(anyhow::Error::msg)?;
+    if o.workers > crate::runtime::MAX_JOBS {
+        bail!(
+            "--workers {}: past the bound of {} loader threads",
+            o.workers,
+            crate::runtime::MAX_JOBS
+        );
+    }
+    Ok(())
+}
+
+/// A fresh run in `o.out`: its settings checked, its model initialised (or `--init-from`).
+fn new_run(o: &TrainOptions) -> anyhow::Result<Trainer> {
+    use anyhow::{Context, bail};
+    // A folder with a model and no run is someone's result: never overwritten unasked.
+    let model = o.out.join("model.safetensors");
+    if model.is_file() && !o.replace {
+        bail!(
+            "{} holds a trained model and no run to resume: choose another --out, or pass --replace to overwrite it",
+            o.out.display()
+        );
+    }
+    let mut cfg = TrainConfig {
+        batch: o.batch,
+        seed: o.seed,
+        bf16: o.bf16,
+        checkpoint_every: o.checkpoint_every,
+        val_every: o.checkpoint_every,
+        ..TrainConfig::default()
+    };
+    if let Some(s) = o.steps {
+        cfg.steps = s;
+    }
+    cfg.data_shares = o.data_shares.clone();
+    for (flag, share, what) in [
+        ("--leader-share", o.leader_share, "closing on a leader"),
+        ("--start-share", o.start_share, "starting from a standstill"),
+    ] {
+        if !(0.0..1.0).contains(&share) {
+            bail!("{flag} {share}: a share in [0, 1), of the samples drawn from frames {what}");
+        }
+    }
+    if o.leader_share + o.start_share >= 1.0 {
+        bail!(
+            "--leader-share {} and --start-share {} add up to 1 or more: leave a share for the other frames",
+            o.leader_share,
+            o.start_share
+        );
+    }
+    cfg.leader_share = o.leader_share;
+    cfg.start_share = o.start_share;
+    if let Some(lr) = o.peak_lr {
+        if !(lr.is_finite() && lr > 0.0) {
+            bail!("--peak-lr {lr}: a learning rate is a positive number");
+        }
+        cfg.peak_lr = lr;
+    }
+    let init = match &o.init_from {
+        Some(dir) => {
+            let loaded = crate::model::LoadedModel::load(dir, tch::Device::Cpu)
+                .with_context(|| format!("--init-from {}", dir.display()))?;
+            if loaded.model.config.preset != o.preset {
+                bail!(
+                    "--init-from {}: that model is the {} preset, not {}",
+                    dir.display(),
+                    loaded.model.config.preset.as_str(),
+                    o.preset.as_str()
+                );
+            }
+            cfg.init_from = Some(crate::model::train::InitFrom {
+                model: dir.display().to_string(),
+                weights_sha256: loaded.weights_sha256,
+            });
+            Some(dir.join("model.safetensors"))
+        }
+        None => None,
+    };
+    let mut t = Trainer::new(&o.out, ModelConfig::preset(o.preset), cfg, o.device)?;
+    if let Some(weights) = init {
+        crate::model::load_weights(&mut t.vs, &weights)?;
+    }
+    Ok(t)
+}
+
+/// A resumed run keeps what it started with: refused when the options ask for other.
+fn check_resumed(o: &TrainOptions, trainer: &Trainer) -> anyhow::Result<()> {
+    use anyhow::bail;
+    if o.init_from.is_some() || o.peak_lr.is_some() {
+        bail!("--init-from and --peak-lr start a run; a resumed run keeps its own");
+    }
+    // A resumed run draws its batches from its own shares; others would change the curve.
+    let c = &trainer.state.config;
+    for (flag, run, given) in [
+        (
+            "--data-shares",
+            format!("{:?}", c.data_shares),
+            format!("{:?}", o.data_shares),
+        ),
+        (
+            "--leader-share",
+            c.leader_share.to_string(),
+            o.leader_share.to_string(),
+        ),
+        (
+            "--start-share",
+            c.start_share.to_string(),
+            o.start_share.to_string(),
+        ),
+    ] {
+        if run != given {
+            bail!(
+                "{flag} {given}: the run in {} draws {run}; resume it with the same",
+                o.out.display()
+            );
+        }
+    }
+    Ok(())
+}
+
+/// What the piece of training did.
+fn report(o: &TrainOptions, trainer: &Trainer, loader: &Loader) -> TrainReport {
     let log = &trainer.state.log;
     let secs: f64 = log.iter().map(|r| r.secs).sum();
     let wait: f64 = log.iter().map(|r| r.secs * r.data_wait_share).sum();
-    let (train_frames, val_frames) = crate::model::train::BatchSource::frames(&loader);
-    Ok(TrainReport {
+    let (train_frames, val_frames) = crate::model::train::BatchSource::frames(loader);
+    TrainReport {
         out: o.out.clone(),
         steps_done: trainer.state.step,
         samples_seen: trainer.state.samples_seen,
@@ -282,7 +294,7 @@ pub fn train(
         last_val_loss: log.iter().rev().find_map(|r| r.val_loss),
         train_frames,
         val_frames,
-    })
+    }
 }
 
 /// `loss.png`: train and validation loss against samples seen.

@@ -37,17 +37,9 @@ use crate::map::{LaneId, LineKind, Map};
 pub use crate::protocol::RasterEdges;
 use crate::traffic::{Agent, LightState, SignalState};
 
-/// Size and resolution of a raster.
-/// The raster presets by name: `paper` (768 px at 0.25 m/px), `small` (192 px at 1 m/px, the
-/// CPU model's) and `tiny` (64 px at 2 m/px, for tests).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Preset {
-    Paper,
-    Small,
-    Tiny,
-}
+pub use crate::protocol::Preset;
 
+/// Size and resolution of a raster.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RasterSpec {
     pub size_px: usize,
@@ -59,29 +51,17 @@ pub struct RasterSpec {
 
 impl RasterSpec {
     /// The paper's raster: 768 px at 0.25 m/px, 192 m square.
-    pub const PAPER: RasterSpec = RasterSpec {
-        size_px: 768,
-        m_per_px: 0.25,
-        edges: RasterEdges::Coverage,
-    };
+    pub const PAPER: RasterSpec = RasterSpec::of(Preset::Paper);
     /// CPU preset: 192 px at 1 m/px, the same 192 m square.
-    pub const SMALL: RasterSpec = RasterSpec {
-        size_px: 192,
-        m_per_px: 1.0,
-        edges: RasterEdges::Coverage,
-    };
+    pub const SMALL: RasterSpec = RasterSpec::of(Preset::Small);
     /// Test preset: 64 px at 2 m/px, 128 m square.
-    pub const TINY: RasterSpec = RasterSpec {
-        size_px: 64,
-        m_per_px: 2.0,
-        edges: RasterEdges::Coverage,
-    };
+    pub const TINY: RasterSpec = RasterSpec::of(Preset::Tiny);
 
-    pub fn of(preset: Preset) -> RasterSpec {
-        match preset {
-            Preset::Paper => RasterSpec::PAPER,
-            Preset::Small => RasterSpec::SMALL,
-            Preset::Tiny => RasterSpec::TINY,
+    pub const fn of(preset: Preset) -> RasterSpec {
+        RasterSpec {
+            size_px: preset.raster_px(),
+            m_per_px: preset.m_per_px(),
+            edges: RasterEdges::Coverage,
         }
     }
 
@@ -612,16 +592,28 @@ fn fill_box(plane: &mut [u8], size: usize, to_px: &PixelFromWorld, corners: &[Ve
     });
 }
 
-/// Renders one frame into `out` (same spec as the layers).
+/// Renders one frame into `out` (same spec as the layers): the static layers sampled at the
+/// ego's pose, then the agents, the ego and the light states drawn over them.
 pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
-    let spec = layers.spec;
-    debug_assert_eq!(out.spec, spec);
-    let size = spec.size_px;
-    let n = size * size;
-    let xs = &mut out.scratch;
+    debug_assert_eq!(out.spec, layers.spec);
+    let n = layers.spec.size_px * layers.spec.size_px;
     let (obstacles, rest) = out.data.split_at_mut(n);
     let (drivable, rest) = rest.split_at_mut(n);
     let (route, regulations) = rest.split_at_mut(n);
+    sample_static(layers, frame, drivable, route, regulations);
+    draw_dynamic(layers, frame, obstacles, regulations, &mut out.scratch);
+}
+
+/// The drivable, route and regulation channels of one frame, from the world-frame cache.
+fn sample_static(
+    layers: &StaticLayers,
+    frame: &FrameInput<'_>,
+    drivable: &mut [u8],
+    route: &mut [u8],
+    regulations: &mut [u8],
+) {
+    let spec = layers.spec;
+    let size = spec.size_px;
     // Static layers: step through the world raster in 16.16 fixed point along each output row.
     let (c, s) = (frame.ego.heading_rad.cos(), frame.ego.heading_rad.sin());
     let half = size as f64 / 2.0;
@@ -738,7 +730,19 @@ pub fn render(layers: &StaticLayers, frame: &FrameInput<'_>, out: &mut Bev) {
             }
         }
     }
-    // Dynamic layers.
+}
+
+/// The obstacle channel (agents within reach and the ego) and the light lines over the
+/// regulation channel.
+fn draw_dynamic(
+    layers: &StaticLayers,
+    frame: &FrameInput<'_>,
+    obstacles: &mut [u8],
+    regulations: &mut [u8],
+    xs: &mut Vec<f64>,
+) {
+    let spec = layers.spec;
+    let size = spec.size_px;
     obstacles.fill(0);
     let to_px = PixelFromWorld::new(frame.ego, spec);
     let reach = spec.extent_m() * std::f64::consts::FRAC_1_SQRT_2 + 20.0;

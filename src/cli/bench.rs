@@ -26,7 +26,7 @@ pub enum BenchCommand {
     Planner {
         /// Model preset (an untrained model: latency does not depend on the weights).
         #[arg(long, default_value = "small")]
-        preset: crate::model::ModelPreset,
+        preset: crate::model::Preset,
         /// Or a trained model's folder (its preset is used).
         #[arg(long)]
         model: Option<PathBuf>,
@@ -65,7 +65,7 @@ pub enum BenchCommand {
     TrainStep {
         /// Model preset.
         #[arg(long, default_value = "small")]
-        preset: crate::model::ModelPreset,
+        preset: crate::model::Preset,
         /// Samples per step.
         #[arg(long, default_value_t = 32)]
         batch: usize,
@@ -190,39 +190,7 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             if json {
                 println!("{}", serde_json::to_string_pretty(&b)?);
             } else {
-                eprintln!(
-                    "bench train-step: {} preset, batch {}, {} libtorch thread(s): {:.1} ms per step (p95 {:.1}), {:.1} samples/s",
-                    b.preset.as_str(),
-                    b.batch,
-                    b.threads,
-                    b.step_ms.median,
-                    b.step_ms.p95,
-                    b.samples_per_sec
-                );
-                let a = &b.against_roof;
-                eprintln!(
-                    "  {:.3} GFLOP per sample, {:.1} GFLOP/s: {:.3} of this run's {}-thread fp32 roof ({:.1} GFLOP/s)",
-                    a.flops / b.batch as f64 / 1e9,
-                    a.gflops,
-                    a.roof_ratio,
-                    b.threads,
-                    a.roof_gflops
-                );
-                let ph = &b.phase_ms;
-                let share = |x: f64| 100.0 * x / b.step_ms.median;
-                eprintln!(
-                    "  phases (median ms, share of the step): data {:.1} ({:.0}%), forward {:.1} ({:.0}%; encoder and keys {:.1}, U-Net and loss {:.1}), backward {:.1} ({:.0}%), optimizer {:.1} ({:.0}%)",
-                    ph.data,
-                    share(ph.data),
-                    ph.forward,
-                    share(ph.forward),
-                    b.encoder_forward_ms,
-                    ph.forward - b.encoder_forward_ms,
-                    ph.backward,
-                    share(ph.backward),
-                    ph.optimizer,
-                    share(ph.optimizer)
-                );
+                print_train_step(&b);
             }
         }
         BenchCommand::Planner {
@@ -240,20 +208,7 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
         } => {
             let device = super::args::device(device)?;
             crate::model::prepare_inference(device);
-            let (mut vs, m) = match &model {
-                Some(dir) => {
-                    let l = crate::model::LoadedModel::load(dir, device)?;
-                    (l.vs, l.model)
-                }
-                None => {
-                    let vs = tch::nn::VarStore::new(device);
-                    let m = crate::model::FlowModel::new(
-                        &vs.root(),
-                        crate::model::ModelConfig::preset(preset),
-                    );
-                    (vs, m)
-                }
-            };
+            let (mut vs, m) = planner_model(model.as_deref(), preset, device)?;
             let params = crate::model::param_count(&vs);
             if bf16 {
                 vs.bfloat16();
@@ -267,54 +222,7 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             if json {
                 println!("{}", serde_json::to_string_pretty(&b)?);
             } else {
-                eprintln!(
-                    "bench planner: {} preset ({} parameters, {}), {}, {} libtorch thread(s), {} plans per row",
-                    b.preset.as_str(),
-                    b.params.total,
-                    b.kind,
-                    b.device,
-                    b.threads,
-                    b.plans
-                );
-                eprintln!(
-                    "  solver  NFE   encoder med/p95 ms     ODE med/p95 ms   total med/p95 ms  ODE share  plans/s at batch {}  ODE uncached med ms (ratio)",
-                    b.batch
-                );
-                for r in &b.rows {
-                    eprintln!(
-                        "  {:<6} {:>4}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.1}%  {:>10.1}          {:>7.2} ({:.3})",
-                        r.solver.as_str(),
-                        r.nfe,
-                        r.encoder_ms.median,
-                        r.encoder_ms.p95,
-                        r.ode_ms.median,
-                        r.ode_ms.p95,
-                        r.total_ms.median,
-                        r.total_ms.p95,
-                        100.0 * r.ode_share,
-                        r.batched_plans_per_sec,
-                        r.ode_uncached_ms.median,
-                        r.ode_ms.median / r.ode_uncached_ms.median
-                    );
-                }
-                if b.roof.is_some() {
-                    eprintln!(
-                        "  solver  NFE   GFLOP per plan   GFLOP/s   ratio to this run's roof"
-                    );
-                    for r in &b.rows {
-                        if let Some(a) = &r.against_roof {
-                            eprintln!(
-                                "  {:<6} {:>4}   {:>14.4}   {:>7.1}   {:>6.3} (of {:.1})",
-                                r.solver.as_str(),
-                                r.nfe,
-                                a.flops / 1e9,
-                                a.gflops,
-                                a.roof_ratio,
-                                a.roof_gflops
-                            );
-                        }
-                    }
-                }
+                print_planner(&b);
             }
         }
         BenchCommand::Sweep {
@@ -323,54 +231,7 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             server,
             out,
             json,
-        } => {
-            if sel.driver != crate::planner::DriverKind::Model {
-                bail!("bench sweep: --driver model (the planner server serves the model)");
-            }
-            crate::runtime::check_jobs(jobs).map_err(anyhow::Error::msg)?;
-            let root = scenario::project_root();
-            let wait = server.wait()?;
-            let settings = eval_settings(&root, &sel)?;
-            let exe = std::env::current_exe().context("locating this binary")?;
-            let bar = progress(0, "without");
-            let b =
-                crate::bench::sweep(&root, &out, &settings, jobs, &exe, wait, &mut |with, p| {
-                    bar.set_prefix(if with { "with server" } else { "without" });
-                    bar.set_length(p.total as u64);
-                    bar.set_position(p.done as u64);
-                })?;
-            bar.finish_and_clear();
-            eprintln!(
-                "bench sweep: {} episodes per arm, {} worker(s), the model on {:?}, batches wait {} ms",
-                b.without.episodes, b.jobs, b.settings.device, b.server_wait_ms
-            );
-            eprintln!("  planner server   seconds   episodes/min   per worker   mean batch");
-            for arm in [&b.without, &b.with] {
-                eprintln!(
-                    "  {:<14} {:>9.1}   {:>12.2}   {:>10.2}   {:>10}",
-                    if arm.planner_server {
-                        "with"
-                    } else {
-                        "without"
-                    },
-                    arm.secs,
-                    arm.episodes_per_min,
-                    arm.episodes_per_min_per_worker,
-                    arm.server
-                        .map_or("-".to_owned(), |s| format!("{:.2}", s.mean_batch()))
-                );
-            }
-            eprintln!(
-                "  with / without: {:.3} (the same episodes, byte for byte)",
-                b.speedup
-            );
-            if let Some(path) = json {
-                let text = serde_json::to_string_pretty(&b)?;
-                crate::fsutil::write_atomic(&path, text.as_bytes())
-                    .with_context(|| format!("writing {}", path.display()))?;
-                eprintln!("wrote {}", path.display());
-            }
-        }
+        } => sweep(&sel, jobs, &server, &out, json.as_deref())?,
         BenchCommand::Raster {
             scenario,
             agents,
@@ -401,21 +262,7 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             if json {
                 println!("{}", serde_json::to_string_pretty(&rows)?);
             } else {
-                eprintln!(
-                    "bench raster {scenario}: {agents} agents, {frames} frames x 5 rounds, one core"
-                );
-                for r in &rows {
-                    eprintln!(
-                        "  {:>4} px at {:.2} m/px, edges {:<8}: render {:7.3} ms/frame, memset {:6.3} ms, ratio {:5.1}x; static layers {:7.1} ms",
-                        r.size_px,
-                        r.m_per_px,
-                        format!("{:?}", r.edges).to_lowercase(),
-                        r.render_ms,
-                        r.memset_ms,
-                        r.ratio_to_memset,
-                        r.build_ms
-                    );
-                }
+                print_raster(&rows, &scenario, agents, frames);
             }
         }
         BenchCommand::Sim {
@@ -433,23 +280,213 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             if json {
                 println!("{}", serde_json::to_string_pretty(&b)?);
             } else {
+                print_sim(&b);
+            }
+        }
+    }
+    Ok(())
+}
+
+fn print_train_step(b: &crate::bench::TrainStepBench) {
+    eprintln!(
+        "bench train-step: {} preset, batch {}, {} libtorch thread(s): {:.1} ms per step (p95 {:.1}), {:.1} samples/s",
+        b.preset.as_str(),
+        b.batch,
+        b.threads,
+        b.step_ms.median,
+        b.step_ms.p95,
+        b.samples_per_sec
+    );
+    let a = &b.against_roof;
+    eprintln!(
+        "  {:.3} GFLOP per sample, {:.1} GFLOP/s: {:.3} of this run's {}-thread fp32 roof ({:.1} GFLOP/s)",
+        a.flops / b.batch as f64 / 1e9,
+        a.gflops,
+        a.roof_ratio,
+        b.threads,
+        a.roof_gflops
+    );
+    let ph = &b.phase_ms;
+    let share = |x: f64| 100.0 * x / b.step_ms.median;
+    eprintln!(
+        "  phases (median ms, share of the step): data {:.1} ({:.0}%), forward {:.1} ({:.0}%; encoder and keys {:.1}, U-Net and loss {:.1}), backward {:.1} ({:.0}%), optimizer {:.1} ({:.0}%)",
+        ph.data,
+        share(ph.data),
+        ph.forward,
+        share(ph.forward),
+        b.encoder_forward_ms,
+        ph.forward - b.encoder_forward_ms,
+        ph.backward,
+        share(ph.backward),
+        ph.optimizer,
+        share(ph.optimizer)
+    );
+}
+
+fn print_planner(b: &crate::bench::PlannerBench) {
+    eprintln!(
+        "bench planner: {} preset ({} parameters, {}), {}, {} libtorch thread(s), {} plans per row",
+        b.preset.as_str(),
+        b.params.total,
+        b.kind,
+        b.device,
+        b.threads,
+        b.plans
+    );
+    eprintln!(
+        "  solver  NFE   encoder med/p95 ms     ODE med/p95 ms   total med/p95 ms  ODE share  plans/s at batch {}  ODE uncached med ms (ratio)",
+        b.batch
+    );
+    for r in &b.rows {
+        eprintln!(
+            "  {:<6} {:>4}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>7.1}%  {:>10.1}          {:>7.2} ({:.3})",
+            r.solver.as_str(),
+            r.nfe,
+            r.encoder_ms.median,
+            r.encoder_ms.p95,
+            r.ode_ms.median,
+            r.ode_ms.p95,
+            r.total_ms.median,
+            r.total_ms.p95,
+            100.0 * r.ode_share,
+            r.batched_plans_per_sec,
+            r.ode_uncached_ms.median,
+            r.ode_ms.median / r.ode_uncached_ms.median
+        );
+    }
+    if b.roof.is_some() {
+        eprintln!("  solver  NFE   GFLOP per plan   GFLOP/s   ratio to this run's roof");
+        for r in &b.rows {
+            if let Some(a) = &r.against_roof {
                 eprintln!(
-                    "bench sim {} init {}: {} steps x {} rounds, {:.1} agents on average\n  bare SUMO  {:8.1} us/step  {:7.0} steps/s\n  flowsim    {:8.1} us/step  {:7.0} steps/s\n  (SUMO + observation alone {:.1} us/step)\n  ratio      {:.2}x (goal <= 1.5x), peak RSS {:.0} MiB",
-                    b.scenario,
-                    b.init,
-                    b.steps,
-                    b.rounds,
-                    b.mean_agents,
-                    b.bare_sumo_step_us,
-                    b.bare_sumo_steps_per_sec,
-                    b.flowsim_step_us,
-                    b.flowsim_steps_per_sec,
-                    b.observe_step_us,
-                    b.ratio,
-                    b.peak_rss_mib
+                    "  {:<6} {:>4}   {:>14.4}   {:>7.1}   {:>6.3} (of {:.1})",
+                    r.solver.as_str(),
+                    r.nfe,
+                    a.flops / 1e9,
+                    a.gflops,
+                    a.roof_ratio,
+                    a.roof_gflops
                 );
             }
         }
+    }
+}
+
+fn print_raster(
+    rows: &[crate::bench::RasterBenchRow],
+    scenario: &str,
+    agents: usize,
+    frames: usize,
+) {
+    eprintln!("bench raster {scenario}: {agents} agents, {frames} frames x 5 rounds, one core");
+    for r in rows {
+        eprintln!(
+            "  {:>4} px at {:.2} m/px, edges {:<8}: render {:7.3} ms/frame, memset {:6.3} ms, ratio {:5.1}x; static layers {:7.1} ms",
+            r.size_px,
+            r.m_per_px,
+            format!("{:?}", r.edges).to_lowercase(),
+            r.render_ms,
+            r.memset_ms,
+            r.ratio_to_memset,
+            r.build_ms
+        );
+    }
+}
+
+fn print_sim(b: &crate::bench::SimBench) {
+    eprintln!(
+        "bench sim {} init {}: {} steps x {} rounds, {:.1} agents on average\n  bare SUMO  {:8.1} us/step  {:7.0} steps/s\n  flowsim    {:8.1} us/step  {:7.0} steps/s\n  (SUMO + observation alone {:.1} us/step)\n  ratio      {:.2}x (goal <= 1.5x), peak RSS {:.0} MiB",
+        b.scenario,
+        b.init,
+        b.steps,
+        b.rounds,
+        b.mean_agents,
+        b.bare_sumo_step_us,
+        b.bare_sumo_steps_per_sec,
+        b.flowsim_step_us,
+        b.flowsim_steps_per_sec,
+        b.observe_step_us,
+        b.ratio,
+        b.peak_rss_mib
+    );
+}
+
+fn print_sweep(b: &crate::bench::SweepBench) {
+    eprintln!(
+        "bench sweep: {} episodes per arm, {} worker(s), the model on {:?}, batches wait {} ms",
+        b.without.episodes, b.jobs, b.settings.device, b.server_wait_ms
+    );
+    eprintln!("  planner server   seconds   episodes/min   per worker   mean batch");
+    for arm in [&b.without, &b.with] {
+        eprintln!(
+            "  {:<14} {:>9.1}   {:>12.2}   {:>10.2}   {:>10}",
+            if arm.planner_server {
+                "with"
+            } else {
+                "without"
+            },
+            arm.secs,
+            arm.episodes_per_min,
+            arm.episodes_per_min_per_worker,
+            arm.server
+                .map_or("-".to_owned(), |s| format!("{:.2}", s.mean_batch()))
+        );
+    }
+    eprintln!(
+        "  with / without: {:.3} (the same episodes, byte for byte)",
+        b.speedup
+    );
+}
+
+/// The model in `dir`, or an untrained one of `preset`.
+fn planner_model(
+    dir: Option<&std::path::Path>,
+    preset: crate::protocol::Preset,
+    device: tch::Device,
+) -> Result<(tch::nn::VarStore, crate::model::FlowModel)> {
+    Ok(match dir {
+        Some(dir) => {
+            let l = crate::model::LoadedModel::load(dir, device)?;
+            (l.vs, l.model)
+        }
+        None => {
+            let vs = tch::nn::VarStore::new(device);
+            let m =
+                crate::model::FlowModel::new(&vs.root(), crate::model::ModelConfig::preset(preset));
+            (vs, m)
+        }
+    })
+}
+
+/// `bench sweep`: the same episodes without and with the planner server.
+fn sweep(
+    sel: &EvalSelection,
+    jobs: usize,
+    server: &ServerArgs,
+    out: &std::path::Path,
+    json: Option<&std::path::Path>,
+) -> Result<()> {
+    if sel.driver != crate::planner::DriverKind::Model {
+        bail!("bench sweep: --driver model (the planner server serves the model)");
+    }
+    crate::runtime::check_jobs(jobs).map_err(anyhow::Error::msg)?;
+    let root = scenario::project_root();
+    let wait = server.wait()?;
+    let settings = eval_settings(&root, sel)?;
+    let exe = std::env::current_exe().context("locating this binary")?;
+    let bar = progress(0, "without");
+    let b = crate::bench::sweep(&root, out, &settings, jobs, &exe, wait, &mut |with, p| {
+        bar.set_prefix(if with { "with server" } else { "without" });
+        bar.set_length(p.total as u64);
+        bar.set_position(p.done as u64);
+    })?;
+    bar.finish_and_clear();
+    print_sweep(&b);
+    if let Some(path) = json {
+        let text = serde_json::to_string_pretty(&b)?;
+        crate::fsutil::write_atomic(path, text.as_bytes())
+            .with_context(|| format!("writing {}", path.display()))?;
+        eprintln!("wrote {}", path.display());
     }
     Ok(())
 }

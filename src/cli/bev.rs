@@ -14,9 +14,9 @@ pub enum BevCommand {
         /// Seconds after the ego's spawn (the episode's last step if it ends first).
         #[arg(long, default_value_t = 5.0)]
         time_secs: f64,
-        /// Raster preset: paper (768 px at 0.25 m/px), small (192 at 1.0) or tiny (64 at 2.0).
+        /// Raster preset (`flowsim model info --preset P` gives its size and resolution).
         #[arg(long, default_value = "paper")]
-        preset: crate::bev::Preset,
+        preset: crate::protocol::Preset,
         /// Where to write the composite PNG.
         #[arg(long)]
         png: PathBuf,

@@ -1,9 +1,9 @@
 //! The library's enums as command-line values: clap stays in `cli`, and each value is spelt as
 //! the enum's serde name, so a flag reads as the files write it.
-use crate::bev::Preset;
+use crate::model::DeviceChoice;
 use crate::model::solver::Solver;
-use crate::model::{DeviceChoice, ModelPreset};
 use crate::planner::DriverKind;
+use crate::protocol::Preset;
 use crate::scenario::{Category, Split};
 use crate::vehicle::VehicleKind;
 
@@ -24,11 +24,6 @@ macro_rules! values {
 }
 
 values!(Solver { Solver::Euler => "euler", Solver::Heun => "heun", Solver::Rk4 => "rk4" });
-values!(ModelPreset {
-    ModelPreset::Paper => "paper",
-    ModelPreset::Small => "small",
-    ModelPreset::Tiny => "tiny",
-});
 values!(Preset { Preset::Paper => "paper", Preset::Small => "small", Preset::Tiny => "tiny" });
 values!(DriverKind {
     DriverKind::Expert => "expert",
@@ -77,7 +72,6 @@ mod tests {
     #[test]
     fn command_line_values_are_the_serde_names() {
         same_names::<Solver>();
-        same_names::<ModelPreset>();
         same_names::<Preset>();
         same_names::<Split>();
         same_names::<Category>();

@@ -307,19 +307,16 @@ pub(super) fn eval(a: EvalArgs) -> Result<()> {
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
         .progress_chars("=> "),
     );
-    let report = crate::eval::eval(
-        &root,
-        &a.out,
-        &settings,
-        a.jobs,
-        &exe,
-        server_wait,
-        a.restart,
-        &mut |p| {
-            bar.set_length(p.total as u64);
-            bar.set_position(p.done as u64);
-        },
-    )?;
+    let run = crate::eval::EvalRun {
+        jobs: a.jobs,
+        exe: &exe,
+        planner_server: server_wait,
+        restart: a.restart,
+    };
+    let report = crate::eval::eval(&root, &a.out, &settings, &run, &mut |p| {
+        bar.set_length(p.total as u64);
+        bar.set_position(p.done as u64);
+    })?;
     bar.finish_and_clear();
     if report.ran > 0 {
         let (per_min, per_worker) = report.episodes_per_min();

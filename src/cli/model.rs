@@ -67,9 +67,9 @@ pub enum ModelCommand {
     },
     /// A preset's raster, architecture and parameter counts (encoder, U-Net, total).
     Info {
-        /// paper, small or tiny.
+        /// The preset (its raster and its layers).
         #[arg(long)]
-        preset: crate::model::ModelPreset,
+        preset: crate::protocol::Preset,
         /// Print one JSON document on stdout instead of text.
         #[arg(long)]
         json: bool,
@@ -89,23 +89,13 @@ pub(super) fn model(cmd: ModelCommand) -> Result<()> {
             let loaded = crate::model::LoadedModel::load(&dir, tch::Device::Cpu)
                 .with_context(|| format!("loading the planner in {}", dir.display()))?;
             let mc = &loaded.model.config;
-            let spec = crate::bev::RasterSpec {
-                size_px: mc.raster_px as usize,
-                m_per_px: mc.m_per_px,
-                edges: mc.raster_edges,
-            };
-            let loader = crate::dataset::loader::Loader::open(
-                std::slice::from_ref(&data),
-                &[],
-                Default::default(),
+            let spec = crate::dataset::loader::LoaderSpec::for_model(
+                vec![data.clone()],
                 &scenario::project_root(),
-                spec,
-                mc.norm,
-                0,
-                1,
-                &mut |_, _| {},
-            )
-            .with_context(|| format!("reading {}", data.display()))?;
+                mc,
+            );
+            let loader = crate::dataset::loader::Loader::open(&spec, &mut |_, _| {})
+                .with_context(|| format!("reading {}", data.display()))?;
             let report = crate::dataset::loader::LeaderReport::measure(
                 &loaded.model,
                 &loader.leader_ablations(frames),
@@ -173,34 +163,7 @@ pub(super) fn model(cmd: ModelCommand) -> Result<()> {
                     }))?
                 );
             } else {
-                eprintln!(
-                    "model probe {}: {name} {route}, mean of the first 10 controls",
-                    dir.display()
-                );
-                for row in &rows {
-                    let leader = row.leader_gap_m.map_or(String::new(), |g| {
-                        format!("  leader {g:>5.1} m at {:>4.1} m/s", row.leader_speed_mps)
-                    });
-                    eprintln!(
-                        "  s {:>6.1} m  v {:>4.1} m/s  offset {:>+6.2} m{leader}: kappa {:>+8.4} 1/m (route {:>+8.4}, correction {:>+8.4})  a {:>+6.2} m/s^2",
-                        row.s_m,
-                        row.speed_mps,
-                        row.offset_m,
-                        row.kappa_per_m,
-                        row.route_kappa_per_m,
-                        row.kappa_per_m - row.route_kappa_per_m,
-                        row.accel_mps2
-                    );
-                }
-                for g in &gains {
-                    let leader = g
-                        .leader_gap_m
-                        .map_or(String::new(), |gap| format!("  leader {gap:>5.1} m"));
-                    eprintln!(
-                        "  gain at s {:>6.1} m  v {:>4.1} m/s{leader}: {:>+8.4} 1/m per m of offset (r^2 {:.2})",
-                        g.s_m, g.speed_mps, g.gain_per_m2, g.r2
-                    );
-                }
+                print_probe(&dir, &name, &route, &rows, &gains);
             }
         }
         ModelCommand::Info { preset, json } => {
@@ -245,4 +208,42 @@ pub(super) fn model(cmd: ModelCommand) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// `model probe`'s table: each probe's mean control, then the fitted lateral gains.
+fn print_probe(
+    dir: &std::path::Path,
+    name: &str,
+    route: &str,
+    rows: &[crate::planner::flow::ProbeRow],
+    gains: &[crate::planner::flow::ProbeGain],
+) {
+    eprintln!(
+        "model probe {}: {name} {route}, mean of the first 10 controls",
+        dir.display()
+    );
+    for row in rows {
+        let leader = row.leader_gap_m.map_or(String::new(), |g| {
+            format!("  leader {g:>5.1} m at {:>4.1} m/s", row.leader_speed_mps)
+        });
+        eprintln!(
+            "  s {:>6.1} m  v {:>4.1} m/s  offset {:>+6.2} m{leader}: kappa {:>+8.4} 1/m (route {:>+8.4}, correction {:>+8.4})  a {:>+6.2} m/s^2",
+            row.s_m,
+            row.speed_mps,
+            row.offset_m,
+            row.kappa_per_m,
+            row.route_kappa_per_m,
+            row.kappa_per_m - row.route_kappa_per_m,
+            row.accel_mps2
+        );
+    }
+    for g in gains {
+        let leader = g
+            .leader_gap_m
+            .map_or(String::new(), |gap| format!("  leader {gap:>5.1} m"));
+        eprintln!(
+            "  gain at s {:>6.1} m  v {:>4.1} m/s{leader}: {:>+8.4} 1/m per m of offset (r^2 {:.2})",
+            g.s_m, g.speed_mps, g.gain_per_m2, g.r2
+        );
+    }
 }

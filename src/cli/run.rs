@@ -33,9 +33,9 @@ pub struct RunArgs {
     /// Log the BEV images every N steps (1 = every 50 ms step).
     #[arg(long, default_value_t = 10)]
     pub(super) rerun_bev_every: u64,
-    /// Raster preset of the logged BEV: paper, small or tiny.
+    /// Raster preset of the logged BEV.
     #[arg(long, default_value = "small")]
-    pub(super) rerun_bev_preset: crate::bev::Preset,
+    pub(super) rerun_bev_preset: crate::protocol::Preset,
 }
 
 /// Set in the process that `run` starts for the episode: the folder where the episode keeps its
@@ -98,20 +98,7 @@ pub(super) fn run_episode(args: RunArgs) -> Result<()> {
     let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
     let mut driver = args.driver.build()?;
     let mut vehicle = vehicle_model(&args.vehicle)?;
-    let sink = if args.no_rerun {
-        None
-    } else if args.rerun_spawn {
-        Some(crate::viz::Sink::Spawn)
-    } else if let Some(addr) = &args.rerun_connect {
-        Some(crate::viz::Sink::Connect(addr.clone()))
-    } else {
-        Some(crate::viz::Sink::Save(
-            args.rerun_save.clone().unwrap_or_else(|| {
-                root.join("runs")
-                    .join(format!("{}-init{}.rrd", loaded.scenario.name, args.init))
-            }),
-        ))
-    };
+    let sink = rerun_sink(&args, &root, &loaded.scenario.name);
     // A recording that cannot be written (a full disk) costs the recording, not the episode: its
     // result is printed first, then what could not be saved.
     let mut save_error: Option<String> = None;
@@ -187,37 +174,7 @@ pub(super) fn run_episode(args: RunArgs) -> Result<()> {
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
-        let with = match &summary.outcome {
-            crate::sim::Outcome::Collision { with } => format!(" with {with}"),
-            crate::sim::Outcome::Error { cause } => format!(": {cause}"),
-            o => o
-                .left_route_at()
-                .map_or_else(String::new, |w| format!(": {w}")),
-        };
-        let dac = match metrics.first_off_drivable() {
-            None => "ok".to_owned(),
-            Some(o) => format!(
-                "violated from step {} ({} corner {:.2} m beyond the lane)",
-                o.step, o.corner, o.beyond_lane_m
-            ),
-        };
-        eprintln!(
-            "{} init {} seed {} driver {} vehicle {}: {}{with}\n  {:.1} s simulated in {:.1} s wall ({} steps), route progress {:.1}% of {:.0} m, DAC {dac}, J_exec {:.2} m/s3, up to {} agents, SUMO ego collisions {}",
-            summary.scenario,
-            summary.init,
-            summary.seed,
-            summary.driver,
-            summary.vehicle,
-            summary.outcome.label(),
-            summary.duration_secs,
-            wall,
-            summary.steps,
-            100.0 * m.route_progress,
-            summary.route_length_m,
-            m.j_exec.mean().unwrap_or(0.0),
-            summary.max_agents,
-            summary.sumo_ego_collisions
-        );
+        print_episode(&summary, m, &metrics, wall);
     }
     if let Some(first) = summary.sumo_messages.first() {
         eprintln!(
@@ -250,4 +207,63 @@ pub(super) fn run_episode(args: RunArgs) -> Result<()> {
         bail!("{what} could not be saved (the episode's result is above): {e}");
     }
     Ok(())
+}
+
+/// Where `run` logs its episode: nowhere, a spawned viewer, a gRPC address, or a file
+/// (`runs/SCENARIO-initN.rrd` unless `--rerun-save` names one).
+fn rerun_sink(args: &RunArgs, root: &std::path::Path, scenario: &str) -> Option<crate::viz::Sink> {
+    if args.no_rerun {
+        None
+    } else if args.rerun_spawn {
+        Some(crate::viz::Sink::Spawn)
+    } else if let Some(addr) = &args.rerun_connect {
+        Some(crate::viz::Sink::Connect(addr.clone()))
+    } else {
+        Some(crate::viz::Sink::Save(
+            args.rerun_save.clone().unwrap_or_else(|| {
+                root.join("runs")
+                    .join(format!("{}-init{}.rrd", scenario, args.init))
+            }),
+        ))
+    }
+}
+
+/// The episode's one-paragraph result.
+fn print_episode(
+    summary: &crate::sim::EpisodeSummary,
+    m: &crate::metrics::EpisodeMetrics,
+    metrics: &crate::metrics::MetricsObserver,
+    wall: f64,
+) {
+    let with = match &summary.outcome {
+        crate::sim::Outcome::Collision { with } => format!(" with {with}"),
+        crate::sim::Outcome::Error { cause } => format!(": {cause}"),
+        o => o
+            .left_route_at()
+            .map_or_else(String::new, |w| format!(": {w}")),
+    };
+    let dac = match metrics.first_off_drivable() {
+        None => "ok".to_owned(),
+        Some(o) => format!(
+            "violated from step {} ({} corner {:.2} m beyond the lane)",
+            o.step, o.corner, o.beyond_lane_m
+        ),
+    };
+    eprintln!(
+        "{} init {} seed {} driver {} vehicle {}: {}{with}\n  {:.1} s simulated in {:.1} s wall ({} steps), route progress {:.1}% of {:.0} m, DAC {dac}, J_exec {:.2} m/s3, up to {} agents, SUMO ego collisions {}",
+        summary.scenario,
+        summary.init,
+        summary.seed,
+        summary.driver,
+        summary.vehicle,
+        summary.outcome.label(),
+        summary.duration_secs,
+        wall,
+        summary.steps,
+        100.0 * m.route_progress,
+        summary.route_length_m,
+        m.j_exec.mean().unwrap_or(0.0),
+        summary.max_agents,
+        summary.sumo_ego_collisions
+    );
 }

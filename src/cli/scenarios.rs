@@ -139,78 +139,7 @@ pub(super) fn scenarios(cmd: ScenariosCommand) -> Result<()> {
                     },
                 },
             )?;
-            let s = &out.scenario;
-            let map = Map::load(&out.net_path)?;
-            let info = MapInfo::of(s, &map);
-            println!(
-                "{}: {} ({}{}), {} vehicle lanes, {} junctions, {} traffic lights, {} roundabouts, net {:.0} m x {:.0} m",
-                s.name,
-                s.category.as_str(),
-                s.split.as_str(),
-                if out.category_guessed {
-                    ", category guessed"
-                } else {
-                    ""
-                },
-                info.vehicle_lanes,
-                info.junctions,
-                info.traffic_lights,
-                info.roundabouts,
-                info.width_m,
-                info.height_m
-            );
-            println!("  {}", out.driving_side);
-            println!("  {}", out.speed_limits);
-            let levels = map.levels();
-            if levels.len() > 1 {
-                let off_ground = map
-                    .lanes
-                    .iter()
-                    .filter(|l| l.for_vehicles && !l.z.on_level(0))
-                    .count();
-                println!(
-                    "  levels {:?} (bridges and tunnels): {off_ground} vehicle lanes off the ground; traffic on one level never meets the other",
-                    levels
-                );
-            }
-            let listing = crate::sim::route::RoutesListing::of(s, &map);
-            let mut warnings = out.warnings.clone();
-            for r in &listing.routes {
-                match &r.error {
-                    Some(e) => warnings.push(format!("route {}: {e}", r.id)),
-                    None => {
-                        println!(
-                            "  route {} {} -> {}: {:.0} m, tightest curvature {:.3} 1/m at {:.0} m",
-                            r.id,
-                            r.entry,
-                            r.exit,
-                            r.length_m,
-                            r.tightest_kappa_per_m,
-                            r.tightest_at_m
-                        );
-                        if r.tightest_kappa_per_m > listing.kappa_max_per_m {
-                            warnings.push(format!(
-                                "route {} needs {:.3} 1/m at {:.0} m, more than the car's {} 1/m",
-                                r.id,
-                                r.tightest_kappa_per_m,
-                                r.tightest_at_m,
-                                listing.kappa_max_per_m
-                            ));
-                        }
-                    }
-                }
-            }
-            for w in &warnings {
-                println!("  warning: {w}");
-            }
-            println!(
-                "wrote {}, {} and {} ({} warning(s)); next: flowsim run --scenario {}",
-                out.toml_path.display(),
-                out.net_path.display(),
-                out.osm_path.display(),
-                warnings.len(),
-                s.name
-            );
+            print_new(&out)?;
         }
         ScenariosCommand::Generate { osm } => {
             let rt = Runtime::discover()?;
@@ -235,5 +164,75 @@ pub(super) fn scenarios(cmd: ScenariosCommand) -> Result<()> {
             );
         }
     }
+    Ok(())
+}
+
+/// What `scenarios new` made: the net's counts, its driving side and speed limits, its levels,
+/// each route with its tightest curve, and the warnings.
+fn print_new(out: &scenario::generate::NewScenarioOutcome) -> Result<()> {
+    let s = &out.scenario;
+    let map = Map::load(&out.net_path)?;
+    let info = MapInfo::of(s, &map);
+    println!(
+        "{}: {} ({}{}), {} vehicle lanes, {} junctions, {} traffic lights, {} roundabouts, net {:.0} m x {:.0} m",
+        s.name,
+        s.category.as_str(),
+        s.split.as_str(),
+        if out.category_guessed {
+            ", category guessed"
+        } else {
+            ""
+        },
+        info.vehicle_lanes,
+        info.junctions,
+        info.traffic_lights,
+        info.roundabouts,
+        info.width_m,
+        info.height_m
+    );
+    println!("  {}", out.driving_side);
+    println!("  {}", out.speed_limits);
+    let levels = map.levels();
+    if levels.len() > 1 {
+        let off_ground = map
+            .lanes
+            .iter()
+            .filter(|l| l.for_vehicles && !l.z.on_level(0))
+            .count();
+        println!(
+            "  levels {:?} (bridges and tunnels): {off_ground} vehicle lanes off the ground; traffic on one level never meets the other",
+            levels
+        );
+    }
+    let listing = crate::sim::route::RoutesListing::of(s, &map);
+    let mut warnings = out.warnings.clone();
+    for r in &listing.routes {
+        match &r.error {
+            Some(e) => warnings.push(format!("route {}: {e}", r.id)),
+            None => {
+                println!(
+                    "  route {} {} -> {}: {:.0} m, tightest curvature {:.3} 1/m at {:.0} m",
+                    r.id, r.entry, r.exit, r.length_m, r.tightest_kappa_per_m, r.tightest_at_m
+                );
+                if r.tightest_kappa_per_m > listing.kappa_max_per_m {
+                    warnings.push(format!(
+                        "route {} needs {:.3} 1/m at {:.0} m, more than the car's {} 1/m",
+                        r.id, r.tightest_kappa_per_m, r.tightest_at_m, listing.kappa_max_per_m
+                    ));
+                }
+            }
+        }
+    }
+    for w in &warnings {
+        println!("  warning: {w}");
+    }
+    println!(
+        "wrote {}, {} and {} ({} warning(s)); next: flowsim run --scenario {}",
+        out.toml_path.display(),
+        out.net_path.display(),
+        out.osm_path.display(),
+        warnings.len(),
+        s.name
+    );
     Ok(())
 }

@@ -10,9 +10,10 @@ pub struct TrainArgs {
     /// (e.g. 0.5,0.5) [default: uniform over all frames].
     #[arg(long, value_delimiter = ',')]
     pub(super) data_shares: Vec<f64>,
-    /// Model preset: paper (768 px, ~15M parameters, for a GPU), small (the CPU model) or tiny.
+    /// Model preset: paper (768 px, ~15M parameters, for a GPU), small (the CPU model) or tiny
+    /// (for tests); `flowsim model info --preset P` gives its raster and layers.
     #[arg(long, default_value = "small")]
-    pub(super) preset: crate::model::ModelPreset,
+    pub(super) preset: crate::protocol::Preset,
     /// Output folder.
     #[arg(long)]
     pub(super) out: PathBuf,

@@ -20,11 +20,15 @@ use super::curate::{Candidate, Curation, FrameBudget, curate_within};
 use super::manifest::{CurationSummary, DatasetError, Manifest, Settings};
 use super::shard::{self, Attempt, EpisodeMeta};
 use super::{Episode, EpisodeInfo, Recorder, SCHEMA_VERSION};
+use crate::planner::supervise::Supervised;
 use crate::rng::SplitMix64;
 use crate::runtime::Runtime;
 use crate::scenario::{Category, InitialCondition, Scenario, StartDraw};
 use crate::sim::OutcomeKind;
 use crate::sim::runner::LoadedScenario;
+
+/// A supervised collection's driver: the learned planner under the expert.
+type Learner = Supervised<Box<dyn crate::sim::Driver>, crate::planner::Expert>;
 
 #[derive(Debug, thiserror::Error)]
 pub enum CollectError {
@@ -241,8 +245,6 @@ pub fn max_attempts(n: usize) -> u64 {
     (n as u64) * 5 + 20
 }
 
-/// One worker: runs its share of the attempts not yet on disk until told to stop or out of
-/// attempts, writing a shard every `shard_episodes` successes. Reports go to `report`.
 /// Which worker a process is, of how many, collecting how many episodes in all.
 #[derive(Debug, Clone, Copy)]
 pub struct WorkerRole {
@@ -251,6 +253,156 @@ pub struct WorkerRole {
     pub episodes: usize,
 }
 
+/// The attempts a worker has played since its last shard.
+struct Unflushed {
+    eps: Vec<Episode>,
+    atts: Vec<Attempt>,
+    steps: u64,
+    started: std::time::Instant,
+}
+
+impl Unflushed {
+    fn new() -> Self {
+        Self {
+            eps: Vec::new(),
+            atts: Vec::new(),
+            steps: 0,
+            started: std::time::Instant::now(),
+        }
+    }
+
+    /// Writes them as one shard named by the first attempt; `None` when there are none.
+    fn flush(&mut self, out: &Path, worker: usize) -> Result<Option<WorkerReport>, CollectError> {
+        let Some(first) = self.atts.first() else {
+            return Ok(None);
+        };
+        let path = out
+            .join("shards")
+            .join(format!("shard-{:08}.parquet", first.attempt));
+        shard::write(&path, &self.eps, &self.atts)?;
+        let r = WorkerReport {
+            worker,
+            shard: path,
+            attempts: self.atts.len() as u64,
+            episodes: self.eps.len() as u64,
+            frames: self.eps.iter().map(|e| e.frames.len() as u64).sum(),
+            steps: self.steps,
+            wall_secs: self.started.elapsed().as_secs_f64(),
+            peak_rss_mib: crate::runtime::peak_rss_mib(),
+        };
+        *self = Self::new();
+        Ok(Some(r))
+    }
+}
+
+fn read_settings(out: &Path) -> Result<Settings, CollectError> {
+    let path = Settings::path(out);
+    serde_json::from_str(&std::fs::read_to_string(&path).map_err(io_err(&path))?)
+        .map_err(|e| CollectError::Settings(format!("{}: {e}", path.display())))
+}
+
+/// The learner of a supervised collection, loaded once per worker (`begin_episode` resets it
+/// for each attempt); `None` for an expert's collection.
+fn supervised_driver(settings: &Settings) -> Result<Option<Learner>, CollectError> {
+    let Some(s) = &settings.supervision else {
+        return Ok(None);
+    };
+    let learner = crate::planner::DriverSpec::Model(crate::planner::ModelSpec {
+        dir: s.model.clone(),
+        device: tch::Device::Cpu,
+        solver: crate::model::Solver::Euler,
+        nfe: s.nfe,
+        bf16: false,
+        server: None,
+    })
+    .build(None)
+    .map_err(|e| CollectError::Settings(e.to_string()))?;
+    Ok(Some(Supervised::new(
+        learner,
+        crate::planner::Expert::default(),
+        s.takeover,
+    )))
+}
+
+/// One attempt played: its record, its episode when it succeeded, and the steps it ran.
+fn play_attempt(
+    rt: &Runtime,
+    ls: &LoadedScenario,
+    d: &Draw,
+    k: u64,
+    settings: &Settings,
+    supervised: Option<&mut Learner>,
+    vehicle: &mut dyn crate::vehicle::VehicleModel,
+) -> (Attempt, Option<Episode>, u64) {
+    let mut recorder = Recorder::default();
+    let mut steps = 0;
+    let (outcome, route_edges, route_lanes, ic) = match ls.route(&d.ic.route) {
+        Ok(route) => {
+            let ic = InitialCondition {
+                initial_speed_mps: d.start.initial_speed_mps(route.speed_limit_at(0.0)),
+                obstacle: d.obstacle(ls),
+                ..d.ic.clone()
+            };
+            let mut owned: Box<dyn crate::sim::Driver>;
+            let driver: &mut dyn crate::sim::Driver = match (settings.exploration, supervised) {
+                (_, Some(s)) => s,
+                (Some(e), None) => {
+                    owned = Box::new(crate::planner::explore::Exploring::new(
+                        crate::planner::Expert::default(),
+                        e,
+                        d.obstacle_seed ^ 0xE5_97_10_8E,
+                    ));
+                    owned.as_mut()
+                }
+                (None, None) => {
+                    owned = Box::new(crate::planner::Expert::default());
+                    owned.as_mut()
+                }
+            };
+            let summary = ls.run_ic(rt, &ic, &route, driver, vehicle, &mut [&mut recorder]);
+            steps = summary.as_ref().map_or(0, |s| s.steps);
+            let outcome = summary.map_or(OutcomeKind::Error, |s| s.outcome.kind());
+            let lanes = route.lanes.lanes.iter();
+            (
+                outcome,
+                route.edges.clone(),
+                lanes.map(|l| ls.map.lane(*l).sumo_id.clone()).collect(),
+                ic,
+            )
+        }
+        Err(_) => (OutcomeKind::Error, Vec::new(), Vec::new(), d.ic.clone()),
+    };
+    let success = outcome == OutcomeKind::Success;
+    let attempt = Attempt {
+        attempt: k,
+        scenario: ls.scenario.name.clone(),
+        outcome,
+        frames: if success {
+            recorder.frames.len() as u64
+        } else {
+            0
+        },
+    };
+    let episode = success.then(|| Episode {
+        info: EpisodeInfo {
+            attempt: k,
+            scenario: ls.scenario.name.clone(),
+            category: ls.scenario.category,
+            route: ic.route.clone(),
+            route_edges,
+            route_lanes,
+            traffic_seed: ic.seed,
+            spawn_time_secs: ic.spawn_time_secs,
+            initial_speed_mps: ic.initial_speed_mps,
+            obstacle: ic.obstacle.clone(),
+        },
+        frames: std::mem::take(&mut recorder.frames),
+    });
+    (attempt, episode, steps)
+}
+
+/// One worker: runs its share of the attempts not yet on disk until told to stop or out of
+/// attempts, writing a shard every `shard_episodes` successes. Reports go to `report`.
 pub fn worker(
     rt: &Runtime,
     root: &Path,
@@ -264,63 +416,14 @@ pub fn worker(
         jobs,
         episodes,
     } = role;
-    let settings: Settings = serde_json::from_str(
-        &std::fs::read_to_string(Settings::path(out)).map_err(io_err(&Settings::path(out)))?,
-    )
-    .map_err(|e| CollectError::Settings(format!("{}: {e}", Settings::path(out).display())))?;
+    let settings = read_settings(out)?;
     let scenarios = settings.scenarios(root)?;
     let done = scan(out)?;
     let mut vehicle = crate::vehicle::by_kind(settings.vehicle, &settings.dynamics)
         .map_err(|e| CollectError::Settings(e.to_string()))?;
-    // The learner loads once per worker; `begin_episode` resets it for each attempt.
-    let mut supervised = match &settings.supervision {
-        Some(s) => Some(crate::planner::supervise::Supervised::new(
-            crate::planner::DriverSpec::Model(crate::planner::ModelSpec {
-                dir: s.model.clone(),
-                device: tch::Device::Cpu,
-                solver: crate::model::Solver::Euler,
-                nfe: s.nfe,
-                bf16: false,
-                server: None,
-            })
-            .build(None)
-            .map_err(|e| CollectError::Settings(e.to_string()))?,
-            crate::planner::Expert::default(),
-            s.takeover,
-        )),
-        None => None,
-    };
+    let mut supervised = supervised_driver(&settings)?;
     let mut loaded: HashMap<usize, LoadedScenario> = HashMap::new();
-    let (mut eps, mut atts): (Vec<Episode>, Vec<Attempt>) = (Vec::new(), Vec::new());
-    let (mut steps, mut started) = (0u64, std::time::Instant::now());
-    let flush = |eps: &mut Vec<Episode>,
-                 atts: &mut Vec<Attempt>,
-                 steps: &mut u64,
-                 started: &mut std::time::Instant|
-     -> Result<Option<WorkerReport>, CollectError> {
-        let Some(first) = atts.first() else {
-            return Ok(None);
-        };
-        let path = out
-            .join("shards")
-            .join(format!("shard-{:08}.parquet", first.attempt));
-        shard::write(&path, eps, atts)?;
-        let r = WorkerReport {
-            worker,
-            shard: path,
-            attempts: atts.len() as u64,
-            episodes: eps.len() as u64,
-            frames: eps.iter().map(|e| e.frames.len() as u64).sum(),
-            steps: *steps,
-            wall_secs: started.elapsed().as_secs_f64(),
-            peak_rss_mib: crate::runtime::peak_rss_mib(),
-        };
-        eps.clear();
-        atts.clear();
-        *steps = 0;
-        *started = std::time::Instant::now();
-        Ok(Some(r))
-    };
+    let mut pending = Unflushed::new();
     let mut k = worker as u64;
     while k < max_attempts(episodes) && !stop.load(Ordering::SeqCst) {
         if !done.contains_key(&k) {
@@ -339,89 +442,25 @@ pub fn worker(
             if !say(report, &starting) {
                 return Ok(());
             }
-            let mut recorder = Recorder::default();
-            let (outcome, route_edges, route_lanes, ic) = match ls.route(&d.ic.route) {
-                Ok(route) => {
-                    let ic = InitialCondition {
-                        initial_speed_mps: d.start.initial_speed_mps(route.speed_limit_at(0.0)),
-                        obstacle: d.obstacle(ls),
-                        ..d.ic.clone()
-                    };
-                    let mut owned: Box<dyn crate::sim::Driver>;
-                    let driver: &mut dyn crate::sim::Driver =
-                        match (settings.exploration, supervised.as_mut()) {
-                            (_, Some(s)) => s,
-                            (Some(e), None) => {
-                                owned = Box::new(crate::planner::explore::Exploring::new(
-                                    crate::planner::Expert::default(),
-                                    e,
-                                    d.obstacle_seed ^ 0xE5_97_10_8E,
-                                ));
-                                owned.as_mut()
-                            }
-                            (None, None) => {
-                                owned = Box::new(crate::planner::Expert::default());
-                                owned.as_mut()
-                            }
-                        };
-                    let summary = ls.run_ic(
-                        rt,
-                        &ic,
-                        &route,
-                        driver,
-                        vehicle.as_mut(),
-                        &mut [&mut recorder],
-                    );
-                    steps += summary.as_ref().map_or(0, |s| s.steps);
-                    let outcome = summary.map_or(OutcomeKind::Error, |s| s.outcome.kind());
-                    (
-                        outcome,
-                        route.edges.clone(),
-                        route
-                            .lanes
-                            .lanes
-                            .iter()
-                            .map(|l| ls.map.lane(*l).sumo_id.clone())
-                            .collect(),
-                        ic,
-                    )
-                }
-                Err(_) => (OutcomeKind::Error, Vec::new(), Vec::new(), d.ic.clone()),
-            };
-            let frames = if outcome == OutcomeKind::Success {
-                recorder.frames.len() as u64
-            } else {
-                0
-            };
-            atts.push(Attempt {
-                attempt: k,
-                scenario: ls.scenario.name.clone(),
-                outcome,
-                frames,
-            });
+            let (attempt, episode, steps) = play_attempt(
+                rt,
+                ls,
+                &d,
+                k,
+                &settings,
+                supervised.as_mut(),
+                vehicle.as_mut(),
+            );
+            pending.steps += steps;
+            pending.atts.push(attempt);
             if !say(report, &WorkerLine::Finished { attempt: k }) {
                 return Ok(());
             }
-            if outcome == OutcomeKind::Success {
-                let info = EpisodeInfo {
-                    attempt: k,
-                    scenario: ls.scenario.name.clone(),
-                    category: ls.scenario.category,
-                    route: ic.route.clone(),
-                    route_edges,
-                    route_lanes,
-                    traffic_seed: ic.seed,
-                    spawn_time_secs: ic.spawn_time_secs,
-                    initial_speed_mps: ic.initial_speed_mps,
-                    obstacle: ic.obstacle.clone(),
-                };
-                eps.push(Episode {
-                    info,
-                    frames: std::mem::take(&mut recorder.frames),
-                });
-            }
-            if eps.len() >= settings.shard_episodes || atts.len() >= 4 * settings.shard_episodes {
-                let r = flush(&mut eps, &mut atts, &mut steps, &mut started)?;
+            pending.eps.extend(episode);
+            if pending.eps.len() >= settings.shard_episodes
+                || pending.atts.len() >= 4 * settings.shard_episodes
+            {
+                let r = pending.flush(out, worker)?;
                 if r.is_some_and(|r| !say(report, &WorkerLine::Shard(r))) {
                     return Ok(());
                 }
@@ -429,7 +468,7 @@ pub fn worker(
         }
         k += jobs as u64;
     }
-    if let Some(r) = flush(&mut eps, &mut atts, &mut steps, &mut started)? {
+    if let Some(r) = pending.flush(out, worker)? {
         say(report, &WorkerLine::Shard(r));
     }
     Ok(())

@@ -368,238 +368,343 @@ impl Drop for Prefetch {
     }
 }
 
+/// What a [`Loader`] reads and how it samples: one or more `collect` folders, trained on as one
+/// set, for rasters of `spec`.
+#[derive(Debug, Clone)]
+pub struct LoaderSpec {
+    pub dirs: Vec<PathBuf>,
+    /// Empty: training samples are uniform over all frames. Else one share per dataset: each
+    /// dataset's share of the samples.
+    pub shares: Vec<f64>,
+    /// The share of the samples drawn from the frames of each [`Focus`].
+    pub focus: FocusShares,
+    /// The project root, where the scenarios' nets are.
+    pub root: PathBuf,
+    pub spec: RasterSpec,
+    pub norm: ControlNorm,
+    pub seed: u64,
+    /// Rasterizing threads.
+    pub workers: usize,
+}
+
+impl LoaderSpec {
+    /// `dirs` read for the model of `config` (its raster and its control norm), uniform, seed 0,
+    /// one worker.
+    pub fn for_model(dirs: Vec<PathBuf>, root: &Path, config: &crate::model::ModelConfig) -> Self {
+        Self {
+            dirs,
+            shares: Vec::new(),
+            focus: FocusShares::default(),
+            root: root.to_owned(),
+            spec: crate::planner::flow::raster_spec_of(config),
+            norm: config.norm,
+            seed: 0,
+            workers: 1,
+        }
+    }
+}
+
+/// The datasets' curated shards, each with its dataset's index, sorted within a dataset; the
+/// attempts each dataset kept; and each dataset's fingerprint.
+struct Listing {
+    shards: Vec<(usize, String)>,
+    kept: Vec<std::collections::BTreeSet<u64>>,
+    fingerprints: Vec<String>,
+}
+
+fn read_manifests(dirs: &[PathBuf]) -> Result<Listing, LoaderError> {
+    let mut l = Listing {
+        shards: Vec::new(),
+        kept: Vec::new(),
+        fingerprints: Vec::new(),
+    };
+    for (di, dir) in dirs.iter().enumerate() {
+        let manifest = Manifest::load(dir)?;
+        l.fingerprints.push(fingerprint(&manifest));
+        let kept: std::collections::BTreeSet<u64> =
+            manifest.curation.kept.iter().copied().collect();
+        let mut shards: Vec<String> = manifest
+            .episodes
+            .iter()
+            .filter(|(e, _)| kept.contains(&e.info.attempt))
+            .map(|(_, s)| s.clone())
+            .collect();
+        shards.sort();
+        shards.dedup();
+        l.shards.extend(shards.into_iter().map(|s| (di, s)));
+        l.kept.push(kept);
+    }
+    Ok(l)
+}
+
+/// The static layers of each (scenario, route) the episodes drive, built once each.
+struct LayerCache<'a> {
+    root: &'a Path,
+    spec: RasterSpec,
+    maps: HashMap<String, Map>,
+    keys: HashMap<(String, Vec<String>), usize>,
+    layers: Vec<StaticLayers>,
+}
+
+impl LayerCache<'_> {
+    /// The index in `layers` of the route of `info`, read in `dir`.
+    fn index(&mut self, dir: &Path, info: &super::EpisodeInfo) -> Result<usize, LoaderError> {
+        let key = (info.scenario.clone(), info.route_lanes.clone());
+        if let Some(li) = self.keys.get(&key) {
+            return Ok(*li);
+        }
+        let data = |cause: String| LoaderError::Data {
+            dir: dir.to_owned(),
+            cause,
+        };
+        if !self.maps.contains_key(&info.scenario) {
+            let (sc, _) = crate::scenario::Scenario::resolve(&info.scenario)
+                .map_err(|e| data(e.to_string()))?;
+            self.maps
+                .insert(info.scenario.clone(), Map::load(&sc.net_path(self.root))?);
+        }
+        let map = &self.maps[&info.scenario];
+        let lanes = route_lanes(map, &info.route_lanes)
+            .map_err(|cause| data(format!("episode {}: {cause}", info.attempt)))?;
+        // One level per route: the nets flowsim collects on are flat, and a route that climbs
+        // onto a bridge would need the level of every frame.
+        let level = lanes
+            .first()
+            .map_or(0, |l| crate::map::level_at(map.lane(*l).elevation_at(0.0)));
+        if let Some(l) = lanes.iter().find(|l| !map.lane(**l).z.on_level(level)) {
+            return Err(data(format!(
+                "episode {}: its route leaves level {level} at lane {} (a ramp to a bridge or tunnel); the loader draws one level per route",
+                info.attempt,
+                map.lane(*l).sumo_id
+            )));
+        }
+        self.layers
+            .push(StaticLayers::build(map, &lanes, self.spec, level));
+        self.keys.insert(key, self.layers.len() - 1);
+        Ok(self.layers.len() - 1)
+    }
+}
+
+/// Every kept episode of the listed shards, keyed by (dataset, attempt) and sorted by it, and
+/// the static layers they index.
+type Episodes = Vec<((usize, u64), EpisodeData)>;
+
+fn read_episodes(
+    ls: &LoaderSpec,
+    listing: &Listing,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(Episodes, Vec<StaticLayers>), LoaderError> {
+    let mut cache = LayerCache {
+        root: &ls.root,
+        spec: ls.spec,
+        maps: HashMap::new(),
+        keys: HashMap::new(),
+        layers: Vec::new(),
+    };
+    let mut episodes = Vec::new();
+    let reach = ls.spec.extent_m() * std::f64::consts::FRAC_1_SQRT_2 + 20.0;
+    let n = listing.shards.len();
+    for (i, (di, s)) in listing.shards.iter().enumerate() {
+        progress(i, n);
+        let (dir, kept) = (&ls.dirs[*di], &listing.kept[*di]);
+        for ep in shard::read_episodes(&dir.join(s))? {
+            if !kept.contains(&ep.info.attempt) || ep.frames.is_empty() {
+                continue;
+            }
+            let layers = cache.index(dir, &ep.info)?;
+            let actions = ep.frames.iter().map(|f| f.action).collect();
+            // Agents beyond the raster's corners never show: drop them (and their ids) to keep
+            // the set in memory.
+            let frames = ep
+                .frames
+                .into_iter()
+                .map(|mut f| {
+                    let at = f.ego.position();
+                    f.agents.retain(|a| (a.center - at).norm() < reach);
+                    for a in &mut f.agents {
+                        a.id = String::new();
+                    }
+                    f
+                })
+                .collect();
+            episodes.push((
+                (*di, ep.info.attempt),
+                EpisodeData {
+                    layers,
+                    frames,
+                    actions,
+                },
+            ));
+        }
+    }
+    progress(n, n);
+    episodes.sort_by_key(|(a, _)| *a);
+    Ok((episodes, cache.layers))
+}
+
+/// (episode, frame) of the training and the held-out frames, and each dataset's run of the
+/// training frames (they are contiguous).
+type HeldOut = (
+    Vec<(u32, u32)>,
+    Vec<(u32, u32)>,
+    Vec<std::ops::Range<usize>>,
+);
+
+fn hold_out(episodes: &Episodes, datasets: usize) -> HeldOut {
+    let (mut train, mut val) = (Vec::new(), Vec::new());
+    let mut runs = vec![0..0; datasets];
+    for (i, ((di, attempt), ep)) in episodes.iter().enumerate() {
+        if runs[*di].is_empty() {
+            runs[*di] = train.len()..train.len();
+        }
+        // The first dataset's split is the one it has alone; the others' attempts are mixed
+        // with their position so that equal attempt numbers split independently.
+        let key = attempt ^ (*di as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let to = if SplitMix64::new(key ^ 0x05ee_d0f7_a1a1)
+            .next_u64()
+            .is_multiple_of(VAL_EVERY)
+        {
+            &mut val
+        } else {
+            &mut train
+        };
+        to.extend((0..ep.frames.len() as u32).map(|f| (i as u32, f)));
+        runs[*di].end = train.len();
+    }
+    (train, val, runs)
+}
+
+/// The datasets' runs with their cumulative shares, `None` without shares.
+type Mix = Option<Vec<(std::ops::Range<usize>, f64)>>;
+
+fn dataset_mix(ls: &LoaderSpec, runs: &[std::ops::Range<usize>]) -> Result<Mix, LoaderError> {
+    let shares = &ls.shares;
+    if shares.is_empty() {
+        return Ok(None);
+    }
+    if shares.len() != ls.dirs.len()
+        || shares.iter().any(|w| !(w.is_finite() && *w >= 0.0))
+        || shares.iter().sum::<f64>() <= 0.0
+    {
+        return Err(LoaderError::Data {
+            dir: ls.dirs[0].to_owned(),
+            cause: format!(
+                "dataset shares {shares:?}: give one non-negative share per dataset ({}), not all 0",
+                ls.dirs.len()
+            ),
+        });
+    }
+    let total: f64 = shares.iter().sum();
+    let mut cum = 0.0;
+    let mut mix = Vec::new();
+    for (di, (run, w)) in runs.iter().zip(shares).enumerate() {
+        if *w == 0.0 {
+            continue;
+        }
+        if run.is_empty() {
+            return Err(LoaderError::Data {
+                dir: ls.dirs[di].clone(),
+                cause: format!("share {w} but no curated training frames"),
+            });
+        }
+        cum += w / total;
+        mix.push((run.clone(), cum));
+    }
+    Ok(Some(mix))
+}
+
+/// For each [`Focus`] with a share, the positions in `train` of its frames and the cumulative
+/// share up to it.
+fn focus_sets(
+    ls: &LoaderSpec,
+    train: &[(u32, u32)],
+    episodes: &Episodes,
+    layers: &[StaticLayers],
+) -> Result<Vec<(Focus, Vec<u32>, f64)>, LoaderError> {
+    let mut focused = Vec::new();
+    let mut cum = 0.0;
+    for (kind, share) in ls.focus.each() {
+        if share <= 0.0 {
+            continue;
+        }
+        let frames: Vec<u32> = train
+            .iter()
+            .enumerate()
+            .filter(|(_, (e, f))| {
+                let ep = &episodes[*e as usize].1;
+                is_focus(kind, ep, &layers[ep.layers], *f as usize)
+            })
+            .map(|(i, _)| i as u32)
+            .collect();
+        if frames.is_empty() {
+            return Err(LoaderError::Data {
+                dir: ls.dirs[0].to_owned(),
+                cause: format!(
+                    "a share {share} of frames that {} but no training frame does",
+                    kind.name()
+                ),
+            });
+        }
+        cum += share;
+        focused.push((kind, frames, cum));
+    }
+    if cum >= 1.0 {
+        return Err(LoaderError::Data {
+            dir: ls.dirs[0].to_owned(),
+            cause: format!(
+                "focus shares {:?} add up to {cum}: leave room for the rest",
+                ls.focus
+            ),
+        });
+    }
+    Ok(focused)
+}
+
 impl Loader {
-    /// Reads the curated episodes of the datasets in `dirs` (one or more `collect` folders,
-    /// trained on as one set) for rasters of `spec`. Training samples are uniform over all
-    /// frames, or, with `shares` (one per dataset), drawn from each dataset in that share.
-    /// `focus` sets the share of the samples drawn from the frames of each [`Focus`].
-    /// `progress` gets (shards read, shards).
-    #[allow(clippy::too_many_arguments)]
+    /// Reads the curated episodes of the datasets of `ls`, in stages: the manifests, the
+    /// episodes with their routes' static layers, the held-out split, the datasets' mix and
+    /// the focus sets. `progress` gets (shards read, shards).
     pub fn open(
-        dirs: &[PathBuf],
-        shares: &[f64],
-        focus: FocusShares,
-        root: &Path,
-        spec: RasterSpec,
-        norm: ControlNorm,
-        seed: u64,
-        workers: usize,
+        ls: &LoaderSpec,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<Self, LoaderError> {
-        let Some(first_dir) = dirs.first() else {
+        if ls.dirs.is_empty() {
             return Err(LoaderError::Data {
                 dir: PathBuf::new(),
                 cause: "no dataset folder given".to_owned(),
             });
-        };
-        let (mut listed, mut kept_by_dir) = (Vec::new(), Vec::new());
-        let mut fingerprints = Vec::new();
-        for (di, dir) in dirs.iter().enumerate() {
-            let manifest = Manifest::load(dir)?;
-            fingerprints.push(fingerprint(&manifest));
-            let kept: std::collections::BTreeSet<u64> =
-                manifest.curation.kept.iter().copied().collect();
-            let mut shards: Vec<String> = manifest
-                .episodes
-                .iter()
-                .filter(|(e, _)| kept.contains(&e.info.attempt))
-                .map(|(_, s)| s.clone())
-                .collect();
-            shards.sort();
-            shards.dedup();
-            listed.extend(shards.into_iter().map(|s| (di, s)));
-            kept_by_dir.push(kept);
         }
-        let mut maps: HashMap<String, Map> = HashMap::new();
-        let mut layer_keys: HashMap<(String, Vec<String>), usize> = HashMap::new();
-        let mut layers = Vec::new();
-        let mut episodes = Vec::new();
-        let reach = spec.extent_m() * std::f64::consts::FRAC_1_SQRT_2 + 20.0;
-        for (i, (di, s)) in listed.iter().enumerate() {
-            progress(i, listed.len());
-            let (dir, kept) = (&dirs[*di], &kept_by_dir[*di]);
-            for ep in shard::read_episodes(&dir.join(s))? {
-                if !kept.contains(&ep.info.attempt) || ep.frames.is_empty() {
-                    continue;
-                }
-                let key = (ep.info.scenario.clone(), ep.info.route_lanes.clone());
-                let li = match layer_keys.get(&key) {
-                    Some(li) => *li,
-                    None => {
-                        if !maps.contains_key(&ep.info.scenario) {
-                            let (sc, _) = crate::scenario::Scenario::resolve(&ep.info.scenario)
-                                .map_err(|e| LoaderError::Data {
-                                    dir: dir.to_owned(),
-                                    cause: e.to_string(),
-                                })?;
-                            maps.insert(ep.info.scenario.clone(), Map::load(&sc.net_path(root))?);
-                        }
-                        let map = &maps[&ep.info.scenario];
-                        let lanes = route_lanes(map, &ep.info.route_lanes).map_err(|cause| {
-                            LoaderError::Data {
-                                dir: dir.to_owned(),
-                                cause: format!("episode {}: {cause}", ep.info.attempt),
-                            }
-                        })?;
-                        // One level per route: the nets flowsim collects on are flat, and a
-                        // route that climbs onto a bridge would need the level of every frame.
-                        let level = lanes
-                            .first()
-                            .map_or(0, |l| crate::map::level_at(map.lane(*l).elevation_at(0.0)));
-                        if let Some(l) = lanes.iter().find(|l| !map.lane(**l).z.on_level(level)) {
-                            return Err(LoaderError::Data {
-                                dir: dir.to_owned(),
-                                cause: format!(
-                                    "episode {}: its route leaves level {level} at lane {} (a ramp to a bridge or tunnel); the loader draws one level per route",
-                                    ep.info.attempt,
-                                    map.lane(*l).sumo_id
-                                ),
-                            });
-                        }
-                        layers.push(StaticLayers::build(map, &lanes, spec, level));
-                        layer_keys.insert(key, layers.len() - 1);
-                        layers.len() - 1
-                    }
-                };
-                let actions = ep.frames.iter().map(|f| f.action).collect();
-                // Agents beyond the raster's corners never show: drop them (and their ids) to
-                // keep the set in memory.
-                let frames = ep
-                    .frames
-                    .into_iter()
-                    .map(|mut f| {
-                        let at = f.ego.position();
-                        f.agents.retain(|a| (a.center - at).norm() < reach);
-                        for a in &mut f.agents {
-                            a.id = String::new();
-                        }
-                        f
-                    })
-                    .collect();
-                episodes.push((
-                    (*di, ep.info.attempt),
-                    EpisodeData {
-                        layers: li,
-                        frames,
-                        actions,
-                    },
-                ));
-            }
-        }
-        progress(listed.len(), listed.len());
-        episodes.sort_by_key(|(a, _)| *a);
-        let (mut train, mut val) = (Vec::new(), Vec::new());
-        let mut runs = vec![0..0; dirs.len()];
-        for (i, ((di, attempt), ep)) in episodes.iter().enumerate() {
-            if runs[*di].is_empty() {
-                runs[*di] = train.len()..train.len();
-            }
-            // The first dataset's split is the one it has alone; the others' attempts are
-            // mixed with their position so that equal attempt numbers split independently.
-            let key = attempt ^ (*di as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-            let to = if SplitMix64::new(key ^ 0x05ee_d0f7_a1a1)
-                .next_u64()
-                .is_multiple_of(VAL_EVERY)
-            {
-                &mut val
-            } else {
-                &mut train
-            };
-            to.extend((0..ep.frames.len() as u32).map(|f| (i as u32, f)));
-            runs[*di].end = train.len();
-        }
-        let mix = if shares.is_empty() {
-            None
-        } else {
-            if shares.len() != dirs.len()
-                || shares.iter().any(|w| !(w.is_finite() && *w >= 0.0))
-                || shares.iter().sum::<f64>() <= 0.0
-            {
-                return Err(LoaderError::Data {
-                    dir: first_dir.to_owned(),
-                    cause: format!(
-                        "dataset shares {shares:?}: give one non-negative share per dataset ({}), not all 0",
-                        dirs.len()
-                    ),
-                });
-            }
-            let total: f64 = shares.iter().sum();
-            let mut cum = 0.0;
-            let mut mix = Vec::new();
-            for (di, (run, w)) in runs.iter().zip(shares).enumerate() {
-                if *w == 0.0 {
-                    continue;
-                }
-                if run.is_empty() {
-                    return Err(LoaderError::Data {
-                        dir: dirs[di].clone(),
-                        cause: format!("share {w} but no curated training frames"),
-                    });
-                }
-                cum += w / total;
-                mix.push((run.clone(), cum));
-            }
-            Some(mix)
-        };
+        let listing = read_manifests(&ls.dirs)?;
+        let (episodes, layers) = read_episodes(ls, &listing, progress)?;
+        let (train, mut val, runs) = hold_out(&episodes, ls.dirs.len());
+        let mix = dataset_mix(ls, &runs)?;
         if train.is_empty() {
             return Err(LoaderError::Data {
-                dir: first_dir.to_owned(),
+                dir: ls.dirs[0].to_owned(),
                 cause: "no curated frames to train on".to_owned(),
             });
         }
-        let mut focused = Vec::new();
-        let mut cum = 0.0;
-        for (kind, share) in focus.each() {
-            if share <= 0.0 {
-                continue;
-            }
-            let frames: Vec<u32> = train
-                .iter()
-                .enumerate()
-                .filter(|(_, (e, f))| {
-                    let ep = &episodes[*e as usize].1;
-                    is_focus(kind, ep, &layers[ep.layers], *f as usize)
-                })
-                .map(|(i, _)| i as u32)
-                .collect();
-            if frames.is_empty() {
-                return Err(LoaderError::Data {
-                    dir: first_dir.to_owned(),
-                    cause: format!(
-                        "a share {share} of frames that {} but no training frame does",
-                        kind.name()
-                    ),
-                });
-            }
-            cum += share;
-            focused.push((kind, frames, cum));
-        }
-        if cum >= 1.0 {
-            return Err(LoaderError::Data {
-                dir: first_dir.to_owned(),
-                cause: format!("focus shares {focus:?} add up to {cum}: leave room for the rest"),
-            });
-        }
+        let focus = focus_sets(ls, &train, &episodes, &layers)?;
         if val.is_empty() {
             // A tiny dataset: validate on its first episode rather than on nothing.
             val.extend((0..episodes[0].1.frames.len() as u32).map(|f| (0, f)));
         }
         Ok(Self {
-            dirs: dirs.to_vec(),
-            fingerprint: fingerprints.join(","),
+            dirs: ls.dirs.clone(),
+            fingerprint: listing.fingerprints.join(","),
             shared: Arc::new(Shared {
                 episodes: episodes.into_iter().map(|(_, e)| e).collect(),
                 layers,
                 train,
                 mix,
-                focus: focused,
+                focus,
                 val,
-                spec,
-                norm,
+                spec: ls.spec,
+                norm: ls.norm,
                 augment: Augment::default(),
-                seed,
+                seed: ls.seed,
             }),
-            workers: workers.max(1),
+            workers: ls.workers.max(1),
             prefetch: None,
         })
     }

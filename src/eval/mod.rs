@@ -742,22 +742,38 @@ impl EvalReport {
     }
 }
 
+/// How an evaluation runs, beside what it evaluates ([`EvalSettings`]): none of it changes an
+/// episode.
+#[derive(Debug, Clone, Copy)]
+pub struct EvalRun<'a> {
+    /// Worker processes.
+    pub jobs: usize,
+    /// The binary the workers run (this one).
+    pub exe: &'a Path,
+    /// With a planner server: how long a batch waits for stragglers.
+    pub planner_server: Option<std::time::Duration>,
+    /// Start over: what an earlier run left in the folder is removed first.
+    pub restart: bool,
+}
+
 /// The coordinator: checks the settings (the model loads, every NFE suits its solver), writes or
 /// checks `eval.json`, runs the missing items in `jobs` workers, then writes `episodes.jsonl` and
 /// `summary.json`.
 /// With `planner_server` (how long a batch waits for stragglers), one planner server in this
 /// process plans for every worker ([`crate::planner::server`]): the same episodes, in batches.
-#[allow(clippy::too_many_arguments)]
 pub fn eval(
     root: &Path,
     out: &Path,
     settings: &EvalSettings,
-    jobs: usize,
-    exe: &Path,
-    planner_server: Option<std::time::Duration>,
-    restart: bool,
+    run: &EvalRun<'_>,
     on_progress: &mut dyn FnMut(Progress),
 ) -> Result<EvalReport, EvalError> {
+    let EvalRun {
+        jobs,
+        exe,
+        planner_server,
+        restart,
+    } = *run;
     if settings.torch_threads == 0 {
         return Err(EvalError::Settings(
             "--threads 0: give 1 or more".to_owned(),
@@ -855,19 +871,16 @@ pub fn eval(
         let mut pool: crate::pool::Pool<WorkerReport> = crate::pool::Pool::spawn(exe, jobs, |w| {
             crate::pool::worker_args("eval", w, jobs, out, &extra)
         })?;
-        let driven = drive(
-            &mut pool,
+        let sweep = Sweep {
             out,
-            &items,
-            &scenarios,
+            items: &items,
+            scenarios: &scenarios,
             settings,
-            jobs,
-            &extra,
-            &mut |done| {
-                progress.done += done;
-                on_progress(progress);
-            },
-        );
+        };
+        let driven = drive(&mut pool, &sweep, jobs, &extra, &mut |done| {
+            progress.done += done;
+            on_progress(progress);
+        });
         drop(pool);
         server_stats = server.map(|s| s.finish());
         driven?;
@@ -881,21 +894,32 @@ pub fn eval(
     Ok(report)
 }
 
+/// The episodes a pool plays: its items of `scenarios` under `settings`, recorded in `out`.
+#[derive(Clone, Copy)]
+struct Sweep<'a> {
+    out: &'a Path,
+    items: &'a [Item],
+    scenarios: &'a [Scenario],
+    settings: &'a EvalSettings,
+}
+
 /// Runs the pool to its end. A worker that dies by a signal while it runs an episode (SUMO
 /// crashing inside libsumo) costs that episode alone: it is recorded as a crash with its bundle,
 /// and a fresh worker takes the rest of the dead one's items. Any other failure stops them all.
-#[allow(clippy::too_many_arguments)]
 fn drive(
     pool: &mut crate::pool::Pool<WorkerReport>,
-    out: &Path,
-    items: &[Item],
-    scenarios: &[Scenario],
-    settings: &EvalSettings,
+    sweep: &Sweep<'_>,
     jobs: usize,
     extra: &[String],
     on_done: &mut dyn FnMut(usize),
 ) -> Result<(), EvalError> {
     use crate::pool::AfterCrash;
+    let Sweep {
+        out,
+        items,
+        scenarios,
+        settings,
+    } = *sweep;
     // Shared by both callbacks: what each worker runs now.
     let running = std::cell::RefCell::new(vec![None::<usize>; jobs]);
     let on_done = std::cell::RefCell::new(on_done);

@@ -533,6 +533,197 @@ pub const WIDEST_VEHICLE_M: f64 = 2.55;
 /// Default lane width SUMO uses when a lane has none.
 const DEFAULT_LANE_WIDTH_M: f64 = 3.2;
 
+/// Map-building errors name the net's path.
+fn invalid(path: &Path) -> impl Fn(String) -> MapError + '_ {
+    move |cause| MapError::Invalid {
+        path: path.to_owned(),
+        cause,
+    }
+}
+
+fn edge_function(function: &str) -> EdgeFunction {
+    match function {
+        "" | "normal" => EdgeFunction::Normal,
+        "internal" => EdgeFunction::Internal,
+        "crossing" => EdgeFunction::Crossing,
+        "walkingarea" => EdgeFunction::WalkingArea,
+        _ => EdgeFunction::Other,
+    }
+}
+
+/// One lane of edge `edge_id`, whose function is `function`.
+fn lane_from_raw(
+    l: &net::RawLane,
+    edge_id: EdgeId,
+    function: EdgeFunction,
+    path: &Path,
+) -> Result<Lane, MapError> {
+    let invalid = invalid(path);
+    let shape = parse_shape(&l.shape).map_err(|c| invalid(format!("lane {}: {c}", l.id)))?;
+    let elevation_m = parse_shape_z(&l.shape);
+    let allow: Vec<String> = l.allow.split_whitespace().map(str::to_owned).collect();
+    let disallow: Vec<String> = l.disallow.split_whitespace().map(str::to_owned).collect();
+    let allows = |class: &str| {
+        (allow.is_empty() || allow.iter().any(|a| a == class || a == "all"))
+            && !disallow.iter().any(|d| d == class || d == "all")
+    };
+    let for_vehicles =
+        matches!(function, EdgeFunction::Normal | EdgeFunction::Internal) && allows("passenger");
+    Ok(Lane {
+        sumo_id: l.id.clone(),
+        edge: edge_id,
+        index: l.index,
+        speed_mps: l.speed_mps,
+        length_m: l.length_m,
+        width_m: l.width_m.unwrap_or(DEFAULT_LANE_WIDTH_M),
+        allow,
+        disallow,
+        shape: Polyline::new(shape),
+        z: ZRange::of(&elevation_m),
+        elevation_m,
+        for_vehicles,
+    })
+}
+
+/// The map's lanes and edges, with their names.
+struct LanesAndEdges {
+    lanes: Vec<Lane>,
+    edges: Vec<Edge>,
+    lane_by_name: HashMap<String, LaneId>,
+    edge_by_name: HashMap<String, EdgeId>,
+}
+
+fn lanes_and_edges(
+    raw: &RawNet,
+    junction_by_name: &HashMap<String, JunctionId>,
+    path: &Path,
+) -> Result<LanesAndEdges, MapError> {
+    let mut le = LanesAndEdges {
+        lanes: Vec::new(),
+        edges: Vec::new(),
+        lane_by_name: HashMap::new(),
+        edge_by_name: HashMap::new(),
+    };
+    for (ei, e) in raw.edges.iter().enumerate() {
+        let edge_id = EdgeId(ei as u32);
+        let function = edge_function(&e.function);
+        let mut lane_ids = Vec::new();
+        for l in &e.lanes {
+            let id = LaneId(le.lanes.len() as u32);
+            le.lanes.push(lane_from_raw(l, edge_id, function, path)?);
+            le.lane_by_name.insert(l.id.clone(), id);
+            lane_ids.push(id);
+        }
+        le.edge_by_name.insert(e.id.clone(), edge_id);
+        le.edges.push(Edge {
+            sumo_id: e.id.clone(),
+            function,
+            from: junction_by_name.get(&e.from).copied(),
+            to: junction_by_name.get(&e.to).copied(),
+            priority: e.priority,
+            name: e.name.clone(),
+            lanes: lane_ids,
+        });
+    }
+    Ok(le)
+}
+
+fn connections_from_raw(
+    raw: &RawNet,
+    lane_by_name: &HashMap<String, LaneId>,
+    path: &Path,
+) -> Result<Vec<Connection>, MapError> {
+    let invalid = invalid(path);
+    let lane_of = |edge: &str, index: u32| -> Result<LaneId, MapError> {
+        lane_by_name
+            .get(&format!("{edge}_{index}"))
+            .copied()
+            .ok_or_else(|| invalid(format!("connection names missing lane {edge}_{index}")))
+    };
+    let mut connections = Vec::with_capacity(raw.connections.len());
+    for c in &raw.connections {
+        let via = if c.via.is_empty() {
+            None
+        } else {
+            Some(
+                lane_by_name
+                    .get(&c.via)
+                    .copied()
+                    .ok_or_else(|| invalid(format!("connection via missing lane {}", c.via)))?,
+            )
+        };
+        connections.push(Connection {
+            from_lane: lane_of(&c.from, c.from_lane)?,
+            to_lane: lane_of(&c.to, c.to_lane)?,
+            via,
+            dir: c.dir.clone(),
+            state: LinkState::parse(&c.state),
+            tl: (!c.tl.is_empty()).then(|| c.tl.clone()),
+            link_index: c.link_index,
+        });
+    }
+    Ok(connections)
+}
+
+fn tl_logics_from_raw(raw: &RawNet) -> Vec<TlLogic> {
+    raw.tl_logics
+        .iter()
+        .map(|t| TlLogic {
+            sumo_id: t.id.clone(),
+            program_id: t.program_id.clone(),
+            kind: t.logic_type.clone(),
+            offset_secs: t.offset_secs,
+            phases: t
+                .phases
+                .iter()
+                .map(|p| TlPhase {
+                    duration_secs: p.duration_secs,
+                    state: p.state.clone(),
+                })
+                .collect(),
+        })
+        .collect()
+}
+
+fn roundabouts_from_raw(
+    raw: &RawNet,
+    edge_by_name: &HashMap<String, EdgeId>,
+    junction_by_name: &HashMap<String, JunctionId>,
+) -> Vec<Roundabout> {
+    raw.roundabouts
+        .iter()
+        .map(|r| Roundabout {
+            edges: r
+                .edges
+                .split_whitespace()
+                .filter_map(|e| edge_by_name.get(e).copied())
+                .collect(),
+            junctions: r
+                .nodes
+                .split_whitespace()
+                .filter_map(|n| junction_by_name.get(n).copied())
+                .collect(),
+        })
+        .collect()
+}
+
+fn location_from_raw(loc: &net::RawLocation) -> Location {
+    let off: Vec<f64> = loc
+        .net_offset
+        .split(',')
+        .filter_map(|p| p.trim().parse().ok())
+        .collect();
+    Location {
+        net_offset: v2(
+            off.first().copied().unwrap_or(0.0),
+            off.get(1).copied().unwrap_or(0.0),
+        ),
+        conv_boundary: bounds4(&loc.conv_boundary),
+        orig_boundary: bounds4(&loc.orig_boundary),
+        proj_parameter: loc.proj_parameter.clone(),
+    }
+}
+
 fn bounds4(text: &str) -> [f64; 4] {
     let v: Vec<f64> = text
         .split(',')
@@ -559,75 +750,22 @@ impl Map {
         Ok(map)
     }
 
+    /// The typed map of `raw`, read from `path`, in stages: junction names, lanes and edges,
+    /// junctions, connections, signals, roundabouts, location, and the lane index.
     pub fn from_raw(raw: RawNet, path: &Path) -> Result<Map, MapError> {
-        let invalid = |cause: String| MapError::Invalid {
-            path: path.to_owned(),
-            cause,
-        };
         if raw.edges.is_empty() {
-            return Err(invalid("no edges".to_owned()));
+            return Err(invalid(path)("no edges".to_owned()));
         }
         let mut junction_by_name = HashMap::new();
         for (i, j) in raw.junctions.iter().enumerate() {
             junction_by_name.insert(j.id.clone(), JunctionId(i as u32));
         }
-        let mut lanes = Vec::new();
-        let mut edges = Vec::new();
-        let mut lane_by_name = HashMap::new();
-        let mut edge_by_name = HashMap::new();
-        for (ei, e) in raw.edges.iter().enumerate() {
-            let edge_id = EdgeId(ei as u32);
-            let function = match e.function.as_str() {
-                "" | "normal" => EdgeFunction::Normal,
-                "internal" => EdgeFunction::Internal,
-                "crossing" => EdgeFunction::Crossing,
-                "walkingarea" => EdgeFunction::WalkingArea,
-                _ => EdgeFunction::Other,
-            };
-            let mut lane_ids = Vec::new();
-            for l in &e.lanes {
-                let shape =
-                    parse_shape(&l.shape).map_err(|c| invalid(format!("lane {}: {c}", l.id)))?;
-                let elevation_m = parse_shape_z(&l.shape);
-                let allow: Vec<String> = l.allow.split_whitespace().map(str::to_owned).collect();
-                let disallow: Vec<String> =
-                    l.disallow.split_whitespace().map(str::to_owned).collect();
-                let allows = |class: &str| {
-                    (allow.is_empty() || allow.iter().any(|a| a == class || a == "all"))
-                        && !disallow.iter().any(|d| d == class || d == "all")
-                };
-                let for_vehicles =
-                    matches!(function, EdgeFunction::Normal | EdgeFunction::Internal)
-                        && allows("passenger");
-                let id = LaneId(lanes.len() as u32);
-                lane_by_name.insert(l.id.clone(), id);
-                lane_ids.push(id);
-                lanes.push(Lane {
-                    sumo_id: l.id.clone(),
-                    edge: edge_id,
-                    index: l.index,
-                    speed_mps: l.speed_mps,
-                    length_m: l.length_m,
-                    width_m: l.width_m.unwrap_or(DEFAULT_LANE_WIDTH_M),
-                    allow,
-                    disallow,
-                    shape: Polyline::new(shape),
-                    z: ZRange::of(&elevation_m),
-                    elevation_m,
-                    for_vehicles,
-                });
-            }
-            edge_by_name.insert(e.id.clone(), edge_id);
-            edges.push(Edge {
-                sumo_id: e.id.clone(),
-                function,
-                from: junction_by_name.get(&e.from).copied(),
-                to: junction_by_name.get(&e.to).copied(),
-                priority: e.priority,
-                name: e.name.clone(),
-                lanes: lane_ids,
-            });
-        }
+        let LanesAndEdges {
+            lanes,
+            edges,
+            lane_by_name,
+            edge_by_name,
+        } = lanes_and_edges(&raw, &junction_by_name, path)?;
         let lane_list = |text: &str| -> Vec<LaneId> {
             text.split_whitespace()
                 .filter_map(|n| lane_by_name.get(n).copied())
@@ -652,87 +790,14 @@ impl Map {
                 }
             })
             .collect();
-        let lane_of = |edge: &str, index: u32| -> Result<LaneId, MapError> {
-            lane_by_name
-                .get(&format!("{edge}_{index}"))
-                .copied()
-                .ok_or_else(|| invalid(format!("connection names missing lane {edge}_{index}")))
-        };
-        let mut connections = Vec::with_capacity(raw.connections.len());
-        for c in &raw.connections {
-            let via = if c.via.is_empty() {
-                None
-            } else {
-                Some(
-                    lane_by_name
-                        .get(&c.via)
-                        .copied()
-                        .ok_or_else(|| invalid(format!("connection via missing lane {}", c.via)))?,
-                )
-            };
-            connections.push(Connection {
-                from_lane: lane_of(&c.from, c.from_lane)?,
-                to_lane: lane_of(&c.to, c.to_lane)?,
-                via,
-                dir: c.dir.clone(),
-                state: LinkState::parse(&c.state),
-                tl: (!c.tl.is_empty()).then(|| c.tl.clone()),
-                link_index: c.link_index,
-            });
-        }
+        let connections = connections_from_raw(&raw, &lane_by_name, path)?;
         let mut out_connections = vec![Vec::new(); lanes.len()];
         for (i, c) in connections.iter().enumerate() {
             out_connections[c.from_lane.idx()].push(i);
         }
-        let tl_logics = raw
-            .tl_logics
-            .iter()
-            .map(|t| TlLogic {
-                sumo_id: t.id.clone(),
-                program_id: t.program_id.clone(),
-                kind: t.logic_type.clone(),
-                offset_secs: t.offset_secs,
-                phases: t
-                    .phases
-                    .iter()
-                    .map(|p| TlPhase {
-                        duration_secs: p.duration_secs,
-                        state: p.state.clone(),
-                    })
-                    .collect(),
-            })
-            .collect();
-        let roundabouts = raw
-            .roundabouts
-            .iter()
-            .map(|r| Roundabout {
-                edges: r
-                    .edges
-                    .split_whitespace()
-                    .filter_map(|e| edge_by_name.get(e).copied())
-                    .collect(),
-                junctions: r
-                    .nodes
-                    .split_whitespace()
-                    .filter_map(|n| junction_by_name.get(n).copied())
-                    .collect(),
-            })
-            .collect();
-        let loc = &raw.location;
-        let off: Vec<f64> = loc
-            .net_offset
-            .split(',')
-            .filter_map(|p| p.trim().parse().ok())
-            .collect();
-        let location = Location {
-            net_offset: v2(
-                off.first().copied().unwrap_or(0.0),
-                off.get(1).copied().unwrap_or(0.0),
-            ),
-            conv_boundary: bounds4(&loc.conv_boundary),
-            orig_boundary: bounds4(&loc.orig_boundary),
-            proj_parameter: loc.proj_parameter.clone(),
-        };
+        let tl_logics = tl_logics_from_raw(&raw);
+        let roundabouts = roundabouts_from_raw(&raw, &edge_by_name, &junction_by_name);
+        let location = location_from_raw(&raw.location);
         let index = LaneIndex::build(&lanes);
         Ok(Map {
             path: path.to_owned(),

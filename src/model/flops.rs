@@ -125,11 +125,11 @@ pub fn count(cfg: &ModelConfig) -> Flops {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::ModelPreset;
+    use crate::model::Preset;
 
     #[test]
     fn the_tiny_preset_counts_what_a_hand_count_of_its_layers_gives() {
-        let f = count(&ModelConfig::preset(ModelPreset::Tiny));
+        let f = count(&ModelConfig::preset(Preset::Tiny));
         // 64 px, patchify stem 4x4/4 (4 -> 8 channels, 16 x 16), then stages 16 and 16
         // (8 x 8, then 4 x 4: 16 tokens of 16).
         let stem = 16 * 16 * 8 * 4 * 16;
@@ -167,7 +167,7 @@ mod tests {
     #[test]
     fn the_small_preset_plan_is_a_third_of_a_gigaflop_at_nfe_10() {
         // The count from the layer shapes: encoder 0.071 GFLOP, 0.025 a U-Net call.
-        let f = count(&ModelConfig::preset(ModelPreset::Small));
+        let f = count(&ModelConfig::preset(Preset::Small));
         assert!((f.encoder / 1e9 - 0.071).abs() < 0.01, "{f:?}");
         assert!((f.field_call / 1e9 - 0.025).abs() < 0.005, "{f:?}");
     }

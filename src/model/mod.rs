@@ -35,25 +35,7 @@ pub const FORMAT: &str = "flowsim-flow-v1";
 /// Held while libtorch's process-wide generator seeds and initialises a model.
 pub(crate) static INIT: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-/// The model presets by name. `paper`: 768 px at 0.25 m/px, about 15M parameters, 85% of them in
-/// the CNN (meant for a GPU). `small`: the CPU model, 192 px at 1 m/px. `tiny`: for tests.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, PartialOrd, Ord)]
-#[serde(rename_all = "lowercase")]
-pub enum ModelPreset {
-    Paper,
-    Small,
-    Tiny,
-}
-
-impl ModelPreset {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            ModelPreset::Paper => "paper",
-            ModelPreset::Small => "small",
-            ModelPreset::Tiny => "tiny",
-        }
-    }
-}
+pub use crate::protocol::Preset;
 
 /// Maps controls between physical units and the model's [-1, 1]: a in [-3, 2] m/s^2 and kappa
 /// in [-0.2, 0.2] 1/m by default. Stored in the checkpoint's config.
@@ -141,7 +123,7 @@ pub struct FieldConfig {
 #[serde(deny_unknown_fields)]
 pub struct ModelConfig {
     pub format: String,
-    pub preset: ModelPreset,
+    pub preset: Preset,
     /// The raster the model reads: `raster_px` square at `m_per_px`, 4 channels.
     pub raster_px: i64,
     pub m_per_px: f64,
@@ -160,12 +142,10 @@ pub struct ModelConfig {
 }
 
 impl ModelConfig {
-    pub fn preset(p: ModelPreset) -> Self {
-        let (raster_px, m_per_px, encoder, field) = match p {
+    pub fn preset(p: Preset) -> Self {
+        let (encoder, field) = match p {
             // 768 -> 384 -> ... -> 6: 36 tokens.
-            ModelPreset::Paper => (
-                768,
-                0.25,
+            Preset::Paper => (
                 EncoderConfig {
                     stem_stride: 2,
                     stem_channels: 32,
@@ -180,9 +160,7 @@ impl ModelConfig {
                 },
             ),
             // 192 -> 48 (patchify) -> 24 -> 12 -> 6: 36 tokens.
-            ModelPreset::Small => (
-                192,
-                1.0,
+            Preset::Small => (
                 EncoderConfig {
                     stem_stride: 4,
                     stem_channels: 24,
@@ -197,9 +175,7 @@ impl ModelConfig {
                 },
             ),
             // 64 -> 16 -> 8 -> 4: 16 tokens.
-            ModelPreset::Tiny => (
-                64,
-                2.0,
+            Preset::Tiny => (
                 EncoderConfig {
                     stem_stride: 4,
                     stem_channels: 8,
@@ -217,8 +193,8 @@ impl ModelConfig {
         Self {
             format: FORMAT.to_owned(),
             preset: p,
-            raster_px,
-            m_per_px,
+            raster_px: p.raster_px() as i64,
+            m_per_px: p.m_per_px(),
             raster_edges: crate::protocol::RasterEdges::Coverage,
             channels: 4,
             horizon: HORIZON as i64,
@@ -806,7 +782,7 @@ mod tests {
     fn the_tiny_preset_overfits_a_handful_of_samples() {
         let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
-        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let cfg = ModelConfig::preset(Preset::Tiny);
         let mut src = Fixed::new(&cfg, 4);
         let dir = tempfile::tempdir().expect("tempdir");
         let mut t = Trainer::new(dir.path(), cfg, quick(400), Device::Cpu).expect("trainer");
@@ -822,7 +798,7 @@ mod tests {
     fn the_same_raster_gives_bit_identical_plans_and_a_checkpoint_round_trip_keeps_them() {
         let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
-        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let cfg = ModelConfig::preset(Preset::Tiny);
         let mut src = Fixed::new(&cfg, 2);
         let dir = tempfile::tempdir().expect("tempdir");
         let mut t = Trainer::new(dir.path(), cfg.clone(), quick(5), Device::Cpu).expect("trainer");
@@ -944,7 +920,7 @@ mod tests {
     fn a_resumed_run_continues_the_same_loss_curve() {
         let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
-        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let cfg = ModelConfig::preset(Preset::Tiny);
         let whole = tempfile::tempdir().expect("tempdir");
         let mut src = Fixed::new(&cfg, 3);
         let mut straight = Vec::new();
@@ -990,7 +966,7 @@ mod tests {
     fn a_resumed_run_refuses_other_data_in_one_line() {
         let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
-        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let cfg = ModelConfig::preset(Preset::Tiny);
         let dir = tempfile::tempdir().expect("tempdir");
         let mut t = Trainer::new(dir.path(), cfg, quick(4), Device::Cpu).expect("t");
         t.run_until(
@@ -1027,7 +1003,7 @@ mod tests {
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
         let vs = nn::VarStore::new(Device::Cpu);
-        let cfg = ModelConfig::preset(ModelPreset::Tiny);
+        let cfg = ModelConfig::preset(Preset::Tiny);
         let _m = FlowModel::new(&vs.root(), cfg.clone());
         save(dir.path(), &vs, &cfg).expect("save");
         // The same weights under a config with a wider U-Net.
@@ -1048,7 +1024,7 @@ mod tests {
     #[test]
     fn the_paper_preset_runs_a_few_training_steps_on_the_cpu() {
         let _rng = super::torch_rng_lock();
-        let cfg = ModelConfig::preset(ModelPreset::Paper);
+        let cfg = ModelConfig::preset(Preset::Paper);
         let mut src = Fixed::new(&cfg, 2);
         let dir = tempfile::tempdir().expect("tempdir");
         let mut run = quick(2);
@@ -1065,8 +1041,8 @@ mod tests {
     fn the_presets_have_the_papers_shape() {
         let _rng = super::torch_rng_lock();
         for (p, lo, hi) in [
-            (ModelPreset::Paper, 13_500_000, 16_500_000),
-            (ModelPreset::Small, 200_000, 3_000_000),
+            (Preset::Paper, 13_500_000, 16_500_000),
+            (Preset::Small, 200_000, 3_000_000),
         ] {
             let _held = INIT
                 .lock()
@@ -1076,7 +1052,7 @@ mod tests {
             let _m = FlowModel::new(&vs.root(), cfg);
             let c = param_count(&vs);
             assert!((lo..=hi).contains(&c.total), "{p:?}: {c:?}");
-            if p == ModelPreset::Paper {
+            if p == Preset::Paper {
                 let share = c.encoder as f64 / c.total as f64;
                 assert!(
                     (0.80..=0.90).contains(&share),

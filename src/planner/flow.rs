@@ -36,6 +36,15 @@ pub struct FlowPlanner {
     server_lost: Option<String>,
 }
 
+/// The raster a model reads, from its config.
+pub fn raster_spec_of(config: &crate::model::ModelConfig) -> RasterSpec {
+    RasterSpec {
+        size_px: config.raster_px as usize,
+        m_per_px: config.m_per_px,
+        edges: config.raster_edges,
+    }
+}
+
 impl FlowPlanner {
     /// Loads the model in `dir` on `device`; `nfe` must suit `solver`.
     pub fn load(
@@ -47,11 +56,7 @@ impl FlowPlanner {
         solver.steps_for(nfe)?;
         crate::model::prepare_inference(device);
         let model = LoadedModel::load(dir, device)?;
-        let spec = RasterSpec {
-            size_px: model.model.config.raster_px as usize,
-            m_per_px: model.model.config.m_per_px,
-            edges: model.model.config.raster_edges,
-        };
+        let spec = raster_spec_of(&model.model.config);
         Ok(Self {
             model,
             solver,

@@ -39,8 +39,12 @@ pub fn scenario_for(
     from_map(entry, &map)
 }
 
-pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
-    let mut rng = SplitMix64::from_name(&entry.name);
+/// Entries, exits, and the routes between them.
+type Endpoints = (Vec<Endpoint>, Vec<Endpoint>, Vec<RouteSpec>);
+
+/// The entries and exits of every route the map has (each edge once, sorted), and the
+/// routes between them; an error when there is none.
+fn endpoints_and_routes(entry: &CatalogEntry, map: &Map) -> Result<Endpoints, MapError> {
     let routes_found = map.all_routes();
     let mut entry_edges: Vec<String> = routes_found
         .iter()
@@ -93,7 +97,17 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
             cause: format!("scenario {}: no route from an entry to an exit", entry.name),
         });
     }
+    Ok((entries, exits, routes))
+}
 
+/// The scenario's traffic, drawn from `rng` after nothing else.
+fn traffic_spec(
+    entry: &CatalogEntry,
+    map: &Map,
+    entries: &[Endpoint],
+    routes: &[RouteSpec],
+    rng: &mut SplitMix64,
+) -> TrafficSpec {
     let highway = entry.category.is_highway();
     let base_rate = match entry.category {
         Category::Highway | Category::HighwayFast => 1400.0,
@@ -156,7 +170,7 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
             placement: ObstaclePlacement::Roadside,
         }]
     };
-    let traffic = TrafficSpec {
+    TrafficSpec {
         vehicle_mix,
         density,
         pedestrians_per_hour: if highway {
@@ -172,14 +186,23 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
         driver_spread: round(rng.range(0.5, 1.0), 2),
         queues,
         static_obstacles,
-    };
+    }
+}
+
+/// The 10 fixed initial conditions, drawn from `rng` after the traffic.
+fn initial_conditions(
+    entry: &CatalogEntry,
+    map: &Map,
+    routes: &[RouteSpec],
+    rng: &mut SplitMix64,
+) -> Vec<InitialCondition> {
     // Spread the 10 fixed starts over the routes: every route before any repeats.
     let mut order: Vec<usize> = (0..routes.len()).collect();
     for i in (1..order.len()).rev() {
         order.swap(i, rng.below(i + 1));
     }
     let mut obstacle_rng = SplitMix64::from_name(&format!("{}/obstacles", entry.name));
-    let initial_conditions = (0..INITIAL_CONDITIONS)
+    (0..INITIAL_CONDITIONS)
         .map(|k| {
             let route = &routes[order[k % order.len().max(1)]];
             let first_lane_speed = map
@@ -187,7 +210,7 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
                 .and_then(|e| map.edge(e).lanes.first().map(|l| map.lane(*l).speed_mps))
                 .unwrap_or(10.0);
             let seed = rng.next_u64() >> 33;
-            let start = StartDraw::draw(&mut rng);
+            let start = StartDraw::draw(rng);
             InitialCondition {
                 index: k as u32,
                 seed,
@@ -197,7 +220,14 @@ pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
                 obstacle: draw_lane_obstacle(&mut obstacle_rng, map, entry.category, &route.edges),
             }
         })
-        .collect();
+        .collect()
+}
+
+pub fn from_map(entry: &CatalogEntry, map: &Map) -> Result<Scenario, MapError> {
+    let mut rng = SplitMix64::from_name(&entry.name);
+    let (entries, exits, routes) = endpoints_and_routes(entry, map)?;
+    let traffic = traffic_spec(entry, map, &entries, &routes, &mut rng);
+    let initial_conditions = initial_conditions(entry, map, &routes, &mut rng);
     let longest = routes.iter().map(|r| r.length_m).fold(0.0, f64::max);
     Ok(Scenario {
         name: entry.name.clone(),

@@ -351,219 +351,265 @@ fn draw(tile: &mut Tile<'_>, layout: &Layout) {
             minor_angle_deg,
             sign,
             signals,
-        } => {
-            let tags: &[(&str, &str)] = if *signals {
-                &[("highway", "traffic_signals")]
-            } else {
-                &[]
-            };
-            let j = tile.node((0.0, 0.0), tags);
-            tile.road(
-                &[
-                    ((-ARM_M, 0.0), None),
-                    ((0.0, 0.0), Some(j)),
-                    ((ARM_M, 0.0), None),
-                ],
-                *main,
-                &[],
-            );
-            let crossing = if *signals {
-                Some("traffic_signals")
-            } else {
-                None
-            };
-            tile.arm(
-                j,
-                (0.0, 0.0),
-                deg(-*minor_angle_deg),
-                *minor,
-                *sign,
-                crossing,
-            );
-        }
+        } => draw_tjunction(tile, main, minor, minor_angle_deg, sign, signals),
         Layout::Crossroad {
             a,
             b,
             skew_deg,
             control,
-        } => {
-            let tags: &[(&str, &str)] = match control {
-                Control::Signals => &[("highway", "traffic_signals")],
-                _ => &[],
-            };
-            let j = tile.node((0.0, 0.0), tags);
-            let (sign_a, sign_b) = match control {
-                Control::Priority => (None, Some("give_way")),
-                Control::AllWayStop => (Some("stop"), Some("stop")),
-                Control::Signals => (None, None),
-            };
-            let crossing = match control {
-                Control::Signals => Some("traffic_signals"),
-                _ => Some("zebra"),
-            };
-            for (k, angle) in [0.0, 180.0].into_iter().enumerate() {
-                tile.arm(
-                    j,
-                    (0.0, 0.0),
-                    deg(angle),
-                    *a,
-                    sign_a,
-                    if k == 0 { crossing } else { None },
-                );
-            }
-            for angle in [90.0 + skew_deg, 270.0 + skew_deg] {
-                tile.arm(j, (0.0, 0.0), deg(angle), *b, sign_b, None);
-            }
-        }
+        } => draw_crossroad(tile, a, b, skew_deg, control),
         Layout::Roundabout {
             radius_m,
             aspect,
             lanes,
             arm_angles_deg,
             arm,
-        } => {
-            // About a node every 6 m of ring (Ramanujan's perimeter for an oval).
-            let perimeter_m = if *aspect == 1.0 {
-                2.0 * PI * radius_m
-            } else {
-                let (a, b) = (*radius_m, radius_m * aspect);
-                PI * (3.0 * (a + b) - ((3.0 * a + b) * (a + 3.0 * b)).sqrt())
-            };
-            let n = ((perimeter_m / 6.0).round() as usize).max(12);
-            let step = 360.0 / n as f64;
-            let at_angle = |a: f64| (radius_m * a.cos(), radius_m * aspect * a.sin());
-            // Ring nodes counter-clockwise (right-hand traffic); arms attach at the nearest one.
-            let ring: Vec<i64> = (0..n)
-                .map(|i| tile.node(at_angle(deg(step * i as f64)), &[]))
-                .collect();
-            let mut ids = ring.clone();
-            ids.push(ring[0]);
-            let ring_road = Road {
-                highway: if *lanes > 1 { "secondary" } else { "tertiary" },
-                lanes: *lanes,
-                oneway: true,
-                maxspeed_kmh: 40,
-                sidewalk: false,
-            };
-            let name = tile.street_name();
-            let mut tags = ring_road.tags(&format!("Rotatoria {name}"));
-            tags.push(("junction".to_owned(), "roundabout".to_owned()));
-            tile.way(ids, tags);
-            for a in arm_angles_deg {
-                let i = ((a / step).round() as usize) % n;
-                let ang = deg(step * i as f64);
-                let at = at_angle(ang);
-                tile.arm(ring[i], at, ang, *arm, Some("give_way"), Some("zebra"));
-            }
-        }
+        } => draw_roundabout(tile, radius_m, aspect, lanes, arm_angles_deg, arm),
         Layout::Highway {
             lanes,
             maxspeed_kmh,
             on_ramp,
             off_ramp,
             both_directions,
-        } => {
-            let mw = Road {
-                highway: "motorway",
-                lanes: *lanes,
-                oneway: true,
-                maxspeed_kmh: *maxspeed_kmh,
-                sidewalk: false,
-            };
-            let link = Road {
-                highway: "motorway_link",
-                lanes: 1,
-                oneway: true,
-                maxspeed_kmh: 60,
-                sidewalk: false,
-            };
-            let y_east = -4.0 * f64::from(*lanes);
-            let merge = tile.node((-30.0, y_east), &[]);
-            let diverge = tile.node((60.0, y_east), &[]);
-            let mut east = vec![((-ARM_M, y_east), None)];
-            if *on_ramp {
-                east.push(((-30.0, y_east), Some(merge)));
-            }
-            if *off_ramp {
-                east.push(((60.0, y_east), Some(diverge)));
-            }
-            east.push(((ARM_M, y_east), None));
-            tile.road(&east, mw, &[]);
-            if *on_ramp {
-                let pts = [
-                    (-ARM_M, y_east - 70.0),
-                    (-110.0, y_east - 45.0),
-                    (-80.0, y_east - 20.0),
-                    (-55.0, y_east - 6.0),
-                ];
-                let mut r: Vec<(P, Option<i64>)> = pts.iter().map(|p| (*p, None)).collect();
-                r.push(((-30.0, y_east), Some(merge)));
-                tile.road(&r, link, &[]);
-            }
-            if *off_ramp {
-                let pts = [
-                    (85.0, y_east - 6.0),
-                    (110.0, y_east - 20.0),
-                    (ARM_M, y_east - 45.0),
-                ];
-                let mut r: Vec<(P, Option<i64>)> = vec![((60.0, y_east), Some(diverge))];
-                r.extend(pts.iter().map(|p| (*p, None)));
-                tile.road(&r, link, &[]);
-            }
-            if *both_directions {
-                tile.road(
-                    &[((ARM_M, -y_east), None), ((-ARM_M, -y_east), None)],
-                    mw,
-                    &[],
-                );
-            }
-        }
-        Layout::OffsetCrossroad => {
-            let a = tile.node((-25.0, 0.0), &[]);
-            let b = tile.node((25.0, 0.0), &[]);
-            tile.road(
-                &[
-                    ((-ARM_M, 0.0), None),
-                    ((-25.0, 0.0), Some(a)),
-                    ((25.0, 0.0), Some(b)),
-                    ((ARM_M, 0.0), None),
-                ],
-                TERTIARY,
-                &[],
-            );
-            tile.arm(
-                a,
-                (-25.0, 0.0),
-                deg(90.0),
-                RESIDENTIAL,
-                Some("give_way"),
-                None,
-            );
-            tile.arm(b, (25.0, 0.0), deg(-90.0), RESIDENTIAL, Some("stop"), None);
-        }
-        Layout::TurnLaneJunction => {
-            let j = tile.node((0.0, 0.0), &[("highway", "traffic_signals")]);
-            let turn = [
-                ("turn:lanes:forward", "left|through|through;right"),
-                ("turn:lanes:backward", "left|through|through;right"),
-            ];
-            let main = Road::urban("primary", 6, 50);
-            for angle in [0.0_f64, 180.0] {
-                let at = |d: f64| (d * deg(angle).cos(), d * deg(angle).sin());
-                // Drawn towards the junction, so "forward" is the approach direction.
-                tile.road(&[(at(ARM_M), None), (at(0.0), Some(j))], main, &turn[..1]);
-            }
-            for angle in [90.0, 270.0] {
-                tile.arm(
-                    j,
-                    (0.0, 0.0),
-                    deg(angle),
-                    SECONDARY4,
-                    None,
-                    Some("traffic_signals"),
-                );
-            }
-        }
+        } => draw_highway(
+            tile,
+            lanes,
+            maxspeed_kmh,
+            on_ramp,
+            off_ramp,
+            both_directions,
+        ),
+        Layout::OffsetCrossroad => draw_offset_crossroad(tile),
+        Layout::TurnLaneJunction => draw_turn_lane_junction(tile),
+    }
+}
+
+/// A minor road meeting a through road at `minor_angle_deg`, under a sign or signals.
+fn draw_tjunction(
+    tile: &mut Tile<'_>,
+    main: &Road,
+    minor: &Road,
+    minor_angle_deg: &f64,
+    sign: &Option<&'static str>,
+    signals: &bool,
+) {
+    let tags: &[(&str, &str)] = if *signals {
+        &[("highway", "traffic_signals")]
+    } else {
+        &[]
+    };
+    let j = tile.node((0.0, 0.0), tags);
+    tile.road(
+        &[
+            ((-ARM_M, 0.0), None),
+            ((0.0, 0.0), Some(j)),
+            ((ARM_M, 0.0), None),
+        ],
+        *main,
+        &[],
+    );
+    let crossing = if *signals {
+        Some("traffic_signals")
+    } else {
+        None
+    };
+    tile.arm(
+        j,
+        (0.0, 0.0),
+        deg(-*minor_angle_deg),
+        *minor,
+        *sign,
+        crossing,
+    );
+}
+
+/// Two roads crossing at the tile's centre, `b` turned by `skew_deg`, under `control`.
+fn draw_crossroad(tile: &mut Tile<'_>, a: &Road, b: &Road, skew_deg: &f64, control: &Control) {
+    let tags: &[(&str, &str)] = match control {
+        Control::Signals => &[("highway", "traffic_signals")],
+        _ => &[],
+    };
+    let j = tile.node((0.0, 0.0), tags);
+    let (sign_a, sign_b) = match control {
+        Control::Priority => (None, Some("give_way")),
+        Control::AllWayStop => (Some("stop"), Some("stop")),
+        Control::Signals => (None, None),
+    };
+    let crossing = match control {
+        Control::Signals => Some("traffic_signals"),
+        _ => Some("zebra"),
+    };
+    for (k, angle) in [0.0, 180.0].into_iter().enumerate() {
+        tile.arm(
+            j,
+            (0.0, 0.0),
+            deg(angle),
+            *a,
+            sign_a,
+            if k == 0 { crossing } else { None },
+        );
+    }
+    for angle in [90.0 + skew_deg, 270.0 + skew_deg] {
+        tile.arm(j, (0.0, 0.0), deg(angle), *b, sign_b, None);
+    }
+}
+
+/// A ring (or an oval) of one-way nodes with give-way arms at `arm_angles_deg`.
+fn draw_roundabout(
+    tile: &mut Tile<'_>,
+    radius_m: &f64,
+    aspect: &f64,
+    lanes: &u32,
+    arm_angles_deg: &[f64],
+    arm: &Road,
+) {
+    // About a node every 6 m of ring (Ramanujan's perimeter for an oval).
+    let perimeter_m = if *aspect == 1.0 {
+        2.0 * PI * radius_m
+    } else {
+        let (a, b) = (*radius_m, radius_m * aspect);
+        PI * (3.0 * (a + b) - ((3.0 * a + b) * (a + 3.0 * b)).sqrt())
+    };
+    let n = ((perimeter_m / 6.0).round() as usize).max(12);
+    let step = 360.0 / n as f64;
+    let at_angle = |a: f64| (radius_m * a.cos(), radius_m * aspect * a.sin());
+    // Ring nodes counter-clockwise (right-hand traffic); arms attach at the nearest one.
+    let ring: Vec<i64> = (0..n)
+        .map(|i| tile.node(at_angle(deg(step * i as f64)), &[]))
+        .collect();
+    let mut ids = ring.clone();
+    ids.push(ring[0]);
+    let ring_road = Road {
+        highway: if *lanes > 1 { "secondary" } else { "tertiary" },
+        lanes: *lanes,
+        oneway: true,
+        maxspeed_kmh: 40,
+        sidewalk: false,
+    };
+    let name = tile.street_name();
+    let mut tags = ring_road.tags(&format!("Rotatoria {name}"));
+    tags.push(("junction".to_owned(), "roundabout".to_owned()));
+    tile.way(ids, tags);
+    for a in arm_angles_deg {
+        let i = ((a / step).round() as usize) % n;
+        let ang = deg(step * i as f64);
+        let at = at_angle(ang);
+        tile.arm(ring[i], at, ang, *arm, Some("give_way"), Some("zebra"));
+    }
+}
+
+/// A motorway east, with an on-ramp and an off-ramp where asked, and the other direction.
+fn draw_highway(
+    tile: &mut Tile<'_>,
+    lanes: &u32,
+    maxspeed_kmh: &u32,
+    on_ramp: &bool,
+    off_ramp: &bool,
+    both_directions: &bool,
+) {
+    let mw = Road {
+        highway: "motorway",
+        lanes: *lanes,
+        oneway: true,
+        maxspeed_kmh: *maxspeed_kmh,
+        sidewalk: false,
+    };
+    let link = Road {
+        highway: "motorway_link",
+        lanes: 1,
+        oneway: true,
+        maxspeed_kmh: 60,
+        sidewalk: false,
+    };
+    let y_east = -4.0 * f64::from(*lanes);
+    let merge = tile.node((-30.0, y_east), &[]);
+    let diverge = tile.node((60.0, y_east), &[]);
+    let mut east = vec![((-ARM_M, y_east), None)];
+    if *on_ramp {
+        east.push(((-30.0, y_east), Some(merge)));
+    }
+    if *off_ramp {
+        east.push(((60.0, y_east), Some(diverge)));
+    }
+    east.push(((ARM_M, y_east), None));
+    tile.road(&east, mw, &[]);
+    if *on_ramp {
+        let pts = [
+            (-ARM_M, y_east - 70.0),
+            (-110.0, y_east - 45.0),
+            (-80.0, y_east - 20.0),
+            (-55.0, y_east - 6.0),
+        ];
+        let mut r: Vec<(P, Option<i64>)> = pts.iter().map(|p| (*p, None)).collect();
+        r.push(((-30.0, y_east), Some(merge)));
+        tile.road(&r, link, &[]);
+    }
+    if *off_ramp {
+        let pts = [
+            (85.0, y_east - 6.0),
+            (110.0, y_east - 20.0),
+            (ARM_M, y_east - 45.0),
+        ];
+        let mut r: Vec<(P, Option<i64>)> = vec![((60.0, y_east), Some(diverge))];
+        r.extend(pts.iter().map(|p| (*p, None)));
+        tile.road(&r, link, &[]);
+    }
+    if *both_directions {
+        tile.road(
+            &[((ARM_M, -y_east), None), ((-ARM_M, -y_east), None)],
+            mw,
+            &[],
+        );
+    }
+}
+
+/// Two minor roads meeting a through road 50 m apart, on either side.
+fn draw_offset_crossroad(tile: &mut Tile<'_>) {
+    let a = tile.node((-25.0, 0.0), &[]);
+    let b = tile.node((25.0, 0.0), &[]);
+    tile.road(
+        &[
+            ((-ARM_M, 0.0), None),
+            ((-25.0, 0.0), Some(a)),
+            ((25.0, 0.0), Some(b)),
+            ((ARM_M, 0.0), None),
+        ],
+        TERTIARY,
+        &[],
+    );
+    tile.arm(
+        a,
+        (-25.0, 0.0),
+        deg(90.0),
+        RESIDENTIAL,
+        Some("give_way"),
+        None,
+    );
+    tile.arm(b, (25.0, 0.0), deg(-90.0), RESIDENTIAL, Some("stop"), None);
+}
+
+/// A signalised junction of a six-lane road with turn lanes and two arms.
+fn draw_turn_lane_junction(tile: &mut Tile<'_>) {
+    let j = tile.node((0.0, 0.0), &[("highway", "traffic_signals")]);
+    let turn = [
+        ("turn:lanes:forward", "left|through|through;right"),
+        ("turn:lanes:backward", "left|through|through;right"),
+    ];
+    let main = Road::urban("primary", 6, 50);
+    for angle in [0.0_f64, 180.0] {
+        let at = |d: f64| (d * deg(angle).cos(), d * deg(angle).sin());
+        // Drawn towards the junction, so "forward" is the approach direction.
+        tile.road(&[(at(ARM_M), None), (at(0.0), Some(j))], main, &turn[..1]);
+    }
+    for angle in [90.0, 270.0] {
+        tile.arm(
+            j,
+            (0.0, 0.0),
+            deg(angle),
+            SECONDARY4,
+            None,
+            Some("traffic_signals"),
+        );
     }
 }
 

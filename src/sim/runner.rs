@@ -35,6 +35,24 @@ pub struct LoadedScenario {
     pub drivable: crate::map::DrivableLevels,
 }
 
+/// Who plays an episode and who watches it: the driver, the ego's vehicle model, the observers,
+/// and, for `explain`, a probe that reads SUMO after every step.
+pub struct Cast<'a, 'o> {
+    pub driver: &'a mut dyn Driver,
+    pub vehicle: &'a mut dyn VehicleModel,
+    pub observers: &'a mut [&'o mut dyn Observer],
+    pub probe: Option<&'a mut dyn SumoProbe>,
+}
+
+impl std::fmt::Debug for Cast<'_, '_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Cast")
+            .field("observers", &self.observers.len())
+            .field("probe", &self.probe.is_some())
+            .finish_non_exhaustive()
+    }
+}
+
 impl LoadedScenario {
     pub fn load(root: &Path, scenario: Scenario) -> Result<Self, RunError> {
         let net = scenario.net_path(root);
@@ -130,26 +148,28 @@ impl LoadedScenario {
         vehicle: &mut dyn VehicleModel,
         observers: &mut [&mut dyn Observer],
     ) -> Result<EpisodeSummary, RunError> {
-        self.run_init(rt, init, seed, driver, vehicle, observers, None)
+        let cast = Cast {
+            driver,
+            vehicle,
+            observers,
+            probe: None,
+        };
+        self.run_init(rt, init, seed, cast)
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn run_init(
         &self,
         rt: &Runtime,
         init: usize,
         seed: Option<u64>,
-        driver: &mut dyn Driver,
-        vehicle: &mut dyn VehicleModel,
-        observers: &mut [&mut dyn Observer],
-        probe: Option<&mut dyn SumoProbe>,
+        cast: Cast<'_, '_>,
     ) -> Result<EpisodeSummary, RunError> {
         let (ic, route) = self.initial(init)?;
         let ic = crate::scenario::InitialCondition {
             seed: seed.unwrap_or(ic.seed),
             ..ic.clone()
         };
-        self.run_ic_probed(rt, &ic, &route, driver, vehicle, observers, probe)
+        self.run_ic_probed(rt, &ic, &route, cast)
     }
 
     /// The ego route of one of this scenario's routes.
@@ -175,36 +195,40 @@ impl LoadedScenario {
         vehicle: &mut dyn VehicleModel,
         observers: &mut [&mut dyn Observer],
     ) -> Result<EpisodeSummary, RunError> {
-        self.run_ic_probed(rt, ic, route, driver, vehicle, observers, None)
+        let cast = Cast {
+            driver,
+            vehicle,
+            observers,
+            probe: None,
+        };
+        self.run_ic_probed(rt, ic, route, cast)
     }
 
-    /// [`run`](Self::run) with `probe` reading SUMO after every step (`explain`); the episode
-    /// plays as it does unprobed.
-    #[allow(clippy::too_many_arguments)]
+    /// [`run`](Self::run) with `cast`'s probe reading SUMO after every step (`explain`); the
+    /// episode plays as it does unprobed.
     pub fn run_probed(
         &self,
         rt: &Runtime,
         init: usize,
         seed: Option<u64>,
-        driver: &mut dyn Driver,
-        vehicle: &mut dyn VehicleModel,
-        observers: &mut [&mut dyn Observer],
-        probe: &mut dyn SumoProbe,
+        cast: Cast<'_, '_>,
     ) -> Result<EpisodeSummary, RunError> {
-        self.run_init(rt, init, seed, driver, vehicle, observers, Some(probe))
+        self.run_init(rt, init, seed, cast)
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn run_ic_probed(
         &self,
         rt: &Runtime,
         ic: &crate::scenario::InitialCondition,
         route: &EgoRoute,
-        driver: &mut dyn Driver,
-        vehicle: &mut dyn VehicleModel,
-        observers: &mut [&mut dyn Observer],
-        probe: Option<&mut dyn SumoProbe>,
+        cast: Cast<'_, '_>,
     ) -> Result<EpisodeSummary, RunError> {
+        let Cast {
+            driver,
+            vehicle,
+            observers,
+            probe,
+        } = cast;
         let root = self.root.as_path();
         // An initial condition's own obstacle joins the scenario's for this episode only.
         let with_obstacle;

@@ -260,21 +260,17 @@ fn on_other_road(map: &Map, edge: crate::map::EdgeId, p: Vec2) -> bool {
     })
 }
 
-/// The whole `.rou.xml` for an episode that lasts `horizon_secs`.
-pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) -> String {
-    let mut rng = SplitMix64::new(seed ^ 0x05ee_d0ff_10e5);
+/// A `.rou.xml` in the making: the vehicle types, the departures, and the one draw they share
+/// in order (background vehicles, cyclists, pedestrians, queues).
+struct Demand {
+    types: String,
+    items: Vec<Item>,
+    rng: SplitMix64,
+}
+
+/// Background vehicles, arriving at each entry at its density, on that entry's routes.
+fn background_vehicles(scenario: &Scenario, map: &Map, horizon_secs: f64, d: &mut Demand) {
     let t = &scenario.traffic;
-    let mut types = String::new();
-    let _ = writeln!(
-        types,
-        r#"    <vType id="{EGO_TYPE}" vClass="passenger" length="{}" width="{}" minGap="0.5" accel="2" decel="3" emergencyDecel="9" maxSpeed="50" speedFactor="2" speedDev="0" carFollowModel="IDM" color="0,200,255"/>"#,
-        EGO.length_m, EGO.width_m
-    );
-    let _ = writeln!(
-        types,
-        r#"    <vType id="{STATIC_PREFIX}_obstacle" vClass="passenger" length="4.5" width="1.8" maxSpeed="0.1" color="128,128,128"/>"#
-    );
-    let mut items: Vec<Item> = Vec::new();
     let mix = &t.vehicle_mix;
     let classes = [
         (mix.car, CAR),
@@ -283,18 +279,18 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         (mix.motorcycle, MOTORCYCLE),
     ];
     let mut n = 0usize;
-    for d in &t.density {
+    for dens in &t.density {
         let routes: Vec<&crate::scenario::RouteSpec> = scenario
             .routes
             .iter()
-            .filter(|r| r.entry == d.entry)
+            .filter(|r| r.entry == dens.entry)
             .collect();
         if routes.is_empty() {
             continue;
         }
-        for depart in arrivals(d, horizon_secs, &mut rng) {
-            let route = routes[rng.below(routes.len())];
-            let mut u = rng.unit();
+        for depart in arrivals(dens, horizon_secs, &mut d.rng) {
+            let route = routes[d.rng.below(routes.len())];
+            let mut u = d.rng.unit();
             let class = classes.iter().find(|(share, _)| {
                 u -= share;
                 u < 0.0
@@ -303,9 +299,10 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
             let id = format!("v{n:05}");
             n += 1;
             let type_id = format!("t_{id}");
-            types.push_str(&vtype_xml(&type_id, &class, t.driver_spread, &mut rng));
-            let depart_speed = 0.3 + 0.6 * rng.unit();
-            items.push(Item {
+            d.types
+                .push_str(&vtype_xml(&type_id, &class, t.driver_spread, &mut d.rng));
+            let depart_speed = 0.3 + 0.6 * d.rng.unit();
+            d.items.push(Item {
                 depart_secs: depart,
                 xml: format!(
                     "    <vehicle id=\"{id}\" type=\"{type_id}\" depart=\"{depart:.2}\" departLane=\"best\" departSpeed=\"{:.2}\"><route edges=\"{}\"/></vehicle>\n",
@@ -315,59 +312,57 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
             });
         }
     }
-    // Cyclists ride the same routes; pedestrians walk between sidewalks, crossing where the
-    // network has crossings.
+}
+
+/// Cyclists ride the scenario's routes.
+fn cyclists(scenario: &Scenario, horizon_secs: f64, d: &mut Demand) {
+    let t = &scenario.traffic;
     let cyclist_rate = t.cyclists_per_hour / 3600.0;
-    let walk_edges: Vec<&str> = {
-        let mut v: Vec<&str> = map
-            .edges
-            .iter()
-            .filter(|e| {
-                e.function == EdgeFunction::Normal
-                    && e.lanes
-                        .iter()
-                        .any(|l| map.lane(*l).allow.iter().any(|a| a == "pedestrian"))
-            })
-            .map(|e| e.sumo_id.as_str())
-            .collect();
-        v.sort_unstable();
-        v
-    };
     if cyclist_rate > 0.0 {
-        for (k, time) in poisson_times(cyclist_rate, horizon_secs, &mut rng)
+        for (k, time) in poisson_times(cyclist_rate, horizon_secs, &mut d.rng)
             .into_iter()
             .enumerate()
         {
-            let route = &scenario.routes[rng.below(scenario.routes.len())];
+            let route = &scenario.routes[d.rng.below(scenario.routes.len())];
             let id = format!("c{k:04}");
             let type_id = format!("t_{id}");
-            types.push_str(&vtype_xml(&type_id, &BICYCLE, t.driver_spread, &mut rng));
-            items.push(Item {
+            d.types
+                .push_str(&vtype_xml(&type_id, &BICYCLE, t.driver_spread, &mut d.rng));
+            d.items.push(Item {
                 depart_secs: time,
                 xml: format!("    <trip id=\"{id}\" type=\"{type_id}\" depart=\"{time:.2}\" departLane=\"best\" from=\"{}\" to=\"{}\"/>\n", route.edges[0], route.edges[route.edges.len() - 1]),
             });
         }
     }
+}
+
+/// Pedestrians walk between sidewalks, crossing where the network has crossings.
+fn pedestrians(scenario: &Scenario, walk_edges: &[&str], horizon_secs: f64, d: &mut Demand) {
+    let t = &scenario.traffic;
     let ped_rate = t.pedestrians_per_hour / 3600.0;
     if ped_rate > 0.0 && walk_edges.len() >= 2 {
-        for (k, time) in poisson_times(ped_rate, horizon_secs, &mut rng)
+        for (k, time) in poisson_times(ped_rate, horizon_secs, &mut d.rng)
             .into_iter()
             .enumerate()
         {
-            let from = walk_edges[rng.below(walk_edges.len())];
-            let mut to = walk_edges[rng.below(walk_edges.len())];
+            let from = walk_edges[d.rng.below(walk_edges.len())];
+            let mut to = walk_edges[d.rng.below(walk_edges.len())];
             if to == from {
                 to = walk_edges[(walk_edges.iter().position(|e| *e == from).unwrap_or(0) + 1)
                     % walk_edges.len()];
             }
             let id = format!("p{k:04}");
-            items.push(Item {
+            d.items.push(Item {
                 depart_secs: time,
-                xml: format!("    <person id=\"{id}\" depart=\"{time:.2}\" departPos=\"random\" speed=\"{:.2}\"><personTrip from=\"{from}\" to=\"{to}\"/></person>\n", 1.0 + 0.5 * rng.unit()),
+                xml: format!("    <person id=\"{id}\" depart=\"{time:.2}\" departPos=\"random\" speed=\"{:.2}\"><personTrip from=\"{from}\" to=\"{to}\"/></person>\n", 1.0 + 0.5 * d.rng.unit()),
             });
         }
     }
-    // Queues: vehicles that wait (or crawl) at the end of the approach to the route's junction.
+}
+
+/// Queues: vehicles that wait (or crawl) at the end of the approach to the route's junction.
+fn queues(scenario: &Scenario, map: &Map, d: &mut Demand) {
+    let t = &scenario.traffic;
     for (qi, q) in t.queues.iter().enumerate() {
         let Some(route) = scenario.route(&q.route) else {
             continue;
@@ -388,12 +383,13 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         let Some(lane) = lane else { continue };
         let lane = map.lane(lane);
         let type_id = format!("t_q{qi}");
-        types.push_str(&vtype_xml(&type_id, &CAR, t.driver_spread, &mut rng));
+        d.types
+            .push_str(&vtype_xml(&type_id, &CAR, t.driver_spread, &mut d.rng));
         for k in 0..q.vehicles {
             // A standing queue waits 15-45 s at the line; a slow one (speed_mps > 0) crawls
             // at its speed over the approach's last CRAWL_M (a SUMO waypoint: a stop with a
             // speed), then both drive on normally, so no queue blocks a route for good.
-            let wait = 15.0 + 30.0 * rng.unit();
+            let wait = 15.0 + 30.0 * d.rng.unit();
             let end_m = (lane.length_m - 1.0).max(1.0);
             let stop = if q.speed_mps > 0.0 {
                 format!(
@@ -408,7 +404,7 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
                     lane.sumo_id
                 )
             };
-            items.push(Item {
+            d.items.push(Item {
                 depart_secs: 0.5 * f64::from(k),
                 xml: format!(
                     "    <vehicle id=\"q{qi}_{k}\" type=\"{type_id}\" depart=\"{:.2}\" departLane=\"best\"><route edges=\"{}\"/>{stop}</vehicle>\n",
@@ -418,6 +414,11 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
             });
         }
     }
+}
+
+/// The scenario's standing obstacles in a named lane.
+fn lane_obstacles(scenario: &Scenario, map: &Map, d: &mut Demand) {
+    let t = &scenario.traffic;
     for (si, o) in t
         .static_obstacles
         .iter()
@@ -431,7 +432,7 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
         let lane = map.lane(named);
         let edge = &map.edge(lane.edge).sumo_id;
         let pos = o.pos_m.clamp(5.0, (lane.length_m - 1.0).max(5.0));
-        items.push(Item {
+        d.items.push(Item {
             depart_secs: 0.0,
             xml: format!(
                 "    <vehicle id=\"{STATIC_PREFIX}{si}\" type=\"{STATIC_PREFIX}_obstacle\" depart=\"0.00\" departLane=\"{}\" departPos=\"{:.1}\" departSpeed=\"0\"><route edges=\"{edge}\"/><stop lane=\"{}\" endPos=\"{:.1}\" duration=\"1000000\" parking=\"{}\"/></vehicle>\n",
@@ -443,6 +444,50 @@ pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) 
             ),
         });
     }
+}
+
+/// The sidewalks' edges, sorted: where pedestrians start and end.
+fn walk_edges(map: &Map) -> Vec<&str> {
+    let mut v: Vec<&str> = map
+        .edges
+        .iter()
+        .filter(|e| {
+            e.function == EdgeFunction::Normal
+                && e.lanes
+                    .iter()
+                    .any(|l| map.lane(*l).allow.iter().any(|a| a == "pedestrian"))
+        })
+        .map(|e| e.sumo_id.as_str())
+        .collect();
+    v.sort_unstable();
+    v
+}
+
+/// The whole `.rou.xml` for an episode that lasts `horizon_secs`.
+pub fn demand_xml(scenario: &Scenario, map: &Map, seed: u64, horizon_secs: f64) -> String {
+    let mut types = String::new();
+    let _ = writeln!(
+        types,
+        r#"    <vType id="{EGO_TYPE}" vClass="passenger" length="{}" width="{}" minGap="0.5" accel="2" decel="3" emergencyDecel="9" maxSpeed="50" speedFactor="2" speedDev="0" carFollowModel="IDM" color="0,200,255"/>"#,
+        EGO.length_m, EGO.width_m
+    );
+    let _ = writeln!(
+        types,
+        r#"    <vType id="{STATIC_PREFIX}_obstacle" vClass="passenger" length="4.5" width="1.8" maxSpeed="0.1" color="128,128,128"/>"#
+    );
+    let mut d = Demand {
+        types,
+        items: Vec::new(),
+        rng: SplitMix64::new(seed ^ 0x05ee_d0ff_10e5),
+    };
+    background_vehicles(scenario, map, horizon_secs, &mut d);
+    cyclists(scenario, horizon_secs, &mut d);
+    pedestrians(scenario, &walk_edges(map), horizon_secs, &mut d);
+    queues(scenario, map, &mut d);
+    lane_obstacles(scenario, map, &mut d);
+    let Demand {
+        types, mut items, ..
+    } = d;
     items.sort_by(|a, b| {
         a.depart_secs
             .total_cmp(&b.depart_secs)

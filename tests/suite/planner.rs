@@ -9,7 +9,7 @@ use std::process::{Command, Stdio};
 
 use flowsim::dataset::loader::Loader;
 use flowsim::dataset::manifest::Manifest;
-use flowsim::model::{ControlNorm, FlowModel, ModelConfig, ModelPreset, Solver};
+use flowsim::model::{ControlNorm, FlowModel, ModelConfig, Preset, Solver};
 use flowsim::planner::Expert;
 use flowsim::planner::flow::FlowPlanner;
 use flowsim::runtime::Runtime;
@@ -18,7 +18,7 @@ use flowsim::sim::runner::LoadedScenario;
 use flowsim::sim::{Driver, DriverError, EpisodeStart, Observation, OutcomeKind, Plan};
 
 /// An untrained model of `preset` saved in `dir`.
-fn untrained(dir: &Path, preset: ModelPreset) {
+fn untrained(dir: &Path, preset: Preset) {
     let vs = tch::nn::VarStore::new(tch::Device::Cpu);
     let cfg = ModelConfig::preset(preset);
     let _m = FlowModel::new(&vs.root(), cfg.clone());
@@ -82,25 +82,13 @@ fn the_loader_draws_a_recorded_frame_byte_for_byte_as_the_planner_saw_it_live() 
     let m = Manifest::load(&data).expect("manifest");
     let info = m.episodes[0].0.info.clone();
     let model = tmp.path().join("model");
-    untrained(&model, ModelPreset::Small);
+    untrained(&model, Preset::Small);
     let cfg = flowsim::model::read_config(&model).expect("config");
-    let spec = flowsim::bev::RasterSpec {
-        size_px: cfg.raster_px as usize,
-        m_per_px: cfg.m_per_px,
-        edges: cfg.raster_edges,
+    let spec = flowsim::dataset::loader::LoaderSpec {
+        norm: ControlNorm::default(),
+        ..flowsim::dataset::loader::LoaderSpec::for_model(vec![data.clone()], &root(), &cfg)
     };
-    let loader = Loader::open(
-        std::slice::from_ref(&data),
-        &[],
-        Default::default(),
-        &root(),
-        spec,
-        ControlNorm::default(),
-        0,
-        1,
-        &mut |_, _| {},
-    )
-    .expect("loader");
+    let loader = Loader::open(&spec, &mut |_, _| {}).expect("loader");
 
     // The same episode again, live: the recorded initial condition, the expert at the wheel,
     // the learned dynamics (as `collect` drives).
@@ -148,7 +136,7 @@ fn a_plan_with_a_nan_ends_the_episode_as_an_error() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let dir = tmp.path();
     let vs = tch::nn::VarStore::new(tch::Device::Cpu);
-    let cfg = ModelConfig::preset(ModelPreset::Tiny);
+    let cfg = ModelConfig::preset(Preset::Tiny);
     let _m = FlowModel::new(&vs.root(), cfg.clone());
     tch::no_grad(|| {
         let mut vars = vs.variables();
@@ -176,7 +164,7 @@ fn a_plan_with_a_nan_ends_the_episode_as_an_error() {
 fn loading_and_running_the_planner_and_the_dynamics_leave_libtorchs_threads_alone() {
     tch::set_num_threads(2);
     let tmp = tempfile::tempdir().expect("tempdir");
-    untrained(tmp.path(), ModelPreset::Tiny);
+    untrained(tmp.path(), Preset::Tiny);
     let mut planner =
         FlowPlanner::load(tmp.path(), tch::Device::Cpu, Solver::Heun, 4).expect("planner");
     let _dyn = flowsim::vehicle::by_kind(
@@ -342,7 +330,7 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
     let expert = tmp.path().join("expert");
     collect_one(&expert);
     let init = tmp.path().join("init");
-    untrained(&init, ModelPreset::Tiny);
+    untrained(&init, Preset::Tiny);
     let out = tmp.path().join("tuned");
     let data = format!("{},{}", expert.display(), supervised.display());
     let tune = |out: &Path, extra: &[&str]| {

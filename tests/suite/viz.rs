@@ -118,7 +118,7 @@ fn with_the_learned_planner_rerun_logs_the_raster_it_planned_from_every_step() {
     let (_, route) = loaded.initial(0).expect("route");
     let model = tempfile::tempdir().expect("tempdir");
     let vs = tch::nn::VarStore::new(tch::Device::Cpu);
-    let cfg = flowsim::model::ModelConfig::preset(flowsim::model::ModelPreset::Tiny);
+    let cfg = flowsim::model::ModelConfig::preset(flowsim::model::Preset::Tiny);
     let _m = flowsim::model::FlowModel::new(&vs.root(), cfg.clone());
     flowsim::model::save(model.path(), &vs, &cfg).expect("save");
     let mut planner = flowsim::planner::flow::FlowPlanner::load(
