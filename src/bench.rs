@@ -323,6 +323,36 @@ fn float_kind() -> String {
     "float".to_owned()
 }
 
+/// Where `eval --latency-ms auto` reads the measured latency: `bench planner --json` output.
+pub const PLANNER_BENCH: &str = "results/bench/planner.json";
+
+/// `auto` latencies for [`crate::eval::EvalSettings::resolve`], microseconds: the CPU row of
+/// [`PLANNER_BENCH`] under `root` for the model's preset, solver and NFE; an error says which
+/// `bench planner` run makes the missing file or row.
+pub fn auto_latency_us(
+    root: &std::path::Path,
+) -> impl Fn(&crate::model::ModelConfig, crate::model::Solver, usize) -> Result<u64, String> + '_ {
+    move |config, solver, nfe| {
+        let path = root.join(PLANNER_BENCH);
+        let preset = config.preset.as_str();
+        if !path.is_file() {
+            return Err(format!(
+                "{}: --latency-ms auto reads it; make it with `flowsim bench planner --preset {preset} --json > {PLANNER_BENCH}`",
+                path.display()
+            ));
+        }
+        match measured_latency_ms(&path, config.preset, solver, nfe)? {
+            Some(ms) => Ok((ms * 1000.0).round() as u64),
+            None => Err(format!(
+                "{}: no CPU row for the {preset} preset at {} NFE {nfe}; rerun `flowsim bench planner --preset {preset} --nfe {nfe} --solver {} --json > {PLANNER_BENCH}`",
+                path.display(),
+                solver.as_str(),
+                solver.as_str()
+            )),
+        }
+    }
+}
+
 /// The median latency of one plan, ms, that `bench planner --json` measured on the CPU for
 /// `preset` at `solver` and `nfe`, from `path` (one document or an array of them). `None`
 /// where no such row is there; `Err` names the file that does not read.

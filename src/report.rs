@@ -360,6 +360,18 @@ fn rate_cell(s: &Summary, name: &str, ci: bool) -> String {
     }
 }
 
+/// A cell as the report prints it: rates in percent (with their 95% interval where `ci`),
+/// means to the report's digits, "-" where absent.
+fn cell_text(s: &Summary, cell: crate::metrics::Cell, ci: bool) -> String {
+    use crate::metrics::Cell;
+    match cell {
+        Cell::Rate { name, .. } => rate_cell(s, name, ci),
+        Cell::Share(v) => pct(v),
+        Cell::Mean(v) => opt(v),
+        Cell::Count(n) => n.to_string(),
+    }
+}
+
 /// A paired difference's cell: points, signed, with its 95% interval.
 fn diff_cell(d: &PairedDifference) -> String {
     format!(
@@ -374,42 +386,20 @@ fn diff_cell(d: &PairedDifference) -> String {
 /// where `ci` (the Markdown; the CSV gives them rows of their own).
 fn rows(cols: &[(String, &Summary)], ci: bool) -> Vec<(String, Vec<String>)> {
     let m = |f: &dyn Fn(&Summary) -> String| cols.iter().map(|(_, s)| f(s)).collect::<Vec<_>>();
-    let rate = |name: &'static str| m(&move |s: &Summary| rate_cell(s, name, ci));
-    let mut out: Vec<(String, Vec<String>)> = vec![
-        ("CR (%)".into(), rate("CR")),
-        ("DAC (%)".into(), rate("DAC")),
-        ("RP (%)".into(), m(&|s| pct(s.route_progress))),
-        ("J_seq".into(), m(&|s| opt(s.j_seq))),
-        ("J_exec".into(), m(&|s| opt(s.j_exec))),
-        ("success (%)".into(), rate("success")),
-        ("at-fault CR (%)".into(), rate("at-fault CR")),
-        ("out of route (%)".into(), rate("out of route")),
-        ("timeout (%)".into(), rate("timeout")),
-        ("error (%)".into(), m(&|s| pct(s.error))),
-        ("crash (%)".into(), m(&|s| pct(s.crash))),
-        (
-            "J_exec per episode".into(),
-            m(&|s| opt(s.j_exec_per_episode)),
-        ),
-        ("comfortable (%)".into(), m(&|s| pct(s.comfortable))),
-        (
-            "plan consistency, mean abs da".into(),
-            m(&|s| opt(s.consistency_accel_mps2)),
-        ),
-        (
-            "off-drivable steps (%)".into(),
-            m(&|s| s.off_drivable_steps.map_or("-".to_owned(), pct)),
-        ),
-        (
-            "overshoot per off step (m)".into(),
-            m(&|s| opt(s.overshoot_mean_m)),
-        ),
-        (
-            "worst overshoot, episodes off (m)".into(),
-            m(&|s| opt(s.overshoot_max_mean_m)),
-        ),
-        ("episodes".into(), m(&|s| s.episodes.to_string())),
-    ];
+    let table: Vec<Vec<crate::metrics::Column>> = cols.iter().map(|(_, s)| s.columns()).collect();
+    let names = Summary::of(&[]).columns();
+    let mut out: Vec<(String, Vec<String>)> = names
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let cells = cols
+                .iter()
+                .zip(&table)
+                .map(|((_, s), row)| cell_text(s, row[i].cell, ci))
+                .collect();
+            (c.name.to_owned(), cells)
+        })
+        .collect();
     if !ci {
         for (name, _) in crate::metrics::RATES {
             type End = fn(&crate::metrics::interval::Rate) -> f64;

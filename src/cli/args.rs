@@ -1,4 +1,3 @@
-use super::eval::latency_us;
 use super::*;
 
 /// `--device` resolved to libtorch's device, or its one-line refusal.
@@ -52,7 +51,7 @@ pub struct DriverArgs {
     /// preset, solver and NFE on CPU, from results/bench/planner.json): each plan applies only
     /// that long after its observation, in simulated time, and the previous plan runs meanwhile.
     #[arg(long, allow_hyphen_values = true)]
-    pub(super) latency_ms: Option<String>,
+    pub(super) latency_ms: Option<crate::eval::Latency>,
 }
 
 impl DriverArgs {
@@ -78,19 +77,17 @@ impl DriverArgs {
 
     pub(super) fn build(&self) -> Result<Box<dyn crate::sim::Driver>> {
         let spec = self.spec()?;
-        let latency_ms = match &self.latency_ms {
-            Some(text) => {
+        let latency_ms = match self.latency_ms {
+            Some(latency) => {
                 let model = match &spec {
                     crate::planner::DriverSpec::Model(m) => Some(m.dir.clone()),
                     _ => None,
                 };
-                let us = latency_us(
-                    &scenario::project_root(),
-                    text,
-                    model.as_deref(),
-                    &[self.solver],
-                    &[self.nfe],
-                )?;
+                let root = scenario::project_root();
+                let auto = crate::bench::auto_latency_us(&root);
+                let us = latency
+                    .us(model.as_deref(), &[self.solver], &[self.nfe], &auto)
+                    .map_err(anyhow::Error::msg)?;
                 Some(us as f64 / 1000.0)
             }
             None => None,

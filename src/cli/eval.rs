@@ -41,7 +41,7 @@ pub struct EvalSelection {
     /// `auto` is the latency `bench planner` measured for the model's preset, solver and NFE on
     /// CPU (results/bench/planner.json; one solver and NFE only). Default: plans apply at once.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-    pub(super) latency_ms: Vec<String>,
+    pub(super) latency_ms: Vec<crate::eval::Latency>,
     /// A stratified sample of K initial conditions of the selection: every category, scenario
     /// and init index in proportion, the same K and selection always the same items (part of
     /// the settings). `screen`: the screening set, 100 (with --split all: 100 of the 500).
@@ -126,109 +126,9 @@ impl ServerArgs {
     }
 }
 
-/// Where `--latency-ms auto` reads the measured latency: `bench planner --json` output.
-pub(super) const PLANNER_BENCH: &str = "results/bench/planner.json";
-
-/// A `--latency-ms` value in microseconds: a number of ms, or `auto` for the measured median
-/// plan latency of the model's preset at this solver and NFE on CPU.
-pub(super) fn latency_us(
-    root: &Path,
-    text: &str,
-    model: Option<&Path>,
-    solvers: &[crate::model::Solver],
-    nfes: &[usize],
-) -> Result<u64> {
-    if text.trim() != "auto" {
-        let ms: f64 = text
-            .trim()
-            .parse()
-            .ok()
-            .filter(|v: &f64| v.is_finite() && *v >= 0.0)
-            .with_context(|| {
-                format!("--latency-ms {text:?}: give milliseconds (0 or more) or auto")
-            })?;
-        // A plan covers the horizon; a later one would leave the ego without controls (and
-        // the delay line would grow without bound).
-        let horizon_ms = 1000.0 * crate::protocol::HORIZON as f64 * crate::protocol::DT_SECS;
-        if ms >= horizon_ms {
-            bail!(
-                "--latency-ms {text}: at least the plan's horizon ({horizon_ms:.0} ms), past its last control"
-            );
-        }
-        return Ok((ms * 1000.0).round() as u64);
-    }
-    let model = model.context("--latency-ms auto needs --driver model")?;
-    let ([solver], [nfe]) = (solvers, nfes) else {
-        bail!("--latency-ms auto needs one --solver and one --nfe");
-    };
-    let config = crate::model::read_config(model)
-        .with_context(|| format!("reading the planner in {}", model.display()))?;
-    let path = root.join(PLANNER_BENCH);
-    if !path.is_file() {
-        bail!(
-            "{}: --latency-ms auto reads it; make it with `flowsim bench planner --preset {} --json > {PLANNER_BENCH}`",
-            path.display(),
-            config.preset.as_str()
-        );
-    }
-    if let Some(ms) = crate::bench::measured_latency_ms(&path, config.preset, *solver, *nfe)
-        .map_err(anyhow::Error::msg)?
-    {
-        return Ok((ms * 1000.0).round() as u64);
-    }
-    bail!(
-        "{}: no CPU row for the {} preset at {} NFE {nfe}; rerun `flowsim bench planner --preset {} --nfe {nfe} --solver {} --json > {PLANNER_BENCH}`",
-        path.display(),
-        config.preset.as_str(),
-        solver.as_str(),
-        config.preset.as_str(),
-        solver.as_str()
-    )
-}
-
-/// The settings `eval` (and `bench sweep`) run: the selection checked, the model's weights
-/// hashed, `auto` latencies looked up.
+/// The settings `eval` (and `bench sweep`) run, resolved by the library.
 pub(super) fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eval::EvalSettings> {
-    let shard = match a.shard {
-        Some(s) => s,
-        None => crate::eval::Shard::from_env(a.shard_count)
-            .map_err(anyhow::Error::msg)?
-            .unwrap_or(crate::eval::Shard::ALL),
-    };
-    let plan_device = a.device.resolve().map_err(anyhow::Error::msg)?;
-    // Every solver must divide every NFE before anything loads or runs.
-    if a.driver == crate::planner::DriverKind::Model {
-        for s in &a.solver {
-            for n in &a.nfe {
-                s.steps_for(*n)?;
-            }
-        }
-    }
-    let model = match a.driver {
-        crate::planner::DriverKind::Model => Some(
-            std::path::absolute(in_project(
-                a.model.as_deref(),
-                crate::planner::flow::DEFAULT_MODEL_DIR,
-            ))
-            .context("the model folder")?,
-        ),
-        crate::planner::DriverKind::Expert | crate::planner::DriverKind::Lane => None,
-    };
-    let model_sha256 = match &model {
-        Some(dir) => Some(
-            crate::model::LoadedModel::load(dir, tch::Device::Cpu)
-                .with_context(|| format!("loading the planner in {}", dir.display()))?
-                .weights_sha256,
-        ),
-        None => None,
-    };
-    let mut latencies_us = Vec::new();
-    for text in &a.latency_ms {
-        latencies_us.push(latency_us(root, text, model.as_deref(), &a.solver, &a.nfe)?);
-    }
-    latencies_us.sort_unstable();
-    latencies_us.dedup();
-    let settings = crate::eval::EvalSettings {
+    let sel = crate::eval::Selection {
         split: match a.split {
             SplitArg::Id => Some(Split::Id),
             SplitArg::Ood => Some(Split::Ood),
@@ -236,35 +136,23 @@ pub(super) fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eva
             SplitArg::All => None,
         },
         categories: a.category.clone(),
-        scenarios: {
-            let mut v = a.scenario.clone();
-            v.sort();
-            v.dedup();
-            v
-        },
+        scenarios: a.scenario.clone(),
         driver: a.driver,
-        model,
-        model_sha256,
+        model: a.model.clone(),
         nfes: a.nfe.clone(),
         solvers: a.solver.clone(),
-        latencies_us,
-        vehicle: a.vehicle.vehicle,
-        dynamics: std::path::absolute(in_project(a.vehicle.dynamics.as_deref(), "models/dynamics"))
-            .context("the dynamics folder")?,
+        latencies: a.latency_ms.clone(),
         sample: a.sample,
-        shard,
-        device: match a.driver {
-            crate::planner::DriverKind::Model => plan_device,
-            crate::planner::DriverKind::Expert | crate::planner::DriverKind::Lane => {
-                crate::model::DeviceChoice::Cpu
-            }
-        },
-        bf16: a.bf16 && a.driver == crate::planner::DriverKind::Model,
-        torch_threads: a.threads,
-        inputs: Default::default(),
-        flowsim_version: String::new(),
+        shard: a.shard,
+        shard_count: a.shard_count,
+        vehicle: a.vehicle.vehicle,
+        dynamics: a.vehicle.dynamics.clone(),
+        device: a.device,
+        bf16: a.bf16,
+        threads: a.threads,
     };
-    Ok(settings)
+    let auto = crate::bench::auto_latency_us(root);
+    Ok(crate::eval::EvalSettings::resolve(root, &sel, &auto)?)
 }
 
 pub(super) fn eval(a: EvalArgs) -> Result<()> {
@@ -343,43 +231,7 @@ pub(super) fn eval(a: EvalArgs) -> Result<()> {
         shard.count,
         report.out.display()
     );
-    eprintln!(
-        "  {:<22} {:>5} {:>5} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7} {:>7} {:>7} {:>7}",
-        "configuration",
-        "split",
-        "n",
-        "success",
-        "CR",
-        "CR fault",
-        "DAC",
-        "RP",
-        "J_seq",
-        "J_exec",
-        "comfort",
-        "error",
-        "crash"
-    );
-    let opt = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.2}"));
-    for (label, by) in &report.summary {
-        for (split, s) in by {
-            eprintln!(
-                "  {:<22} {:>5} {:>5} {:>7.1}% {:>7.1}% {:>7.1}% {:>7.1}% {:>7.1}% {:>7} {:>7} {:>6.1}% {:>6.1}% {:>6.1}%",
-                label,
-                split,
-                s.episodes,
-                100.0 * s.success,
-                100.0 * s.collision_rate,
-                100.0 * s.at_fault_collision_rate,
-                100.0 * s.dac,
-                100.0 * s.route_progress,
-                opt(s.j_seq),
-                opt(s.j_exec),
-                100.0 * s.comfortable,
-                100.0 * s.error,
-                100.0 * s.crash
-            );
-        }
-    }
+    print_summary(&report.summary);
     if a.json {
         println!("{}", serde_json::to_string_pretty(&report.summary)?);
     }
@@ -392,4 +244,42 @@ pub(super) fn eval(a: EvalArgs) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// `eval`'s terminal table: one line per configuration and split, the columns of
+/// [`crate::metrics::Summary::columns`] that have a short header.
+fn print_summary(
+    summary: &std::collections::BTreeMap<
+        String,
+        std::collections::BTreeMap<String, crate::metrics::Summary>,
+    >,
+) {
+    use crate::metrics::Cell;
+    let shown = |s: &crate::metrics::Summary| {
+        let cols = s.columns();
+        cols.into_iter()
+            .filter_map(|c| c.short.map(|h| (h, c.cell)))
+            .collect::<Vec<_>>()
+    };
+    let mut header = format!("  {:<22} {:>5}", "configuration", "split");
+    for (h, _) in shown(&crate::metrics::Summary::of(&[])) {
+        header.push_str(&format!(" {h:>9}"));
+    }
+    eprintln!("{header}");
+    for (label, by) in summary {
+        for (split, s) in by {
+            let mut line = format!("  {label:<22} {split:>5}");
+            for (_, cell) in shown(s) {
+                let text = match cell {
+                    Cell::Rate { share, .. } | Cell::Share(share) => {
+                        format!("{:.1}%", 100.0 * share)
+                    }
+                    Cell::Mean(v) => v.map_or("-".to_owned(), |v| format!("{v:.2}")),
+                    Cell::Count(n) => n.to_string(),
+                };
+                line.push_str(&format!(" {text:>9}"));
+            }
+            eprintln!("{line}");
+        }
+    }
 }

@@ -32,6 +32,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use serde::{Deserialize, Serialize};
 
 pub mod sample;
+pub mod select;
 pub mod trace;
 
 use crate::metrics::{EpisodeMetrics, MetricsObserver, Summary};
@@ -42,6 +43,7 @@ pub use crate::planner::DriverKind;
 use crate::runtime::Runtime;
 use crate::scenario::{Category, Scenario, Split};
 use crate::sim::runner::LoadedScenario;
+pub use select::{Latency, Selection};
 
 #[derive(Debug, thiserror::Error)]
 pub enum EvalError {

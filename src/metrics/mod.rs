@@ -550,6 +550,109 @@ impl Summary {
     }
 }
 
+/// One cell of the closed-loop table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Cell {
+    /// One of [`RATES`], by its name there: its share, with its interval where the summary
+    /// holds one.
+    Rate {
+        name: &'static str,
+        share: f64,
+    },
+    /// A share in [0, 1], printed in percent.
+    Share(f64),
+    /// A mean, absent where there was nothing to pool.
+    Mean(Option<f64>),
+    Count(u64),
+}
+
+/// A column of the closed-loop table: its name with its unit, the short header of `eval`'s
+/// terminal table (`None`: not there), and its cell.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Column {
+    pub name: &'static str,
+    pub short: Option<&'static str>,
+    pub cell: Cell,
+}
+
+impl Summary {
+    /// The closed-loop table's columns, in the order the report and `eval` print them: the one
+    /// list that both read. It destructures the summary, so a field added to [`Summary`] does
+    /// not compile until it has a column here (or is named as left out).
+    pub fn columns(&self) -> Vec<Column> {
+        let Summary {
+            episodes,
+            intervals: _,
+            success,
+            collision_rate,
+            at_fault_collision_rate,
+            out_of_route,
+            timeout,
+            error,
+            crash,
+            dac,
+            route_progress,
+            j_seq,
+            j_exec,
+            j_exec_per_episode,
+            comfortable,
+            consistency_accel_mps2,
+            // The curvature's consistency is kept in summary.json; the table shows the
+            // acceleration's, which the paper's consistency metric is read by.
+            consistency_kappa_per_m: _,
+            off_drivable_steps,
+            overshoot_mean_m,
+            overshoot_max_mean_m,
+        } = *self;
+        let rate = |name, share| Cell::Rate { name, share };
+        let col = |name, short, cell| Column { name, short, cell };
+        vec![
+            col("CR (%)", Some("CR"), rate("CR", collision_rate)),
+            col("DAC (%)", Some("DAC"), rate("DAC", dac)),
+            col("RP (%)", Some("RP"), Cell::Share(route_progress)),
+            col("J_seq", Some("J_seq"), Cell::Mean(j_seq)),
+            col("J_exec", Some("J_exec"), Cell::Mean(j_exec)),
+            col("success (%)", Some("success"), rate("success", success)),
+            col(
+                "at-fault CR (%)",
+                Some("CR fault"),
+                rate("at-fault CR", at_fault_collision_rate),
+            ),
+            col(
+                "out of route (%)",
+                Some("off route"),
+                rate("out of route", out_of_route),
+            ),
+            col("timeout (%)", Some("timeout"), rate("timeout", timeout)),
+            col("error (%)", Some("error"), Cell::Share(error)),
+            col("crash (%)", Some("crash"), Cell::Share(crash)),
+            col("J_exec per episode", None, Cell::Mean(j_exec_per_episode)),
+            col("comfortable (%)", Some("comfort"), Cell::Share(comfortable)),
+            col(
+                "plan consistency, mean abs da",
+                None,
+                Cell::Mean(consistency_accel_mps2),
+            ),
+            col(
+                "off-drivable steps (%)",
+                None,
+                off_drivable_steps.map_or(Cell::Mean(None), Cell::Share),
+            ),
+            col(
+                "overshoot per off step (m)",
+                None,
+                Cell::Mean(overshoot_mean_m),
+            ),
+            col(
+                "worst overshoot, episodes off (m)",
+                None,
+                Cell::Mean(overshoot_max_mean_m),
+            ),
+            col("episodes", Some("n"), Cell::Count(episodes)),
+        ]
+    }
+}
+
 /// An agent at `(x, y)` heading `heading_rad` at `speed_mps`: for tests and hand-built scenes.
 pub fn agent(
     id: &str,
