@@ -16,6 +16,40 @@
 //!   reproducible bit for bit.
 //!
 //! See ARCHITECTURE.md for the modules and what each may depend on.
+/// An enum's names from one list: `ALL` (every variant, in order), `as_str` (its name in files,
+/// tables and on the command line: its serde name, which `cli/choices.rs`'s test holds it to),
+/// `Display` and `FromStr`. The command line's values (`cli/choices.rs`) read the same list.
+macro_rules! names {
+    ($t:ident { $($v:ident => $name:literal),+ $(,)? }) => {
+        impl $t {
+            /// Every variant, in declaration order.
+            pub const ALL: [$t; [$($name),+].len()] = [$($t::$v),+];
+
+            /// Its name (its serde name).
+            pub const fn as_str(self) -> &'static str {
+                match self {
+                    $($t::$v => $name),+
+                }
+            }
+        }
+
+        impl std::fmt::Display for $t {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(self.as_str())
+            }
+        }
+
+        impl std::str::FromStr for $t {
+            type Err = String;
+            fn from_str(name: &str) -> Result<Self, String> {
+                Self::ALL.into_iter().find(|v| v.as_str() == name).ok_or_else(|| {
+                    format!("{name:?}: not one of {}", [$($name),+].join(", "))
+                })
+            }
+        }
+    };
+}
+
 pub mod bench;
 pub mod bev;
 pub mod cli;

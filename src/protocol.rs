@@ -44,17 +44,9 @@ pub enum Preset {
     Tiny,
 }
 
+names!(Preset { Paper => "paper", Small => "small", Tiny => "tiny" });
+
 impl Preset {
-    pub const ALL: [Preset; 3] = [Preset::Paper, Preset::Small, Preset::Tiny];
-
-    pub const fn as_str(self) -> &'static str {
-        match self {
-            Preset::Paper => "paper",
-            Preset::Small => "small",
-            Preset::Tiny => "tiny",
-        }
-    }
-
     /// The raster's side in pixels.
     pub const fn raster_px(self) -> usize {
         match self {

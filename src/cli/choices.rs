@@ -7,49 +7,32 @@ use crate::protocol::Preset;
 use crate::scenario::{Category, Split};
 use crate::vehicle::VehicleKind;
 
+/// Each enum's command-line values are its names (`names!`: `ALL` and `as_str`).
 macro_rules! values {
-    ($t:ty { $($v:path => $name:literal),+ $(,)? }) => {
-        impl clap::ValueEnum for $t {
-            fn value_variants<'a>() -> &'a [Self] {
-                &[$($v),+]
-            }
+    ($($t:ty),+ $(,)?) => {
+        $(
+            impl clap::ValueEnum for $t {
+                fn value_variants<'a>() -> &'a [Self] {
+                    &<$t>::ALL
+                }
 
-            fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
-                Some(clap::builder::PossibleValue::new(match self {
-                    $($v => $name),+
-                }))
+                fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+                    Some(clap::builder::PossibleValue::new(self.as_str()))
+                }
             }
-        }
+        )+
     };
 }
 
-values!(Solver { Solver::Euler => "euler", Solver::Heun => "heun", Solver::Rk4 => "rk4" });
-values!(Preset { Preset::Paper => "paper", Preset::Small => "small", Preset::Tiny => "tiny" });
-values!(DriverKind {
-    DriverKind::Expert => "expert",
-    DriverKind::Model => "model",
-    DriverKind::Lane => "lane",
-});
-values!(Split { Split::Id => "id", Split::Ood => "ood", Split::Extra => "extra" });
-values!(Category {
-    Category::Street => "street",
-    Category::Tjunction => "tjunction",
-    Category::Crossroad => "crossroad",
-    Category::Roundabout => "roundabout",
-    Category::Highway => "highway",
-    Category::Heldout => "heldout",
-    Category::HighwayFast => "highway_fast",
-});
-values!(DeviceChoice {
-    DeviceChoice::Auto => "auto",
-    DeviceChoice::Cpu => "cpu",
-    DeviceChoice::Cuda => "cuda",
-});
-values!(VehicleKind {
-    VehicleKind::Learned => "learned",
-    VehicleKind::Plant => "plant",
-    VehicleKind::Kinematic => "kinematic",
-});
+values!(
+    Solver,
+    Preset,
+    DriverKind,
+    Split,
+    Category,
+    DeviceChoice,
+    VehicleKind
+);
 
 #[cfg(test)]
 mod tests {
@@ -65,7 +48,7 @@ mod tests {
                 Some(format!("\"{name}\"")),
                 "{v:?}"
             );
-            assert_eq!(T::from_str(&name, false).as_ref(), Ok(v));
+            assert_eq!(<T as ValueEnum>::from_str(&name, false).as_ref(), Ok(v));
         }
     }
 
@@ -78,6 +61,5 @@ mod tests {
         same_names::<DriverKind>();
         same_names::<DeviceChoice>();
         same_names::<VehicleKind>();
-        assert_eq!(Split::value_variants(), Split::ALL, "ALL names every split");
     }
 }

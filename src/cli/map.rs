@@ -207,40 +207,20 @@ pub(super) struct MapInfo {
 
 impl MapInfo {
     pub(super) fn of(s: &Scenario, map: &Map) -> MapInfo {
-        use crate::map::EdgeFunction;
-        let normal = |l: &&crate::map::Lane| {
-            l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Normal
-        };
-        let b = map.location.conv_boundary;
+        let c = map.counts();
         MapInfo {
             scenario: s.name.clone(),
             net: map.path.clone(),
-            vehicle_lanes: map.lanes.iter().filter(normal).count(),
-            internal_lanes: map
-                .lanes
-                .iter()
-                .filter(|l| l.for_vehicles && map.edge(l.edge).function == EdgeFunction::Internal)
-                .count(),
-            junctions: map
-                .junctions
-                .iter()
-                .filter(|j| j.kind != crate::map::JunctionKind::Internal)
-                .count(),
-            traffic_lights: map.tl_logics.len(),
-            roundabouts: map.roundabouts.len(),
+            vehicle_lanes: c.vehicle_lanes,
+            internal_lanes: c.internal_lanes,
+            junctions: c.junctions,
+            traffic_lights: c.traffic_lights,
+            roundabouts: c.roundabouts,
             routes: s.routes.len(),
-            width_m: b[2] - b[0],
-            height_m: b[3] - b[1],
+            width_m: c.width_m,
+            height_m: c.height_m,
             drivable_area_m2: (map.drivable_area_m2() * 10.0).round() / 10.0,
-            total_lane_length_m: (map
-                .lanes
-                .iter()
-                .filter(normal)
-                .map(|l| l.length_m)
-                .sum::<f64>()
-                * 10.0)
-                .round()
-                / 10.0,
+            total_lane_length_m: (c.vehicle_lane_length_m * 10.0).round() / 10.0,
         }
     }
 }

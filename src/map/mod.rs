@@ -530,6 +530,21 @@ impl Lane {
 /// The widest vehicle type flowsim's traffic draws (a bus or truck), m.
 pub const WIDEST_VEHICLE_M: f64 = 2.55;
 
+/// What a map holds, counted: vehicle lanes on normal edges and inside junctions, junctions
+/// (without internal ones), signal programs, roundabouts, the net's extent, and the length of
+/// its vehicle lanes on normal edges.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapCounts {
+    pub vehicle_lanes: usize,
+    pub internal_lanes: usize,
+    pub junctions: usize,
+    pub traffic_lights: usize,
+    pub roundabouts: usize,
+    pub width_m: f64,
+    pub height_m: f64,
+    pub vehicle_lane_length_m: f64,
+}
+
 /// Default lane width SUMO uses when a lane has none.
 const DEFAULT_LANE_WIDTH_M: f64 = 3.2;
 
@@ -1438,20 +1453,41 @@ impl Map {
         out
     }
 
+    /// The counts that `map info`, `scenarios new` and the golden summaries print.
+    pub fn counts(&self) -> MapCounts {
+        let vehicle_on =
+            |l: &&Lane, f: EdgeFunction| l.for_vehicles && self.edge(l.edge).function == f;
+        let normal = |l: &&Lane| vehicle_on(l, EdgeFunction::Normal);
+        let b = self.location.conv_boundary;
+        MapCounts {
+            vehicle_lanes: self.lanes.iter().filter(normal).count(),
+            internal_lanes: self
+                .lanes
+                .iter()
+                .filter(|l| vehicle_on(l, EdgeFunction::Internal))
+                .count(),
+            junctions: self
+                .junctions
+                .iter()
+                .filter(|j| j.kind != JunctionKind::Internal)
+                .count(),
+            traffic_lights: self.tl_logics.len(),
+            roundabouts: self.roundabouts.len(),
+            width_m: b[2] - b[0],
+            height_m: b[3] - b[1],
+            vehicle_lane_length_m: self.lanes.iter().filter(normal).map(|l| l.length_m).sum(),
+        }
+    }
+
     /// A text summary for golden tests: counts, junction types, connection states and routes.
     pub fn summary(&self) -> String {
         let mut s = String::new();
         let count = |f: EdgeFunction| self.edges.iter().filter(|e| e.function == f).count();
-        let vehicle_lanes = self
-            .lanes
-            .iter()
-            .filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Normal)
-            .count();
-        let internal_lanes = self
-            .lanes
-            .iter()
-            .filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Internal)
-            .count();
+        let MapCounts {
+            vehicle_lanes,
+            internal_lanes,
+            ..
+        } = self.counts();
         let _ = writeln!(
             s,
             "edges: {} normal, {} internal, {} crossing, {} walkingarea",

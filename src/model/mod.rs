@@ -649,6 +649,8 @@ pub enum DeviceChoice {
     Cuda,
 }
 
+names!(DeviceChoice { Auto => "auto", Cpu => "cpu", Cuda => "cuda" });
+
 impl DeviceChoice {
     /// The device this stands for: `Auto` picks, and `Cuda` without a GPU is refused in one line.
     pub fn resolve(self) -> Result<DeviceChoice, String> {

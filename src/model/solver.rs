@@ -14,15 +14,9 @@ pub enum Solver {
     Rk4,
 }
 
-impl Solver {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Solver::Euler => "euler",
-            Solver::Heun => "heun",
-            Solver::Rk4 => "rk4",
-        }
-    }
+names!(Solver { Euler => "euler", Heun => "heun", Rk4 => "rk4" });
 
+impl Solver {
     /// Network evaluations per step.
     pub fn evals_per_step(self) -> usize {
         match self {

@@ -25,6 +25,8 @@ pub enum DriverKind {
     Lane,
 }
 
+names!(DriverKind { Expert => "expert", Model => "model", Lane => "lane" });
+
 /// A driver and what it takes to build it: the one factory behind `run`, `bev render`, `explain`
 /// and `eval`, so that a driver a command misses is a compile error, not the expert.
 #[derive(Debug, Clone, PartialEq)]

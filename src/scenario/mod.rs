@@ -42,19 +42,19 @@ pub enum Category {
     HighwayFast,
 }
 
-impl Category {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Category::Street => "street",
-            Category::Tjunction => "tjunction",
-            Category::Crossroad => "crossroad",
-            Category::Roundabout => "roundabout",
-            Category::Highway => "highway",
-            Category::Heldout => "heldout",
-            Category::HighwayFast => "highway_fast",
-        }
-    }
+names!(Category {
+    Street => "street",
+    Tjunction => "tjunction",
+    Crossroad => "crossroad",
+    Roundabout => "roundabout",
+    Highway => "highway",
+    Heldout => "heldout",
+    HighwayFast => "highway_fast",
+});
 
+names!(Split { Id => "id", Ood => "ood", Extra => "extra" });
+
+impl Category {
     /// A highway of either speed range: highway traffic (rate and mix), no queues and no lane
     /// obstacles.
     pub fn is_highway(self) -> bool {
@@ -62,35 +62,11 @@ impl Category {
     }
 }
 
-impl std::fmt::Display for Split {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl std::fmt::Display for Category {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
 impl Split {
-    /// Every split, in table order.
-    pub const ALL: [Split; 3] = [Split::Id, Split::Ood, Split::Extra];
-
     /// Whether the split is part of the paper's protocol: the fixed 500 initial conditions
     /// (`--split all`) are those of the ID and OOD splits.
     pub fn is_fixed(self) -> bool {
         self != Split::Extra
-    }
-
-    /// The name of the split in tables and files (its serde name).
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Split::Id => "id",
-            Split::Ood => "ood",
-            Split::Extra => "extra",
-        }
     }
 }
 

@@ -29,32 +29,19 @@ pub enum AgentClass {
     Static,
 }
 
+names!(AgentClass {
+    Car => "car",
+    Truck => "truck",
+    Bus => "bus",
+    Motorcycle => "motorcycle",
+    Bicycle => "bicycle",
+    Pedestrian => "pedestrian",
+    Static => "static",
+});
+
 impl AgentClass {
-    const ALL: [AgentClass; 7] = [
-        AgentClass::Car,
-        AgentClass::Truck,
-        AgentClass::Bus,
-        AgentClass::Motorcycle,
-        AgentClass::Bicycle,
-        AgentClass::Pedestrian,
-        AgentClass::Static,
-    ];
-
-    /// Its name in shards and summaries (as serde writes it).
-    pub fn as_str(self) -> &'static str {
-        match self {
-            AgentClass::Car => "car",
-            AgentClass::Truck => "truck",
-            AgentClass::Bus => "bus",
-            AgentClass::Motorcycle => "motorcycle",
-            AgentClass::Bicycle => "bicycle",
-            AgentClass::Pedestrian => "pedestrian",
-            AgentClass::Static => "static",
-        }
-    }
-
     pub fn parse(name: &str) -> Option<AgentClass> {
-        Self::ALL.into_iter().find(|c| c.as_str() == name)
+        name.parse().ok()
     }
 
     fn from_sumo(vclass: &str, type_id: &str) -> AgentClass {

@@ -275,6 +275,8 @@ pub enum VehicleKind {
     Kinematic,
 }
 
+names!(VehicleKind { Learned => "learned", Plant => "plant", Kinematic => "kinematic" });
+
 /// The ego's vehicle model of `kind`; the learned one is loaded from `dynamics_dir`.
 pub fn by_kind(
     kind: VehicleKind,
