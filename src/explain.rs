@@ -396,21 +396,14 @@ impl Driver for Told<'_> {
     ) -> Result<crate::sim::Plan, crate::sim::DriverError> {
         let plan = self.inner.plan(obs)?;
         if let Some(w) = self.inner.waiting_for() {
-            // "a gap: v00012 crosses its path (...)" adds up as "a gap (...)".
-            let key = match (w.find(": "), w.find(" crosses its path")) {
-                (Some(a), Some(b)) if a < b => {
-                    format!("{}{}", &w[..a], &w[b + " crosses its path".len()..])
-                }
-                _ => w,
-            };
-            *self.waited_secs.entry(key).or_insert(0.0) += crate::protocol::DT_SECS;
+            *self.waited_secs.entry(w.without_agent()).or_insert(0.0) += crate::protocol::DT_SECS;
         }
         Ok(plan)
     }
     fn broken(&self) -> Option<&str> {
         self.inner.broken()
     }
-    fn waiting_for(&self) -> Option<String> {
+    fn waiting_for(&self) -> Option<crate::sim::WaitFor> {
         self.inner.waiting_for()
     }
 }
@@ -473,7 +466,7 @@ pub fn explain_episode(
         _ => (None, Vec::new()),
     };
     let stall = matches!(summary.outcome, Outcome::Timeout).then(|| Stall {
-        driver_waits_for: driver.waiting_for(),
+        driver_waits_for: driver.waiting_for().map(|w| w.to_string()),
         driver_waited,
         ..facts.stall(&summary, &poses, &probe)
     });

@@ -545,6 +545,48 @@ pub struct MapCounts {
     pub vehicle_lane_length_m: f64,
 }
 
+/// A defect that real OSM data produces and SUMO tolerates ([`Map::warnings`]): its kind and
+/// the object it names.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MapWarning {
+    /// A junction without an area (its area is not drivable).
+    ShapelessJunction {
+        junction: String,
+        kind: JunctionKind,
+    },
+    /// A roundabout of fewer than two edges.
+    TinyRoundabout { edges: Vec<String> },
+    /// A vehicle lane narrower than the widest vehicle.
+    NarrowLane { lane: String, width_m: f64 },
+    /// A vehicle lane with no way out: no connection and no lane change.
+    TrapLane { lane: String },
+}
+
+impl std::fmt::Display for MapWarning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            MapWarning::ShapelessJunction { junction, kind } => write!(
+                f,
+                "junction {junction} ({kind}) has no shape: its area is not drivable"
+            ),
+            MapWarning::TinyRoundabout { edges } => write!(
+                f,
+                "roundabout of {} edge(s) ({}): too small to be a roundabout",
+                edges.len(),
+                edges.join(", ")
+            ),
+            MapWarning::NarrowLane { lane, width_m } => write!(
+                f,
+                "lane {lane} is {width_m:.2} m wide, narrower than the widest vehicle ({WIDEST_VEHICLE_M} m)"
+            ),
+            MapWarning::TrapLane { lane } => write!(
+                f,
+                "vehicle lane {lane} is a trap: no connection and no lane change"
+            ),
+        }
+    }
+}
+
 /// Default lane width SUMO uses when a lane has none.
 const DEFAULT_LANE_WIDTH_M: f64 = 3.2;
 
@@ -946,7 +988,7 @@ impl Map {
 
     /// Defects that real OSM data produces and SUMO tolerates (a lane with no way out, where
     /// turn restrictions or a bbox cut leave none). flowsim's own nets have none.
-    pub fn warnings(&self) -> Vec<String> {
+    pub fn warnings(&self) -> Vec<MapWarning> {
         let mut w = Vec::new();
         // Real nets have these, and still drive: netconvert gives some junctions a zero-area
         // shape, and guesses roundabouts of one edge.
@@ -955,23 +997,21 @@ impl Map {
                 && j.kind != JunctionKind::Internal
                 && j.shape.as_ref().is_none_or(|s| s.area_m2() <= 0.0)
             {
-                w.push(format!(
-                    "junction {} ({}) has no shape: its area is not drivable",
-                    j.sumo_id, j.kind
-                ));
+                w.push(MapWarning::ShapelessJunction {
+                    junction: j.sumo_id.clone(),
+                    kind: j.kind.clone(),
+                });
             }
         }
         for r in &self.roundabouts {
             if r.edges.len() < 2 {
-                w.push(format!(
-                    "roundabout of {} edge(s) ({}): too small to be a roundabout",
-                    r.edges.len(),
-                    r.edges
+                w.push(MapWarning::TinyRoundabout {
+                    edges: r
+                        .edges
                         .iter()
-                        .map(|e| self.edge(*e).sumo_id.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ));
+                        .map(|e| self.edge(*e).sumo_id.clone())
+                        .collect(),
+                });
             }
         }
         // A lane narrower than the widest vehicle cannot carry it: SUMO lets it drive there and
@@ -982,10 +1022,10 @@ impl Map {
             .filter(|l| l.for_vehicles && self.edge(l.edge).function == EdgeFunction::Normal)
         {
             if l.width_m < WIDEST_VEHICLE_M {
-                w.push(format!(
-                    "lane {} is {:.2} m wide, narrower than the widest vehicle ({WIDEST_VEHICLE_M} m)",
-                    l.sumo_id, l.width_m
-                ));
+                w.push(MapWarning::NarrowLane {
+                    lane: l.sumo_id.clone(),
+                    width_m: l.width_m,
+                });
             }
         }
         // Vehicles can leave every vehicle lane unless it ends the network.
@@ -1005,10 +1045,9 @@ impl Map {
                 .iter()
                 .any(|o| o.idx() != i && self.lane(*o).for_vehicles);
             if !dead_end && !leaves && !changes {
-                w.push(format!(
-                    "vehicle lane {} is a trap: no connection and no lane change",
-                    l.sumo_id
-                ));
+                w.push(MapWarning::TrapLane {
+                    lane: l.sumo_id.clone(),
+                });
             }
         }
         w

@@ -26,7 +26,7 @@ use crate::geom::{OrientedBox, Polyline, Vec2, heading_vec, wrap_angle};
 use crate::map::{EdgeFunction, LaneId, LinkState, Map, NearDrivable};
 
 use crate::protocol::{DT_SECS, HORIZON, KAPPA_MAX_PER_M};
-use crate::sim::{Driver, DriverError, EgoRoute, EpisodeStart, Observation, Plan};
+use crate::sim::{Driver, DriverError, EgoRoute, EpisodeStart, Observation, Plan, WaitFor};
 use crate::traffic::{AgentClass, SignalState};
 use crate::vehicle::Control;
 use crate::vehicle::plant::PlantParams;
@@ -147,7 +147,7 @@ pub struct Expert {
     /// The lateral offset from the centreline the car is steering to.
     offset: Offset,
     /// What holds the car, while it stands: see [`Driver::waiting_for`].
-    waiting_for: Option<String>,
+    waiting_for: Option<WaitFor>,
 }
 
 /// A leader slower than this beyond a junction is a queue that may not leave the car room, m/s.
@@ -614,26 +614,28 @@ enum Hold<'o> {
     StandingBeside,
 }
 
-impl std::fmt::Display for Hold<'_> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+impl Hold<'_> {
+    /// In the loop's words, owned: only when the car stands.
+    fn to_wait(self) -> WaitFor {
         match self {
-            Hold::Leader => f.write_str("the vehicle ahead in its lane"),
-            Hold::RedLight => f.write_str("a red light"),
-            Hold::YellowLight => f.write_str("a yellow light"),
-            Hold::StopSign => f.write_str("a stop sign"),
+            Hold::Leader => WaitFor::Leader,
+            Hold::RedLight => WaitFor::RedLight,
+            Hold::YellowLight => WaitFor::YellowLight,
+            Hold::StopSign => WaitFor::StopSign,
             Hold::Gap {
                 who,
-                permissive: true,
-                ..
-            } => write!(f, "a gap: {who} crosses its path (permissive green)"),
-            Hold::Gap { who, state, .. } => {
-                write!(f, "a gap: {who} crosses its path ({state:?} link)")
-            }
-            Hold::RoomBeyondJunction => f.write_str(
-                "room beyond the junction: the queue there would leave it standing inside",
-            ),
-            Hold::LaneGap(lane) => write!(f, "a gap on lane {lane}"),
-            Hold::StandingBeside => f.write_str("room to pass something standing beside its path"),
+                permissive,
+                state,
+            } => WaitFor::Gap {
+                who: who.to_owned(),
+                permissive,
+                link_state: state,
+            },
+            Hold::RoomBeyondJunction => WaitFor::RoomBeyondJunction,
+            Hold::LaneGap(lane) => WaitFor::LaneGap {
+                lane: lane.to_owned(),
+            },
+            Hold::StandingBeside => WaitFor::StandingBeside,
         }
     }
 }
@@ -1038,7 +1040,7 @@ impl Driver for Expert {
         Ok(())
     }
 
-    fn waiting_for(&self) -> Option<String> {
+    fn waiting_for(&self) -> Option<WaitFor> {
         self.waiting_for.clone()
     }
 
@@ -1081,7 +1083,7 @@ impl Driver for Expert {
         }
         self.offset = offset;
         self.waiting_for = (v < STANDING_MPS && accels[0] <= 0.0)
-            .then(|| constraints.binding().map(|h| h.to_string()))
+            .then(|| constraints.binding().map(Hold::to_wait))
             .flatten();
         let controls: Vec<Control> = accels
             .iter()

@@ -428,7 +428,7 @@ pub fn new_scenario(
     scenario.netconvert = options;
     let mut warnings = crop.warnings.clone();
     warnings.extend(built.warnings);
-    warnings.extend(map.warnings());
+    warnings.extend(map.warnings().iter().map(ToString::to_string));
     // All built: move the three files in, the scenario last, so that it never names a net that
     // is not there.
     let read = |p: &Path| {

@@ -86,8 +86,72 @@ pub trait Driver {
     }
     /// While the ego stands after the last plan: what the driver says holds it (a red light, a
     /// gap it waits for and whom it waits on), for `explain`. A learned driver cannot say.
-    fn waiting_for(&self) -> Option<String> {
+    fn waiting_for(&self) -> Option<WaitFor> {
         None
+    }
+}
+
+/// What a standing driver waits for ([`Driver::waiting_for`]): the kind of hold, and whom or
+/// what it names.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum WaitFor {
+    Leader,
+    RedLight,
+    YellowLight,
+    StopSign,
+    /// A gap at a link that `who` crosses: on a permissive green, or at a link in `link_state`.
+    Gap {
+        who: String,
+        permissive: bool,
+        link_state: crate::map::LinkState,
+    },
+    RoomBeyondJunction,
+    /// A gap on `lane`, to change onto it.
+    LaneGap {
+        lane: String,
+    },
+    StandingBeside,
+}
+
+impl WaitFor {
+    /// Its words without the agent it names, which the waits of an episode add up under: every
+    /// agent's gap of one kind is one wait.
+    pub fn without_agent(&self) -> String {
+        match self {
+            WaitFor::Gap {
+                permissive: true, ..
+            } => "a gap (permissive green)".to_owned(),
+            WaitFor::Gap { link_state, .. } => format!("a gap ({link_state:?} link)"),
+            other => other.to_string(),
+        }
+    }
+}
+
+impl std::fmt::Display for WaitFor {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            WaitFor::Leader => f.write_str("the vehicle ahead in its lane"),
+            WaitFor::RedLight => f.write_str("a red light"),
+            WaitFor::YellowLight => f.write_str("a yellow light"),
+            WaitFor::StopSign => f.write_str("a stop sign"),
+            WaitFor::Gap {
+                who,
+                permissive: true,
+                ..
+            } => write!(f, "a gap: {who} crosses its path (permissive green)"),
+            WaitFor::Gap {
+                who, link_state, ..
+            } => {
+                write!(f, "a gap: {who} crosses its path ({link_state:?} link)")
+            }
+            WaitFor::RoomBeyondJunction => f.write_str(
+                "room beyond the junction: the queue there would leave it standing inside",
+            ),
+            WaitFor::LaneGap { lane } => write!(f, "a gap on lane {lane}"),
+            WaitFor::StandingBeside => {
+                f.write_str("room to pass something standing beside its path")
+            }
+        }
     }
 }
 
@@ -98,7 +162,7 @@ impl<D: Driver + ?Sized> Driver for Box<D> {
     fn broken(&self) -> Option<&str> {
         (**self).broken()
     }
-    fn waiting_for(&self) -> Option<String> {
+    fn waiting_for(&self) -> Option<WaitFor> {
         (**self).waiting_for()
     }
     fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
