@@ -433,7 +433,10 @@ pub fn first_collision(ego: &OrientedBox, frame: &TrafficFrame) -> Option<String
         .map(|a| a.id.clone())
 }
 
-/// One closed-loop step. Returns the outcome when the episode ends.
+/// One closed-loop step, in stages: the driver plans on what the ego sees, the vehicle model
+/// executes the plan's first control, SUMO steps with the ego placed, the ego's progress
+/// advances, the step is checked (drivable area, SUMO's collisions) and recorded for the
+/// observers, and the episode's end is decided. Returns the outcome when the episode ends.
 pub fn step(
     state: &mut SimState,
     ctx: &EpisodeContext<'_>,
@@ -442,6 +445,52 @@ pub fn step(
     vehicle: &mut dyn VehicleModel,
     observers: &mut [&mut dyn Observer],
 ) -> Option<Outcome> {
+    let error = |cause: String| Outcome::Error { cause };
+    let plan = match plan_step(state, ctx, traffic, driver) {
+        Ok(p) => p,
+        Err(end) => return Some(end),
+    };
+    let control = plan.controls[0].clamped();
+    state.ego = match vehicle.step(control, DT_SECS) {
+        Ok(s) => s,
+        Err(e) => return Some(error(e.to_string())),
+    };
+    let frame = match traffic.step(Some(&placement(&state.ego, &ctx.params))) {
+        Ok(f) => f,
+        Err(e) => return Some(error(e.to_string())),
+    };
+    state.step += 1;
+    advance_progress(state, ctx);
+    let ego_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
+    let seen = frame.on_level(ego_z_m);
+    let frame: &TrafficFrame = &seen;
+    let ego_box = footprint(&state.ego, &ctx.params);
+    let off_drivable = off_drivable(state, ctx, &ego_box, ctx.drivable.at(ego_z_m), control);
+    tally(state, frame);
+    let rec = StepRecord {
+        step: state.step,
+        time_secs: frame.time_secs,
+        ego: &state.ego,
+        control,
+        plan: &plan,
+        traffic: frame,
+        progress_m: state.progress_m,
+        off_drivable,
+    };
+    for o in observers.iter_mut() {
+        o.on_step(&rec);
+    }
+    episode_end(state, ctx, &ego_box, frame)
+}
+
+/// The driver's plan on what the ego sees on its level; an empty plan or the driver's error
+/// ends the episode.
+fn plan_step(
+    state: &SimState,
+    ctx: &EpisodeContext<'_>,
+    traffic: &mut dyn TrafficBackend,
+    driver: &mut dyn Driver,
+) -> Result<Plan, Outcome> {
     let ego_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
     let seen = traffic.frame().on_level(ego_z_m);
     let frame: &TrafficFrame = &seen;
@@ -456,37 +505,20 @@ pub fn step(
         map: ctx.map,
         drivable: ctx.drivable.at(ego_z_m),
     };
-    let plan = match driver.plan(&obs) {
-        Ok(p) if !p.controls.is_empty() => p,
-        Ok(_) => {
-            return Some(Outcome::Error {
-                cause: format!("driver {} returned an empty plan", driver.name()),
-            });
-        }
-        Err(e) => {
-            return Some(Outcome::Error {
-                cause: e.to_string(),
-            });
-        }
-    };
-    let control = plan.controls[0].clamped();
-    state.ego = match vehicle.step(control, DT_SECS) {
-        Ok(s) => s,
-        Err(e) => {
-            return Some(Outcome::Error {
-                cause: e.to_string(),
-            });
-        }
-    };
-    let frame = match traffic.step(Some(&placement(&state.ego, &ctx.params))) {
-        Ok(f) => f,
-        Err(e) => {
-            return Some(Outcome::Error {
-                cause: e.to_string(),
-            });
-        }
-    };
-    state.step += 1;
+    match driver.plan(&obs) {
+        Ok(p) if !p.controls.is_empty() => Ok(p),
+        Ok(_) => Err(Outcome::Error {
+            cause: format!("driver {} returned an empty plan", driver.name()),
+        }),
+        Err(e) => Err(Outcome::Error {
+            cause: e.to_string(),
+        }),
+    }
+}
+
+/// The ego's progress along its route: its centre projected within a window around the last
+/// progress, never backwards.
+fn advance_progress(state: &mut SimState, ctx: &EpisodeContext<'_>) {
     let center = state.ego.position();
     let lookahead = (state.ego.speed_mps * DT_SECS * 4.0).max(5.0);
     state.progress_m = ctx
@@ -495,11 +527,17 @@ pub fn step(
         .project_window(center, state.progress_m - 2.0, state.progress_m + lookahead)
         .s_m
         .max(state.progress_m);
-    let ego_z_m = ctx.route.elevation_at(ctx.map, state.progress_m);
-    let seen = frame.on_level(ego_z_m);
-    let frame: &TrafficFrame = &seen;
-    let drivable = ctx.drivable.at(ego_z_m);
-    let ego_box = footprint(&state.ego, &ctx.params);
+}
+
+/// The corner of `ego_box` farthest outside the drivable area, if any, with what the car did
+/// there.
+fn off_drivable(
+    state: &SimState,
+    ctx: &EpisodeContext<'_>,
+    ego_box: &crate::geom::OrientedBox,
+    drivable: &crate::map::DrivableArea,
+    control: Control,
+) -> Option<OffDrivable> {
     // The corner farthest out, so that a step's overshoot is the worst of its corners'.
     let outside = ego_box
         .corners()
@@ -514,7 +552,7 @@ pub fn step(
                 _ => Some(x),
             },
         );
-    let off_drivable = outside.map(|(c, corner, beyond_lane_m)| OffDrivable {
+    outside.map(|(c, corner, beyond_lane_m)| OffDrivable {
         step: state.step,
         x_m: c.x,
         y_m: c.y,
@@ -523,7 +561,12 @@ pub fn step(
         ego_speed_mps: state.ego.speed_mps,
         ego_kappa_per_m: control.kappa_per_m,
         route_kappa_per_m: ctx.route.centerline.curvature_at(state.progress_m, 2.5),
-    });
+    })
+}
+
+/// What the episode's summary counts of each step: SUMO's collisions with the ego, the most
+/// agents, and the trace's hash.
+fn tally(state: &mut SimState, frame: &TrafficFrame) {
     state.sumo_ego_collisions += frame
         .sumo_collisions
         .iter()
@@ -531,20 +574,18 @@ pub fn step(
         .count() as u64;
     state.max_agents = state.max_agents.max(frame.agents.len());
     hash_frame(&mut state.hasher, state.step, &state.ego, frame);
-    let rec = StepRecord {
-        step: state.step,
-        time_secs: frame.time_secs,
-        ego: &state.ego,
-        control,
-        plan: &plan,
-        traffic: frame,
-        progress_m: state.progress_m,
-        off_drivable,
-    };
-    for o in observers.iter_mut() {
-        o.on_step(&rec);
-    }
-    if let Some(with) = first_collision(&ego_box, frame) {
+}
+
+/// Whether the episode ends after this step: a collision (recorded with its side and speeds),
+/// the success line, out of the route's corridor, or out of time.
+fn episode_end(
+    state: &mut SimState,
+    ctx: &EpisodeContext<'_>,
+    ego_box: &crate::geom::OrientedBox,
+    frame: &TrafficFrame,
+) -> Option<Outcome> {
+    let center = state.ego.position();
+    if let Some(with) = first_collision(ego_box, frame) {
         if let Some(a) = frame.agents.iter().find(|a| a.id == with) {
             let ahead = (a.center - ego_box.center).dot(&heading_vec(state.ego.heading_rad));
             let side = if ahead > ego_box.length_m / 2.0 {
