@@ -44,6 +44,21 @@ pub struct Cast<'a, 'o> {
     pub probe: Option<&'a mut dyn SumoProbe>,
 }
 
+impl<'a, 'o> Cast<'a, 'o> {
+    pub fn unprobed(
+        driver: &'a mut dyn Driver,
+        vehicle: &'a mut dyn VehicleModel,
+        observers: &'a mut [&'o mut dyn Observer],
+    ) -> Self {
+        Self {
+            driver,
+            vehicle,
+            observers,
+            probe: None,
+        }
+    }
+}
+
 impl std::fmt::Debug for Cast<'_, '_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Cast")
@@ -148,12 +163,7 @@ impl LoadedScenario {
         vehicle: &mut dyn VehicleModel,
         observers: &mut [&mut dyn Observer],
     ) -> Result<EpisodeSummary, RunError> {
-        let cast = Cast {
-            driver,
-            vehicle,
-            observers,
-            probe: None,
-        };
+        let cast = Cast::unprobed(driver, vehicle, observers);
         self.run_init(rt, init, seed, cast)
     }
 
@@ -195,12 +205,7 @@ impl LoadedScenario {
         vehicle: &mut dyn VehicleModel,
         observers: &mut [&mut dyn Observer],
     ) -> Result<EpisodeSummary, RunError> {
-        let cast = Cast {
-            driver,
-            vehicle,
-            observers,
-            probe: None,
-        };
+        let cast = Cast::unprobed(driver, vehicle, observers);
         self.run_ic_probed(rt, ic, route, cast)
     }
 
