@@ -273,6 +273,10 @@ pub struct PlannerBenchRow {
     #[serde(default)]
     pub ode_uncached_ms: Percentiles,
     pub total_ms: Percentiles,
+    /// The native inference path ([`crate::model::native`], CPU float only): its ODE and its
+    /// whole plan (the same libtorch encoder), timed alternately with the two above.
+    #[serde(default)]
+    pub native: Option<NativeBench>,
     /// Median ODE time over median total time.
     pub ode_share: f64,
     /// Plans per second when `batch` rasters are planned in one call.
@@ -280,6 +284,29 @@ pub struct PlannerBenchRow {
     /// The median plan's GFLOP/s against this run's roof (CPU only).
     #[serde(default)]
     pub against_roof: Option<AgainstRoof>,
+}
+
+/// The native path's times in a [`PlannerBenchRow`], ms, and its median plan against the roof.
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
+pub struct NativeBench {
+    pub ode_ms: Percentiles,
+    pub total_ms: Percentiles,
+    /// libtorch's median ODE time over the native path's, measured side by side.
+    pub ode_speedup: f64,
+    /// libtorch's median plan over the native path's.
+    pub plan_speedup: f64,
+    #[serde(default)]
+    pub against_roof: Option<AgainstRoof>,
+}
+
+impl PlannerBenchRow {
+    /// The median plan on `path`, ms (libtorch's where the native path was not timed).
+    pub fn plan_ms(&self, path: crate::model::InferencePath) -> f64 {
+        match (path, &self.native) {
+            (crate::model::InferencePath::Native, Some(n)) => n.total_ms.median,
+            _ => self.total_ms.median,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
@@ -471,10 +498,27 @@ pub fn planner(
             };
             let (mut enc, mut ode, mut total) = (Vec::new(), Vec::new(), Vec::new());
             let mut ode_uncached = Vec::new();
+            let (mut native_ode, mut native_total) = (Vec::new(), Vec::new());
+            let native_runs = device == tch::Device::Cpu && model.kind() == Kind::Float;
+            let mut native_cache =
+                crate::model::TimeShifts::new(crate::model::InferencePath::Native);
             // The planner's path keeps the time shifts across plans; the uncached one computes
-            // them in every U-Net call. Plans alternate between the two, side by side.
+            // them in every U-Net call; the native one runs the ODE without libtorch. Plans
+            // alternate between the three, side by side.
             let mut shifts = crate::model::TimeShifts::default();
             for k in 0..plans + 3 {
+                if native_runs {
+                    let t0 = Instant::now();
+                    let ctx = tch::no_grad(|| model.condition(&one, crate::model::Rows::Invariant));
+                    let t_enc = t0.elapsed().as_secs_f64();
+                    let z = model.ode_native(&ctx, 1, solver, steps, &mut native_cache)?;
+                    std::hint::black_box(&z);
+                    let t = t0.elapsed().as_secs_f64();
+                    if k >= 3 {
+                        native_ode.push(1e3 * (t - t_enc));
+                        native_total.push(1e3 * t);
+                    }
+                }
                 for cached in [true, false] {
                     let t0 = Instant::now();
                     let (t_enc, z) = tch::no_grad(|| {
@@ -510,7 +554,18 @@ pub fn planner(
             let _ = z.to_device(tch::Device::Cpu);
             let batched_plans_per_sec = batch.max(1) as f64 / t0.elapsed().as_secs_f64();
             let (e, o, t) = (percentiles(enc), percentiles(ode), percentiles(total));
+            let native = native_runs.then(|| {
+                let (no, nt) = (percentiles(native_ode), percentiles(native_total));
+                NativeBench {
+                    ode_ms: no,
+                    total_ms: nt,
+                    ode_speedup: o.median / no.median,
+                    plan_speedup: t.median / nt.median,
+                    against_roof: None,
+                }
+            });
             rows.push(PlannerBenchRow {
+                native,
                 against_roof: None,
                 solver,
                 nfe,
@@ -540,6 +595,13 @@ pub fn planner(
                 r.total_ms.median / 1e3,
                 gf,
             ));
+            if let Some(n) = &mut r.native {
+                n.against_roof = Some(AgainstRoof::new(
+                    flops.plan(r.nfe),
+                    n.total_ms.median / 1e3,
+                    gf,
+                ));
+            }
         }
     }
     Ok(PlannerBench {

@@ -38,6 +38,12 @@ pub struct DriverArgs {
     /// With --driver model: network evaluations per plan (Euler 1 per step, Heun 2, RK4 4).
     #[arg(long, default_value_t = 10)]
     pub(super) nfe: usize,
+    /// With --driver model: which code runs the U-Net, `native` (this crate's loops, within
+    /// float rounding of libtorch and about twice as fast; CPU float only) or `tch` (libtorch,
+    /// the reference and the training path) [default: native on the CPU, tch on a GPU or in
+    /// bf16]. The two give other bits.
+    #[arg(long)]
+    pub(super) inference: Option<crate::model::InferencePath>,
     /// With --driver model: the ODE solver, euler, heun or rk4.
     #[arg(long, default_value = "euler")]
     pub(super) solver: crate::model::Solver,
@@ -68,6 +74,12 @@ impl DriverArgs {
                 solver: self.solver,
                 nfe: self.nfe,
                 bf16: false,
+                inference: crate::model::InferencePath::resolve(
+                    self.inference,
+                    self.device.resolve().map_err(anyhow::Error::msg)?.is_cpu(),
+                    false,
+                )
+                .map_err(anyhow::Error::msg)?,
                 server: None,
             }),
             DriverKind::Expert => DriverSpec::Expert,

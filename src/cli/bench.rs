@@ -354,6 +354,28 @@ fn print_planner(b: &crate::bench::PlannerBench) {
             r.ode_ms.median / r.ode_uncached_ms.median
         );
     }
+    if b.rows.iter().any(|r| r.native.is_some()) {
+        eprintln!(
+            "  native path (side by side):\n  solver  NFE   ODE med/p95 ms   total med/p95 ms   ODE speedup  plan speedup  ratio to roof"
+        );
+        for r in &b.rows {
+            if let Some(n) = &r.native {
+                eprintln!(
+                    "  {:<6} {:>4}   {:>6.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>10.2}x  {:>11.2}x  {:>6}",
+                    r.solver.as_str(),
+                    r.nfe,
+                    n.ode_ms.median,
+                    n.ode_ms.p95,
+                    n.total_ms.median,
+                    n.total_ms.p95,
+                    n.ode_speedup,
+                    n.plan_speedup,
+                    n.against_roof
+                        .map_or_else(|| "-".to_owned(), |a| format!("{:.3}", a.roof_ratio))
+                );
+            }
+        }
+    }
     if b.roof.is_some() {
         eprintln!("  solver  NFE   GFLOP per plan   GFLOP/s   ratio to this run's roof");
         for r in &b.rows {

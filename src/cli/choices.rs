@@ -1,7 +1,7 @@
 //! The library's enums as command-line values: clap stays in `cli`, and each value is spelt as
 //! the enum's serde name, so a flag reads as the files write it.
-use crate::model::DeviceChoice;
 use crate::model::solver::Solver;
+use crate::model::{DeviceChoice, InferencePath};
 use crate::planner::DriverKind;
 use crate::protocol::Preset;
 use crate::scenario::{Category, Split};
@@ -31,7 +31,8 @@ values!(
     Split,
     Category,
     DeviceChoice,
-    VehicleKind
+    VehicleKind,
+    InferencePath
 );
 
 #[cfg(test)]
@@ -55,6 +56,7 @@ mod tests {
     #[test]
     fn command_line_values_are_the_serde_names() {
         same_names::<Solver>();
+        same_names::<InferencePath>();
         same_names::<Preset>();
         same_names::<Split>();
         same_names::<Category>();

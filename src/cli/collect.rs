@@ -48,6 +48,11 @@ pub struct CollectArgs {
     /// With --supervise: Euler steps per plan of the learner.
     #[arg(long, default_value_t = 1, requires = "supervise")]
     pub(super) supervise_nfe: usize,
+    /// With --supervise: which code runs the learner's U-Net, `native` (this crate's loops,
+    /// within float rounding of libtorch, about twice as fast) or `tch` (libtorch). Part of the
+    /// settings.
+    #[arg(long, default_value = "native", requires = "supervise")]
+    pub(super) supervise_inference: crate::model::InferencePath,
     #[command(flatten)]
     pub(super) vehicle: VehicleArgs,
     /// Internal: run as worker I of --jobs (started by the coordinator).
@@ -104,6 +109,7 @@ pub(super) fn collect(args: CollectArgs) -> Result<()> {
                     model_sha256: loaded.weights_sha256,
                     nfe: args.supervise_nfe,
                     takeover: crate::planner::supervise::Takeover::default(),
+                    inference: args.supervise_inference,
                 })
             }
             None => None,

@@ -63,6 +63,12 @@ pub struct EvalSelection {
     /// The model plans in bf16 (model only; part of the settings).
     #[arg(long)]
     pub(super) bf16: bool,
+    /// Model only; part of the settings: which code runs the U-Net, `native` (this crate's loops, within
+    /// float rounding of libtorch and about twice as fast; CPU float only) or `tch` (libtorch,
+    /// the reference and the training path) [default: native on the CPU, tch on a GPU or in
+    /// bf16]. The two give other bits.
+    #[arg(long)]
+    pub(super) inference: Option<crate::model::InferencePath>,
     /// libtorch's intra-op threads in each worker (and in a planner server). Part of the
     /// settings: each count gives its own bits.
     #[arg(long, default_value_t = 1)]
@@ -149,6 +155,7 @@ pub(super) fn eval_settings(root: &Path, a: &EvalSelection) -> Result<crate::eva
         dynamics: a.vehicle.dynamics.clone(),
         device: a.device,
         bf16: a.bf16,
+        inference: a.inference,
         threads: a.threads,
     };
     let auto = crate::bench::auto_latency_us(root);

@@ -313,6 +313,7 @@ fn supervised_driver(settings: &Settings) -> Result<Option<Learner>, CollectErro
         solver: crate::model::Solver::Euler,
         nfe: s.nfe,
         bf16: false,
+        inference: s.inference,
         server: None,
     })
     .build(None)

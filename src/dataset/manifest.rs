@@ -53,6 +53,9 @@ pub struct Supervision {
     /// Euler steps per plan.
     pub nfe: usize,
     pub takeover: crate::planner::supervise::Takeover,
+    /// Which code runs the learner's U-Net (libtorch where a manifest does not say).
+    #[serde(default, skip_serializing_if = "crate::model::InferencePath::is_tch")]
+    pub inference: crate::model::InferencePath,
 }
 
 /// The dataset's manifest.

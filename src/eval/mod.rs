@@ -160,6 +160,9 @@ pub struct EvalSettings {
     /// The model plans in bf16 (model only).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub bf16: bool,
+    /// Which code runs the model's U-Net (model only): the two give other bits.
+    #[serde(default, skip_serializing_if = "crate::model::InferencePath::is_tch")]
+    pub inference: crate::model::InferencePath,
     /// libtorch's intra-op threads in each worker: another count gives other bits.
     #[serde(default = "one_thread")]
     pub torch_threads: usize,
@@ -680,6 +683,7 @@ fn build_driver(
             solver,
             nfe,
             bf16: settings.bf16,
+            inference: settings.inference,
             server: planner_socket.map(Path::to_path_buf),
         }),
         (DriverKind::Model, solver, nfe) => {
@@ -858,6 +862,7 @@ pub fn eval(
                     dir,
                     settings.device.tch(),
                     settings.bf16,
+                    settings.inference,
                     wait,
                 )?)
             }

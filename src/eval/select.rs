@@ -93,6 +93,8 @@ pub struct Selection {
     pub dynamics: Option<PathBuf>,
     pub device: DeviceChoice,
     pub bf16: bool,
+    /// `None`: [`crate::model::InferencePath::resolve`]'s choice.
+    pub inference: Option<crate::model::InferencePath>,
     pub threads: usize,
 }
 
@@ -176,6 +178,12 @@ impl EvalSettings {
             shard,
             device,
             bf16: sel.bf16 && plans,
+            inference: if plans {
+                crate::model::InferencePath::resolve(sel.inference, device.is_cpu(), sel.bf16)
+                    .map_err(bad)?
+            } else {
+                crate::model::InferencePath::Tch
+            },
             torch_threads: sel.threads,
             inputs: Default::default(),
             flowsim_version: String::new(),

@@ -129,6 +129,77 @@ pub struct Context {
     mid: (Tensor, Tensor),
 }
 
+impl Context {
+    /// The sites' keys and values `[B, heads, N, c / heads]`: skip 1, skip 2, the mid-block.
+    pub fn sites(&self) -> [&(Tensor, Tensor); 3] {
+        [&self.skip1, &self.skip2, &self.mid]
+    }
+}
+
+/// A residual block's layers, for [`super::native`].
+#[derive(Debug, Clone, Copy)]
+pub(super) struct ResParts<'a> {
+    pub norm1: &'a nn::GroupNorm,
+    pub conv1: &'a rows::Conv<[i64; 1]>,
+    pub norm2: &'a nn::GroupNorm,
+    pub conv2: &'a rows::Conv<[i64; 1]>,
+    pub skip: Option<&'a rows::Conv<[i64; 1]>>,
+    pub t_at: i64,
+}
+
+/// A cross-attention's layers that run per U-Net call (the keys and values come with the
+/// [`Context`]), for [`super::native`].
+#[derive(Debug, Clone, Copy)]
+pub(super) struct AttnParts<'a> {
+    pub norm: &'a nn::GroupNorm,
+    pub q: &'a nn::Linear,
+    pub out: &'a nn::Linear,
+    pub heads: i64,
+}
+
+/// Every layer of one U-Net call, for [`super::native`].
+#[derive(Debug, Clone, Copy)]
+pub(super) struct NativeParts<'a> {
+    pub inp: &'a rows::Conv<[i64; 1]>,
+    pub down1: ResParts<'a>,
+    pub attn1: AttnParts<'a>,
+    pub ds1: &'a rows::Conv<[i64; 1]>,
+    pub down2: ResParts<'a>,
+    pub attn2: AttnParts<'a>,
+    pub ds2: &'a rows::Conv<[i64; 1]>,
+    pub mid1: ResParts<'a>,
+    pub attn_mid: AttnParts<'a>,
+    pub mid2: ResParts<'a>,
+    pub up2: ResParts<'a>,
+    pub up1: ResParts<'a>,
+    pub out_norm: &'a nn::GroupNorm,
+    pub out: &'a rows::Conv<[i64; 1]>,
+}
+
+impl ResBlock {
+    fn parts(&self) -> ResParts<'_> {
+        ResParts {
+            norm1: &self.norm1,
+            conv1: &self.conv1,
+            norm2: &self.norm2,
+            conv2: &self.conv2,
+            skip: self.skip.as_ref(),
+            t_at: self.t_at,
+        }
+    }
+}
+
+impl CrossAttention {
+    fn parts(&self) -> AttnParts<'_> {
+        AttnParts {
+            norm: &self.norm,
+            q: &self.q,
+            out: &self.out,
+            heads: self.heads,
+        }
+    }
+}
+
 #[derive(Debug)]
 pub struct VectorField {
     time_dim: i64,
@@ -196,6 +267,26 @@ impl VectorField {
             up1: ResBlock::new(&(p / "up1"), c1 + c0, c0, at[5]),
             out_norm: nn::group_norm(p / "out_norm", groups(c0), c0, Default::default()),
             out: rows::conv1d(p / "out", c0, 2, 3, k3),
+        }
+    }
+
+    /// The layers one call runs, for the native inference path.
+    pub(super) fn native_parts(&self) -> NativeParts<'_> {
+        NativeParts {
+            inp: &self.inp,
+            down1: self.down1.parts(),
+            attn1: self.attn1.parts(),
+            ds1: &self.ds1,
+            down2: self.down2.parts(),
+            attn2: self.attn2.parts(),
+            ds2: &self.ds2,
+            mid1: self.mid1.parts(),
+            attn_mid: self.attn_mid.parts(),
+            mid2: self.mid2.parts(),
+            up2: self.up2.parts(),
+            up1: self.up1.parts(),
+            out_norm: &self.out_norm,
+            out: &self.out,
         }
     }
 

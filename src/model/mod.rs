@@ -16,6 +16,7 @@
 pub mod encoder;
 pub mod field;
 pub mod flops;
+pub mod native;
 pub mod rows;
 pub mod solver;
 pub mod train;
@@ -28,6 +29,7 @@ use tch::{Device, Kind, Tensor, nn};
 use crate::protocol::{ACCEL_MAX_MPS2, ACCEL_MIN_MPS2, HORIZON, KAPPA_MAX_PER_M};
 pub use rows::Rows;
 
+pub use native::InferencePath;
 pub use solver::Solver;
 
 pub const FORMAT: &str = "flowsim-flow-v1";
@@ -350,6 +352,9 @@ impl FlowModel {
         shifts: &mut TimeShifts,
     ) -> Result<Tensor, ModelError> {
         let steps = solver.steps_for(nfe)?;
+        if shifts.path == InferencePath::Native {
+            return self.sample_native(raster_u8, solver, steps, shifts);
+        }
         Ok(tch::no_grad(|| {
             let ctx = self.condition(raster_u8, Rows::Invariant);
             let b = raster_u8.size()[0];
@@ -362,6 +367,71 @@ impl FlowModel {
             });
             x1.transpose(1, 2).to_kind(Kind::Float).contiguous()
         }))
+    }
+
+    /// [`sample_cached`](Self::sample_cached) on the native path ([`native`]): the encoder and
+    /// the keys and values in libtorch, the ODE's U-Net calls in plain loops, row by row.
+    fn sample_native(
+        &self,
+        raster_u8: &Tensor,
+        solver: Solver,
+        steps: usize,
+        cache: &mut TimeShifts,
+    ) -> Result<Tensor, ModelError> {
+        if raster_u8.device() != Device::Cpu || self.kind() != Kind::Float {
+            return Err(ModelError::Torch(format!(
+                "the native inference path plans float weights on the CPU, not {:?} on {:?}: use --inference tch",
+                self.kind(),
+                raster_u8.device()
+            )));
+        }
+        let ctx = tch::no_grad(|| self.condition(raster_u8, Rows::Invariant));
+        let plans = self.ode_native(&ctx, raster_u8.size()[0], solver, steps, cache)?;
+        Ok(Tensor::from_slice(&plans).view([raster_u8.size()[0], self.config.horizon, 2]))
+    }
+
+    /// The native path's ODE for the `b` rows of `ctx`: `[b, L, 2]` normalized controls, flat.
+    pub fn ode_native(
+        &self,
+        ctx: &field::Context,
+        b: i64,
+        solver: Solver,
+        steps: usize,
+        cache: &mut TimeShifts,
+    ) -> Result<Vec<f32>, ModelError> {
+        if cache.native.is_none() {
+            cache.native = Some(native::NativeState::new(native::NativeField::new(
+                self.field.native_parts(),
+            )?));
+        }
+        let native::NativeState {
+            field,
+            shifts,
+            scratch,
+        } = cache.native.as_mut().expect("built above");
+        let l = self.config.horizon as usize;
+        let mut plans = Vec::with_capacity(b as usize * 2 * l);
+        for row in 0..b {
+            let ctx = field.context(ctx, row)?;
+            let mut x = vec![0f32; 2 * l];
+            native::integrate(solver, steps, &mut x, |x, t, out| {
+                let shift = match shifts.entry(t.to_bits()) {
+                    std::collections::btree_map::Entry::Occupied(e) => e.into_mut(),
+                    std::collections::btree_map::Entry::Vacant(e) => {
+                        let shift = tch::no_grad(|| self.field.time_shift(&[t], Device::Cpu));
+                        e.insert(Vec::<f32>::try_from(shift.view([-1]))?)
+                    }
+                };
+                field.forward(x, l, shift, &ctx, scratch, out);
+                Ok(())
+            })?;
+            // [2, L] channel-major -> [L, 2], as the tch path returns it.
+            for i in 0..l {
+                plans.push(x[i]);
+                plans.push(x[l + i]);
+            }
+        }
+        Ok(plans)
     }
 
     /// One plan in physical units, (a m/s^2, kappa 1/m) per step, from one raster (u8,
@@ -447,13 +517,30 @@ impl FlowModel {
 /// One row of [`FlowModel::plan_batch`]: (a m/s^2, kappa 1/m) per step, or why not.
 pub type PlanResult = Result<Vec<(f64, f64)>, ModelError>;
 
-/// The U-Net's time conditioning for each time a sampler visits, by t's bits, for one row (every
-/// row of a plan shares t), on one device: an inference path's cache across plans (the solvers
-/// visit the same times every plan). Build a new one when the weights change.
+/// What an inference path keeps across plans: which path runs ([`InferencePath`]), and the
+/// U-Net's time conditioning for each time a sampler visits, by t's bits, for one row (every
+/// row of a plan shares t), on one device (the solvers visit the same times every plan); on the
+/// native path also its copy of the weights and its buffers. Build a new one when the weights
+/// change. The default runs libtorch.
 #[derive(Debug, Default)]
 pub struct TimeShifts {
+    path: InferencePath,
     device: Option<Device>,
     by_time: std::collections::BTreeMap<u32, Tensor>,
+    native: Option<native::NativeState>,
+}
+
+impl TimeShifts {
+    pub fn new(path: InferencePath) -> Self {
+        Self {
+            path,
+            ..Default::default()
+        }
+    }
+
+    pub fn path(&self) -> InferencePath {
+        self.path
+    }
 }
 
 /// Parameter counts: the encoder's, the U-Net's and the total.
@@ -879,6 +966,90 @@ mod tests {
             .plan_batch(&[short], Solver::Euler, 1, Device::Cpu, &mut shifts)
             .expect_err("a short raster");
         assert!(e.to_string().contains("10 bytes"), "{e}");
+    }
+
+    #[test]
+    fn the_native_path_plans_within_1e4_of_the_range_of_libtorch_and_the_same_bits_each_time() {
+        let _rng = super::torch_rng_lock();
+        tch::set_num_threads(1);
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/flow_small");
+        let loaded = LoadedModel::load(&dir, Device::Cpu).expect("shipped model");
+        let model = &loaded.model;
+        let cfg = model.config.clone();
+        let src = Fixed::new(&cfg, 3);
+        let n = (4 * cfg.raster_px * cfg.raster_px) as usize;
+        let rasters: Vec<&[u8]> = src.rasters.chunks_exact(n).collect();
+        let accel_range = cfg.norm.accel_max_mps2 - cfg.norm.accel_min_mps2;
+        let kappa_range = 2.0 * cfg.norm.kappa_max_per_m;
+        let mut worst = (0f64, 0f64);
+        for (s, nfe) in [
+            (Solver::Euler, 1),
+            (Solver::Euler, 10),
+            (Solver::Heun, 4),
+            (Solver::Rk4, 8),
+        ] {
+            let mut tch_cache = TimeShifts::new(InferencePath::Tch);
+            let mut native = TimeShifts::new(InferencePath::Native);
+            let reference = model
+                .plan_batch(&rasters, s, nfe, Device::Cpu, &mut tch_cache)
+                .expect("tch plans");
+            let got = model
+                .plan_batch(&rasters, s, nfe, Device::Cpu, &mut native)
+                .expect("native plans");
+            // Again with the same cache, and each raster alone with a fresh one: the same bits.
+            let again = model
+                .plan_batch(&rasters, s, nfe, Device::Cpu, &mut native)
+                .expect("native plans");
+            for (i, raster) in rasters.iter().enumerate() {
+                let alone = model
+                    .plan_cached(
+                        raster,
+                        s,
+                        nfe,
+                        Device::Cpu,
+                        &mut TimeShifts::new(InferencePath::Native),
+                    )
+                    .expect("native plan");
+                let want = reference[i].as_ref().expect("finite");
+                let have = got[i].as_ref().expect("finite");
+                assert_eq!(
+                    have,
+                    again[i].as_ref().expect("finite"),
+                    "{s:?} {nfe}: row {i} again"
+                );
+                assert_eq!(have, &alone, "{s:?} {nfe}: row {i} alone");
+                for ((a, k), (na, nk)) in want.iter().zip(have) {
+                    worst.0 = worst.0.max((a - na).abs() / accel_range);
+                    worst.1 = worst.1.max((k - nk).abs() / kappa_range);
+                }
+            }
+        }
+        assert!(
+            worst.0 < 1e-4 && worst.1 < 1e-4,
+            "native against libtorch, largest difference as a share of the range: acceleration {:.2e}, curvature {:.2e}",
+            worst.0,
+            worst.1
+        );
+    }
+
+    #[test]
+    fn the_native_path_refuses_bf16_weights_in_one_line() {
+        let _rng = super::torch_rng_lock();
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/flow_small");
+        let LoadedModel { mut vs, model, .. } =
+            LoadedModel::load(&dir, Device::Cpu).expect("shipped model");
+        vs.bfloat16();
+        let raster = vec![0u8; (4 * model.config.raster_px * model.config.raster_px) as usize];
+        let e = model
+            .plan_cached(
+                &raster,
+                Solver::Euler,
+                1,
+                Device::Cpu,
+                &mut TimeShifts::new(InferencePath::Native),
+            )
+            .expect_err("bf16 on the native path");
+        assert!(e.to_string().contains("--inference tch"), "{e}");
     }
 
     #[test]

@@ -26,17 +26,38 @@ pub enum Rows {
 #[derive(Debug)]
 pub struct Conv<ND> {
     inner: nn::Conv<ND>,
+    /// The stride and padding it was built with (the same along every axis), which `nn::Conv`
+    /// keeps to itself: the native inference path needs them.
+    stride: i64,
+    padding: i64,
 }
 
 pub fn conv1d(p: nn::Path, c_in: i64, c_out: i64, k: i64, cfg: nn::ConvConfig) -> Conv<[i64; 1]> {
+    let (stride, padding) = (cfg.stride, cfg.padding);
     Conv {
         inner: nn::conv1d(p, c_in, c_out, k, cfg),
+        stride,
+        padding,
     }
 }
 
 pub fn conv2d(p: nn::Path, c_in: i64, c_out: i64, k: i64, cfg: nn::ConvConfig) -> Conv<[i64; 2]> {
+    let (stride, padding) = (cfg.stride, cfg.padding);
     Conv {
         inner: nn::conv2d(p, c_in, c_out, k, cfg),
+        stride,
+        padding,
+    }
+}
+
+impl<ND> Conv<ND> {
+    /// The weights `[c_out, c_in, k...]` and the bias.
+    pub(super) fn weights(&self) -> (&Tensor, Option<&Tensor>) {
+        (&self.inner.ws, self.inner.bs.as_ref())
+    }
+
+    pub(super) fn stride_padding(&self) -> (i64, i64) {
+        (self.stride, self.padding)
     }
 }
 

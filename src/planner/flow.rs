@@ -73,7 +73,12 @@ impl FlowPlanner {
         })
     }
 
-    /// Plans in bf16 from now on ([`LoadedModel::to_bf16`]).
+    /// Runs the U-Net on `path` from now on ([`crate::model::InferencePath`]).
+    pub fn use_inference(&mut self, path: crate::model::InferencePath) {
+        self.shifts = crate::model::TimeShifts::new(path);
+    }
+
+    /// Plans in bf16 from now on ([`LoadedModel::to_bf16`]), on libtorch.
     pub fn to_bf16(&mut self) {
         self.model.to_bf16();
         self.shifts = Default::default();

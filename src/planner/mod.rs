@@ -46,6 +46,8 @@ pub struct ModelSpec {
     pub nfe: usize,
     /// Weights and activations in bf16 (CPU hosts with bf16 units).
     pub bf16: bool,
+    /// Which code runs the U-Net ([`crate::model::InferencePath::resolve`] picks it).
+    pub inference: crate::model::InferencePath,
     /// Plan through the planner server at this socket: the weights here only render.
     pub server: Option<std::path::PathBuf>,
 }
@@ -94,7 +96,7 @@ impl DriverSpec {
                 match &m.server {
                     Some(socket) => planner.use_server(socket)?,
                     None if m.bf16 => planner.to_bf16(),
-                    None => {}
+                    None => planner.use_inference(m.inference),
                 }
                 Box::new(planner)
             }

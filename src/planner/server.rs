@@ -202,6 +202,7 @@ impl PlannerServer {
         model_dir: &Path,
         device: tch::Device,
         bf16: bool,
+        inference: crate::model::InferencePath,
         wait: Duration,
     ) -> Result<Self, ServerError> {
         let dir = tempfile::Builder::new()
@@ -235,7 +236,7 @@ impl PlannerServer {
                         return ServerStats::default();
                     }
                 };
-                serve(&model, device, wait, &rx)
+                serve(&model, device, inference, wait, &rx)
             })
             .map_err(|e| ServerError::Start(e.to_string()))?;
         let sha = match loaded_rx.recv() {
@@ -361,6 +362,7 @@ fn connection(id: u64, mut stream: UnixStream, sha: &str, tx: &Sender<Msg>) {
 fn serve(
     model: &LoadedModel,
     device: tch::Device,
+    inference: crate::model::InferencePath,
     wait: Duration,
     rx: &Receiver<Msg>,
 ) -> ServerStats {
@@ -368,7 +370,7 @@ fn serve(
     let mut writers: BTreeMap<u64, UnixStream> = BTreeMap::new();
     let mut pending: Vec<(u64, Ask)> = Vec::new();
     let mut deadline: Option<Instant> = None;
-    let mut shifts = TimeShifts::default();
+    let mut shifts = TimeShifts::new(inference);
     loop {
         let due = deadline.is_some_and(|d| Instant::now() >= d);
         if !pending.is_empty() && (pending.len() >= writers.len() || due) {
@@ -563,6 +565,7 @@ impl PlannerClient {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::InferencePath;
 
     fn shipped() -> PathBuf {
         Path::new(env!("CARGO_MANIFEST_DIR")).join(super::super::flow::DEFAULT_MODEL_DIR)
@@ -590,14 +593,25 @@ mod tests {
             .map(|r| {
                 local
                     .model
-                    .plan(r, Solver::Euler, 2, tch::Device::Cpu)
+                    .plan_cached(
+                        r,
+                        Solver::Euler,
+                        2,
+                        tch::Device::Cpu,
+                        &mut TimeShifts::new(InferencePath::Native),
+                    )
                     .expect("plan")
             })
             .collect();
         // A long wait: both requests land in one batch however the threads are scheduled.
-        let server =
-            PlannerServer::start(&shipped(), tch::Device::Cpu, false, Duration::from_secs(2))
-                .expect("server");
+        let server = PlannerServer::start(
+            &shipped(),
+            tch::Device::Cpu,
+            false,
+            InferencePath::Native,
+            Duration::from_secs(2),
+        )
+        .expect("server");
         let mut clients: Vec<PlannerClient> = (0..2)
             .map(|_| PlannerClient::connect(server.socket(), &local.weights_sha256).expect("hello"))
             .collect();
