@@ -166,6 +166,23 @@ fn rows_times(
     n: usize,
     out: &mut [f32],
 ) {
+    rows_times_on(*HAS_AVX2_FMA, w, kn, rows, src, offs, n, out);
+}
+
+/// [`rows_times`] with the AVX2 blocks on (`simd`, where the CPU has them) or off: the two give
+/// the same bits (tested).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn rows_times_on(
+    simd: bool,
+    w: &[f32],
+    kn: usize,
+    rows: usize,
+    src: &[f32],
+    offs: &[usize],
+    n: usize,
+    out: &mut [f32],
+) {
     const R: usize = 4;
     const W: usize = 16;
     assert_eq!(offs.len(), kn);
@@ -181,7 +198,7 @@ fn rows_times(
         while l0 < n {
             let lb = (n - l0).min(W);
             #[cfg(target_arch = "x86_64")]
-            if rb < R && lb == W && *HAS_AVX2_FMA {
+            if simd && rb < R && lb == W {
                 for r in r0..r0 + rb {
                     // SAFETY: as below, for one row.
                     #[allow(unsafe_code)]
@@ -193,7 +210,7 @@ fn rows_times(
                 continue;
             }
             #[cfg(target_arch = "x86_64")]
-            if rb == R && lb == W && *HAS_AVX2_FMA {
+            if simd && rb == R && lb == W {
                 let w4 = std::array::from_fn(|r| &w[(r0 + r) * kn..][..kn]);
                 // SAFETY: the CPU has AVX2 and FMA (checked at run time); the bounds it reads
                 // and writes were asserted above (every source row holds n values past its
@@ -869,6 +886,8 @@ impl NativeField {
 static HAS_AVX2_FMA: std::sync::LazyLock<bool> = std::sync::LazyLock::new(|| {
     std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
 });
+#[cfg(not(target_arch = "x86_64"))]
+static HAS_AVX2_FMA: std::sync::LazyLock<bool> = std::sync::LazyLock::new(|| false);
 
 /// The native path's state across plans: the weights (copied once), every visited t's time
 /// shift, and the buffers. Build a new one when the weights change.
@@ -959,6 +978,46 @@ mod tests {
         }
         assert!(worst < 3e-7, "largest relative error {worst:.2e}");
         assert!(exp_f32(-1000.0) > 0.0 && exp_f32(1000.0).is_finite());
+    }
+
+    #[test]
+    fn the_native_path_is_the_default_on_the_cpu_in_float_and_refused_elsewhere() {
+        use InferencePath::{Native, Tch};
+        assert_eq!(InferencePath::resolve(None, true, false), Ok(Native));
+        assert_eq!(InferencePath::resolve(None, false, false), Ok(Tch));
+        assert_eq!(InferencePath::resolve(None, true, true), Ok(Tch));
+        assert_eq!(InferencePath::resolve(Some(Tch), true, false), Ok(Tch));
+        for (cpu, bf16) in [(false, false), (true, true)] {
+            let e = InferencePath::resolve(Some(Native), cpu, bf16).expect_err("refused");
+            assert!(e.contains("--inference tch"), "{e}");
+        }
+        // Settings written before the path existed read as libtorch's, and libtorch's is not
+        // written, so their files stay as they were.
+        #[derive(Serialize, Deserialize)]
+        struct S {
+            #[serde(default, skip_serializing_if = "InferencePath::is_tch")]
+            inference: InferencePath,
+        }
+        let old: S = serde_json::from_str("{}").expect("old settings");
+        assert_eq!(old.inference, Tch);
+        assert_eq!(serde_json::to_string(&old).ok().as_deref(), Some("{}"));
+    }
+
+    #[test]
+    fn the_avx2_blocks_compute_the_bits_of_the_portable_loop() {
+        // 9 rows (two blocks of 4 and one left over) x 40 steps (two blocks of 16 and a tail),
+        // 37 terms per sum, from a bias.
+        let (rows, kn, n) = (9, 37, 40);
+        let w: Vec<f32> = (0..rows * kn).map(|i| (i as f32 * 0.731).sin()).collect();
+        let src: Vec<f32> = (0..kn * n + 5).map(|i| (i as f32 * 0.173).cos()).collect();
+        // Every source row read at an odd shift, as a padded convolution reads it.
+        let offs: Vec<usize> = (0..kn).map(|kk| kk * n + kk % 3).collect();
+        let bias: Vec<f32> = (0..rows * n).map(|i| (i % 7) as f32 * 0.1).collect();
+        let (mut simd, mut plain) = (bias.clone(), bias);
+        rows_times_on(*HAS_AVX2_FMA, &w, kn, rows, &src, &offs, n, &mut simd);
+        rows_times_on(false, &w, kn, rows, &src, &offs, n, &mut plain);
+        let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&simd), bits(&plain));
     }
 
     #[test]
