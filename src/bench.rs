@@ -358,8 +358,14 @@ pub const PLANNER_BENCH: &str = "results/bench/planner.json";
 /// `bench planner` run makes the missing file or row.
 pub fn auto_latency_us(
     root: &std::path::Path,
-) -> impl Fn(&crate::model::ModelConfig, crate::model::Solver, usize) -> Result<u64, String> + '_ {
-    move |config, solver, nfe| {
+) -> impl Fn(
+    &crate::model::ModelConfig,
+    crate::model::Solver,
+    usize,
+    crate::model::InferencePath,
+) -> Result<u64, String>
++ '_ {
+    move |config, solver, nfe, inference| {
         let path = root.join(PLANNER_BENCH);
         let preset = config.preset.as_str();
         if !path.is_file() {
@@ -368,26 +374,30 @@ pub fn auto_latency_us(
                 path.display()
             ));
         }
-        match measured_latency_ms(&path, config.preset, solver, nfe)? {
+        match measured_latency_ms(&path, config.preset, solver, nfe, inference)? {
             Some(ms) => Ok((ms * 1000.0).round() as u64),
             None => Err(format!(
-                "{}: no CPU row for the {preset} preset at {} NFE {nfe}; rerun `flowsim bench planner --preset {preset} --nfe {nfe} --solver {} --json > {PLANNER_BENCH}`",
+                "{}: no CPU row for the {preset} preset at {} NFE {nfe} on the {} inference path; rerun `flowsim bench planner --preset {preset} --nfe {nfe} --solver {} --json > {PLANNER_BENCH}` (it times both paths), or plan with --inference {}",
                 path.display(),
                 solver.as_str(),
-                solver.as_str()
+                inference.as_str(),
+                solver.as_str(),
+                crate::model::InferencePath::Tch.as_str()
             )),
         }
     }
 }
 
 /// The median latency of one plan, ms, that `bench planner --json` measured on the CPU for
-/// `preset` at `solver` and `nfe`, from `path` (one document or an array of them). `None`
-/// where no such row is there; `Err` names the file that does not read.
+/// `preset` at `solver` and `nfe` on `inference`'s path, from `path` (one document or an array
+/// of them). `None` where no such row is there (a file written before the native path was
+/// timed has none for it); `Err` names the file that does not read.
 pub fn measured_latency_ms(
     path: &std::path::Path,
     preset: crate::model::Preset,
     solver: crate::model::Solver,
     nfe: usize,
+    inference: crate::model::InferencePath,
 ) -> Result<Option<f64>, String> {
     #[derive(serde::Deserialize)]
     #[serde(untagged)]
@@ -407,7 +417,10 @@ pub fn measured_latency_ms(
         .filter(|d| d.device.eq_ignore_ascii_case("cpu") && d.preset == preset)
         .flat_map(|d| &d.rows)
         .find(|r| r.solver == solver && r.nfe == nfe)
-        .map(|r| r.total_ms.median))
+        .and_then(|r| match inference {
+            crate::model::InferencePath::Tch => Some(r.total_ms.median),
+            crate::model::InferencePath::Native => r.native.map(|n| n.total_ms.median),
+        }))
 }
 
 /// The paper's latency figure from a [`PlannerBench`]: the ODE's median integration time
@@ -1015,19 +1028,30 @@ impl AgainstRoof {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Preset, Solver};
+    use crate::model::{InferencePath, Preset, Solver};
 
     #[test]
     fn the_committed_planner_bench_reads_typed_for_latency_auto() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/bench/planner.json");
-        let ms = measured_latency_ms(&path, Preset::Small, Solver::Euler, 10);
-        assert_eq!(ms, Ok(Some(29.494886)));
-        let absent = measured_latency_ms(&path, Preset::Small, Solver::Euler, 3);
-        assert_eq!(absent, Ok(None));
+        let at = |nfe, inference| {
+            measured_latency_ms(&path, Preset::Small, Solver::Euler, nfe, inference)
+        };
+        assert_eq!(at(10, InferencePath::Tch), Ok(Some(29.494886)));
+        assert_eq!(at(3, InferencePath::Tch), Ok(None));
+        // Written before the native path was timed: no latency of it.
+        assert_eq!(at(10, InferencePath::Native), Ok(None));
+        let both = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/bench/planner_native.json");
+        let ms = |inference| {
+            measured_latency_ms(&both, Preset::Small, Solver::Euler, 10, inference)
+                .expect("reads")
+                .expect("a row")
+        };
+        let (n, t) = (ms(InferencePath::Native), ms(InferencePath::Tch));
+        assert!(n < t, "native {n} ms against libtorch {t} ms");
         let dir = tempfile::tempdir().expect("tempdir");
         let bad = dir.path().join("planner.json");
         std::fs::write(&bad, "{\"preset\": 3}").expect("write");
-        let err = measured_latency_ms(&bad, Preset::Small, Solver::Euler, 10)
+        let err = measured_latency_ms(&bad, Preset::Small, Solver::Euler, 10, InferencePath::Tch)
             .expect_err("a file that is no bench output");
         assert!(err.contains(&bad.display().to_string()), "{err}");
     }

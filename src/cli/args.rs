@@ -91,14 +91,20 @@ impl DriverArgs {
         let spec = self.spec()?;
         let latency_ms = match self.latency_ms {
             Some(latency) => {
-                let model = match &spec {
-                    crate::planner::DriverSpec::Model(m) => Some(m.dir.clone()),
-                    _ => None,
+                let (model, inference) = match &spec {
+                    crate::planner::DriverSpec::Model(m) => (Some(m.dir.clone()), m.inference),
+                    _ => (None, crate::model::InferencePath::Tch),
                 };
                 let root = scenario::project_root();
                 let auto = crate::bench::auto_latency_us(&root);
                 let us = latency
-                    .us(model.as_deref(), &[self.solver], &[self.nfe], &auto)
+                    .us(
+                        model.as_deref(),
+                        &[self.solver],
+                        &[self.nfe],
+                        inference,
+                        &auto,
+                    )
                     .map_err(anyhow::Error::msg)?;
                 Some(us as f64 / 1000.0)
             }

@@ -42,9 +42,14 @@ impl std::str::FromStr for Latency {
     }
 }
 
-/// Looks up an `auto` latency, microseconds: the model's config, its solver and NFE.
-pub type AutoLatency<'a> =
-    &'a dyn Fn(&crate::model::ModelConfig, Solver, usize) -> Result<u64, String>;
+/// Looks up an `auto` latency, microseconds: the model's config, its solver and NFE, and the
+/// path its U-Net runs on.
+pub type AutoLatency<'a> = &'a dyn Fn(
+    &crate::model::ModelConfig,
+    Solver,
+    usize,
+    crate::model::InferencePath,
+) -> Result<u64, String>;
 
 impl Latency {
     /// Microseconds; `auto` needs the model (`None` for another driver) and one solver and NFE.
@@ -53,6 +58,7 @@ impl Latency {
         model: Option<&Path>,
         solvers: &[Solver],
         nfes: &[usize],
+        inference: crate::model::InferencePath,
         auto: AutoLatency<'_>,
     ) -> Result<u64, String> {
         match self {
@@ -64,7 +70,7 @@ impl Latency {
                 };
                 let config = crate::model::read_config(model)
                     .map_err(|e| format!("reading the planner in {}: {e}", model.display()))?;
-                auto(&config, *solver, *nfe)
+                auto(&config, *solver, *nfe, inference)
             }
         }
     }
@@ -146,10 +152,16 @@ impl EvalSettings {
             ),
             None => None,
         };
+        let inference = if plans {
+            crate::model::InferencePath::resolve(sel.inference, device.is_cpu(), sel.bf16)
+                .map_err(bad)?
+        } else {
+            crate::model::InferencePath::Tch
+        };
         let mut latencies_us = Vec::new();
         for l in &sel.latencies {
             latencies_us.push(
-                l.us(model.as_deref(), &sel.solvers, &sel.nfes, auto)
+                l.us(model.as_deref(), &sel.solvers, &sel.nfes, inference, auto)
                     .map_err(bad)?,
             );
         }
@@ -178,12 +190,7 @@ impl EvalSettings {
             shard,
             device,
             bf16: sel.bf16 && plans,
-            inference: if plans {
-                crate::model::InferencePath::resolve(sel.inference, device.is_cpu(), sel.bf16)
-                    .map_err(bad)?
-            } else {
-                crate::model::InferencePath::Tch
-            },
+            inference,
             torch_threads: sel.threads,
             inputs: Default::default(),
             flowsim_version: String::new(),
