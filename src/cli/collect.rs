@@ -155,6 +155,20 @@ pub(super) fn collect(args: CollectArgs) -> Result<()> {
             p.peak_rss_mib
         );
     }
+    if let Some(t) = &m.takeovers {
+        let began: Vec<String> = crate::planner::supervise::TakeoverReason::ALL
+            .iter()
+            .map(|r| format!("{} {}", r.as_str(), t.began.get(r).copied().unwrap_or(0)))
+            .collect();
+        eprintln!(
+            "  expert takeovers: {} ({}); the expert drove {} of {} steps ({:.1}%)",
+            t.began.values().sum::<u64>(),
+            began.join(", "),
+            t.expert_steps,
+            t.steps,
+            100.0 * t.expert_steps as f64 / t.steps.max(1) as f64
+        );
+    }
     eprintln!(
         "  curation keeps {} of {} episodes ({} of {} frames; bin cap {} frames); see `flowsim dataset stats {}`",
         m.curation.kept.len(),

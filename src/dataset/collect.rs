@@ -332,7 +332,7 @@ fn play_attempt(
     d: &Draw,
     k: u64,
     settings: &Settings,
-    supervised: Option<&mut Learner>,
+    mut supervised: Option<&mut Learner>,
     vehicle: &mut dyn crate::vehicle::VehicleModel,
 ) -> (Attempt, Option<Episode>, u64) {
     let mut recorder = Recorder::default();
@@ -345,8 +345,9 @@ fn play_attempt(
                 ..d.ic.clone()
             };
             let mut owned: Box<dyn crate::sim::Driver>;
-            let driver: &mut dyn crate::sim::Driver = match (settings.exploration, supervised) {
-                (_, Some(s)) => s,
+            let driver: &mut dyn crate::sim::Driver = match (settings.exploration, &mut supervised)
+            {
+                (_, Some(s)) => &mut **s,
                 (Some(e), None) => {
                     owned = Box::new(crate::planner::explore::Exploring::new(
                         crate::planner::Expert::default(),
@@ -383,6 +384,7 @@ fn play_attempt(
         } else {
             0
         },
+        takeovers: supervised.map(|s| s.tally().clone()),
     };
     let episode = success.then(|| Episode {
         info: EpisodeInfo {
@@ -770,6 +772,7 @@ fn record_crash(
         scenario: scenario.to_owned(),
         outcome: OutcomeKind::Crash,
         frames: 0,
+        takeovers: None,
     };
     let path = crash_shard(out, attempt);
     shard::write(&path, &[], std::slice::from_ref(&a))?;
@@ -880,8 +883,12 @@ fn finalize(
     let last = selected.last().copied().unwrap_or(0);
     trim(done, last)?;
     let mut outcomes = BTreeMap::new();
+    let mut takeovers: Option<crate::planner::supervise::TakeoverTally> = None;
     for (a, _) in done.range(..=last).map(|(_, v)| v) {
         *outcomes.entry(a.outcome).or_insert(0) += 1;
+        if let Some(t) = &a.takeovers {
+            takeovers.get_or_insert_with(Default::default).add(t);
+        }
     }
     let budget_rule = budget.map_or(String::new(), |b| {
         format!(
@@ -894,6 +901,7 @@ fn finalize(
         settings: settings.clone(),
         attempts: done.range(..=last).count() as u64,
         outcomes,
+        takeovers,
         frames: c.before.total(),
         episodes: selected.iter().filter_map(|k| metas.remove(k)).collect(),
         curation: CurationSummary {

@@ -66,6 +66,9 @@ pub struct Manifest {
     pub attempts: u64,
     /// Attempts by outcome, up to the last selected episode.
     pub outcomes: BTreeMap<OutcomeKind, u64>,
+    /// A supervised collection's expert takeovers over the same attempts, by reason.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub takeovers: Option<crate::planner::supervise::TakeoverTally>,
     pub frames: u64,
     /// The episodes, in attempt order, each with its shard (relative to the dataset folder).
     pub episodes: Vec<(EpisodeMeta, String)>,

@@ -55,6 +55,10 @@ pub struct Attempt {
     pub outcome: OutcomeKind,
     /// Frames recorded in this shard for it (0 unless it succeeded).
     pub frames: u64,
+    /// A supervised collection's expert takeovers in this attempt (absent otherwise, and in
+    /// shards written before they were counted).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub takeovers: Option<crate::planner::supervise::TakeoverTally>,
 }
 
 /// An episode without its frames: what the footer and the manifest carry.

@@ -47,6 +47,48 @@ impl Default for Takeover {
     }
 }
 
+/// Why the expert took the wheel, in the order they matter. A learner that brakes too little
+/// closes on a leader, a queue or a stop line too fast: the rear-end collisions that are most of
+/// the learned planner's at-fault crashes. One that steers apart leaves its lane: the drivable
+/// area it misses. One that stands where the expert would drive off times out. When one step
+/// trips several, the first of these names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TakeoverReason {
+    /// The learner's first acceleration exceeds the expert's by more than the margin.
+    BrakesTooLittle,
+    /// The two first curvatures differ by more than the margin.
+    SteersApart,
+    /// The ego stands and the expert would accelerate by more than the margin above it.
+    Stands,
+}
+
+names!(TakeoverReason {
+    BrakesTooLittle => "brakes_too_little",
+    SteersApart => "steers_apart",
+    Stands => "stands",
+});
+
+/// How often the expert took over in one attempt or a whole collection: the takeovers that began
+/// (the expert was not driving the step before) by the reason that began them, and the steps the
+/// expert drove, of all steps.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TakeoverTally {
+    pub began: std::collections::BTreeMap<TakeoverReason, u64>,
+    pub expert_steps: u64,
+    pub steps: u64,
+}
+
+impl TakeoverTally {
+    pub fn add(&mut self, other: &TakeoverTally) {
+        for (r, n) in &other.began {
+            *self.began.entry(*r).or_insert(0) += n;
+        }
+        self.expert_steps += other.expert_steps;
+        self.steps += other.steps;
+    }
+}
+
 /// The learner drives under the expert's supervision; the expert's control is the label.
 #[derive(Debug)]
 pub struct Supervised<L, E> {
@@ -54,6 +96,7 @@ pub struct Supervised<L, E> {
     pub expert: E,
     pub cfg: Takeover,
     hold_left: u32,
+    tally: TakeoverTally,
 }
 
 impl<L: Driver, E: Driver> Supervised<L, E> {
@@ -63,24 +106,45 @@ impl<L: Driver, E: Driver> Supervised<L, E> {
             expert,
             cfg,
             hold_left: 0,
+            tally: TakeoverTally::default(),
+        }
+    }
+
+    /// The takeovers of the episode so far ([`Driver::begin_episode`] starts a new one).
+    pub fn tally(&self) -> &TakeoverTally {
+        &self.tally
+    }
+
+    /// Why the expert would take over at these first controls and speed, if it would.
+    fn reason(&self, expert: Control, learner: Control, speed_mps: f64) -> Option<TakeoverReason> {
+        let stalls = self.cfg.stall_accel_margin_mps2.is_some_and(|m| {
+            speed_mps < STALL_SPEED_MPS && expert.accel_mps2 - learner.accel_mps2 > m
+        });
+        if learner.accel_mps2 - expert.accel_mps2 > self.cfg.accel_margin_mps2 {
+            Some(TakeoverReason::BrakesTooLittle)
+        } else if (learner.kappa_per_m - expert.kappa_per_m).abs() > self.cfg.kappa_margin_per_m {
+            Some(TakeoverReason::SteersApart)
+        } else if stalls {
+            Some(TakeoverReason::Stands)
+        } else {
+            None
         }
     }
 
     /// Whether the expert drives this step, given both first controls and the ego's speed.
     fn expert_drives(&mut self, expert: Control, learner: Control, speed_mps: f64) -> bool {
-        let stalls = self.cfg.stall_accel_margin_mps2.is_some_and(|m| {
-            speed_mps < STALL_SPEED_MPS && expert.accel_mps2 - learner.accel_mps2 > m
-        });
-        let disagrees = learner.accel_mps2 - expert.accel_mps2 > self.cfg.accel_margin_mps2
-            || (learner.kappa_per_m - expert.kappa_per_m).abs() > self.cfg.kappa_margin_per_m
-            || stalls;
-        if disagrees {
+        self.tally.steps += 1;
+        if let Some(reason) = self.reason(expert, learner, speed_mps) {
+            if self.hold_left == 0 {
+                *self.tally.began.entry(reason).or_insert(0) += 1;
+            }
             self.hold_left = self.cfg.hold_steps.max(1);
         }
         if self.hold_left == 0 {
             return false;
         }
         self.hold_left -= 1;
+        self.tally.expert_steps += 1;
         true
     }
 }
@@ -92,6 +156,7 @@ impl<L: Driver, E: Driver> Driver for Supervised<L, E> {
 
     fn begin_episode(&mut self, start: &EpisodeStart<'_>) -> Result<(), DriverError> {
         self.hold_left = 0;
+        self.tally = TakeoverTally::default();
         self.expert.begin_episode(start)?;
         self.learner.begin_episode(start)
     }
@@ -171,6 +236,41 @@ mod tests {
             .map(|&a| s.expert_drives(c(-2.0, 0.0), c(a, 0.0), 5.0))
             .collect();
         assert_eq!(drives, [true, true, true, true, true, false, false]);
+        // One takeover began (the second disagreement fell inside the hold), for 5 of 7 steps.
+        let t = s.tally();
+        assert_eq!(t.began.get(&TakeoverReason::BrakesTooLittle), Some(&1));
+        assert_eq!((t.expert_steps, t.steps), (5, 7));
+    }
+
+    #[test]
+    fn each_takeover_is_named_by_the_first_reason_it_trips() {
+        let mut s = Supervised::new(Unused, Unused, Takeover::default());
+        let steps = [
+            // Coasting and steering apart at once: braking too little names it.
+            (c(-2.0, 0.0), c(0.0, 0.1), 5.0),
+            (c(0.0, 0.0), c(0.0, 0.0), 5.0),
+        ];
+        for (e, l, v) in steps {
+            s.expert_drives(e, l, v);
+        }
+        for _ in 0..30 {
+            s.expert_drives(c(0.0, 0.0), c(0.0, 0.0), 5.0);
+        }
+        s.expert_drives(c(0.0, 0.0), c(0.0, -0.04), 5.0);
+        for _ in 0..30 {
+            s.expert_drives(c(0.0, 0.0), c(0.0, 0.0), 5.0);
+        }
+        s.expert_drives(c(1.5, 0.0), c(-0.5, 0.0), 0.0);
+        let mut want = std::collections::BTreeMap::new();
+        want.insert(TakeoverReason::BrakesTooLittle, 1);
+        want.insert(TakeoverReason::SteersApart, 1);
+        want.insert(TakeoverReason::Stands, 1);
+        assert_eq!(s.tally().began, want);
+        // Two full holds of 20 steps, and the last takeover's first step.
+        assert_eq!(s.tally().expert_steps, 2 * 20 + 1);
+        let mut sum = s.tally().clone();
+        sum.add(s.tally());
+        assert_eq!(sum.began.get(&TakeoverReason::Stands), Some(&2));
     }
 
     #[test]

@@ -295,12 +295,19 @@ fn shard_round_trip_keeps_every_field() {
             scenario: "s".into(),
             outcome: OutcomeKind::Success,
             frames: 3,
+            takeovers: None,
         },
         shard::Attempt {
             attempt: 5,
             scenario: "s".into(),
             outcome: OutcomeKind::Timeout,
             frames: 0,
+            // A supervised attempt's takeovers ride in the footer too.
+            takeovers: Some(flowsim::planner::supervise::TakeoverTally {
+                began: [(flowsim::planner::supervise::TakeoverReason::Stands, 2)].into(),
+                expert_steps: 40,
+                steps: 300,
+            }),
         },
     ];
     shard::write(&p, &[ep(3)], &attempts).expect("ok");

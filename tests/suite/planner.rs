@@ -326,6 +326,18 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
         "the planner drove {learner_driven} of {} frames",
         ep.frames.len()
     );
+    // The manifest counts the expert's takeovers over the attempts, and they add up: the
+    // expert drove at most the steps it had.
+    let m = Manifest::load(&supervised).expect("manifest");
+    let t = m
+        .takeovers
+        .expect("a supervised collection counts its takeovers");
+    assert!(
+        t.steps >= ep.frames.len() as u64 && t.expert_steps <= t.steps,
+        "{t:?}"
+    );
+    let began: u64 = t.began.values().sum();
+    assert!(began <= t.expert_steps, "{t:?}");
 
     let expert = tmp.path().join("expert");
     collect_one(&expert);
