@@ -931,14 +931,20 @@ mod tests {
         }
     }
 
+    /// The shipped weights: building a model draws from libtorch's global generator, which the
+    /// tests that seed it and train share.
+    fn shipped() -> LoadedModel {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/flow_small");
+        LoadedModel::load(&dir, Device::Cpu).expect("shipped model")
+    }
+
     #[test]
     fn a_row_of_a_batch_plans_the_bits_it_plans_alone() {
         let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
         // The shipped weights: building a model draws from libtorch's global generator, which
         // the tests that seed it and train share.
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/flow_small");
-        let loaded = LoadedModel::load(&dir, Device::Cpu).expect("shipped model");
+        let loaded = shipped();
         let model = &loaded.model;
         let cfg = model.config.clone();
         let src = Fixed::new(&cfg, 5);
@@ -972,8 +978,7 @@ mod tests {
     fn the_native_path_plans_within_1e4_of_the_range_of_libtorch_and_the_same_bits_each_time() {
         let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/flow_small");
-        let loaded = LoadedModel::load(&dir, Device::Cpu).expect("shipped model");
+        let loaded = shipped();
         let model = &loaded.model;
         let cfg = model.config.clone();
         let src = Fixed::new(&cfg, 3);
@@ -1035,9 +1040,7 @@ mod tests {
     #[test]
     fn the_native_path_refuses_bf16_weights_in_one_line() {
         let _rng = super::torch_rng_lock();
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/flow_small");
-        let LoadedModel { mut vs, model, .. } =
-            LoadedModel::load(&dir, Device::Cpu).expect("shipped model");
+        let LoadedModel { mut vs, model, .. } = shipped();
         vs.bfloat16();
         let raster = vec![0u8; (4 * model.config.raster_px * model.config.raster_px) as usize];
         let e = model
@@ -1058,9 +1061,7 @@ mod tests {
         tch::set_num_threads(1);
         // The shipped weights: an untrained network's outputs depend on the global seed, and
         // bf16 may take them anywhere.
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/flow_small");
-        let LoadedModel { mut vs, model, .. } =
-            LoadedModel::load(&dir, Device::Cpu).expect("shipped model");
+        let LoadedModel { mut vs, model, .. } = shipped();
         let cfg = model.config.clone();
         let src = Fixed::new(&cfg, 1);
         let float = model

@@ -70,19 +70,33 @@ fn floats(t: &Tensor, what: &str) -> Result<Vec<f32>, ModelError> {
     )?)
 }
 
-/// C (m x n, row stride `rsc`) = alpha A B + beta C, A m x k and B k x n with any strides.
-#[allow(clippy::too_many_arguments)]
+/// A matrix in a slice, with its row and column strides.
+#[derive(Debug, Clone, Copy)]
+struct Strided<'a> {
+    data: &'a [f32],
+    rs: usize,
+    cs: usize,
+}
+
+/// C (m x n, row stride `rsc`) = alpha A B + beta C, A m x k and B k x n.
 fn gemm(
     (m, k, n): (usize, usize, usize),
     alpha: f32,
-    a: &[f32],
-    (rsa, csa): (usize, usize),
-    b: &[f32],
-    (rsb, csb): (usize, usize),
+    a: Strided<'_>,
+    b: Strided<'_>,
     beta: f32,
-    c: &mut [f32],
-    rsc: usize,
+    (c, rsc): (&mut [f32], usize),
 ) {
+    let Strided {
+        data: a,
+        rs: rsa,
+        cs: csa,
+    } = a;
+    let Strided {
+        data: b,
+        rs: rsb,
+        cs: csb,
+    } = b;
     if m == 0 || n == 0 {
         return;
     }
@@ -157,27 +171,24 @@ fn exp_f32(x: f32) -> f32 {
 /// ([`block_4x16_avx2`]), and neither operand is packed (matrixmultiply packs both on every
 /// call, which at these sizes takes as long as the arithmetic).
 #[inline(always)]
-fn rows_times(
-    w: &[f32],
+fn rows_times(w: RowMajor<'_>, src: &[f32], offs: &[usize], n: usize, out: &mut [f32]) {
+    rows_times_on(*HAS_AVX2_FMA, w, src, offs, n, out);
+}
+
+/// A row-major matrix of `rows` rows and `kn` columns.
+#[derive(Debug, Clone, Copy)]
+struct RowMajor<'a> {
+    w: &'a [f32],
     kn: usize,
     rows: usize,
-    src: &[f32],
-    offs: &[usize],
-    n: usize,
-    out: &mut [f32],
-) {
-    rows_times_on(*HAS_AVX2_FMA, w, kn, rows, src, offs, n, out);
 }
 
 /// [`rows_times`] with the AVX2 blocks on (`simd`, where the CPU has them) or off: the two give
 /// the same bits (tested).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn rows_times_on(
     simd: bool,
-    w: &[f32],
-    kn: usize,
-    rows: usize,
+    RowMajor { w, kn, rows }: RowMajor<'_>,
     src: &[f32],
     offs: &[usize],
     n: usize,
@@ -533,7 +544,12 @@ impl Conv {
             }
             col
         };
-        rows_times(&self.w, rows, self.c_out, input, offs, l_out, out);
+        let w = RowMajor {
+            w: &self.w,
+            kn: rows,
+            rows: self.c_out,
+        };
+        rows_times(w, input, offs, l_out, out);
         l_out
     }
 }
@@ -570,7 +586,12 @@ impl Linear {
         }
         offs.clear();
         offs.extend((0..self.c_in).map(|kk| kk * l));
-        rows_times(&self.w, self.c_in, self.c_out, x, offs, l, out);
+        let w = RowMajor {
+            w: &self.w,
+            kn: self.c_in,
+            rows: self.c_out,
+        };
+        rows_times(w, x, offs, l, out);
     }
 }
 
@@ -673,17 +694,17 @@ impl CrossAttention {
         let scale = 1.0 / (dh as f32).sqrt();
         for h in 0..self.heads {
             // scores [l, n] = q_h [l, dh] k_h^T [dh, n] / sqrt(dh)
-            gemm(
-                (l, dh, n),
-                scale,
-                &s.b[h * dh * l..],
-                (1, l),
-                &kv.k[h * n * dh..],
-                (1, dh),
-                0.0,
-                &mut s.scores,
-                n,
-            );
+            let q = Strided {
+                data: &s.b[h * dh * l..],
+                rs: 1,
+                cs: l,
+            };
+            let k = Strided {
+                data: &kv.k[h * n * dh..],
+                rs: 1,
+                cs: dh,
+            };
+            gemm((l, dh, n), scale, q, k, 0.0, (&mut s.scores, n));
             for row in s.scores.chunks_exact_mut(n) {
                 let max = row.iter().copied().fold(f32::NEG_INFINITY, f32::max);
                 exp_shifted(row, max);
@@ -693,17 +714,17 @@ impl CrossAttention {
                 }
             }
             // a_h^T [dh, l] = v_h^T [dh, n] p^T [n, l]
-            gemm(
-                (dh, n, l),
-                1.0,
-                &kv.v[h * n * dh..],
-                (1, dh),
-                &s.scores,
-                (1, n),
-                0.0,
-                &mut s.c[h * dh * l..],
-                l,
-            );
+            let v = Strided {
+                data: &kv.v[h * n * dh..],
+                rs: 1,
+                cs: dh,
+            };
+            let p = Strided {
+                data: &s.scores,
+                rs: 1,
+                cs: n,
+            };
+            gemm((dh, n, l), 1.0, v, p, 0.0, (&mut s.c[h * dh * l..], l));
         }
         self.out.columns(&s.c, l, &mut s.offs, &mut s.a);
         for (o, v) in x.iter_mut().zip(&s.a) {
@@ -1014,8 +1035,9 @@ mod tests {
         let offs: Vec<usize> = (0..kn).map(|kk| kk * n + kk % 3).collect();
         let bias: Vec<f32> = (0..rows * n).map(|i| (i % 7) as f32 * 0.1).collect();
         let (mut simd, mut plain) = (bias.clone(), bias);
-        rows_times_on(*HAS_AVX2_FMA, &w, kn, rows, &src, &offs, n, &mut simd);
-        rows_times_on(false, &w, kn, rows, &src, &offs, n, &mut plain);
+        let m = RowMajor { w: &w, kn, rows };
+        rows_times_on(*HAS_AVX2_FMA, m, &src, &offs, n, &mut simd);
+        rows_times_on(false, m, &src, &offs, n, &mut plain);
         let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&simd), bits(&plain));
     }
