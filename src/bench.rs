@@ -177,7 +177,7 @@ pub fn raster(
     agents: usize,
     frames: usize,
 ) -> Result<Vec<RasterBenchRow>, RunError> {
-    use crate::bev::{Bev, FrameInput, StaticLayers, render};
+    use crate::bev::{Bev, FrameInput, render};
     use crate::traffic::{Agent, AgentClass, LightState};
     let (_, route) = loaded.initial(init)?;
     let params = VehicleParams::mid_size_suv();
@@ -212,7 +212,7 @@ pub fn raster(
     let mut rows = Vec::new();
     for spec in specs {
         let t0 = Instant::now();
-        let layers = StaticLayers::build(&loaded.map, &route.lanes.lanes, *spec, 0);
+        let layers = route.layers_at(&loaded.map, *spec, 0.0);
         let build_ms = 1e3 * t0.elapsed().as_secs_f64();
         let mut bev = Bev::new(*spec);
         let (mut render_times, mut memset_times) = (Vec::new(), Vec::new());

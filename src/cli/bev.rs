@@ -42,40 +42,27 @@ pub(super) fn bev(cmd: BevCommand) -> Result<()> {
             let root = scenario::project_root();
             let (s, _) = Scenario::resolve(&scenario)?;
             let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
-            let (_, route) = loaded.initial(init)?;
-            let spec = crate::bev::RasterSpec::of(preset);
-            // The level of the route's start: the step's progress is known only once it runs.
-            let level = route.level_at(&loaded.map, 0.0);
-            let layers =
-                crate::bev::StaticLayers::build(&loaded.map, &route.lanes.lanes, spec, level);
-            let at_step = (time_secs / crate::protocol::DT_SECS).round().max(1.0) as u64;
-            let mut capture = crate::viz::capture::BevCapture::new(
-                layers,
-                crate::vehicle::VehicleParams::mid_size_suv(),
-                at_step,
-            );
             let mut driver = driver_args.build()?;
             let mut vehicle = vehicle_model(&vehicle)?;
-            let summary = loaded.run(
+            let captured = crate::viz::capture::capture_at(
                 &rt,
+                &loaded,
                 init,
-                None,
+                time_secs,
+                preset,
                 driver.as_mut(),
                 vehicle.as_mut(),
-                &mut [&mut capture],
             )?;
-            let Some(step) = capture.captured_step else {
-                bail!(
-                    "{} init {init}: the episode ended before the ego drove ({})",
-                    loaded.scenario.name,
-                    summary.outcome.label()
-                );
-            };
-            let written = crate::bev::png::write_all(&capture.bev, &png)
+            let spec = captured.bev.spec;
+            let written = crate::bev::png::write_all(&captured.bev, &png)
                 .with_context(|| format!("writing {}", png.display()))?;
             eprintln!(
-                "{} init {init}: raster at step {step} (t = {:.2} s), {} px at {} m/px",
-                loaded.scenario.name, capture.captured_time_secs, spec.size_px, spec.m_per_px
+                "{} init {init}: raster at step {} (t = {:.2} s), {} px at {} m/px",
+                loaded.scenario.name,
+                captured.step,
+                captured.time_secs,
+                spec.size_px,
+                spec.m_per_px
             );
             for p in written {
                 eprintln!("  wrote {}", p.display());

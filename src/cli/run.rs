@@ -98,70 +98,22 @@ pub(super) fn run_episode(args: RunArgs) -> Result<()> {
     let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
     let mut driver = args.driver.build()?;
     let mut vehicle = vehicle_model(&args.vehicle)?;
-    let sink = rerun_sink(&args, &root, &loaded.scenario.name);
-    // A recording that cannot be written (a full disk) costs the recording, not the episode: its
-    // result is printed first, then what could not be saved.
-    let mut save_error: Option<String> = None;
-    let mut logger = match &sink {
-        Some(sink) => {
-            let (_, route) = loaded.initial(args.init)?;
-            let layers = crate::bev::StaticLayers::build(
-                &loaded.map,
-                &route.lanes.lanes,
-                crate::bev::RasterSpec::of(args.rerun_bev_preset),
-                route.level_at(&loaded.map, 0.0),
-            );
-            crate::viz::RerunLogger::new(
-                &rt,
-                sink,
-                &loaded.map,
-                &route,
-                layers,
-                args.rerun_bev_every,
-                crate::vehicle::VehicleParams::mid_size_suv(),
-            )
-            .map_err(|e| save_error = Some(crate::fsutil::one_line(&e.to_string())))
-            .ok()
-        }
-        None => None,
-    };
-    let started = std::time::Instant::now();
-    let mut metrics =
-        crate::metrics::MetricsObserver::new(crate::vehicle::VehicleParams::mid_size_suv());
-    let mut observers: Vec<&mut dyn crate::sim::Observer> = vec![&mut metrics];
-    if let Some(l) = logger.as_mut() {
-        observers.push(l);
-    }
-    let summary = loaded.run(
+    let recording = recording(&args, &root, &loaded.scenario.name);
+    let played = crate::viz::episode::play(
         &rt,
+        &loaded,
         args.init,
         args.seed,
         driver.as_mut(),
         vehicle.as_mut(),
-        &mut observers,
+        recording.as_ref(),
     )?;
-    drop(observers);
-    let wall = started.elapsed().as_secs_f64();
-    if let Some(l) = &logger {
-        if let Err(e) = l.flush() {
-            save_error.get_or_insert(crate::fsutil::one_line(&e.to_string()));
-        }
-        if let Some(e) = l.error() {
-            save_error.get_or_insert(format!(
-                "logging failed part-way: {}",
-                crate::fsutil::one_line(e)
-            ));
-        }
-    }
-    let m = metrics
-        .result
-        .as_ref()
-        .context("the metrics observer saw no end of the episode")?;
+    let (summary, m) = (&played.summary, &played.metrics);
     if args.json {
         let (ic, route) = loaded.initial(args.init)?;
         let spec = loaded.scenario.route(&ic.route);
         let v = serde_json::json!({
-            "summary": &summary,
+            "summary": summary,
             "metrics": m,
             "torch_threads": tch::get_num_threads(),
             "route": {
@@ -174,7 +126,7 @@ pub(super) fn run_episode(args: RunArgs) -> Result<()> {
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
-        print_episode(&summary, m, &metrics, wall);
+        print_episode(&played);
     }
     if let Some(first) = summary.sumo_messages.first() {
         eprintln!(
@@ -182,7 +134,10 @@ pub(super) fn run_episode(args: RunArgs) -> Result<()> {
             summary.sumo_messages.len()
         );
     }
-    if let (Some(crate::viz::Sink::Save(path)), None) = (&sink, &save_error) {
+    if let (Some(path), None) = (
+        recording.as_ref().and_then(|r| r.sink.file()),
+        &played.recording_lost,
+    ) {
         let size = std::fs::metadata(path).map_or(0, |m| m.len());
         eprintln!(
             "  rerun recording {} ({:.1} MB); open it with: {} {}",
@@ -199,42 +154,41 @@ pub(super) fn run_episode(args: RunArgs) -> Result<()> {
             summary.init
         );
     }
-    if let Some(e) = save_error {
-        let what = match &sink {
-            Some(crate::viz::Sink::Save(path)) => format!("the rerun recording {}", path.display()),
-            _ => "the rerun stream".to_owned(),
-        };
-        bail!("{what} could not be saved (the episode's result is above): {e}");
+    if let Some(e) = played.recording_lost {
+        bail!("{e}");
     }
     Ok(())
 }
 
 /// Where `run` logs its episode: nowhere, a spawned viewer, a gRPC address, or a file
 /// (`runs/SCENARIO-initN.rrd` unless `--rerun-save` names one).
-fn rerun_sink(args: &RunArgs, root: &std::path::Path, scenario: &str) -> Option<crate::viz::Sink> {
-    if args.no_rerun {
-        None
+fn recording(
+    args: &RunArgs,
+    root: &std::path::Path,
+    scenario: &str,
+) -> Option<crate::viz::episode::Recording> {
+    use crate::viz::Sink;
+    let sink = if args.no_rerun {
+        return None;
     } else if args.rerun_spawn {
-        Some(crate::viz::Sink::Spawn)
+        Sink::Spawn
     } else if let Some(addr) = &args.rerun_connect {
-        Some(crate::viz::Sink::Connect(addr.clone()))
+        Sink::Connect(addr.clone())
+    } else if let Some(path) = &args.rerun_save {
+        Sink::Save(path.clone())
     } else {
-        Some(crate::viz::Sink::Save(
-            args.rerun_save.clone().unwrap_or_else(|| {
-                root.join("runs")
-                    .join(format!("{}-init{}.rrd", scenario, args.init))
-            }),
-        ))
-    }
+        Sink::default_file(root, scenario, args.init)
+    };
+    Some(crate::viz::episode::Recording {
+        sink,
+        bev_every: args.rerun_bev_every,
+        bev_preset: args.rerun_bev_preset,
+    })
 }
 
 /// The episode's one-paragraph result.
-fn print_episode(
-    summary: &crate::sim::EpisodeSummary,
-    m: &crate::metrics::EpisodeMetrics,
-    metrics: &crate::metrics::MetricsObserver,
-    wall: f64,
-) {
+fn print_episode(played: &crate::viz::episode::Played) {
+    let (summary, m) = (&played.summary, &played.metrics);
     let with = match &summary.outcome {
         crate::sim::Outcome::Collision { with } => format!(" with {with}"),
         crate::sim::Outcome::Error { cause } => format!(": {cause}"),
@@ -242,7 +196,7 @@ fn print_episode(
             .left_route_at()
             .map_or_else(String::new, |w| format!(": {w}")),
     };
-    let dac = match metrics.first_off_drivable() {
+    let dac = match &played.first_off_drivable {
         None => "ok".to_owned(),
         Some(o) => format!(
             "violated from step {} ({} corner {:.2} m beyond the lane)",
@@ -258,7 +212,7 @@ fn print_episode(
         summary.vehicle,
         summary.outcome.label(),
         summary.duration_secs,
-        wall,
+        played.wall_secs,
         summary.steps,
         100.0 * m.route_progress,
         summary.route_length_m,

@@ -296,8 +296,7 @@ pub fn probe(
     grid: &ProbeGrid,
 ) -> Result<Vec<ProbeRow>, ModelError> {
     // The probe's points lie on the route; it keeps to the level of the route's start.
-    let level = route.level_at(map, 0.0);
-    let layers = StaticLayers::build(map, &route.lanes.lanes, planner.spec, level);
+    let layers = route.layers_at(map, planner.spec, 0.0);
     let mut bev = Bev::new(planner.spec);
     let gaps: Vec<Option<f64>> = if grid.leader_gaps_m.is_empty() {
         vec![None]

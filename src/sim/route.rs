@@ -156,6 +156,17 @@ impl EgoRoute {
         crate::map::level_at(self.elevation_at(map, s_m))
     }
 
+    /// The raster's static layers of this route on the level it drives at `s_m`: what the
+    /// planner, `run`'s recording and `bev render` draw the episode's map from.
+    pub fn layers_at(
+        &self,
+        map: &Map,
+        spec: crate::bev::RasterSpec,
+        s_m: f64,
+    ) -> crate::bev::StaticLayers {
+        crate::bev::StaticLayers::build(map, &self.lanes.lanes, spec, self.level_at(map, s_m))
+    }
+
     pub fn speed_limit_at(&self, s_m: f64) -> f64 {
         let i = self
             .speed_limits

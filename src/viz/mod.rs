@@ -8,6 +8,7 @@
 //! `scalars/*` (speed, a, kappa, jerk, route progress) and `events` (text log). Timelines:
 //! `step` and `sim_time`.
 pub mod capture;
+pub mod episode;
 
 use std::path::PathBuf;
 
