@@ -602,20 +602,7 @@ pub fn planner(
         .as_ref()
         .and_then(|r| r.gflops(tch::get_num_threads(), kind))
     {
-        for r in &mut rows {
-            r.against_roof = Some(AgainstRoof::new(
-                flops.plan(r.nfe),
-                r.total_ms.median / 1e3,
-                gf,
-            ));
-            if let Some(n) = &mut r.native {
-                n.against_roof = Some(AgainstRoof::new(
-                    flops.plan(r.nfe),
-                    n.total_ms.median / 1e3,
-                    gf,
-                ));
-            }
-        }
+        against_roof(&mut rows, &flops, gf);
     }
     Ok(PlannerBench {
         flops,
@@ -629,6 +616,17 @@ pub fn planner(
         batch,
         rows,
     })
+}
+
+/// Each row's plans (libtorch's and the native one's) as a share of the roof of `gflops`.
+fn against_roof(rows: &mut [PlannerBenchRow], flops: &crate::model::flops::Flops, gflops: f64) {
+    for r in rows {
+        let plan = flops.plan(r.nfe);
+        r.against_roof = Some(AgainstRoof::new(plan, r.total_ms.median / 1e3, gflops));
+        if let Some(n) = &mut r.native {
+            n.against_roof = Some(AgainstRoof::new(plan, n.total_ms.median / 1e3, gflops));
+        }
+    }
 }
 
 /// Random rasters and smooth controls: a data source that costs nothing, so a training step is

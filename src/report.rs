@@ -387,17 +387,16 @@ fn diff_cell(d: &PairedDifference) -> String {
 fn rows(cols: &[(String, &Summary)], ci: bool) -> Vec<(String, Vec<String>)> {
     let m = |f: &dyn Fn(&Summary) -> String| cols.iter().map(|(_, s)| f(s)).collect::<Vec<_>>();
     let table: Vec<Vec<crate::metrics::Column>> = cols.iter().map(|(_, s)| s.columns()).collect();
-    let names = Summary::of(&[]).columns();
-    let mut out: Vec<(String, Vec<String>)> = names
-        .iter()
+    let mut out: Vec<(String, Vec<String>)> = Summary::headers()
+        .into_iter()
         .enumerate()
-        .map(|(i, c)| {
+        .map(|(i, (name, _))| {
             let cells = cols
                 .iter()
                 .zip(&table)
                 .map(|((_, s), row)| cell_text(s, row[i].cell, ci))
                 .collect();
-            (c.name.to_owned(), cells)
+            (name.to_owned(), cells)
         })
         .collect();
     if !ci {

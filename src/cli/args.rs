@@ -91,15 +91,20 @@ impl DriverArgs {
         let spec = self.spec()?;
         let latency_ms = match self.latency_ms {
             Some(latency) => {
-                let (model, inference) = match &spec {
-                    crate::planner::DriverSpec::Model(m) => (Some(m.dir.clone()), m.inference),
+                let (config, inference) = match (&spec, latency) {
+                    (crate::planner::DriverSpec::Model(m), crate::eval::Latency::Auto) => (
+                        Some(crate::model::read_config(&m.dir).with_context(|| {
+                            format!("reading the planner in {}", m.dir.display())
+                        })?),
+                        m.inference,
+                    ),
                     _ => (None, crate::model::InferencePath::Tch),
                 };
                 let root = scenario::project_root();
                 let auto = crate::bench::auto_latency_us(&root);
                 let us = latency
                     .us(
-                        model.as_deref(),
+                        config.as_ref(),
                         &[self.solver],
                         &[self.nfe],
                         inference,

@@ -269,7 +269,10 @@ fn print_summary(
             .collect::<Vec<_>>()
     };
     let mut header = format!("  {:<22} {:>5}", "configuration", "split");
-    for (h, _) in shown(&crate::metrics::Summary::of(&[])) {
+    for h in crate::metrics::Summary::headers()
+        .into_iter()
+        .filter_map(|(_, short)| short)
+    {
         header.push_str(&format!(" {h:>9}"));
     }
     eprintln!("{header}");

@@ -49,7 +49,6 @@ pub(super) fn run(args: RunArgs) -> Result<()> {
         crate::traffic::crash::set_scratch_dir(Path::new(&dir));
         return run_episode(args);
     }
-    use std::os::unix::process::ExitStatusExt;
     let root = scenario::project_root();
     let (s, _) = Scenario::resolve(&args.scenario)?;
     // A bad --init is the episode's process's to report.
@@ -57,33 +56,12 @@ pub(super) fn run(args: RunArgs) -> Result<()> {
         .seed
         .or_else(|| s.initial_conditions.get(args.init).map(|ic| ic.seed))
         .map_or_else(|| "?".to_owned(), |v| v.to_string());
-    let scratch = std::env::temp_dir().join(format!("flowsim-run-{}", std::process::id()));
-    let exe = std::env::current_exe().context("locating this binary")?;
-    let mut child = std::process::Command::new(exe);
-    crate::pool::die_with_parent(&mut child);
-    let status = child
-        .args(std::env::args_os().skip(1))
-        .env(RUN_EPISODE_ENV, &scratch)
-        .status()
-        .context("starting the episode's process")?;
-    let crashed = status.signal().map(|sig| {
-        let dest = root
-            .join("runs")
-            .join("crashes")
-            .join(format!("{}-init{}-seed{seed}", s.name, args.init));
-        crate::traffic::crash::bundle(&scratch, &dest, sig)
-            .map(|c| c.describe())
-            .unwrap_or_else(|e| {
-                format!(
-                    "the episode's process died ({}) and left no crash bundle: {e}",
-                    crate::traffic::crash::signal_name(sig)
-                )
-            })
-    });
-    let _ = std::fs::remove_dir_all(&scratch);
-    if let Some(what) = crashed {
-        bail!("{} init {} seed {seed}: {what}", s.name, args.init);
-    }
+    let dest = root
+        .join("runs")
+        .join("crashes")
+        .join(format!("{}-init{}-seed{seed}", s.name, args.init));
+    let status = crate::traffic::crash::run_guarded(RUN_EPISODE_ENV, &dest)
+        .map_err(|what| anyhow::anyhow!("{} init {} seed {seed}: {what}", s.name, args.init))?;
     if !status.success() {
         // The episode's process printed its own error.
         std::process::exit(status.code().unwrap_or(1));

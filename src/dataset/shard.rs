@@ -413,7 +413,7 @@ pub fn read_episodes(path: &Path) -> Result<Vec<Episode>, ShardError> {
             let (ax, ay, ah, av, al, aw) = (col(2), col(3), col(4), col(5), col(6), col(7));
             let mut agent_rows = Vec::with_capacity(ag.len());
             for j in 0..ag.len() {
-                let class = AgentClass::parse(classes.value(j)).ok_or_else(|| {
+                let class = classes.value(j).parse::<AgentClass>().map_err(|_| {
                     format_err(path, format!("unknown agent class {}", classes.value(j)))
                 })?;
                 agent_rows.push(Agent {

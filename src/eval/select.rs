@@ -55,7 +55,7 @@ impl Latency {
     /// Microseconds; `auto` needs the model (`None` for another driver) and one solver and NFE.
     pub fn us(
         self,
-        model: Option<&Path>,
+        model: Option<&crate::model::ModelConfig>,
         solvers: &[Solver],
         nfes: &[usize],
         inference: crate::model::InferencePath,
@@ -64,13 +64,11 @@ impl Latency {
         match self {
             Latency::Ms(ms) => Ok((ms * 1000.0).round() as u64),
             Latency::Auto => {
-                let model = model.ok_or("--latency-ms auto needs --driver model")?;
+                let config = model.ok_or("--latency-ms auto needs --driver model")?;
                 let ([solver], [nfe]) = (solvers, nfes) else {
                     return Err("--latency-ms auto needs one --solver and one --nfe".to_owned());
                 };
-                let config = crate::model::read_config(model)
-                    .map_err(|e| format!("reading the planner in {}: {e}", model.display()))?;
-                auto(&config, *solver, *nfe, inference)
+                auto(config, *solver, *nfe, inference)
             }
         }
     }
@@ -144,14 +142,15 @@ impl EvalSettings {
         } else {
             None
         };
-        let model_sha256 = match &model {
+        let loaded = match &model {
             Some(dir) => Some(
                 crate::model::LoadedModel::load(dir, tch::Device::Cpu)
-                    .map_err(|e| bad(format!("loading the planner in {}: {e}", dir.display())))?
-                    .weights_sha256,
+                    .map_err(|e| bad(format!("loading the planner in {}: {e}", dir.display())))?,
             ),
             None => None,
         };
+        let config = loaded.as_ref().map(|m| &m.model.config);
+        let model_sha256 = loaded.as_ref().map(|m| m.weights_sha256.clone());
         let inference = if plans {
             crate::model::InferencePath::resolve(sel.inference, device.is_cpu(), sel.bf16)
                 .map_err(bad)?
@@ -161,7 +160,7 @@ impl EvalSettings {
         let mut latencies_us = Vec::new();
         for l in &sel.latencies {
             latencies_us.push(
-                l.us(model.as_deref(), &sel.solvers, &sel.nfes, inference, auto)
+                l.us(config, &sel.solvers, &sel.nfes, inference, auto)
                     .map_err(bad)?,
             );
         }

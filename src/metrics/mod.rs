@@ -576,6 +576,15 @@ pub struct Column {
 }
 
 impl Summary {
+    /// The columns' names and short headers, whatever the values: a table's header row.
+    pub fn headers() -> Vec<(&'static str, Option<&'static str>)> {
+        Summary::of(&[])
+            .columns()
+            .into_iter()
+            .map(|c| (c.name, c.short))
+            .collect()
+    }
+
     /// The closed-loop table's columns, in the order the report and `eval` print them: the one
     /// list that both read. It destructures the summary, so a field added to [`Summary`] does
     /// not compile until it has a column here (or is named as left out).

@@ -227,9 +227,36 @@ pub fn bundle_cause(scratch: &Path, dest: &Path, signal: i32) -> String {
             text
         }
         Err(e) => format!(
-            "the worker died ({}) and left no crash bundle: {e}",
+            "the episode's process died ({}) and left no crash bundle: {e}",
             signal_name(signal)
         ),
+    }
+}
+
+/// Plays this binary's command again in a child process with `env_var` naming a fresh scratch
+/// folder (the child's episodes keep their SUMO inputs and command log there), so that a crash
+/// inside SUMO, which takes its process with it, is reported by the parent: `Err` holds where it
+/// happened and the bundle at `dest` that replays it. `Ok` holds the child's exit status.
+pub fn run_guarded(env_var: &str, dest: &Path) -> Result<std::process::ExitStatus, String> {
+    use std::os::unix::process::ExitStatusExt;
+    let scratch = std::env::temp_dir().join(format!("flowsim-run-{}", std::process::id()));
+    let exe = std::env::current_exe().map_err(|e| format!("locating this binary: {e}"))?;
+    let mut child = std::process::Command::new(exe);
+    crate::pool::die_with_parent(&mut child);
+    let status = child
+        .args(std::env::args_os().skip(1))
+        .env(env_var, &scratch)
+        .status()
+        .map_err(|e| format!("starting the episode's process: {e}"));
+    let crashed = status
+        .as_ref()
+        .ok()
+        .and_then(|s| s.signal())
+        .map(|sig| bundle_cause(&scratch, dest, sig));
+    let _ = std::fs::remove_dir_all(&scratch);
+    match crashed {
+        Some(cause) => Err(cause),
+        None => status,
     }
 }
 

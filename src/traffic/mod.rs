@@ -40,10 +40,6 @@ names!(AgentClass {
 });
 
 impl AgentClass {
-    pub fn parse(name: &str) -> Option<AgentClass> {
-        name.parse().ok()
-    }
-
     fn from_sumo(vclass: &str, type_id: &str) -> AgentClass {
         if type_id.starts_with(demand::STATIC_PREFIX) {
             return AgentClass::Static;
@@ -572,9 +568,9 @@ mod tests {
         for c in AgentClass::ALL {
             let json = serde_json::to_string(&c).expect("json");
             assert_eq!(json, format!("\"{}\"", c.as_str()));
-            assert_eq!(AgentClass::parse(c.as_str()), Some(c));
+            assert_eq!(c.as_str().parse::<AgentClass>().ok(), Some(c));
         }
-        assert_eq!(AgentClass::parse("tram"), None);
+        assert!("tram".parse::<AgentClass>().is_err());
     }
 
     #[test]
