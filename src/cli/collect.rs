@@ -143,7 +143,7 @@ pub(super) fn collect(args: CollectArgs) -> Result<()> {
         m.attempts,
         wall,
         args.jobs,
-        outcome_counts(&m.outcomes)
+        crate::dataset::manifest::outcome_counts(&m.outcomes)
     );
     if p.frames > 0 {
         eprintln!(

@@ -232,15 +232,6 @@ fn fail(message: &str, code: u8) -> ExitCode {
     ExitCode::from(code)
 }
 
-/// `success 12, timeout 1`: attempts by outcome, in the map's order.
-fn outcome_counts(counts: &std::collections::BTreeMap<crate::sim::OutcomeKind, u64>) -> String {
-    counts
-        .iter()
-        .map(|(k, n)| format!("{k} {n}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
 /// A path the user gave (relative to the working directory, as everywhere on the command line),
 /// or else `default` in the project root.
 fn in_project(given: Option<&Path>, default: &str) -> PathBuf {

@@ -108,3 +108,12 @@ impl Manifest {
         Ok(m)
     }
 }
+
+/// `success 12, timeout 1`: attempts by outcome, in the map's order.
+pub fn outcome_counts(counts: &std::collections::BTreeMap<crate::sim::OutcomeKind, u64>) -> String {
+    counts
+        .iter()
+        .map(|(k, n)| format!("{k} {n}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
