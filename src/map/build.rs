@@ -122,6 +122,43 @@ fn stderr_text(output: &std::process::Output) -> String {
         .to_owned()
 }
 
+/// The passes a crop of the extract goes through before netconvert reads it, in the order they
+/// run (as osm2streets lists its transforms). Each only retags, which `build_net` checks after
+/// it: no node, way or road appears or goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CropPass {
+    /// Bridges and tunnels without `layer` get 1 and -1 ([`OsmData::imply_layers`]).
+    ImplyLayers,
+    /// Crossings tagged only by kind or markings, and mid-block signals, become the crossings
+    /// netconvert reads ([`OsmData::imply_crossings`]).
+    ImplyCrossings,
+    /// A two-way `lanes=1` road gets a lane each way ([`OsmData::split_shared_lanes`]).
+    SplitSharedLanes,
+}
+
+impl CropPass {
+    pub const ORDER: [CropPass; 3] = [
+        CropPass::ImplyLayers,
+        CropPass::ImplyCrossings,
+        CropPass::SplitSharedLanes,
+    ];
+
+    /// Runs the pass; returns what it warns about.
+    pub fn apply(self, crop: &mut OsmData) -> Vec<String> {
+        match self {
+            CropPass::ImplyLayers => {
+                crop.imply_layers();
+                Vec::new()
+            }
+            CropPass::ImplyCrossings => {
+                crop.imply_crossings();
+                Vec::new()
+            }
+            CropPass::SplitSharedLanes => crop.split_shared_lanes(),
+        }
+    }
+}
+
 /// Crops `osm` to `bbox`, runs netconvert on the crop with `options` and writes `out`
 /// atomically. netconvert's header (timestamp and temp paths) is replaced by a fixed one, so a
 /// rebuild gives the same bytes.
@@ -135,9 +172,21 @@ pub fn build_net(
     out: &Path,
 ) -> Result<BuildOutcome, MapError> {
     let mut crop = osm.crop_roads(bbox, osm_path)?;
-    crop.imply_layers();
-    crop.imply_crossings();
-    let mut warnings = crop.split_shared_lanes();
+    let mut warnings = Vec::new();
+    for pass in CropPass::ORDER {
+        let before = (crop.nodes.len(), crop.ways.len(), crop.road_count());
+        warnings.extend(pass.apply(&mut crop));
+        let after = (crop.nodes.len(), crop.ways.len(), crop.road_count());
+        if after != before {
+            return Err(MapError::CropPass {
+                scenario: scenario.to_owned(),
+                pass: format!("{pass:?}"),
+                cause: format!(
+                    "changed (nodes, ways, roads) from {before:?} to {after:?}: a pass only retags"
+                ),
+            });
+        }
+    }
     // Bridges and tunnels get their height, so that flowsim can tell their traffic from the
     // road's (a flat net, such as every Parma tile, is built exactly as before).
     let levels = crop.has_levels();
@@ -414,6 +463,30 @@ fn normalize_header(text: &str, scenario: &str, source: &str, bbox: &BBox) -> St
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_crop_passes_retag_in_order_and_add_or_drop_nothing() {
+        let xml = r#"<?xml version="1.0" encoding="UTF-8"?>
+<osm version="0.6">
+  <node id="1" lat="44.80" lon="10.32"/>
+  <node id="2" lat="44.80" lon="10.33"><tag k="crossing" v="zebra"/></node>
+  <node id="3" lat="44.80" lon="10.34"/>
+  <way id="10"><nd ref="1"/><nd ref="2"/><nd ref="3"/><tag k="highway" v="residential"/><tag k="lanes" v="1"/><tag k="bridge" v="yes"/></way>
+</osm>"#;
+        let mut crop = OsmData::parse_xml(xml).expect("parses");
+        let counts = |c: &OsmData| (c.nodes.len(), c.ways.len(), c.road_count());
+        let before = counts(&crop);
+        let mut warnings = Vec::new();
+        for pass in CropPass::ORDER {
+            warnings.extend(pass.apply(&mut crop));
+            assert_eq!(counts(&crop), before, "{pass:?}");
+        }
+        let way = &crop.ways[&10];
+        assert_eq!(way.tags["layer"], "1");
+        assert_eq!(way.tags["lanes"], "2");
+        assert_eq!(crop.nodes[&2].tags["highway"], "crossing");
+        assert_eq!(warnings.len(), 1, "{warnings:?}");
+    }
 
     #[test]
     fn a_scenario_adds_and_removes_netconvert_options_and_an_unknown_removal_is_named() {

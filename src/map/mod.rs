@@ -40,6 +40,13 @@ pub enum MapError {
         status: String,
         stderr: String,
     },
+    /// A crop pass broke its invariant (a bug of flowsim's, not of the extract).
+    #[error("scenario {scenario}: the crop pass {pass} {cause}")]
+    CropPass {
+        scenario: String,
+        pass: String,
+        cause: String,
+    },
     #[error(transparent)]
     Osm(#[from] crate::osm::OsmError),
 }
