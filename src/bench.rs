@@ -168,6 +168,44 @@ pub struct RasterBenchRow {
     pub ratio_to_memset: f64,
 }
 
+/// What `bench raster` times: the paper's and the small preset, each with coverage edges and
+/// with the snapped edges of the models trained before them.
+pub const RASTER_SPECS: [crate::bev::RasterSpec; 4] = {
+    use crate::bev::{RasterEdges, RasterSpec};
+    [
+        RasterSpec::PAPER,
+        RasterSpec {
+            edges: RasterEdges::Snapped,
+            ..RasterSpec::PAPER
+        },
+        RasterSpec::SMALL,
+        RasterSpec {
+            edges: RasterEdges::Snapped,
+            ..RasterSpec::SMALL
+        },
+    ]
+};
+
+/// The model `bench planner` times: the one in `dir`, or an untrained one of `preset`.
+pub fn planner_model(
+    dir: Option<&std::path::Path>,
+    preset: crate::protocol::Preset,
+    device: tch::Device,
+) -> Result<(tch::nn::VarStore, crate::model::FlowModel), crate::model::ModelError> {
+    Ok(match dir {
+        Some(dir) => {
+            let l = crate::model::LoadedModel::load(dir, device)?;
+            (l.vs, l.model)
+        }
+        None => {
+            let vs = tch::nn::VarStore::new(device);
+            let m =
+                crate::model::FlowModel::new(&vs.root(), crate::model::ModelConfig::preset(preset));
+            (vs, m)
+        }
+    })
+}
+
 /// Per-frame render time of the raster at each spec, beside a memset of the same buffer, on
 /// one core. The frames sweep the ego along its route with `agents` agents around it.
 pub fn raster(

@@ -208,7 +208,7 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
         } => {
             let device = super::args::device(device)?;
             crate::model::prepare_inference(device);
-            let (mut vs, m) = planner_model(model.as_deref(), preset, device)?;
+            let (mut vs, m) = crate::bench::planner_model(model.as_deref(), preset, device)?;
             let params = crate::model::param_count(&vs);
             if bf16 {
                 vs.bfloat16();
@@ -244,18 +244,7 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             let rows = crate::bench::raster(
                 &loaded,
                 0,
-                &[
-                    crate::bev::RasterSpec::PAPER,
-                    crate::bev::RasterSpec {
-                        edges: crate::bev::RasterEdges::Snapped,
-                        ..crate::bev::RasterSpec::PAPER
-                    },
-                    crate::bev::RasterSpec::SMALL,
-                    crate::bev::RasterSpec {
-                        edges: crate::bev::RasterEdges::Snapped,
-                        ..crate::bev::RasterSpec::SMALL
-                    },
-                ],
+                &crate::bench::RASTER_SPECS,
                 agents,
                 frames.max(1),
             )?;
@@ -458,26 +447,6 @@ fn print_sweep(b: &crate::bench::SweepBench) {
         "  with / without: {:.3} (the same episodes, byte for byte)",
         b.speedup
     );
-}
-
-/// The model in `dir`, or an untrained one of `preset`.
-fn planner_model(
-    dir: Option<&std::path::Path>,
-    preset: crate::protocol::Preset,
-    device: tch::Device,
-) -> Result<(tch::nn::VarStore, crate::model::FlowModel)> {
-    Ok(match dir {
-        Some(dir) => {
-            let l = crate::model::LoadedModel::load(dir, device)?;
-            (l.vs, l.model)
-        }
-        None => {
-            let vs = tch::nn::VarStore::new(device);
-            let m =
-                crate::model::FlowModel::new(&vs.root(), crate::model::ModelConfig::preset(preset));
-            (vs, m)
-        }
-    })
 }
 
 /// `bench sweep`: the same episodes without and with the planner server.

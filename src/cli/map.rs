@@ -69,40 +69,27 @@ pub(super) fn map(cmd: MapCommand) -> Result<()> {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
             let default_osm = in_project(osm.as_deref(), "osm/parma.osm");
-            let mut extracts: std::collections::BTreeMap<PathBuf, OsmData> = Default::default();
+            let mut extracts = scenario::Extracts::default();
             let list = selected(&which)?;
             let started = std::time::Instant::now();
             let bar = progress(list.len(), "netconvert");
             let mut bytes = 0;
             for s in &list {
                 bar.set_message(s.name.clone());
-                let bbox = s.bbox;
-                // A scenario made by `scenarios new` keeps its own extract.
-                let osm_path = s.osm_path(&root, &default_osm);
-                if !extracts.contains_key(&osm_path) {
-                    let data = OsmData::read_roads(&osm_path)?;
-                    extracts.insert(osm_path.clone(), data);
-                }
-                let out = crate::map::build::build_net(
-                    &rt,
-                    &s.name,
-                    &extracts[&osm_path],
-                    &osm_path,
-                    &bbox,
-                    &s.netconvert,
-                    &s.net_path(&root),
-                )?;
-                for w in &out.warnings {
+                let built = s.build_net(&rt, &root, &default_osm, &mut extracts)?;
+                for w in &built.outcome.warnings {
                     bar.suspend(|| eprintln!("{}: warning: {w}", s.name));
                 }
-                let map = Map::load(&out.net_path)?;
-                let warnings = map.warnings();
-                if let Some(first) = warnings.first() {
+                if let Some(first) = built.map_warnings.first() {
                     bar.suspend(|| {
-                        eprintln!("{}: {} warning(s), first: {first}", s.name, warnings.len())
+                        eprintln!(
+                            "{}: {} warning(s), first: {first}",
+                            s.name,
+                            built.map_warnings.len()
+                        )
                     });
                 }
-                bytes += out.bytes;
+                bytes += built.outcome.bytes;
                 bar.inc(1);
             }
             bar.finish_and_clear();

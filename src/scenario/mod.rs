@@ -10,6 +10,17 @@ use crate::fsutil::one_line;
 use crate::map::Map;
 use crate::osm::BBox;
 use crate::rng::SplitMix64;
+
+/// The extracts a catalog's nets are built from, each read once.
+#[derive(Debug, Default)]
+pub struct Extracts(std::collections::BTreeMap<PathBuf, crate::osm::OsmData>);
+
+/// A built net: what the build did differently from what was asked, and the net's defects.
+#[derive(Debug)]
+pub struct BuiltNet {
+    pub outcome: crate::map::build::BuildOutcome,
+    pub map_warnings: Vec<crate::map::MapWarning>,
+}
 pub mod generate;
 pub mod synth;
 
@@ -398,6 +409,36 @@ impl Scenario {
     pub fn net_path(&self, root: &Path) -> PathBuf {
         root.join("sumo_nets")
             .join(format!("{}.net.xml", self.name))
+    }
+
+    /// Builds this scenario's net (`map build`) from its extract, its own (`scenarios new`) or
+    /// `default_osm`, read once into `extracts`, and loads it back for its warnings.
+    pub fn build_net(
+        &self,
+        rt: &crate::runtime::Runtime,
+        root: &Path,
+        default_osm: &Path,
+        extracts: &mut Extracts,
+    ) -> Result<BuiltNet, crate::map::MapError> {
+        let osm_path = self.osm_path(root, default_osm);
+        if !extracts.0.contains_key(&osm_path) {
+            let data = crate::osm::OsmData::read_roads(&osm_path)?;
+            extracts.0.insert(osm_path.clone(), data);
+        }
+        let outcome = crate::map::build::build_net(
+            rt,
+            &self.name,
+            &extracts.0[&osm_path],
+            &osm_path,
+            &self.bbox,
+            &self.netconvert,
+            &self.net_path(root),
+        )?;
+        let map_warnings = Map::load(&outcome.net_path)?.warnings();
+        Ok(BuiltNet {
+            outcome,
+            map_warnings,
+        })
     }
 
     pub fn route(&self, id: &str) -> Option<&RouteSpec> {
