@@ -33,7 +33,7 @@ pub mod augment;
 pub mod png;
 
 use crate::geom::{Pose2, Vec2, heading_vec, left_vec, v2};
-use crate::map::{LaneId, LineKind, Map};
+use crate::map::{LaneId, LineKind, Map, RoadShapes};
 pub use crate::protocol::RasterEdges;
 use crate::traffic::{Agent, LightState, SignalState};
 
@@ -228,30 +228,6 @@ fn fill_polygon(
     }
 }
 
-/// The link whose signal a traffic-light line shows (see the module docs): the one the route
-/// takes from the line's lane, else the lane's straight-on link, else its lowest link index.
-fn governing_link(map: &Map, route_lanes: &[LaneId], line: &crate::map::StopLine) -> Option<u32> {
-    let signalled = |c: &&crate::map::Connection| c.tl.is_some() && c.link_index.is_some();
-    let next = route_lanes
-        .iter()
-        .position(|l| *l == line.lane)
-        .and_then(|i| route_lanes.get(i + 1));
-    if let Some(next) = next
-        && let Some(c) = map
-            .outgoing(line.lane)
-            .filter(signalled)
-            .find(|c| c.via == Some(*next) || c.to_lane == *next)
-    {
-        return c.link_index;
-    }
-    map.outgoing(line.lane)
-        .filter(signalled)
-        .filter(|c| c.dir == "s")
-        .filter_map(|c| c.link_index)
-        .min()
-        .or_else(|| line.link_indices.first().copied())
-}
-
 /// Fills every pixel whose inside a convex polygon in pixel coordinates overlaps (conservative
 /// coverage), calling `put(row, col_start, col_end)` per row. Small shapes (a pedestrian at
 /// 2 m/px) never vanish between pixel centres; a box on pixel borders covers just its pixels.
@@ -379,7 +355,16 @@ impl StaticLayers {
     /// Only what lies on `level` is drawn: a car on a bridge does not see the road below as its
     /// own (a flat net has only level 0).
     pub fn build(map: &Map, route_lanes: &[LaneId], spec: RasterSpec, level: i32) -> StaticLayers {
-        let b = map.location.conv_boundary;
+        Self::draw(
+            map.location.conv_boundary,
+            &map.road_shapes(route_lanes, level),
+            spec,
+        )
+    }
+
+    /// Draws the shapes the map gave (`Map::road_shapes`) over the boundary `b` (x0, y0, x1,
+    /// y1, m): the raster asks the map nothing more.
+    fn draw(b: [f64; 4], shapes: &RoadShapes, spec: RasterSpec) -> StaticLayers {
         let margin = spec.extent_m() / 2.0 + 10.0;
         let origin = v2(b[0] - margin, b[1] - margin);
         let res = spec.m_per_px;
@@ -396,29 +381,17 @@ impl StaticLayers {
             light_lines: Vec::new(),
         };
         // Drivable area: the faster limit wins where areas overlap.
-        let mut polys: Vec<(crate::geom::Polygon, u8)> = Vec::new();
-        for l in map
+        let polys: Vec<(&crate::geom::Polygon, u8)> = shapes
             .lanes
             .iter()
-            .filter(|l| l.for_vehicles && l.z.on_level(level))
-        {
-            polys.push((l.drivable_polygon(), limit_value(l.speed_mps)));
-        }
+            .map(|(p, speed_mps)| (p, limit_value(*speed_mps)))
+            .collect();
         // Junction areas carry no limit of their own: an urban 50 km/h, minus walking areas.
         let junction_value = limit_value(50.0 / 3.6);
-        let walking = map.walking_areas_on(level);
-        let junctions = map.drivable_junction_shapes_on(level);
-        let route: Vec<crate::geom::Polygon> = route_lanes
-            .iter()
-            .filter(|l| map.lane(**l).z.on_level(level))
-            .map(|l| {
-                let lane = map.lane(*l);
-                lane.shape.buffer(lane.width_m)
-            })
-            .collect();
+        let (walking, junctions, route) = (&shapes.walking, &shapes.junctions, &shapes.route);
         match spec.edges {
             RasterEdges::Snapped => {
-                for j in &junctions {
+                for j in junctions {
                     let (origin, res) = (layers.origin, res);
                     layers.fill_world_at(&j.points, |cell, row, col| {
                         let p = origin + v2((col as f64 + 0.5) * res, (row as f64 + 0.5) * res);
@@ -430,7 +403,7 @@ impl StaticLayers {
                 for (poly, value) in &polys {
                     layers.fill_world(&poly.points, |cell| cell[0] = cell[0].max(*value));
                 }
-                for poly in &route {
+                for poly in route {
                     layers.fill_world(&poly.points, |cell| cell[1] = 255);
                 }
             }
@@ -446,10 +419,10 @@ impl StaticLayers {
                 }
                 // Junctions less walking areas, sample by sample.
                 let mut junction = vec![0u64; cols * rows];
-                for j in &junctions {
+                for j in junctions {
                     cover.draw(&j.points, |i, bits| junction[i] |= bits);
                 }
-                for w in &walking {
+                for w in walking {
                     cover.draw(&w.points, |i, bits| junction[i] &= !bits);
                 }
                 for (i, bits) in junction.iter().enumerate() {
@@ -461,7 +434,7 @@ impl StaticLayers {
                 // The junction samples are merged: their buffer holds the route's now.
                 let mut on_route = junction;
                 on_route.fill(0);
-                for poly in &route {
+                for poly in route {
                     cover.draw(&poly.points, |i, bits| on_route[i] |= bits);
                 }
                 for r in 0..rows {
@@ -475,23 +448,18 @@ impl StaticLayers {
             }
         }
         let depth = (1.5 * res).max(0.5);
-        for line in map
-            .stop_lines()
-            .into_iter()
-            .filter(|line| map.lane(line.lane).z.on_level(level))
-        {
+        for (line, link) in &shapes.lines {
             let corners = line_corners(line.center, line.heading_rad, line.width_m, depth);
             let value = match line.kind {
                 LineKind::Yield => YIELD_VALUE,
                 LineKind::Stop => STOP_SIGN_VALUE,
                 LineKind::AllWayStop => ALLWAY_STOP_VALUE,
                 LineKind::TrafficLight => {
-                    if let (Some(tl), Some(k)) = (&line.tl, governing_link(map, route_lanes, &line))
-                    {
+                    if let (Some(tl), Some(k)) = (&line.tl, link) {
                         layers.light_lines.push(LightLine {
                             corners,
                             tl_id: tl.clone(),
-                            link_index: k as usize,
+                            link_index: *k as usize,
                         });
                     }
                     continue;

@@ -334,6 +334,19 @@ pub enum LineKind {
     TrafficLight,
 }
 
+/// The shapes of one level that a raster draws, from [`Map::road_shapes`].
+#[derive(Debug, Clone)]
+pub struct RoadShapes {
+    /// Every vehicle lane's drivable polygon with its speed limit, m/s.
+    pub lanes: Vec<(Polygon, f64)>,
+    pub junctions: Vec<Polygon>,
+    pub walking: Vec<Polygon>,
+    /// The route's lanes, each buffered to its width.
+    pub route: Vec<Polygon>,
+    /// The stop lines, each traffic light line with the link index whose signal it shows.
+    pub lines: Vec<(StopLine, Option<u32>)>,
+}
+
 #[derive(Debug, Clone)]
 pub struct StopLine {
     pub lane: LaneId,
@@ -1457,6 +1470,65 @@ impl Map {
     }
 
     /// Stop, yield and traffic-light lines at the ends of lanes that enter junctions, sorted by lane.
+    /// What a raster's static layers draw of `level`, gathered in one pass: every vehicle
+    /// lane's drivable polygon, the junctions and walking areas, `route_lanes` buffered to their
+    /// width, and the stop lines with the link each traffic light line shows.
+    pub fn road_shapes(&self, route_lanes: &[LaneId], level: i32) -> RoadShapes {
+        RoadShapes {
+            lanes: self
+                .lanes
+                .iter()
+                .filter(|l| l.for_vehicles && l.z.on_level(level))
+                .map(|l| (l.drivable_polygon(), l.speed_mps))
+                .collect(),
+            junctions: self.drivable_junction_shapes_on(level),
+            walking: self.walking_areas_on(level),
+            route: route_lanes
+                .iter()
+                .map(|l| self.lane(*l))
+                .filter(|lane| lane.z.on_level(level))
+                .map(|lane| lane.shape.buffer(lane.width_m))
+                .collect(),
+            lines: self
+                .stop_lines()
+                .into_iter()
+                .filter(|line| self.lane(line.lane).z.on_level(level))
+                .map(|line| {
+                    let link = match line.kind {
+                        LineKind::TrafficLight => self.governing_link(route_lanes, &line),
+                        _ => None,
+                    };
+                    (line, link)
+                })
+                .collect(),
+        }
+    }
+
+    /// The link whose signal a traffic-light line shows (the raster's light lines): the one the
+    /// route takes from the line's lane, else the lane's straight-on link, else its lowest link
+    /// index.
+    fn governing_link(&self, route_lanes: &[LaneId], line: &StopLine) -> Option<u32> {
+        let signalled = |c: &&Connection| c.tl.is_some() && c.link_index.is_some();
+        let next = route_lanes
+            .iter()
+            .position(|l| *l == line.lane)
+            .and_then(|i| route_lanes.get(i + 1));
+        if let Some(next) = next
+            && let Some(c) = self
+                .outgoing(line.lane)
+                .filter(signalled)
+                .find(|c| c.via == Some(*next) || c.to_lane == *next)
+        {
+            return c.link_index;
+        }
+        self.outgoing(line.lane)
+            .filter(signalled)
+            .filter(|c| c.dir == "s")
+            .filter_map(|c| c.link_index)
+            .min()
+            .or_else(|| line.link_indices.first().copied())
+    }
+
     pub fn stop_lines(&self) -> Vec<StopLine> {
         let mut out = Vec::new();
         for (i, l) in self.lanes.iter().enumerate() {
