@@ -952,21 +952,6 @@ impl Roof {
     }
 }
 
-/// The CPU's model name and its bf16 flags, from /proc/cpuinfo (absent elsewhere: no flags).
-pub fn cpu_bf16_units() -> (String, bool, bool) {
-    let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
-    let field = |name: &str| {
-        info.lines()
-            .find(|l| l.starts_with(name))
-            .and_then(|l| l.split_once(':'))
-            .map(|(_, v)| v.trim().to_owned())
-            .unwrap_or_default()
-    };
-    let flags = field("flags");
-    let has = |f: &str| flags.split_whitespace().any(|x| x == f);
-    (field("model name"), has("amx_bf16"), has("avx512_bf16"))
-}
-
 /// GFLOP/s of `[m, k] x [k, n]` on the CPU: the best of 5 rounds of at least `secs` / 5 each
 /// (a roof is what the host can do; a shared host's slower rounds say nothing about it).
 fn gemm_gflops(m: i64, k: i64, n: i64, kind: tch::Kind, secs: f64) -> f64 {
@@ -1001,7 +986,7 @@ pub const MODEL_GEMMS: [(&str, i64, i64, i64); 2] = [
 /// and bf16 at 512^3. Restores libtorch's thread count.
 pub fn roof(threads: &[i32], secs: f64) -> Roof {
     let before = tch::get_num_threads();
-    let (cpu, amx_bf16, avx512_bf16) = cpu_bf16_units();
+    let (cpu, amx_bf16, avx512_bf16) = crate::runtime::cpu_bf16_units();
     let mut rows = Vec::new();
     for &t in threads {
         tch::set_num_threads(t.max(1));

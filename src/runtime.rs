@@ -170,6 +170,21 @@ pub fn check_jobs(jobs: usize) -> Result<(), String> {
     }
 }
 
+/// The CPU's model name and its bf16 flags, from /proc/cpuinfo (absent elsewhere: no flags).
+pub fn cpu_bf16_units() -> (String, bool, bool) {
+    let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let field = |name: &str| {
+        info.lines()
+            .find(|l| l.starts_with(name))
+            .and_then(|l| l.split_once(':'))
+            .map(|(_, v)| v.trim().to_owned())
+            .unwrap_or_default()
+    };
+    let flags = field("flags");
+    let has = |f: &str| flags.split_whitespace().any(|x| x == f);
+    (field("model name"), has("amx_bf16"), has("avx512_bf16"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

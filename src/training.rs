@@ -22,7 +22,7 @@ pub struct TrainOptions {
     pub replace: bool,
     /// Rasterizing worker threads.
     pub workers: usize,
-    pub bf16: bool,
+    pub bf16: crate::model::train::Bf16,
     pub checkpoint_every: u64,
     /// Stop with a checkpoint after this step, on the schedule of all `steps`.
     pub stop_at: Option<u64>,
@@ -183,7 +183,7 @@ fn new_run(o: &TrainOptions) -> anyhow::Result<Trainer> {
     let mut cfg = TrainConfig {
         batch: o.batch,
         seed: o.seed,
-        bf16: o.bf16,
+        bf16: false,
         checkpoint_every: o.checkpoint_every,
         val_every: o.checkpoint_every,
         ..TrainConfig::default()
@@ -191,6 +191,7 @@ fn new_run(o: &TrainOptions) -> anyhow::Result<Trainer> {
     if let Some(s) = o.steps {
         cfg.steps = s;
     }
+    (cfg.bf16, cfg.bf16_choice) = o.bf16.resolve(o.device);
     cfg.data_shares = o.data_shares.clone();
     for (flag, share, what) in [
         ("--leader-share", o.leader_share, "closing on a leader"),
@@ -295,6 +296,58 @@ fn report(o: &TrainOptions, trainer: &Trainer, loader: &Loader) -> TrainReport {
         train_frames,
         val_frames,
     }
+}
+
+/// One run's validation loss, for `model curves`.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Curve {
+    pub name: String,
+    pub dir: PathBuf,
+    /// (step, samples seen, validation loss) at each validation.
+    pub val: Vec<(u64, u64, f64)>,
+    /// Wall seconds per training step over the whole log.
+    pub secs_per_step: f64,
+}
+
+/// `model curves`: the validation loss of each run (`NAME`, its folder with `loss.csv`) against
+/// samples seen on one PNG, log scale; the runs must log on the same steps to be compared.
+pub fn curves(runs: &[(String, PathBuf)], png: &Path) -> anyhow::Result<Vec<Curve>> {
+    use anyhow::{Context, bail};
+    let mut out = Vec::new();
+    for (name, dir) in runs {
+        let path = dir.join("loss.csv");
+        let text = std::fs::read_to_string(&path)
+            .with_context(|| format!("reading {}", path.display()))?;
+        let log = crate::model::train::read_loss_csv(&text, &path).map_err(anyhow::Error::msg)?;
+        let val: Vec<(u64, u64, f64)> = log
+            .iter()
+            .filter_map(|r| r.val_loss.map(|v| (r.step, r.samples, v)))
+            .collect();
+        if val.is_empty() {
+            bail!("{}: no validation loss logged yet", path.display());
+        }
+        let steps = log.last().map_or(0, |r| r.step).max(1);
+        out.push(Curve {
+            name: name.clone(),
+            dir: dir.clone(),
+            val,
+            secs_per_step: log.iter().map(|r| r.secs).sum::<f64>() / steps as f64,
+        });
+    }
+    let labels: Vec<&str> = out.iter().map(|c| c.name.as_str()).collect();
+    let points: Vec<Vec<(f64, f64)>> = out
+        .iter()
+        .map(|c| c.val.iter().map(|(_, n, v)| (*n as f64, *v)).collect())
+        .collect();
+    crate::plot::line_png(
+        png,
+        "validation CFM loss",
+        "training samples seen",
+        "loss (log)",
+        &crate::plot::palette_lines(&labels, &points),
+        true,
+    )?;
+    Ok(out)
 }
 
 /// `loss.png`: train and validation loss against samples seen.

@@ -1,6 +1,7 @@
 //! The library's enums as command-line values: clap stays in `cli`, and each value is spelt as
 //! the enum's serde name, so a flag reads as the files write it.
 use crate::model::solver::Solver;
+use crate::model::train::Bf16;
 use crate::model::{DeviceChoice, InferencePath};
 use crate::planner::DriverKind;
 use crate::protocol::Preset;
@@ -32,7 +33,8 @@ values!(
     Category,
     DeviceChoice,
     VehicleKind,
-    InferencePath
+    InferencePath,
+    Bf16
 );
 
 #[cfg(test)]
@@ -63,5 +65,6 @@ mod tests {
         same_names::<DriverKind>();
         same_names::<DeviceChoice>();
         same_names::<VehicleKind>();
+        same_names::<Bf16>();
     }
 }

@@ -65,6 +65,21 @@ pub enum ModelCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Training runs side by side: each run's validation loss against samples seen on one PNG
+    /// (log scale) and as a table, step by step, with each run's seconds per step (a float and a
+    /// bf16 run of the same seed and data, for example).
+    Curves {
+        /// Run folders with a loss.csv (`flowsim train --out`); NAME=DIR names one [default:
+        /// the folder's name].
+        #[arg(required = true, num_args = 1..)]
+        runs: Vec<crate::report::Input>,
+        /// Where to write the PNG.
+        #[arg(long)]
+        png: PathBuf,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// A preset's raster, architecture and parameter counts (encoder, U-Net, total).
     Info {
         /// The preset (its raster and its layers).
@@ -78,6 +93,27 @@ pub enum ModelCommand {
 
 pub(super) fn model(cmd: ModelCommand) -> Result<()> {
     match cmd {
+        ModelCommand::Curves { runs, png, json } => {
+            let named: Vec<(String, PathBuf)> = runs
+                .iter()
+                .map(|r| {
+                    let name = r.name.clone().unwrap_or_else(|| {
+                        r.dir.file_name().map_or_else(
+                            || r.dir.display().to_string(),
+                            |f| f.to_string_lossy().into_owned(),
+                        )
+                    });
+                    (name, r.dir.clone())
+                })
+                .collect();
+            let curves = crate::training::curves(&named, &png)?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&curves)?);
+            } else {
+                print_curves(&curves);
+            }
+            eprintln!("wrote {}", png.display());
+        }
         ModelCommand::Leaders {
             model,
             data,
@@ -244,6 +280,43 @@ fn print_probe(
         eprintln!(
             "  gain at s {:>6.1} m  v {:>4.1} m/s{leader}: {:>+8.4} 1/m per m of offset (r^2 {:.2})",
             g.s_m, g.speed_mps, g.gain_per_m2, g.r2
+        );
+    }
+}
+
+/// The validation losses step by step, each run beside the first and as a ratio to it.
+fn print_curves(curves: &[crate::training::Curve]) {
+    let Some(first) = curves.first() else {
+        return;
+    };
+    let mut header = format!("{:>8}", "step");
+    for c in curves {
+        header.push_str(&format!(" {:>12}", c.name));
+    }
+    for c in &curves[1..] {
+        header.push_str(&format!(" {:>14}", format!("{}/{}", c.name, first.name)));
+    }
+    println!("{header}");
+    for (step, _, v0) in &first.val {
+        let mut line = format!("{step:>8}");
+        let at: Vec<Option<f64>> = curves
+            .iter()
+            .map(|c| c.val.iter().find(|(s, _, _)| s == step).map(|r| r.2))
+            .collect();
+        for v in &at {
+            line.push_str(&v.map_or(format!(" {:>12}", "-"), |v| format!(" {v:>12.5}")));
+        }
+        for v in &at[1..] {
+            line.push_str(&v.map_or(format!(" {:>14}", "-"), |v| format!(" {:>14.4}", v / v0)));
+        }
+        println!("{line}");
+    }
+    for c in curves {
+        println!(
+            "{}: {:.3} s per step ({:.2}x the first's)",
+            c.name,
+            c.secs_per_step,
+            c.secs_per_step / first.secs_per_step.max(1e-12)
         );
     }
 }

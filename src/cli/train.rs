@@ -47,9 +47,11 @@ pub struct TrainArgs {
     /// Threads that draw rasters.
     #[arg(long, default_value_t = 1)]
     pub(super) workers: usize,
-    /// bf16 autocast (CUDA only).
-    #[arg(long)]
-    pub(super) bf16: bool,
+    /// bf16 autocast of the forward pass, fp32 master weights: auto uses it on CUDA and on a
+    /// CPU with AMX or AVX-512 BF16 units (elsewhere libtorch emulates bf16, slower than float);
+    /// on and off force it. The choice and why are kept in config.json (train.config.bf16_choice).
+    #[arg(long, default_value = "auto", value_name = "auto|on|off")]
+    pub(super) bf16: crate::model::train::Bf16,
     /// Fine-tune: start this new run from the weights of the model in this folder (same
     /// preset) instead of a seeded initialization; a fresh optimizer and schedule.
     #[arg(long, value_name = "MODEL_DIR", conflicts_with = "resume")]

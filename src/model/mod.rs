@@ -868,6 +868,56 @@ mod tests {
     }
 
     #[test]
+    fn cpu_autocast_runs_the_layers_in_bf16_inside_and_float_after() {
+        let _rng = super::torch_rng_lock();
+        let vs = nn::VarStore::new(Device::Cpu);
+        let conv = nn::conv2d(vs.root(), 4, 8, 3, Default::default());
+        let x = Tensor::randn([1, 4, 8, 8], (Kind::Float, Device::Cpu));
+        let inside = train::autocast_bf16(Device::Cpu, || x.apply(&conv));
+        assert_eq!(inside.kind(), Kind::BFloat16);
+        assert_eq!(
+            x.apply(&conv).kind(),
+            Kind::Float,
+            "autocast ends with the closure"
+        );
+        let (on, why) = train::Bf16::Auto.resolve(Device::Cpu);
+        let (_, amx, avx512) = crate::runtime::cpu_bf16_units();
+        assert_eq!(on, amx || avx512, "{why}");
+        assert!(why.starts_with("--bf16 auto: "), "{why}");
+        assert!(train::Bf16::On.resolve(Device::Cpu).0);
+        assert!(!train::Bf16::Off.resolve(Device::Cpu).0);
+    }
+
+    #[test]
+    fn a_bf16_run_learns_what_the_float_run_learns_on_the_same_steps() {
+        let _rng = super::torch_rng_lock();
+        tch::set_num_threads(1);
+        let cfg = ModelConfig::preset(Preset::Tiny);
+        let mut curves = Vec::new();
+        for bf16 in [false, true] {
+            let mut src = Fixed::new(&cfg, 4);
+            let dir = tempfile::tempdir().expect("tempdir");
+            let run = TrainConfig { bf16, ..quick(200) };
+            let mut t = Trainer::new(dir.path(), cfg.clone(), run, Device::Cpu).expect("trainer");
+            let mut losses = Vec::new();
+            t.run(&mut src, &never(), &mut |p| losses.push(p.loss))
+                .expect("train");
+            curves.push(losses);
+        }
+        let mean = |l: &[f64]| l.iter().sum::<f64>() / l.len() as f64;
+        let (float, half) = (&curves[0], &curves[1]);
+        assert_ne!(float, half, "bf16 rounds differently");
+        // The same draws: both curves fall alike, and the last 40 steps agree within 15%.
+        let (f_end, h_end) = (mean(&float[160..]), mean(&half[160..]));
+        assert!(mean(&float[..20]) / f_end >= 4.0, "float {f_end:.4}");
+        assert!(mean(&half[..20]) / h_end >= 4.0, "bf16 {h_end:.4}");
+        assert!(
+            (h_end / f_end - 1.0).abs() <= 0.15,
+            "float {f_end:.4}, bf16 {h_end:.4}"
+        );
+    }
+
+    #[test]
     fn the_tiny_preset_overfits_a_handful_of_samples() {
         let _rng = super::torch_rng_lock();
         tch::set_num_threads(1);

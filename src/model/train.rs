@@ -39,8 +39,13 @@ pub struct TrainConfig {
     pub checkpoint_every: u64,
     /// Checkpoints at multiples of this are kept; others only until the next one is written.
     pub keep_every: u64,
-    /// bf16 autocast (CUDA only).
+    /// bf16 autocast of the forward pass (fp32 master weights, optimizer and loss), as
+    /// [`Bf16::resolve`] chose it.
     pub bf16: bool,
+    /// What `--bf16` asked for and why it came to `bf16` on this device (absent from runs made
+    /// before the choice was recorded).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub bf16_choice: String,
     /// Fine-tuning: the run started from these weights, not from the seeded initialization.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub init_from: Option<InitFrom>,
@@ -60,6 +65,90 @@ pub struct TrainConfig {
     /// step: a resumed run refuses data that differ (absent from runs started before it).
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub data: String,
+}
+
+/// What `train --bf16` asks for: bf16 autocast where the device has the units for it, always, or
+/// never.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Bf16 {
+    Auto,
+    On,
+    Off,
+}
+
+names!(Bf16 { Auto => "auto", On => "on", Off => "off" });
+
+impl Bf16 {
+    /// Whether a run on `device` autocasts to bf16, and the line `config.json` keeps of why.
+    /// `auto` picks it on CUDA and on a CPU with AMX or AVX-512 BF16 units; on a CPU without
+    /// them libtorch emulates bf16, slower than float (`bench planner --bf16` measured 6.4 times
+    /// slower here), so only `on` asks for that.
+    pub fn resolve(self, device: Device) -> (bool, String) {
+        let (_, amx, avx512) = crate::runtime::cpu_bf16_units();
+        let units = match device {
+            Device::Cpu if amx || avx512 => "this CPU has AMX or AVX-512 BF16 units",
+            Device::Cpu => "this CPU has no AMX or AVX-512 BF16 units",
+            _ => "CUDA autocast",
+        };
+        let on = match self {
+            Bf16::On => true,
+            Bf16::Off => false,
+            Bf16::Auto => device != Device::Cpu || amx || avx512,
+        };
+        let what = if on { "bf16" } else { "float" };
+        (on, format!("--bf16 {self}: {what} ({units})"))
+    }
+}
+
+/// libtorch's CPU autocast, which tch does not expose (its `autocast` switches CUDA's alone, and
+/// returns at once where no CUDA device is present).
+#[allow(unsafe_code)]
+mod cpu_autocast {
+    // Functions of libtorch_cpu's `at::autocast` namespace, by their C++ names; `c10::DeviceType`
+    // is an `int8_t` enum, CPU = 0.
+    unsafe extern "C" {
+        #[link_name = "_ZN2at8autocast20set_autocast_enabledEN3c1010DeviceTypeEb"]
+        fn set_autocast_enabled(device: i8, enabled: bool);
+        #[link_name = "_ZN2at8autocast17increment_nestingEv"]
+        fn increment_nesting() -> i32;
+        #[link_name = "_ZN2at8autocast17decrement_nestingEv"]
+        fn decrement_nesting() -> i32;
+        #[link_name = "_ZN2at8autocast11clear_cacheEv"]
+        fn clear_cache();
+    }
+
+    const CPU: i8 = 0;
+
+    /// Runs `f` with bf16 autocast on the CPU (libtorch's default CPU autocast type). libtorch
+    /// caches the bf16 casts of the weights while autocast is nested; the cache is dropped when
+    /// `f` ends, or the next step would run on the weights of the one before.
+    pub fn bf16<T>(f: impl FnOnce() -> T) -> T {
+        // SAFETY: setters of libtorch's thread-local autocast state, with the C++ signatures
+        // above; the nesting count is brought back to where it was.
+        unsafe {
+            set_autocast_enabled(CPU, true);
+            increment_nesting();
+        }
+        let out = f();
+        // SAFETY: as above.
+        unsafe {
+            if decrement_nesting() == 0 {
+                clear_cache();
+            }
+            set_autocast_enabled(CPU, false);
+        }
+        out
+    }
+}
+
+/// The forward pass under bf16 autocast on `device` (CUDA's or the CPU's).
+pub fn autocast_bf16<T>(device: Device, f: impl FnOnce() -> T) -> T {
+    if device.is_cuda() {
+        tch::autocast(true, f)
+    } else {
+        cpu_autocast::bf16(f)
+    }
 }
 
 /// The first 12 hex digits of each fingerprint.
@@ -100,6 +189,7 @@ impl Default for TrainConfig {
             checkpoint_every: 500,
             keep_every: 2_500,
             bf16: false,
+            bf16_choice: String::new(),
             init_from: None,
             data_shares: Vec::new(),
             leader_share: 0.0,
@@ -537,8 +627,8 @@ impl Trainer {
             };
             let draw = cfg.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ step;
             let t_forward = std::time::Instant::now();
-            let loss = if cfg.bf16 && self.device.is_cuda() {
-                tch::autocast(true, || cfm_loss(&self.model, &batch, draw))
+            let loss = if cfg.bf16 {
+                autocast_bf16(self.device, || cfm_loss(&self.model, &batch, draw))
             } else {
                 cfm_loss(&self.model, &batch, draw)
             };
@@ -672,6 +762,39 @@ impl Trainer {
             ..self.model.config.clone()
         }
     }
+}
+
+/// Reads back what [`loss_csv`] wrote; `path` names the file in errors.
+pub fn read_loss_csv(text: &str, path: &Path) -> Result<Vec<LossRow>, String> {
+    let mut lines = text.lines();
+    let header = lines.next().unwrap_or_default();
+    if !header.starts_with("step,samples,lr,train_loss,val_loss") {
+        return Err(format!(
+            "{}: not a loss.csv (header {header:?})",
+            path.display()
+        ));
+    }
+    lines
+        .enumerate()
+        .map(|(i, line)| {
+            let bad = |what: &str| format!("{} line {}: {what}: {line:?}", path.display(), i + 2);
+            let f: Vec<&str> = line.split(',').collect();
+            if f.len() != 8 {
+                return Err(bad("8 fields expected"));
+            }
+            let num = |k: usize| f[k].parse::<f64>().map_err(|_| bad("not a number"));
+            Ok(LossRow {
+                step: f[0].parse().map_err(|_| bad("not a step"))?,
+                samples: f[1].parse().map_err(|_| bad("not a sample count"))?,
+                lr: num(2)?,
+                train_loss: num(3)?,
+                val_loss: if f[4].is_empty() { None } else { Some(num(4)?) },
+                grad_norm: num(5)?,
+                secs: num(6)?,
+                data_wait_share: num(7)?,
+            })
+        })
+        .collect()
 }
 
 /// The loss curve as CSV: one row per logged window.
