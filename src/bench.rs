@@ -700,6 +700,8 @@ impl crate::model::train::BatchSource for Synthetic {
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct TrainStepBench {
     pub preset: crate::model::Preset,
+    /// The forward pass under bf16 autocast (`bench train-step --bf16` times both).
+    pub bf16: bool,
     pub batch: usize,
     pub threads: i32,
     pub steps: usize,
@@ -725,6 +727,7 @@ pub fn train_step(
     preset: crate::model::Preset,
     batch: usize,
     steps: usize,
+    bf16: bool,
 ) -> Result<TrainStepBench, crate::model::ModelError> {
     use crate::model::train::{TrainConfig, Trainer};
     let cfg = crate::model::ModelConfig::preset(preset);
@@ -753,6 +756,7 @@ pub fn train_step(
         batch,
         val_every: u64::MAX,
         checkpoint_every: u64::MAX,
+        bf16,
         ..TrainConfig::default()
     };
     let mut t = Trainer::new(dir.path(), cfg, run, tch::Device::Cpu)?;
@@ -795,6 +799,7 @@ pub fn train_step(
     );
     Ok(TrainStepBench {
         preset,
+        bf16,
         batch,
         threads,
         steps,

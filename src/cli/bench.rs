@@ -75,6 +75,10 @@ pub enum BenchCommand {
         /// libtorch threads.
         #[arg(long, default_value_t = 2)]
         threads: usize,
+        /// Also time the step with the forward pass under bf16 autocast (`train --bf16 on`),
+        /// after the float one in the same run, and give the ratio; JSON: both, as an array.
+        #[arg(long)]
+        bf16: bool,
         /// Print one JSON document on stdout instead of text.
         #[arg(long)]
         json: bool,
@@ -183,14 +187,45 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             batch,
             steps,
             threads: _,
+            bf16,
             json,
         } => {
             crate::training::check_batch_fits(preset, batch).map_err(anyhow::Error::msg)?;
-            let b = crate::bench::train_step(preset, batch.max(1), steps.max(1))?;
+            let mut runs = vec![crate::bench::train_step(
+                preset,
+                batch.max(1),
+                steps.max(1),
+                false,
+            )?];
+            if bf16 {
+                runs.push(crate::bench::train_step(
+                    preset,
+                    batch.max(1),
+                    steps.max(1),
+                    true,
+                )?);
+            }
+            if json && bf16 {
+                println!("{}", serde_json::to_string_pretty(&runs)?);
+                return Ok(());
+            }
             if json {
-                println!("{}", serde_json::to_string_pretty(&b)?);
+                println!("{}", serde_json::to_string_pretty(&runs[0])?);
             } else {
-                print_train_step(&b);
+                for b in &runs {
+                    print_train_step(b);
+                }
+                if let [float, half] = &runs[..] {
+                    eprintln!(
+                        "  bf16 autocast: {:.2}x the float step's samples/s (bf16 units on this CPU: {})",
+                        half.samples_per_sec / float.samples_per_sec,
+                        if float.roof.has_bf16_units() {
+                            "yes"
+                        } else {
+                            "no"
+                        }
+                    );
+                }
             }
         }
         BenchCommand::Planner {
@@ -278,8 +313,9 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
 
 fn print_train_step(b: &crate::bench::TrainStepBench) {
     eprintln!(
-        "bench train-step: {} preset, batch {}, {} libtorch thread(s): {:.1} ms per step (p95 {:.1}), {:.1} samples/s",
+        "bench train-step: {} preset{}, batch {}, {} libtorch thread(s): {:.1} ms per step (p95 {:.1}), {:.1} samples/s",
         b.preset.as_str(),
+        if b.bf16 { " under bf16 autocast" } else { "" },
         b.batch,
         b.threads,
         b.step_ms.median,
