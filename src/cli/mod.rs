@@ -33,7 +33,7 @@ use self::scenarios::ScenariosCommand;
 use self::train::TrainArgs;
 
 use crate::map::Map;
-use crate::osm::{BBox, OsmData};
+use crate::osm::BBox;
 use crate::runtime::Runtime;
 use crate::scenario::{self, Scenario, Split};
 use anyhow::{Context, Result, bail};

@@ -93,27 +93,7 @@ pub enum ModelCommand {
 
 pub(super) fn model(cmd: ModelCommand) -> Result<()> {
     match cmd {
-        ModelCommand::Curves { runs, png, json } => {
-            let named: Vec<(String, PathBuf)> = runs
-                .iter()
-                .map(|r| {
-                    let name = r.name.clone().unwrap_or_else(|| {
-                        r.dir.file_name().map_or_else(
-                            || r.dir.display().to_string(),
-                            |f| f.to_string_lossy().into_owned(),
-                        )
-                    });
-                    (name, r.dir.clone())
-                })
-                .collect();
-            let curves = crate::training::curves(&named, &png)?;
-            if json {
-                println!("{}", serde_json::to_string_pretty(&curves)?);
-            } else {
-                print_curves(&curves);
-            }
-            eprintln!("wrote {}", png.display());
-        }
+        ModelCommand::Curves { runs, png, json } => curves(&runs, &png, json)?,
         ModelCommand::Leaders {
             model,
             data,
@@ -282,6 +262,30 @@ fn print_probe(
             g.s_m, g.speed_mps, g.gain_per_m2, g.r2
         );
     }
+}
+
+/// `model curves`: the runs' validation losses on one PNG and as a table.
+fn curves(runs: &[crate::report::Input], png: &Path, json: bool) -> Result<()> {
+    let named: Vec<(String, PathBuf)> = runs
+        .iter()
+        .map(|r| {
+            let name = r.name.clone().unwrap_or_else(|| {
+                r.dir.file_name().map_or_else(
+                    || r.dir.display().to_string(),
+                    |f| f.to_string_lossy().into_owned(),
+                )
+            });
+            (name, r.dir.clone())
+        })
+        .collect();
+    let curves = crate::training::curves(&named, png)?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&curves)?);
+    } else {
+        print_curves(&curves);
+    }
+    eprintln!("wrote {}", png.display());
+    Ok(())
 }
 
 /// The validation losses step by step, each run beside the first and as a ratio to it.

@@ -145,21 +145,20 @@ pub(super) fn scenarios(cmd: ScenariosCommand) -> Result<()> {
             let rt = Runtime::discover()?;
             let root = scenario::project_root();
             let osm_path = in_project(osm.as_deref(), "osm/parma.osm");
-            let data = OsmData::read_roads(&osm_path)?;
-            let (_, catalog) = crate::scenario::synth::generate();
-            let bar = progress(catalog.len(), "generate");
-            for entry in &catalog {
-                bar.set_message(entry.name.clone());
-                let s = scenario::generate::scenario_for(&rt, &root, &data, &osm_path, entry)?;
-                let path = root.join("scenarios").join(format!("{}.toml", s.name));
-                crate::fsutil::write_atomic(&path, s.to_toml().as_bytes())
-                    .with_context(|| format!("writing {}", path.display()))?;
-                bar.inc(1);
-            }
+            let bar = progress(0, "generate");
+            let written = scenario::generate::write_catalog(
+                &rt,
+                &root,
+                &osm_path,
+                &mut |done, total, name: &str| {
+                    bar.set_length(total as u64);
+                    bar.set_position(done as u64);
+                    bar.set_message(name.to_owned());
+                },
+            )?;
             bar.finish_and_clear();
             eprintln!(
-                "wrote {} scenarios under {}",
-                catalog.len(),
+                "wrote {written} scenarios under {}",
                 root.join("scenarios").display()
             );
         }
@@ -205,24 +204,14 @@ fn print_new(out: &scenario::generate::NewScenarioOutcome) -> Result<()> {
         );
     }
     let listing = crate::sim::route::RoutesListing::of(s, &map);
-    let mut warnings = out.warnings.clone();
-    for r in &listing.routes {
-        match &r.error {
-            Some(e) => warnings.push(format!("route {}: {e}", r.id)),
-            None => {
-                println!(
-                    "  route {} {} -> {}: {:.0} m, tightest curvature {:.3} 1/m at {:.0} m",
-                    r.id, r.entry, r.exit, r.length_m, r.tightest_kappa_per_m, r.tightest_at_m
-                );
-                if r.tightest_kappa_per_m > listing.kappa_max_per_m {
-                    warnings.push(format!(
-                        "route {} needs {:.3} 1/m at {:.0} m, more than the car's {} 1/m",
-                        r.id, r.tightest_kappa_per_m, r.tightest_at_m, listing.kappa_max_per_m
-                    ));
-                }
-            }
-        }
+    for r in listing.routes.iter().filter(|r| r.error.is_none()) {
+        println!(
+            "  route {} {} -> {}: {:.0} m, tightest curvature {:.3} 1/m at {:.0} m",
+            r.id, r.entry, r.exit, r.length_m, r.tightest_kappa_per_m, r.tightest_at_m
+        );
     }
+    let mut warnings = out.warnings.clone();
+    warnings.extend(listing.warnings());
     for w in &warnings {
         println!("  warning: {w}");
     }

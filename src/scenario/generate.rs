@@ -15,6 +15,27 @@ use crate::osm::OsmData;
 use crate::rng::SplitMix64;
 use crate::runtime::Runtime;
 
+/// `scenarios generate`: every entry of the Parma catalog built from the extract at `osm_path`
+/// and written to `root/scenarios/NAME.toml`; `each(done, total, name)` hears each name before
+/// it is built. Returns how many were written.
+pub fn write_catalog(
+    rt: &Runtime,
+    root: &Path,
+    osm_path: &Path,
+    each: &mut dyn FnMut(usize, usize, &str),
+) -> Result<usize, MapError> {
+    let data = OsmData::read_roads(osm_path)?;
+    let (_, catalog) = super::synth::generate();
+    for (done, entry) in catalog.iter().enumerate() {
+        each(done, catalog.len(), &entry.name);
+        let s = scenario_for(rt, root, &data, osm_path, entry)?;
+        let path = root.join("scenarios").join(format!("{}.toml", s.name));
+        crate::fsutil::write_atomic(&path, s.to_toml().as_bytes())
+            .map_err(|source| MapError::Io { path, source })?;
+    }
+    Ok(catalog.len())
+}
+
 /// Builds the entry's net under `root/sumo_nets` and returns its scenario.
 pub fn scenario_for(
     rt: &Runtime,

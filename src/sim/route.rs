@@ -263,6 +263,23 @@ pub struct RoutesListing {
 }
 
 impl RoutesListing {
+    /// What is wrong with the scenario's routes: one that does not resolve, and one whose
+    /// tightest curve needs more curvature than the car has.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for r in &self.routes {
+            match &r.error {
+                Some(e) => out.push(format!("route {}: {e}", r.id)),
+                None if r.tightest_kappa_per_m > self.kappa_max_per_m => out.push(format!(
+                    "route {} needs {:.3} 1/m at {:.0} m, more than the car's {} 1/m",
+                    r.id, r.tightest_kappa_per_m, r.tightest_at_m, self.kappa_max_per_m
+                )),
+                None => {}
+            }
+        }
+        out
+    }
+
     pub fn of(scenario: &crate::scenario::Scenario, map: &Map) -> Self {
         let endpoint = |p: &crate::scenario::Endpoint| {
             let (lanes, error) = match map.edge_by_name(&p.edge) {
