@@ -308,7 +308,18 @@ pub fn line_png(
             } else {
                 (0.1, 1.0)
             };
-            let mut chart = b.build_cartesian_2d(x_lo..x_hi, (lo..hi).log_scale())?;
+            // Every 1..9 x 10^k in the range: a range within one decade still gets labels.
+            let mut keys = Vec::new();
+            for k in lo.log10().floor() as i32..=hi.log10().ceil() as i32 {
+                for m in 1..=9 {
+                    let v = f64::from(m) * 10f64.powi(k);
+                    if (lo..=hi).contains(&v) {
+                        keys.push(v);
+                    }
+                }
+            }
+            let mut chart =
+                b.build_cartesian_2d(x_lo..x_hi, (lo..hi).log_scale().with_key_points(keys))?;
             draw_lines!(chart)
         } else {
             let (y_lo, y_hi) = padded_range(all().map(|p| p.1));
