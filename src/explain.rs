@@ -1268,6 +1268,155 @@ pub fn cause_counts(explained: &[Explanation]) -> Vec<(Cause, usize)> {
         .collect()
 }
 
+/// What `explain --eval` replays: every collision and timeout an evaluation folder recorded (or,
+/// with `not_at_fault`, only the collisions the ego was not at fault for).
+#[derive(Debug, Clone)]
+pub struct EvalReplay<'a> {
+    pub eval_dir: &'a Path,
+    /// One folder per episode goes here, and `causes.md`.
+    pub out: &'a Path,
+    pub not_at_fault: bool,
+    pub window_secs: f64,
+    /// The command line that `causes.md` names.
+    pub command: String,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ExplainError {
+    #[error("reading {path} (is it an eval folder?): {source}")]
+    Read {
+        path: std::path::PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{path} line {line}: {cause}")]
+    Record {
+        path: std::path::PathBuf,
+        line: usize,
+        cause: String,
+    },
+    #[error("{0}")]
+    Scenario(String),
+    #[error(transparent)]
+    Run(#[from] RunError),
+    #[error("writing {path}: {source}")]
+    Write {
+        path: std::path::PathBuf,
+        source: std::io::Error,
+    },
+}
+
+/// `explain --eval`: replays each recorded collision and timeout of `replay.eval_dir` in scenario
+/// and init order, writes each one's explanation and `causes.md` (the causes counted, the
+/// timeouts by kind, and one row per episode with whether the replay's trace is the record's),
+/// and returns `causes.md`'s text. `each(done, total, name)` hears each episode before it runs.
+pub fn explain_eval(
+    rt: &crate::runtime::Runtime,
+    root: &Path,
+    replay: &EvalReplay<'_>,
+    driver: &mut dyn Driver,
+    vehicle: &mut dyn VehicleModel,
+    each: &mut dyn FnMut(usize, usize, &str),
+) -> Result<String, ExplainError> {
+    let jsonl = replay.eval_dir.join("episodes.jsonl");
+    let text = std::fs::read_to_string(&jsonl).map_err(|source| ExplainError::Read {
+        path: jsonl.clone(),
+        source,
+    })?;
+    let mut records = Vec::new();
+    for (i, line) in text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+    {
+        let r: crate::eval::EpisodeRecord =
+            serde_json::from_str(line).map_err(|e| ExplainError::Record {
+                path: jsonl.clone(),
+                line: i + 1,
+                cause: e.to_string(),
+            })?;
+        let timeout = r.metrics.outcome == crate::sim::OutcomeKind::Timeout;
+        let collision =
+            r.metrics.collision && !(replay.not_at_fault && r.metrics.at_fault == Some(true));
+        if collision || (timeout && !replay.not_at_fault) {
+            records.push(r);
+        }
+    }
+    records.sort_by(|a, b| (&a.scenario, a.init).cmp(&(&b.scenario, b.init)));
+    let mut explained = Vec::new();
+    let mut lines = Vec::new();
+    for (done, r) in records.iter().enumerate() {
+        each(
+            done,
+            records.len(),
+            &format!("{} init {}", r.scenario, r.init),
+        );
+        let (s, _) = crate::scenario::Scenario::resolve(&r.scenario)
+            .map_err(|e| ExplainError::Scenario(e.to_string()))?;
+        let loaded = LoadedScenario::load(root, s)?;
+        let e = explain_episode(
+            rt,
+            &loaded,
+            r.init,
+            Some(r.seed),
+            driver,
+            vehicle,
+            replay.window_secs,
+        )?;
+        let dir = replay.out.join(format!("{}-init{}", e.scenario, e.init));
+        write(&e, &loaded.map, &dir).map_err(|source| ExplainError::Write {
+            path: dir.clone(),
+            source,
+        })?;
+        let same = e.trace_sha256 == r.trace_sha256;
+        let cause = match (&e.contact, &e.stall) {
+            (Some(c), _) => c.cause.label(),
+            (None, Some(s)) => s.kind.label(),
+            (None, None) => "neither a collision nor a timeout in the replay",
+        };
+        lines.push(format!(
+            "| {} | {} | {} | {} | {} | {} |",
+            e.scenario,
+            e.init,
+            e.contact.as_ref().map_or_else(
+                || format!("- ({})", e.outcome),
+                |c| format!("{} ({})", c.with, c.class.as_str())
+            ),
+            match r.metrics.at_fault {
+                Some(true) => "yes",
+                Some(false) => "no",
+                None => "-",
+            },
+            cause,
+            if same { "yes" } else { "no" }
+        ));
+        explained.push(e);
+    }
+    let mut md = format!(
+        "# Collisions and timeouts of {} explained\n\nCommand: `flowsim {}`\n\n| cause | class | collisions |\n|---|---|---|\n",
+        replay.eval_dir.display(),
+        replay.command
+    );
+    for (c, n) in cause_counts(&explained) {
+        md.push_str(&format!("| {} | {} | {n} |\n", c.label(), c.group()));
+    }
+    md.push_str("\n| timeout | episodes |\n|---|---|\n");
+    for (k, n) in stall_counts(&explained) {
+        md.push_str(&format!("| {} | {n} |\n", k.label()));
+    }
+    md.push_str(&format!(
+        "\n| scenario | init | with | at fault | cause | replay = record |\n|---|---|---|---|---|---|\n{}\n",
+        lines.join("\n")
+    ));
+    let causes = replay.out.join("causes.md");
+    std::fs::create_dir_all(replay.out)
+        .and_then(|()| crate::fsutil::write_atomic(&causes, md.as_bytes()))
+        .map_err(|source| ExplainError::Write {
+            path: causes.clone(),
+            source,
+        })?;
+    Ok(md)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

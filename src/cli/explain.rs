@@ -68,93 +68,30 @@ pub(super) fn explain(args: ExplainArgs) -> Result<()> {
         eprintln!("  written to {}", out.display());
         return Ok(());
     };
-    let jsonl = eval_dir.join("episodes.jsonl");
-    let text = std::fs::read_to_string(&jsonl)
-        .with_context(|| format!("reading {} (is it an eval folder?)", jsonl.display()))?;
-    let mut records = Vec::new();
-    for (i, line) in text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty())
-    {
-        let r: crate::eval::EpisodeRecord = serde_json::from_str(line)
-            .with_context(|| format!("{} line {}", jsonl.display(), i + 1))?;
-        let timeout = r.metrics.outcome == crate::sim::OutcomeKind::Timeout;
-        let collision =
-            r.metrics.collision && !(args.not_at_fault && r.metrics.at_fault == Some(true));
-        if collision || (timeout && !args.not_at_fault) {
-            records.push(r);
-        }
-    }
-    records.sort_by(|a, b| (&a.scenario, a.init).cmp(&(&b.scenario, b.init)));
     let out = args.out.clone().unwrap_or_else(|| eval_dir.join("explain"));
-    let bar = indicatif::ProgressBar::new(records.len() as u64).with_style(
+    let bar = indicatif::ProgressBar::new(0).with_style(
         indicatif::ProgressStyle::with_template("explain {bar:30} {pos}/{len} {msg} [{elapsed}]")
             .expect("template"),
     );
-    let mut explained = Vec::new();
-    let mut lines = Vec::new();
-    for r in &records {
-        bar.set_message(format!("{} init {}", r.scenario, r.init));
-        let (s, _) = Scenario::resolve(&r.scenario)?;
-        let loaded = crate::sim::runner::LoadedScenario::load(&root, s)?;
-        let e = crate::explain::explain_episode(
-            &rt,
-            &loaded,
-            r.init,
-            Some(r.seed),
-            driver.as_mut(),
-            vehicle.as_mut(),
-            args.window_secs,
-        )?;
-        let dir = out.join(format!("{}-init{}", e.scenario, e.init));
-        crate::explain::write(&e, &loaded.map, &dir)
-            .with_context(|| format!("writing {}", dir.display()))?;
-        let same = e.trace_sha256 == r.trace_sha256;
-        let cause = match (&e.contact, &e.stall) {
-            (Some(c), _) => c.cause.label(),
-            (None, Some(s)) => s.kind.label(),
-            (None, None) => "neither a collision nor a timeout in the replay",
-        };
-        lines.push(format!(
-            "| {} | {} | {} | {} | {} | {} |",
-            e.scenario,
-            e.init,
-            e.contact.as_ref().map_or_else(
-                || format!("- ({})", e.outcome),
-                |c| format!("{} ({})", c.with, c.class.as_str())
-            ),
-            match r.metrics.at_fault {
-                Some(true) => "yes",
-                Some(false) => "no",
-                None => "-",
-            },
-            cause,
-            if same { "yes" } else { "no" }
-        ));
-        explained.push(e);
-        bar.inc(1);
-    }
+    let md = crate::explain::explain_eval(
+        &rt,
+        &root,
+        &crate::explain::EvalReplay {
+            eval_dir,
+            out: &out,
+            not_at_fault: args.not_at_fault,
+            window_secs: args.window_secs,
+            command: std::env::args().skip(1).collect::<Vec<_>>().join(" "),
+        },
+        driver.as_mut(),
+        vehicle.as_mut(),
+        &mut |done, total, name| {
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+            bar.set_message(name.to_owned());
+        },
+    )?;
     bar.finish_and_clear();
-    let mut md = format!(
-        "# Collisions and timeouts of {} explained\n\nCommand: `flowsim {}`\n\n| cause | class | collisions |\n|---|---|---|\n",
-        eval_dir.display(),
-        std::env::args().skip(1).collect::<Vec<_>>().join(" ")
-    );
-    for (c, n) in crate::explain::cause_counts(&explained) {
-        md.push_str(&format!("| {} | {} | {n} |\n", c.label(), c.group()));
-    }
-    md.push_str("\n| timeout | episodes |\n|---|---|\n");
-    for (k, n) in crate::explain::stall_counts(&explained) {
-        md.push_str(&format!("| {} | {n} |\n", k.label()));
-    }
-    md.push_str(&format!(
-        "\n| scenario | init | with | at fault | cause | replay = record |\n|---|---|---|---|---|---|\n{}\n",
-        lines.join("\n")
-    ));
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    crate::fsutil::write_atomic(&out.join("causes.md"), md.as_bytes())
-        .with_context(|| format!("writing {}", out.join("causes.md").display()))?;
     eprint!("{md}");
     eprintln!("  written to {}", out.display());
     Ok(())
