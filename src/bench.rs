@@ -1062,10 +1062,9 @@ mod tests {
         let at = |nfe, inference| {
             measured_latency_ms(&path, Preset::Small, Solver::Euler, nfe, inference)
         };
-        assert_eq!(at(10, InferencePath::Tch), Ok(Some(29.494886)));
+        assert_eq!(at(10, InferencePath::Tch), Ok(Some(13.44621)));
         assert_eq!(at(3, InferencePath::Tch), Ok(None));
-        // Written before the native path was timed: no latency of it.
-        assert_eq!(at(10, InferencePath::Native), Ok(None));
+        assert_eq!(at(10, InferencePath::Native), Ok(Some(8.278143)));
         let both = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/bench/planner_native.json");
         let ms = |inference| {
             measured_latency_ms(&both, Preset::Small, Solver::Euler, 10, inference)
