@@ -327,6 +327,12 @@ pub struct PlannerBenchRow {
 /// The native path's times in a [`PlannerBenchRow`], ms, and its median plan against the roof.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct NativeBench {
+    /// Absent in a bench from before the native encoder (its plans ran libtorch's encoder).
+    #[serde(default)]
+    pub encoder_ms: Option<Percentiles>,
+    /// libtorch's median encoder time over the native one's.
+    #[serde(default)]
+    pub encoder_speedup: Option<f64>,
     pub ode_ms: Percentiles,
     pub total_ms: Percentiles,
     /// libtorch's median ODE time over the native path's, measured side by side.
@@ -482,11 +488,15 @@ pub fn planner_pngs(
         p.sort_by(|a, b| a.0.total_cmp(&b.0));
         p
     };
-    let share = path.with_file_name(format!(
-        "{}_share.png",
-        path.file_stem()
-            .map_or_else(|| "planner".into(), |s| s.to_string_lossy())
-    ));
+    // PATH's siblings: the stem with a suffix.
+    let sibling = |suffix: &str| {
+        path.with_file_name(format!(
+            "{}_{suffix}.png",
+            path.file_stem()
+                .map_or_else(|| "planner".into(), |s| s.to_string_lossy())
+        ))
+    };
+    let share = sibling("share");
     let device = &b.device;
     let preset = b.preset.as_str();
     let mut written = Vec::new();
@@ -508,6 +518,41 @@ pub fn planner_pngs(
         let labels: Vec<&str> = solvers.iter().map(|s| s.as_str()).collect();
         let lines = crate::plot::palette_lines(&labels, &points);
         line_png(&file, &title, "NFE", y_label, &lines, false)?;
+        written.push(file);
+    }
+    // The plan's arithmetic rate as a share of the roof measured in the same run: libtorch's
+    // path (the only one before the native path) beside the native one, per solver.
+    let ratio = |r: &PlannerBenchRow, native: bool| {
+        let a = if native {
+            r.native.as_ref().and_then(|n| n.against_roof)
+        } else {
+            r.against_roof
+        };
+        a.map(|a| 100.0 * a.roof_ratio)
+    };
+    let mut labels = Vec::new();
+    let mut points = Vec::new();
+    for s in &solvers {
+        for (native, path_name) in [(false, "libtorch"), (true, "native")] {
+            let mut p: Vec<(f64, f64)> = b
+                .rows
+                .iter()
+                .filter(|r| r.solver == *s)
+                .filter_map(|r| ratio(r, native).map(|v| (r.nfe as f64, v)))
+                .collect();
+            p.sort_by(|a, b| a.0.total_cmp(&b.0));
+            if !p.is_empty() {
+                labels.push(format!("{} {path_name}", s.as_str()));
+                points.push(p);
+            }
+        }
+    }
+    if !points.is_empty() {
+        let file = sibling("roof");
+        let labels: Vec<&str> = labels.iter().map(String::as_str).collect();
+        let lines = crate::plot::palette_lines(&labels, &points);
+        let title = format!("one plan's GFLOP/s over this run's roof, {preset} preset, {device}");
+        line_png(&file, &title, "NFE", "share of the roof [%]", &lines, false)?;
         written.push(file);
     }
     Ok(written)
@@ -549,7 +594,9 @@ pub fn planner(
             };
             let (mut enc, mut ode, mut total) = (Vec::new(), Vec::new(), Vec::new());
             let mut ode_uncached = Vec::new();
-            let (mut native_ode, mut native_total) = (Vec::new(), Vec::new());
+            let (mut native_enc, mut native_ode, mut native_total) =
+                (Vec::new(), Vec::new(), Vec::new());
+            let one_bytes = &bytes[..(4 * n * n) as usize];
             let native_runs = device == tch::Device::Cpu && model.kind() == Kind::Float;
             let mut native_cache =
                 crate::model::TimeShifts::new(crate::model::InferencePath::Native);
@@ -560,12 +607,13 @@ pub fn planner(
             for k in 0..plans + 3 {
                 if native_runs {
                     let t0 = Instant::now();
-                    let ctx = tch::no_grad(|| model.condition(&one, crate::model::Rows::Invariant));
+                    let ctx = model.native_state(&mut native_cache)?.condition(one_bytes);
                     let t_enc = t0.elapsed().as_secs_f64();
-                    let z = model.ode_native(&ctx, 1, solver, steps, &mut native_cache)?;
+                    let z = model.ode_native(&[ctx], solver, steps, &mut native_cache)?;
                     std::hint::black_box(&z);
                     let t = t0.elapsed().as_secs_f64();
                     if k >= 3 {
+                        native_enc.push(1e3 * t_enc);
                         native_ode.push(1e3 * (t - t_enc));
                         native_total.push(1e3 * t);
                     }
@@ -607,7 +655,10 @@ pub fn planner(
             let (e, o, t) = (percentiles(enc), percentiles(ode), percentiles(total));
             let native = native_runs.then(|| {
                 let (no, nt) = (percentiles(native_ode), percentiles(native_total));
+                let ne = percentiles(native_enc);
                 NativeBench {
+                    encoder_speedup: Some(e.median / ne.median),
+                    encoder_ms: Some(ne),
                     ode_ms: no,
                     total_ms: nt,
                     ode_speedup: o.median / no.median,
@@ -1062,9 +1113,9 @@ mod tests {
         let at = |nfe, inference| {
             measured_latency_ms(&path, Preset::Small, Solver::Euler, nfe, inference)
         };
-        assert_eq!(at(10, InferencePath::Tch), Ok(Some(13.44621)));
+        assert_eq!(at(10, InferencePath::Tch), Ok(Some(16.474816999999998)));
         assert_eq!(at(3, InferencePath::Tch), Ok(None));
-        assert_eq!(at(10, InferencePath::Native), Ok(Some(8.278143)));
+        assert_eq!(at(10, InferencePath::Native), Ok(Some(8.928583)));
         let both = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/bench/planner_native.json");
         let ms = |inference| {
             measured_latency_ms(&both, Preset::Small, Solver::Euler, 10, inference)

@@ -381,14 +381,16 @@ fn print_planner(b: &crate::bench::PlannerBench) {
     }
     if b.rows.iter().any(|r| r.native.is_some()) {
         eprintln!(
-            "  native path (side by side):\n  solver  NFE   ODE med/p95 ms   total med/p95 ms   ODE speedup  plan speedup  ratio to roof"
+            "  native path (side by side):\n  solver  NFE   encoder med ms   ODE med/p95 ms   total med/p95 ms   ODE speedup  plan speedup  ratio to roof"
         );
         for r in &b.rows {
             if let Some(n) = &r.native {
                 eprintln!(
-                    "  {:<6} {:>4}   {:>6.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>10.2}x  {:>11.2}x  {:>6}",
+                    "  {:<6} {:>4}   {:>14}   {:>6.2} / {:>6.2}   {:>7.2} / {:>6.2}   {:>10.2}x  {:>11.2}x  {:>6}",
                     r.solver.as_str(),
                     r.nfe,
+                    n.encoder_ms
+                        .map_or_else(|| "-".to_owned(), |e| format!("{:.2}", e.median)),
                     n.ode_ms.median,
                     n.ode_ms.p95,
                     n.total_ms.median,

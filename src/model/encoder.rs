@@ -61,6 +61,26 @@ pub(crate) fn network_input(raster: &Tensor, agent_floor: f64) -> Tensor {
     Tensor::cat(&[lifted, x.narrow(1, 1, x.size()[1] - 1)], 1)
 }
 
+/// One stage's layers, for [`super::native::encoder`].
+#[derive(Debug, Clone, Copy)]
+pub(super) struct StageParts<'a> {
+    pub down: &'a rows::Conv<[i64; 2]>,
+    pub down_norm: &'a nn::GroupNorm,
+    pub res: &'a rows::Conv<[i64; 2]>,
+    pub res_norm: &'a nn::GroupNorm,
+}
+
+/// The encoder's layers, for [`super::native::encoder`].
+#[derive(Debug, Clone)]
+pub(super) struct EncoderParts<'a> {
+    pub stem: &'a rows::Conv<[i64; 2]>,
+    pub stem_norm: &'a nn::GroupNorm,
+    pub stages: Vec<StageParts<'a>>,
+    pub proj: &'a nn::Linear,
+    pub pos: &'a Tensor,
+    pub agent_floor: f64,
+}
+
 #[derive(Debug)]
 pub struct BevEncoder {
     stem: rows::Conv<[i64; 2]>,
@@ -117,6 +137,27 @@ impl BevEncoder {
 
     pub fn kind(&self) -> Kind {
         self.stem.kind()
+    }
+
+    /// The layers, for [`super::native::encoder`].
+    pub(super) fn native_parts(&self) -> EncoderParts<'_> {
+        EncoderParts {
+            stem: &self.stem,
+            stem_norm: &self.stem_norm,
+            stages: self
+                .stages
+                .iter()
+                .map(|s| StageParts {
+                    down: &s.down,
+                    down_norm: &s.down_norm,
+                    res: &s.res,
+                    res_norm: &s.res_norm,
+                })
+                .collect(),
+            proj: &self.proj,
+            pos: &self.pos,
+            agent_floor: self.agent_floor,
+        }
     }
 
     /// Raster `[B, C, H, W]` u8 (or float in [0, 255]) -> tokens `[B, N, D]`.

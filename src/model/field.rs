@@ -147,12 +147,13 @@ pub(super) struct ResParts<'a> {
     pub t_at: i64,
 }
 
-/// A cross-attention's layers that run per U-Net call (the keys and values come with the
-/// [`Context`]), for [`super::native`].
+/// A cross-attention's layers, for [`super::native`]: `kv` runs once per plan (on the
+/// tokens), the rest in every U-Net call.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct AttnParts<'a> {
     pub norm: &'a nn::GroupNorm,
     pub q: &'a nn::Linear,
+    pub kv: &'a nn::Linear,
     pub out: &'a nn::Linear,
     pub heads: i64,
 }
@@ -194,6 +195,7 @@ impl CrossAttention {
         AttnParts {
             norm: &self.norm,
             q: &self.q,
+            kv: &self.kv,
             out: &self.out,
             heads: self.heads,
         }

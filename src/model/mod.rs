@@ -369,8 +369,8 @@ impl FlowModel {
         }))
     }
 
-    /// [`sample_cached`](Self::sample_cached) on the native path ([`native`]): the encoder and
-    /// the keys and values in libtorch, the ODE's U-Net calls in plain loops, row by row.
+    /// [`sample_cached`](Self::sample_cached) on the native path ([`native`]): the encoder, the
+    /// keys and values and the ODE's U-Net calls in plain loops, row by row.
     fn sample_native(
         &self,
         raster_u8: &Tensor,
@@ -385,34 +385,55 @@ impl FlowModel {
                 raster_u8.device()
             )));
         }
-        let ctx = tch::no_grad(|| self.condition(raster_u8, Rows::Invariant));
-        let plans = self.ode_native(&ctx, raster_u8.size()[0], solver, steps, cache)?;
-        Ok(Tensor::from_slice(&plans).view([raster_u8.size()[0], self.config.horizon, 2]))
+        if raster_u8.kind() != Kind::Uint8 {
+            return Err(ModelError::Torch(format!(
+                "the native inference path plans on raster bytes, not {:?}",
+                raster_u8.kind()
+            )));
+        }
+        let b = raster_u8.size()[0];
+        let bytes = Vec::<u8>::try_from(raster_u8.contiguous().view([-1]))?;
+        let state = self.native_state(cache)?;
+        let contexts: Vec<native::NativeContext> = bytes
+            .chunks_exact(bytes.len() / b.max(1) as usize)
+            .map(|raster| state.condition(raster))
+            .collect();
+        let plans = self.ode_native(&contexts, solver, steps, cache)?;
+        Ok(Tensor::from_slice(&plans).view([b, self.config.horizon, 2]))
     }
 
-    /// The native path's ODE for the `b` rows of `ctx`: `[b, L, 2]` normalized controls, flat.
+    /// The native path's state in `cache`, built (the weights copied out) on the first call.
+    pub fn native_state<'c>(
+        &self,
+        cache: &'c mut TimeShifts,
+    ) -> Result<&'c mut native::NativeState, ModelError> {
+        if cache.native.is_none() {
+            cache.native = Some(native::NativeState::new(
+                native::encoder::NativeEncoder::new(self.encoder.native_parts())?,
+                native::NativeField::new(self.field.native_parts())?,
+            ));
+        }
+        Ok(cache.native.as_mut().expect("built above"))
+    }
+
+    /// The native path's ODE for each plan's conditioning: `[b, L, 2]` normalized controls,
+    /// flat.
     pub fn ode_native(
         &self,
-        ctx: &field::Context,
-        b: i64,
+        contexts: &[native::NativeContext],
         solver: Solver,
         steps: usize,
         cache: &mut TimeShifts,
     ) -> Result<Vec<f32>, ModelError> {
-        if cache.native.is_none() {
-            cache.native = Some(native::NativeState::new(native::NativeField::new(
-                self.field.native_parts(),
-            )?));
-        }
         let native::NativeState {
             field,
             shifts,
             scratch,
-        } = cache.native.as_mut().expect("built above");
+            ..
+        } = self.native_state(cache)?;
         let l = self.config.horizon as usize;
-        let mut plans = Vec::with_capacity(b as usize * 2 * l);
-        for row in 0..b {
-            let ctx = field.context(ctx, row)?;
+        let mut plans = Vec::with_capacity(contexts.len() * 2 * l);
+        for ctx in contexts {
             let mut x = vec![0f32; 2 * l];
             native::integrate(solver, steps, &mut x, |x, t, out| {
                 let shift = match shifts.entry(t.to_bits()) {
@@ -422,7 +443,7 @@ impl FlowModel {
                         e.insert(Vec::<f32>::try_from(shift.view([-1]))?)
                     }
                 };
-                field.forward(x, l, shift, &ctx, scratch, out);
+                field.forward(x, l, shift, ctx, scratch, out);
                 Ok(())
             })?;
             // [2, L] channel-major -> [L, 2], as the tch path returns it.
@@ -1031,9 +1052,10 @@ mod tests {
         let loaded = shipped();
         let model = &loaded.model;
         let cfg = model.config.clone();
-        let src = Fixed::new(&cfg, 3);
+        let mut all = Fixed::new(&cfg, 3).rasters;
+        all.extend(structured_rasters(cfg.raster_px as usize));
         let n = (4 * cfg.raster_px * cfg.raster_px) as usize;
-        let rasters: Vec<&[u8]> = src.rasters.chunks_exact(n).collect();
+        let rasters: Vec<&[u8]> = all.chunks_exact(n).collect();
         let accel_range = cfg.norm.accel_max_mps2 - cfg.norm.accel_min_mps2;
         let kappa_range = 2.0 * cfg.norm.kappa_max_per_m;
         let mut worst = (0f64, 0f64);
@@ -1084,6 +1106,92 @@ mod tests {
             "native against libtorch, largest difference as a share of the range: acceleration {:.2e}, curvature {:.2e}",
             worst.0,
             worst.1
+        );
+    }
+
+    /// Rasters with the structure of real ones: a road band, a route line, cars at the agent
+    /// floor's low values and the ego at 255, a light's stop line.
+    fn structured_rasters(px: usize) -> Vec<u8> {
+        let mut all = Vec::new();
+        for k in 0..3usize {
+            let mut r = vec![0u8; 4 * px * px];
+            let at = |c: usize, y: usize, x: usize| (c * px + y) * px + x;
+            for y in 0..px {
+                for x in 0..px {
+                    let across =
+                        (x as f64 - px as f64 / 2.0 - 10.0 * (y as f64 / 30.0 + k as f64).sin())
+                            .abs();
+                    if across < 12.0 {
+                        r[at(1, y, x)] = 255;
+                    } else if across < 13.0 {
+                        r[at(1, y, x)] = 128;
+                    }
+                    if across < 0.7 {
+                        r[at(2, y, x)] = 255;
+                    }
+                }
+            }
+            for (cy, cx, v) in [
+                (px / 2, px / 2, 255u8),
+                (px / 3, px / 2 + 3, 26),
+                (px / 5 + 7 * k, px / 2 - 4, 90),
+            ] {
+                for y in cy - 2..cy + 3 {
+                    for x in cx - 1..cx + 2 {
+                        r[at(0, y, x)] = v;
+                    }
+                }
+            }
+            for x in px / 2 - 10..px / 2 + 10 {
+                r[at(3, px / 4, x)] = 200;
+            }
+            all.extend(r);
+        }
+        all
+    }
+
+    #[test]
+    fn the_native_encoder_gives_libtorchs_tokens_within_float_rounding() {
+        let _rng = super::torch_rng_lock();
+        tch::set_num_threads(1);
+        let loaded = shipped();
+        let model = &loaded.model;
+        let cfg = model.config.clone();
+        let px = cfg.raster_px as usize;
+        let n = 4 * px * px;
+        let mut rasters = Fixed::new(&cfg, 2).rasters;
+        rasters.extend(structured_rasters(px));
+        let mut cache = TimeShifts::new(InferencePath::Native);
+        let mut worst = 0f64;
+        for raster in rasters.chunks_exact(n) {
+            let t = Tensor::from_slice(raster).view([1, 4, px as i64, px as i64]);
+            // [1, N, D] -> [D, N], the native layout.
+            let want: Vec<f32> = tch::no_grad(|| {
+                Vec::try_from(
+                    model
+                        .encoder
+                        .forward_t(&t, Rows::Invariant)
+                        .get(0)
+                        .transpose(0, 1)
+                        .contiguous()
+                        .view([-1]),
+                )
+            })
+            .expect("f32 tokens");
+            let state = model.native_state(&mut cache).expect("native state");
+            let mut tokens = Vec::new();
+            let count = state
+                .encoder
+                .forward(raster, &mut state.encoder_scratch, &mut tokens);
+            assert_eq!(count * cfg.encoder.token_dim as usize, want.len());
+            let scale = want.iter().fold(0f32, |m, v| m.max(v.abs()));
+            for (a, b) in want.iter().zip(&tokens) {
+                worst = worst.max(f64::from((a - b).abs() / scale));
+            }
+        }
+        assert!(
+            worst < 1e-5,
+            "largest token difference, as a share of the largest token: {worst:.2e}"
         );
     }
 

@@ -1,6 +1,7 @@
-//! The vector field's inference on the CPU without libtorch: the same U-Net
-//! ([`super::field::VectorField`]), its weights copied out of the variable store once, run as
-//! plain loops and one matrix multiplication kernel (`matrixmultiply`, which picks AVX2/FMA or
+//! The planner's inference on the CPU without libtorch: the same encoder ([`encoder`]), keys
+//! and values and U-Net ([`super::field::VectorField`]), their weights copied out of the
+//! variable store once, run as plain loops, one register-blocked convolution kernel
+//! ([`rows_times`]) and, for the attention products, `matrixmultiply` (which picks AVX2/FMA or
 //! AVX-512 at run time and runs on one thread).
 //!
 //! Why: one U-Net call of the small preset is about 25 MFLOP in about 100 operations on tensors
@@ -13,6 +14,8 @@
 //! deterministic on one host: one thread, and a fixed order of every sum. Each plan is computed
 //! alone, so a batch's rows plan what they would alone. libtorch stays the training path and the
 //! reference ([`InferencePath::Tch`]).
+pub mod encoder;
+
 use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
@@ -204,10 +207,38 @@ fn rows_times_on(
     );
     let mut r0 = 0;
     while r0 < rows {
-        let rb = (rows - r0).min(R);
+        // Blocks of 6 rows where they fit (12 accumulators hide the FMA latency), then of 4.
+        let rb = if simd && rows - r0 >= 6 {
+            6
+        } else {
+            (rows - r0).min(R)
+        };
         let mut l0 = 0;
         while l0 < n {
             let lb = (n - l0).min(W);
+            #[cfg(target_arch = "x86_64")]
+            if simd && rb == 6 && lb == W {
+                let w6 = std::array::from_fn(|r| &w[(r0 + r) * kn..][..kn]);
+                // SAFETY: as for the 4-row block below.
+                #[allow(unsafe_code)]
+                unsafe {
+                    block_6x16_avx2(w6, src, offs, (r0, l0), n, out)
+                };
+                l0 += lb;
+                continue;
+            }
+            #[cfg(target_arch = "x86_64")]
+            if simd && lb < W {
+                for r in r0..r0 + rb {
+                    // SAFETY: as below, for one row and the lb steps left.
+                    #[allow(unsafe_code)]
+                    unsafe {
+                        row_tail_avx2(&w[r * kn..][..kn], src, offs, (r, l0, lb), n, out)
+                    };
+                }
+                l0 += lb;
+                continue;
+            }
             #[cfg(target_arch = "x86_64")]
             if simd && rb < R && lb == W {
                 for r in r0..r0 + rb {
@@ -317,6 +348,52 @@ fn block_4x16_avx2(
     }
 }
 
+/// [`block_4x16_avx2`] for 6 rows: 12 accumulators, two loads and six broadcasts per kk, the
+/// same FMAs per output in the same order.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[allow(unsafe_code)]
+fn block_6x16_avx2(
+    w: [&[f32]; 6],
+    src: &[f32],
+    offs: &[usize],
+    (r0, l0): (usize, usize),
+    n: usize,
+    out: &mut [f32],
+) {
+    use std::arch::x86_64::{
+        __m256, _mm256_fmadd_ps, _mm256_loadu_ps, _mm256_set1_ps, _mm256_storeu_ps,
+    };
+    assert!(out.len() >= (r0 + 6) * n && l0 + 16 <= n);
+    assert!(w.iter().all(|w| w.len() >= offs.len()));
+    assert!(offs.iter().all(|&o| o + l0 + 16 <= src.len()));
+    let at = |r: usize, h: usize| (r0 + r) * n + l0 + 8 * h;
+    // SAFETY: every pointer below is inside its slice by the asserts above.
+    unsafe {
+        let o = out.as_mut_ptr();
+        let mut a: [[__m256; 2]; 6] = std::array::from_fn(|r| {
+            [
+                _mm256_loadu_ps(o.add(at(r, 0))),
+                _mm256_loadu_ps(o.add(at(r, 1))),
+            ]
+        });
+        let s = src.as_ptr();
+        for (kk, &off) in offs.iter().enumerate() {
+            let x0 = _mm256_loadu_ps(s.add(off + l0));
+            let x1 = _mm256_loadu_ps(s.add(off + l0 + 8));
+            for (acc, w) in a.iter_mut().zip(&w) {
+                let b = _mm256_set1_ps(*w.get_unchecked(kk));
+                acc[0] = _mm256_fmadd_ps(b, x0, acc[0]);
+                acc[1] = _mm256_fmadd_ps(b, x1, acc[1]);
+            }
+        }
+        for (r, acc) in a.iter().enumerate() {
+            _mm256_storeu_ps(o.add(at(r, 0)), acc[0]);
+            _mm256_storeu_ps(o.add(at(r, 1)), acc[1]);
+        }
+    }
+}
+
 /// One row of [`block_4x16_avx2`]: the rows left over below a block of 4.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
@@ -344,6 +421,55 @@ fn row_16_avx2(
         }
         _mm256_storeu_ps(o, a0);
         _mm256_storeu_ps(o.add(8), a1);
+    }
+}
+
+/// One row's last `lb` (< 16) steps of [`rows_times`] in AVX2 registers: masked loads read and
+/// masked stores write only those steps, and each of them gets the FMAs of the portable loop in
+/// the same order, so the same bits.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[allow(unsafe_code)]
+fn row_tail_avx2(
+    w: &[f32],
+    src: &[f32],
+    offs: &[usize],
+    (r, l0, lb): (usize, usize, usize),
+    n: usize,
+    out: &mut [f32],
+) {
+    use std::arch::x86_64::{
+        _mm256_cmpgt_epi32, _mm256_fmadd_ps, _mm256_maskload_ps, _mm256_maskstore_ps,
+        _mm256_set1_epi32, _mm256_set1_ps, _mm256_setr_epi32,
+    };
+    assert!(lb < 16 && l0 + lb <= n && out.len() >= (r + 1) * n && w.len() >= offs.len());
+    assert!(offs.iter().all(|&o| o + l0 + lb <= src.len()));
+    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let m0 = _mm256_cmpgt_epi32(_mm256_set1_epi32(lb as i32), lane);
+    let m1 = _mm256_cmpgt_epi32(_mm256_set1_epi32(lb as i32 - 8), lane);
+    // SAFETY: the masks let through steps l0..l0 + lb only, inside every slice by the asserts
+    // above; masked-off lanes are neither read nor written.
+    unsafe {
+        let o = out.as_mut_ptr().add(r * n + l0);
+        let s = src.as_ptr();
+        if lb <= 8 {
+            let mut a0 = _mm256_maskload_ps(o, m0);
+            for (kk, &off) in offs.iter().enumerate() {
+                let b = _mm256_set1_ps(*w.get_unchecked(kk));
+                a0 = _mm256_fmadd_ps(b, _mm256_maskload_ps(s.add(off + l0), m0), a0);
+            }
+            _mm256_maskstore_ps(o, m0, a0);
+        } else {
+            let (mut a0, mut a1) = (_mm256_maskload_ps(o, m0), _mm256_maskload_ps(o.add(8), m1));
+            for (kk, &off) in offs.iter().enumerate() {
+                let b = _mm256_set1_ps(*w.get_unchecked(kk));
+                let p = s.add(off + l0);
+                a0 = _mm256_fmadd_ps(b, _mm256_maskload_ps(p, m0), a0);
+                a1 = _mm256_fmadd_ps(b, _mm256_maskload_ps(p.add(8), m1), a1);
+            }
+            _mm256_maskstore_ps(o, m0, a0);
+            _mm256_maskstore_ps(o.add(8), m1, a1);
+        }
     }
 }
 
@@ -656,6 +782,7 @@ impl ResBlock {
 struct CrossAttention {
     norm: Norm,
     q: Linear,
+    kv: Linear,
     out: Linear,
     heads: usize,
 }
@@ -668,17 +795,33 @@ struct KeysValues {
     n: usize,
 }
 
-impl KeysValues {
-    fn from((k, v): &(Tensor, Tensor)) -> Result<Self, ModelError> {
-        Ok(Self {
-            n: k.size()[1] as usize,
-            k: floats(k, "the keys")?,
-            v: floats(v, "the values")?,
-        })
-    }
-}
-
 impl CrossAttention {
+    /// The keys and values of tokens `[D, n]` (channel-major).
+    #[inline(always)]
+    fn keys_values(&self, tokens: &[f32], n: usize, s: &mut Scratch) -> KeysValues {
+        let c = self.q.c_out;
+        let dh = c / self.heads;
+        self.kv.columns(tokens, n, &mut s.offs, &mut s.a);
+        // Row j of `kv`'s output `[2c, n]` is (key or value, head, channel) = (j / c,
+        // (j % c) / dh, j % dh), as libtorch's view of it; each head's block is laid out
+        // `[n, dh]` for the attention products.
+        let heads = |half: usize| {
+            let mut out = vec![0f32; c * n];
+            for (j, row) in s.a[half * c * n..][..c * n].chunks_exact(n).enumerate() {
+                let (h, d) = (j / dh, j % dh);
+                for (i, &v) in row.iter().enumerate() {
+                    out[(h * n + i) * dh + d] = v;
+                }
+            }
+            out
+        };
+        KeysValues {
+            k: heads(0),
+            v: heads(1),
+            n,
+        }
+    }
+
     /// `x` `[c, l]` += attention to `kv`, in place.
     #[inline(always)]
     fn forward(&self, x: &mut [f32], l: usize, kv: &KeysValues, s: &mut Scratch) {
@@ -788,6 +931,7 @@ impl NativeField {
             Ok(CrossAttention {
                 norm: Norm::from(a.norm)?,
                 q: Linear::from(a.q)?,
+                kv: Linear::from(a.kv)?,
                 out: Linear::from(a.out)?,
                 heads: a.heads as usize,
             })
@@ -810,19 +954,14 @@ impl NativeField {
         })
     }
 
-    /// Row `row` of a libtorch [`super::field::Context`].
-    pub fn context(
-        &self,
-        ctx: &super::field::Context,
-        row: i64,
-    ) -> Result<NativeContext, ModelError> {
-        let [skip1, skip2, mid] = ctx.sites();
-        let one = |(k, v): &(Tensor, Tensor)| KeysValues::from(&(k.get(row), v.get(row)));
-        Ok(NativeContext {
-            skip1: one(skip1)?,
-            skip2: one(skip2)?,
-            mid: one(mid)?,
-        })
+    /// One plan's conditioning from its tokens `[D, n]` (channel-major).
+    #[inline(always)]
+    pub fn context(&self, tokens: &[f32], n: usize, s: &mut Scratch) -> NativeContext {
+        NativeContext {
+            skip1: self.attn1.keys_values(tokens, n, s),
+            skip2: self.attn2.keys_values(tokens, n, s),
+            mid: self.attn_mid.keys_values(tokens, n, s),
+        }
     }
 
     /// u(x, t | c) for one plan: `x` `[2, l]` channel-major, `shift` every block's time shift
@@ -914,18 +1053,52 @@ static HAS_AVX2_FMA: std::sync::LazyLock<bool> = std::sync::LazyLock::new(|| fal
 /// shift, and the buffers. Build a new one when the weights change.
 #[derive(Debug)]
 pub struct NativeState {
+    pub(super) encoder: encoder::NativeEncoder,
     pub(super) field: NativeField,
     pub(super) shifts: BTreeMap<u32, Vec<f32>>,
     pub(super) scratch: Scratch,
+    pub(super) encoder_scratch: encoder::EncoderScratch,
+    pub(super) tokens: Vec<f32>,
 }
 
 impl NativeState {
-    pub(super) fn new(field: NativeField) -> Self {
+    pub(super) fn new(encoder: encoder::NativeEncoder, field: NativeField) -> Self {
         Self {
+            encoder,
             field,
             shifts: BTreeMap::new(),
             scratch: Scratch::default(),
+            encoder_scratch: encoder::EncoderScratch::default(),
+            tokens: Vec::new(),
         }
+    }
+
+    /// One raster's conditioning (u8 `[C, side, side]`): the encoder, then each attention
+    /// site's keys and values.
+    pub fn condition(&mut self, raster: &[u8]) -> NativeContext {
+        #[cfg(target_arch = "x86_64")]
+        if *HAS_AVX2_FMA {
+            // SAFETY: the CPU has AVX2 and FMA (checked at run time above).
+            #[allow(unsafe_code)]
+            return unsafe { self.condition_avx2(raster) };
+        }
+        self.condition_any(raster)
+    }
+
+    /// [`condition`](Self::condition) compiled for AVX2 and FMA: the same operations in the
+    /// same order, so the same bits (and `mul_add` an instruction, not a call).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn condition_avx2(&mut self, raster: &[u8]) -> NativeContext {
+        self.condition_any(raster)
+    }
+
+    #[inline(always)]
+    fn condition_any(&mut self, raster: &[u8]) -> NativeContext {
+        let n = self
+            .encoder
+            .forward(raster, &mut self.encoder_scratch, &mut self.tokens);
+        self.field.context(&self.tokens, n, &mut self.scratch)
     }
 }
 
@@ -1026,9 +1199,17 @@ mod tests {
 
     #[test]
     fn the_avx2_blocks_compute_the_bits_of_the_portable_loop() {
-        // 9 rows (two blocks of 4 and one left over) x 40 steps (two blocks of 16 and a tail),
-        // 37 terms per sum, from a bias.
-        let (rows, kn, n) = (9, 37, 40);
+        // Rows: 9 (a block of 6 and three rows), 10 (blocks of 6 and 4), 13 (two of 6 and a
+        // row); steps: 40 (two blocks of 16 and a tail of 8), then tails of 4 and 13 (masked
+        // AVX2 rows); 37 terms per sum, from a bias.
+        for rows in [9, 10, 13] {
+            for n in [40, 36, 45] {
+                blocks_and_loop_agree(rows, 37, n);
+            }
+        }
+    }
+
+    fn blocks_and_loop_agree(rows: usize, kn: usize, n: usize) {
         let w: Vec<f32> = (0..rows * kn).map(|i| (i as f32 * 0.731).sin()).collect();
         let src: Vec<f32> = (0..kn * n + 5).map(|i| (i as f32 * 0.173).cos()).collect();
         // Every source row read at an odd shift, as a padded convolution reads it.

@@ -1,0 +1,289 @@
+//! The BEV encoder ([`crate::model::encoder::BevEncoder`]) on the native path: raster bytes ->
+//! tokens, with the U-Net's convolution kernel ([`super::rows_times`]) and group norm.
+//!
+//! Why: libtorch runs the encoder of the small preset (about 71 MFLOP) in about 2.3 ms on one
+//! thread, a third of a plan at NFE 10 once the ODE runs natively, at about a third of the
+//! thread's roof; most of it goes to the per-operation dispatch, oneDNN's layout reorders and
+//! the element-wise passes of the input and the norms.
+//!
+//! A stride-1 convolution reads its padded input at a shift per tap, as the U-Net's do: the
+//! output is computed over the padded width and the pad columns are dropped, which costs a few
+//! columns of arithmetic instead of an im2col copy. A strided one (the stem, the stages' down
+//! convolutions) goes through an im2col buffer. Sums run in a fixed order on one thread, so a
+//! plan is deterministic on one host; against libtorch it agrees within float rounding (tested,
+//! with the whole plan, to 1e-4 of the control range on the shipped weights).
+use super::{Linear, ModelError, Norm, RowMajor, floats, rows_times};
+use crate::model::encoder::EncoderParts;
+
+/// A square 2D convolution's weights `[c_out, c_in * k * k]`, row major.
+#[derive(Debug)]
+struct Conv2d {
+    w: Vec<f32>,
+    b: Vec<f32>,
+    c_in: usize,
+    c_out: usize,
+    k: usize,
+    stride: usize,
+    pad: usize,
+}
+
+/// An image `[c, h, w]`, channel-major, in a buffer that may be longer.
+#[derive(Debug, Clone, Copy)]
+struct Image<'a> {
+    data: &'a [f32],
+    h: usize,
+    w: usize,
+}
+
+/// The buffers of one encoder pass, kept across plans.
+#[derive(Debug, Default)]
+pub struct EncoderScratch {
+    input: Vec<f32>,
+    x: Vec<f32>,
+    y: Vec<f32>,
+    r: Vec<f32>,
+    /// One per convolution, in the order they run.
+    cols: Vec<Col>,
+    wide: Vec<f32>,
+    offs: Vec<usize>,
+}
+
+/// A convolution's padded input or im2col matrix, kept for the input size it was laid out for:
+/// every call writes the same positions, so the padding's zeros are written once.
+#[derive(Debug, Default)]
+struct Col {
+    data: Vec<f32>,
+    for_hw: (usize, usize),
+}
+
+impl Col {
+    /// The buffer for an input of `hw`, `len` long, zeroed when the size differs from the last.
+    fn for_input(&mut self, hw: (usize, usize), len: usize) -> &mut [f32] {
+        if self.for_hw != hw || self.data.len() != len {
+            self.data.clear();
+            self.data.resize(len, 0.0);
+            self.for_hw = hw;
+        }
+        &mut self.data
+    }
+}
+
+impl Conv2d {
+    fn from(c: &crate::model::rows::Conv<[i64; 2]>) -> Result<Self, ModelError> {
+        let (ws, bs) = c.weights();
+        let size = ws.size();
+        let (c_out, c_in, k) = (size[0] as usize, size[1] as usize, size[2] as usize);
+        if size[3] as usize != k {
+            return Err(ModelError::Torch(format!(
+                "the native encoder runs square kernels, not {size:?}"
+            )));
+        }
+        let (stride, pad) = c.stride_padding();
+        Ok(Self {
+            w: floats(ws, "a convolution")?,
+            b: bs.map_or_else(|| Ok(vec![0f32; c_out]), |b| floats(b, "a convolution"))?,
+            c_in,
+            c_out,
+            k,
+            stride: stride as usize,
+            pad: pad as usize,
+        })
+    }
+
+    fn out_side(&self, side: usize) -> usize {
+        (side + 2 * self.pad - self.k) / self.stride + 1
+    }
+
+    /// `x` -> `out` `[c_out, ho, wo]`; returns (ho, wo).
+    #[inline(always)]
+    fn forward(
+        &self,
+        x: Image<'_>,
+        col: &mut Col,
+        (wide, offs): &mut (&mut Vec<f32>, &mut Vec<usize>),
+        out: &mut Vec<f32>,
+    ) -> (usize, usize) {
+        let (ho, wo) = (self.out_side(x.h), self.out_side(x.w));
+        let (k, pad) = (self.k, self.pad);
+        let w = RowMajor {
+            w: &self.w,
+            kn: self.c_in * k * k,
+            rows: self.c_out,
+        };
+        offs.clear();
+        if self.stride == 1 {
+            // Padded once; tap (ci, kh, kw) is the padded image read from row kh, column kw on,
+            // over rows of the padded width: outputs past wo in each row are the pad's, dropped.
+            let (hp, wp) = (x.h + 2 * pad, x.w + 2 * pad);
+            // k - 1 zeros past the end: the last tap's run reads that far.
+            let col = col.for_input((x.h, x.w), self.c_in * hp * wp + k - 1);
+            for ci in 0..self.c_in {
+                for y in 0..x.h {
+                    let src = &x.data[(ci * x.h + y) * x.w..][..x.w];
+                    col[(ci * hp + y + pad) * wp + pad..][..x.w].copy_from_slice(src);
+                }
+            }
+            offs.extend((0..self.c_in).flat_map(|ci| {
+                (0..k).flat_map(move |kh| (0..k).map(move |kw| (ci * hp + kh) * wp + kw))
+            }));
+            let n = ho * wp;
+            wide.clear();
+            for &b in &self.b {
+                wide.extend(std::iter::repeat_n(b, n));
+            }
+            rows_times(w, col, offs, n, wide);
+            out.clear();
+            for row in wide.chunks_exact(wp) {
+                out.extend_from_slice(&row[..wo]);
+            }
+        } else {
+            let n = ho * wo;
+            let st = self.stride;
+            let col = col.for_input((x.h, x.w), self.c_in * k * k * n);
+            for ci in 0..self.c_in {
+                let src = &x.data[ci * x.h * x.w..][..x.h * x.w];
+                for kh in 0..k {
+                    // Output row oy reads input row oy * st + kh - pad: the rows inside [0, h)
+                    // form one run, as do the columns; the rest stay zero (the padding).
+                    let (y0, y1) = inside(kh, pad, st, x.h, ho);
+                    for kw in 0..k {
+                        let (x0, x1) = inside(kw, pad, st, x.w, wo);
+                        let dst = &mut col[((ci * k + kh) * k + kw) * n..][..n];
+                        for oy in y0..y1 {
+                            let row = &src[(oy * st + kh - pad) * x.w..][..x.w];
+                            let out = &mut dst[oy * wo..][..wo];
+                            for (ox, d) in out.iter_mut().enumerate().take(x1).skip(x0) {
+                                *d = row[ox * st + kw - pad];
+                            }
+                        }
+                    }
+                }
+            }
+            offs.extend((0..self.c_in * k * k).map(|kk| kk * n));
+            out.clear();
+            for &b in &self.b {
+                out.extend(std::iter::repeat_n(b, n));
+            }
+            rows_times(w, col, offs, n, out);
+        }
+        (ho, wo)
+    }
+}
+
+/// The outputs o < `len` whose input o * stride + tap - pad lies in [0, side): one run.
+#[inline(always)]
+fn inside(tap: usize, pad: usize, stride: usize, side: usize, len: usize) -> (usize, usize) {
+    let first = pad.saturating_sub(tap).div_ceil(stride);
+    let end = (side + pad).saturating_sub(tap).div_ceil(stride).min(len);
+    (first, end.max(first))
+}
+
+#[derive(Debug)]
+struct Stage {
+    down: Conv2d,
+    down_norm: Norm,
+    res: Conv2d,
+    res_norm: Norm,
+}
+
+/// The encoder's weights, copied out of a [`crate::model::encoder::BevEncoder`] in float.
+#[derive(Debug)]
+pub struct NativeEncoder {
+    stem: Conv2d,
+    stem_norm: Norm,
+    stages: Vec<Stage>,
+    proj: Linear,
+    /// `[D, N]`: the positional embedding, transposed to the tokens' layout here.
+    pos_dn: Vec<f32>,
+    agent_floor: f32,
+    channels: usize,
+}
+
+impl NativeEncoder {
+    pub(in crate::model) fn new(parts: EncoderParts<'_>) -> Result<Self, ModelError> {
+        let pos = floats(parts.pos, "the positional embedding")?;
+        let size = parts.pos.size();
+        let (n, d) = (size[0] as usize, size[1] as usize);
+        let pos_dn = (0..d * n).map(|i| pos[(i % n) * d + i / n]).collect();
+        let stem = Conv2d::from(parts.stem)?;
+        Ok(Self {
+            channels: stem.c_in,
+            stem,
+            stem_norm: Norm::from(parts.stem_norm)?,
+            stages: parts
+                .stages
+                .iter()
+                .map(|s| {
+                    Ok(Stage {
+                        down: Conv2d::from(s.down)?,
+                        down_norm: Norm::from(s.down_norm)?,
+                        res: Conv2d::from(s.res)?,
+                        res_norm: Norm::from(s.res_norm)?,
+                    })
+                })
+                .collect::<Result<_, ModelError>>()?,
+            proj: Linear::from(parts.proj)?,
+            pos_dn,
+            agent_floor: parts.agent_floor as f32,
+        })
+    }
+
+    /// One raster (u8 `[C, side, side]`) -> its tokens `[D, N]` (channel-major, as the
+    /// U-Net's linear layers take a sequence) into `tokens`; returns N. Inlined into its
+    /// caller, which picks the instruction set ([`super::NativeState::condition`]).
+    #[inline(always)]
+    pub(in crate::model) fn forward(
+        &self,
+        raster: &[u8],
+        s: &mut EncoderScratch,
+        tokens: &mut Vec<f32>,
+    ) -> usize {
+        let plane = raster.len() / self.channels;
+        let side = (plane as f64).sqrt().round() as usize;
+        assert_eq!(side * side * self.channels, raster.len(), "a square raster");
+        // The network's input (`encoder::network_input`): v / 255, and the obstacle channel's
+        // lit pixels lifted to at least the agent floor.
+        s.input.clear();
+        s.input
+            .extend(raster.iter().map(|&v| f32::from(v) / 255.0f32));
+        if self.agent_floor > 0.0 {
+            let keep = 1.0 - self.agent_floor;
+            for v in &mut s.input[..plane] {
+                if *v > 0.0 {
+                    *v = *v * keep + self.agent_floor;
+                }
+            }
+        }
+        let convs = 1 + 2 * self.stages.len();
+        if s.cols.len() != convs {
+            s.cols.resize_with(convs, Col::default);
+        }
+        let mut cols = s.cols.iter_mut();
+        let mut col = || cols.next().expect("one buffer per convolution");
+        let mut scratch = (&mut s.wide, &mut s.offs);
+        let image = Image {
+            data: &s.input,
+            h: side,
+            w: side,
+        };
+        let (mut h, mut w) = self.stem.forward(image, col(), &mut scratch, &mut s.y);
+        self.stem_norm.forward(&s.y, h * w, &mut s.x, true);
+        for stage in &self.stages {
+            let image = Image { data: &s.x, h, w };
+            (h, w) = stage.down.forward(image, col(), &mut scratch, &mut s.y);
+            stage.down_norm.forward(&s.y, h * w, &mut s.x, true);
+            let image = Image { data: &s.x, h, w };
+            stage.res.forward(image, col(), &mut scratch, &mut s.y);
+            stage.res_norm.forward(&s.y, h * w, &mut s.r, true);
+            for (x, r) in s.x.iter_mut().zip(&s.r) {
+                *x += *r;
+            }
+        }
+        let n = h * w;
+        self.proj.columns(&s.x, n, &mut s.offs, tokens);
+        for (t, p) in tokens.iter_mut().zip(&self.pos_dn) {
+            *t += *p;
+        }
+        n
+    }
+}
