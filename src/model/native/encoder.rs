@@ -12,20 +12,12 @@
 //! convolutions) goes through an im2col buffer. Sums run in a fixed order on one thread, so a
 //! plan is deterministic on one host; against libtorch it agrees within float rounding (tested,
 //! with the whole plan, to 1e-4 of the control range on the shipped weights).
-use super::{Linear, ModelError, Norm, RowMajor, floats, rows_times};
+use super::{Conv, Linear, ModelError, Norm, RowMajor, floats, rows_times};
 use crate::model::encoder::EncoderParts;
 
-/// A square 2D convolution's weights `[c_out, c_in * k * k]`, row major.
+/// A square 2D convolution: the 1D one's fields, with `w` `[c_out, c_in * k * k]`.
 #[derive(Debug)]
-struct Conv2d {
-    w: Vec<f32>,
-    b: Vec<f32>,
-    c_in: usize,
-    c_out: usize,
-    k: usize,
-    stride: usize,
-    pad: usize,
-}
+struct Conv2d(Conv);
 
 /// An image `[c, h, w]`, channel-major, in a buffer that may be longer.
 #[derive(Debug, Clone, Copy)]
@@ -70,28 +62,17 @@ impl Col {
 
 impl Conv2d {
     fn from(c: &crate::model::rows::Conv<[i64; 2]>) -> Result<Self, ModelError> {
-        let (ws, bs) = c.weights();
-        let size = ws.size();
-        let (c_out, c_in, k) = (size[0] as usize, size[1] as usize, size[2] as usize);
-        if size[3] as usize != k {
+        let size = c.weights().0.size();
+        if size[2] != size[3] {
             return Err(ModelError::Torch(format!(
                 "the native encoder runs square kernels, not {size:?}"
             )));
         }
-        let (stride, pad) = c.stride_padding();
-        Ok(Self {
-            w: floats(ws, "a convolution")?,
-            b: bs.map_or_else(|| Ok(vec![0f32; c_out]), |b| floats(b, "a convolution"))?,
-            c_in,
-            c_out,
-            k,
-            stride: stride as usize,
-            pad: pad as usize,
-        })
+        Ok(Self(Conv::from(c)?))
     }
 
     fn out_side(&self, side: usize) -> usize {
-        (side + 2 * self.pad - self.k) / self.stride + 1
+        self.0.out_len(side)
     }
 
     /// `x` -> `out` `[c_out, ho, wo]`; returns (ho, wo).
@@ -104,31 +85,32 @@ impl Conv2d {
         out: &mut Vec<f32>,
     ) -> (usize, usize) {
         let (ho, wo) = (self.out_side(x.h), self.out_side(x.w));
-        let (k, pad) = (self.k, self.pad);
+        let c = &self.0;
+        let (k, pad) = (c.k, c.pad);
         let w = RowMajor {
-            w: &self.w,
-            kn: self.c_in * k * k,
-            rows: self.c_out,
+            w: &c.w,
+            kn: c.c_in * k * k,
+            rows: c.c_out,
         };
         offs.clear();
-        if self.stride == 1 {
+        if c.stride == 1 {
             // Padded once; tap (ci, kh, kw) is the padded image read from row kh, column kw on,
             // over rows of the padded width: outputs past wo in each row are the pad's, dropped.
             let (hp, wp) = (x.h + 2 * pad, x.w + 2 * pad);
             // k - 1 zeros past the end: the last tap's run reads that far.
-            let col = col.for_input((x.h, x.w), self.c_in * hp * wp + k - 1);
-            for ci in 0..self.c_in {
+            let col = col.for_input((x.h, x.w), c.c_in * hp * wp + k - 1);
+            for ci in 0..c.c_in {
                 for y in 0..x.h {
                     let src = &x.data[(ci * x.h + y) * x.w..][..x.w];
                     col[(ci * hp + y + pad) * wp + pad..][..x.w].copy_from_slice(src);
                 }
             }
-            offs.extend((0..self.c_in).flat_map(|ci| {
+            offs.extend((0..c.c_in).flat_map(|ci| {
                 (0..k).flat_map(move |kh| (0..k).map(move |kw| (ci * hp + kh) * wp + kw))
             }));
             let n = ho * wp;
             wide.clear();
-            for &b in &self.b {
+            for &b in &c.b {
                 wide.extend(std::iter::repeat_n(b, n));
             }
             rows_times(w, col, offs, n, wide);
@@ -138,9 +120,9 @@ impl Conv2d {
             }
         } else {
             let n = ho * wo;
-            let st = self.stride;
-            let col = col.for_input((x.h, x.w), self.c_in * k * k * n);
-            for ci in 0..self.c_in {
+            let st = c.stride;
+            let col = col.for_input((x.h, x.w), c.c_in * k * k * n);
+            for ci in 0..c.c_in {
                 let src = &x.data[ci * x.h * x.w..][..x.h * x.w];
                 for kh in 0..k {
                     // Output row oy reads input row oy * st + kh - pad: the rows inside [0, h)
@@ -159,9 +141,9 @@ impl Conv2d {
                     }
                 }
             }
-            offs.extend((0..self.c_in * k * k).map(|kk| kk * n));
+            offs.extend((0..c.c_in * k * k).map(|kk| kk * n));
             out.clear();
-            for &b in &self.b {
+            for &b in &c.b {
                 out.extend(std::iter::repeat_n(b, n));
             }
             rows_times(w, col, offs, n, out);
@@ -207,7 +189,7 @@ impl NativeEncoder {
         let pos_dn = (0..d * n).map(|i| pos[(i % n) * d + i / n]).collect();
         let stem = Conv2d::from(parts.stem)?;
         Ok(Self {
-            channels: stem.c_in,
+            channels: stem.0.c_in,
             stem,
             stem_norm: Norm::from(parts.stem_norm)?,
             stages: parts

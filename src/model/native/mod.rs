@@ -170,8 +170,8 @@ fn exp_f32(x: f32) -> f32 {
 /// buffer. Each sum runs in kk order from the value already in `out` (the bias), as fused
 /// multiply-adds: the same bits with or without FMA units, only the speed differs.
 ///
-/// Blocks of 4 rows x 16 steps keep 8 vector accumulators in registers where the CPU has AVX2
-/// ([`block_4x16_avx2`]), and neither operand is packed (matrixmultiply packs both on every
+/// Blocks of 6 (or 4) rows x 16 steps keep 12 (or 8) vector accumulators in registers where the
+/// CPU has AVX2 ([`block_avx2`]), and neither operand is packed (matrixmultiply packs both on every
 /// call, which at these sizes takes as long as the arithmetic).
 #[inline(always)]
 fn rows_times(w: RowMajor<'_>, src: &[f32], offs: &[usize], n: usize, out: &mut [f32]) {
@@ -207,7 +207,7 @@ fn rows_times_on(
     );
     let mut r0 = 0;
     while r0 < rows {
-        // Blocks of 6 rows where they fit (12 accumulators hide the FMA latency), then of 4.
+        // Blocks of 6 rows where they fit, then of 4.
         let rb = if simd && rows - r0 >= 6 {
             6
         } else {
@@ -217,50 +217,42 @@ fn rows_times_on(
         while l0 < n {
             let lb = (n - l0).min(W);
             #[cfg(target_arch = "x86_64")]
-            if simd && rb == 6 && lb == W {
-                let w6 = std::array::from_fn(|r| &w[(r0 + r) * kn..][..kn]);
-                // SAFETY: as for the 4-row block below.
-                #[allow(unsafe_code)]
-                unsafe {
-                    block_6x16_avx2(w6, src, offs, (r0, l0), n, out)
-                };
-                l0 += lb;
-                continue;
-            }
-            #[cfg(target_arch = "x86_64")]
-            if simd && lb < W {
-                for r in r0..r0 + rb {
-                    // SAFETY: as below, for one row and the lb steps left.
-                    #[allow(unsafe_code)]
-                    unsafe {
-                        row_tail_avx2(&w[r * kn..][..kn], src, offs, (r, l0, lb), n, out)
-                    };
-                }
-                l0 += lb;
-                continue;
-            }
-            #[cfg(target_arch = "x86_64")]
-            if simd && rb < R && lb == W {
-                for r in r0..r0 + rb {
-                    // SAFETY: as below, for one row.
-                    #[allow(unsafe_code)]
-                    unsafe {
-                        row_16_avx2(&w[r * kn..][..kn], src, offs, (r, l0), n, out)
-                    };
-                }
-                l0 += lb;
-                continue;
-            }
-            #[cfg(target_arch = "x86_64")]
-            if simd && rb == R && lb == W {
-                let w4 = std::array::from_fn(|r| &w[(r0 + r) * kn..][..kn]);
-                // SAFETY: the CPU has AVX2 and FMA (checked at run time); the bounds it reads
-                // and writes were asserted above (every source row holds n values past its
+            if simd {
+                let rows_of = |r: usize| &w[r * kn..][..kn];
+                // SAFETY: the CPU has AVX2 and FMA (checked at run time); the bounds the kernels
+                // read and write were asserted above (every source row holds n values past its
                 // offset, `out` holds `rows` rows of n).
                 #[allow(unsafe_code)]
                 unsafe {
-                    block_4x16_avx2(w4, src, offs, (r0, l0), n, out)
-                };
+                    match (rb, lb == W) {
+                        (6, true) => block_avx2::<6>(
+                            std::array::from_fn(|r| rows_of(r0 + r)),
+                            src,
+                            offs,
+                            (r0, l0),
+                            n,
+                            out,
+                        ),
+                        (4, true) => block_avx2::<4>(
+                            std::array::from_fn(|r| rows_of(r0 + r)),
+                            src,
+                            offs,
+                            (r0, l0),
+                            n,
+                            out,
+                        ),
+                        (_, true) => {
+                            for r in r0..r0 + rb {
+                                block_avx2::<1>([rows_of(r)], src, offs, (r, l0), n, out);
+                            }
+                        }
+                        (_, false) => {
+                            for r in r0..r0 + rb {
+                                row_tail_avx2(rows_of(r), src, offs, (r, l0, lb), n, out);
+                            }
+                        }
+                    }
+                }
                 l0 += lb;
                 continue;
             }
@@ -282,79 +274,15 @@ fn rows_times_on(
     }
 }
 
-/// The 4 x 16 block of [`rows_times`] at (row r0, step l0) in AVX2 registers: 8 accumulators,
-/// two loads and four broadcasts per kk. `_mm256_fmadd_ps` rounds once, as `mul_add` does, so
-/// it computes the bits of the portable loop.
+/// The R x 16 block of [`rows_times`] at (row r0, step l0) in AVX2 registers: 2 R
+/// accumulators, two loads and R broadcasts per kk. `_mm256_fmadd_ps` rounds once, as `mul_add`
+/// does, so it computes the bits of the portable loop. R = 6 (12 accumulators hide the FMA
+/// latency), 4 where 6 rows do not fit, 1 for the rows left over.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[allow(unsafe_code)]
-fn block_4x16_avx2(
-    w: [&[f32]; 4],
-    src: &[f32],
-    offs: &[usize],
-    (r0, l0): (usize, usize),
-    n: usize,
-    out: &mut [f32],
-) {
-    use std::arch::x86_64::{_mm256_fmadd_ps, _mm256_loadu_ps, _mm256_set1_ps, _mm256_storeu_ps};
-    assert!(out.len() >= (r0 + 4) * n && l0 + 16 <= n);
-    assert!(w.iter().all(|w| w.len() >= offs.len()));
-    assert!(offs.iter().all(|&o| o + l0 + 16 <= src.len()));
-    let at = |r: usize, h: usize| (r0 + r) * n + l0 + 8 * h;
-    // SAFETY: every pointer below is inside its slice by the asserts above.
-    unsafe {
-        let o = out.as_mut_ptr();
-        let (mut a00, mut a01) = (
-            _mm256_loadu_ps(o.add(at(0, 0))),
-            _mm256_loadu_ps(o.add(at(0, 1))),
-        );
-        let (mut a10, mut a11) = (
-            _mm256_loadu_ps(o.add(at(1, 0))),
-            _mm256_loadu_ps(o.add(at(1, 1))),
-        );
-        let (mut a20, mut a21) = (
-            _mm256_loadu_ps(o.add(at(2, 0))),
-            _mm256_loadu_ps(o.add(at(2, 1))),
-        );
-        let (mut a30, mut a31) = (
-            _mm256_loadu_ps(o.add(at(3, 0))),
-            _mm256_loadu_ps(o.add(at(3, 1))),
-        );
-        let s = src.as_ptr();
-        for (kk, &off) in offs.iter().enumerate() {
-            let x0 = _mm256_loadu_ps(s.add(off + l0));
-            let x1 = _mm256_loadu_ps(s.add(off + l0 + 8));
-            let b = _mm256_set1_ps(*w[0].get_unchecked(kk));
-            a00 = _mm256_fmadd_ps(b, x0, a00);
-            a01 = _mm256_fmadd_ps(b, x1, a01);
-            let b = _mm256_set1_ps(*w[1].get_unchecked(kk));
-            a10 = _mm256_fmadd_ps(b, x0, a10);
-            a11 = _mm256_fmadd_ps(b, x1, a11);
-            let b = _mm256_set1_ps(*w[2].get_unchecked(kk));
-            a20 = _mm256_fmadd_ps(b, x0, a20);
-            a21 = _mm256_fmadd_ps(b, x1, a21);
-            let b = _mm256_set1_ps(*w[3].get_unchecked(kk));
-            a30 = _mm256_fmadd_ps(b, x0, a30);
-            a31 = _mm256_fmadd_ps(b, x1, a31);
-        }
-        _mm256_storeu_ps(o.add(at(0, 0)), a00);
-        _mm256_storeu_ps(o.add(at(0, 1)), a01);
-        _mm256_storeu_ps(o.add(at(1, 0)), a10);
-        _mm256_storeu_ps(o.add(at(1, 1)), a11);
-        _mm256_storeu_ps(o.add(at(2, 0)), a20);
-        _mm256_storeu_ps(o.add(at(2, 1)), a21);
-        _mm256_storeu_ps(o.add(at(3, 0)), a30);
-        _mm256_storeu_ps(o.add(at(3, 1)), a31);
-    }
-}
-
-/// [`block_4x16_avx2`] for 6 rows: 12 accumulators, two loads and six broadcasts per kk, the
-/// same FMAs per output in the same order.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-#[allow(unsafe_code)]
-fn block_6x16_avx2(
-    w: [&[f32]; 6],
+fn block_avx2<const R: usize>(
+    w: [&[f32]; R],
     src: &[f32],
     offs: &[usize],
     (r0, l0): (usize, usize),
@@ -364,14 +292,14 @@ fn block_6x16_avx2(
     use std::arch::x86_64::{
         __m256, _mm256_fmadd_ps, _mm256_loadu_ps, _mm256_set1_ps, _mm256_storeu_ps,
     };
-    assert!(out.len() >= (r0 + 6) * n && l0 + 16 <= n);
+    assert!(out.len() >= (r0 + R) * n && l0 + 16 <= n);
     assert!(w.iter().all(|w| w.len() >= offs.len()));
     assert!(offs.iter().all(|&o| o + l0 + 16 <= src.len()));
     let at = |r: usize, h: usize| (r0 + r) * n + l0 + 8 * h;
     // SAFETY: every pointer below is inside its slice by the asserts above.
     unsafe {
         let o = out.as_mut_ptr();
-        let mut a: [[__m256; 2]; 6] = std::array::from_fn(|r| {
+        let mut a: [[__m256; 2]; R] = std::array::from_fn(|r| {
             [
                 _mm256_loadu_ps(o.add(at(r, 0))),
                 _mm256_loadu_ps(o.add(at(r, 1))),
@@ -391,36 +319,6 @@ fn block_6x16_avx2(
             _mm256_storeu_ps(o.add(at(r, 0)), acc[0]);
             _mm256_storeu_ps(o.add(at(r, 1)), acc[1]);
         }
-    }
-}
-
-/// One row of [`block_4x16_avx2`]: the rows left over below a block of 4.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-#[allow(unsafe_code)]
-fn row_16_avx2(
-    w: &[f32],
-    src: &[f32],
-    offs: &[usize],
-    (r, l0): (usize, usize),
-    n: usize,
-    out: &mut [f32],
-) {
-    use std::arch::x86_64::{_mm256_fmadd_ps, _mm256_loadu_ps, _mm256_set1_ps, _mm256_storeu_ps};
-    assert!(out.len() >= (r + 1) * n && l0 + 16 <= n && w.len() >= offs.len());
-    assert!(offs.iter().all(|&o| o + l0 + 16 <= src.len()));
-    // SAFETY: every pointer below is inside its slice by the asserts above.
-    unsafe {
-        let o = out.as_mut_ptr().add(r * n + l0);
-        let (mut a0, mut a1) = (_mm256_loadu_ps(o), _mm256_loadu_ps(o.add(8)));
-        let s = src.as_ptr();
-        for (kk, &off) in offs.iter().enumerate() {
-            let b = _mm256_set1_ps(*w.get_unchecked(kk));
-            a0 = _mm256_fmadd_ps(b, _mm256_loadu_ps(s.add(off + l0)), a0);
-            a1 = _mm256_fmadd_ps(b, _mm256_loadu_ps(s.add(off + l0 + 8)), a1);
-        }
-        _mm256_storeu_ps(o, a0);
-        _mm256_storeu_ps(o.add(8), a1);
     }
 }
 
@@ -600,7 +498,8 @@ struct Conv {
 }
 
 impl Conv {
-    fn from(c: &super::rows::Conv<[i64; 1]>) -> Result<Self, ModelError> {
+    /// A 1D convolution's weights, or a square 2D one's `[c_out, c_in * k * k]` (k its side).
+    fn from<ND>(c: &super::rows::Conv<ND>) -> Result<Self, ModelError> {
         let (ws, bs) = c.weights();
         let size = ws.size();
         let (c_out, c_in, k) = (size[0] as usize, size[1] as usize, size[2] as usize);
