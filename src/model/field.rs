@@ -129,13 +129,6 @@ pub struct Context {
     mid: (Tensor, Tensor),
 }
 
-impl Context {
-    /// The sites' keys and values `[B, heads, N, c / heads]`: skip 1, skip 2, the mid-block.
-    pub fn sites(&self) -> [&(Tensor, Tensor); 3] {
-        [&self.skip1, &self.skip2, &self.mid]
-    }
-}
-
 /// A residual block's layers, for [`super::native`].
 #[derive(Debug, Clone, Copy)]
 pub(super) struct ResParts<'a> {

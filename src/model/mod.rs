@@ -393,13 +393,28 @@ impl FlowModel {
         }
         let b = raster_u8.size()[0];
         let bytes = Vec::<u8>::try_from(raster_u8.contiguous().view([-1]))?;
-        let state = self.native_state(cache)?;
-        let contexts: Vec<native::NativeContext> = bytes
+        let rasters: Vec<&[u8]> = bytes
             .chunks_exact(bytes.len() / b.max(1) as usize)
+            .collect();
+        let plans = self.plans_native(&rasters, solver, steps, cache)?;
+        Ok(Tensor::from_slice(&plans).view([b, self.config.horizon, 2]))
+    }
+
+    /// The native path's plans of raster bytes, each `[C, side, side]`: `[b, L, 2]` normalized
+    /// controls, flat. The planner's per-step path: no tensor on the way.
+    fn plans_native(
+        &self,
+        rasters: &[&[u8]],
+        solver: Solver,
+        steps: usize,
+        cache: &mut TimeShifts,
+    ) -> Result<Vec<f32>, ModelError> {
+        let state = self.native_state(cache)?;
+        let contexts: Vec<native::NativeContext> = rasters
+            .iter()
             .map(|raster| state.condition(raster))
             .collect();
-        let plans = self.ode_native(&contexts, solver, steps, cache)?;
-        Ok(Tensor::from_slice(&plans).view([b, self.config.horizon, 2]))
+        self.ode_native(&contexts, solver, steps, cache)
     }
 
     /// The native path's state in `cache`, built (the weights copied out) on the first call.
@@ -500,14 +515,20 @@ impl FlowModel {
                 self.config.channels
             )));
         }
-        let b = rasters.len() as i64;
-        let x = Tensor::from_slice(&rasters.concat())
-            .view([b, self.config.channels, n, n])
-            .to_device(device);
-        let z = self
-            .sample_cached(&x, solver, nfe, shifts)?
-            .to_device(Device::Cpu);
-        let flat: Vec<f32> = Vec::<f32>::try_from(z.view([-1]))?;
+        let native = shifts.path == InferencePath::Native;
+        let flat: Vec<f32> = if native && device == Device::Cpu && self.kind() == Kind::Float {
+            self.plans_native(rasters, solver, solver.steps_for(nfe)?, shifts)?
+        } else {
+            // libtorch's path, and the native path's refusal of a GPU or bf16 weights.
+            let b = rasters.len() as i64;
+            let x = Tensor::from_slice(&rasters.concat())
+                .view([b, self.config.channels, n, n])
+                .to_device(device);
+            let z = self
+                .sample_cached(&x, solver, nfe, shifts)?
+                .to_device(Device::Cpu);
+            Vec::<f32>::try_from(z.view([-1]))?
+        };
         let per = 2 * self.config.horizon as usize;
         Ok(flat
             .chunks_exact(per)

@@ -12,7 +12,7 @@
 //! convolutions) goes through an im2col buffer. Sums run in a fixed order on one thread, so a
 //! plan is deterministic on one host; against libtorch it agrees within float rounding (tested,
 //! with the whole plan, to 1e-4 of the control range on the shipped weights).
-use super::{Conv, Linear, ModelError, Norm, RowMajor, floats, rows_times};
+use super::{Conv, Linear, ModelError, Norm, RowMajor, bias_rows, floats, inside, rows_times};
 use crate::model::encoder::EncoderParts;
 
 /// A square 2D convolution: the 1D one's fields, with `w` `[c_out, c_in * k * k]`.
@@ -41,7 +41,7 @@ pub struct EncoderScratch {
 }
 
 /// A convolution's padded input or im2col matrix, kept for the input size it was laid out for:
-/// every call writes the same positions, so the padding's zeros are written once.
+/// every call with that size writes the same positions, so the padding's zeros are written once.
 #[derive(Debug, Default)]
 struct Col {
     data: Vec<f32>,
@@ -49,9 +49,10 @@ struct Col {
 }
 
 impl Col {
-    /// The buffer for an input of `hw`, `len` long, zeroed when the size differs from the last.
+    /// The buffer for an input of `hw` (`len` long: one convolution, one length per size),
+    /// zeroed when the size differs from the last.
     fn for_input(&mut self, hw: (usize, usize), len: usize) -> &mut [f32] {
-        if self.for_hw != hw || self.data.len() != len {
+        if self.for_hw != hw {
             self.data.clear();
             self.data.resize(len, 0.0);
             self.for_hw = hw;
@@ -109,10 +110,7 @@ impl Conv2d {
                 (0..k).flat_map(move |kh| (0..k).map(move |kw| (ci * hp + kh) * wp + kw))
             }));
             let n = ho * wp;
-            wide.clear();
-            for &b in &c.b {
-                wide.extend(std::iter::repeat_n(b, n));
-            }
+            bias_rows(&c.b, n, wide);
             rows_times(w, col, offs, n, wide);
             out.clear();
             for row in wide.chunks_exact(wp) {
@@ -142,22 +140,11 @@ impl Conv2d {
                 }
             }
             offs.extend((0..c.c_in * k * k).map(|kk| kk * n));
-            out.clear();
-            for &b in &c.b {
-                out.extend(std::iter::repeat_n(b, n));
-            }
+            bias_rows(&c.b, n, out);
             rows_times(w, col, offs, n, out);
         }
         (ho, wo)
     }
-}
-
-/// The outputs o < `len` whose input o * stride + tap - pad lies in [0, side): one run.
-#[inline(always)]
-fn inside(tap: usize, pad: usize, stride: usize, side: usize, len: usize) -> (usize, usize) {
-    let first = pad.saturating_sub(tap).div_ceil(stride);
-    let end = (side + pad).saturating_sub(tap).div_ceil(stride).min(len);
-    (first, end.max(first))
 }
 
 #[derive(Debug)]

@@ -218,37 +218,24 @@ fn rows_times_on(
             let lb = (n - l0).min(W);
             #[cfg(target_arch = "x86_64")]
             if simd {
-                let rows_of = |r: usize| &w[r * kn..][..kn];
+                let m = RowMajor { w, kn, rows };
                 // SAFETY: the CPU has AVX2 and FMA (checked at run time); the bounds the kernels
                 // read and write were asserted above (every source row holds n values past its
                 // offset, `out` holds `rows` rows of n).
                 #[allow(unsafe_code)]
                 unsafe {
                     match (rb, lb == W) {
-                        (6, true) => block_avx2::<6>(
-                            std::array::from_fn(|r| rows_of(r0 + r)),
-                            src,
-                            offs,
-                            (r0, l0),
-                            n,
-                            out,
-                        ),
-                        (4, true) => block_avx2::<4>(
-                            std::array::from_fn(|r| rows_of(r0 + r)),
-                            src,
-                            offs,
-                            (r0, l0),
-                            n,
-                            out,
-                        ),
+                        (6, true) => block_avx2::<6>(m, src, offs, (r0, l0), n, out),
+                        (4, true) => block_avx2::<4>(m, src, offs, (r0, l0), n, out),
                         (_, true) => {
                             for r in r0..r0 + rb {
-                                block_avx2::<1>([rows_of(r)], src, offs, (r, l0), n, out);
+                                block_avx2::<1>(m, src, offs, (r, l0), n, out);
                             }
                         }
                         (_, false) => {
                             for r in r0..r0 + rb {
-                                row_tail_avx2(rows_of(r), src, offs, (r, l0, lb), n, out);
+                                let wr = &w[r * kn..][..kn];
+                                row_tail_avx2(wr, src, offs, (r, l0, lb), n, out);
                             }
                         }
                     }
@@ -282,7 +269,7 @@ fn rows_times_on(
 #[target_feature(enable = "avx2,fma")]
 #[allow(unsafe_code)]
 fn block_avx2<const R: usize>(
-    w: [&[f32]; R],
+    m: RowMajor<'_>,
     src: &[f32],
     offs: &[usize],
     (r0, l0): (usize, usize),
@@ -293,7 +280,8 @@ fn block_avx2<const R: usize>(
         __m256, _mm256_fmadd_ps, _mm256_loadu_ps, _mm256_set1_ps, _mm256_storeu_ps,
     };
     assert!(out.len() >= (r0 + R) * n && l0 + 16 <= n);
-    assert!(w.iter().all(|w| w.len() >= offs.len()));
+    assert!(r0 + R <= m.rows && m.w.len() >= m.rows * m.kn && m.kn == offs.len());
+    let w: [&[f32]; R] = std::array::from_fn(|r| &m.w[(r0 + r) * m.kn..][..m.kn]);
     assert!(offs.iter().all(|&o| o + l0 + 16 <= src.len()));
     let at = |r: usize, h: usize| (r0 + r) * n + l0 + 8 * h;
     // SAFETY: every pointer below is inside its slice by the asserts above.
@@ -486,6 +474,23 @@ impl Norm {
     }
 }
 
+/// `out` <- `bias` repeated `n` times per row: `[bias.len(), n]`, the start of each sum.
+#[inline(always)]
+fn bias_rows(bias: &[f32], n: usize, out: &mut Vec<f32>) {
+    out.clear();
+    for &b in bias {
+        out.extend(std::iter::repeat_n(b, n));
+    }
+}
+
+/// The outputs o < `len` whose input o * stride + tap - pad lies in [0, side): one run.
+#[inline(always)]
+fn inside(tap: usize, pad: usize, stride: usize, side: usize, len: usize) -> (usize, usize) {
+    let first = pad.saturating_sub(tap).div_ceil(stride);
+    let end = (side + pad).saturating_sub(tap).div_ceil(stride).min(len);
+    (first, end.max(first))
+}
+
 #[derive(Debug)]
 struct Conv {
     w: Vec<f32>,
@@ -530,10 +535,7 @@ impl Conv {
         out: &mut Vec<f32>,
     ) -> usize {
         let l_out = self.out_len(l_in);
-        out.clear();
-        for &b in &self.b {
-            out.extend(std::iter::repeat_n(b, l_out));
-        }
+        bias_rows(&self.b, l_out, out);
         let rows = self.c_in * self.k;
         offs.clear();
         let input: &[f32] = if self.k == 1 && self.stride == 1 && self.pad == 0 {
@@ -560,8 +562,7 @@ impl Conv {
                     let dst = &mut col[(ci * self.k + j) * l_out..][..l_out];
                     // Output l reads input l * stride + j - pad: the outputs whose input lies
                     // inside [0, l_in) form one run; the rest stay zero (the padding).
-                    let first = self.pad.saturating_sub(j).div_ceil(self.stride);
-                    let end = ((l_in + self.pad - j).div_ceil(self.stride)).min(l_out);
+                    let (first, end) = inside(j, self.pad, self.stride, l_in, l_out);
                     for (l, d) in dst.iter_mut().enumerate().take(end).skip(first) {
                         *d = src[l * self.stride + j - self.pad];
                     }
@@ -605,10 +606,7 @@ impl Linear {
     /// Applied to each column of `x` `[c_in, L]` (a sequence, channel-major): `out` `[c_out, L]`.
     #[inline(always)]
     fn columns(&self, x: &[f32], l: usize, offs: &mut Vec<usize>, out: &mut Vec<f32>) {
-        out.clear();
-        for &b in &self.b {
-            out.extend(std::iter::repeat_n(b, l));
-        }
+        bias_rows(&self.b, l, out);
         offs.clear();
         offs.extend((0..self.c_in).map(|kk| kk * l));
         let w = RowMajor {
