@@ -38,7 +38,7 @@ pub struct DriverArgs {
     /// With --driver model: network evaluations per plan (Euler 1 per step, Heun 2, RK4 4).
     #[arg(long, default_value_t = 10)]
     pub(super) nfe: usize,
-    /// With --driver model: which code runs the U-Net, `native` (this crate's loops, within
+    /// With --driver model: which code runs the encoder and the U-Net, `native` (this crate's loops, within
     /// float rounding of libtorch and about twice as fast; CPU float only) or `tch` (libtorch,
     /// the reference and the training path) [default: native on the CPU, tch on a GPU or in
     /// bf16]. The two give other bits.

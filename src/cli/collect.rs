@@ -48,7 +48,7 @@ pub struct CollectArgs {
     /// With --supervise: Euler steps per plan of the learner.
     #[arg(long, default_value_t = 1, requires = "supervise")]
     pub(super) supervise_nfe: usize,
-    /// With --supervise: which code runs the learner's U-Net, `native` (this crate's loops,
+    /// With --supervise: which code runs the learner's encoder and U-Net, `native` (this crate's loops,
     /// within float rounding of libtorch, about twice as fast) or `tch` (libtorch). Part of the
     /// settings.
     #[arg(long, default_value = "native", requires = "supervise")]

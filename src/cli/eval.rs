@@ -63,7 +63,7 @@ pub struct EvalSelection {
     /// The model plans in bf16 (model only; part of the settings).
     #[arg(long)]
     pub(super) bf16: bool,
-    /// Model only; part of the settings: which code runs the U-Net, `native` (this crate's loops, within
+    /// Model only; part of the settings: which code runs the encoder and the U-Net, `native` (this crate's loops, within
     /// float rounding of libtorch and about twice as fast; CPU float only) or `tch` (libtorch,
     /// the reference and the training path) [default: native on the CPU, tch on a GPU or in
     /// bf16]. The two give other bits.
