@@ -1113,9 +1113,9 @@ mod tests {
         let at = |nfe, inference| {
             measured_latency_ms(&path, Preset::Small, Solver::Euler, nfe, inference)
         };
-        assert_eq!(at(10, InferencePath::Tch), Ok(Some(16.474816999999998)));
+        assert_eq!(at(10, InferencePath::Tch), Ok(Some(14.486716)));
         assert_eq!(at(3, InferencePath::Tch), Ok(None));
-        assert_eq!(at(10, InferencePath::Native), Ok(Some(8.928583)));
+        assert_eq!(at(10, InferencePath::Native), Ok(Some(6.998149000000001)));
         let both = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/bench/planner_native.json");
         let ms = |inference| {
             measured_latency_ms(&both, Preset::Small, Solver::Euler, 10, inference)

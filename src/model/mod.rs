@@ -1122,6 +1122,11 @@ mod tests {
                 }
             }
         }
+        // Printed so that a run with --no-capture shows the margin, not only a pass.
+        eprintln!(
+            "native against libtorch: acceleration {:.2e}, curvature {:.2e} of the range",
+            worst.0, worst.1
+        );
         assert!(
             worst.0 < 1e-4 && worst.1 < 1e-4,
             "native against libtorch, largest difference as a share of the range: acceleration {:.2e}, curvature {:.2e}",
@@ -1210,6 +1215,7 @@ mod tests {
                 worst = worst.max(f64::from((a - b).abs() / scale));
             }
         }
+        eprintln!("native tokens against libtorch: {worst:.2e} of the largest token");
         assert!(
             worst < 1e-5,
             "largest token difference, as a share of the largest token: {worst:.2e}"

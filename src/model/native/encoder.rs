@@ -128,12 +128,18 @@ impl Conv2d {
                     let (y0, y1) = inside(kh, pad, st, x.h, ho);
                     for kw in 0..k {
                         let (x0, x1) = inside(kw, pad, st, x.w, wo);
+                        if x0 == x1 {
+                            continue;
+                        }
                         let dst = &mut col[((ci * k + kh) * k + kw) * n..][..n];
                         for oy in y0..y1 {
                             let row = &src[(oy * st + kh - pad) * x.w..][..x.w];
                             let out = &mut dst[oy * wo..][..wo];
-                            for (ox, d) in out.iter_mut().enumerate().take(x1).skip(x0) {
-                                *d = row[ox * st + kw - pad];
+                            // A stepped iterator: no bounds check per element (the
+                            // run's last input, (x1 - 1) st + kw - pad, lies inside the row).
+                            let from = row[x0 * st + kw - pad..].iter().step_by(st);
+                            for (d, &v) in out[x0..x1].iter_mut().zip(from) {
+                                *d = v;
                             }
                         }
                     }
@@ -249,10 +255,12 @@ impl NativeEncoder {
             }
         }
         let n = h * w;
-        self.proj.columns(&s.x, n, &mut s.offs, tokens);
-        for (t, p) in tokens.iter_mut().zip(&self.pos_dn) {
-            *t += *p;
+        // The projection's sums start from its bias plus the positional embedding.
+        tokens.clear();
+        for (&b, pos) in self.proj.b.iter().zip(self.pos_dn.chunks_exact(n)) {
+            tokens.extend(pos.iter().map(|&p| p + b));
         }
+        self.proj.accumulate_columns(&s.x, n, &mut s.offs, tokens);
         n
     }
 }

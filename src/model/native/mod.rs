@@ -178,6 +178,41 @@ fn rows_times(w: RowMajor<'_>, src: &[f32], offs: &[usize], n: usize, out: &mut 
     rows_times_on(*HAS_AVX2_FMA, w, src, offs, n, out);
 }
 
+mod taps {
+    /// The source rows of [`super::rows_times`]: tap kk's row is `src[offs[kk]..][..n]`. Made
+    /// only by [`Taps::new`], which checks that every row lies inside `src`, so the AVX2 blocks
+    /// read at any step below n without checking each tap again (a per-block check of every
+    /// offset took a fifth of the kernel's time).
+    #[derive(Debug, Clone, Copy)]
+    pub(super) struct Taps<'a> {
+        src: &'a [f32],
+        offs: &'a [usize],
+        n: usize,
+    }
+
+    impl<'a> Taps<'a> {
+        pub(super) fn new(src: &'a [f32], offs: &'a [usize], n: usize) -> Self {
+            assert!(
+                offs.iter().all(|&o| o + n <= src.len()),
+                "rows_times: a source row past the end"
+            );
+            Self { src, offs, n }
+        }
+
+        pub(super) fn src(&self) -> &'a [f32] {
+            self.src
+        }
+
+        pub(super) fn offs(&self) -> &'a [usize] {
+            self.offs
+        }
+
+        pub(super) fn n(&self) -> usize {
+            self.n
+        }
+    }
+}
+
 /// A row-major matrix of `rows` rows and `kn` columns.
 #[derive(Debug, Clone, Copy)]
 struct RowMajor<'a> {
@@ -201,10 +236,7 @@ fn rows_times_on(
     const W: usize = 16;
     assert_eq!(offs.len(), kn);
     assert!(w.len() >= rows * kn && out.len() >= rows * n);
-    assert!(
-        offs.iter().all(|&o| o + n <= src.len()),
-        "rows_times: a source row past the end"
-    );
+    let taps = taps::Taps::new(src, offs, n);
     let mut r0 = 0;
     while r0 < rows {
         // Blocks of 6 rows where they fit, then of 4.
@@ -225,17 +257,24 @@ fn rows_times_on(
                 #[allow(unsafe_code)]
                 unsafe {
                     match (rb, lb == W) {
-                        (6, true) => block_avx2::<6>(m, src, offs, (r0, l0), n, out),
-                        (4, true) => block_avx2::<4>(m, src, offs, (r0, l0), n, out),
+                        (6, true) => block_avx2::<6>(m, taps, (r0, l0), out),
+                        (4, true) => block_avx2::<4>(m, taps, (r0, l0), out),
                         (_, true) => {
                             for r in r0..r0 + rb {
-                                block_avx2::<1>(m, src, offs, (r, l0), n, out);
+                                block_avx2::<1>(m, taps, (r, l0), out);
                             }
                         }
+                        (6, false) if lb > 8 => tail_avx2::<6, 2>(m, taps, (r0, l0, lb), out),
+                        (6, false) => tail_avx2::<6, 1>(m, taps, (r0, l0, lb), out),
+                        (4, false) if lb > 8 => tail_avx2::<4, 2>(m, taps, (r0, l0, lb), out),
+                        (4, false) => tail_avx2::<4, 1>(m, taps, (r0, l0, lb), out),
                         (_, false) => {
                             for r in r0..r0 + rb {
-                                let wr = &w[r * kn..][..kn];
-                                row_tail_avx2(wr, src, offs, (r, l0, lb), n, out);
+                                if lb > 8 {
+                                    tail_avx2::<1, 2>(m, taps, (r, l0, lb), out);
+                                } else {
+                                    tail_avx2::<1, 1>(m, taps, (r, l0, lb), out);
+                                }
                             }
                         }
                     }
@@ -243,16 +282,14 @@ fn rows_times_on(
                 l0 += lb;
                 continue;
             }
-            {
-                for r in r0..r0 + rb {
-                    let wr = &w[r * kn..][..kn];
-                    for l in l0..l0 + lb {
-                        let mut a = out[r * n + l];
-                        for (kk, &o) in offs.iter().enumerate() {
-                            a = wr[kk].mul_add(src[o + l], a);
-                        }
-                        out[r * n + l] = a;
+            for r in r0..r0 + rb {
+                let wr = &w[r * kn..][..kn];
+                for l in l0..l0 + lb {
+                    let mut a = out[r * n + l];
+                    for (kk, &o) in offs.iter().enumerate() {
+                        a = wr[kk].mul_add(src[o + l], a);
                     }
+                    out[r * n + l] = a;
                 }
             }
             l0 += lb;
@@ -270,21 +307,22 @@ fn rows_times_on(
 #[allow(unsafe_code)]
 fn block_avx2<const R: usize>(
     m: RowMajor<'_>,
-    src: &[f32],
-    offs: &[usize],
+    taps: taps::Taps<'_>,
     (r0, l0): (usize, usize),
-    n: usize,
     out: &mut [f32],
 ) {
     use std::arch::x86_64::{
         __m256, _mm256_fmadd_ps, _mm256_loadu_ps, _mm256_set1_ps, _mm256_storeu_ps,
     };
+    let (src, offs, n) = (taps.src(), taps.offs(), taps.n());
+    // Every tap's row holds n values (checked once, when `taps` was made): steps l0..l0 + 16
+    // lie inside each of them.
     assert!(out.len() >= (r0 + R) * n && l0 + 16 <= n);
     assert!(r0 + R <= m.rows && m.w.len() >= m.rows * m.kn && m.kn == offs.len());
     let w: [&[f32]; R] = std::array::from_fn(|r| &m.w[(r0 + r) * m.kn..][..m.kn]);
-    assert!(offs.iter().all(|&o| o + l0 + 16 <= src.len()));
     let at = |r: usize, h: usize| (r0 + r) * n + l0 + 8 * h;
-    // SAFETY: every pointer below is inside its slice by the asserts above.
+    // SAFETY: every pointer below is inside its slice by the asserts above and by `Taps`
+    // (every tap's row holds n values).
     unsafe {
         let o = out.as_mut_ptr();
         let mut a: [[__m256; 2]; R] = std::array::from_fn(|r| {
@@ -310,51 +348,65 @@ fn block_avx2<const R: usize>(
     }
 }
 
-/// One row's last `lb` (< 16) steps of [`rows_times`] in AVX2 registers: masked loads read and
-/// masked stores write only those steps, and each of them gets the FMAs of the portable loop in
-/// the same order, so the same bits.
+/// The last `lb` (< 16) steps of R rows of [`rows_times`] in AVX2 registers, H (1 or 2) vectors
+/// of 8 steps a row: masked loads read and masked stores write only those steps, and each of
+/// them gets the FMAs of the portable loop in the same order, so the same bits. Blocked like
+/// [`block_avx2`]: a row at a time kept one accumulator, so each FMA waited on the last one's
+/// latency (the encoder's stage-2 and stage-3 convolutions run 168 and 36 steps, tails of 8 and
+/// 4; `bench planner`'s encoder took about 6% less time with R-row tails).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[allow(unsafe_code)]
-fn row_tail_avx2(
-    w: &[f32],
-    src: &[f32],
-    offs: &[usize],
-    (r, l0, lb): (usize, usize, usize),
-    n: usize,
+fn tail_avx2<const R: usize, const H: usize>(
+    m: RowMajor<'_>,
+    taps: taps::Taps<'_>,
+    (r0, l0, lb): (usize, usize, usize),
     out: &mut [f32],
 ) {
     use std::arch::x86_64::{
-        _mm256_cmpgt_epi32, _mm256_fmadd_ps, _mm256_maskload_ps, _mm256_maskstore_ps,
-        _mm256_set1_epi32, _mm256_set1_ps, _mm256_setr_epi32,
+        __m256, __m256i, _mm256_cmpgt_epi32, _mm256_fmadd_ps, _mm256_maskload_ps,
+        _mm256_maskstore_ps, _mm256_set1_epi32, _mm256_set1_ps, _mm256_setr_epi32,
+        _mm256_setzero_ps, _mm256_setzero_si256,
     };
-    assert!(lb < 16 && l0 + lb <= n && out.len() >= (r + 1) * n && w.len() >= offs.len());
-    assert!(offs.iter().all(|&o| o + l0 + lb <= src.len()));
+    let (src, offs, n) = (taps.src(), taps.offs(), taps.n());
+    // As in `block_avx2`: each tap's row holds n values, so steps l0..l0 + lb lie inside.
+    assert!((1..=2).contains(&H) && lb > 8 * (H - 1) && lb <= 8 * H && l0 + lb <= n);
+    assert!(out.len() >= (r0 + R) * n);
+    assert!(r0 + R <= m.rows && m.w.len() >= m.rows * m.kn && m.kn == offs.len());
+    let w: [&[f32]; R] = std::array::from_fn(|r| &m.w[(r0 + r) * m.kn..][..m.kn]);
     let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    let m0 = _mm256_cmpgt_epi32(_mm256_set1_epi32(lb as i32), lane);
-    let m1 = _mm256_cmpgt_epi32(_mm256_set1_epi32(lb as i32 - 8), lane);
+    let mut mask = [_mm256_setzero_si256(); H];
+    for (h, mask) in mask.iter_mut().enumerate() {
+        *mask = _mm256_cmpgt_epi32(_mm256_set1_epi32((lb - 8 * h) as i32), lane);
+    }
+    let mask: [__m256i; H] = mask;
     // SAFETY: the masks let through steps l0..l0 + lb only, inside every slice by the asserts
-    // above; masked-off lanes are neither read nor written.
+    // above and by `Taps`; masked-off lanes are neither read nor written.
     unsafe {
-        let o = out.as_mut_ptr().add(r * n + l0);
+        let o = out.as_mut_ptr();
         let s = src.as_ptr();
-        if lb <= 8 {
-            let mut a0 = _mm256_maskload_ps(o, m0);
-            for (kk, &off) in offs.iter().enumerate() {
-                let b = _mm256_set1_ps(*w.get_unchecked(kk));
-                a0 = _mm256_fmadd_ps(b, _mm256_maskload_ps(s.add(off + l0), m0), a0);
+        let mut a = [[_mm256_setzero_ps(); H]; R];
+        for (r, acc) in a.iter_mut().enumerate() {
+            for h in 0..H {
+                acc[h] = _mm256_maskload_ps(o.add((r0 + r) * n + l0 + 8 * h), mask[h]);
             }
-            _mm256_maskstore_ps(o, m0, a0);
-        } else {
-            let (mut a0, mut a1) = (_mm256_maskload_ps(o, m0), _mm256_maskload_ps(o.add(8), m1));
-            for (kk, &off) in offs.iter().enumerate() {
-                let b = _mm256_set1_ps(*w.get_unchecked(kk));
-                let p = s.add(off + l0);
-                a0 = _mm256_fmadd_ps(b, _mm256_maskload_ps(p, m0), a0);
-                a1 = _mm256_fmadd_ps(b, _mm256_maskload_ps(p.add(8), m1), a1);
+        }
+        for (kk, &off) in offs.iter().enumerate() {
+            let mut x: [__m256; H] = [_mm256_setzero_ps(); H];
+            for h in 0..H {
+                x[h] = _mm256_maskload_ps(s.add(off + l0 + 8 * h), mask[h]);
             }
-            _mm256_maskstore_ps(o, m0, a0);
-            _mm256_maskstore_ps(o.add(8), m1, a1);
+            for (acc, w) in a.iter_mut().zip(&w) {
+                let b = _mm256_set1_ps(*w.get_unchecked(kk));
+                for h in 0..H {
+                    acc[h] = _mm256_fmadd_ps(b, x[h], acc[h]);
+                }
+            }
+        }
+        for (r, acc) in a.iter().enumerate() {
+            for h in 0..H {
+                _mm256_maskstore_ps(o.add((r0 + r) * n + l0 + 8 * h), mask[h], acc[h]);
+            }
         }
     }
 }
@@ -534,8 +586,28 @@ impl Conv {
         offs: &mut Vec<usize>,
         out: &mut Vec<f32>,
     ) -> usize {
+        bias_rows(&self.b, self.out_len(l_in), out);
+        self.accumulate(x, l_in, col, offs, out)
+    }
+
+    /// `out` `[c_out, l_out]` += the convolution of `x` without its bias: each sum starts from
+    /// what `out` holds (the bias and whatever the caller adds to it, so that no pass adds it
+    /// after).
+    #[inline(always)]
+    fn accumulate(
+        &self,
+        x: &[f32],
+        l_in: usize,
+        col: &mut Vec<f32>,
+        offs: &mut Vec<usize>,
+        out: &mut [f32],
+    ) -> usize {
         let l_out = self.out_len(l_in);
-        bias_rows(&self.b, l_out, out);
+        assert_eq!(
+            out.len(),
+            self.c_out * l_out,
+            "a convolution's start values"
+        );
         let rows = self.c_in * self.k;
         offs.clear();
         let input: &[f32] = if self.k == 1 && self.stride == 1 && self.pad == 0 {
@@ -545,10 +617,12 @@ impl Conv {
             // The input padded once; row (ci, j) of the im2col matrix is the padded row of ci
             // read from j on.
             let lp = l_in + 2 * self.pad;
+            // Written in one pass: each row's padding, then the row.
             col.clear();
-            col.resize(self.c_in * lp, 0.0);
-            for (ci, src) in x.chunks_exact(l_in).enumerate() {
-                col[ci * lp + self.pad..][..l_in].copy_from_slice(src);
+            for src in x.chunks_exact(l_in).take(self.c_in) {
+                col.extend(std::iter::repeat_n(0.0, self.pad));
+                col.extend_from_slice(src);
+                col.extend(std::iter::repeat_n(0.0, self.pad));
             }
             offs.extend((0..self.c_in).flat_map(|ci| (0..self.k).map(move |j| ci * lp + j)));
             col
@@ -563,8 +637,13 @@ impl Conv {
                     // Output l reads input l * stride + j - pad: the outputs whose input lies
                     // inside [0, l_in) form one run; the rest stay zero (the padding).
                     let (first, end) = inside(j, self.pad, self.stride, l_in, l_out);
-                    for (l, d) in dst.iter_mut().enumerate().take(end).skip(first) {
-                        *d = src[l * self.stride + j - self.pad];
+                    if first < end {
+                        let from = src[first * self.stride + j - self.pad..]
+                            .iter()
+                            .step_by(self.stride);
+                        for (d, &v) in dst[first..end].iter_mut().zip(from) {
+                            *d = v;
+                        }
                     }
                 }
             }
@@ -607,6 +686,14 @@ impl Linear {
     #[inline(always)]
     fn columns(&self, x: &[f32], l: usize, offs: &mut Vec<usize>, out: &mut Vec<f32>) {
         bias_rows(&self.b, l, out);
+        self.accumulate_columns(x, l, offs, out);
+    }
+
+    /// [`columns`](Self::columns) onto `out` `[c_out, L]`, which holds the sums' start values
+    /// (the bias and what the caller adds to it).
+    #[inline(always)]
+    fn accumulate_columns(&self, x: &[f32], l: usize, offs: &mut Vec<usize>, out: &mut [f32]) {
+        assert_eq!(out.len(), self.c_out * l, "a linear layer's start values");
         offs.clear();
         offs.extend((0..self.c_in).map(|kk| kk * l));
         let w = RowMajor {
@@ -646,32 +733,31 @@ impl ResBlock {
     /// `x` `[c_in, l]` -> `out` `[c_out, l]`.
     #[inline(always)]
     fn forward(&self, x: &[f32], l: usize, shift: &[f32], s: &mut Scratch, out: &mut Vec<f32>) {
-        let c_out = self.conv1.c_out;
         self.norm1.forward(x, l, &mut s.a, true);
-        self.conv1
-            .forward(&s.a, l, &mut s.col, &mut s.offs, &mut s.b);
-        for (ch, row) in s.b.chunks_exact_mut(l).enumerate() {
-            let t = shift[self.t_at + ch];
-            for v in row {
-                *v += t;
-            }
+        // conv1's sums start from its bias plus the block's time shift, and conv2's from its
+        // bias plus the skip path (the input, or its 1x1 convolution): no pass adds either after.
+        s.b.clear();
+        for (ch, &b) in self.conv1.b.iter().enumerate() {
+            s.b.extend(std::iter::repeat_n(b + shift[self.t_at + ch], l));
         }
-        debug_assert_eq!(s.b.len(), c_out * l);
+        self.conv1
+            .accumulate(&s.a, l, &mut s.col, &mut s.offs, &mut s.b);
         self.norm2.forward(&s.b, l, &mut s.a, true);
-        self.conv2.forward(&s.a, l, &mut s.col, &mut s.offs, out);
+        out.clear();
         match &self.skip {
             Some(skip) => {
-                skip.forward(x, l, &mut s.col, &mut s.offs, &mut s.c);
-                for (o, v) in out.iter_mut().zip(&s.c) {
-                    *o += v;
+                for (&b, &bs) in self.conv2.b.iter().zip(&skip.b) {
+                    out.extend(std::iter::repeat_n(b + bs, l));
                 }
+                skip.accumulate(x, l, &mut s.col, &mut s.offs, out);
             }
             None => {
-                for (o, v) in out.iter_mut().zip(x) {
-                    *o += v;
+                for (&b, row) in self.conv2.b.iter().zip(x.chunks_exact(l)) {
+                    out.extend(row.iter().map(|&v| v + b));
                 }
             }
         }
+        self.conv2.accumulate(&s.a, l, &mut s.col, &mut s.offs, out);
     }
 }
 
@@ -766,10 +852,13 @@ impl CrossAttention {
             };
             gemm((dh, n, l), 1.0, v, p, 0.0, (&mut s.c[h * dh * l..], l));
         }
-        self.out.columns(&s.c, l, &mut s.offs, &mut s.a);
-        for (o, v) in x.iter_mut().zip(&s.a) {
-            *o += v;
+        // The output projection's sums start from x plus its bias: the residual in place.
+        for (&b, row) in self.out.b.iter().zip(x.chunks_exact_mut(l)) {
+            for v in row {
+                *v += b;
+            }
         }
+        self.out.accumulate_columns(&s.c, l, &mut s.offs, x);
     }
 }
 
