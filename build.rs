@@ -47,6 +47,34 @@ fn main() {
         .map(Path::to_path_buf)
         .unwrap_or_else(|| panic!("unexpected torch location {}", libtorch.display()));
     println!("cargo:rustc-env=FLOWSIM_BUILD_VENV={}", venv.display());
+
+    // The commit checked out, for `runtime::BUILD`: a resumed evaluation or collection refuses
+    // another build's, whose native plans (or expert) may differ in the last bits. Rerun when
+    // HEAD moves: its file, the branch's ref and the packed refs (only those that exist; a
+    // missing one would rerun this script on every build).
+    let commit = git(&["rev-parse", "--short=12", "HEAD"]).unwrap_or_else(|| "unknown".to_owned());
+    println!("cargo:rustc-env=FLOWSIM_BUILD_COMMIT={commit}");
+    let mut watched = vec!["HEAD".to_owned(), "packed-refs".to_owned()];
+    watched.extend(git(&["symbolic-ref", "-q", "HEAD"]));
+    for name in watched {
+        if let Some(path) =
+            git(&["rev-parse", "--git-path", &name]).filter(|p| Path::new(p).exists())
+        {
+            println!("cargo:rerun-if-changed={path}");
+        }
+    }
+}
+
+/// `git ARGS`'s first line, where git runs and succeeds (a tarball has no repository).
+fn git(args: &[&str]) -> Option<String> {
+    let out = Command::new("git").args(args).output().ok()?;
+    let line = String::from_utf8(out.stdout)
+        .ok()?
+        .lines()
+        .next()?
+        .trim()
+        .to_owned();
+    (out.status.success() && !line.is_empty()).then_some(line)
 }
 
 fn python_query(python: &Path, code: &str) -> String {

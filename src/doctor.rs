@@ -73,7 +73,7 @@ pub fn run() -> Result<Report, DoctorError> {
             .to_owned(),
     };
     Ok(Report {
-        flowsim_version: env!("CARGO_PKG_VERSION").to_owned(),
+        flowsim_version: crate::runtime::BUILD.to_owned(),
         venv: rt.venv.clone(),
         sumo,
         torch,

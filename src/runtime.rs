@@ -101,6 +101,13 @@ fn venv_candidate() -> PathBuf {
     repo_root().join(".venv")
 }
 
+/// This build: the crate's version and the commit checked out when it was compiled, as
+/// `0.1.0+1a2b3c4d5e6f` (`+unknown` outside a git checkout; edits not yet committed do not
+/// count). Evaluations, collections and training runs record it, and an evaluation or a
+/// collection resumed by another build is refused: a commit that touches the native path or the
+/// expert changes their bits, and one folder must not mix two builds' episodes.
+pub const BUILD: &str = concat!(env!("CARGO_PKG_VERSION"), "+", env!("FLOWSIM_BUILD_COMMIT"));
+
 /// The checkout this binary was built from.
 pub fn repo_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

@@ -114,6 +114,7 @@ pub(super) fn collect(args: CollectArgs) -> Result<()> {
             }
             None => None,
         },
+        build: crate::runtime::BUILD.to_owned(),
     };
     let exe = std::env::current_exe()?;
     let target = match (args.episodes, args.frames) {

@@ -44,7 +44,8 @@ use std::process::ExitCode;
 #[derive(Debug, Parser)]
 #[command(
     name = "flowsim",
-    version,
+    // The commit too: the build that evaluations and collections record.
+    version = crate::runtime::BUILD,
     about = "SUMO co-simulation for learned flow-matching driving planners"
 )]
 pub struct Cli {

@@ -627,6 +627,17 @@ fn prepare(root: &Path, out: &Path, settings: &Settings) -> Result<(), CollectEr
         Ok(text) => {
             let old: Settings = serde_json::from_str(&text)
                 .map_err(|e| CollectError::Settings(format!("{}: {e}", sp.display())))?;
+            if old.build != settings.build {
+                let then = match old.build.as_str() {
+                    "" => "a build that did not record itself".to_owned(),
+                    b => format!("flowsim {b}"),
+                };
+                return Err(CollectError::Settings(format!(
+                    "{} was collected by {then}, this is flowsim {}: resume it with that build (tools/flowsim runs one with FLOWSIM_BIN=PATH), or use a new --out",
+                    out.display(),
+                    settings.build
+                )));
+            }
             if &old != settings {
                 return Err(CollectError::Settings(format!(
                     "{} was collected with other settings ({}); use the same options or a new --out",

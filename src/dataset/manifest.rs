@@ -40,6 +40,10 @@ pub struct Settings {
     /// controls stay the labels.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub supervision: Option<Supervision>,
+    /// The build that collects it ([`crate::runtime::BUILD`]): a restart by another is refused.
+    /// Empty in collections made before it was recorded.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub build: String,
 }
 
 /// The learner of a supervised collection.

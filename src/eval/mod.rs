@@ -260,7 +260,7 @@ fn settings_change(old: &EvalSettings, new: &EvalSettings) -> String {
     }
     if old.flowsim_version != new.flowsim_version {
         return format!(
-            "flowsim {} made it, this is {}",
+            "flowsim {} made it, this is {} (resume it with that build: tools/flowsim runs one with FLOWSIM_BIN=PATH)",
             old.flowsim_version, new.flowsim_version
         );
     }
@@ -536,7 +536,7 @@ fn run_item(
         duration_secs,
         metrics,
         trace_sha256,
-        flowsim_version: env!("CARGO_PKG_VERSION").to_owned(),
+        flowsim_version: crate::runtime::BUILD.to_owned(),
         model_sha256,
         torch_threads: tch::get_num_threads().max(1) as usize,
     }
@@ -790,7 +790,7 @@ pub fn eval(
     let scenarios = settings.scenarios(root)?;
     let mut settings = settings.clone();
     settings.inputs = input_digests(root, &settings, &scenarios)?;
-    settings.flowsim_version = env!("CARGO_PKG_VERSION").to_owned();
+    settings.flowsim_version = crate::runtime::BUILD.to_owned();
     let settings = &settings;
     let configs = settings.configs()?;
     if settings.driver == DriverKind::Model {
@@ -990,7 +990,7 @@ fn record_crash(
         duration_secs: 0.0,
         metrics: EpisodeMetrics::not_run(crate::sim::OutcomeKind::Crash, Some(cause)),
         trace_sha256: String::new(),
-        flowsim_version: env!("CARGO_PKG_VERSION").to_owned(),
+        flowsim_version: crate::runtime::BUILD.to_owned(),
         model_sha256: settings.model_sha256.clone(),
         torch_threads: settings.torch_threads,
     };

@@ -757,7 +757,7 @@ impl Trainer {
                 last_train_loss: last.map(|r| r.train_loss),
                 last_val_loss: self.state.log.iter().rev().find_map(|r| r.val_loss),
                 device: format!("{:?}", self.device),
-                flowsim_version: env!("CARGO_PKG_VERSION").to_owned(),
+                flowsim_version: crate::runtime::BUILD.to_owned(),
             }),
             ..self.model.config.clone()
         }

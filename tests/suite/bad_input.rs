@@ -810,3 +810,48 @@ fn collect_refuses_a_folder_collected_with_other_settings() {
         manifest
     );
 }
+
+#[test]
+fn a_collection_restarted_by_another_build_is_refused_naming_both_builds() {
+    // Another commit's native path plans other bits: one folder must not mix two builds.
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let other = "0.1.0+0123456789ab";
+    let settings = serde_json::json!({
+        "split": "id",
+        "categories": ["street"],
+        "seed": 4,
+        "vehicle": "learned",
+        "dynamics": root().join("models/dynamics"),
+        "shard_episodes": 8,
+        "build": other,
+    });
+    std::fs::write(tmp.path().join("collect.json"), settings.to_string()).expect("settings");
+    let out = tmp.path().display().to_string();
+    let (code, err) = flowsim(&[
+        "collect",
+        "--episodes",
+        "1",
+        "--jobs",
+        "1",
+        "--category",
+        "street",
+        "--seed",
+        "4",
+        "--out",
+        &out,
+    ]);
+    assert_ne!(code, 0);
+    let this = format!("this is flowsim {}", flowsim::runtime::BUILD);
+    assert!(
+        err.contains(&format!("collected by flowsim {other}"))
+            && err.contains(&this)
+            && err.contains("FLOWSIM_BIN")
+            && err.trim().lines().count() == 1,
+        "{err}"
+    );
+    let shards = tmp.path().join("shards");
+    assert!(
+        std::fs::read_dir(&shards).map_or(true, |mut d| d.next().is_none()),
+        "nothing collected"
+    );
+}

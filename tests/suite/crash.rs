@@ -111,6 +111,7 @@ fn a_crashed_collection_attempt_is_a_failed_attempt_and_a_rerun_plays_it() {
         shard_episodes: 1,
         exploration: None,
         supervision: None,
+        build: flowsim::runtime::BUILD.to_owned(),
     };
     let scenarios = settings.scenarios(&root()).expect("scenarios");
     let d = flowsim::dataset::collect::draw(7, 1, &scenarios);
