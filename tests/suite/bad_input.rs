@@ -759,35 +759,10 @@ fn report_never_overwrites_a_report_of_other_evaluations_unasked() {
     assert_eq!(report(&["results/eval/flow_small", "--replace"]).0, 0);
 }
 
-/// `collect` continues only its own collection: another's folder is refused before any attempt.
-#[test]
-fn collect_refuses_a_folder_collected_with_other_settings() {
-    let tmp = tempfile::tempdir().expect("tempdir");
-    let first = Command::new(env!("CARGO_BIN_EXE_flowsim"))
-        .args([
-            "collect",
-            "--episodes",
-            "1",
-            "--jobs",
-            "1",
-            "--category",
-            "street",
-            "--seed",
-            "3",
-            "--out",
-        ])
-        .arg(tmp.path())
-        .current_dir(root())
-        .output()
-        .expect("flowsim collect");
-    assert!(
-        first.status.success(),
-        "{}",
-        String::from_utf8_lossy(&first.stderr)
-    );
-    let manifest = std::fs::read(tmp.path().join("manifest.json")).expect("manifest");
-    let out = tmp.path().display().to_string();
-    let (code, err) = flowsim(&[
+/// `flowsim collect` of one street episode on one worker at `seed` into `out`.
+fn collect_one_street(out: &std::path::Path, seed: &str) -> (i32, String) {
+    let out = out.display().to_string();
+    flowsim(&[
         "collect",
         "--episodes",
         "1",
@@ -796,10 +771,20 @@ fn collect_refuses_a_folder_collected_with_other_settings() {
         "--category",
         "street",
         "--seed",
-        "4",
+        seed,
         "--out",
         &out,
-    ]);
+    ])
+}
+
+/// `collect` continues only its own collection: another's folder is refused before any attempt.
+#[test]
+fn collect_refuses_a_folder_collected_with_other_settings() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let (code, err) = collect_one_street(tmp.path(), "3");
+    assert_eq!(code, 0, "{err}");
+    let manifest = std::fs::read(tmp.path().join("manifest.json")).expect("manifest");
+    let (code, err) = collect_one_street(tmp.path(), "4");
     assert_ne!(code, 0);
     assert!(
         err.contains("was collected with other settings") && err.contains("a new --out"),
@@ -826,20 +811,7 @@ fn a_collection_restarted_by_another_build_is_refused_naming_both_builds() {
         "build": other,
     });
     std::fs::write(tmp.path().join("collect.json"), settings.to_string()).expect("settings");
-    let out = tmp.path().display().to_string();
-    let (code, err) = flowsim(&[
-        "collect",
-        "--episodes",
-        "1",
-        "--jobs",
-        "1",
-        "--category",
-        "street",
-        "--seed",
-        "4",
-        "--out",
-        &out,
-    ]);
+    let (code, err) = collect_one_street(tmp.path(), "4");
     assert_ne!(code, 0);
     let this = format!("this is flowsim {}", flowsim::runtime::BUILD);
     assert!(

@@ -264,17 +264,11 @@ fn rows_times_on(
                                 block_avx2::<1>(m, taps, (r, l0), out);
                             }
                         }
-                        (6, false) if lb > 8 => tail_avx2::<6, 2>(m, taps, (r0, l0, lb), out),
-                        (6, false) => tail_avx2::<6, 1>(m, taps, (r0, l0, lb), out),
-                        (4, false) if lb > 8 => tail_avx2::<4, 2>(m, taps, (r0, l0, lb), out),
-                        (4, false) => tail_avx2::<4, 1>(m, taps, (r0, l0, lb), out),
+                        (6, false) => tail_rows_avx2::<6>(m, taps, (r0, l0, lb), out),
+                        (4, false) => tail_rows_avx2::<4>(m, taps, (r0, l0, lb), out),
                         (_, false) => {
                             for r in r0..r0 + rb {
-                                if lb > 8 {
-                                    tail_avx2::<1, 2>(m, taps, (r, l0, lb), out);
-                                } else {
-                                    tail_avx2::<1, 1>(m, taps, (r, l0, lb), out);
-                                }
+                                tail_rows_avx2::<1>(m, taps, (r, l0, lb), out);
                             }
                         }
                     }
@@ -348,6 +342,22 @@ fn block_avx2<const R: usize>(
     }
 }
 
+/// [`tail_avx2`] with one vector a row where the tail fits in 8 steps, else two.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn tail_rows_avx2<const R: usize>(
+    m: RowMajor<'_>,
+    taps: taps::Taps<'_>,
+    at: (usize, usize, usize),
+    out: &mut [f32],
+) {
+    if at.2 > 8 {
+        tail_avx2::<R, 2>(m, taps, at, out);
+    } else {
+        tail_avx2::<R, 1>(m, taps, at, out);
+    }
+}
+
 /// The last `lb` (< 16) steps of R rows of [`rows_times`] in AVX2 registers, H (1 or 2) vectors
 /// of 8 steps a row: masked loads read and masked stores write only those steps, and each of
 /// them gets the FMAs of the portable loop in the same order, so the same bits. Blocked like
@@ -364,9 +374,9 @@ fn tail_avx2<const R: usize, const H: usize>(
     out: &mut [f32],
 ) {
     use std::arch::x86_64::{
-        __m256, __m256i, _mm256_cmpgt_epi32, _mm256_fmadd_ps, _mm256_maskload_ps,
-        _mm256_maskstore_ps, _mm256_set1_epi32, _mm256_set1_ps, _mm256_setr_epi32,
-        _mm256_setzero_ps, _mm256_setzero_si256,
+        __m256, _mm256_cmpgt_epi32, _mm256_fmadd_ps, _mm256_maskload_ps, _mm256_maskstore_ps,
+        _mm256_set1_epi32, _mm256_set1_ps, _mm256_setr_epi32, _mm256_setzero_ps,
+        _mm256_setzero_si256,
     };
     let (src, offs, n) = (taps.src(), taps.offs(), taps.n());
     // As in `block_avx2`: each tap's row holds n values, so steps l0..l0 + lb lie inside.
@@ -379,7 +389,6 @@ fn tail_avx2<const R: usize, const H: usize>(
     for (h, mask) in mask.iter_mut().enumerate() {
         *mask = _mm256_cmpgt_epi32(_mm256_set1_epi32((lb - 8 * h) as i32), lane);
     }
-    let mask: [__m256i; H] = mask;
     // SAFETY: the masks let through steps l0..l0 + lb only, inside every slice by the asserts
     // above and by `Taps`; masked-off lanes are neither read nor written.
     unsafe {
