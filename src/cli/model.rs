@@ -65,6 +65,28 @@ pub enum ModelCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Does the model turn as hard as its demonstrator? Frames of a dataset binned by
+    /// the label's curvature over its first 0.5 s (straight, gentle, a roundabout's ring, tight),
+    /// each planned once: per category and bin, the label's mean |curvature| beside the plan's
+    /// curvature in the label's turn direction. A smaller plan curvature is under-steer, which
+    /// drifts a car to the outside of every bend.
+    Steering {
+        /// The model's folder [default: models/flow_small in the project root].
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// A dataset made by `collect` (its curated episodes, held-out and training alike).
+        #[arg(long)]
+        data: PathBuf,
+        /// At most this many frames, a quarter from each curvature bin, spread over its frames.
+        #[arg(long, default_value_t = 800)]
+        frames: usize,
+        /// Network evaluations per plan (Euler).
+        #[arg(long, default_value_t = 10)]
+        nfe: usize,
+        /// Print one JSON document on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Training runs side by side: each run's validation loss against samples seen on one PNG
     /// (log scale) and as a table, step by step, with each run's seconds per step (a float and a
     /// bf16 run of the same seed and data, for example).
@@ -91,6 +113,28 @@ pub enum ModelCommand {
     },
 }
 
+/// A trained model and the curated frames of `data`, rendered with the model's raster.
+fn model_and_data(
+    model: Option<&std::path::Path>,
+    data: &std::path::Path,
+) -> Result<(
+    PathBuf,
+    crate::model::LoadedModel,
+    crate::dataset::loader::Loader,
+)> {
+    let dir = in_project(model, crate::planner::flow::DEFAULT_MODEL_DIR);
+    let loaded = crate::model::LoadedModel::load(&dir, tch::Device::Cpu)
+        .with_context(|| format!("loading the planner in {}", dir.display()))?;
+    let spec = crate::dataset::loader::LoaderSpec::for_model(
+        vec![data.to_path_buf()],
+        &scenario::project_root(),
+        &loaded.model.config,
+    );
+    let loader = crate::dataset::loader::Loader::open(&spec, &mut |_, _| {})
+        .with_context(|| format!("reading {}", data.display()))?;
+    Ok((dir, loaded, loader))
+}
+
 pub(super) fn model(cmd: ModelCommand) -> Result<()> {
     match cmd {
         ModelCommand::Curves { runs, png, json } => curves(&runs, &png, json)?,
@@ -101,17 +145,7 @@ pub(super) fn model(cmd: ModelCommand) -> Result<()> {
             nfe,
             json,
         } => {
-            let dir = in_project(model.as_deref(), crate::planner::flow::DEFAULT_MODEL_DIR);
-            let loaded = crate::model::LoadedModel::load(&dir, tch::Device::Cpu)
-                .with_context(|| format!("loading the planner in {}", dir.display()))?;
-            let mc = &loaded.model.config;
-            let spec = crate::dataset::loader::LoaderSpec::for_model(
-                vec![data.clone()],
-                &scenario::project_root(),
-                mc,
-            );
-            let loader = crate::dataset::loader::Loader::open(&spec, &mut |_, _| {})
-                .with_context(|| format!("reading {}", data.display()))?;
+            let (dir, loaded, loader) = model_and_data(model.as_deref(), &data)?;
             let report = crate::dataset::loader::LeaderReport::measure(
                 &loaded.model,
                 &loader.leader_ablations(frames),
@@ -132,6 +166,50 @@ pub(super) fn model(cmd: ModelCommand) -> Result<()> {
                     report.with_leader_accel_mps2,
                     report.without_leader_accel_mps2,
                 );
+            }
+        }
+        ModelCommand::Steering {
+            model,
+            data,
+            frames,
+            nfe,
+            json,
+        } => {
+            let (dir, loaded, loader) = model_and_data(model.as_deref(), &data)?;
+            let report = crate::dataset::loader::SteeringReport::measure(
+                &loaded.model,
+                &loader.steering_frames(frames),
+                nfe,
+            )?;
+            if json {
+                let mut doc = serde_json::to_value(&report)?;
+                doc["model"] = dir.display().to_string().into();
+                doc["data"] = data.display().to_string().into();
+                doc["nfe"] = nfe.into();
+                println!("{}", serde_json::to_string_pretty(&doc)?);
+            } else {
+                println!(
+                    "model steering {} on {} frames of {} (NFE {nfe}): mean curvature over the first 0.5 s, 1/m",
+                    dir.display(),
+                    report.frames,
+                    data.display(),
+                );
+                println!(
+                    "{:<12} {:>13} {:>7} {:>9} {:>9} {:>6} {:>9}",
+                    "category", "|label| bin", "frames", "label", "model", "ratio", "|error|"
+                );
+                for r in &report.rows {
+                    println!(
+                        "{:<12} {:>13} {:>7} {:>9.4} {:>9.4} {:>6.2} {:>9.4}",
+                        r.category,
+                        format!("{:.2}-{:.2}", r.bin_per_m.0, r.bin_per_m.1),
+                        r.frames,
+                        r.label_abs_kappa_per_m,
+                        r.model_kappa_along_label_per_m,
+                        r.model_kappa_along_label_per_m / r.label_abs_kappa_per_m.max(1e-9),
+                        r.abs_error_per_m,
+                    );
+                }
             }
         }
         ModelCommand::Probe {

@@ -48,6 +48,7 @@ pub enum LoaderError {
 #[derive(Debug)]
 struct EpisodeData {
     layers: usize,
+    category: crate::scenario::Category,
     frames: Vec<Frame>,
     actions: Vec<Control>,
 }
@@ -308,6 +309,115 @@ impl LeaderReport {
     }
 }
 
+/// The bins of [`SteeringReport`]: upper bounds of the label's short-term |curvature|, 1/m.
+/// Straight driving, gentle bends, a roundabout's ring (radius 15-35 m) and tight turns.
+pub const STEERING_BINS_PER_M: [f64; 4] = [0.01, 0.03, 0.06, f64::INFINITY];
+
+fn steering_bin(kappa_per_m: f64) -> usize {
+    STEERING_BINS_PER_M
+        .iter()
+        .position(|&hi| kappa_per_m.abs() < hi)
+        .unwrap_or(STEERING_BINS_PER_M.len() - 1)
+}
+
+/// One recorded frame for [`SteeringReport`].
+#[derive(Debug)]
+pub struct SteeringFrame {
+    pub raster: Vec<u8>,
+    pub category: crate::scenario::Category,
+    /// The label's mean curvature over its short term ([`crate::protocol::short_term_mean`]).
+    pub label_kappa_per_m: f64,
+}
+
+/// One row of [`SteeringReport`]: the frames of one category (or all) in one curvature bin.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SteeringRow {
+    /// A category's name, or "all".
+    pub category: String,
+    /// The bin's |curvature| range, 1/m.
+    pub bin_per_m: (f64, f64),
+    pub frames: usize,
+    /// Mean |curvature| of the labels.
+    pub label_abs_kappa_per_m: f64,
+    /// Mean of the plans' curvature in the label's turn direction (sign(label) x plan): equal to
+    /// the row above when the model turns as hard as its demonstrator, smaller when it
+    /// under-steers.
+    pub model_kappa_along_label_per_m: f64,
+    /// Mean |plan - label| curvature.
+    pub abs_error_per_m: f64,
+}
+
+/// `model steering`: does a model turn as hard as its demonstrator? Recorded frames binned by
+/// how hard the label turns, each planned once: a model that under-steers where the road bends
+/// drifts to the outside of a roundabout's ring at every step, and a few decimetres of drift
+/// there cost the episode its DAC.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SteeringReport {
+    pub frames: usize,
+    pub rows: Vec<SteeringRow>,
+}
+
+impl SteeringReport {
+    /// Plans each of `frames` once (Euler, `nfe`, on the CPU).
+    pub fn measure(
+        model: &crate::model::FlowModel,
+        frames: &[SteeringFrame],
+        nfe: usize,
+    ) -> Result<Self, crate::model::ModelError> {
+        let planned = frames
+            .iter()
+            .map(|f| {
+                let plan = model.plan(
+                    &f.raster,
+                    crate::model::Solver::Euler,
+                    nfe,
+                    tch::Device::Cpu,
+                )?;
+                Ok((f, crate::protocol::short_term_mean(plan).1))
+            })
+            .collect::<Result<Vec<_>, crate::model::ModelError>>()?;
+        let mut cats: Vec<_> = frames.iter().map(|f| f.category).collect();
+        cats.sort_unstable();
+        cats.dedup();
+        let groups = cats.into_iter().map(Some).chain(std::iter::once(None));
+        let mut rows = Vec::new();
+        for cat in groups {
+            for (b, &hi) in STEERING_BINS_PER_M.iter().enumerate() {
+                let lo = if b == 0 {
+                    0.0
+                } else {
+                    STEERING_BINS_PER_M[b - 1]
+                };
+                let cell: Vec<(f64, f64)> = planned
+                    .iter()
+                    .filter(|(f, _)| cat.is_none_or(|c| c == f.category))
+                    .filter(|(f, _)| steering_bin(f.label_kappa_per_m) == b)
+                    .map(|(f, k)| (f.label_kappa_per_m, *k))
+                    .collect();
+                if cell.is_empty() {
+                    continue;
+                }
+                let n = cell.len() as f64;
+                let mean = |g: &dyn Fn(f64, f64) -> f64| {
+                    cell.iter().map(|&(l, k)| g(l, k)).sum::<f64>() / n
+                };
+                rows.push(SteeringRow {
+                    category: cat.map_or("all", |c| c.as_str()).to_owned(),
+                    bin_per_m: (lo, hi),
+                    frames: cell.len(),
+                    label_abs_kappa_per_m: mean(&|l, _| l.abs()),
+                    model_kappa_along_label_per_m: mean(&|l, k| k * l.signum()),
+                    abs_error_per_m: mean(&|l, k| (k - l).abs()),
+                });
+            }
+        }
+        Ok(Self {
+            frames: planned.len(),
+            rows,
+        })
+    }
+}
+
 /// The raster of a recorded frame with `agents` (the frame's own, or perturbed ones): what the
 /// planner saw at that step.
 pub fn render_frame(
@@ -531,6 +641,7 @@ fn read_episodes(
                 (*di, ep.info.attempt),
                 EpisodeData {
                     layers,
+                    category: ep.info.category,
                     frames,
                     actions,
                 },
@@ -753,6 +864,42 @@ impl Loader {
                 }
             })
             .collect()
+    }
+
+    /// Frames for [`SteeringReport`], held-out and training alike: up to `max / 4` of each
+    /// curvature bin ([`STEERING_BINS_PER_M`]), spread evenly over the bin's frames in episode
+    /// order.
+    pub fn steering_frames(&self, max: usize) -> Vec<SteeringFrame> {
+        let s = &self.shared;
+        let mut all: Vec<(u32, u32)> = s.val.iter().chain(&s.train).copied().collect();
+        all.sort_unstable();
+        let label_kappa = |(e, f): (u32, u32)| {
+            let ep = &s.episodes[e as usize];
+            let label = super::label(&ep.actions, f as usize).expect("an episode has frames");
+            crate::protocol::short_term_mean(label.iter().map(|c| (c.accel_mps2, c.kappa_per_m))).1
+        };
+        let per_bin = max.div_ceil(STEERING_BINS_PER_M.len()).max(1);
+        let mut bev = Bev::new(s.spec);
+        let mut out = Vec::new();
+        for b in 0..STEERING_BINS_PER_M.len() {
+            let in_bin: Vec<((u32, u32), f64)> = all
+                .iter()
+                .map(|&ef| (ef, label_kappa(ef)))
+                .filter(|(_, k)| steering_bin(*k) == b)
+                .collect();
+            let stride = in_bin.len().div_ceil(per_bin).max(1);
+            for &((e, f), k) in in_bin.iter().step_by(stride) {
+                let ep = &s.episodes[e as usize];
+                let frame = &ep.frames[f as usize];
+                render_frame(&s.layers[ep.layers], frame, &frame.agents, &mut bev);
+                out.push(SteeringFrame {
+                    raster: bev.data.clone(),
+                    category: ep.category,
+                    label_kappa_per_m: k,
+                });
+            }
+        }
+        out
     }
 
     /// For each [`Focus`] with a share: how many training frames it holds.

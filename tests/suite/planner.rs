@@ -129,6 +129,45 @@ fn the_loader_draws_a_recorded_frame_byte_for_byte_as_the_planner_saw_it_live() 
             live.len()
         );
     }
+
+    // `model steering` plans frames of the same episode binned by how hard the expert turned:
+    // the shipped model turns the way the expert turned wherever it turned hard.
+    let out = Command::new(env!("CARGO_BIN_EXE_flowsim"))
+        .args(["model", "steering", "--frames", "40", "--json", "--data"])
+        .arg(&data)
+        .current_dir(root())
+        .output()
+        .expect("flowsim model steering");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let rows = doc["rows"].as_array().expect("rows");
+    let all: u64 = rows
+        .iter()
+        .filter(|r| r["category"] == "all")
+        .map(|r| r["frames"].as_u64().expect("frames"))
+        .sum();
+    assert!(
+        all > 0 && all == doc["frames"].as_u64().expect("frames"),
+        "{doc}"
+    );
+    assert!(rows.iter().any(|r| r["category"] == "roundabout"), "{doc}");
+    for r in rows {
+        let (lo, hi) = (r["bin_per_m"][0].as_f64(), r["bin_per_m"][1].as_f64());
+        let label = r["label_abs_kappa_per_m"].as_f64().expect("label");
+        let lo = lo.expect("a bin's lower bound");
+        // The last bin's upper bound is infinite, which JSON writes as null.
+        assert!(label >= lo && hi.is_none_or(|hi| label < hi), "{r}");
+        if lo >= 0.03 {
+            assert!(
+                r["model_kappa_along_label_per_m"].as_f64().expect("model") > 0.0,
+                "{r}"
+            );
+        }
+    }
 }
 
 #[test]
