@@ -12,6 +12,9 @@ pub struct TrainOptions {
     pub data: Vec<PathBuf>,
     pub out: PathBuf,
     pub preset: Preset,
+    /// The raster's resolution (`None`: the preset's): the preset's field of view at this many
+    /// m/px ([`ModelConfig::at_resolution`]).
+    pub m_per_px: Option<f64>,
     /// The run's total steps (`None`: the default, or the resumed run's own).
     pub steps: Option<u64>,
     pub batch: usize,
@@ -70,10 +73,19 @@ pub enum TrainEvent {
     Step(Progress),
 }
 
-/// Refuses a `--batch` of `preset` whose input rasters alone (f32, the batch in use and the one
+/// The model a new run of these options builds: the preset, at `--m-per-px` where given.
+pub fn model_config(preset: Preset, m_per_px: Option<f64>) -> Result<ModelConfig, String> {
+    let cfg = ModelConfig::preset(preset);
+    match m_per_px {
+        Some(m) => cfg.at_resolution(m),
+        None => Ok(cfg),
+    }
+}
+
+/// Refuses a `--batch` of `cfg` whose input rasters alone (f32, the batch in use and the one
 /// being filled) would not fit in this host's memory.
-pub fn check_batch_fits(preset: crate::model::Preset, batch: usize) -> Result<(), String> {
-    let px = crate::model::ModelConfig::preset(preset).raster_px as u64;
+pub fn check_batch_fits(cfg: &ModelConfig, batch: usize) -> Result<(), String> {
+    let px = cfg.raster_px as u64;
     let raster_bytes = crate::bev::CHANNELS as u64 * px * px * 4;
     crate::runtime::check_fits(
         "--batch",
@@ -103,6 +115,13 @@ pub fn train(
                     o.out.display(),
                     t.model.config.preset.as_str(),
                     o.preset.as_str()
+                );
+            }
+            if let Some(m) = o.m_per_px.filter(|m| *m != t.model.config.m_per_px) {
+                bail!(
+                    "--m-per-px {m}: the run in {} draws its rasters at {} m/px",
+                    o.out.display(),
+                    t.model.config.m_per_px
                 );
             }
             t
@@ -158,7 +177,8 @@ fn check_options(o: &TrainOptions) -> anyhow::Result<()> {
     if o.batch == 0 {
         bail!("--batch 0: a batch needs at least one sample");
     }
-    check_batch_fits(o.preset, o.batch).map_err(anyhow::Error::msg)?;
+    let cfg = model_config(o.preset, o.m_per_px).map_err(anyhow::Error::msg)?;
+    check_batch_fits(&cfg, o.batch).map_err(anyhow::Error::msg)?;
     if o.workers > crate::runtime::MAX_JOBS {
         bail!(
             "--workers {}: past the bound of {} loader threads",
@@ -216,29 +236,47 @@ fn new_run(o: &TrainOptions) -> anyhow::Result<Trainer> {
         }
         cfg.peak_lr = lr;
     }
+    let model_cfg = model_config(o.preset, o.m_per_px).map_err(anyhow::Error::msg)?;
     let init = match &o.init_from {
         Some(dir) => {
             let loaded = crate::model::LoadedModel::load(dir, tch::Device::Cpu)
                 .with_context(|| format!("--init-from {}", dir.display()))?;
-            if loaded.model.config.preset != o.preset {
+            let from = &loaded.model.config;
+            if from.preset != o.preset {
                 bail!(
                     "--init-from {}: that model is the {} preset, not {}",
                     dir.display(),
-                    loaded.model.config.preset.as_str(),
+                    from.preset.as_str(),
                     o.preset.as_str()
                 );
             }
+            // A finer raster than the source's starts from its weights, the stem's spread over
+            // the finer pixels: the new run begins where the source model stands.
+            let factor = if from.m_per_px == model_cfg.m_per_px {
+                1
+            } else {
+                match model_cfg.finer_than(from) {
+                    Some(f) => f,
+                    None => bail!(
+                        "--init-from {}: that model reads {} m/px and this run {} m/px; a run starts from a model only at its resolution or a whole-multiple finer one, with a patchify stem",
+                        dir.display(),
+                        from.m_per_px,
+                        model_cfg.m_per_px
+                    ),
+                }
+            };
             cfg.init_from = Some(crate::model::train::InitFrom {
                 model: dir.display().to_string(),
                 weights_sha256: loaded.weights_sha256,
+                stem_spread: (factor > 1).then_some(factor),
             });
-            Some(dir.join("model.safetensors"))
+            Some((dir.join("model.safetensors"), factor))
         }
         None => None,
     };
-    let mut t = Trainer::new(&o.out, ModelConfig::preset(o.preset), cfg, o.device)?;
-    if let Some(weights) = init {
-        crate::model::load_weights(&mut t.vs, &weights)?;
+    let mut t = Trainer::new(&o.out, model_cfg, cfg, o.device)?;
+    if let Some((weights, factor)) = init {
+        crate::model::load_weights_finer(&mut t.vs, &weights, factor)?;
     }
     Ok(t)
 }

@@ -190,7 +190,8 @@ pub(super) fn bench(cmd: BenchCommand) -> Result<()> {
             bf16,
             json,
         } => {
-            crate::training::check_batch_fits(preset, batch).map_err(anyhow::Error::msg)?;
+            crate::training::check_batch_fits(&crate::model::ModelConfig::preset(preset), batch)
+                .map_err(anyhow::Error::msg)?;
             let mut runs = vec![crate::bench::train_step(
                 preset,
                 batch.max(1),

@@ -152,10 +152,7 @@ pub(super) fn model(cmd: ModelCommand) -> Result<()> {
                 nfe,
             )?;
             if json {
-                let mut doc = serde_json::to_value(&report)?;
-                doc["model"] = dir.display().to_string().into();
-                doc["data"] = data.display().to_string().into();
-                println!("{}", serde_json::to_string_pretty(&doc)?);
+                print_model_data_json(&report, &dir, &data, None)?;
             } else {
                 eprintln!(
                     "model leaders {}: {} frames of {} closing on a leader, mean acceleration over the first 0.5 s: demonstrator {:+.2} m/s^2, model {:+.2} with the leaders, {:+.2} without them",
@@ -182,11 +179,7 @@ pub(super) fn model(cmd: ModelCommand) -> Result<()> {
                 nfe,
             )?;
             if json {
-                let mut doc = serde_json::to_value(&report)?;
-                doc["model"] = dir.display().to_string().into();
-                doc["data"] = data.display().to_string().into();
-                doc["nfe"] = nfe.into();
-                println!("{}", serde_json::to_string_pretty(&doc)?);
+                print_model_data_json(&report, &dir, &data, Some(nfe))?;
             } else {
                 println!(
                     "model steering {} on {} frames of {} (NFE {nfe}): mean curvature over the first 0.5 s, 1/m",
@@ -343,6 +336,24 @@ fn print_probe(
 }
 
 /// `model curves`: the runs' validation losses on one PNG and as a table.
+/// A diagnostic's report as JSON on stdout, with the model and the data it read (and the NFE
+/// it planned at, where it is not in the report).
+fn print_model_data_json(
+    report: &impl serde::Serialize,
+    model: &Path,
+    data: &Path,
+    nfe: Option<usize>,
+) -> Result<()> {
+    let mut doc = serde_json::to_value(report)?;
+    doc["model"] = model.display().to_string().into();
+    doc["data"] = data.display().to_string().into();
+    if let Some(nfe) = nfe {
+        doc["nfe"] = nfe.into();
+    }
+    println!("{}", serde_json::to_string_pretty(&doc)?);
+    Ok(())
+}
+
 fn curves(runs: &[crate::report::Input], png: &Path, json: bool) -> Result<()> {
     let named: Vec<(String, PathBuf)> = runs
         .iter()

@@ -14,6 +14,12 @@ pub struct TrainArgs {
     /// (for tests); `flowsim model info --preset P` gives its raster and layers.
     #[arg(long, default_value = "small")]
     pub(super) preset: crate::protocol::Preset,
+    /// The raster's resolution [default: the preset's]: the preset's field of view at M m/px,
+    /// a whole fraction of the preset's (small: 1, so 0.5 draws 384 px), with the stem's stride
+    /// scaled alike so that every layer behind the stem stays the preset's. With --init-from a
+    /// model at the preset's resolution, its stem's weights are spread over the finer pixels.
+    #[arg(long, value_name = "M")]
+    pub(super) m_per_px: Option<f64>,
     /// Output folder.
     #[arg(long)]
     pub(super) out: PathBuf,
@@ -86,6 +92,7 @@ pub(super) fn train(a: TrainArgs) -> Result<()> {
         data: a.data,
         out: a.out,
         preset: a.preset,
+        m_per_px: a.m_per_px,
         steps: a.steps,
         batch: a.batch,
         device: device(a.device)?,

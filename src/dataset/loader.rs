@@ -879,12 +879,14 @@ impl Loader {
             crate::protocol::short_term_mean(label.iter().map(|c| (c.accel_mps2, c.kappa_per_m))).1
         };
         let per_bin = max.div_ceil(STEERING_BINS_PER_M.len()).max(1);
+        let labelled: Vec<((u32, u32), f64)> =
+            all.iter().map(|&ef| (ef, label_kappa(ef))).collect();
         let mut bev = Bev::new(s.spec);
         let mut out = Vec::new();
         for b in 0..STEERING_BINS_PER_M.len() {
-            let in_bin: Vec<((u32, u32), f64)> = all
+            let in_bin: Vec<((u32, u32), f64)> = labelled
                 .iter()
-                .map(|&ef| (ef, label_kappa(ef)))
+                .copied()
                 .filter(|(_, k)| steering_bin(*k) == b)
                 .collect();
             let stride = in_bin.len().div_ceil(per_bin).max(1);

@@ -207,6 +207,51 @@ impl ModelConfig {
         }
     }
 
+    /// This config at `m_per_px`: the same field of view, with the raster's side and the stem's
+    /// stride scaled by the whole factor `self.m_per_px / m_per_px`, so that the grid behind the
+    /// stem and every layer after it stay as they are. The stem's weights grow with the factor
+    /// squared; the rest of the model, its compute after the stem and its parameters do not.
+    pub fn at_resolution(mut self, m_per_px: f64) -> Result<Self, String> {
+        let f = self.m_per_px / m_per_px;
+        let whole = f.round();
+        if !(m_per_px.is_finite() && m_per_px > 0.0 && whole >= 1.0 && (f - whole).abs() < 1e-9) {
+            return Err(format!(
+                "--m-per-px {m_per_px}: the {} preset's {} m/px must be a whole multiple of it (e.g. {})",
+                self.preset.as_str(),
+                self.m_per_px,
+                self.m_per_px / 2.0
+            ));
+        }
+        let whole = whole as i64;
+        self.raster_px *= whole;
+        self.m_per_px = m_per_px;
+        self.encoder.stem_stride *= whole;
+        Ok(self)
+    }
+
+    /// How many times finer this config's raster is than `coarse`'s, where the two differ in
+    /// nothing but the resolution (see [`at_resolution`](Self::at_resolution)) and the stems
+    /// are patchify convolutions (kernel = stride), so that `coarse`'s stem, each weight spread
+    /// over the factor's square of finer pixels, computes the same on a raster whose blocks
+    /// average to the coarse one. `None` where the two differ otherwise.
+    pub fn finer_than(&self, coarse: &ModelConfig) -> Option<i64> {
+        let (s, c) = (self.encoder.stem_stride, coarse.encoder.stem_stride);
+        if c < 3 || s % c != 0 || s == c {
+            return None;
+        }
+        let f = s / c;
+        let same = coarse
+            .clone()
+            .at_resolution(coarse.m_per_px / f as f64)
+            .ok()
+            .is_some_and(|mut scaled| {
+                scaled.train = self.train.clone();
+                scaled.m_per_px = self.m_per_px;
+                scaled == *self
+            });
+        same.then_some(f)
+    }
+
     /// The token grid's side: the raster after the stem and every stage.
     pub fn token_side(&self) -> i64 {
         let mut s = self.raster_px / self.encoder.stem_stride;
@@ -668,6 +713,21 @@ pub fn read_config(dir: &Path) -> Result<ModelConfig, ModelError> {
 
 /// Copies the tensors of a safetensors file into `vs`, checking names and shapes first.
 pub fn load_weights(vs: &mut nn::VarStore, path: &Path) -> Result<(), ModelError> {
+    load_weights_finer(vs, path, 1)
+}
+
+/// The name of the stem's weights `[c_out, c_in, k, k]`.
+const STEM_WEIGHT: &str = "encoder.stem.weight";
+
+/// [`load_weights`] from a model whose raster is `factor` times coarser
+/// ([`ModelConfig::finer_than`]): each stem weight is spread evenly over the `factor` x `factor`
+/// finer pixels it now covers, so that the stem gives on a fine raster what the coarse stem gave
+/// on that raster's block means. Every other tensor loads as it is.
+pub fn load_weights_finer(
+    vs: &mut nn::VarStore,
+    path: &Path,
+    factor: i64,
+) -> Result<(), ModelError> {
     let bad = |cause: String| ModelError::Weights {
         path: path.to_owned(),
         cause,
@@ -675,8 +735,22 @@ pub fn load_weights(vs: &mut nn::VarStore, path: &Path) -> Result<(), ModelError
     if !path.is_file() {
         return Err(bad("no such file".to_owned()));
     }
-    let stored =
+    let mut stored =
         Tensor::read_safetensors(path).map_err(|e| bad(crate::fsutil::one_line(&e.to_string())))?;
+    if factor > 1 {
+        for (name, t) in stored.iter_mut() {
+            if name == STEM_WEIGHT {
+                let [o, c, kh, kw] = t.size()[..] else {
+                    return Err(bad(format!("tensor {name:?} has shape {:?}", t.size())));
+                };
+                *t = t
+                    .view([o, c, kh, 1, kw, 1])
+                    .expand([o, c, kh, factor, kw, factor], false)
+                    .reshape([o, c, kh * factor, kw * factor])
+                    / (factor * factor) as f64;
+            }
+        }
+    }
     let mut vars = vs.variables();
     let mut seen = std::collections::BTreeSet::new();
     for (name, t) in &stored {
@@ -957,6 +1031,68 @@ mod tests {
             (h_end / f_end - 1.0).abs() <= 0.15,
             "float {f_end:.4}, bf16 {h_end:.4}"
         );
+    }
+
+    #[test]
+    fn a_finer_raster_started_from_a_coarse_model_plans_what_it_planned_on_the_block_means() {
+        let _rng = super::torch_rng_lock();
+        tch::set_num_threads(1);
+        let coarse = ModelConfig::preset(Preset::Tiny);
+        let fine = coarse.clone().at_resolution(1.0).expect("2 m/px halves");
+        assert_eq!((fine.raster_px, fine.encoder.stem_stride), (128, 8));
+        assert_eq!(fine.token_side(), coarse.token_side());
+        assert_eq!(fine.finer_than(&coarse), Some(2));
+        assert_eq!(coarse.finer_than(&coarse), None);
+        let other = ModelConfig {
+            horizon: 32,
+            ..coarse.clone()
+        };
+        assert_eq!(
+            fine.finer_than(&other),
+            None,
+            "differs beyond the resolution"
+        );
+        let err = coarse
+            .clone()
+            .at_resolution(0.75)
+            .expect_err("2 / 0.75 is not whole");
+        assert!(
+            err.contains("--m-per-px 0.75") && err.contains("e.g. 1"),
+            "{err}"
+        );
+        assert!(
+            coarse.clone().at_resolution(4.0).is_err(),
+            "coarser is refused"
+        );
+
+        let dir = tempfile::tempdir().expect("tempdir");
+        let vs = nn::VarStore::new(Device::Cpu);
+        let a = FlowModel::new(&vs.root(), coarse.clone());
+        save(dir.path(), &vs, &coarse).expect("save");
+        let mut fine_vs = nn::VarStore::new(Device::Cpu);
+        let b = FlowModel::new(&fine_vs.root(), fine.clone());
+        let weights = dir.path().join("model.safetensors");
+        assert!(
+            load_weights(&mut fine_vs, &weights).is_err(),
+            "the stem's shape differs"
+        );
+        load_weights_finer(&mut fine_vs, &weights, 2).expect("spread stem");
+        // Every coarse pixel drawn as 2 x 2 fine ones: their mean is the coarse pixel.
+        let (pc, pf) = (coarse.raster_px as usize, fine.raster_px as usize);
+        let raster = &Fixed::new(&coarse, 1).rasters;
+        let mut up = vec![0u8; 4 * pf * pf];
+        for (i, v) in up.iter_mut().enumerate() {
+            let (c, r, col) = (i / (pf * pf), (i / pf) % pf, i % pf);
+            *v = raster[(c * pc + r / 2) * pc + col / 2];
+        }
+        let want = a.plan(raster, Solver::Euler, 4, Device::Cpu).expect("plan");
+        let got = b.plan(&up, Solver::Euler, 4, Device::Cpu).expect("plan");
+        let worst = want
+            .iter()
+            .zip(&got)
+            .map(|(x, y)| (x.0 - y.0).abs().max((x.1 - y.1).abs()))
+            .fold(0f64, f64::max);
+        assert!(worst < 1e-4, "plans differ by {worst:.2e}");
     }
 
     #[test]

@@ -170,6 +170,10 @@ fn is_zero(x: &f64) -> bool {
 pub struct InitFrom {
     pub model: String,
     pub weights_sha256: String,
+    /// The source model's raster was this many times coarser: its stem's weights were spread
+    /// over the finer pixels ([`super::load_weights_finer`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stem_spread: Option<i64>,
 }
 
 impl Default for TrainConfig {

@@ -728,3 +728,68 @@ fn coverage_edges_follow_quarter_metre_offsets_and_snapped_edges_do_not() {
         );
     }
 }
+
+/// `train --m-per-px 0.5` starts from the shipped model by spreading its stem over 2 x 2 finer
+/// pixels, which computes the same only where the fine raster's 2 x 2 blocks average to the
+/// coarse raster: with coverage edges, each pixel is the share of its area that a layer covers,
+/// so they do, up to the byte's rounding and the resampling into the ego's frame. Measured on a
+/// roundabout's ring, with no traffic (agents keep their conservative, not their area, coverage,
+/// and regulation lines their depth in pixels).
+#[test]
+fn a_raster_at_half_the_pixel_size_averages_back_to_the_coarse_one() {
+    let (s, map) = load("parma_roundabout_05");
+    let ic = &s.initial_conditions[0];
+    let route = EgoRoute::new(&map, &s.route(&ic.route).expect("route").edges).expect("route");
+    let at_m = 0.5 * route.length_m();
+    let p = route.centerline.point_at(at_m);
+    let ego = Pose2 {
+        x_m: p.x,
+        y_m: p.y,
+        heading_rad: route.centerline.heading_at(at_m),
+    };
+    let coarse = RasterSpec::SMALL;
+    let fine = RasterSpec {
+        size_px: 2 * coarse.size_px,
+        m_per_px: coarse.m_per_px / 2.0,
+        ..coarse
+    };
+    let draw = |spec: RasterSpec| {
+        let layers = StaticLayers::build(&map, &route.lanes.lanes, spec, 0);
+        let mut out = Bev::new(spec);
+        render(&layers, &frame(ego, &[], &[]), &mut out);
+        out
+    };
+    let (c, f) = (draw(coarse), draw(fine));
+    let n = coarse.size_px;
+    for ch in [bev::CH_DRIVABLE, bev::CH_ROUTE, bev::CH_REGULATIONS] {
+        let (mut sum, mut worst, mut lit) = (0.0, 0f64, 0usize);
+        for r in 0..n {
+            for col in 0..n {
+                let mean = [(0, 0), (0, 1), (1, 0), (1, 1)]
+                    .iter()
+                    .map(|(a, b)| f64::from(f.at(ch, 2 * r + a, 2 * col + b)))
+                    .sum::<f64>()
+                    / 4.0;
+                let want = f64::from(c.at(ch, r, col));
+                if want > 0.0 || mean > 0.0 {
+                    lit += 1;
+                    sum += (mean - want).abs();
+                    worst = worst.max((mean - want).abs());
+                }
+            }
+        }
+        let mean_err = sum / lit.max(1) as f64;
+        eprintln!(
+            "channel {ch}: {lit} lit pixels, block mean against the coarse pixel: mean |error| {mean_err:.2}, worst {worst:.1} (of 255)"
+        );
+        // Regulation lines are drawn 1.5 pixels deep whatever the resolution, so that a
+        // line stays visible: they are the one layer that the stem's spread does not carry over.
+        if ch != bev::CH_REGULATIONS {
+            assert!(lit > 1000, "channel {ch}: {lit} lit pixels");
+            assert!(
+                mean_err < 4.0,
+                "channel {ch}: block means off the coarse raster by {mean_err:.2} on average"
+            );
+        }
+    }
+}

@@ -461,4 +461,72 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
         "{}",
         String::from_utf8_lossy(&wrong.stderr)
     );
+
+    // A finer raster (the tiny preset's 2 m/px halved) starts from the coarse model: its stem's
+    // weights spread over 2 x 2 pixels, every other tensor as it was; it trains on the same
+    // recorded frames, drawn at 1 m/px.
+    let fine = tmp.path().join("fine");
+    let ok = tune(
+        &fine,
+        &[
+            "--init-from",
+            &init_arg,
+            "--peak-lr",
+            "1e-12",
+            "--m-per-px",
+            "1",
+        ],
+    );
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let tuned = flowsim::model::LoadedModel::load(&fine, tch::Device::Cpu).expect("fine");
+    let c = &tuned.model.config;
+    assert_eq!(
+        (c.raster_px, c.m_per_px, c.encoder.stem_stride),
+        (128, 1.0, 8)
+    );
+    let stem_spread = &c.train.as_ref().expect("trained").config.init_from;
+    assert_eq!(stem_spread.as_ref().and_then(|i| i.stem_spread), Some(2));
+    let b = tuned.vs.variables();
+    for (name, t) in &a {
+        let t = if name == "encoder.stem.weight" {
+            t.repeat_interleave_self_int(2, 2, None)
+                .repeat_interleave_self_int(2, 3, None)
+                / 4.0
+        } else {
+            t.shallow_clone()
+        };
+        let d = (&t - &b[name]).abs().max().double_value(&[]);
+        assert!(d < 1e-6, "{name} moved by {d}");
+    }
+    for (m, says) in [
+        (
+            "0.75",
+            "--m-per-px 0.75: the tiny preset's 2 m/px must be a whole multiple of it",
+        ),
+        (
+            "4",
+            "--m-per-px 4: the tiny preset's 2 m/px must be a whole multiple of it",
+        ),
+    ] {
+        let bad = tune(&tmp.path().join(format!("m{m}")), &["--m-per-px", m]);
+        assert!(!bad.status.success());
+        assert!(
+            String::from_utf8_lossy(&bad.stderr).contains(says),
+            "{}",
+            String::from_utf8_lossy(&bad.stderr)
+        );
+    }
+    // A resumed run keeps its resolution.
+    let other = tune(&fine, &["--resume", "--m-per-px", "2"]);
+    assert!(!other.status.success());
+    assert!(
+        String::from_utf8_lossy(&other.stderr).contains("--m-per-px 2: the run in")
+            && String::from_utf8_lossy(&other.stderr).contains("draws its rasters at 1 m/px"),
+        "{}",
+        String::from_utf8_lossy(&other.stderr)
+    );
 }
