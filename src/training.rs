@@ -251,7 +251,7 @@ fn new_run(o: &TrainOptions) -> anyhow::Result<Trainer> {
                 );
             }
             // A finer raster than the source's starts from its weights, the stem's spread over
-            // the finer pixels: the new run begins where the source model stands.
+            // the finer pixels: what the two rasters share (their block means) reads the same.
             let factor = if from.m_per_px == model_cfg.m_per_px {
                 1
             } else {
