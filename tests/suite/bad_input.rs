@@ -549,11 +549,7 @@ fn a_broken_scenario_file_stops_only_the_commands_that_need_it() {
         common::flowsim_in(p, &args)
     };
     let one = eval(&["--scenario", "parma_street_01", "--shard", "0/10"]);
-    assert!(
-        one.status.success(),
-        "{}",
-        String::from_utf8_lossy(&one.stderr)
-    );
+    common::assert_success(&one);
     let whole = eval(&["--split", "id"]);
     let err = String::from_utf8_lossy(&whole.stderr);
     assert!(!whole.status.success());
@@ -594,9 +590,7 @@ fn a_rerun_after_an_input_changed_names_it_and_restart_starts_over() {
         args.extend_from_slice(extra);
         common::flowsim_in(p, &args)
     };
-    let ok = |o: &std::process::Output| {
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    };
+    let ok = common::assert_success;
     ok(&eval(&[]));
     let settings: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(p.join("e/eval.json")).expect("eval.json"))

@@ -159,11 +159,7 @@ fn collection_killed_with_sigkill_resumes_to_the_same_dataset() {
         .arg(b.join("shards"))
         .output()
         .expect("ok");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::assert_success(&out);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(
         text.starts_with(&format!("{frames} 4 list<item: struct<id: string")),
@@ -179,11 +175,7 @@ fn collection_killed_with_sigkill_resumes_to_the_same_dataset() {
         .current_dir(root())
         .output()
         .expect("ok");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::assert_success(&out);
     let stats: serde_json::Value = serde_json::from_slice(&out.stdout).expect("ok");
     assert_eq!(stats["collected"]["frames"].as_u64(), Some(frames));
     assert!(
@@ -364,11 +356,7 @@ fn a_collection_by_frames_fills_its_budget_in_the_asked_mix() {
         "--roundabout-share",
         "0.4",
     ]);
-    assert!(
-        ok.status.success(),
-        "{}",
-        String::from_utf8_lossy(&ok.stderr)
-    );
+    common::assert_success(&ok);
     let m = Manifest::load(&out).expect("manifest");
     let kept: BTreeSet<u64> = m.curation.kept.iter().copied().collect();
     let (mut urban, mut round) = (0u64, 0u64);

@@ -278,6 +278,16 @@ pub fn scratch_project() -> tempfile::TempDir {
     project
 }
 
+/// Fails the test with the command's stderr unless it exited 0.
+#[track_caller]
+pub fn assert_success(out: &std::process::Output) {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 /// Runs the binary in `dir` with `args`.
 pub fn flowsim_in(dir: &Path, args: &[&str]) -> std::process::Output {
     std::process::Command::new(env!("CARGO_BIN_EXE_flowsim"))

@@ -80,7 +80,7 @@ fn a_worker_that_dies_inside_sumo_costs_one_episode_and_a_rerun_plays_it() {
         .and_then(|m| m.modified())
         .expect("mtime");
     let o = eval(false);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let recs = records(&out);
     assert!(
         recs.iter()
@@ -138,9 +138,9 @@ fn a_crashed_collection_attempt_is_a_failed_attempt_and_a_rerun_plays_it() {
     let o = crate::collect::collect_cmd(&crashed)
         .output()
         .expect("rerun");
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let o = crate::collect::collect_cmd(&clean).output().expect("clean");
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let (a, b) = (
         Manifest::load(&crashed).expect("manifest"),
         Manifest::load(&clean).expect("manifest"),

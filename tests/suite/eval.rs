@@ -1,6 +1,6 @@
 //! `flowsim eval` through real SUMO: a shard run twice gives the same JSONL bytes, a rerun
 //! resumes, and bad settings are refused before any episode runs.
-use crate::common::root;
+use crate::common::{self, root};
 
 use std::path::Path;
 use std::process::Command;
@@ -22,7 +22,7 @@ fn a_shard_run_twice_gives_byte_identical_jsonl_and_a_rerun_resumes() {
     let args = ["--driver", "expert", "--shard", "1/40", "--jobs", "2"];
     for dir in [&a, &b] {
         let o = eval(dir, &args);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        common::assert_success(&o);
     }
     let jsonl = |d: &Path| std::fs::read(d.join("episodes.jsonl")).expect("episodes.jsonl");
     assert_eq!(jsonl(&a), jsonl(&b));
@@ -120,7 +120,7 @@ fn a_sample_runs_its_stratified_items_and_a_report_restricts_to_them() {
         &sampled,
         &[&only[..], &["--sample", "2", "--jobs", "2"]].concat(),
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let text = std::fs::read_to_string(sampled.join("episodes.jsonl")).expect("jsonl");
     let ran: Vec<(String, usize)> = text
         .lines()
@@ -148,7 +148,7 @@ fn a_sample_runs_its_stratified_items_and_a_report_restricts_to_them() {
         &shard,
         &[&only[..], &["--shard", "0/5", "--jobs", "2"]].concat(),
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let input = |d: &Path| flowsim::report::Input {
         name: None,
         dir: d.to_owned(),
@@ -196,7 +196,7 @@ fn an_episodes_trace_recomputes_its_metrics() {
         &out,
         &["--driver", "expert", "--shard", "7/40", "--jobs", "1"],
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let text = std::fs::read_to_string(out.join("episodes.jsonl")).expect("jsonl");
     for line in text.lines() {
         let rec: flowsim::eval::EpisodeRecord = serde_json::from_str(line).expect("record");
@@ -251,7 +251,7 @@ fn a_report_over_two_shards_equals_the_unsharded_run() {
     ];
     let whole = tmp.path().join("whole");
     let o = eval(&whole, &[&only[..], &["--jobs", "2"]].concat());
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let mut shards = Vec::new();
     for i in 0..2 {
         let d = tmp.path().join(format!("shard{i}"));
@@ -260,7 +260,7 @@ fn a_report_over_two_shards_equals_the_unsharded_run() {
             &d,
             &[&only[..], &["--shard", &shard, "--jobs", "1"]].concat(),
         );
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        common::assert_success(&o);
         shards.push(d);
     }
     let merged = flowsim::report::read(&shards).expect("report");
@@ -311,7 +311,7 @@ fn a_latency_sweep_runs_one_configuration_per_latency_and_plots_them() {
             "2",
         ],
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let jsonl = std::fs::read_to_string(out.join("episodes.jsonl")).expect("episodes.jsonl");
     let recs: Vec<serde_json::Value> = jsonl
         .lines()
@@ -339,7 +339,7 @@ fn a_latency_sweep_runs_one_configuration_per_latency_and_plots_them() {
         .current_dir(root())
         .output()
         .expect("report");
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    common::assert_success(&r);
     assert!(out.join("cr_dac_vs_latency.png").is_file());
 }
 
@@ -353,7 +353,7 @@ fn the_planner_server_leaves_every_episode_as_it_is() {
         "--driver", "model", "--nfe", "1", "--shard", "3/40", "--jobs", "2",
     ];
     let o = eval(&a, &args);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let mut served = args.to_vec();
     served.push("--planner-server");
     let o = eval(&b, &served);

@@ -112,7 +112,7 @@ fn explain_over_an_eval_folder_replays_each_collision_and_tables_its_cause() {
             ev_s,
         ],
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let o = common::flowsim_in(&common::root(), &["explain", "--eval", ev_s]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");

@@ -221,11 +221,7 @@ fn pbf_import_round_trips_through_osmium() {
         .arg(&out)
         .output()
         .expect("flowsim osm import");
-    assert!(
-        cli.status.success(),
-        "{}",
-        String::from_utf8_lossy(&cli.stderr)
-    );
+    common::assert_success(&cli);
     assert_eq!(
         std::fs::read_to_string(&out).expect("imported"),
         crop.to_xml()

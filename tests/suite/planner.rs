@@ -1,7 +1,7 @@
 //! The learned planner in the loop, through real SUMO and libtorch: train and serve see the same
 //! raster, a NaN plan ends the episode as `error`, the planner leaves libtorch's threads alone,
 //! and `flowsim train` killed with SIGKILL resumes the same loss curve.
-use crate::common::root;
+use crate::common::{self, root};
 
 use std::os::unix::process::CommandExt;
 use std::path::Path;
@@ -138,11 +138,7 @@ fn the_loader_draws_a_recorded_frame_byte_for_byte_as_the_planner_saw_it_live() 
         .current_dir(root())
         .output()
         .expect("flowsim model steering");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::assert_success(&out);
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
     let rows = doc["rows"].as_array().expect("rows");
     let all: u64 = rows
@@ -402,11 +398,7 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
             "0.25,0.75",
         ],
     );
-    assert!(
-        ok.status.success(),
-        "{}",
-        String::from_utf8_lossy(&ok.stderr)
-    );
+    common::assert_success(&ok);
     let cfg: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(out.join("config.json")).expect("config.json"),
     )
@@ -477,11 +469,7 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
             "1",
         ],
     );
-    assert!(
-        ok.status.success(),
-        "{}",
-        String::from_utf8_lossy(&ok.stderr)
-    );
+    common::assert_success(&ok);
     let tuned = flowsim::model::LoadedModel::load(&fine, tch::Device::Cpu).expect("fine");
     let c = &tuned.model.config;
     assert_eq!(

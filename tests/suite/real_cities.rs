@@ -24,11 +24,7 @@ fn fixture_project(file: &str, bbox: &str, name: &str) -> Option<tempfile::TempD
         project.path(),
         &["scenarios", "new", source, &path, &bbox, "--name", name],
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::assert_success(&out);
     Some(project)
 }
 
@@ -50,11 +46,7 @@ fn expert_episode(project: &Path, name: &str, init: u32) -> serde_json::Value {
             "--json",
         ],
     );
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    common::assert_success(&run);
     let doc: serde_json::Value = serde_json::from_slice(&run.stdout).expect("json");
     doc["summary"].clone()
 }
@@ -182,11 +174,7 @@ fn fremantle_explain_says_what_held_a_timed_out_ego() {
             &out.display().to_string(),
         ],
     );
-    assert!(
-        explained.status.success(),
-        "{}",
-        String::from_utf8_lossy(&explained.stderr)
-    );
+    common::assert_success(&explained);
     let text = std::fs::read_to_string(out.join("explain.txt")).expect("explain.txt");
     assert!(text.contains(": timeout\n"), "{text}");
     assert!(text.contains("  standing, the driver waited "), "{text}");

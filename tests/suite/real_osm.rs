@@ -95,11 +95,7 @@ fn scenarios_new_turns_a_real_extract_into_a_scenario_that_runs() {
         project.path(),
         &["map", "routes", "--scenario", "tiny_rb", "--json"],
     );
-    assert!(
-        listed.status.success(),
-        "{}",
-        String::from_utf8_lossy(&listed.stderr)
-    );
+    common::assert_success(&listed);
     let doc: serde_json::Value = serde_json::from_slice(&listed.stdout).expect("json");
     assert_eq!(doc["routes"].as_array().map(Vec::len), Some(s.routes.len()));
     assert!(
@@ -124,11 +120,7 @@ fn scenarios_new_turns_a_real_extract_into_a_scenario_that_runs() {
             "--json",
         ],
     );
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    common::assert_success(&run);
     let episode: serde_json::Value = serde_json::from_slice(&run.stdout).expect("json");
     assert!(episode["summary"]["steps"].as_u64().is_some_and(|n| n > 0));
 

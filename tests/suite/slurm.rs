@@ -3,7 +3,7 @@
 //! munged, slurmctld and slurmd on this machine, submits a 2-task array of `flowsim eval`
 //! shards with `sbatch --wait`, merges them with `flowsim report`, and checks the merge against
 //! an unsharded run. The daemons it started are stopped on every path out (`Drop`).
-use crate::common::root;
+use crate::common::{self, root};
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -226,7 +226,7 @@ fn a_slurm_array_of_eval_shards_merges_into_the_unsharded_run() {
         .current_dir(root())
         .output()
         .expect("eval");
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::assert_success(&o);
     let report = |dirs: &[PathBuf]| {
         let o = Command::new(flowsim)
             .arg("report")
@@ -234,7 +234,7 @@ fn a_slurm_array_of_eval_shards_merges_into_the_unsharded_run() {
             .arg("--json")
             .output()
             .expect("report");
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        common::assert_success(&o);
         let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("report json");
         v.as_object_mut().expect("object").remove("dirs");
         v

@@ -51,11 +51,7 @@ fn an_episode_saved_to_rrd_reads_back_with_its_entities_and_steps() {
         .env("RERUN_ANALYTICS", "0")
         .output()
         .expect("rerun rrd print");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::assert_success(&out);
     let text = String::from_utf8_lossy(&out.stdout);
     // "Chunk(...) with N rows (...) - /entity - data columns: [...]"
     let mut rows: BTreeMap<String, u64> = BTreeMap::new();
