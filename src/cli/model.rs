@@ -335,7 +335,6 @@ fn print_probe(
     }
 }
 
-/// `model curves`: the runs' validation losses on one PNG and as a table.
 /// A diagnostic's report as JSON on stdout, with the model and the data it read (and the NFE
 /// it planned at, where it is not in the report).
 fn print_model_data_json(
@@ -354,6 +353,7 @@ fn print_model_data_json(
     Ok(())
 }
 
+/// `model curves`: the runs' validation losses on one PNG and as a table.
 fn curves(runs: &[crate::report::Input], png: &Path, json: bool) -> Result<()> {
     let named: Vec<(String, PathBuf)> = runs
         .iter()

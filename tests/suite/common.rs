@@ -288,6 +288,16 @@ pub fn assert_success(out: &std::process::Output) {
     );
 }
 
+/// Fails the test unless the command failed with every one of `says` in its stderr.
+#[track_caller]
+pub fn assert_refused(out: &std::process::Output, says: &[&str]) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "exited 0: {err}");
+    for s in says {
+        assert!(err.contains(s), "no {s:?} in: {err}");
+    }
+}
+
 /// Runs the binary in `dir` with `args`.
 pub fn flowsim_in(dir: &Path, args: &[&str]) -> std::process::Output {
     std::process::Command::new(env!("CARGO_BIN_EXE_flowsim"))

@@ -421,38 +421,20 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
     }
 
     let bad = tune(&tmp.path().join("bad"), &["--data-shares", "1"]);
-    assert!(!bad.status.success());
-    assert!(
-        String::from_utf8_lossy(&bad.stderr).contains("dataset shares [1.0]"),
-        "{}",
-        String::from_utf8_lossy(&bad.stderr)
-    );
+    common::assert_refused(&bad, &["dataset shares [1.0]"]);
     let share = tune(&tmp.path().join("share"), &["--leader-share", "1.5"]);
-    assert!(!share.status.success());
-    assert!(
-        String::from_utf8_lossy(&share.stderr).contains("--leader-share 1.5: a share in [0, 1)"),
-        "{}",
-        String::from_utf8_lossy(&share.stderr)
-    );
+    common::assert_refused(&share, &["--leader-share 1.5: a share in [0, 1)"]);
     let both = tune(
         &tmp.path().join("both"),
         &["--leader-share", "0.6", "--start-share", "0.5"],
     );
-    assert!(!both.status.success());
-    assert!(
-        String::from_utf8_lossy(&both.stderr)
-            .contains("--leader-share 0.6 and --start-share 0.5 add up to 1 or more"),
-        "{}",
-        String::from_utf8_lossy(&both.stderr)
+    common::assert_refused(
+        &both,
+        &["--leader-share 0.6 and --start-share 0.5 add up to 1 or more"],
     );
     let small = root().join("models/flow_small").display().to_string();
     let wrong = tune(&tmp.path().join("wrong"), &["--init-from", &small]);
-    assert!(!wrong.status.success());
-    assert!(
-        String::from_utf8_lossy(&wrong.stderr).contains("small preset, not tiny"),
-        "{}",
-        String::from_utf8_lossy(&wrong.stderr)
-    );
+    common::assert_refused(&wrong, &["small preset, not tiny"]);
 
     // A finer raster (the tiny preset's 2 m/px halved) starts from the coarse model: its stem's
     // weights spread over 2 x 2 pixels, every other tensor as it was; it trains on the same
@@ -501,20 +483,12 @@ fn a_supervised_collection_lets_the_planner_drive_and_fine_tuning_mixes_it_with_
         ),
     ] {
         let bad = tune(&tmp.path().join(format!("m{m}")), &["--m-per-px", m]);
-        assert!(!bad.status.success());
-        assert!(
-            String::from_utf8_lossy(&bad.stderr).contains(says),
-            "{}",
-            String::from_utf8_lossy(&bad.stderr)
-        );
+        common::assert_refused(&bad, &[says]);
     }
     // A resumed run keeps its resolution.
     let other = tune(&fine, &["--resume", "--m-per-px", "2"]);
-    assert!(!other.status.success());
-    assert!(
-        String::from_utf8_lossy(&other.stderr).contains("--m-per-px 2: the run in")
-            && String::from_utf8_lossy(&other.stderr).contains("draws its rasters at 1 m/px"),
-        "{}",
-        String::from_utf8_lossy(&other.stderr)
+    common::assert_refused(
+        &other,
+        &["--m-per-px 2: the run in", "draws its rasters at 1 m/px"],
     );
 }
